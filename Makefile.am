@@ -1,0 +1,112 @@
+# Makefile.am - evsim: the simulation core (src/, a library with no I/O), the
+# command line and dashboard front ends, decks, man pages and tests.
+
+AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir)/src -I$(top_builddir)
+AM_CFLAGS = $(EVSIM_WARN_CFLAGS) $(EVSIM_SAN_CFLAGS)
+AM_LDFLAGS = $(EVSIM_SAN_CFLAGS)
+
+# --- The simulation core: never curses, never terminal or file I/O. ---
+noinst_LIBRARIES = src/libevsim.a
+src_libevsim_a_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS)
+src_libevsim_a_SOURCES = \
+	src/sim.h \
+	src/roadload.c src/roadload.h \
+	src/mass.c src/mass.h \
+	src/transmission.c src/transmission.h \
+	src/motor.c src/motor.h \
+	src/controller.c src/controller.h \
+	src/battery.c src/battery.h \
+	src/hybrid.c src/hybrid.h \
+	src/interp.c src/interp.h \
+	src/solve.c src/solve.h \
+	src/deck.c src/deck_keys.c src/deck_keys.h \
+	src/config.c src/config.h \
+	src/diag.c src/diag.h \
+	src/model.c src/model.h \
+	src/summary.c \
+	src/builtin.c src/builtin.h
+nodist_src_libevsim_a_SOURCES = src/builtin_data.c
+
+# The decks and schedules the binary carries (tools/embed.sh).
+EMBEDDED = \
+	decks/testbed.deck decks/testbed-electric.deck decks/shunt-chopper-cvt.deck \
+	decks/udds.csv decks/hwfet.csv decks/us06.csv
+BUILT_SOURCES = src/builtin_data.c
+CLEANFILES = src/builtin_data.c
+src/builtin_data.c: $(EMBEDDED) $(top_srcdir)/tools/embed.sh
+	$(AM_V_GEN)$(MKDIR_P) src && \
+	$(SHELL) $(top_srcdir)/tools/embed.sh $(top_srcdir) $(EMBEDDED) > $@-t && mv $@-t $@
+
+CORE_LIBS = src/libevsim.a $(GSL_LIBS) $(INIH_LIBS) $(LIBS)
+
+# --- The front ends. ---
+bin_PROGRAMS = evsim
+evsim_SOURCES = \
+	src/main.c src/cli.h \
+	src/cmd_check.c \
+	src/deckfile.c
+evsim_LDADD = $(CORE_LIBS) $(NCURSESW_LIBS)
+
+# --- What is installed besides the binary. ---
+dist_man_MANS = man/evsim.1 man/evsim-deck.5
+decksdir = $(pkgdatadir)/decks
+dist_decks_DATA = $(EMBEDDED)
+
+# --- Tests: cmocka programs and shell scripts, all speaking TAP. ---
+MODEL_TESTS = \
+	tests/test_roadload tests/test_mass tests/test_transmission tests/test_motor \
+	tests/test_controller tests/test_battery tests/test_hybrid tests/test_interp \
+	tests/test_deck
+check_PROGRAMS = $(MODEL_TESTS)
+TEST_CPPFLAGS = $(AM_CPPFLAGS) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
+TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
+tests_test_roadload_SOURCES = tests/test_roadload.c tests/ensure.h
+tests_test_roadload_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_roadload_LDADD = $(TEST_LIBS)
+tests_test_mass_SOURCES = tests/test_mass.c tests/ensure.h
+tests_test_mass_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_mass_LDADD = $(TEST_LIBS)
+tests_test_transmission_SOURCES = tests/test_transmission.c tests/ensure.h
+tests_test_transmission_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_transmission_LDADD = $(TEST_LIBS)
+tests_test_motor_SOURCES = tests/test_motor.c tests/ensure.h tests/fixtures.c tests/fixtures.h
+tests_test_motor_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_motor_LDADD = $(TEST_LIBS)
+tests_test_controller_SOURCES = tests/test_controller.c tests/ensure.h tests/fixtures.c tests/fixtures.h
+tests_test_controller_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_controller_LDADD = $(TEST_LIBS)
+tests_test_battery_SOURCES = tests/test_battery.c tests/ensure.h
+tests_test_battery_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_battery_LDADD = $(TEST_LIBS)
+tests_test_hybrid_SOURCES = tests/test_hybrid.c tests/ensure.h
+tests_test_hybrid_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_hybrid_LDADD = $(TEST_LIBS)
+tests_test_interp_SOURCES = tests/test_interp.c tests/ensure.h
+tests_test_interp_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_interp_LDADD = $(TEST_LIBS)
+tests_test_deck_SOURCES = tests/test_deck.c tests/ensure.h
+tests_test_deck_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_deck_LDADD = $(TEST_LIBS)
+
+SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh
+TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
+TEST_EXTENSIONS = .sh
+LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
+SH_LOG_DRIVER = $(LOG_DRIVER)
+SH_LOG_COMPILER = $(SHELL)
+# Sanitizer reports end the test that meets them; ncurses keeps its terminal
+# tables to the end, which is no leak of ours (tests/lsan.supp).
+AM_TESTS_ENVIRONMENT = \
+	CMOCKA_MESSAGE_OUTPUT=TAP; export CMOCKA_MESSAGE_OUTPUT; \
+	EVSIM=$(abs_top_builddir)/evsim; export EVSIM; \
+	EVSIM_SRCDIR=$(abs_top_srcdir); export EVSIM_SRCDIR; \
+	ASAN_OPTIONS=abort_on_error=0:detect_leaks=1; export ASAN_OPTIONS; \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1; export UBSAN_OPTIONS; \
+	LSAN_OPTIONS=suppressions=$(abs_top_srcdir)/tests/lsan.supp; export LSAN_OPTIONS;
+
+EXTRA_DIST = \
+	README.md .ci/run build-aux/tap-driver.sh \
+	tools/embed.sh tools/refmap.py \
+	docs \
+	tests/tap.sh tests/lsan.supp tests/bad-decks \
+	$(SCRIPT_TESTS)

@@ -1,0 +1,77 @@
+# configure.ac - evsim, the 1983 EVSIM electric-vehicle simulation with a live dashboard.
+AC_PREREQ([2.69])
+AC_INIT([evsim], [0.1.0], [], [evsim])
+AC_CONFIG_SRCDIR([src/sim.h])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_HEADERS([build-config.h])
+AM_INIT_AUTOMAKE([1.16 foreign subdir-objects -Wall -Werror color-tests])
+AM_SILENT_RULES([yes])
+
+# A C11 compiler and a static-library archiver for the simulation core.
+AC_PROG_CC
+AS_CASE([$ac_cv_prog_cc_c11], [no], [AC_MSG_ERROR([evsim needs a C11 compiler])])
+AM_PROG_AR
+AC_PROG_RANLIB
+AC_PROG_AWK
+AC_PROG_SED
+
+# The libraries of the field: ncursesw for the dashboard, GSL for the numerics,
+# inih for decks, cmocka for the unit tests.
+PKG_PROG_PKG_CONFIG
+PKG_CHECK_MODULES([NCURSESW], [ncursesw])
+PKG_CHECK_MODULES([GSL], [gsl])
+PKG_CHECK_MODULES([INIH], [inih])
+PKG_CHECK_MODULES([CMOCKA], [cmocka])
+AC_SEARCH_LIBS([sqrt], [m])
+
+# Which warnings does this compiler take?  The code builds cleanly with all of them.
+EVSIM_WARN_CFLAGS=""
+m4_foreach_w([flag], [-Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
+    -Wmissing-prototypes -Wold-style-definition -Wpointer-arith -Wcast-qual
+    -Wwrite-strings -Wundef -Wformat=2 -Wvla -Wdouble-promotion
+    -Wnull-dereference -Wimplicit-fallthrough -Wmissing-include-dirs
+    -Wfloat-conversion -Wsign-compare -Wredundant-decls], [
+  AC_MSG_CHECKING([whether $CC accepts flag])
+  evsim_save_CFLAGS=$CFLAGS
+  CFLAGS="$CFLAGS -Werror flag"
+  AC_COMPILE_IFELSE([AC_LANG_PROGRAM([], [])],
+    [AC_MSG_RESULT([yes]); EVSIM_WARN_CFLAGS="$EVSIM_WARN_CFLAGS flag"],
+    [AC_MSG_RESULT([no])])
+  CFLAGS=$evsim_save_CFLAGS
+])
+
+# Is this --enable-werror?  CI builds with it so a new warning fails the build.
+AC_ARG_ENABLE([werror],
+  [AS_HELP_STRING([--enable-werror], [treat compiler warnings as errors])],
+  [], [enable_werror=no])
+AS_IF([test "x$enable_werror" = xyes],
+  [EVSIM_WARN_CFLAGS="$EVSIM_WARN_CFLAGS -Werror"])
+AC_SUBST([EVSIM_WARN_CFLAGS])
+
+# Is this --enable-sanitizers?  AddressSanitizer and UndefinedBehaviorSanitizer,
+# stopping at the first report so that a test fails on it.
+AC_ARG_ENABLE([sanitizers],
+  [AS_HELP_STRING([--enable-sanitizers], [build with ASan and UBSan])],
+  [], [enable_sanitizers=no])
+EVSIM_SAN_CFLAGS=""
+AS_IF([test "x$enable_sanitizers" = xyes], [
+  EVSIM_SAN_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g"
+  evsim_save_CFLAGS=$CFLAGS
+  evsim_save_LDFLAGS=$LDFLAGS
+  CFLAGS="$CFLAGS $EVSIM_SAN_CFLAGS"
+  LDFLAGS="$LDFLAGS $EVSIM_SAN_CFLAGS"
+  AC_MSG_CHECKING([whether $CC links with the sanitizers])
+  AC_LINK_IFELSE([AC_LANG_PROGRAM([], [])], [AC_MSG_RESULT([yes])],
+    [AC_MSG_RESULT([no]); AC_MSG_ERROR([--enable-sanitizers: $CC cannot link ASan/UBSan])])
+  CFLAGS=$evsim_save_CFLAGS
+  LDFLAGS=$evsim_save_LDFLAGS
+])
+AM_CONDITIONAL([SANITIZERS], [test "x$enable_sanitizers" = xyes])
+AC_SUBST([EVSIM_SAN_CFLAGS])
+
+# Is tmux here?  The dashboard tests drive the real binary in it, as a user would.
+AC_PATH_PROG([TMUX], [tmux], [])
+AC_SUBST([TMUX])
+
+AC_CONFIG_FILES([Makefile])
+AC_OUTPUT

@@ -1,0 +1,50 @@
+/*
+ * battery.h - the lead-acid battery (report ch. II, Eq 48-58): capacity with
+ * current and temperature, discharge with load history, resistance and
+ * voltage, all scaled from the report's six-volt, 29 kg golf-cart module.
+ */
+#ifndef EVSIM_BATTERY_H
+#define EVSIM_BATTERY_H
+
+/* Eq 48's quadratic has its minimum here (0.633 / (2 * 9.13e-4) A); above it
+ * the fit would give capacity back, so the current is held at this value. */
+#define BATTERY_CAPACITY_MIN_CURRENT_A 346.66
+
+#define BATTERY_NOMINAL_MASS_KG 350.0   /* the pack Eq 53 is written for */
+#define BATTERY_NOMINAL_V 72.0          /* twelve six-volt modules */
+#define BATTERY_MODULE_OHM 0.003        /* Eq 55 at 25 C */
+#define BATTERY_MODULE_KG 29.0
+
+/* Eq 48-50: capacity (Ah) at a steady current (A) and temperature (deg C). */
+double battery_capacity_ah(double current_a, double temp_c);
+
+/* Eq 49: the temperature factor c* = 0.014 T + 0.65 (1.0 at 25 C). */
+double battery_capacity_factor(double temp_c);
+
+/* Eq 53 with the listing's voltage term: the pack current referred to the
+ * report's module, I' = I_B (350 / BM) (VNOM / 72). */
+double battery_module_current_a(double pack_current_a, double mass_kg, double nominal_v);
+
+/* Eq 51-52 (listing's BATDIS): discharge fraction after ah (Ah, module
+ * current integrated) in elapsed time t_s (s), now drawing current_a
+ * (module-referred).  0 before any time has passed. */
+double battery_discharge_fraction(double ah, double t_s, double current_a, double temp_c);
+
+/* Eq 54: relative resistance R_B* = 0.00087 T^2 - 0.047 T + 1.63 (1.0 at 25 C). */
+double battery_resistance_factor(double temp_c);
+
+/* Eq 55 and 58: one module's resistance at temperature T in a pack of mass
+ * mass_kg whose modules were nominal_mass_kg: R_B = 0.003 R_B* (BM / BM'). */
+double battery_module_ohm(double temp_c, double nominal_mass_kg, double mass_kg);
+
+/* Eq 56: no-load cell voltage at discharge fraction df. */
+double battery_cell_v(double df);
+
+/* Eq 57: terminal voltage of one six-volt module at df drawing current_a. */
+double battery_module_v(double df, double current_a, double temp_c);
+
+/* No-load pack voltage (the listing's VBAT, twelve modules of Eq 57 at zero
+ * current scaled to VNOM): (73.1 + 0.0288 DIS - 0.00101 DIS^2) VNOM / 72. */
+double battery_pack_noload_v(double df, double nominal_v);
+
+#endif

@@ -1,0 +1,51 @@
+/*
+ * cli.h - the command line front end: its commands and what they share.
+ * Only the front end prints, reads files and exits.
+ */
+#ifndef EVSIM_CLI_H
+#define EVSIM_CLI_H
+
+#include <stdio.h>
+
+#include "sim.h"
+
+/* Exit statuses. */
+#define EXIT_BAD_INPUT 2      /* a bad deck, schedule or command line */
+
+/* One command, tmux-style. */
+struct cmd_entry {
+    const char *name;
+    const char *usage;        /* after "evsim NAME" */
+    const char *summary;
+    int (*exec)(int argc, char **argv);   /* argv[0] is the command name */
+};
+
+extern const struct cmd_entry cmd_check_entry;
+
+/* The reference deck built into the binary. */
+#define CLI_REFERENCE_DECK "testbed.deck"
+
+/* A deck read into a configuration. */
+struct loaded_deck {
+    struct sim_config cfg;
+    char name[SIM_PATH_MAX];  /* as given, or "testbed.deck (built in)" */
+    char dir[SIM_PATH_MAX];   /* directory its relative paths are read from; "" for built in */
+    char *text;               /* the deck's text, owned */
+    size_t len;
+};
+
+/* Read and parse the deck at path, or the built-in reference deck if path is
+ * NULL.  On failure print every problem to stderr and return EXIT_BAD_INPUT;
+ * 0 on success.  Free with deckfile_free(). */
+int deckfile_load(const char *path, struct loaded_deck *out);
+void deckfile_free(struct loaded_deck *d);
+
+/* Read a whole file (at most max bytes) into a NUL-terminated buffer.  On
+ * failure return NULL with *why set to a message such as "No such file or
+ * directory" or "is a directory". */
+char *deckfile_read(const char *path, size_t max, size_t *len, const char **why);
+
+/* Print "evsim: " and the message to stderr. */
+void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+#endif

@@ -1,0 +1,107 @@
+/* cmd_check.c - `evsim check [DECK]`: validate a deck and summarise its vehicle. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static void print_summary(const struct loaded_deck *d)
+{
+    const struct sim_config *c = &d->cfg;
+    struct sim_summary s;
+
+    if (sim_config_summary(c, &s) != SIM_OK) {
+        cli_error("%s: out of memory", d->name);
+        return;
+    }
+    printf("%s: ok\n", d->name);
+    printf("  vehicle       test mass %.1f kg (gross %.1f kg), frontal area %.2f m^2, "
+           "Cd %.2f\n",
+           s.test_mass_kg, s.gross_mass_kg, s.frontal_area_m2, c->vehicle.drag_coefficient);
+    printf("  masses        fixed %.0f kg, battery %.0f kg, motor %.1f kg", c->vehicle.fixed_mass_kg,
+           c->battery.mass_kg, s.motor_mass_kg);
+    if (c->hybrid.present)
+        printf(" (engine %.1f kg)", s.engine_mass_kg);
+    printf(", payload %.0f kg (half carried)\n", c->vehicle.payload_kg);
+    printf("  motor         %s, %.1f kW rated at %.0f rpm, %.1f kW maximum, %.0f A\n",
+           c->motor.type == SIM_MOTOR_SERIES ? "series" : "shunt", c->motor.rated_kw,
+           c->motor.base_rpm, s.max_motor_kw, c->motor.max_current_a);
+    if (c->ctl.type == SIM_CTL_STEP) {
+        printf("  controller    %d-step battery switching:", c->ctl.steps);
+        for (int i = 0; i < c->ctl.steps; i++)
+            printf(" %.1f", c->ctl.fractions[i] * s.pack_voltage_v);
+        printf(" V at rest\n");
+    } else {
+        printf("  controller    chopper, %.4f ohm source\n", c->ctl.chopper_resistance_ohm);
+    }
+    printf("  battery       %.0f V nominal, %.0f kg: %.1f V at rest, %.1f Ah at 80 A per "
+           "module (%.0f C), %.1f kWh, %.4f ohm\n",
+           c->battery.nominal_v, c->battery.mass_kg, s.pack_voltage_v, s.pack_capacity_ah,
+           c->env.temperature_c, s.pack_energy_kwh, s.pack_resistance_ohm);
+    if (c->trans.type == SIM_TRANS_GEARS) {
+        printf("  transmission  %d gears", c->trans.gears);
+        for (int i = 0; i < c->trans.gears; i++)
+            printf(" %.2f", c->trans.ratios[i]);
+        printf(", axle %.2f, shift up %.0f / down %.0f rpm\n", c->vehicle.axle_ratio,
+               c->trans.upshift_rpm, c->trans.downshift_rpm);
+    } else {
+        printf("  transmission  CVT, %.1f kW rated, %d speed ratios %.2f to %.2f, axle %.2f\n",
+               c->trans.cvt_rated_kw, c->trans.cvt_rows, c->trans.cvt_speed_ratios[0],
+               c->trans.cvt_speed_ratios[c->trans.cvt_rows - 1], c->vehicle.axle_ratio);
+    }
+    if (c->hybrid.present) {
+        printf("  hybrid        engine ratio %.3f, coupling %.1f %%, engages at %.1f km/h",
+               c->hybrid.speed_ratio, c->hybrid.coupling_pct, c->hybrid.engage_kmh);
+        if (c->trans.type == SIM_TRANS_GEARS)
+            printf(", gears 1 to %d", c->hybrid.gear);
+        printf("\n");
+    } else {
+        printf("  hybrid        none (all electric)\n");
+    }
+    if (c->schedule.cycle == SIM_CYCLE_CRUISE)
+        printf("  schedule      cruise at %.1f km/h", c->schedule.cruise_kmh);
+    else if (c->schedule.cycle == SIM_CYCLE_FILE)
+        printf("  schedule      file %s", c->schedule.file);
+    else
+        printf("  schedule      %s", sim_cycle_name(c->schedule.cycle));
+    printf(", %g s increments, ", c->schedule.time_step_s);
+    if (c->schedule.repeat == 0)
+        printf("repeated until the battery is empty\n");
+    else
+        printf("%d pass%s\n", c->schedule.repeat, c->schedule.repeat == 1 ? "" : "es");
+    printf("  program       %s, %s mode\n",
+           c->program.option == SIM_PROGRAM_DESIGN ? "design" : "evaluate",
+           sim_compat_name(c->program.compat));
+}
+
+static int cmd_check_exec(int argc, char **argv)
+{
+    struct loaded_deck d;
+    int rc, status = 0;
+
+    if (argc > 1 && argv[1][0] == '-' && argv[1][1] != '\0') {
+        cli_error("check: unknown option '%s'; usage: evsim check [DECK...]", argv[1]);
+        return EXIT_BAD_INPUT;
+    }
+    if (argc == 1) {
+        rc = deckfile_load(NULL, &d);
+        if (rc != 0)
+            return rc;
+        print_summary(&d);
+        deckfile_free(&d);
+        return 0;
+    }
+    for (int i = 1; i < argc; i++) {
+        rc = deckfile_load(argv[i], &d);
+        if (rc != 0) {
+            status = rc;
+            continue;
+        }
+        print_summary(&d);
+        deckfile_free(&d);
+    }
+    return status;
+}
+
+const struct cmd_entry cmd_check_entry = {
+    "check", "[DECK...]", "validate decks and summarise each vehicle", cmd_check_exec,
+};

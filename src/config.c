@@ -1,0 +1,309 @@
+/* config.c - defaults and validity of a configuration (deck_keys.c's ranges and relations). */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "config.h"
+#include "diag.h"
+
+void sim_config_default(struct sim_config *cfg)
+{
+    memset(cfg, 0, sizeof *cfg);
+    /* Required numbers start unset, so that a deck must give them. */
+    for (size_t i = 0; i < deck_key_count; i++) {
+        if (deck_keys[i].kind == DECK_NUMBER)
+            *(double *)((char *)cfg + deck_keys[i].offset) = (double)NAN;
+    }
+    cfg->hybrid.engine_mass_kg = 10.0;        /* the listing's HM */
+    cfg->hybrid.fuel_l_per_kwh = 0.56;        /* ch. II, Ref 23 */
+    cfg->schedule.cycle = SIM_CYCLE_UDDS;     /* the report's FUDS */
+    cfg->schedule.cruise_s = 3600.0;
+    cfg->schedule.unit = SIM_UNIT_UNSTATED;
+    cfg->schedule.time_step_s = 1.0;          /* the report's increment */
+    cfg->schedule.repeat = 1;
+    cfg->program.option = SIM_PROGRAM_EVALUATE;
+    cfg->program.compat = SIM_COMPAT_DEFAULT;
+}
+
+bool config_in_range(const struct deck_key *k, double v)
+{
+    if (!isfinite(v))
+        return false;
+    if (k->min_open ? v <= k->min : v < k->min)
+        return false;
+    return k->max_open ? v < k->max : v <= k->max;
+}
+
+void config_range_text(const struct deck_key *k, char *buf, size_t size)
+{
+    const char *sp = k->unit[0] ? " " : "";
+
+    if (k->kind == DECK_INTEGER)
+        snprintf(buf, size, "a whole number from %g to %g", k->min, k->max);
+    else if (!k->min_open && !k->max_open)
+        snprintf(buf, size, "%g to %g%s%s", k->min, k->max, sp, k->unit);
+    else if (k->min_open && !k->max_open)
+        snprintf(buf, size, "more than %g and at most %g%s%s", k->min, k->max, sp, k->unit);
+    else if (!k->min_open)
+        snprintf(buf, size, "at least %g and less than %g%s%s", k->min, k->max, sp, k->unit);
+    else
+        snprintf(buf, size, "more than %g and less than %g%s%s", k->min, k->max, sp, k->unit);
+}
+
+const struct deck_key *config_when_key(enum deck_when when)
+{
+    switch (when) {
+    case WHEN_GEARS:
+    case WHEN_CVT:
+    case WHEN_HYBRID_GEARS:
+        return deck_key_find("transmission", "type");
+    case WHEN_STEP:
+    case WHEN_CHOPPER:
+        return deck_key_find("controller", "type");
+    case WHEN_DESIGN:
+        return deck_key_find("program", "option");
+    case WHEN_CRUISE:
+    case WHEN_FILE:
+        return deck_key_find("schedule", "cycle");
+    case WHEN_ALWAYS:
+    case WHEN_HYBRID:
+        break;
+    }
+    return NULL;
+}
+
+bool config_when_holds(const struct sim_config *cfg, enum deck_when when)
+{
+    switch (when) {
+    case WHEN_ALWAYS:
+        return true;
+    case WHEN_GEARS:
+        return cfg->trans.type == SIM_TRANS_GEARS;
+    case WHEN_CVT:
+        return cfg->trans.type == SIM_TRANS_CVT;
+    case WHEN_STEP:
+        return cfg->ctl.type == SIM_CTL_STEP;
+    case WHEN_CHOPPER:
+        return cfg->ctl.type == SIM_CTL_CHOPPER;
+    case WHEN_HYBRID:
+        return cfg->hybrid.present;
+    case WHEN_HYBRID_GEARS:
+        return cfg->hybrid.present && cfg->trans.type == SIM_TRANS_GEARS;
+    case WHEN_DESIGN:
+        return cfg->program.option == SIM_PROGRAM_DESIGN;
+    case WHEN_CRUISE:
+        return cfg->schedule.cycle == SIM_CYCLE_CRUISE;
+    case WHEN_FILE:
+        return cfg->schedule.cycle == SIM_CYCLE_FILE;
+    }
+    return false;
+}
+
+/* The word a choice key holds. */
+static const char *choice_word(const struct sim_config *cfg, const struct deck_key *k)
+{
+    int v = *(const int *)((const char *)cfg + k->offset);
+
+    for (const struct deck_choice *c = k->choices; c->word != NULL; c++) {
+        if (c->value == v)
+            return c->word;
+    }
+    return "?";
+}
+
+void config_when_text(const struct sim_config *cfg, enum deck_when when, char *buf, size_t size)
+{
+    static const char *const wanted[] = {
+        [WHEN_GEARS] = "gears",   [WHEN_CVT] = "cvt",       [WHEN_STEP] = "step",
+        [WHEN_CHOPPER] = "chopper", [WHEN_DESIGN] = "design", [WHEN_CRUISE] = "cruise",
+        [WHEN_FILE] = "file",     [WHEN_HYBRID_GEARS] = "gears",
+    };
+    const struct deck_key *k = config_when_key(when);
+
+    if (when == WHEN_HYBRID) {
+        snprintf(buf, size, "the deck has a [hybrid] section");
+    } else if (when == WHEN_HYBRID_GEARS && cfg->trans.type == SIM_TRANS_GEARS) {
+        snprintf(buf, size, "the deck has a [hybrid] section");
+    } else if (k != NULL) {
+        snprintf(buf, size, "[%s] %s = %s (it is %s)", k->section, k->name, wanted[when],
+                 choice_word(cfg, k));
+    } else {
+        snprintf(buf, size, "never");
+    }
+}
+
+static void reportf(config_report_fn report, void *ctx, const char *section, const char *name,
+                    const char *fmt, ...) __attribute__((format(printf, 5, 6)));
+
+static void reportf(config_report_fn report, void *ctx, const char *section, const char *name,
+                    const char *fmt, ...)
+{
+    char text[200];
+    va_list ap;
+
+    va_start(ap, fmt);
+    vsnprintf(text, sizeof text, fmt, ap);
+    va_end(ap);
+    report(ctx, deck_key_find(section, name), text);
+}
+
+/* The first place where a[] stops strictly increasing (direction +1) or
+ * decreasing (-1), or 0. */
+static int first_out_of_order(const double *a, int n, int direction)
+{
+    for (int i = 1; i < n; i++) {
+        if (direction > 0 ? a[i] <= a[i - 1] : a[i] >= a[i - 1])
+            return i;
+    }
+    return 0;
+}
+
+void config_check(const struct sim_config *cfg, config_report_fn report, void *ctx)
+{
+    const struct sim_transmission *t = &cfg->trans;
+    const struct sim_motor *m = &cfg->motor;
+    int i;
+
+    if (t->type == SIM_TRANS_GEARS) {
+        i = first_out_of_order(t->ratios, t->gears, -1);
+        if (i > 0)
+            reportf(report, ctx, "transmission", "gear_ratios",
+                    "ratios must fall from first gear to top gear: %g after %g", t->ratios[i],
+                    t->ratios[i - 1]);
+        if (t->upshift_rpm <= t->downshift_rpm)
+            reportf(report, ctx, "transmission", "upshift_rpm",
+                    "%g rpm is not above downshift_rpm (%g rpm); the gearbox would hunt",
+                    t->upshift_rpm, t->downshift_rpm);
+    } else {
+        i = first_out_of_order(t->cvt_speed_ratios, t->cvt_rows, 1);
+        if (i > 0)
+            reportf(report, ctx, "transmission", "speed_ratios",
+                    "speed ratios must increase: %g after %g", t->cvt_speed_ratios[i],
+                    t->cvt_speed_ratios[i - 1]);
+    }
+    i = first_out_of_order(m->eff_rpm, m->eff_rows, 1);
+    if (i > 0)
+        reportf(report, ctx, "motor", "efficiency_speeds_rpm",
+                "speeds must increase: %g after %g", m->eff_rpm[i], m->eff_rpm[i - 1]);
+    if (m->type == SIM_MOTOR_SHUNT && m->base_rpm * m->k_star >= m->field_ohm)
+        reportf(report, ctx, "motor", "k_star_ohm_per_rpm",
+                "a shunt motor with this k* is past its no-load speed at its base speed "
+                "(n k* = %g ohm is not below R_f = %g ohm)",
+                m->base_rpm * m->k_star, m->field_ohm);
+    if (cfg->ctl.type == SIM_CTL_STEP) {
+        i = first_out_of_order(cfg->ctl.fractions, cfg->ctl.steps, 1);
+        if (i > 0)
+            reportf(report, ctx, "controller", "voltage_fractions",
+                    "fractions must increase from the first step: %g after %g",
+                    cfg->ctl.fractions[i], cfg->ctl.fractions[i - 1]);
+    }
+    if (cfg->hybrid.present && t->type == SIM_TRANS_GEARS && cfg->hybrid.gear > t->gears)
+        reportf(report, ctx, "hybrid", "gear", "gear %d, but the gearbox has %d gears",
+                cfg->hybrid.gear, t->gears);
+}
+
+/* sim_config_validate: each key's presence and range, then config_check. */
+struct validate_ctx {
+    struct sim_diags *diags;
+};
+
+static void report_no_line(void *ctx, const struct deck_key *k, const char *text)
+{
+    struct validate_ctx *v = ctx;
+
+    diag_add(v->diags, 0, k->section, k->name, "%s", text);
+}
+
+static void check_values(const struct deck_key *k, const double *v, int n,
+                         struct sim_diags *diags)
+{
+    char range[120];
+
+    for (int i = 0; i < n; i++) {
+        if (isnan(v[i])) {
+            diag_add(diags, 0, k->section, k->name, "missing; expected %s", k->what);
+            return;
+        }
+        if (!config_in_range(k, v[i])) {
+            config_range_text(k, range, sizeof range);
+            diag_add(diags, 0, k->section, k->name, "%g is out of range: expected %s", v[i],
+                     range);
+            return;
+        }
+    }
+}
+
+enum sim_status sim_config_validate(const struct sim_config *cfg, struct sim_diags *diags)
+{
+    struct validate_ctx ctx = { diags };
+
+    diags->count = 0;
+    diags->dropped = 0;
+    for (size_t i = 0; i < deck_key_count; i++) {
+        const struct deck_key *k = &deck_keys[i];
+        const char *f = (const char *)cfg + k->offset;
+        int n;
+
+        if (!config_when_holds(cfg, k->when))
+            continue;
+        switch (k->kind) {
+        case DECK_NUMBER:
+            check_values(k, (const double *)f, 1, diags);
+            break;
+        case DECK_INTEGER:
+            if (!config_in_range(k, *(const int *)f))
+                diag_add(diags, 0, k->section, k->name, "%d is out of range",
+                         *(const int *)f);
+            break;
+        case DECK_LIST:
+            n = *(const int *)((const char *)cfg + k->count_offset);
+            if (n < 1 || n > k->max_count)
+                diag_add(diags, 0, k->section, k->name, "%d values; expected 1 to %d", n,
+                         k->max_count);
+            else
+                check_values(k, (const double *)f, n, diags);
+            break;
+        case DECK_TABLE:
+            n = strcmp(k->section, "motor") == 0 ? cfg->motor.eff_rows : cfg->trans.cvt_rows;
+            if (n >= 1 && n <= k->max_count)
+                check_values(k, (const double *)f, n * k->cols, diags);
+            break;
+        case DECK_CHOICE:
+        case DECK_PATH:
+        case DECK_REPEAT:
+            break;
+        }
+    }
+    if (diags->count == 0)
+        config_check(cfg, report_no_line, &ctx);
+    return diags->count > 0 ? SIM_EDECK : SIM_OK;
+}
+
+const char *sim_cycle_name(enum sim_cycle cycle)
+{
+    switch (cycle) {
+    case SIM_CYCLE_UDDS:
+        return "udds";
+    case SIM_CYCLE_HWFET:
+        return "hwfet";
+    case SIM_CYCLE_US06:
+        return "us06";
+    case SIM_CYCLE_J227A_B:
+        return "j227a-b";
+    case SIM_CYCLE_J227A_C:
+        return "j227a-c";
+    case SIM_CYCLE_J227A_D:
+        return "j227a-d";
+    case SIM_CYCLE_CRUISE:
+        return "cruise";
+    case SIM_CYCLE_FILE:
+        return "file";
+    }
+    return "?";
+}
+
+const char *sim_compat_name(enum sim_compat compat)
+{
+    return compat == SIM_COMPAT_1983 ? "1983" : "default";
+}

@@ -1,0 +1,266 @@
+/* controller.c - step-voltage and chopper motor controllers (report ch. II, Eq 44-47; VSTEP, VCHOP). */
+#include <math.h>
+
+#include "controller.h"
+
+#define CTL_STEP_MAX_ITER 200   /* the listing's drop iteration contracts by R_m/(R + C) < 1 */
+
+/* Armature (plus, for a shunt motor, field) current per volt at speed rpm:
+ * the motor seen from its supply as a conductance (Eq 32, 35-36). */
+static double supply_conductance(const struct motor_model *m, double rpm, bool with_field)
+{
+    double c = rpm * m->k_star;
+    double g;
+
+    if (m->type == SIM_MOTOR_SERIES)
+        return 1.0 / (m->r_a + m->r_f + c);
+    g = c >= m->r_f ? 0.0 : (1.0 - c / m->r_f) / m->r_a;
+    return with_field ? g + 1.0 / m->r_f : g;
+}
+
+/* Current the supply carries for the motor: the armature current, and for a
+ * shunt motor its field current as well. */
+static double supply_current(const struct motor_model *m, const struct motor_point *pt)
+{
+    return m->type == SIM_MOTOR_SHUNT ? pt->i_a + pt->i_f : pt->i_a;
+}
+
+/* The motor point on step `step` without the efficiency map. */
+static void step_point_raw(const struct step_stage *st, const struct motor_model *m, int step,
+                           double rpm, double vb0, double i_start, bool listing,
+                           struct ctl_point *out)
+{
+    double f = st->fraction[step], r = st->r_src[step];
+    double n = m->type == SIM_MOTOR_SHUNT && rpm < CTL_SHUNT_MIN_RPM ? CTL_SHUNT_MIN_RPM : rpm;
+    double v;
+
+    if (!listing) {
+        /* V = f V_B0 - g V R has the closed-form fixed point below; the
+         * physics also carries a shunt field's current through the network. */
+        v = f * vb0 / (1.0 + supply_conductance(m, n, true) * r);
+        motor_at_voltage(m, n, v, &out->motor);
+    } else {
+        /* The listing starts from the previous step's current and stops
+         * when the drop moves by less than 0.3 V; it counts the armature
+         * current only. */
+        double dv = i_start * r;
+
+        for (int iter = 0; iter < CTL_STEP_MAX_ITER; iter++) {
+            v = fmax(f * vb0 - dv, 0.0);
+            motor_at_voltage(m, n, v, &out->motor);
+            if (fabs(out->motor.i_a * r - dv) <= CTL_STEP_DROP_TOL_V)
+                break;
+            dv = out->motor.i_a * r;
+        }
+    }
+    out->step = step;
+    out->battery_a = f * (listing ? out->motor.i_a : supply_current(m, &out->motor));
+    out->battery_w = out->motor.p_in_w;
+    out->current_limited = false;
+    out->voltage_limited = false;
+}
+
+void ctl_step_point(const struct step_stage *st, const struct motor_model *m, int step,
+                    double rpm, double vb0, double i_start, bool exact, struct ctl_point *out)
+{
+    step_point_raw(st, m, step, rpm, vb0, i_start, !exact, out);
+    motor_output(m, &out->motor);
+}
+
+/* VSTEP.  The output never exceeds min(P_in, E_a I_a) (Eq 40-41 with
+ * eta <= 100 %), so a step that cannot reach the share is passed over without
+ * the map look-up. */
+void ctl_step_select(const struct step_stage *st, const struct motor_model *m, double rpm,
+                     double vb0, double p_req_w, bool exact, struct ctl_point *out)
+{
+    double want = CTL_STEP_ACCEPT_SHARE * p_req_w;
+    double i_prev = 0.0;
+    int top = st->steps - 1;
+
+    for (int s = 0; s <= top; s++) {
+        struct ctl_point pt;
+
+        step_point_raw(st, m, s, rpm, vb0, i_prev, !exact, &pt);
+        if (s > 0 && pt.motor.i_a > m->max_current_a) {
+            /* Fall back one step, iterating from the current just found. */
+            ctl_step_point(st, m, s - 1, rpm, vb0, pt.motor.i_a, exact, out);
+            out->current_limited = true;
+            return;
+        }
+        if (s == top || fmin(pt.motor.p_in_w, pt.motor.ea_ia_w) >= want) {
+            motor_output(m, &pt.motor);
+            if (s == top || pt.motor.p_out_w >= want) {
+                pt.voltage_limited = s == top && pt.motor.p_out_w < p_req_w;
+                *out = pt;
+                return;
+            }
+        }
+        i_prev = pt.motor.i_a;
+    }
+}
+
+/* Eq 45-47: at full conduction V_M = (V_B - 1.5) / 1.03 with V_B = V_B0 - I_M R_B
+ * and I_M = g V_M, so V_M = (V_B0 - 1.5) / (1.03 + g R_B). */
+double ctl_chopper_max_v(const struct motor_model *m, double rpm, double vb0, double r_src,
+                         bool *current_limit)
+{
+    double g = supply_conductance(m, rpm, true);
+    double v_volt = fmax((vb0 - CTL_CHOPPER_JUNCTION_V) / (1.0 + CTL_CHOPPER_RESISTIVE + g * r_src),
+                         0.0);
+    double v_cur = motor_voltage_for_current(m, rpm, m->max_current_a);
+
+    *current_limit = v_cur < v_volt;
+    return *current_limit ? v_cur : v_volt;
+}
+
+void ctl_chopper_at_voltage(const struct motor_model *m, double rpm, double vb0, double r_src,
+                            double v, struct ctl_point *out)
+{
+    bool current_limit;
+    double vmax = ctl_chopper_max_v(m, rpm, vb0, r_src, &current_limit);
+    double i_m, p_b, disc;
+
+    out->current_limited = false;
+    out->voltage_limited = false;
+    if (v >= vmax) {
+        v = vmax;
+        out->current_limited = current_limit;
+        out->voltage_limited = !current_limit;
+    }
+    if (v < 0.0)
+        v = 0.0;
+    motor_at_voltage(m, rpm, v, &out->motor);
+    motor_output(m, &out->motor);
+    out->step = -1;
+    /* Eq 44 with Eq 45's E_a ~ V_M: the chopper draws (V_M + 1.5 + 0.03 V_M) I_M. */
+    i_m = supply_current(m, &out->motor);
+    p_b = ((1.0 + CTL_CHOPPER_RESISTIVE) * v + CTL_CHOPPER_JUNCTION_V) * i_m;
+    disc = fmax(vb0 * vb0 - 4.0 * r_src * p_b, 0.0);
+    /* The smaller root of R_B I^2 - V_B0 I + P_B = 0, in the form that does
+     * not cancel when R_B I is small against V_B0. */
+    out->battery_a = p_b > 0.0 ? 2.0 * p_b / (vb0 + sqrt(disc)) : 0.0;
+    out->battery_w = p_b;
+}
+
+struct chopper_target {
+    const struct motor_model *m;
+    double rpm, vb0, r_src, p_req_w;
+};
+
+static double chopper_shortfall(double v, void *params)
+{
+    const struct chopper_target *t = params;
+    struct ctl_point pt;
+
+    ctl_chopper_at_voltage(t->m, t->rpm, t->vb0, t->r_src, v, &pt);
+    return pt.motor.p_out_w - t->p_req_w;
+}
+
+int ctl_chopper_for_power(const struct motor_model *m, struct solver *s, double rpm,
+                          double vb0, double r_src, double p_req_w, struct ctl_point *out)
+{
+    struct chopper_target t = { m, rpm, vb0, r_src, p_req_w };
+    bool current_limit;
+    double vmax = ctl_chopper_max_v(m, rpm, vb0, r_src, &current_limit);
+    double v;
+    int status;
+
+    ctl_chopper_at_voltage(m, rpm, vb0, r_src, vmax, out);
+    if (out->motor.p_out_w <= p_req_w || p_req_w <= 0.0) {
+        if (p_req_w <= 0.0)
+            ctl_chopper_at_voltage(m, rpm, vb0, r_src, 0.0, out);
+        return 0;
+    }
+    status = solve_bracketed(s, chopper_shortfall, &t, 0.0, vmax, 1e-7 * vmax, &v);
+    if (status != 0)
+        return status;
+    ctl_chopper_at_voltage(m, rpm, vb0, r_src, v, out);
+    return 0;
+}
+
+/* VCHOP as SPEC §12.6 reads it.  The needed no-load pack voltage is compared
+ * with the pack's; the shunt branch compares the motor voltage directly. */
+void ctl_chopper_listing(const struct motor_model *m, double rpm, double vb0, double r_src,
+                         double p_req_w, struct ctl_point *out, bool *exact)
+{
+    double c = rpm * m->k_star, r = m->r_a + m->r_f;
+    double eta = motor_eff_pct(m, rpm, p_req_w) / 100.0;
+    double e, i, v, vmax;
+    bool limited = false;
+
+    out->step = -1;
+    out->current_limited = false;
+    out->voltage_limited = false;
+    *exact = false;
+    if (m->type == SIM_MOTOR_SERIES) {
+        if (c <= 0.0) {
+            /* At rest a series motor converts no power (Eq 33). */
+            motor_at_voltage(m, rpm, 0.0, &out->motor);
+            out->battery_a = 0.0;
+            out->battery_w = 0.0;
+            return;
+        }
+        e = fmax(p_req_w, p_req_w * c / (eta * (c + r)));
+        i = sqrt(e / c);
+        v = i * (r_src + 1.03 * (r + c)) + CTL_CHOPPER_JUNCTION_V;
+        vmax = m->max_current_a * (r_src + 1.03 * (r + c)) + CTL_CHOPPER_JUNCTION_V;
+    } else {
+        if (c >= m->r_f) {
+            /* Above no-load speed the shunt formulas have no real root. */
+            motor_at_voltage(m, rpm, 0.0, &out->motor);
+            out->battery_a = 0.0;
+            out->battery_w = 0.0;
+            out->voltage_limited = true;
+            return;
+        }
+        e = fmax(p_req_w, p_req_w / eta * c / (m->r_f + m->r_a * m->r_f / (m->r_f - c)));
+        v = sqrt(e * m->r_a * m->r_f * m->r_f / (c * (m->r_f - c)));
+        vmax = m->max_current_a * m->r_a * m->r_f / (m->r_f - c);
+        i = e * m->r_f / (v * c);
+    }
+    if (v > vmax) {
+        limited = true;
+        v = vmax;
+        i = m->max_current_a;
+    }
+    if (v <= vb0 && !limited) {
+        *exact = true;
+        out->motor.rpm = rpm;
+        out->motor.v = m->type == SIM_MOTOR_SERIES ? i * (r + c) : v;
+        out->motor.i_a = i;
+        out->motor.i_f = m->type == SIM_MOTOR_SERIES ? i : v / m->r_f;
+        out->motor.ea_ia_w = e;
+        out->motor.p_in_w = p_req_w / eta;
+        out->motor.eff_pct = eta * 100.0;
+        out->motor.p_out_w = p_req_w;
+        out->battery_a = i;
+        out->battery_w = out->motor.p_in_w;
+        return;
+    }
+    if (v > vb0) {
+        v = vb0;
+        out->voltage_limited = true;
+    } else {
+        out->current_limited = true;
+    }
+    if (m->type == SIM_MOTOR_SERIES) {
+        i = (v - CTL_CHOPPER_JUNCTION_V) / (r_src + 1.03 * (r + c));
+        e = c * i * i;
+    } else {
+        e = c * v * v * (1.0 - c / m->r_f) / (m->r_a * m->r_f);
+        i = e * m->r_f / (c * v);
+    }
+    out->motor.rpm = rpm;
+    out->motor.v = m->type == SIM_MOTOR_SERIES ? i * (r + c) : v;
+    out->motor.i_a = i;
+    out->motor.i_f = m->type == SIM_MOTOR_SERIES ? i : v / m->r_f;
+    out->motor.ea_ia_w = e;
+    out->motor.eff_pct = motor_eff_pct(m, rpm, e);
+    if (m->type == SIM_MOTOR_SERIES)
+        out->motor.p_in_w = e + i * i * r;
+    else
+        out->motor.p_in_w = e + i * i * m->r_a + v * v / m->r_f;
+    out->motor.p_out_w = fmin(out->motor.eff_pct / 100.0 * out->motor.p_in_w, e);
+    out->battery_a = i;
+    out->battery_w = out->motor.p_in_w;
+}

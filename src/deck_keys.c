@@ -1,0 +1,203 @@
+/* deck_keys.c - the table of deck keys (report Table II), read by deck.c and config.c. */
+#include <string.h>
+#include <strings.h>
+
+#include "deck_keys.h"
+#include "sim.h"
+
+#define OFF(field) offsetof(struct sim_config, field)
+
+/* Scalar numbers: [lo, hi] or with open ends. */
+#define NUM(sec, key, field, lo, lo_open, hi, hi_open, unit, when, req, what)                \
+    { sec, key, DECK_NUMBER, OFF(field), 0, lo, hi, lo_open, hi_open, 0, 0, unit, NULL, when,  \
+      req, what }
+#define INT(sec, key, field, lo, hi, when, req, what)                                          \
+    { sec, key, DECK_INTEGER, OFF(field), 0, lo, hi, false, false, 0, 0, "", NULL, when, req,  \
+      what }
+#define CHOICE(sec, key, field, words, when, req, what)                                        \
+    { sec, key, DECK_CHOICE, OFF(field), 0, 0, 0, false, false, 0, 0, "", words, when, req,    \
+      what }
+#define LIST(sec, key, field, count, most, lo, lo_open, hi, hi_open, unit, when, req, what)   \
+    { sec, key, DECK_LIST, OFF(field), OFF(count), lo, hi, lo_open, hi_open, most, 0, unit,    \
+      NULL, when, req, what }
+#define TABLE(sec, key, field, most, ncols, lo, lo_open, hi, hi_open, unit, when, req, what)  \
+    { sec, key, DECK_TABLE, OFF(field), 0, lo, hi, lo_open, hi_open, most, ncols, unit, NULL,  \
+      when, req, what }
+
+static const struct deck_choice transmission_types[] = {
+    { "gears", SIM_TRANS_GEARS }, { "cvt", SIM_TRANS_CVT }, { NULL, 0 }
+};
+static const struct deck_choice motor_types[] = {
+    { "series", SIM_MOTOR_SERIES }, { "shunt", SIM_MOTOR_SHUNT }, { NULL, 0 }
+};
+static const struct deck_choice controller_types[] = {
+    { "step", SIM_CTL_STEP }, { "chopper", SIM_CTL_CHOPPER }, { NULL, 0 }
+};
+static const struct deck_choice cycles[] = {
+    { "udds", SIM_CYCLE_UDDS },       { "fuds", SIM_CYCLE_UDDS },
+    { "hwfet", SIM_CYCLE_HWFET },     { "us06", SIM_CYCLE_US06 },
+    { "j227a-b", SIM_CYCLE_J227A_B }, { "j227a-c", SIM_CYCLE_J227A_C },
+    { "j227a-d", SIM_CYCLE_J227A_D }, { "cruise", SIM_CYCLE_CRUISE },
+    { "file", SIM_CYCLE_FILE },       { NULL, 0 }
+};
+static const struct deck_choice speed_units[] = {
+    { "kmh", SIM_UNIT_KMH }, { "km/h", SIM_UNIT_KMH }, { "mph", SIM_UNIT_MPH }, { NULL, 0 }
+};
+static const struct deck_choice program_options[] = {
+    { "evaluate", SIM_PROGRAM_EVALUATE }, { "design", SIM_PROGRAM_DESIGN }, { NULL, 0 }
+};
+static const struct deck_choice compat_modes[] = {
+    { "default", SIM_COMPAT_DEFAULT }, { "1983", SIM_COMPAT_1983 }, { NULL, 0 }
+};
+
+const struct deck_section deck_sections[] = {
+    { "vehicle", true },   { "environment", true }, { "transmission", true },
+    { "motor", true },     { "controller", true },  { "battery", true },
+    { "hybrid", false },   { "schedule", false },   { "program", false },
+};
+const size_t deck_section_count = sizeof deck_sections / sizeof deck_sections[0];
+
+const struct deck_key deck_keys[] = {
+    /* Table II, vehicle parameters. */
+    NUM("vehicle", "drag_coefficient", vehicle.drag_coefficient, 0, true, 2, false, "",
+        WHEN_ALWAYS, true, "aerodynamic drag coefficient C_D"),
+    NUM("vehicle", "frontal_area_m2", vehicle.frontal_area_m2, 0, true, 20, false, "m^2",
+        WHEN_ALWAYS, true, "frontal area FA"),
+    NUM("vehicle", "payload_kg", vehicle.payload_kg, 0, false, 50000, false, "kg",
+        WHEN_ALWAYS, true, "full payload PM (the test mass carries half)"),
+    NUM("vehicle", "fixed_mass_kg", vehicle.fixed_mass_kg, 0, true, 100000, false, "kg",
+        WHEN_ALWAYS, true, "fixed mass FM"),
+    NUM("vehicle", "rolling_radius_m", vehicle.rolling_radius_m, 0.05, false, 3, false, "m",
+        WHEN_ALWAYS, true, "tyre rolling radius r"),
+    NUM("vehicle", "rolling_coefficient", vehicle.rolling_coefficient, 0, true, 0.1, false, "",
+        WHEN_ALWAYS, true, "rolling coefficient C_R* at zero speed"),
+    NUM("vehicle", "axle_ratio", vehicle.axle_ratio, 0, true, 40, false, "", WHEN_ALWAYS, true,
+        "axle ratio AR"),
+    NUM("vehicle", "max_design_speed_kmh", vehicle.max_speed_kmh, 0, true, 500, false, "km/h",
+        WHEN_ALWAYS, true, "maximum design speed VMAX"),
+
+    /* Table II, other parameters: the environment. */
+    NUM("environment", "ambient_temperature_c", env.temperature_c, -30, false, 55, false,
+        "deg C", WHEN_ALWAYS, true, "ambient temperature T"),
+    NUM("environment", "electricity_cost_per_kwh", env.electricity_cost_per_kwh, 0, false, 100,
+        false, "$/kWh", WHEN_ALWAYS, true, "electricity price ECOST"),
+    NUM("environment", "fuel_cost_per_litre", env.fuel_cost_per_litre, 0, false, 100, false,
+        "$/litre", WHEN_ALWAYS, true, "fuel price FCOST"),
+
+    /* Table II, transmission. */
+    CHOICE("transmission", "type", trans.type, transmission_types, WHEN_ALWAYS, true,
+           "transmission type"),
+    LIST("transmission", "gear_ratios", trans.ratios, trans.gears, SIM_MAX_GEARS, 0.2, false,
+         20, false, "", WHEN_GEARS, true, "gear ratios GR, first gear first"),
+    NUM("transmission", "upshift_rpm", trans.upshift_rpm, 0, true, 30000, false, "rpm",
+        WHEN_GEARS, true, "motor upshift speed"),
+    NUM("transmission", "downshift_rpm", trans.downshift_rpm, 0, false, 30000, false, "rpm",
+        WHEN_GEARS, true, "motor downshift speed"),
+    NUM("transmission", "rated_power_kw", trans.cvt_rated_kw, 0, true, 2000, false, "kW",
+        WHEN_CVT, true, "rated CVT input power PRATT"),
+    LIST("transmission", "speed_ratios", trans.cvt_speed_ratios, trans.cvt_rows,
+         SIM_CVT_MAX_ROWS, 0, true, 20, false, "", WHEN_CVT, true,
+         "CVT speed ratios (output/input) of the map's rows"),
+    TABLE("transmission", "efficiency_pct", trans.cvt_eff_pct, SIM_CVT_MAX_ROWS, SIM_CVT_COLS, 0,
+          true, 100, false, "%", WHEN_CVT, true,
+          "CVT efficiency map, one row per speed ratio, 5 % to 100 % of rated power"),
+
+    /* Table II, motor. */
+    CHOICE("motor", "type", motor.type, motor_types, WHEN_ALWAYS, true, "motor type"),
+    NUM("motor", "rated_power_kw", motor.rated_kw, 0.1, false, 2000, false, "kW", WHEN_ALWAYS,
+        true, "rated motor power P_r"),
+    NUM("motor", "base_speed_rpm", motor.base_rpm, 100, false, 30000, false, "rpm", WHEN_ALWAYS,
+        true, "base (rated) speed n_r"),
+    NUM("motor", "k_star_ohm_per_rpm", motor.k_star, 0, true, 0.1, false, "ohm/rpm",
+        WHEN_ALWAYS, true, "motor constant k*"),
+    NUM("motor", "armature_resistance_ohm", motor.armature_ohm, 0, true, 100, false, "ohm",
+        WHEN_ALWAYS, true, "armature resistance R_a"),
+    NUM("motor", "field_resistance_ohm", motor.field_ohm, 0, true, 10000, false, "ohm",
+        WHEN_ALWAYS, true, "field resistance R_f"),
+    NUM("motor", "max_power_ratio", motor.max_power_ratio, 1, false, 10, false, "",
+        WHEN_ALWAYS, true, "maximum power over rated power"),
+    NUM("motor", "max_armature_current_a", motor.max_current_a, 0, true, 50000, false, "A",
+        WHEN_ALWAYS, true, "maximum armature current AMAX"),
+    LIST("motor", "efficiency_speeds_rpm", motor.eff_rpm, motor.eff_rows, SIM_MOTOR_MAX_ROWS, 0,
+         true, 50000, false, "rpm", WHEN_ALWAYS, true,
+         "motor speeds of the efficiency map's rows"),
+    TABLE("motor", "efficiency_pct", motor.eff_pct, SIM_MOTOR_MAX_ROWS, SIM_MOTOR_COLS, 1, false,
+          100, false, "%", WHEN_ALWAYS, true,
+          "motor efficiency map, one row per speed, 10 % to 300 % of rated power"),
+
+    /* Table II, controller. */
+    CHOICE("controller", "type", ctl.type, controller_types, WHEN_ALWAYS, true,
+           "controller type"),
+    LIST("controller", "voltage_fractions", ctl.fractions, ctl.steps, SIM_MAX_STEPS, 0, true, 1,
+         false, "", WHEN_STEP, true, "voltage fraction of each step, lowest first"),
+    LIST("controller", "source_resistances_ohm", ctl.resistances_ohm, ctl.steps, SIM_MAX_STEPS,
+         0, true, 10, false, "ohm", WHEN_STEP, true,
+         "source resistance of each step at 25 deg C"),
+    NUM("controller", "source_resistance_ohm", ctl.chopper_resistance_ohm, 0, true, 10, false,
+        "ohm", WHEN_CHOPPER, true, "chopper source resistance at 25 deg C"),
+
+    /* Table II, battery. */
+    NUM("battery", "nominal_voltage_v", battery.nominal_v, 1, false, 2000, false, "V",
+        WHEN_ALWAYS, true, "nominal pack voltage VNOM"),
+    NUM("battery", "mass_kg", battery.mass_kg, 1, false, 50000, false, "kg", WHEN_ALWAYS, true,
+        "pack mass BM"),
+
+    /* Table II, hybrid. */
+    NUM("hybrid", "speed_ratio", hybrid.speed_ratio, 0, true, 20, false, "", WHEN_HYBRID, true,
+        "engine speed over motor speed HR"),
+    NUM("hybrid", "coupling_efficiency_pct", hybrid.coupling_pct, 0, true, 100, false, "%",
+        WHEN_HYBRID, true, "coupling efficiency"),
+    NUM("hybrid", "engagement_speed_kmh", hybrid.engage_kmh, 0, false, 500, false, "km/h",
+        WHEN_HYBRID, true, "engagement speed VH"),
+    INT("hybrid", "gear", hybrid.gear, 1, SIM_MAX_GEARS, WHEN_HYBRID_GEARS, true,
+        "highest gear used with the engine ISH"),
+    NUM("hybrid", "engine_mass_kg", hybrid.engine_mass_kg, 0, false, 5000, false, "kg",
+        WHEN_HYBRID, false, "engine and coupling mass"),
+    NUM("hybrid", "fuel_consumption_l_per_kwh", hybrid.fuel_l_per_kwh, 0, true, 5, false,
+        "litre/kWh", WHEN_HYBRID, false, "brake-specific fuel consumption"),
+
+    /* Table II, other parameters: the speed schedule. */
+    CHOICE("schedule", "cycle", schedule.cycle, cycles, WHEN_ALWAYS, false, "driving schedule"),
+    NUM("schedule", "cruise_speed_kmh", schedule.cruise_kmh, 0, true, 300, false, "km/h",
+        WHEN_CRUISE, true, "cruise speed"),
+    NUM("schedule", "cruise_duration_s", schedule.cruise_s, 1, false, 1e6, false, "s",
+        WHEN_CRUISE, false, "length of one cruise pass"),
+    { "schedule", "file", DECK_PATH, OFF(schedule.file), 0, 0, 0, false, false, 0, 0, "", NULL,
+      WHEN_FILE, true, "schedule file (time s, speed), relative to the deck" },
+    CHOICE("schedule", "speed_unit", schedule.unit, speed_units, WHEN_FILE, false,
+           "speed unit of the schedule file"),
+    NUM("schedule", "time_step_s", schedule.time_step_s, 0.001, false, 10, false, "s",
+        WHEN_ALWAYS, false, "simulation increment T"),
+    { "schedule", "repeat", DECK_REPEAT, OFF(schedule.repeat), 0, 1, 100000, false, false, 0, 0,
+      "", NULL, WHEN_ALWAYS, false, "passes of the schedule" },
+
+    /* Table II, program option. */
+    CHOICE("program", "option", program.option, program_options, WHEN_ALWAYS, false,
+           "program option"),
+    NUM("program", "max_discharge_pct", program.max_discharge_pct, 0, true, 100, false, "%",
+        WHEN_DESIGN, true, "design limit on battery discharge DSMAX"),
+    NUM("program", "max_speed_deviation_kmh", program.max_deviation_kmh, 0, true, 200, false,
+        "km/h", WHEN_DESIGN, true, "design limit on falling behind the schedule DVMAX"),
+    CHOICE("program", "compat", program.compat, compat_modes, WHEN_ALWAYS, false,
+           "compatibility mode"),
+};
+const size_t deck_key_count = sizeof deck_keys / sizeof deck_keys[0];
+
+const struct deck_key *deck_key_find(const char *section, const char *name)
+{
+    for (size_t i = 0; i < deck_key_count; i++) {
+        if (strcasecmp(deck_keys[i].section, section) == 0
+            && strcasecmp(deck_keys[i].name, name) == 0)
+            return &deck_keys[i];
+    }
+    return NULL;
+}
+
+int deck_section_find(const char *name)
+{
+    for (size_t i = 0; i < deck_section_count; i++) {
+        if (strcasecmp(deck_sections[i].name, name) == 0)
+            return (int)i;
+    }
+    return -1;
+}

@@ -1,0 +1,62 @@
+/* diag.c - the problems found in a deck, with their places. */
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "diag.h"
+
+static void copy(char *dst, size_t size, const char *src)
+{
+    snprintf(dst, size, "%s", src == NULL ? "" : src);
+}
+
+void diag_add(struct sim_diags *d, int line, const char *section, const char *key,
+              const char *fmt, ...)
+{
+    struct sim_diag *e;
+    va_list ap;
+
+    if (d->count >= SIM_MAX_DIAGS) {
+        d->dropped++;
+        return;
+    }
+    e = &d->d[d->count++];
+    e->line = line;
+    copy(e->section, sizeof e->section, section);
+    copy(e->key, sizeof e->key, key);
+    va_start(ap, fmt);
+    vsnprintf(e->text, sizeof e->text, fmt, ap);
+    va_end(ap);
+}
+
+void diag_sort(struct sim_diags *d)
+{
+    /* Insertion sort: a handful of records, and it keeps equal lines in order. */
+    for (int i = 1; i < d->count; i++) {
+        struct sim_diag tmp = d->d[i];
+        int j = i - 1;
+
+        while (j >= 0 && d->d[j].line > tmp.line) {
+            d->d[j + 1] = d->d[j];
+            j--;
+        }
+        d->d[j + 1] = tmp;
+    }
+}
+
+void sim_diag_format(const struct sim_diags *diags, int i, char *buf, size_t size)
+{
+    const struct sim_diag *e = &diags->d[i];
+    char place[128] = "";
+
+    if (e->section[0] != '\0' && e->key[0] != '\0')
+        snprintf(place, sizeof place, " [%s] %s:", e->section, e->key);
+    else if (e->section[0] != '\0')
+        snprintf(place, sizeof place, " [%s]:", e->section);
+    else if (e->key[0] != '\0')
+        snprintf(place, sizeof place, " %s:", e->key);
+    if (e->line > 0)
+        snprintf(buf, size, "%s:%d:%s %s", diags->file, e->line, place, e->text);
+    else
+        snprintf(buf, size, "%s:%s %s", diags->file, place, e->text);
+}

@@ -1,0 +1,55 @@
+/* main.c - evsim's command line: pick the command and run it. */
+#include <locale.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "cli.h"
+#include "build-config.h"
+
+static const struct cmd_entry *const cmd_table[] = {
+    &cmd_check_entry,
+};
+
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: evsim COMMAND [ARGS]\n\n"
+               "evsim simulates an electric vehicle as the 1983 AFIT program EVSIM did.\n\n"
+               "commands:\n");
+    for (size_t i = 0; i < sizeof cmd_table / sizeof cmd_table[0]; i++)
+        fprintf(f, "  %-6s %-22s %s\n", cmd_table[i]->name, cmd_table[i]->usage,
+                cmd_table[i]->summary);
+    fprintf(f, "\nWithout a DECK, evsim uses its built-in reference deck (%s).\n"
+               "See evsim(1) and evsim-deck(5).\n",
+            CLI_REFERENCE_DECK);
+}
+
+int main(int argc, char **argv)
+{
+    /* Numbers are read and printed with a '.' whatever the user's locale;
+     * only the character set follows it (for the dashboard). */
+    setlocale(LC_ALL, "");
+    setlocale(LC_NUMERIC, "C");
+    /* GSL's default handler aborts; every GSL status is checked instead. */
+    gsl_set_error_handler_off();
+
+    if (argc < 2) {
+        usage(stderr);
+        return EXIT_BAD_INPUT;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+        usage(stdout);
+        return 0;
+    }
+    if (strcmp(argv[1], "--version") == 0) {
+        printf("evsim %s\n", PACKAGE_VERSION);
+        return 0;
+    }
+    for (size_t i = 0; i < sizeof cmd_table / sizeof cmd_table[0]; i++) {
+        if (strcmp(argv[1], cmd_table[i]->name) == 0)
+            return cmd_table[i]->exec(argc - 1, argv + 1);
+    }
+    cli_error("unknown command '%s'; try 'evsim --help'", argv[1]);
+    return EXIT_BAD_INPUT;
+}

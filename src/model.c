@@ -1,0 +1,143 @@
+/* model.c - a vehicle's component models derived from its configuration (report ch. II-III). */
+#include <stdlib.h>
+#include <string.h>
+
+#include "battery.h"
+#include "mass.h"
+#include "model.h"
+#include "transmission.h"
+
+/* Eq 54-55, 58: a source resistance given at 25 C and the deck's battery mass,
+ * at the run's temperature and battery mass.  The listing scales with the
+ * mass only (SPEC §12.5). */
+static double scaled_resistance(const struct model *m, double r_deck)
+{
+    double r = r_deck * (m->nominal_battery_kg / m->battery_mass_kg);
+
+    return m->listing ? r : r * battery_resistance_factor(m->cfg.env.temperature_c);
+}
+
+static void update_resistances(struct model *m)
+{
+    for (int i = 0; i < m->steps.steps; i++)
+        m->steps.r_src[i] = scaled_resistance(m, m->cfg.ctl.resistances_ohm[i]);
+    m->chopper_r_ohm = scaled_resistance(m, m->cfg.ctl.chopper_resistance_ohm);
+}
+
+/* Eq 18 from the current masses; Eq 21 when the mass changes. */
+static void update_mass(struct model *m)
+{
+    const struct sim_config *c = &m->cfg;
+    double old = m->test_mass_kg;
+
+    m->test_mass_kg = mass_test_kg(c->vehicle.fixed_mass_kg, c->vehicle.payload_kg,
+                                   m->battery_mass_kg, m->motor_mass_kg);
+    if (old > 0.0)
+        m->road.area_m2 = mass_frontal_area_m2(m->road.area_m2, m->test_mass_kg, old);
+    m->road.mass_kg = m->test_mass_kg;
+}
+
+/* Eq 42-43 plus the engine; the listing has no rated-speed factor (SPEC §12.7). */
+static void update_motor_mass(struct model *m)
+{
+    const struct sim_config *c = &m->cfg;
+
+    m->motor_mass_kg = mass_motor_kg(m->motor.rated_w / 1000.0, c->motor.base_rpm, !m->listing)
+                       + (c->hybrid.present ? c->hybrid.engine_mass_kg : 0.0);
+}
+
+enum sim_status model_build(struct model *m, const struct sim_config *cfg)
+{
+    const struct sim_motor *mc = &cfg->motor;
+
+    memset(m, 0, sizeof *m);
+    m->cfg = *cfg;
+    m->listing = cfg->program.compat == SIM_COMPAT_1983;
+    m->battery_mass_kg = cfg->battery.mass_kg;
+    m->nominal_battery_kg = cfg->battery.mass_kg;
+
+    m->motor.type = mc->type;
+    m->motor.k_star = mc->k_star;
+    m->motor.r_a = mc->armature_ohm;
+    m->motor.r_f = mc->field_ohm;
+    m->motor.rated_w = mc->rated_kw * 1000.0;
+    m->motor.max_current_a = mc->max_current_a;
+    m->motor.edges = m->listing ? INTERP_LISTING : INTERP_CLAMP;
+    {
+        double cols[SIM_MOTOR_COLS];
+
+        for (int j = 0; j < SIM_MOTOR_COLS; j++)
+            cols[j] = 10.0 * (j + 1);
+        m->motor.eff = interp_table_new((size_t)mc->eff_rows, mc->eff_rpm, SIM_MOTOR_COLS, cols,
+                                        &mc->eff_pct[0][0]);
+        if (m->motor.eff == NULL)
+            return SIM_ENUMERIC;
+    }
+    if (cfg->trans.type == SIM_TRANS_CVT) {
+        double cols[SIM_CVT_COLS];
+
+        for (int j = 0; j < SIM_CVT_COLS; j++)
+            cols[j] = 5.0 * (j + 1);
+        m->cvt_map = interp_table_new((size_t)cfg->trans.cvt_rows, cfg->trans.cvt_speed_ratios,
+                                      SIM_CVT_COLS, cols, &cfg->trans.cvt_eff_pct[0][0]);
+        if (m->cvt_map == NULL) {
+            model_free(m);
+            return SIM_ENUMERIC;
+        }
+    } else {
+        m->top_gear = cfg->trans.gears - 1;
+        m->hybrid_top_gear = cfg->hybrid.present ? cfg->hybrid.gear - 1 : m->top_gear;
+        for (int i = 0; i < cfg->trans.gears; i++)
+            m->gear_factor[i] = trans_gear_factor(cfg->trans.ratios[i], m->listing);
+    }
+    m->steps.steps = cfg->ctl.type == SIM_CTL_STEP ? cfg->ctl.steps : 0;
+    for (int i = 0; i < m->steps.steps; i++)
+        m->steps.fraction[i] = cfg->ctl.fractions[i];
+    update_resistances(m);
+
+    m->pmax_w = m->motor.rated_w * mc->max_power_ratio;
+    m->road.rolling_coefficient = cfg->vehicle.rolling_coefficient;
+    m->road.area_m2 = cfg->vehicle.frontal_area_m2;
+    m->road.drag_coefficient = cfg->vehicle.drag_coefficient;
+    m->road.temperature_c = cfg->env.temperature_c;
+    update_motor_mass(m);
+    update_mass(m);
+
+    m->solver = solve_new();
+    if (m->solver == NULL) {
+        model_free(m);
+        return SIM_ENOMEM;
+    }
+    return SIM_OK;
+}
+
+void model_free(struct model *m)
+{
+    interp_table_free(m->motor.eff);
+    interp_table_free(m->cvt_map);
+    solve_free(m->solver);
+    m->motor.eff = NULL;
+    m->cvt_map = NULL;
+    m->solver = NULL;
+}
+
+void model_set_battery_mass(struct model *m, double mass_kg)
+{
+    m->battery_mass_kg = mass_kg;
+    m->cfg.battery.mass_kg = mass_kg;
+    update_resistances(m);
+    update_mass(m);
+}
+
+void model_set_motor_rating(struct model *m, double rated_kw)
+{
+    motor_scale_rating(&m->motor, rated_kw * 1000.0);
+    m->cfg.motor.rated_kw = rated_kw;
+    m->cfg.motor.k_star = m->motor.k_star;
+    m->cfg.motor.armature_ohm = m->motor.r_a;
+    m->cfg.motor.field_ohm = m->motor.r_f;
+    m->cfg.motor.max_current_a = m->motor.max_current_a;
+    m->pmax_w = m->motor.rated_w * m->cfg.motor.max_power_ratio;
+    update_motor_mass(m);
+    update_mass(m);
+}

@@ -1,0 +1,53 @@
+/* roadload.c - road loads for one increment (report ch. II, Eq 1-12, 19). */
+#include <math.h>
+
+#include "roadload.h"
+
+/* Eq 1-3: F_R = (C_R* + 2.09e-7 v^2.8) VM g.  The report adds the sine of the
+ * slope to C_R* (ch. II), so a grade acts through the same term. */
+double roadload_rolling_n(const struct roadload_params *p, double v_ms)
+{
+    double speed_term = v_ms > 0.0 ? 2.09e-7 * pow(v_ms, 2.8) : 0.0;
+
+    return (p->rolling_coefficient + p->sin_slope + speed_term) * p->mass_kg * ROADLOAD_G;
+}
+
+/* Eq 4-5: F_D = 176.4/(273 + T) v^2 A C_D, air density at standard pressure.
+ * A head wind w makes the air speed v + w; the sign is kept so that a tail
+ * wind stronger than the car pushes it. */
+double roadload_drag_n(const struct roadload_params *p, double v_ms)
+{
+    double air = v_ms + p->headwind_ms;
+
+    return 176.4 / (273.0 + p->temperature_c) * air * fabs(air) * p->area_m2
+           * p->drag_coefficient;
+}
+
+/* Eq 19: MCF = 1.02 + 0.000294 (AR GR / r)^2.  The 2 % is the wheels and
+ * axles; the quadratic term the parts turning at motor speed. */
+double roadload_mcf(double axle_ratio, double gear_ratio, double radius_m)
+{
+    double reduction = axle_ratio * gear_ratio / radius_m;
+
+    return 1.02 + 0.000294 * reduction * reduction;
+}
+
+/* Eq 6-7: F_AC = VM MCF dv/dt, the increment taken at constant acceleration. */
+double roadload_accel_n(double mass_kg, double mcf, double v0_ms, double v1_ms, double dt_s)
+{
+    return mass_kg * mcf * (v1_ms - v0_ms) / dt_s;
+}
+
+/* Eq 8-12: with constant acceleration over the increment the forces are taken
+ * at the average speed, and W = F v-bar dt exactly (Eq 11). */
+void roadload_increment(const struct roadload_params *p, double mcf, double v0_ms,
+                        double v1_ms, double dt_s, struct roadload *out)
+{
+    double vbar = 0.5 * (v0_ms + v1_ms);
+
+    out->rolling_n = roadload_rolling_n(p, vbar);
+    out->drag_n = roadload_drag_n(p, vbar);
+    out->accel_n = roadload_accel_n(p->mass_kg, mcf, v0_ms, v1_ms, dt_s);
+    out->total_n = out->rolling_n + out->drag_n + out->accel_n;
+    out->power_w = out->total_n * vbar;
+}

@@ -1,0 +1,23 @@
+/*
+ * solve.h - one-dimensional root finding for the models (GSL's Brent solver):
+ * the terminal speed of an increment, a chopper's motor voltage.
+ */
+#ifndef EVSIM_SOLVE_H
+#define EVSIM_SOLVE_H
+
+struct solver;
+
+typedef double (*solve_fn)(double x, void *params);
+
+/* A reusable solver; NULL on no memory. */
+struct solver *solve_new(void);
+void solve_free(struct solver *s);
+
+/* Find x in [lo, hi] with f(x) = 0, f(lo) and f(hi) of opposite signs (or
+ * one of them zero), to within xtol.  Returns 0 and sets *root, or a GSL
+ * status (GSL_EINVAL for no sign change, GSL_EBADFUNC for a non-finite f,
+ * GSL_EMAXITER). */
+int solve_bracketed(struct solver *s, solve_fn f, void *params, double lo, double hi,
+                    double xtol, double *root);
+
+#endif

@@ -1,0 +1,30 @@
+# tap.sh - TAP output for evsim's shell tests (sourced).
+# ok CONDITION-STATUS NAME [DIAGNOSTIC...]: one test line; plan at the end with done_testing.
+tap_n=0
+tap_failed=0
+
+ok() {
+    status=$1
+    name=$2
+    shift 2
+    tap_n=$((tap_n + 1))
+    if [ "$status" -eq 0 ]; then
+        echo "ok $tap_n - $name"
+    else
+        echo "not ok $tap_n - $name"
+        tap_failed=$((tap_failed + 1))
+        for line in "$@"; do
+            printf '%s\n' "$line" | sed 's/^/# /'
+        done
+    fi
+}
+
+done_testing() {
+    echo "1..$tap_n"
+    [ "$tap_failed" -eq 0 ]
+}
+
+# Did a sanitizer or a crash leave its mark in this output?
+sanitizer_clean() {
+    ! grep -q -e 'AddressSanitizer' -e 'LeakSanitizer' -e 'runtime error:' -e 'Segmentation' "$@"
+}
