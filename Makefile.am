@@ -23,13 +23,19 @@ src_libevsim_a_SOURCES = \
 	src/config.c src/config.h \
 	src/diag.c src/diag.h \
 	src/model.c src/model.h \
+	src/schedule.c src/schedule.h \
+	src/powertrain.c src/powertrain.h \
+	src/engine.c \
+	src/design.c \
 	src/summary.c \
+	src/card.c \
 	src/builtin.c src/builtin.h
 nodist_src_libevsim_a_SOURCES = src/builtin_data.c
 
 # The decks and schedules the binary carries (tools/embed.sh).
 EMBEDDED = \
-	decks/testbed.deck decks/testbed-electric.deck decks/shunt-chopper-cvt.deck \
+	decks/testbed.deck decks/testbed-electric.deck decks/testbed-chopper.deck \
+	decks/testbed-design.deck decks/shunt-chopper-cvt.deck decks/testbed.card \
 	decks/udds.csv decks/hwfet.csv decks/us06.csv
 BUILT_SOURCES = src/builtin_data.c
 CLEANFILES = src/builtin_data.c
@@ -43,7 +49,10 @@ CORE_LIBS = src/libevsim.a $(GSL_LIBS) $(INIH_LIBS) $(LIBS)
 bin_PROGRAMS = evsim
 evsim_SOURCES = \
 	src/main.c src/cli.h \
-	src/cmd_check.c \
+	src/cmd_check.c src/cmd_run.c src/cmd_design.c \
+	src/setup.c src/setup.h \
+	src/report.c src/report.h \
+	src/savefile.c src/savefile.h \
 	src/deckfile.c
 evsim_LDADD = $(CORE_LIBS) $(NCURSESW_LIBS)
 
@@ -56,7 +65,7 @@ dist_decks_DATA = $(EMBEDDED)
 MODEL_TESTS = \
 	tests/test_roadload tests/test_mass tests/test_transmission tests/test_motor \
 	tests/test_controller tests/test_battery tests/test_hybrid tests/test_interp \
-	tests/test_deck
+	tests/test_deck tests/test_schedule tests/test_engine tests/test_card
 check_PROGRAMS = $(MODEL_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
 TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
@@ -87,8 +96,27 @@ tests_test_interp_LDADD = $(TEST_LIBS)
 tests_test_deck_SOURCES = tests/test_deck.c tests/ensure.h
 tests_test_deck_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_deck_LDADD = $(TEST_LIBS)
+tests_test_schedule_SOURCES = tests/test_schedule.c tests/ensure.h
+tests_test_schedule_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_schedule_LDADD = $(TEST_LIBS)
+tests_test_engine_SOURCES = tests/test_engine.c tests/ensure.h tests/fixtures.c tests/fixtures.h
+tests_test_engine_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_engine_LDADD = $(TEST_LIBS)
+tests_test_card_SOURCES = tests/test_card.c tests/ensure.h tests/fixtures.c tests/fixtures.h
+tests_test_card_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_card_LDADD = $(TEST_LIBS)
 
-SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh
+# The benchmark: `make bench` builds and runs it; its figures are printed, not asserted.
+EXTRA_PROGRAMS = tests/bench
+tests_bench_SOURCES = tests/bench.c
+tests_bench_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_bench_LDADD = $(CORE_LIBS)
+CLEANFILES += tests/bench
+bench: tests/bench$(EXEEXT)
+	./tests/bench$(EXEEXT)
+.PHONY: bench
+
+SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
@@ -106,7 +134,7 @@ AM_TESTS_ENVIRONMENT = \
 
 EXTRA_DIST = \
 	README.md .ci/run build-aux/tap-driver.sh \
-	tools/embed.sh tools/refmap.py \
+	tools/embed.sh tools/refmap.py tools/make-bad-decks.py tools/reference-table.sh \
 	docs \
 	tests/tap.sh tests/lsan.supp tests/bad-decks \
 	$(SCRIPT_TESTS)

@@ -5,6 +5,7 @@
 #ifndef EVSIM_CLI_H
 #define EVSIM_CLI_H
 
+#include <stdbool.h>
 #include <stdio.h>
 
 #include "sim.h"
@@ -21,6 +22,15 @@ struct cmd_entry {
 };
 
 extern const struct cmd_entry cmd_check_entry;
+extern const struct cmd_entry cmd_run_entry;
+extern const struct cmd_entry cmd_design_entry;
+
+struct run_setup;
+
+/* The design option's iterations and the final vehicle's run, to report
+ * (or NULL) and csv (or NULL); the JSON summary to stdout if json
+ * (cmd_run.c, shared with `evsim design`). */
+int cmd_run_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, bool json);
 
 /* The reference deck built into the binary. */
 #define CLI_REFERENCE_DECK "testbed.deck"

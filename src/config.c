@@ -19,6 +19,7 @@ void sim_config_default(struct sim_config *cfg)
     cfg->hybrid.fuel_l_per_kwh = 0.56;        /* ch. II, Ref 23 */
     cfg->schedule.cycle = SIM_CYCLE_UDDS;     /* the report's FUDS */
     cfg->schedule.cruise_s = 3600.0;
+    cfg->schedule.cruise_ramp_kmh_s = 3.0;
     cfg->schedule.unit = SIM_UNIT_UNSTATED;
     cfg->schedule.time_step_s = 1.0;          /* the report's increment */
     cfg->schedule.repeat = 1;

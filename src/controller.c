@@ -67,6 +67,16 @@ void ctl_step_point(const struct step_stage *st, const struct motor_model *m, in
     motor_output(m, &out->motor);
 }
 
+double ctl_step_bound_w(const struct step_stage *st, const struct motor_model *m, int step,
+                        double rpm, double vb0, double *i_a)
+{
+    struct ctl_point pt;
+
+    step_point_raw(st, m, step, rpm, vb0, 0.0, false, &pt);
+    *i_a = pt.motor.i_a;
+    return fmin(pt.motor.p_in_w, pt.motor.ea_ia_w);
+}
+
 /* VSTEP.  The output never exceeds min(P_in, E_a I_a) (Eq 40-41 with
  * eta <= 100 %), so a step that cannot reach the share is passed over without
  * the map look-up. */
@@ -162,16 +172,32 @@ int ctl_chopper_for_power(const struct motor_model *m, struct solver *s, double 
     struct chopper_target t = { m, rpm, vb0, r_src, p_req_w };
     bool current_limit;
     double vmax = ctl_chopper_max_v(m, rpm, vb0, r_src, &current_limit);
-    double v;
+    double v, lo, hi, flo, fhi;
     int status;
 
-    ctl_chopper_at_voltage(m, rpm, vb0, r_src, vmax, out);
-    if (out->motor.p_out_w <= p_req_w || p_req_w <= 0.0) {
-        if (p_req_w <= 0.0)
-            ctl_chopper_at_voltage(m, rpm, vb0, r_src, 0.0, out);
+    if (p_req_w <= 0.0) {
+        ctl_chopper_at_voltage(m, rpm, vb0, r_src, 0.0, out);
         return 0;
     }
-    status = solve_bracketed(s, chopper_shortfall, &t, 0.0, vmax, 1e-7 * vmax, &v);
+    ctl_chopper_at_voltage(m, rpm, vb0, r_src, vmax, out);
+    if (out->motor.p_out_w <= p_req_w)
+        return 0;
+    /* The input is V^2 times the motor's conductance, so the output grows
+     * about as V^2: start the bracket there and widen it if need be. */
+    v = vmax * sqrt(p_req_w / out->motor.p_out_w);
+    lo = 0.98 * v;
+    hi = fmin(1.02 * v, vmax);
+    flo = chopper_shortfall(lo, &t);
+    fhi = chopper_shortfall(hi, &t);
+    if (flo > 0.0) {
+        lo = 0.0;
+        flo = -p_req_w;
+    }
+    if (fhi < 0.0)
+        hi = vmax;
+    (void)flo;
+    /* To a milliwatt of the request: the increment's own balance is 2 W. */
+    status = solve_bracketed(s, chopper_shortfall, &t, lo, hi, 1e-9 * vmax, 1e-3, &v);
     if (status != 0)
         return status;
     ctl_chopper_at_voltage(m, rpm, vb0, r_src, v, out);

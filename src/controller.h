@@ -50,6 +50,11 @@ struct ctl_point {
 void ctl_step_point(const struct step_stage *st, const struct motor_model *m, int step,
                     double rpm, double vb0, double i_start, bool exact, struct ctl_point *out);
 
+/* The most step `step` can give at rpm, min(P_in, E_a I_a) (Eq 40-41 with
+ * eta <= 100 %), without the map; *i_a gets its armature current. */
+double ctl_step_bound_w(const struct step_stage *st, const struct motor_model *m, int step,
+                        double rpm, double vb0, double *i_a);
+
 /* VSTEP's choice for a required output p_req_w (W): the lowest step whose output
  * reaches CTL_STEP_ACCEPT_SHARE of it, the top step if none does, and one step
  * back if a step above the first draws more than the maximum current. */

@@ -162,6 +162,8 @@ const struct deck_key deck_keys[] = {
         WHEN_CRUISE, true, "cruise speed"),
     NUM("schedule", "cruise_duration_s", schedule.cruise_s, 1, false, 1e6, false, "s",
         WHEN_CRUISE, false, "length of one cruise pass"),
+    NUM("schedule", "cruise_ramp_kmh_per_s", schedule.cruise_ramp_kmh_s, 0, false, 50, false,
+        "km/h per s", WHEN_CRUISE, false, "rate at which the cruise schedule climbs from rest"),
     { "schedule", "file", DECK_PATH, OFF(schedule.file), 0, 0, 0, false, false, 0, 0, "", NULL,
       WHEN_FILE, true, "schedule file (time s, speed), relative to the deck" },
     CHOICE("schedule", "speed_unit", schedule.unit, speed_units, WHEN_FILE, false,

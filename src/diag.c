@@ -24,6 +24,7 @@ void diag_add(struct sim_diags *d, int line, const char *section, const char *ke
     e->line = line;
     copy(e->section, sizeof e->section, section);
     copy(e->key, sizeof e->key, key);
+    e->item[0] = '\0';
     va_start(ap, fmt);
     vsnprintf(e->text, sizeof e->text, fmt, ap);
     va_end(ap);
@@ -49,7 +50,9 @@ void sim_diag_format(const struct sim_diags *diags, int i, char *buf, size_t siz
     const struct sim_diag *e = &diags->d[i];
     char place[128] = "";
 
-    if (e->section[0] != '\0' && e->key[0] != '\0')
+    if (e->item[0] != '\0')
+        snprintf(place, sizeof place, " %s:", e->item);
+    else if (e->section[0] != '\0' && e->key[0] != '\0')
         snprintf(place, sizeof place, " [%s] %s:", e->section, e->key);
     else if (e->section[0] != '\0')
         snprintf(place, sizeof place, " [%s]:", e->section);

@@ -10,6 +10,8 @@
 
 static const struct cmd_entry *const cmd_table[] = {
     &cmd_check_entry,
+    &cmd_run_entry,
+    &cmd_design_entry,
 };
 
 static void usage(FILE *f)
@@ -18,7 +20,7 @@ static void usage(FILE *f)
                "evsim simulates an electric vehicle as the 1983 AFIT program EVSIM did.\n\n"
                "commands:\n");
     for (size_t i = 0; i < sizeof cmd_table / sizeof cmd_table[0]; i++)
-        fprintf(f, "  %-6s %-22s %s\n", cmd_table[i]->name, cmd_table[i]->usage,
+        fprintf(f, "  %-6s %-18s %s\n", cmd_table[i]->name, cmd_table[i]->usage,
                 cmd_table[i]->summary);
     fprintf(f, "\nWithout a DECK, evsim uses its built-in reference deck (%s).\n"
                "See evsim(1) and evsim-deck(5).\n",

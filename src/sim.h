@@ -124,6 +124,7 @@ struct sim_schedule_ref {
     enum sim_cycle cycle;
     double cruise_kmh;               /* SIM_CYCLE_CRUISE: the speed, km/h */
     double cruise_s;                 /* SIM_CYCLE_CRUISE: length of one pass, s */
+    double cruise_ramp_kmh_s;        /* SIM_CYCLE_CRUISE: the schedule's climb from rest, km/h per s (0: at once) */
     char file[SIM_PATH_MAX];         /* SIM_CYCLE_FILE: path as written in the deck */
     enum sim_speed_unit unit;        /* SIM_CYCLE_FILE: speed unit, if the file does not say */
     double time_step_s;              /* T, simulation increment, s */
@@ -156,6 +157,7 @@ struct sim_diag {
     int line;
     char section[24];
     char key[40];
+    char item[64];                   /* card decks: "READ 5 (motor) KMOT", printed instead */
     char text[200];
 };
 
@@ -173,7 +175,9 @@ enum sim_status {
     SIM_OK = 0,
     SIM_EDECK,                       /* the deck is not valid; see the sim_diags */
     SIM_ENOMEM,
-    SIM_ENUMERIC                     /* a GSL call failed; the message says which */
+    SIM_ENUMERIC,                    /* a GSL call failed; the message says which */
+    SIM_EFINISHED,                   /* the run has already ended */
+    SIM_ENOCONVERGE                  /* the design option found no vehicle */
 };
 
 /* Fill *cfg with the defaults of every optional key (see evsim-deck(5));
@@ -214,6 +218,211 @@ struct sim_summary {
 
 /* Derive the summary of a valid configuration: SIM_OK, or SIM_ENOMEM. */
 enum sim_status sim_config_summary(const struct sim_config *cfg, struct sim_summary *out);
+
+/* ---- Driving schedules (report ch. III, SPEC §9). ---- */
+
+struct sim_schedule;
+
+/* The mile the core converts mph schedules with: 1.609344 km, or the
+ * listing's 1.609 in 1983 mode. */
+double sim_mile_km(enum sim_compat compat);
+
+/* A schedule from a two-column text file of time (s) and speed held in
+ * text[0..len): commas or white space between the columns, '#' comments, and
+ * an optional header line whose words state the unit ("seconds,mph",
+ * "time_s,speed_kmh").  unit says it for a file whose header does not; it is
+ * an error for the two to disagree or for neither to say.  The first time is
+ * 0 and times increase.  diags->file names the file in messages. */
+enum sim_status sim_schedule_parse(const char *text, size_t len, enum sim_speed_unit unit,
+                                   enum sim_compat compat, struct sim_schedule **out,
+                                   struct sim_diags *diags);
+
+/* A schedule the core carries: udds, hwfet, us06 (from the built-in copies of
+ * decks/), the SAE J227a B, C and D cycles, or a cruise.  SIM_EDECK for
+ * SIM_CYCLE_FILE, which needs sim_schedule_parse(). */
+enum sim_status sim_schedule_make(const struct sim_schedule_ref *ref, enum sim_compat compat,
+                                  struct sim_schedule **out, struct sim_diags *diags);
+
+/* A schedule from n points (t strictly increasing from 0, speeds km/h >= 0). */
+enum sim_status sim_schedule_from_points(const double *t_s, const double *v_kmh, size_t n,
+                                         const char *name, struct sim_schedule **out);
+
+struct sim_schedule *sim_schedule_clone(const struct sim_schedule *s);
+void sim_schedule_free(struct sim_schedule *s);
+
+/* Length of one pass (s), its points and name. */
+double sim_schedule_duration(const struct sim_schedule *s);
+size_t sim_schedule_count(const struct sim_schedule *s);
+double sim_schedule_time(const struct sim_schedule *s, size_t i);
+double sim_schedule_point_kmh(const struct sim_schedule *s, size_t i);
+const char *sim_schedule_name(const struct sim_schedule *s);
+
+/* Scheduled speed (km/h) at time t of a pass, repeating the pass for t past
+ * its end (a schedule is driven pass after pass). */
+double sim_schedule_speed_kmh(const struct sim_schedule *s, double t_s);
+
+/* Distance (km) of one pass driven exactly. */
+double sim_schedule_distance_km(const struct sim_schedule *s);
+
+/* ---- The simulation (report ch. III). ---- */
+
+/* Forward-facing mode: what drives an increment instead of the schedule. */
+struct sim_command {
+    int step;                        /* step-voltage controller: 0 off, 1 .. steps */
+    double motor_v;                  /* chopper: motor voltage asked for, V (held to its maximum) */
+    double brake;                    /* service brake, 0 (off) to 1 (SIM_BRAKE_MAX_G) */
+    int clutch;                      /* hybrid clutch: -1 at the engagement speed, 0 out, 1 in */
+};
+
+#define SIM_BRAKE_MAX_G 0.7          /* full brake decelerates the test mass at 0.7 g */
+
+/* How the schedule's segment at an increment was driven. */
+enum sim_phase { SIM_PHASE_FOLLOW, SIM_PHASE_COAST, SIM_PHASE_BRAKE };
+
+/* One increment's outputs: SPEC §8's columns and what the dashboard shows. */
+struct sim_record {
+    double t_s;                      /* time at the end of the increment */
+    double sched_kmh;                /* scheduled speed then */
+    double speed_kmh;                /* actual (terminal) speed */
+    double deviation_kmh;            /* actual - scheduled */
+    double f_roll_n, f_air_n, f_accel_n;  /* F_R, F_D, F_AC at the average speed */
+    double wheel_kw;                 /* road-load power P (Eq 12) */
+    double motor_kw;                 /* motor shaft output */
+    double engine_kw;                /* hybrid engine output at the motor shaft */
+    double regen_kw;                 /* power reaching the motor while decelerating */
+    int gear;                        /* 1-based; 0 with a CVT */
+    double motor_rpm;
+    double engine_rpm;               /* 0 when the engine is not engaged */
+    int step;                        /* step-voltage: 1-based step in use, 0 none; chopper: 0 */
+    double motor_v;                  /* motor voltage V_M */
+    double armature_a;               /* I_a */
+    double battery_a;                /* pack current I_B */
+    double battery_v;                /* pack terminal voltage */
+    double battery_kw;               /* pack terminal output */
+    double discharge_pct;            /* DF after the increment (Eq 51-52) */
+    double charge_ah;                /* charge drawn so far, module-referred (Eq 53), Ah */
+    bool current_limited;            /* the current limit bounded the motor */
+    bool voltage_limited;            /* the pack's voltage bounded the motor */
+    bool engine_engaged;
+    enum sim_phase phase;
+    int pass;                        /* 1-based pass of the schedule */
+};
+
+/* Why a run ended. */
+enum sim_end {
+    SIM_RUNNING = 0,
+    SIM_END_SCHEDULE,                /* the schedule's passes are done */
+    SIM_END_BATTERY,                 /* 100 % discharge */
+    SIM_END_NO_DRAIN,                /* until-empty, but a pass drew no charge */
+    SIM_END_PASS_LIMIT               /* until-empty stopped at SIM_MAX_PASSES */
+};
+
+#define SIM_MAX_PASSES 10000
+
+/* Running totals (SPEC §8's recap and more). */
+struct sim_totals {
+    double time_s;
+    double distance_km;
+    double motor_kwh;                /* motor shaft output */
+    double motor_input_kwh;          /* motor electrical input */
+    double engine_kwh;
+    double regen_kwh;                /* regeneration energy available */
+    double battery_kwh;              /* pack terminal output, integral of V_B I_B */
+    double battery_chemical_kwh;     /* no-load voltage times current: what the cells gave */
+    double battery_loss_kwh;         /* I^2 R in the pack and its switching network */
+    double controller_loss_kwh;      /* chopper losses (Eq 44) */
+    double ah;                       /* charge drawn, referred to the report's module (Eq 53) */
+    double discharge_pct;            /* at the end */
+    double fuel_l;
+    double electric_cost;            /* $: energy / 0.6 * price (battery energy; 1983: motor) */
+    double fuel_cost;                /* $ */
+    double electric_cost_per_km, fuel_cost_per_km;
+    bool cost_from_motor;            /* the 1983 basis: motor output, not battery output */
+    double rms_deviation_kmh;
+    double max_deviation_kmh;        /* largest |actual - scheduled| */
+    double max_behind_kmh;           /* largest scheduled - actual */
+    double end_speed_kmh;            /* speed at the end */
+    long increments;
+    int passes;                      /* passes begun */
+    enum sim_end end;
+};
+
+struct sim;
+
+/* A simulation of cfg (valid) over schedule (copied).  Returns SIM_OK,
+ * SIM_ENOMEM or SIM_ENUMERIC. */
+enum sim_status sim_create(const struct sim_config *cfg, const struct sim_schedule *schedule,
+                           struct sim **out);
+void sim_free(struct sim *s);
+
+/* Advance one increment of dt seconds (cut short at the schedule's end):
+ * backward-facing, following the schedule, when cmd is NULL; forward-facing
+ * under cmd otherwise.  Fills *out.  SIM_ENUMERIC (with sim_cause()) if a
+ * model met a numerical failure; calling it after the run has ended is a
+ * programming error. */
+enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd,
+                         struct sim_record *out);
+
+/* Has the run ended, and why; the totals so far. */
+bool sim_finished(const struct sim *s);
+void sim_get_totals(const struct sim *s, struct sim_totals *out);
+double sim_time(const struct sim *s);
+double sim_speed_kmh(const struct sim *s);
+const struct sim_schedule *sim_get_schedule(const struct sim *s);
+const char *sim_cause(const struct sim *s);
+
+/* The vehicle as the run sees it (after any design change). */
+const struct sim_config *sim_get_config(const struct sim *s);
+double sim_test_mass_kg(const struct sim *s);
+
+/* ---- The design option (SPEC §8). ---- */
+
+/* Why a design iteration stopped. */
+enum sim_design_reason {
+    SIM_DESIGN_MET,                  /* the whole schedule ran within the limits */
+    SIM_DESIGN_BATTERY,              /* discharge passed DSMAX: 100 kg of battery added */
+    SIM_DESIGN_MOTOR                 /* the car fell DVMAX behind: 1 kW of motor added */
+};
+
+/* One iteration, as the listing prints it. */
+struct sim_design_step {
+    int iteration;                   /* 1-based */
+    enum sim_design_reason reason;
+    double stopped_s;                /* time into the run at which it stopped */
+    double discharge_pct;            /* then */
+    double deviation_kmh;            /* then (actual - scheduled) */
+    double battery_kg;               /* for the next iteration (the final ones when met) */
+    double motor_kw;
+    double test_mass_kg;
+    double frontal_area_m2;
+};
+
+typedef void (*sim_design_fn)(void *ctx, const struct sim_design_step *step);
+
+#define SIM_DESIGN_MAX_ITERATIONS 500
+
+/* Run the design option on cfg (its [program] limits) over schedule with
+ * increments of dt: iterate battery mass and motor power until a run keeps
+ * within both limits.  Each iteration goes to fn (may be NULL).  On SIM_OK,
+ * *final holds the final vehicle and *totals its run.  SIM_ENOCONVERGE if
+ * SIM_DESIGN_MAX_ITERATIONS were not enough. */
+enum sim_status sim_design(const struct sim_config *cfg, const struct sim_schedule *schedule,
+                           double dt, sim_design_fn fn, void *ctx, struct sim_config *final,
+                           struct sim_totals *totals);
+
+/* ---- Original 1983 card decks (SPEC §13). ---- */
+
+/* Does text look like a card deck (numbers only) rather than an INI deck? */
+bool sim_text_is_card_deck(const char *text, size_t len);
+
+/* Read an EVSIM card deck: its FORTRAN READs, list-directed or in the
+ * fixed-column 10F5.1 and 18F4.1 fields with their implied decimals, into
+ * *cfg (from sim_config_default()) and its speed schedule (mph converted by
+ * sim_mile_km(compat)).  SIM_EDECK with every problem in *diags, each naming
+ * its line and READ item. */
+enum sim_status sim_card_parse(const char *text, size_t len, enum sim_compat compat,
+                               struct sim_config *cfg, struct sim_schedule **schedule,
+                               struct sim_diags *diags);
 
 /* Names for printing. */
 const char *sim_cycle_name(enum sim_cycle cycle);

@@ -36,7 +36,7 @@ void solve_free(struct solver *s)
 }
 
 int solve_bracketed(struct solver *s, solve_fn f, void *params, double lo, double hi,
-                    double xtol, double *root)
+                    double xtol, double ftol, double *root)
 {
     gsl_function fn = { f, params };
     double flo = f(lo, params), fhi = f(hi, params);
@@ -65,10 +65,11 @@ int solve_bracketed(struct solver *s, solve_fn f, void *params, double lo, doubl
             return status;
         lo = gsl_root_fsolver_x_lower(s->brent);
         hi = gsl_root_fsolver_x_upper(s->brent);
-        if (gsl_root_test_interval(lo, hi, xtol, 0.0) == GSL_SUCCESS) {
-            *root = gsl_root_fsolver_root(s->brent);
+        *root = gsl_root_fsolver_root(s->brent);
+        /* The callers' f remembers its recent values, so this costs nothing. */
+        if (gsl_root_test_interval(lo, hi, xtol, 0.0) == GSL_SUCCESS
+            || (ftol > 0.0 && gsl_root_test_residual(f(*root, params), ftol) == GSL_SUCCESS))
             return GSL_SUCCESS;
-        }
     }
     return GSL_EMAXITER;
 }

@@ -14,10 +14,11 @@ struct solver *solve_new(void);
 void solve_free(struct solver *s);
 
 /* Find x in [lo, hi] with f(x) = 0, f(lo) and f(hi) of opposite signs (or
- * one of them zero), to within xtol.  Returns 0 and sets *root, or a GSL
- * status (GSL_EINVAL for no sign change, GSL_EBADFUNC for a non-finite f,
- * GSL_EMAXITER). */
+ * one of them zero): to within xtol in x, or as soon as |f| <= ftol at the
+ * solver's estimate (0 to ask for the interval test only).  Returns 0 and sets
+ * *root, or a GSL status (GSL_EINVAL for no sign change, GSL_EBADFUNC for a
+ * non-finite f, GSL_EMAXITER). */
 int solve_bracketed(struct solver *s, solve_fn f, void *params, double lo, double hi,
-                    double xtol, double *root);
+                    double xtol, double ftol, double *root);
 
 #endif

@@ -1,0 +1,209 @@
+/* cmd_run.c - `evsim run [DECK]`: the EVSIM report of one run, or its CSV trace or JSON summary. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "report.h"
+#include "savefile.h"
+#include "setup.h"
+
+struct run_output {
+    const char *csv;          /* --csv FILE or "-" */
+    bool json;                /* --json */
+    bool table;               /* the table of increments in the report */
+};
+
+static int usage_error(const char *what)
+{
+    cli_error("run: %s\nusage: evsim run [DECK] [--card] [--compat 1983|default] "
+              "[--schedule NAME|FILE] [--repeat N|until-empty] [--step SECONDS] "
+              "[--csv FILE|-] [--json] [--summary]",
+              what);
+    return EXIT_BAD_INPUT;
+}
+
+/* The run itself: every increment to the report and the CSV. */
+static int drive(struct run_setup *setup, const struct run_output *o, FILE *report, FILE *csv,
+                 struct sim_totals *tot)
+{
+    struct sim *s;
+    struct sim_record r;
+    enum sim_status st = sim_create(&setup->deck.cfg, setup->schedule, &s);
+
+    if (st != SIM_OK) {
+        cli_error("%s: cannot build the vehicle's models (%s)", setup->deck.name,
+                  st == SIM_ENOMEM ? "out of memory" : "a map is not a table");
+        return 1;
+    }
+    if (report != NULL && o->table)
+        report_table_header(report);
+    if (csv != NULL)
+        report_csv_header(csv);
+    while (!sim_finished(s)) {
+        st = sim_step(s, setup->dt, NULL, &r);
+        if (st != SIM_OK) {
+            cli_error("%s: %s", setup->deck.name, sim_cause(s));
+            sim_free(s);
+            return 1;
+        }
+        if (report != NULL && o->table)
+            report_table_row(report, &r);
+        if (csv != NULL)
+            report_csv_row(csv, &r);
+    }
+    sim_get_totals(s, tot);
+    sim_free(s);
+    return 0;
+}
+
+/* The design option: each iteration's reason, as the listing prints it. */
+static void print_iteration(void *ctx, const struct sim_design_step *step)
+{
+    FILE *f = ctx;
+
+    if (f == NULL)
+        return;
+    if (step->reason == SIM_DESIGN_MET) {
+        fprintf(f, "ITERATION %d: THE SCHEDULE WAS MET (DISCHARGE %.1f %%, AT MOST %.1f KM/HR "
+                   "BEHIND)\n",
+                step->iteration, step->discharge_pct, -step->deviation_kmh);
+        return;
+    }
+    fprintf(f, "ITERATION %d: CYCLE TERMINATED AT %.0f S DUE TO INSUFFICIENT %s (%s)\n",
+            step->iteration, step->stopped_s,
+            step->reason == SIM_DESIGN_BATTERY ? "BATTERY CAPACITY" : "POWER",
+            step->reason == SIM_DESIGN_BATTERY ? "discharge over the limit"
+                                                : "too far behind the schedule");
+    fprintf(f, "    NEXT ITERATION WILL USE: MOTOR POWER = %.1f KW, BATTERY MASS = %.0f KG, "
+               "TEST MASS = %.1f KG, FRONTAL AREA = %.3f M^2\n",
+            step->motor_kw, step->battery_kg, step->test_mass_kg, step->frontal_area_m2);
+}
+
+/* Run the design option, then the final vehicle once more for its trace. */
+int cmd_run_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, bool json)
+{
+    struct sim_config final;
+    struct sim_totals tot;
+    struct run_output o = { NULL, json, table };
+    enum sim_status st;
+    int rc;
+
+    st = sim_design(&setup->deck.cfg, setup->schedule, setup->dt, print_iteration, report, &final,
+                    &tot);
+    if (st == SIM_ENOCONVERGE) {
+        cli_error("%s: the design option found no vehicle in %d iterations (ended at %.1f kW, "
+                  "%.0f kg)",
+                  setup->deck.name, SIM_DESIGN_MAX_ITERATIONS, final.motor.rated_kw,
+                  final.battery.mass_kg);
+        return 1;
+    }
+    if (st != SIM_OK) {
+        cli_error("%s: the design option failed (status %d)", setup->deck.name, (int)st);
+        return 1;
+    }
+    setup->deck.cfg = final;
+    rc = drive(setup, &o, report, csv, &tot);
+    if (rc != 0)
+        return rc;
+    if (report != NULL) {
+        fprintf(report, "\nFINAL VEHICLE PARAMETERS ARE:\n");
+        fprintf(report, "    MOTOR POWER = %.1f KW   BATTERY MASS = %.0f KG\n",
+                final.motor.rated_kw, final.battery.mass_kg);
+        fprintf(report, "    FRONTAL AREA = %.3f M^2\n", final.vehicle.frontal_area_m2);
+        report_recap(report, &final, &tot);
+    }
+    if (json) {
+        report_json_summary(stdout, &final, &tot);
+        fputc('\n', stdout);
+    }
+    return 0;
+}
+
+static int cmd_run_exec(int argc, char **argv)
+{
+    struct run_options opts;
+    struct run_output out = { NULL, false, true };
+    struct run_setup setup;
+    struct savefile save;
+    struct sim_totals tot;
+    FILE *report = stdout, *csv = NULL;
+    const char *why;
+    int rc;
+
+    memset(&opts, 0, sizeof opts);
+    for (int i = 1; i < argc; i++) {
+        rc = setup_parse_option(argc, argv, &i, &opts);
+        if (rc == EXIT_BAD_INPUT)
+            return rc;
+        if (rc == 1)
+            continue;
+        if (strcmp(argv[i], "--csv") == 0) {
+            if (i + 1 >= argc)
+                return usage_error("--csv needs a file name or -");
+            out.csv = argv[++i];
+        } else if (strcmp(argv[i], "--json") == 0) {
+            out.json = true;
+        } else if (strcmp(argv[i], "--summary") == 0) {
+            out.table = false;
+        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
+            char what[160];
+
+            snprintf(what, sizeof what, "unknown option '%s'", argv[i]);
+            return usage_error(what);
+        } else if (opts.deck != NULL) {
+            return usage_error("one deck at a time");
+        } else {
+            opts.deck = argv[i];
+        }
+    }
+    if (out.json && out.csv != NULL && strcmp(out.csv, "-") == 0)
+        return usage_error("--json and --csv - both want the standard output");
+    rc = setup_load(&opts, &setup);
+    if (rc != 0)
+        return rc;
+    /* The report goes to the standard output unless something else does. */
+    if (out.json || (out.csv != NULL && strcmp(out.csv, "-") == 0))
+        report = NULL;
+    if (out.csv != NULL && strcmp(out.csv, "-") == 0) {
+        csv = stdout;
+    } else if (out.csv != NULL) {
+        if (savefile_open(&save, out.csv, &why) != 0) {
+            fprintf(stderr, "%s: cannot write: %s\n", out.csv, why);
+            setup_free(&setup);
+            return EXIT_BAD_INPUT;
+        }
+        csv = save.f;
+    }
+    if (report != NULL)
+        report_constants(report, &setup.deck.cfg, setup.schedule, setup.dt);
+    if (setup.deck.cfg.program.option == SIM_PROGRAM_DESIGN) {
+        rc = cmd_run_design(&setup, report, csv, out.table, out.json);
+    } else {
+        rc = drive(&setup, &out, report, csv, &tot);
+        if (rc == 0 && report != NULL)
+            report_recap(report, &setup.deck.cfg, &tot);
+        if (rc == 0 && out.json) {
+            report_json_summary(stdout, &setup.deck.cfg, &tot);
+            fputc('\n', stdout);
+        }
+    }
+    if (out.csv != NULL && strcmp(out.csv, "-") != 0) {
+        if (rc != 0) {
+            savefile_abort(&save);
+        } else if (savefile_commit(&save, &why) != 0) {
+            fprintf(stderr, "%s: cannot write: %s\n", out.csv, why);
+            rc = 1;
+        }
+    }
+    setup_free(&setup);
+    if (fflush(stdout) != 0) {
+        cli_error("cannot write the standard output");
+        return 1;
+    }
+    return rc;
+}
+
+const struct cmd_entry cmd_run_entry = {
+    "run", "[DECK] [OPTIONS]", "run a deck over its schedule and print the EVSIM report",
+    cmd_run_exec,
+};

@@ -1,0 +1,657 @@
+/*
+ * engine.c - running a vehicle over a schedule one increment at a time
+ * (report ch. III): the terminal speed at which the power required and the
+ * power available match, then energies, battery discharge and the record.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "battery.h"
+#include "hybrid.h"
+#include "powertrain.h"
+#include "schedule.h"
+#include "solve.h"
+#include "transmission.h"
+
+/* Programming errors (not bad input) stop here rather than run on. */
+#define SIM_ASSERT(cond)                                                                          \
+    do {                                                                                          \
+        if (!(cond)) {                                                                            \
+            fprintf(stderr, "evsim: internal error: %s (%s:%d)\n", #cond, __FILE__, __LINE__);    \
+            abort();                                                                              \
+        }                                                                                         \
+    } while (0)
+
+#define ENGINE_SCAN_KMH 0.5      /* first bracket step when the slope says nothing */
+#define ENGINE_XTOL_KMH 1e-4     /* terminal speeds to within this: about 0.4 W of balance */
+#define ENGINE_FTOL_W 5.0        /* or the balance to within this: under 0.1 % of a kW demand */
+#define ENGINE_MAX_SCAN 60       /* doublings of the bracket search */
+#define ENGINE_TIME_EPS 1e-9     /* s: times this close are the same moment */
+#define ENGINE_MAX_TRIALS_1983 100000
+
+struct sim {
+    struct model m;
+    struct solver *solver;       /* the terminal speed's; the model's own serves the chopper */
+    struct sim_schedule *sched;
+    double duration;             /* of the current pass, s */
+    double pass_from;            /* schedule time at which the current pass begins */
+    int passes;                  /* passes to run; 0 until the battery is empty */
+    double t;                    /* s since the start */
+    double pass_start;           /* s at which the current pass began */
+    int pass;                    /* 1-based */
+    double pass_ah;              /* charge drawn when the pass began */
+    double v;                    /* speed now, m/s */
+    int gear;                    /* 0-based, carried from increment to increment */
+    double ah;                   /* module-referred charge drawn (Eq 51-53) */
+    double df;                   /* discharge fraction now */
+    double sum_dev2_dt;          /* for the RMS deviation, time-weighted */
+    struct sim_totals tot;
+    size_t hint;                 /* schedule segment of the last increment */
+    bool following;              /* this increment follows the schedule (backward-facing) */
+    bool braking;                /* in a J227a brake segment */
+    double brake_t0, brake_v0, brake_t1;
+    bool in_step;
+    char cause[200];
+};
+
+/* The solver's view of an increment: a trial function and a small memory of
+ * recent values, since GSL's Brent evaluates the bracket's ends again. */
+struct match {
+    struct pt_increment *inc;
+    struct solver *solver;
+    bool forward;
+    struct pt_trial trial;       /* the trial last evaluated */
+    double memo_v[4], memo_f[4];
+    int memo_n, memo_next;
+};
+
+static void trial_at(struct match *mt, double v1_kmh)
+{
+    if (mt->trial.v1_kmh == v1_kmh && mt->memo_n > 0)
+        return;   /* the solver's answer is usually its last evaluation */
+    if (mt->forward)
+        pt_trial_forward(mt->inc, v1_kmh, &mt->trial);
+    else
+        pt_trial_backward(mt->inc, v1_kmh, &mt->trial);
+}
+
+static double balance_at(double v1_kmh, void *params)
+{
+    struct match *mt = params;
+    double f;
+
+    for (int i = 0; i < mt->memo_n; i++) {
+        if (mt->memo_v[i] == v1_kmh)
+            return mt->memo_f[i];
+    }
+    if (mt->forward)
+        pt_trial_forward(mt->inc, v1_kmh, &mt->trial);
+    else
+        pt_trial_backward(mt->inc, v1_kmh, &mt->trial);
+    f = pt_balance(&mt->trial);
+    mt->memo_v[mt->memo_next] = v1_kmh;
+    mt->memo_f[mt->memo_next] = f;
+    mt->memo_next = (mt->memo_next + 1) % 4;
+    if (mt->memo_n < 4)
+        mt->memo_n++;
+    return f;
+}
+
+/* The root of the balance in [a, b], then the trial there.  A bracket the
+ * solver cannot use (a discontinuity it cannot resolve) leaves the end at
+ * which the balance is positive, where the power suffices. */
+static void solve_between(struct match *mt, double a, double fa, double b, double fb)
+{
+    double root;
+    int st = solve_bracketed(mt->solver, balance_at, mt, a < b ? a : b, a < b ? b : a,
+                             ENGINE_XTOL_KMH, ENGINE_FTOL_W, &root);
+
+    if (st != GSL_SUCCESS) {
+        if (mt->inc->status == 0 && st != GSL_EINVAL)
+            mt->inc->status = st;
+        root = fa > 0.0 ? a : fb > 0.0 ? b : a;
+    }
+    trial_at(mt, root);
+}
+
+/* The held state that the trial's own choice would give. */
+static void hold_from(struct pt_increment *inc, const struct pt_trial *t, double f)
+{
+    inc->hold_gear = t->gear;
+    inc->hold_step = inc->m->cfg.ctl.type == SIM_CTL_STEP ? t->ctl.step : -1;
+    /* Short of power, the chopper and the engine are at their most; with
+     * power to spare the engine (which only covers shortfalls) stays out. */
+    inc->hold_saturated = f < 0.0;
+    inc->hold_engine_off = f > 0.0;
+}
+
+static void release(struct pt_increment *inc)
+{
+    inc->hold_gear = -1;
+    inc->hold_step = -1;
+    inc->hold_saturated = false;
+    inc->hold_engine_off = false;
+}
+
+/* Would the free choice at the held trial's speed be the held state?  The
+ * gear by the shift rule at its average speed; the step by VSTEP's rule:
+ * within the current limit, and the step below short of 80 %.  That last can
+ * only fail if the speed came down from where the step was chosen (less is
+ * needed), and the output is at most min(P_in, E_a I_a), so the map is rarely
+ * looked up. */
+static bool hold_consistent(struct pt_increment *inc, const struct pt_trial *t, bool came_down)
+{
+    const struct model *m = inc->m;
+    const struct sim_config *c = &m->cfg;
+    int s = inc->hold_step;
+
+    if (!t->drawn)
+        return true;
+    if (c->trans.type == SIM_TRANS_GEARS
+        && trans_select_gear(c->trans.ratios, pt_top_gear(m, inc->engaged), inc->gear,
+                             t->vbar_ms, c->vehicle.rolling_radius_m, c->vehicle.axle_ratio,
+                             c->trans.upshift_rpm, c->trans.downshift_rpm) != t->gear)
+        return false;
+    if (s < 0)
+        return true;
+    if (s > 0 && t->ctl.motor.i_a > m->motor.max_current_a)
+        return false;
+    if (s > 0 && came_down) {
+        double want = CTL_STEP_ACCEPT_SHARE * t->p_req_w, i_below;
+        struct ctl_point below;
+
+        if (ctl_step_bound_w(&m->steps, &m->motor, s - 1, t->rpm, inc->vb0, &i_below) < want)
+            return true;
+        ctl_step_point(&m->steps, &m->motor, s - 1, t->rpm, inc->vb0, 0.0, true, &below);
+        if (below.motor.p_out_w >= want && below.motor.i_a <= m->motor.max_current_a)
+            return false;
+    }
+    return true;
+}
+
+/* With the state held the balance falls monotonically with speed: find its
+ * one crossing, starting at v with balance f (the held state's there).  A
+ * Newton step on the road load's slope lands just past it (the motor's own
+ * fall with speed is left out), so the first probe usually brackets it;
+ * failing that, the step doubles. */
+static void cross_held(struct match *mt, double v, double f)
+{
+    struct pt_increment *inc = mt->inc;
+    double a = v, fa = f, b, fb;
+    double slope = pt_required_slope(inc, &mt->trial);
+    double step = slope > 0.0 ? fa / slope * 1.05 : ENGINE_SCAN_KMH;
+
+    mt->memo_v[0] = v;
+    mt->memo_f[0] = f;
+    mt->memo_n = 1;
+    mt->memo_next = 1;
+    if (fabs(step) < ENGINE_XTOL_KMH * 10.0)
+        step = fa > 0.0 ? ENGINE_XTOL_KMH * 10.0 : -ENGINE_XTOL_KMH * 10.0;
+    for (int k = 0;; k++) {
+        b = a + step;
+        if (b < 0.0)
+            b = 0.0;
+        fb = balance_at(b, mt);
+        if (b == 0.0 && inc->v0_ms == 0.0 && fb == 0.0) {
+            /* From rest, v1 = 0 is no motion at all: whether the car moves
+             * is what the balance just above rest says. */
+            b = ENGINE_XTOL_KMH * 10.0;
+            fb = balance_at(b, mt);
+            if (fb <= 0.0) {
+                trial_at(mt, 0.0);
+                return;
+            }
+        }
+        if (fb == 0.0) {
+            trial_at(mt, b);
+            return;
+        }
+        if ((fb > 0.0) != (fa > 0.0))
+            break;
+        if (b <= ENGINE_XTOL_KMH * 10.0) {
+            trial_at(mt, 0.0);   /* short of power even at rest: the car stops */
+            return;
+        }
+        if (k >= ENGINE_MAX_SCAN || b > 1000.0) {
+            trial_at(mt, b);
+            return;
+        }
+        a = b;
+        fa = fb;
+        step *= 2.0;
+    }
+    solve_between(mt, a, fa, b, fb);
+}
+
+/* Backward-facing, the physics: the gear, the step and any saturation are
+ * VSTEP's and PTRSPD's choices for the scheduled speed, held while the
+ * terminal speed is found so that the balance is continuous; then, if the
+ * choices at the speed found differ (the car fell far behind: another gear,
+ * the current limit), they are held instead and the speed found again, until
+ * the state and the speed agree. */
+#define ENGINE_MAX_RECHOICE 8
+
+static void match_backward(struct match *mt, double v_s)
+{
+    struct pt_increment *inc = mt->inc;
+    double v = v_s, f;
+
+    trial_at(mt, v_s);
+    for (int round = 0;; round++) {
+        if (!mt->trial.drawn)
+            return;
+        f = pt_balance(&mt->trial);
+        if (fabs(f) <= ENGINE_FTOL_W)
+            return;   /* met: a chopper delivers what is asked, to its solver's tolerance */
+        hold_from(inc, &mt->trial, f);
+        cross_held(mt, v, f);
+        if (round + 1 >= ENGINE_MAX_RECHOICE || hold_consistent(inc, &mt->trial, f < 0.0))
+            return;
+        /* Choose again, freely, where the car actually is. */
+        v = mt->trial.v1_kmh;
+        release(inc);
+        mt->memo_n = 0;
+        mt->trial.v1_kmh = (double)NAN;
+        trial_at(mt, v);
+    }
+}
+
+/* Backward-facing, the 1983 listing (SPEC §12.3): step the terminal speed by
+ * 0.5 km/h, or 0.05 km/h once the mismatch is small, up while the power
+ * available exceeds the power required (until the first trial where it does
+ * not) or down while it falls short. */
+static void match_backward_1983(struct match *mt, double v_s)
+{
+    struct pt_trial *t = &mt->trial;
+    double v1 = v_s;
+    int moved = 0;   /* the listing's KKK: 1 raised, 2 lowered */
+
+    for (int n = 0; n < ENGINE_MAX_TRIALS_1983; n++) {
+        double avail, req, delta;
+
+        trial_at(mt, v1);
+        if (!t->drawn)
+            return;
+        avail = (t->p_motor_w + t->p_engine_w) / 1000.0;
+        req = t->p_req_w / 1000.0;
+        delta = fabs(avail - req) / mt->inc->m->test_mass_kg / v1 > 1e-4 || v1 == 0.0 ? 0.5 : 0.05;
+        if (moved != 2 && avail > req) {
+            v1 += delta;
+            moved = 1;
+            continue;
+        }
+        if (moved == 1 || !(avail < req))
+            return;
+        if (v1 == 0.0)
+            return;   /* the listing would go below rest */
+        v1 = v1 - delta > 0.0 ? v1 - delta : 0.0;
+        moved = 2;
+    }
+}
+
+/* Forward-facing: the terminal speed at which the command's power balances
+ * the road load.  The balance falls as the speed rises. */
+static void match_forward(struct match *mt)
+{
+    double lo = 0.0, flo, hi, fhi;
+
+    flo = balance_at(0.0, mt);
+    if (flo < 0.0) {
+        trial_at(mt, 0.0);   /* brakes or grade stop the car within the increment */
+        return;
+    }
+    if (flo == 0.0) {
+        /* At rest with nothing asked, or a motor that must first overcome
+         * rolling resistance: look just above rest. */
+        double eps = 1e-3;
+
+        if (balance_at(eps, mt) <= 0.0) {
+            trial_at(mt, 0.0);
+            return;
+        }
+        lo = eps;
+        flo = balance_at(eps, mt);
+    }
+    hi = mt->inc->v0_ms * 3.6 + 20.0;
+    for (;;) {
+        fhi = balance_at(hi, mt);
+        if (fhi <= 0.0)
+            break;
+        lo = hi;
+        flo = fhi;
+        if (hi > 1000.0) {
+            trial_at(mt, hi);
+            return;
+        }
+        hi = 2.0 * hi;
+    }
+    if (fhi == 0.0) {
+        trial_at(mt, hi);
+        return;
+    }
+    solve_between(mt, lo, flo, hi, fhi);
+}
+
+enum sim_status sim_create(const struct sim_config *cfg, const struct sim_schedule *schedule,
+                           struct sim **out)
+{
+    struct sim *s = calloc(1, sizeof *s);
+    enum sim_status st;
+
+    if (s == NULL)
+        return SIM_ENOMEM;
+    gsl_set_error_handler_off();
+    st = model_build(&s->m, cfg);
+    if (st != SIM_OK) {
+        free(s);
+        return st;
+    }
+    s->sched = sim_schedule_clone(schedule);
+    s->solver = solve_new();
+    if (s->sched == NULL || s->solver == NULL) {
+        sim_free(s);
+        return SIM_ENOMEM;
+    }
+    s->duration = sim_schedule_duration(s->sched);
+    s->passes = cfg->schedule.repeat;
+    s->pass = 1;
+    s->hint = 1;
+    s->tot.passes = 1;
+    *out = s;
+    return SIM_OK;
+}
+
+void sim_free(struct sim *s)
+{
+    if (s == NULL)
+        return;
+    model_free(&s->m);
+    sim_schedule_free(s->sched);
+    solve_free(s->solver);
+    free(s);
+}
+
+/* The pack current the discharge is charged with: the physics' battery
+ * current, or the listing's armature current times the step's fraction. */
+static double battery_current(const struct sim *s, const struct pt_trial *t)
+{
+    const struct model *m = &s->m;
+
+    if (!t->drawn)
+        return 0.0;
+    if (!m->listing)
+        return t->ctl.battery_a;
+    if (m->cfg.ctl.type == SIM_CTL_STEP)
+        return m->steps.fraction[t->ctl.step] * t->ctl.motor.i_a;
+    return t->ctl.motor.i_a;
+}
+
+/* Energies, discharge and the record of the accepted trial. */
+static void account(struct sim *s, const struct pt_increment *inc, const struct pt_trial *t,
+                    double sched_kmh, enum sim_phase phase, struct sim_record *r)
+{
+    struct model *m = &s->m;
+    const struct sim_config *c = &m->cfg;
+    double dt = inc->dt_s, h = dt / 3.6e6;   /* W * s to kWh */
+    double i_b = battery_current(s, t), i_mod, dev;
+
+    memset(r, 0, sizeof *r);
+    s->tot.distance_km += t->vbar_ms * dt / 1000.0;
+    s->tot.regen_kwh += t->regen_w * h;
+    if (t->drawn) {
+        const struct motor_point *mp = &t->ctl.motor;
+        double i_m = m->motor.type == SIM_MOTOR_SHUNT ? mp->i_a + mp->i_f : mp->i_a;
+
+        s->tot.motor_kwh += t->p_motor_w * h;
+        s->tot.engine_kwh += t->p_engine_w * h;
+        s->tot.motor_input_kwh += mp->p_in_w * h;
+        s->tot.battery_kwh += t->ctl.battery_w * h;
+        s->tot.battery_chemical_kwh += inc->vb0 * i_b * h;
+        if (c->ctl.type == SIM_CTL_STEP) {
+            double r_src = m->steps.r_src[t->ctl.step];
+
+            /* The network's I R: the armature (and field) current through R_m. */
+            s->tot.battery_loss_kwh += i_m * i_m * r_src * h;
+        } else {
+            s->tot.battery_loss_kwh += i_b * i_b * m->chopper_r_ohm * h;
+            /* Eq 44-45: junction drop and resistive loss on the motor current. */
+            s->tot.controller_loss_kwh += (1.5 + 0.03 * mp->v) * i_m * h;
+        }
+    }
+    /* Eq 51-53: the discharge with load history, in module terms. */
+    i_mod = battery_module_current_a(i_b, m->battery_mass_kg, c->battery.nominal_v);
+    s->ah += i_mod * dt / 3600.0;
+    s->t += dt;
+    s->df = battery_discharge_fraction(s->ah, s->t, i_mod, c->env.temperature_c);
+    s->v = t->v1_kmh / 3.6;
+    if (t->gear >= 0)
+        s->gear = t->gear;
+
+    if (phase == SIM_PHASE_COAST && s->following)
+        sched_kmh = t->v1_kmh;   /* following, a coast has no speed of its own */
+    dev = t->v1_kmh - sched_kmh;
+    s->sum_dev2_dt += dev * dev * dt;
+    if (fabs(dev) > s->tot.max_deviation_kmh)
+        s->tot.max_deviation_kmh = fabs(dev);
+    if (-dev > s->tot.max_behind_kmh)
+        s->tot.max_behind_kmh = -dev;
+    s->tot.increments++;
+
+    r->t_s = s->t;
+    r->sched_kmh = sched_kmh;
+    r->speed_kmh = t->v1_kmh;
+    r->deviation_kmh = dev;
+    r->f_roll_n = t->rl.rolling_n;
+    r->f_air_n = t->rl.drag_n;
+    r->f_accel_n = t->rl.accel_n;
+    r->wheel_kw = t->rl.power_w / 1000.0;
+    r->motor_kw = t->drawn ? t->p_motor_w / 1000.0 : 0.0;
+    r->engine_kw = t->p_engine_w / 1000.0;
+    r->regen_kw = t->regen_w / 1000.0;
+    r->gear = t->gear + 1;
+    r->motor_rpm = t->vbar_ms > 0.0 || t->gear < 0 ? t->rpm : 0.0;
+    /* The listing engages the engine at the terminal speed (MSH = MS HR). */
+    r->engine_engaged = c->hybrid.present && (m->listing && inc->cmd == NULL
+                                                  ? t->v1_kmh >= c->hybrid.engage_kmh
+                                                  : inc->engaged);
+    r->engine_rpm = r->engine_engaged ? hybrid_engine_rpm(t->rpm, c->hybrid.speed_ratio) : 0.0;
+    r->step = t->drawn && c->ctl.type == SIM_CTL_STEP ? t->ctl.step + 1 : 0;
+    r->motor_v = t->drawn ? t->ctl.motor.v : 0.0;
+    r->armature_a = t->drawn ? t->ctl.motor.i_a : 0.0;
+    r->battery_a = i_b;
+    r->battery_kw = t->drawn ? t->ctl.battery_w / 1000.0 : 0.0;
+    r->battery_v = i_b > 0.0 && t->drawn ? t->ctl.battery_w / i_b : inc->vb0;
+    r->discharge_pct = 100.0 * s->df;
+    r->charge_ah = s->ah;
+    r->current_limited = t->drawn && t->ctl.current_limited;
+    r->voltage_limited = t->drawn && t->ctl.voltage_limited;
+    r->phase = phase;
+    r->pass = s->pass;
+}
+
+/* After an increment: the end of a pass, of the run, or of the battery. */
+static void advance(struct sim *s)
+{
+    double pass_end = s->pass_start + s->duration;
+
+    if (s->df >= 1.0) {
+        s->tot.end = SIM_END_BATTERY;
+        return;
+    }
+    if (s->t < pass_end - ENGINE_TIME_EPS)
+        return;
+    if (s->passes != 0 && s->pass >= s->passes)
+        s->tot.end = SIM_END_SCHEDULE;
+    else if (s->passes == 0 && s->ah <= s->pass_ah)
+        s->tot.end = SIM_END_NO_DRAIN;
+    else if (s->pass >= SIM_MAX_PASSES)
+        s->tot.end = SIM_END_PASS_LIMIT;
+    else {
+        s->pass++;
+        s->tot.passes = s->pass;
+        s->pass_start = pass_end;
+        s->pass_from = s->sched->repeat_from_s;
+        s->duration = sim_schedule_duration(s->sched) - s->pass_from;
+        s->pass_ah = s->ah;
+        s->hint = 1;
+        s->braking = false;
+    }
+}
+
+enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd,
+                         struct sim_record *out)
+{
+    static const struct sim_command coast = { 0, 0.0, 0.0, 0 };
+    struct model *m = &s->m;
+    const struct sim_config *c = &m->cfg;
+    struct pt_increment inc;
+    struct match mt;
+    double tau, sched_kmh, pass_end = s->pass_start + s->duration;
+    size_t seg;
+    enum sim_phase phase;
+
+    SIM_ASSERT(!s->in_step);
+    SIM_ASSERT(dt > 0.0 && isfinite(dt));
+    if (s->tot.end != SIM_RUNNING)
+        return SIM_EFINISHED;
+    s->in_step = true;
+    /* An increment never straddles the end of a pass. */
+    if (s->t + dt > pass_end - ENGINE_TIME_EPS)
+        dt = pass_end - s->t;
+    tau = s->pass_from + s->t + dt - s->pass_start;
+    seg = sched_segment(s->sched, tau, &s->hint);
+    phase = (enum sim_phase)s->sched->phase[seg];
+    sched_kmh = sched_speed_at(s->sched, tau, &s->hint);
+
+    memset(&inc, 0, sizeof inc);
+    release(&inc);
+    inc.m = m;
+    inc.v0_ms = s->v;
+    inc.dt_s = dt;
+    inc.vb0 = battery_pack_noload_v(s->df, c->battery.nominal_v);
+    inc.gear = s->gear;
+    inc.cmd = cmd;
+    if (cmd != NULL)
+        inc.brake_n = fmin(fmax(cmd->brake, 0.0), 1.0) * SIM_BRAKE_MAX_G * ROADLOAD_G
+                      * m->test_mass_kg;
+    /* The physics engages the engine for the increment from the speed at its
+     * start; the driver may hold the clutch in or out. */
+    inc.engaged = c->hybrid.present && s->v * 3.6 >= c->hybrid.engage_kmh;
+    if (cmd != NULL && c->hybrid.present && cmd->clutch >= 0)
+        inc.engaged = cmd->clutch == 1;
+    s->following = cmd == NULL;
+    if (cmd == NULL && phase == SIM_PHASE_COAST) {
+        inc.cmd = &coast;
+        inc.engaged = false;
+    }
+    mt.inc = &inc;
+    mt.solver = s->solver;
+    mt.forward = inc.cmd != NULL;
+    mt.memo_n = 0;
+    mt.memo_next = 0;
+    mt.trial.v1_kmh = (double)NAN;
+    if (phase != SIM_PHASE_BRAKE)
+        s->braking = false;
+    if (mt.forward) {
+        /* The gear for the increment from the speed at its start. */
+        if (c->trans.type == SIM_TRANS_GEARS)
+            inc.hold_gear = trans_select_gear(c->trans.ratios, pt_top_gear(m, inc.engaged),
+                                              s->gear, s->v, c->vehicle.rolling_radius_m,
+                                              c->vehicle.axle_ratio, c->trans.upshift_rpm,
+                                              c->trans.downshift_rpm);
+        match_forward(&mt);
+    } else {
+        double target = sched_kmh;
+
+        if (phase == SIM_PHASE_BRAKE) {
+            /* J227a: brake at a constant rate from the speed the coast left
+             * to rest at the end of the segment. */
+            if (!s->braking) {
+                s->braking = true;
+                s->brake_t0 = s->t;
+                s->brake_v0 = s->v * 3.6;
+                s->brake_t1 = s->pass_start + s->sched->t[seg] - s->pass_from;
+            }
+            target = s->brake_v0 * (s->brake_t1 - (s->t + dt)) / (s->brake_t1 - s->brake_t0);
+            if (target < 0.0)
+                target = 0.0;
+            sched_kmh = target;
+        }
+        if (m->listing)
+            match_backward_1983(&mt, target);
+        else
+            match_backward(&mt, target);
+    }
+    if (inc.status != 0 || !isfinite(mt.trial.v1_kmh) || !isfinite(pt_balance(&mt.trial))) {
+        snprintf(s->cause, sizeof s->cause,
+                 "the power balance at t = %.3f s could not be solved (%s)", s->t + dt,
+                 inc.status != 0 ? gsl_strerror(inc.status) : "not a number");
+        s->in_step = false;
+        return SIM_ENUMERIC;
+    }
+    account(s, &inc, &mt.trial, sched_kmh, phase, out);
+    advance(s);
+    s->in_step = false;
+    return SIM_OK;
+}
+
+bool sim_finished(const struct sim *s)
+{
+    return s->tot.end != SIM_RUNNING;
+}
+
+void sim_get_totals(const struct sim *s, struct sim_totals *out)
+{
+    const struct sim_config *c = &s->m.cfg;
+    double kwh;
+
+    *out = s->tot;
+    out->time_s = s->t;
+    out->ah = s->ah;
+    out->discharge_pct = 100.0 * s->df;
+    out->end_speed_kmh = s->v * 3.6;
+    out->rms_deviation_kmh = s->t > 0.0 ? sqrt(s->sum_dev2_dt / s->t) : 0.0;
+    out->fuel_l = hybrid_fuel_l(s->tot.engine_kwh, c->hybrid.fuel_l_per_kwh);
+    /* SPEC §8: mains energy is battery energy / 0.6 (70 % battery, 85 %
+     * charger); the 1983 listing charged the motor's output instead. */
+    out->cost_from_motor = s->m.listing;
+    kwh = s->m.listing ? s->tot.motor_kwh : s->tot.battery_kwh;
+    out->electric_cost = kwh / 0.6 * c->env.electricity_cost_per_kwh;
+    out->fuel_cost = out->fuel_l * c->env.fuel_cost_per_litre;
+    out->electric_cost_per_km = out->distance_km > 0.0 ? out->electric_cost / out->distance_km : 0.0;
+    out->fuel_cost_per_km = out->distance_km > 0.0 ? out->fuel_cost / out->distance_km : 0.0;
+}
+
+double sim_time(const struct sim *s)
+{
+    return s->t;
+}
+
+double sim_speed_kmh(const struct sim *s)
+{
+    return s->v * 3.6;
+}
+
+const struct sim_schedule *sim_get_schedule(const struct sim *s)
+{
+    return s->sched;
+}
+
+const char *sim_cause(const struct sim *s)
+{
+    return s->cause;
+}
+
+const struct sim_config *sim_get_config(const struct sim *s)
+{
+    return &s->m.cfg;
+}
+
+double sim_test_mass_kg(const struct sim *s)
+{
+    return s->m.test_mass_kg;
+}

@@ -1,0 +1,209 @@
+/* report.c - the EVSIM report (Fig 12), its CSV trace and JSON summary. */
+#include <math.h>
+#include <string.h>
+
+#include "report.h"
+
+const char *report_end_text(enum sim_end end)
+{
+    switch (end) {
+    case SIM_RUNNING:
+        return "running";
+    case SIM_END_SCHEDULE:
+        return "schedule completed";
+    case SIM_END_BATTERY:
+        return "battery fully discharged";
+    case SIM_END_NO_DRAIN:
+        return "the schedule draws no charge: it would never empty the battery";
+    case SIM_END_PASS_LIMIT:
+        return "stopped after the most passes";
+    }
+    return "?";
+}
+
+void report_constants(FILE *f, const struct sim_config *c, const struct sim_schedule *sched,
+                      double dt)
+{
+    struct sim_summary s;
+
+    fprintf(f, "* * * E L E C T R I C   V E H I C L E   S I M U L A T I O N * * *\n\n");
+    fprintf(f, "VEHICLE CONSTANTS ARE:\n");
+    fprintf(f, "    DRAG COEFFICIENT = %.2f\n", c->vehicle.drag_coefficient);
+    fprintf(f, "    FRONTAL AREA = %.2f SQUARE METERS\n", c->vehicle.frontal_area_m2);
+    fprintf(f, "    PAYLOAD MASS = %.0f KILOGRAMS\n", c->vehicle.payload_kg);
+    fprintf(f, "    FIXED MASS = %.0f KILOGRAMS\n", c->vehicle.fixed_mass_kg);
+    fprintf(f, "ENVIRONMENTAL CONSTANTS ARE:\n");
+    fprintf(f, "    AMBIENT TEMPERATURE = %.0f CELSIUS\n", c->env.temperature_c);
+    fprintf(f, "    ELECTRIC ENERGY COST = $%.3f PER KWHR\n", c->env.electricity_cost_per_kwh);
+    fprintf(f, "    PETROLEUM FUEL COST = $%.2f PER LITER\n", c->env.fuel_cost_per_litre);
+    fprintf(f, "POWER REDUCTION VARIABLES ARE:\n");
+    fprintf(f, "    TIRE ROLLING RADIUS = %.3f METERS\n", c->vehicle.rolling_radius_m);
+    fprintf(f, "    ROLLING COEFFICIENT = %.4f\n", c->vehicle.rolling_coefficient);
+    fprintf(f, "    AXLE RATIO = %.2f\n", c->vehicle.axle_ratio);
+    fprintf(f, "    NUMBER FORWARD GEARS = %d\n",
+            c->trans.type == SIM_TRANS_GEARS ? c->trans.gears : 0);
+    fprintf(f, "    MAXIMUM VELOCITY = %.0f KM/HR\n", c->vehicle.max_speed_kmh);
+    if (c->trans.type == SIM_TRANS_GEARS) {
+        fprintf(f, "FIXED SPEED TRANSMISSION VARIABLES ARE:\n");
+        fprintf(f, "    MOTOR UPSHIFT SPEED = %.0f RPM\n", c->trans.upshift_rpm);
+        fprintf(f, "    MOTOR DOWNSHIFT SPEED = %.0f RPM\n", c->trans.downshift_rpm);
+        fprintf(f, "    GEAR RATIOS =");
+        for (int i = 0; i < c->trans.gears; i++)
+            fprintf(f, " %.3f", c->trans.ratios[i]);
+        fprintf(f, "\n");
+    } else {
+        fprintf(f, "CONTINUOUSLY VARIABLE TRANSMISSION VARIABLES ARE:\n");
+        fprintf(f, "    POWER RATING = %.1f KW\n", c->trans.cvt_rated_kw);
+    }
+    fprintf(f, "MOTOR VARIABLES ARE:\n");
+    fprintf(f, "    MOTOR TYPE = %s\n", c->motor.type == SIM_MOTOR_SERIES ? "SERIES" : "SHUNT");
+    fprintf(f, "    RATED POWER = %.1f KW\n", c->motor.rated_kw);
+    fprintf(f, "    BASE SPEED = %.0f RPM\n", c->motor.base_rpm);
+    fprintf(f, "    MAX ARMATURE CURRENT = %.0f AMPS\n", c->motor.max_current_a);
+    if (c->ctl.type == SIM_CTL_STEP) {
+        fprintf(f, "%d STEP CONTROLLER VARIABLES ARE:\n", c->ctl.steps);
+        for (int i = 0; i < c->ctl.steps; i++)
+            fprintf(f, "    VOLTAGE FRACTION = %.3f   SOURCE IMPEDANCE = %.4f OHMS\n",
+                    c->ctl.fractions[i], c->ctl.resistances_ohm[i]);
+    } else {
+        fprintf(f, "CHOPPER CONTROLLER VARIABLES ARE:\n");
+        fprintf(f, "    SOURCE IMPEDANCE = %.4f OHMS\n", c->ctl.chopper_resistance_ohm);
+        fprintf(f, "    ASSUMED JUNCTION DROP = 1.5 VOLTS\n");
+        fprintf(f, "    ASSUMED RESISTIVE LOSSES = 3%%\n");
+    }
+    fprintf(f, "BATTERY VARIABLES ARE:\n");
+    fprintf(f, "    NOMINAL VOLTAGE = %.0f\n", c->battery.nominal_v);
+    fprintf(f, "    BATTERY MASS = %.0f\n", c->battery.mass_kg);
+    if (c->hybrid.present) {
+        fprintf(f, "7KW SERIES HYBRID VARIABLES ARE:\n");
+        fprintf(f, "    HYBRID/MOTOR SPEED RATIO = %.3f\n", c->hybrid.speed_ratio);
+        fprintf(f, "    COUPLING EFFICIENCY = %.1f%%\n", c->hybrid.coupling_pct);
+        fprintf(f, "    ENGAGEMENT SPEED = %.1f KM/HR\n", c->hybrid.engage_kmh);
+        if (c->trans.type == SIM_TRANS_GEARS)
+            fprintf(f, "    TRANSMISSION POSITION = %d GEAR\n", c->hybrid.gear);
+    }
+    fprintf(f, "\nSYSTEM %s OPTION SELECTED\n",
+            c->program.option == SIM_PROGRAM_DESIGN ? "DESIGN" : "EVALUATION");
+    if (c->program.option == SIM_PROGRAM_DESIGN)
+        fprintf(f, "    MAX BATTERY DISCHARGE = %.1f %%\n    MAX SPEED DEVIATION = %.1f KM/HR\n",
+                c->program.max_discharge_pct, c->program.max_deviation_kmh);
+    if (sim_config_summary(c, &s) == SIM_OK)
+        fprintf(f, "\nTEST MASS = %.1f KG (MOTOR %.1f KG), PMAX = %.1f KW\n", s.test_mass_kg,
+                s.motor_mass_kg, s.max_motor_kw);
+    fprintf(f, "SCHEDULE = %s, %.0f S A PASS, %.3f KM; INCREMENT %g S; ",
+            sim_schedule_name(sched), sim_schedule_duration(sched),
+            sim_schedule_distance_km(sched), dt);
+    if (c->schedule.repeat == 0)
+        fprintf(f, "REPEATED UNTIL THE BATTERY IS EMPTY\n");
+    else
+        fprintf(f, "%d PASS%s\n", c->schedule.repeat, c->schedule.repeat == 1 ? "" : "ES");
+    fprintf(f, "MODE = %s\n\n",
+            c->program.compat == SIM_COMPAT_1983 ? "1983 (THE LISTING'S ARITHMETIC)"
+                                                 : "DEFAULT (THE REPORT'S PHYSICS)");
+}
+
+void report_table_header(FILE *f)
+{
+    fprintf(f, "%8s %8s %8s %9s %7s %7s %8s %7s %7s %4s %6s %6s %4s %6s %6s %8s\n", "TIME",
+            "VELC-SCH", "VELC-ACT", "DEVIATION", "F-ROLL", "F-AIR", "F-ACCEL", "MOTOR",
+            "HYBRID", "GEAR", "MOTOR", "HYBRID", "STEP", "MTR", "ARM", "BAT");
+    fprintf(f, "%8s %8s %8s %9s %7s %7s %8s %7s %7s %4s %6s %6s %4s %6s %6s %8s\n", "(S)",
+            "(KM/HR)", "(KM/HR)", "(KM/HR)", "(N)", "(N)", "(N)", "(KW)", "(KW)", "", "(RPM)",
+            "(RPM)", "", "(V)", "(A)", "DISCH(%)");
+}
+
+void report_table_row(FILE *f, const struct sim_record *r)
+{
+    fprintf(f, "%8.2f %8.1f %8.1f %9.2f %7.0f %7.0f %8.0f %7.2f %7.2f %4d %6.0f %6.0f %4d %6.1f "
+               "%6.0f %8.3f\n",
+            r->t_s, r->sched_kmh, r->speed_kmh, r->deviation_kmh, r->f_roll_n, r->f_air_n,
+            r->f_accel_n, r->motor_kw, r->engine_kw, r->gear, r->motor_rpm, r->engine_rpm, r->step,
+            r->motor_v, r->armature_a, r->discharge_pct);
+}
+
+void report_recap(FILE *f, const struct sim_config *c, const struct sim_totals *t)
+{
+    fprintf(f, "\n%s.\n", report_end_text(t->end));
+    fprintf(f, "TOTAL CYCLE TIME (MIN) = %.4f\n", t->time_s / 60.0);
+    fprintf(f, "TOTAL CYCLE DISTANCE (KM) = %.4f\n", t->distance_km);
+    fprintf(f, "TOTAL MOTOR OUTPUT ENERGY (KW-HR) = %.4f\n", t->motor_kwh);
+    fprintf(f, "TOTAL ENGINE OUTPUT ENERGY (KW-HR) = %.4f\n", t->engine_kwh);
+    fprintf(f, "TOTAL REGENERATION ENERGY AVAILABLE (KW-HR) = %.4f\n", t->regen_kwh);
+    fprintf(f, "BATTERY OUTPUT ENERGY (KW-HR) = %.4f\n", t->battery_kwh);
+    fprintf(f, "BATTERY DISCHARGE AT END OF CYCLE (%%) = %.4f\n", t->discharge_pct);
+    fprintf(f, "AVG CYCLE ELECTRICAL COST ($/KM) = %.4f   (from the %s energy / 0.6)\n",
+            t->electric_cost_per_km, t->cost_from_motor ? "motor output" : "battery output");
+    fprintf(f, "AVG PETROLEUM FUEL COST ($/KM) = %.4f   (%.3f LITERS)\n", t->fuel_cost_per_km,
+            t->fuel_l);
+    fprintf(f, "RMS / MAX SPEED DEVIATION (KM/HR) = %.3f / %.3f\n", t->rms_deviation_kmh,
+            t->max_deviation_kmh);
+    if (t->end == SIM_END_BATTERY && c->schedule.repeat == 0)
+        fprintf(f, "RANGE TO 100%% DISCHARGE (KM) = %.2f, ENDING AT %.1f KM/HR\n", t->distance_km,
+                t->end_speed_kmh);
+    else if (t->discharge_pct > 0.0)
+        fprintf(f, "EXTRAPOLATED ENDURANCE (MIN) = %.0f\n", t->time_s / 60.0 * 100.0
+                                                                 / t->discharge_pct);
+}
+
+void report_csv_header(FILE *f)
+{
+    fputs("time_s,schedule_kmh,speed_kmh,deviation_kmh,f_roll_n,f_air_n,f_accel_n,wheel_kw,"
+          "motor_kw,engine_kw,regen_kw,gear,motor_rpm,engine_rpm,step,motor_v,armature_a,"
+          "battery_a,battery_v,battery_kw,discharge_pct,current_limited,voltage_limited,"
+          "engine_engaged\r\n",
+          f);
+}
+
+void report_csv_row(FILE *f, const struct sim_record *r)
+{
+    fprintf(f, "%.4f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%d,%.3f,%.3f,%d,%.4f,%.4f,"
+               "%.4f,%.4f,%.6f,%.6f,%d,%d,%d\r\n",
+            r->t_s, r->sched_kmh, r->speed_kmh, r->deviation_kmh, r->f_roll_n, r->f_air_n,
+            r->f_accel_n, r->wheel_kw, r->motor_kw, r->engine_kw, r->regen_kw, r->gear,
+            r->motor_rpm, r->engine_rpm, r->step, r->motor_v, r->armature_a, r->battery_a,
+            r->battery_v, r->battery_kw, r->discharge_pct, r->current_limited, r->voltage_limited,
+            r->engine_engaged);
+}
+
+/* JSON has no infinity or NaN; a number that is not finite is null. */
+static void json_num(FILE *f, const char *key, double v, bool comma)
+{
+    if (isfinite(v))
+        fprintf(f, "\"%s\": %.10g%s", key, v, comma ? ", " : "");
+    else
+        fprintf(f, "\"%s\": null%s", key, comma ? ", " : "");
+}
+
+void report_json_summary(FILE *f, const struct sim_config *c, const struct sim_totals *t)
+{
+    fputc('{', f);
+    json_num(f, "time_s", t->time_s, true);
+    json_num(f, "distance_km", t->distance_km, true);
+    json_num(f, "motor_kwh", t->motor_kwh, true);
+    json_num(f, "motor_input_kwh", t->motor_input_kwh, true);
+    json_num(f, "engine_kwh", t->engine_kwh, true);
+    json_num(f, "regen_kwh", t->regen_kwh, true);
+    json_num(f, "battery_kwh", t->battery_kwh, true);
+    json_num(f, "discharge_pct", t->discharge_pct, true);
+    json_num(f, "fuel_l", t->fuel_l, true);
+    json_num(f, "electric_cost_per_km", t->electric_cost_per_km, true);
+    json_num(f, "fuel_cost_per_km", t->fuel_cost_per_km, true);
+    fprintf(f, "\"cost_basis\": \"%s\", ", t->cost_from_motor ? "motor" : "battery");
+    json_num(f, "rms_deviation_kmh", t->rms_deviation_kmh, true);
+    json_num(f, "max_deviation_kmh", t->max_deviation_kmh, true);
+    json_num(f, "max_behind_kmh", t->max_behind_kmh, true);
+    if (t->end == SIM_END_BATTERY && c->schedule.repeat == 0)
+        json_num(f, "range_km", t->distance_km, true);
+    else
+        fprintf(f, "\"range_km\": null, ");
+    json_num(f, "end_speed_kmh", t->end_speed_kmh, true);
+    json_num(f, "final_motor_kw", c->motor.rated_kw, true);
+    json_num(f, "final_battery_kg", c->battery.mass_kg, true);
+    fprintf(f, "\"passes\": %d, \"increments\": %ld, \"end\": \"%s\", \"compat\": \"%s\"}",
+            t->passes, t->increments,
+            t->end == SIM_END_BATTERY    ? "battery"
+            : t->end == SIM_END_SCHEDULE ? "schedule"
+            : t->end == SIM_END_NO_DRAIN ? "no-drain"
+                                         : "pass-limit",
+            sim_compat_name(c->program.compat));
+}

@@ -1,0 +1,35 @@
+/*
+ * report.h - the EVSIM report as the 1983 program printed it (Fig 12): the
+ * vehicle constants, the table of increments and the energy recap; and the
+ * same results as CSV (RFC 4180) and JSON.
+ */
+#ifndef EVSIM_REPORT_H
+#define EVSIM_REPORT_H
+
+#include <stdio.h>
+
+#include "sim.h"
+
+/* The constants block of Fig 12, with the derived masses. */
+void report_constants(FILE *f, const struct sim_config *cfg, const struct sim_schedule *sched,
+                      double dt);
+
+/* The table of increments: a header with units, then one row each. */
+void report_table_header(FILE *f);
+void report_table_row(FILE *f, const struct sim_record *r);
+
+/* The recap at the end of a run (SPEC §8). */
+void report_recap(FILE *f, const struct sim_config *cfg, const struct sim_totals *t);
+
+/* The per-increment trace as CSV: header row with units, CRLF line ends. */
+void report_csv_header(FILE *f);
+void report_csv_row(FILE *f, const struct sim_record *r);
+
+/* The summary as one JSON object (without a newline); final_cfg is the
+ * vehicle as run (after a design), or cfg. */
+void report_json_summary(FILE *f, const struct sim_config *final_cfg, const struct sim_totals *t);
+
+/* A run's end in words. */
+const char *report_end_text(enum sim_end end);
+
+#endif

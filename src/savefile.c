@@ -1,0 +1,84 @@
+/* savefile.c - atomic replacement of a file: temporary, fsync, rename. */
+#include <errno.h>
+#include <fcntl.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "savefile.h"
+
+int savefile_open(struct savefile *s, const char *path, const char **why)
+{
+    int fd;
+
+    memset(s, 0, sizeof *s);
+    if (strlen(path) + 16 > sizeof s->tmp) {
+        *why = "path too long";
+        return -1;
+    }
+    snprintf(s->path, sizeof s->path, "%s", path);
+    snprintf(s->tmp, sizeof s->tmp, "%s.tmp-XXXXXX", path);
+    fd = mkstemp(s->tmp);
+    if (fd < 0) {
+        *why = strerror(errno);
+        return -1;
+    }
+    s->f = fdopen(fd, "w");
+    if (s->f == NULL) {
+        *why = strerror(errno);
+        close(fd);
+        unlink(s->tmp);
+        return -1;
+    }
+    return 0;
+}
+
+int savefile_commit(struct savefile *s, const char **why)
+{
+    char dir[4096];
+    char *slash;
+    int dfd;
+
+    if (fflush(s->f) != 0 || ferror(s->f) || fsync(fileno(s->f)) != 0) {
+        *why = strerror(errno != 0 ? errno : EIO);
+        savefile_abort(s);
+        return -1;
+    }
+    if (fclose(s->f) != 0) {
+        s->f = NULL;
+        *why = strerror(errno);
+        unlink(s->tmp);
+        return -1;
+    }
+    s->f = NULL;
+    if (rename(s->tmp, s->path) != 0) {
+        *why = strerror(errno);
+        unlink(s->tmp);
+        return -1;
+    }
+    /* The rename itself reaches the disk with the directory. */
+    snprintf(dir, sizeof dir, "%s", s->path);
+    slash = strrchr(dir, '/');
+    if (slash == NULL)
+        snprintf(dir, sizeof dir, ".");
+    else if (slash == dir)
+        dir[1] = '\0';
+    else
+        *slash = '\0';
+    dfd = open(dir, O_RDONLY | O_DIRECTORY);
+    if (dfd >= 0) {
+        fsync(dfd);
+        close(dfd);
+    }
+    return 0;
+}
+
+void savefile_abort(struct savefile *s)
+{
+    if (s->f != NULL) {
+        fclose(s->f);
+        s->f = NULL;
+    }
+    if (s->tmp[0] != '\0')
+        unlink(s->tmp);
+}

@@ -1,0 +1,25 @@
+/*
+ * savefile.h - writing a file so that it is always either the old one or the
+ * whole new one: write a temporary beside it, flush it to disk, rename it.
+ */
+#ifndef EVSIM_SAVEFILE_H
+#define EVSIM_SAVEFILE_H
+
+#include <stdio.h>
+
+struct savefile {
+    FILE *f;                 /* write here */
+    char path[4096];
+    char tmp[4096];
+};
+
+/* Begin writing path.  0, or -1 with *why set. */
+int savefile_open(struct savefile *s, const char *path, const char **why);
+
+/* Flush, sync and move into place.  0, or -1 with *why set (the old file stays). */
+int savefile_commit(struct savefile *s, const char **why);
+
+/* Give up: the temporary goes, the old file stays. */
+void savefile_abort(struct savefile *s);
+
+#endif

@@ -1,0 +1,47 @@
+/*
+ * setup.h - what `evsim run`, `evsim design` and the dashboard share: reading
+ * a deck (INI or 1983 card deck), the overrides of the command line, and the
+ * schedule the run is driven over.
+ */
+#ifndef EVSIM_SETUP_H
+#define EVSIM_SETUP_H
+
+#include <stdbool.h>
+
+#include "cli.h"
+
+/* The command-line overrides every run takes. */
+struct run_options {
+    const char *deck;            /* path, or NULL for the built-in reference deck */
+    bool card;                   /* --card: read an original 1983 card deck */
+    bool compat_given;
+    enum sim_compat compat;      /* --compat */
+    const char *schedule;        /* --schedule NAME|FILE, or NULL */
+    bool repeat_given;
+    int repeat;                  /* --repeat N|until-empty (0) */
+    double step_s;               /* --step SECONDS, or 0 for the deck's */
+};
+
+/* A configuration ready to run. */
+struct run_setup {
+    struct loaded_deck deck;
+    struct sim_schedule *schedule;
+    double dt;                   /* the increment to run at */
+    bool from_card;
+};
+
+/* Parse one common option at argv[*i] (advancing *i past its value).
+ * Returns 1 if it was one, 0 if not, or EXIT_BAD_INPUT (after a message)
+ * for a bad value. */
+int setup_parse_option(int argc, char **argv, int *i, struct run_options *o);
+
+/* Read the deck and the schedule with the overrides applied.  Prints every
+ * problem; returns 0, EXIT_BAD_INPUT or 1. */
+int setup_load(const struct run_options *o, struct run_setup *out);
+void setup_free(struct run_setup *s);
+
+/* A schedule named on the command line: udds, fuds, hwfet, us06, j227a-b/c/d,
+ * cruise:KMH; anything else is a file.  Fills ref; false for a file. */
+bool setup_schedule_name(const char *arg, struct sim_schedule_ref *ref);
+
+#endif

@@ -1,0 +1,144 @@
+/*
+ * bench.c - evsim's speed and memory figures (`make bench`; not a test):
+ * the median time of one FUDS evaluation of the reference deck (backward-
+ * facing, no output) over many runs, the same for the chopper deck, a range
+ * run (88 km/h until empty), a design run, a dashboard-rate drive (1/8 s
+ * increments, forward-facing), and the peak resident memory.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <time.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "sim.h"
+
+static double now_s(void)
+{
+    struct timespec ts;
+
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+
+    return x < y ? -1 : x > y;
+}
+
+static void load(const char *name, struct sim_config *cfg, struct sim_schedule **sched)
+{
+    const struct sim_builtin *b = sim_builtin_find(name);
+    struct sim_diags d = { .file = "bench" };
+
+    sim_config_default(cfg);
+    if (b == NULL || sim_deck_parse(b->text, b->len, cfg, &d) != SIM_OK
+        || sim_schedule_make(&cfg->schedule, cfg->program.compat, sched, &d) != SIM_OK) {
+        fprintf(stderr, "bench: cannot load %s\n", name);
+        exit(1);
+    }
+}
+
+/* One run to the end: backward-facing if cmd is NULL. */
+static double run_once(const struct sim_config *cfg, const struct sim_schedule *sched, double dt,
+                       const struct sim_command *cmd)
+{
+    struct sim *s;
+    struct sim_record r;
+    struct sim_totals t;
+    double t0 = now_s();
+
+    if (sim_create(cfg, sched, &s) != SIM_OK)
+        exit(1);
+    while (!sim_finished(s)) {
+        if (sim_step(s, dt, cmd, &r) != SIM_OK) {
+            fprintf(stderr, "bench: %s\n", sim_cause(s));
+            exit(1);
+        }
+    }
+    sim_get_totals(s, &t);
+    sim_free(s);
+    return now_s() - t0;
+}
+
+/* Median (and spread) of n timed runs after a warm-up. */
+static void report(const char *what, const struct sim_config *cfg,
+                   const struct sim_schedule *sched, double dt, const struct sim_command *cmd,
+                   int n)
+{
+    double *t = malloc((size_t)n * sizeof *t);
+
+    run_once(cfg, sched, dt, cmd);
+    for (int i = 0; i < n; i++)
+        t[i] = run_once(cfg, sched, dt, cmd);
+    qsort(t, (size_t)n, sizeof *t, cmp_double);
+    printf("%-46s median %9.1f us   p10 %9.1f   p90 %9.1f   (%d runs)\n", what, t[n / 2] * 1e6,
+           t[n / 10] * 1e6, t[n * 9 / 10] * 1e6, n);
+    free(t);
+}
+
+int main(int argc, char **argv)
+{
+    struct sim_config ref, chop, cruise;
+    struct sim_schedule *udds, *udds_c, *cruise_s;
+    struct sim_command pedal = { 3, 0.0, 0.0, -1 };
+    struct rusage ru;
+    int n = argc > 1 ? atoi(argv[1]) : 400;
+
+    gsl_set_error_handler_off();
+    load("testbed.deck", &ref, &udds);
+    load("testbed-chopper.deck", &chop, &udds_c);
+    cruise = ref;
+    cruise.schedule.cycle = SIM_CYCLE_CRUISE;
+    cruise.schedule.cruise_kmh = 88.0;
+    cruise.schedule.repeat = 0;
+    {
+        struct sim_diags d = { .file = "bench" };
+
+        if (sim_schedule_make(&cruise.schedule, SIM_COMPAT_DEFAULT, &cruise_s, &d) != SIM_OK)
+            return 1;
+    }
+    printf("evsim benchmark (%s)\n", n == 400 ? "default run counts" : "custom run counts");
+    report("FUDS, testbed.deck (backward, 1 s)", &ref, udds, 1.0, NULL, n);
+    report("FUDS, testbed-chopper.deck (backward, 1 s)", &chop, udds_c, 1.0, NULL, n);
+    {
+        struct sim_config c83 = ref;
+
+        c83.program.compat = SIM_COMPAT_1983;
+        report("FUDS, testbed.deck, 1983 mode (backward, 1 s)", &c83, udds, 1.0, NULL, n / 4 + 1);
+    }
+    report("FUDS, testbed.deck (backward, 1/8 s)", &ref, udds, 0.125, NULL, n / 8 + 1);
+    report("FUDS, testbed.deck (forward, step 3, 1/8 s)", &ref, udds, 0.125, &pedal, n / 8 + 1);
+    report("range at 88 km/h until empty (backward, 1 s)", &cruise, cruise_s, 1.0, NULL,
+           n / 40 + 1);
+    {
+        struct sim_config d = ref;
+        struct sim_config final;
+        struct sim_totals tot;
+        double t0, best = 1e9;
+
+        d.hybrid.present = false;
+        d.program.max_discharge_pct = 100.0;
+        d.program.max_deviation_kmh = 25.0;
+        for (int i = 0; i < 5; i++) {
+            t0 = now_s();
+            if (sim_design(&d, cruise_s, 1.0, NULL, NULL, &final, &tot) != SIM_OK)
+                return 1;
+            if (now_s() - t0 < best)
+                best = now_s() - t0;
+        }
+        printf("%-46s best of 5 %8.1f ms   (%.0f kW, %.0f kg)\n",
+               "design, electric testbed to 88 km/h range", best * 1e3, final.motor.rated_kw,
+               final.battery.mass_kg);
+    }
+    getrusage(RUSAGE_SELF, &ru);
+    printf("%-46s %9ld kB\n", "peak resident memory", ru.ru_maxrss);
+    sim_schedule_free(udds);
+    sim_schedule_free(udds_c);
+    sim_schedule_free(cruise_s);
+    return 0;
+}

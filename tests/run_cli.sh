@@ -1,0 +1,135 @@
+#!/bin/sh
+# run_cli.sh - `evsim run` and `evsim design` as a user meets them: the
+# report, the JSON summary's keys, the CSV trace (RFC 4180, CRLF, a header
+# with units), card decks by flag and by content, atomic --csv files,
+# bit-identical reruns, and bad command lines with exit status 2.
+. "$EVSIM_SRCDIR/tests/tap.sh"
+decks="$EVSIM_SRCDIR/decks"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+"$EVSIM" run --summary >"$tmp/report" 2>&1
+rc=$?
+grep -q "E L E C T R I C   V E H I C L E" "$tmp/report" && grep -q "DRAG COEFFICIENT = 0.42" "$tmp/report" \
+    && grep -q "5 STEP CONTROLLER VARIABLES ARE:" "$tmp/report" \
+    && grep -q "TOTAL CYCLE DISTANCE (KM) = " "$tmp/report" && grep -q "schedule completed" "$tmp/report"
+ok $((rc + $?)) "run prints Fig 12's constants and the recap" "$(tail -20 "$tmp/report")"
+
+"$EVSIM" run >"$tmp/full" 2>&1
+rows=$(grep -c '^ *[0-9][0-9]*\.[0-9][0-9] ' "$tmp/full")
+[ "$rows" -eq 1369 ]
+ok $? "run prints a row for each of the FUDS's 1369 increments (got $rows)"
+
+"$EVSIM" run --json >"$tmp/json" 2>&1
+rc=$?
+missing=""
+for key in time_s distance_km motor_kwh engine_kwh regen_kwh battery_kwh discharge_pct \
+    electric_cost_per_km fuel_cost_per_km rms_deviation_kmh max_deviation_kmh range_km \
+    final_motor_kw final_battery_kg; do
+    grep -q "\"$key\": " "$tmp/json" || missing="$missing $key"
+done
+[ "$rc" -eq 0 ] && [ -z "$missing" ] && [ "$(wc -l <"$tmp/json")" -eq 1 ] \
+    && grep -q '^{.*}$' "$tmp/json"
+ok $? "run --json prints one object with every summary key" "missing:$missing" "$(cat "$tmp/json")"
+
+"$EVSIM" run --csv - >"$tmp/csv" 2>&1
+rc=$?
+head -n 1 "$tmp/csv" | grep -q '^time_s,schedule_kmh,speed_kmh,deviation_kmh,.*discharge_pct,' \
+    && [ "$(grep -c "$(printf '\r')\$" "$tmp/csv")" -eq 1370 ] && [ "$(wc -l <"$tmp/csv")" -eq 1370 ] \
+    && ! grep -q '"' "$tmp/csv"
+ok $((rc + $?)) "run --csv - writes a header with units and 1369 CRLF rows" "$(head -3 "$tmp/csv")"
+
+cols=$(head -n 1 "$tmp/csv" | tr ',' '\n' | wc -l)
+bad=$(awk -F, -v n="$cols" 'NF != n' "$tmp/csv" | wc -l)
+[ "$bad" -eq 0 ]
+ok $? "every CSV row has the header's $cols fields"
+
+"$EVSIM" run --json >"$tmp/json2" 2>&1 && "$EVSIM" run --csv - >"$tmp/csv2" 2>&1
+cmp -s "$tmp/json" "$tmp/json2" && cmp -s "$tmp/csv" "$tmp/csv2"
+ok $? "the same deck run twice gives bit-identical output"
+
+"$EVSIM" run "$decks/testbed.card" --json >"$tmp/card" 2>&1 \
+    && "$EVSIM" run --card "$decks/testbed.card" --json >"$tmp/card2" 2>&1
+cmp -s "$tmp/card" "$tmp/json" && cmp -s "$tmp/card2" "$tmp/json"
+ok $? "the card deck, by content and by --card, gives the INI deck's results" "$(cat "$tmp/card")"
+
+"$EVSIM" run "$decks/testbed.card" --compat 1983 --json >"$tmp/c83" 2>&1 \
+    && "$EVSIM" run --compat 1983 --json >"$tmp/i83" 2>&1
+cmp -s "$tmp/c83" "$tmp/i83" && grep -q '"compat": "1983"' "$tmp/c83" && grep -q '"cost_basis": "motor"' "$tmp/c83"
+ok $? "in 1983 mode too, and the cost is charged to the motor's output" "$(cat "$tmp/c83")"
+
+echo "old contents" >"$tmp/trace.csv"
+"$EVSIM" run --csv "$tmp/trace.csv" --summary >/dev/null 2>&1
+rc=$?
+head -n 1 "$tmp/trace.csv" | grep -q '^time_s,' && [ "$(wc -l <"$tmp/trace.csv")" -eq 1370 ] \
+    && [ -z "$(ls "$tmp" | grep 'trace.csv.tmp')" ]
+ok $((rc + $?)) "--csv FILE replaces the file whole and leaves no temporary"
+
+echo "old contents" >"$tmp/keep.csv"
+"$EVSIM" run "$EVSIM_SRCDIR/tests/bad-decks/unknown-key.deck" --csv "$tmp/keep.csv" >/dev/null 2>&1
+rc=$?
+[ "$rc" -eq 2 ] && [ "$(cat "$tmp/keep.csv")" = "old contents" ]
+ok $? "a failed run leaves the old --csv file as it was"
+
+"$EVSIM" run --schedule cruise:88 --repeat until-empty --json >"$tmp/range" 2>&1
+grep -q '"range_km": [0-9]' "$tmp/range" && grep -q '"end": "battery"' "$tmp/range"
+ok $? "the range test runs to 100 % discharge and reports range_km" "$(cat "$tmp/range")"
+
+for s in udds fuds hwfet us06 j227a-b j227a-c j227a-d cruise:50; do
+    "$EVSIM" run --schedule "$s" --json >"$tmp/s" 2>&1
+    grep -q '"end": "schedule"' "$tmp/s"
+    ok $? "--schedule $s runs" "$(cat "$tmp/s")"
+done
+
+printf 'time_s,speed_kmh\n0,0\n30,40\n60,40\n90,0\n' >"$tmp/mine.csv"
+"$EVSIM" run --schedule "$tmp/mine.csv" --json >"$tmp/s" 2>&1
+grep -q '"time_s": 90,' "$tmp/s"
+ok $? "--schedule FILE runs a user's schedule" "$(cat "$tmp/s")"
+
+"$EVSIM" run --step 0.125 --json >"$tmp/s" 2>&1
+grep -q '"increments": 10952' "$tmp/s"
+ok $? "--step 0.125 runs 8 increments a second" "$(cat "$tmp/s")"
+
+"$EVSIM" run --repeat 2 --json >"$tmp/s" 2>&1
+grep -q '"time_s": 2738,' "$tmp/s" && grep -q '"passes": 2' "$tmp/s"
+ok $? "--repeat 2 runs the schedule twice" "$(cat "$tmp/s")"
+
+"$EVSIM" design "$decks/testbed-design.deck" --json >"$tmp/d" 2>&1
+rc=$?
+motor=$(sed -n 's/.*"final_motor_kw": \([0-9.]*\),.*/\1/p' "$tmp/d")
+battery=$(sed -n 's/.*"final_battery_kg": \([0-9.]*\),.*/\1/p' "$tmp/d")
+[ "$rc" -eq 0 ] && [ "${motor%.*}" -gt 6 ] && [ "${battery%.*}" -gt 350 ]
+ok $? "design grows the motor and battery (${motor} kW, ${battery} kg)" "$(cat "$tmp/d")"
+
+"$EVSIM" design "$decks/testbed-design.deck" --summary >"$tmp/d" 2>&1
+grep -q "CYCLE TERMINATED AT .* DUE TO INSUFFICIENT" "$tmp/d" && grep -q "FINAL VEHICLE PARAMETERS ARE:" "$tmp/d"
+ok $? "design prints each iteration's reason and the final vehicle"
+
+"$EVSIM" design >"$tmp/d" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "the design option needs its limits" "$tmp/d"
+ok $? "design without limits says which are missing" "$(cat "$tmp/d")"
+
+bad() {
+    want=$1
+    shift
+    "$EVSIM" "$@" >"$tmp/bad" 2>&1
+    rc=$?
+    [ "$rc" -eq 2 ] && grep -q -- "$want" "$tmp/bad" && sanitizer_clean "$tmp/bad"
+    ok $? "evsim $* fails with status 2: $want" "status $rc" "$(cat "$tmp/bad")"
+}
+bad "unknown option '--bogus'" run --bogus
+bad "expected a whole number of passes" run --repeat 0
+bad "expected an increment from 0.001 to 10 seconds" run --step 99
+bad "expected 1983 or default" run --compat 1984
+bad "cannot read schedule: No such file or directory" run --schedule "$tmp/nosuch.csv"
+bad "tap.sh:4: expected two numbers, time (s) and speed" run --schedule "$EVSIM_SRCDIR/tests/tap.sh"
+bad "one deck at a time" run a.deck b.deck
+bad "both want the standard output" run --json --csv -
+bad "cannot read deck: No such file or directory" run "$tmp/nosuch.deck"
+bad "unknown command 'fly'" fly
+
+printf '0.42 1.80 270 325\n27 0.05 0.35\n0.343 0.0105 4.13 4 112\n3.8 2.06 1.26\n' >"$tmp/short.card"
+bad "short.card:4: READ 4 (GR(1..IS) or PRATT ITSTP): the deck ends after 3 of its 4 values" \
+    run --card "$tmp/short.card"
+done_testing

@@ -1,0 +1,500 @@
+/*
+ * test_engine.c - the simulation engine (report ch. III, SPEC §8, §12) by its
+ * invariants: distance and speed, energy balance, discharge, the time step,
+ * the 1983 listing's stepping, forward-facing commands, determinism.
+ */
+#include "ensure.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "fixtures.h"
+#include "sim.h"
+
+static struct sim_schedule *schedule_of(const struct sim_config *cfg)
+{
+    struct sim_diags d = { .file = "t" };
+    struct sim_schedule *s = NULL;
+
+    assert_int_equal(sim_schedule_make(&cfg->schedule, cfg->program.compat, &s, &d), SIM_OK);
+    return s;
+}
+
+/* Run cfg over sched at dt; every record to each(), the totals to *t. */
+typedef void (*record_fn)(void *ctx, const struct sim_record *r);
+
+static void run(const struct sim_config *cfg, const struct sim_schedule *sched, double dt,
+                const struct sim_command *cmd, record_fn each, void *ctx, struct sim_totals *t)
+{
+    struct sim *s;
+    struct sim_record r;
+
+    assert_int_equal(sim_create(cfg, sched, &s), SIM_OK);
+    while (!sim_finished(s)) {
+        assert_int_equal(sim_step(s, dt, cmd, &r), SIM_OK);
+        if (each != NULL)
+            each(ctx, &r);
+    }
+    sim_get_totals(s, t);
+    assert_int_equal(sim_step(s, dt, cmd, &r), SIM_EFINISHED);
+    sim_free(s);
+}
+
+/* A car with power to spare: the reference car with a chopper, a 30 kW motor
+ * (Eq 38-39) and a 144 V pack of lower resistance, which follows the FUDS
+ * without falling behind. */
+static void strong_car(struct sim_config *c)
+{
+    double r = 30.0 / 6.0;
+
+    fixture_config("testbed-chopper.deck", c);
+    c->battery.nominal_v = 144.0;
+    c->ctl.chopper_resistance_ohm = 0.01;
+    c->motor.rated_kw = 30.0;
+    c->motor.k_star /= r;
+    c->motor.armature_ohm /= r;
+    c->motor.field_ohm /= r;
+    c->motor.max_current_a *= r;
+    c->hybrid.present = false;
+}
+
+struct integral {
+    double last_kmh, km, last_t;
+};
+
+static void integrate(void *ctx, const struct sim_record *r)
+{
+    struct integral *in = ctx;
+
+    in->km += 0.5 * (in->last_kmh + r->speed_kmh) / 3600.0 * (r->t_s - in->last_t);
+    in->last_kmh = r->speed_kmh;
+    in->last_t = r->t_s;
+}
+
+/* The distance is the integral of the speed (trapezoids, speed linear within
+ * each increment), to rounding. */
+static void distance_is_integral(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct sim_totals t;
+    struct integral in = { 0.0, 0.0, 0.0 };
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    s = schedule_of(&c);
+    run(&c, s, 1.0, NULL, integrate, &in, &t);
+    ENSURE_NEAR(t.distance_km, in.km, 1e-9);
+    ENSURE_NEAR(t.time_s, 1369.0, 1e-9);
+    sim_schedule_free(s);
+}
+
+/* With the schedule met, the FUDS is its own 11.99 km (SPEC §9). */
+static void fuds_met(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct sim_totals t;
+
+    (void)state;
+    strong_car(&c);
+    s = schedule_of(&c);
+    run(&c, s, 1.0, NULL, NULL, NULL, &t);
+    assert_true(t.max_deviation_kmh < 0.01);
+    ENSURE_NEAR(t.distance_km, 11.990, 0.0005);
+    ENSURE_NEAR(t.distance_km, sim_schedule_distance_km(s), 1e-4);
+    sim_schedule_free(s);
+}
+
+/* Energy balance, each side computed its own way: the cells' V_B0 I_B equals
+ * the terminal output plus the I^2 R inside the pack and its network; the
+ * terminal output equals the motor's input plus the chopper's loss (Eq 44-45);
+ * the motor's output is below its input. */
+static void energy_balance(void **state)
+{
+    static const char *const decks[] = { "testbed.deck", "testbed-chopper.deck",
+                                         "shunt-chopper-cvt.deck" };
+
+    (void)state;
+    for (size_t i = 0; i < 3; i++) {
+        struct sim_config c;
+        struct sim_schedule *s;
+        struct sim_totals t;
+
+        fixture_config(decks[i], &c);
+        s = schedule_of(&c);
+        run(&c, s, 1.0, NULL, NULL, NULL, &t);
+        ENSURE_REL(t.battery_chemical_kwh, t.battery_kwh + t.battery_loss_kwh, 1e-6);
+        ENSURE_REL(t.battery_kwh, t.motor_input_kwh + t.controller_loss_kwh, 1e-9);
+        assert_true(t.motor_kwh < t.motor_input_kwh);
+        assert_true(t.motor_kwh > 0.5 * t.motor_input_kwh);
+        if (c.ctl.type == SIM_CTL_STEP)
+            ENSURE_NEAR(t.controller_loss_kwh, 0.0, 0.0);
+        else
+            assert_true(t.controller_loss_kwh > 0.0);
+        sim_schedule_free(s);
+    }
+}
+
+struct monotone {
+    double last_ah, last_pct;
+    bool ah_ok, pct_ok;
+    double from_s;               /* judge the discharge from here on */
+};
+
+static void watch_discharge(void *ctx, const struct sim_record *r)
+{
+    struct monotone *m = ctx;
+
+    if (r->charge_ah < m->last_ah)
+        m->ah_ok = false;
+    if (r->t_s > m->from_s && r->discharge_pct < m->last_pct - 1e-12)
+        m->pct_ok = false;
+    m->last_ah = r->charge_ah;
+    m->last_pct = r->discharge_pct;
+}
+
+/* The charge drawn never decreases.  Under a steady load (the 88 km/h
+ * cruise, once the climb and its gear changes are over) neither does the
+ * discharge; over the FUDS it falls back a little when the current drops,
+ * the recovery of Eq 51-52 ("idle time actually provides a recuperative
+ * effect"). */
+static void discharge_monotone(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct sim_totals t;
+    struct monotone m = { 0.0, 0.0, true, true, 120.0 };
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    c.schedule.cycle = SIM_CYCLE_CRUISE;
+    c.schedule.cruise_kmh = 88.0;
+    c.schedule.repeat = 0;
+    s = schedule_of(&c);
+    run(&c, s, 1.0, NULL, watch_discharge, &m, &t);
+    assert_true(m.ah_ok);
+    assert_true(m.pct_ok);
+    assert_int_equal(t.end, SIM_END_BATTERY);
+    assert_true(t.discharge_pct >= 100.0);
+    sim_schedule_free(s);
+
+    fixture_config("testbed.deck", &c);
+    s = schedule_of(&c);
+    m = (struct monotone){ 0.0, 0.0, true, true, 0.0 };
+    run(&c, s, 1.0, NULL, watch_discharge, &m, &t);
+    assert_true(m.ah_ok);
+    assert_false(m.pct_ok);   /* the recovery of Eq 51-52 while idling */
+    sim_schedule_free(s);
+}
+
+/* A schedule that never moves uses nothing, and repeated until empty it
+ * stops, saying it draws no charge. */
+static void all_zero_schedule(void **state)
+{
+    static const double t_s[2] = { 0.0, 600.0 }, v[2] = { 0.0, 0.0 };
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct sim_totals t;
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    assert_int_equal(sim_schedule_from_points(t_s, v, 2, "idle", &s), SIM_OK);
+    run(&c, s, 1.0, NULL, NULL, NULL, &t);
+    ENSURE_NEAR(t.distance_km, 0.0, 0.0);
+    ENSURE_NEAR(t.motor_kwh + t.engine_kwh + t.battery_kwh + t.regen_kwh, 0.0, 0.0);
+    ENSURE_NEAR(t.discharge_pct, 0.0, 0.0);
+    ENSURE_NEAR(t.electric_cost_per_km, 0.0, 0.0);
+    c.schedule.repeat = 0;
+    run(&c, s, 1.0, NULL, NULL, NULL, &t);
+    assert_int_equal(t.end, SIM_END_NO_DRAIN);
+    sim_schedule_free(s);
+}
+
+/* The time step: the FUDS at 1/8 s against 1 s.  Both integrate the same
+ * schedule; the finer one follows its corners more closely, so the totals
+ * agree within 1 % of distance and 3 % of energy and discharge. */
+static void time_step(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct sim_totals one, eighth;
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    s = schedule_of(&c);
+    run(&c, s, 1.0, NULL, NULL, NULL, &one);
+    run(&c, s, 0.125, NULL, NULL, NULL, &eighth);
+    ENSURE_NEAR(eighth.time_s, one.time_s, 1e-6);
+    assert_int_equal(eighth.increments, 8 * one.increments);
+    ENSURE_REL(eighth.distance_km, one.distance_km, 0.01);
+    ENSURE_REL(eighth.battery_kwh, one.battery_kwh, 0.03);
+    ENSURE_REL(eighth.discharge_pct, one.discharge_pct, 0.03);
+    /* A car that meets the schedule covers the same distance at any step. */
+    strong_car(&c);
+    run(&c, s, 1.0, NULL, NULL, NULL, &one);
+    run(&c, s, 0.125, NULL, NULL, NULL, &eighth);
+    ENSURE_NEAR(eighth.distance_km, one.distance_km, 1e-4);
+    ENSURE_REL(eighth.battery_kwh, one.battery_kwh, 0.01);
+    sim_schedule_free(s);
+}
+
+struct stepping {
+    bool ok;
+    double worst;
+};
+
+static void on_listing_grid(void *ctx, const struct sim_record *r)
+{
+    struct stepping *st = ctx;
+    double k = r->deviation_kmh / 0.05, off = fabs(k - round(k));
+
+    /* The listing moves the terminal speed only in 0.5 and 0.05 km/h steps. */
+    if (off > 1e-6) {
+        st->ok = false;
+        st->worst = fmax(st->worst, off);
+    }
+}
+
+/* 1983 mode steps the terminal speed as the listing does (SPEC §12.3), so
+ * every deviation is a multiple of 0.05 km/h; the default mode's root finder
+ * lands between. */
+static void listing_stepping(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct sim_totals t;
+    struct stepping st = { true, 0.0 };
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    c.program.compat = SIM_COMPAT_1983;
+    s = schedule_of(&c);
+    run(&c, s, 1.0, NULL, on_listing_grid, &st, &t);
+    if (!st.ok)
+        fail_msg("a 1983 deviation is off the 0.05 km/h grid by %g steps", st.worst);
+    sim_schedule_free(s);
+    c.program.compat = SIM_COMPAT_DEFAULT;
+    s = schedule_of(&c);
+    st = (struct stepping){ true, 0.0 };
+    run(&c, s, 1.0, NULL, on_listing_grid, &st, &t);
+    assert_false(st.ok);
+    sim_schedule_free(s);
+}
+
+/* The 1983 mode charges the cost to the motor's output, the default to the
+ * battery's; the two bases are each what SPEC §8 says. */
+static void cost_basis(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct sim_totals t;
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    s = schedule_of(&c);
+    run(&c, s, 1.0, NULL, NULL, NULL, &t);
+    assert_false(t.cost_from_motor);
+    ENSURE_REL(t.electric_cost_per_km, t.battery_kwh / 0.6 * 0.05 / t.distance_km, 1e-12);
+    ENSURE_REL(t.fuel_cost_per_km, t.engine_kwh * 0.56 * 0.35 / t.distance_km, 1e-12);
+    sim_schedule_free(s);
+    c.program.compat = SIM_COMPAT_1983;
+    s = schedule_of(&c);
+    run(&c, s, 1.0, NULL, NULL, NULL, &t);
+    assert_true(t.cost_from_motor);
+    ENSURE_REL(t.electric_cost_per_km, t.motor_kwh / 0.6 * 0.05 / t.distance_km, 1e-12);
+    sim_schedule_free(s);
+}
+
+struct capture {
+    struct sim_record *r;
+    size_t n, cap;
+};
+
+static void keep(void *ctx, const struct sim_record *r)
+{
+    struct capture *c = ctx;
+
+    if (c->n == c->cap) {
+        c->cap = c->cap ? 2 * c->cap : 2048;
+        c->r = realloc(c->r, c->cap * sizeof *c->r);
+        assert_non_null(c->r);
+    }
+    c->r[c->n++] = *r;
+}
+
+/* The same deck run twice gives the same records, bit for bit, in both modes. */
+static void deterministic(void **state)
+{
+    (void)state;
+    for (int mode = 0; mode < 2; mode++) {
+        struct sim_config c;
+        struct sim_schedule *s;
+        struct sim_totals t1, t2;
+        struct capture a = { 0 }, b = { 0 };
+
+        fixture_config("testbed.deck", &c);
+        c.program.compat = mode ? SIM_COMPAT_1983 : SIM_COMPAT_DEFAULT;
+        s = schedule_of(&c);
+        run(&c, s, 1.0, NULL, keep, &a, &t1);
+        run(&c, s, 1.0, NULL, keep, &b, &t2);
+        assert_int_equal(a.n, b.n);
+        for (size_t i = 0; i < a.n; i++) {
+            if (memcmp(&a.r[i], &b.r[i], sizeof a.r[i]) != 0)
+                fail_msg("mode %d: record %zu differs", mode, i);
+        }
+        assert_memory_equal(&t1, &t2, sizeof t1);
+        free(a.r);
+        free(b.r);
+        sim_schedule_free(s);
+    }
+}
+
+/* Forward-facing: with nothing asked the car stays at rest; a step moves it
+ * and the speed rises; off again it coasts down; the brake stops it sooner. */
+static void forward_commands(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct sim *sim;
+    struct sim_record r;
+    struct sim_command off = { 0, 0.0, 0.0, -1 }, go = { 3, 0.0, 0.0, -1 };
+    struct sim_command brake = { 0, 0.0, 1.0, -1 };
+    double v, coast_v;
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    s = schedule_of(&c);
+    assert_int_equal(sim_create(&c, s, &sim), SIM_OK);
+    for (int i = 0; i < 8; i++)
+        assert_int_equal(sim_step(sim, 0.125, &off, &r), SIM_OK);
+    ENSURE_NEAR(r.speed_kmh, 0.0, 0.0);
+    ENSURE_NEAR(r.battery_a, 0.0, 0.0);
+    v = 0.0;
+    for (int i = 0; i < 40; i++) {
+        assert_int_equal(sim_step(sim, 0.125, &go, &r), SIM_OK);
+        assert_true(r.speed_kmh > v);
+        assert_int_equal(r.step, 3);
+        v = r.speed_kmh;
+    }
+    assert_true(v > 10.0);   /* 36 V in first and second gear: 13.5 km/h after 5 s */
+    assert_true(r.battery_a > 0.0);
+    for (int i = 0; i < 8; i++)
+        assert_int_equal(sim_step(sim, 0.125, &off, &r), SIM_OK);
+    coast_v = r.speed_kmh;
+    assert_true(coast_v < v && coast_v > v - 2.0);   /* road load alone: a gentle slowing */
+    for (int i = 0; i < 8; i++)
+        assert_int_equal(sim_step(sim, 0.125, &brake, &r), SIM_OK);
+    assert_true(r.speed_kmh < coast_v - 10.0 || r.speed_kmh == 0.0);
+    for (int i = 0; i < 80; i++)
+        assert_int_equal(sim_step(sim, 0.125, &brake, &r), SIM_OK);
+    ENSURE_NEAR(r.speed_kmh, 0.0, 0.0);   /* the brake never reverses the car */
+    sim_free(sim);
+    sim_schedule_free(s);
+}
+
+/* The hybrid's clutch: held in, the engine adds its power at the top step. */
+static void forward_clutch(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct sim *a, *b;
+    struct sim_record ra, rb;
+    struct sim_command top_in = { 5, 0.0, 0.0, 1 }, top_out = { 5, 0.0, 0.0, 0 };
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    s = schedule_of(&c);
+    assert_int_equal(sim_create(&c, s, &a), SIM_OK);
+    assert_int_equal(sim_create(&c, s, &b), SIM_OK);
+    for (int i = 0; i < 120; i++) {
+        assert_int_equal(sim_step(a, 0.125, &top_in, &ra), SIM_OK);
+        assert_int_equal(sim_step(b, 0.125, &top_out, &rb), SIM_OK);
+    }
+    assert_true(ra.engine_engaged && ra.engine_kw > 0.0);
+    assert_false(rb.engine_engaged);
+    ENSURE_NEAR(rb.engine_kw, 0.0, 0.0);
+    assert_true(ra.speed_kmh > rb.speed_kmh);
+    sim_free(a);
+    sim_free(b);
+    sim_schedule_free(s);
+}
+
+/* J227a: the coast draws nothing and slows the car by road load alone; the
+ * brake segment brings it to rest at the segment's end. */
+static void j227a_phases(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct capture cap = { 0 };
+    struct sim_totals t;
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    c.schedule.cycle = SIM_CYCLE_J227A_D;
+    s = schedule_of(&c);
+    run(&c, s, 1.0, NULL, keep, &cap, &t);
+    for (size_t i = 0; i < cap.n; i++) {
+        const struct sim_record *r = &cap.r[i];
+
+        if (r->phase == SIM_PHASE_COAST) {
+            ENSURE_NEAR(r->motor_kw, 0.0, 0.0);
+            ENSURE_NEAR(r->deviation_kmh, 0.0, 0.0);
+            assert_true(r->speed_kmh < cap.r[i - 1].speed_kmh);
+        }
+        if (r->t_s == 97.0)
+            ENSURE_NEAR(r->speed_kmh, 0.0, 1e-9);
+    }
+    free(cap.r);
+    sim_schedule_free(s);
+}
+
+/* The design option (SPEC §8) on testbed-design.deck converges, and its
+ * final vehicle, evaluated over the same schedule, keeps within both limits. */
+static void design_converges(void **state)
+{
+    struct sim_config c, final;
+    struct sim_schedule *s;
+    struct sim_totals t, check;
+
+    (void)state;
+    fixture_config("testbed-design.deck", &c);
+    s = schedule_of(&c);
+    assert_int_equal(sim_design(&c, s, 1.0, NULL, NULL, &final, &t), SIM_OK);
+    assert_true(final.battery.mass_kg > c.battery.mass_kg);
+    assert_true(final.motor.rated_kw > c.motor.rated_kw);
+    /* Eq 38-39 held: k* R_a R_f and the current limit kept their products. */
+    ENSURE_REL(final.motor.k_star * final.motor.rated_kw, c.motor.k_star * c.motor.rated_kw, 1e-9);
+    ENSURE_REL(final.motor.max_current_a / final.motor.rated_kw,
+               c.motor.max_current_a / c.motor.rated_kw, 1e-9);
+    /* Eq 58: the source resistances scale inversely with the battery mass. */
+    ENSURE_REL(final.ctl.resistances_ohm[4] * final.battery.mass_kg,
+               c.ctl.resistances_ohm[4] * c.battery.mass_kg, 1e-9);
+    final.program.option = SIM_PROGRAM_EVALUATE;
+    run(&final, s, 1.0, NULL, NULL, NULL, &check);
+    assert_int_equal(check.end, SIM_END_SCHEDULE);
+    assert_true(check.discharge_pct <= c.program.max_discharge_pct);
+    assert_true(check.max_behind_kmh <= c.program.max_deviation_kmh);
+    sim_schedule_free(s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(distance_is_integral),
+        cmocka_unit_test(fuds_met),
+        cmocka_unit_test(energy_balance),
+        cmocka_unit_test(discharge_monotone),
+        cmocka_unit_test(all_zero_schedule),
+        cmocka_unit_test(time_step),
+        cmocka_unit_test(listing_stepping),
+        cmocka_unit_test(cost_basis),
+        cmocka_unit_test(deterministic),
+        cmocka_unit_test(forward_commands),
+        cmocka_unit_test(forward_clutch),
+        cmocka_unit_test(j227a_phases),
+        cmocka_unit_test(design_converges),
+    };
+
+    return RUN_TESTS(tests);
+}
