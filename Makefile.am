@@ -27,6 +27,12 @@ src_libevsim_a_SOURCES = \
 	src/powertrain.c src/powertrain.h \
 	src/engine.c \
 	src/design.c \
+	src/lqr.c src/lqr.h \
+	src/regulator.c \
+	src/stage.c \
+	src/driver.c \
+	src/quality.c \
+	src/disturb.c \
 	src/summary.c \
 	src/card.c \
 	src/builtin.c src/builtin.h
@@ -49,7 +55,7 @@ CORE_LIBS = src/libevsim.a $(GSL_LIBS) $(INIH_LIBS) $(LIBS)
 bin_PROGRAMS = evsim
 evsim_SOURCES = \
 	src/main.c src/cli.h \
-	src/cmd_check.c src/cmd_run.c src/cmd_design.c \
+	src/cmd_check.c src/cmd_run.c src/cmd_design.c src/cmd_lqr.c src/cmd_compare.c \
 	src/setup.c src/setup.h \
 	src/report.c src/report.h \
 	src/savefile.c src/savefile.h \
@@ -65,7 +71,8 @@ dist_decks_DATA = $(EMBEDDED)
 MODEL_TESTS = \
 	tests/test_roadload tests/test_mass tests/test_transmission tests/test_motor \
 	tests/test_controller tests/test_battery tests/test_hybrid tests/test_interp \
-	tests/test_deck tests/test_schedule tests/test_engine tests/test_card
+	tests/test_deck tests/test_schedule tests/test_engine tests/test_card \
+	tests/test_lqr tests/test_quality tests/test_driver
 check_PROGRAMS = $(MODEL_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
 TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
@@ -105,6 +112,15 @@ tests_test_engine_LDADD = $(TEST_LIBS)
 tests_test_card_SOURCES = tests/test_card.c tests/ensure.h tests/fixtures.c tests/fixtures.h
 tests_test_card_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_card_LDADD = $(TEST_LIBS)
+tests_test_lqr_SOURCES = tests/test_lqr.c tests/ensure.h
+tests_test_lqr_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_lqr_LDADD = $(TEST_LIBS)
+tests_test_quality_SOURCES = tests/test_quality.c tests/ensure.h
+tests_test_quality_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_quality_LDADD = $(TEST_LIBS)
+tests_test_driver_SOURCES = tests/test_driver.c tests/ensure.h tests/fixtures.c tests/fixtures.h
+tests_test_driver_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_driver_LDADD = $(TEST_LIBS)
 
 # The benchmark: `make bench` builds and runs it; its figures are printed, not asserted.
 EXTRA_PROGRAMS = tests/bench
@@ -116,7 +132,7 @@ bench: tests/bench$(EXEEXT)
 	./tests/bench$(EXEEXT)
 .PHONY: bench
 
-SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh
+SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh tests/controllers_cli.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

@@ -24,6 +24,8 @@ struct cmd_entry {
 extern const struct cmd_entry cmd_check_entry;
 extern const struct cmd_entry cmd_run_entry;
 extern const struct cmd_entry cmd_design_entry;
+extern const struct cmd_entry cmd_lqr_entry;
+extern const struct cmd_entry cmd_compare_entry;
 
 struct run_setup;
 

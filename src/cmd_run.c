@@ -17,17 +17,22 @@ static int usage_error(const char *what)
 {
     cli_error("run: %s\nusage: evsim run [DECK] [--card] [--compat 1983|default] "
               "[--schedule NAME|FILE] [--repeat N|until-empty] [--step SECONDS] "
+              "[--controller operator|micro:N|lqr:CASE] [--states 3|6|256] [--grade PCT] "
+              "[--wind KMH] [--gust KMH:PERIOD] [--hill START:LENGTH:PCT] "
               "[--csv FILE|-] [--json] [--summary]",
               what);
     return EXIT_BAD_INPUT;
 }
 
-/* The run itself: every increment to the report and the CSV. */
+/* The run itself: every increment to the report and the CSV; a driver, if
+ * one was asked for, decides each command. */
 static int drive(struct run_setup *setup, const struct run_output *o, FILE *report, FILE *csv,
-                 struct sim_totals *tot)
+                 struct sim_totals *tot, struct sim_quality *q)
 {
     struct sim *s;
+    struct sim_driver *drv = NULL;
     struct sim_record r;
+    struct sim_command cmd;
     enum sim_status st = sim_create(&setup->deck.cfg, setup->schedule, &s);
 
     if (st != SIM_OK) {
@@ -35,14 +40,27 @@ static int drive(struct run_setup *setup, const struct run_output *o, FILE *repo
                   st == SIM_ENOMEM ? "out of memory" : "a map is not a table");
         return 1;
     }
+    sim_judge(s);
+    if (setup->controller && sim_driver_create(&setup->driver, s, setup->states, &drv) != SIM_OK) {
+        cli_error("%s: cannot create the controller", setup->deck.name);
+        sim_free(s);
+        return 1;
+    }
+    if (report != NULL && drv != NULL)
+        fprintf(report, "DRIVEN BY %s ON %d STATES, SAMPLED AT %.0f HZ\n\n",
+                sim_driver_name(drv), setup->states == SIM_STAGE_DECK ? 0 : setup->states,
+                SIM_SAMPLE_HZ);
     if (report != NULL && o->table)
         report_table_header(report);
     if (csv != NULL)
         report_csv_header(csv);
     while (!sim_finished(s)) {
-        st = sim_step(s, setup->dt, NULL, &r);
+        if (drv != NULL)
+            sim_driver_command(drv, s, &cmd);
+        st = sim_step(s, setup->dt, drv != NULL ? &cmd : NULL, &r);
         if (st != SIM_OK) {
             cli_error("%s: %s", setup->deck.name, sim_cause(s));
+            sim_driver_free(drv);
             sim_free(s);
             return 1;
         }
@@ -52,6 +70,13 @@ static int drive(struct run_setup *setup, const struct run_output *o, FILE *repo
             report_csv_row(csv, &r);
     }
     sim_get_totals(s, tot);
+    if (sim_get_quality(s, q) != SIM_OK) {
+        cli_error("%s: out of memory judging the drive's quality", setup->deck.name);
+        sim_driver_free(drv);
+        sim_free(s);
+        return 1;
+    }
+    sim_driver_free(drv);
     sim_free(s);
     return 0;
 }
@@ -84,6 +109,7 @@ int cmd_run_design(struct run_setup *setup, FILE *report, FILE *csv, bool table,
 {
     struct sim_config final;
     struct sim_totals tot;
+    struct sim_quality q;
     struct run_output o = { NULL, json, table };
     enum sim_status st;
     int rc;
@@ -102,7 +128,7 @@ int cmd_run_design(struct run_setup *setup, FILE *report, FILE *csv, bool table,
         return 1;
     }
     setup->deck.cfg = final;
-    rc = drive(setup, &o, report, csv, &tot);
+    rc = drive(setup, &o, report, csv, &tot, &q);
     if (rc != 0)
         return rc;
     if (report != NULL) {
@@ -110,10 +136,10 @@ int cmd_run_design(struct run_setup *setup, FILE *report, FILE *csv, bool table,
         fprintf(report, "    MOTOR POWER = %.1f KW   BATTERY MASS = %.0f KG\n",
                 final.motor.rated_kw, final.battery.mass_kg);
         fprintf(report, "    FRONTAL AREA = %.3f M^2\n", final.vehicle.frontal_area_m2);
-        report_recap(report, &final, &tot);
+        report_recap(report, &final, &tot, &q);
     }
     if (json) {
-        report_json_summary(stdout, &final, &tot);
+        report_json_summary(stdout, &final, &tot, &q);
         fputc('\n', stdout);
     }
     return 0;
@@ -126,6 +152,7 @@ static int cmd_run_exec(int argc, char **argv)
     struct run_setup setup;
     struct savefile save;
     struct sim_totals tot;
+    struct sim_quality q;
     FILE *report = stdout, *csv = NULL;
     const char *why;
     int rc;
@@ -179,11 +206,11 @@ static int cmd_run_exec(int argc, char **argv)
     if (setup.deck.cfg.program.option == SIM_PROGRAM_DESIGN) {
         rc = cmd_run_design(&setup, report, csv, out.table, out.json);
     } else {
-        rc = drive(&setup, &out, report, csv, &tot);
+        rc = drive(&setup, &out, report, csv, &tot, &q);
         if (rc == 0 && report != NULL)
-            report_recap(report, &setup.deck.cfg, &tot);
+            report_recap(report, &setup.deck.cfg, &tot, &q);
         if (rc == 0 && out.json) {
-            report_json_summary(stdout, &setup.deck.cfg, &tot);
+            report_json_summary(stdout, &setup.deck.cfg, &tot, &q);
             fputc('\n', stdout);
         }
     }

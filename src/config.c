@@ -15,6 +15,13 @@ void sim_config_default(struct sim_config *cfg)
         if (deck_keys[i].kind == DECK_NUMBER)
             *(double *)((char *)cfg + deck_keys[i].offset) = (double)NAN;
     }
+    cfg->env.grade_pct = 0.0;                 /* the report's cycles are on the level */
+    cfg->env.hill_start_km = 0.0;
+    cfg->env.hill_length_km = 0.0;
+    cfg->env.hill_grade_pct = 0.0;
+    cfg->env.headwind_kmh = 0.0;
+    cfg->env.gust_kmh = 0.0;
+    cfg->env.gust_period_s = 30.0;
     cfg->hybrid.engine_mass_kg = 10.0;        /* the listing's HM */
     cfg->hybrid.fuel_l_per_kwh = 0.56;        /* ch. II, Ref 23 */
     cfg->schedule.cycle = SIM_CYCLE_UDDS;     /* the report's FUDS */
@@ -199,6 +206,26 @@ void config_check(const struct sim_config *cfg, config_report_fn report, void *c
                     "fractions must increase from the first step: %g after %g",
                     cfg->ctl.fractions[i], cfg->ctl.fractions[i - 1]);
     }
+    if (cfg->env.grade_points % 2 != 0)
+        reportf(report, ctx, "environment", "grade_profile_km_pct",
+                "%d values; expected pairs of distance (km) and grade (%%)",
+                cfg->env.grade_points);
+    for (i = 2; i < cfg->env.grade_points; i += 2) {
+        if (cfg->env.grade_profile[i] <= cfg->env.grade_profile[i - 2]) {
+            reportf(report, ctx, "environment", "grade_profile_km_pct",
+                    "distances must increase: %g km after %g km", cfg->env.grade_profile[i],
+                    cfg->env.grade_profile[i - 2]);
+            break;
+        }
+    }
+    for (i = 1; i < cfg->env.grade_points; i += 2) {
+        if (fabs(cfg->env.grade_profile[i]) > 30.0) {
+            reportf(report, ctx, "environment", "grade_profile_km_pct",
+                    "grade %g %% is out of range: expected -30 to 30 %%",
+                    cfg->env.grade_profile[i]);
+            break;
+        }
+    }
     if (cfg->hybrid.present && t->type == SIM_TRANS_GEARS && cfg->hybrid.gear > t->gears)
         reportf(report, ctx, "hybrid", "gear", "gear %d, but the gearbox has %d gears",
                 cfg->hybrid.gear, t->gears);
@@ -259,6 +286,8 @@ enum sim_status sim_config_validate(const struct sim_config *cfg, struct sim_dia
             break;
         case DECK_LIST:
             n = *(const int *)((const char *)cfg + k->count_offset);
+            if (n == 0 && !k->required)
+                break; /* an optional list left out, such as a grade profile */
             if (n < 1 || n > k->max_count)
                 diag_add(diags, 0, k->section, k->name, "%d values; expected 1 to %d", n,
                          k->max_count);

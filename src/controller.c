@@ -173,6 +173,8 @@ int ctl_chopper_for_power(const struct motor_model *m, struct solver *s, double 
     bool current_limit;
     double vmax = ctl_chopper_max_v(m, rpm, vb0, r_src, &current_limit);
     double v, lo, hi, flo, fhi;
+    /* To a milliwatt of the request, far inside the increment's own balance. */
+    struct solve_tol tol = { 0.0, 1e-3, NULL };
     int status;
 
     if (p_req_w <= 0.0) {
@@ -196,8 +198,8 @@ int ctl_chopper_for_power(const struct motor_model *m, struct solver *s, double 
     if (fhi < 0.0)
         hi = vmax;
     (void)flo;
-    /* To a milliwatt of the request: the increment's own balance is 2 W. */
-    status = solve_bracketed(s, chopper_shortfall, &t, lo, hi, 1e-9 * vmax, 1e-3, &v);
+    tol.xtol = 1e-9 * vmax;
+    status = solve_bracketed(s, chopper_shortfall, &t, lo, hi, &tol, &v);
     if (status != 0)
         return status;
     ctl_chopper_at_voltage(m, rpm, vb0, r_src, v, out);

@@ -28,7 +28,8 @@
 
 #define ENGINE_SCAN_KMH 0.5      /* first bracket step when the slope says nothing */
 #define ENGINE_XTOL_KMH 1e-4     /* terminal speeds to within this: about 0.4 W of balance */
-#define ENGINE_FTOL_W 5.0        /* or the balance to within this: under 0.1 % of a kW demand */
+#define ENGINE_FTOL 1e-3         /* or the balance to within this share of the power, */
+#define ENGINE_FTOL_FLOOR_W 1.0  /* of no less than this: a milliwatt at rest */
 #define ENGINE_MAX_SCAN 60       /* doublings of the bracket search */
 #define ENGINE_TIME_EPS 1e-9     /* s: times this close are the same moment */
 #define ENGINE_MAX_TRIALS_1983 100000
@@ -56,6 +57,13 @@ struct sim {
     double brake_t0, brake_v0, brake_t1;
     bool in_step;
     char cause[200];
+    struct sim_record last;      /* the last increment's record, for sim_get_state() */
+    /* The trace drive quality is judged on (SPEC §14). */
+    double *tr_t, *tr_driven, *tr_target;
+    unsigned char *tr_full;
+    size_t tr_n, tr_cap;
+    bool tr_keep;                /* sim_judge() asked for it */
+    bool tr_failed;              /* out of memory keeping it: no quality figures */
 };
 
 /* The solver's view of an increment: a trial function and a small memory of
@@ -65,7 +73,7 @@ struct match {
     struct solver *solver;
     bool forward;
     struct pt_trial trial;       /* the trial last evaluated */
-    double memo_v[4], memo_f[4];
+    double memo_v[4], memo_f[4], memo_p[4];   /* speed, balance, power balanced */
     int memo_n, memo_next;
 };
 
@@ -77,6 +85,16 @@ static void trial_at(struct match *mt, double v1_kmh)
         pt_trial_forward(mt->inc, v1_kmh, &mt->trial);
     else
         pt_trial_backward(mt->inc, v1_kmh, &mt->trial);
+}
+
+/* The powers a trial balances, so that the tolerance means as much at full
+ * power as at a crawl, where a few watts are as close as the fits are. */
+static double trial_power_w(const struct pt_trial *t)
+{
+    double p = fabs(t->p_req_w), q = t->p_motor_w + t->p_engine_w;
+
+    p = q > p ? q : p;
+    return p > ENGINE_FTOL_FLOOR_W ? p : ENGINE_FTOL_FLOOR_W;
 }
 
 static double balance_at(double v1_kmh, void *params)
@@ -95,10 +113,24 @@ static double balance_at(double v1_kmh, void *params)
     f = pt_balance(&mt->trial);
     mt->memo_v[mt->memo_next] = v1_kmh;
     mt->memo_f[mt->memo_next] = f;
+    mt->memo_p[mt->memo_next] = trial_power_w(&mt->trial);
     mt->memo_next = (mt->memo_next + 1) % 4;
     if (mt->memo_n < 4)
         mt->memo_n++;
     return f;
+}
+
+/* The power balanced at a speed the solver has just tried: the scale its
+ * residual is judged on. */
+static double power_at(double v1_kmh, void *params)
+{
+    const struct match *mt = params;
+
+    for (int i = 0; i < mt->memo_n; i++) {
+        if (mt->memo_v[i] == v1_kmh)
+            return mt->memo_p[i];
+    }
+    return ENGINE_FTOL_FLOOR_W;
 }
 
 /* The root of the balance in [a, b], then the trial there.  A bracket the
@@ -106,9 +138,10 @@ static double balance_at(double v1_kmh, void *params)
  * which the balance is positive, where the power suffices. */
 static void solve_between(struct match *mt, double a, double fa, double b, double fb)
 {
+    const struct solve_tol tol = { ENGINE_XTOL_KMH, ENGINE_FTOL, power_at };
     double root;
-    int st = solve_bracketed(mt->solver, balance_at, mt, a < b ? a : b, a < b ? b : a,
-                             ENGINE_XTOL_KMH, ENGINE_FTOL_W, &root);
+    int st = solve_bracketed(mt->solver, balance_at, mt, a < b ? a : b, a < b ? b : a, &tol,
+                             &root);
 
     if (st != GSL_SUCCESS) {
         if (mt->inc->status == 0 && st != GSL_EINVAL)
@@ -185,8 +218,10 @@ static void cross_held(struct match *mt, double v, double f)
     double slope = pt_required_slope(inc, &mt->trial);
     double step = slope > 0.0 ? fa / slope * 1.05 : ENGINE_SCAN_KMH;
 
+    /* The held state is the one chosen at v, so its balance there stands. */
     mt->memo_v[0] = v;
-    mt->memo_f[0] = f;
+    mt->memo_f[0] = fa;
+    mt->memo_p[0] = trial_power_w(&mt->trial);
     mt->memo_n = 1;
     mt->memo_next = 1;
     if (fabs(step) < ENGINE_XTOL_KMH * 10.0)
@@ -245,7 +280,7 @@ static void match_backward(struct match *mt, double v_s)
         if (!mt->trial.drawn)
             return;
         f = pt_balance(&mt->trial);
-        if (fabs(f) <= ENGINE_FTOL_W)
+        if (fabs(f) <= ENGINE_FTOL * trial_power_w(&mt->trial))
             return;   /* met: a chopper delivers what is asked, to its solver's tolerance */
         hold_from(inc, &mt->trial, f);
         cross_held(mt, v, f);
@@ -336,6 +371,43 @@ static void match_forward(struct match *mt)
     solve_between(mt, lo, flo, hi, fhi);
 }
 
+/* The trace drive quality is judged on; out of memory it stops, and says so. */
+static void trace_point(struct sim *s, double t, double driven, double target, bool full)
+{
+    if (!s->tr_keep || s->tr_failed)
+        return;
+    if (s->tr_n == s->tr_cap) {
+        size_t cap = s->tr_cap ? 2 * s->tr_cap : 4096;
+        double *nt = realloc(s->tr_t, cap * sizeof *nt);
+        double *d = nt != NULL ? realloc(s->tr_driven, cap * sizeof *d) : NULL;
+        double *g = d != NULL ? realloc(s->tr_target, cap * sizeof *g) : NULL;
+        unsigned char *f = g != NULL ? realloc(s->tr_full, cap) : NULL;
+
+        if (nt != NULL)
+            s->tr_t = nt;
+        if (d != NULL)
+            s->tr_driven = d;
+        if (g != NULL)
+            s->tr_target = g;
+        if (f == NULL) {
+            s->tr_failed = true;
+            return;
+        }
+        s->tr_full = f;
+        s->tr_cap = cap;
+    }
+    s->tr_t[s->tr_n] = t;
+    s->tr_driven[s->tr_n] = driven;
+    s->tr_target[s->tr_n] = target;
+    s->tr_full[s->tr_n] = full;
+    s->tr_n++;
+}
+
+static void keep_trace(struct sim *s, const struct sim_record *r, bool full)
+{
+    trace_point(s, r->t_s, r->speed_kmh, r->sched_kmh, full);
+}
+
 enum sim_status sim_create(const struct sim_config *cfg, const struct sim_schedule *schedule,
                            struct sim **out)
 {
@@ -372,6 +444,10 @@ void sim_free(struct sim *s)
     model_free(&s->m);
     sim_schedule_free(s->sched);
     solve_free(s->solver);
+    free(s->tr_t);
+    free(s->tr_driven);
+    free(s->tr_target);
+    free(s->tr_full);
     free(s);
 }
 
@@ -471,6 +547,11 @@ static void account(struct sim *s, const struct pt_increment *inc, const struct 
     r->voltage_limited = t->drawn && t->ctl.voltage_limited;
     r->phase = phase;
     r->pass = s->pass;
+    s->last = *r;
+    /* At full available power: a limit held, or the top step in use. */
+    keep_trace(s, r, r->current_limited || r->voltage_limited
+                         || (c->ctl.type == SIM_CTL_STEP && t->drawn
+                             && t->ctl.step == m->steps.steps - 1));
 }
 
 /* After an increment: the end of a pass, of the run, or of the battery. */
@@ -510,7 +591,7 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
     const struct sim_config *c = &m->cfg;
     struct pt_increment inc;
     struct match mt;
-    double tau, sched_kmh, pass_end = s->pass_start + s->duration;
+    double tau, sched_kmh, grade, pass_end = s->pass_start + s->duration;
     size_t seg;
     enum sim_phase phase;
 
@@ -527,6 +608,11 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
     phase = (enum sim_phase)s->sched->phase[seg];
     sched_kmh = sched_speed_at(s->sched, tau, &s->hint);
 
+    /* Report ch. V's disturbances: the grade where the car is, the wind now;
+     * the grade enters Eq 3 through C_R* (ch. II). */
+    grade = sim_grade_pct(&c->env, s->tot.distance_km);
+    m->road.sin_slope = grade != 0.0 ? sin(atan(grade / 100.0)) : 0.0;
+    m->road.headwind_ms = sim_headwind_kmh(&c->env, s->t + 0.5 * dt) / 3.6;
     memset(&inc, 0, sizeof inc);
     release(&inc);
     inc.m = m;
@@ -654,4 +740,69 @@ const struct sim_config *sim_get_config(const struct sim *s)
 double sim_test_mass_kg(const struct sim *s)
 {
     return s->m.test_mass_kg;
+}
+
+void sim_get_state(const struct sim *s, struct sim_state *out)
+{
+    const struct model *m = &s->m;
+    double vb0 = battery_pack_noload_v(s->df, m->cfg.battery.nominal_v);
+
+    memset(out, 0, sizeof *out);
+    out->t_s = s->t;
+    out->speed_kmh = s->v * 3.6;
+    out->motor_v = s->last.motor_v;
+    out->armature_a = s->last.armature_a;
+    out->gear = m->cfg.trans.type == SIM_TRANS_GEARS ? s->gear + 1 : 0;
+    out->pack_v = vb0;
+    /* Eq 47 at rest for a chopper; the top step's no-load voltage. */
+    out->motor_v_max = m->cfg.ctl.type == SIM_CTL_STEP
+                           ? m->steps.fraction[m->steps.steps - 1] * vb0
+                           : (vb0 - CTL_CHOPPER_JUNCTION_V) / (1.0 + CTL_CHOPPER_RESISTIVE);
+    out->discharge_pct = 100.0 * s->df;
+    out->distance_km = s->tot.distance_km;
+}
+
+/* The road-load force of Eq 1-5 on the level at a speed, for J2951. */
+static double level_road_n(const void *ctx, double v_ms)
+{
+    const struct model *m = ctx;
+    struct roadload_params p = m->road;
+
+    p.sin_slope = 0.0;
+    p.headwind_ms = 0.0;
+    return roadload_rolling_n(&p, v_ms) + roadload_drag_n(&p, v_ms);
+}
+
+void sim_judge(struct sim *s)
+{
+    SIM_ASSERT(s->t == 0.0 && !s->tr_keep);
+    s->tr_keep = true;
+    trace_point(s, 0.0, 0.0, sim_schedule_speed_kmh(s->sched, 0.0), false);
+}
+
+enum sim_status sim_get_quality(const struct sim *s, struct sim_quality *out)
+{
+    SIM_ASSERT(s->tr_keep);
+    memset(out, 0, sizeof *out);
+    if (s->tr_failed)
+        return SIM_ENOMEM;
+    if (s->tr_n == 0)
+        return SIM_OK;
+    sim_tolerance(s->tr_t, s->tr_driven, s->tr_target, s->tr_full, s->tr_n, &out->violations,
+                  &out->violation_s);
+    {
+        struct sim_quality j;
+        enum sim_status st = sim_j2951(s->tr_t, s->tr_driven, s->tr_target, s->tr_n,
+                                       s->m.test_mass_kg, level_road_n, &s->m, &j);
+
+        if (st != SIM_OK)
+            return st;
+        out->er = j.er;
+        out->dr = j.dr;
+        out->eer = j.eer;
+        out->ascr = j.ascr;
+        out->iwr = j.iwr;
+        out->rmsse_kmh = j.rmsse_kmh;
+    }
+    return SIM_OK;
 }

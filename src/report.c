@@ -121,7 +121,8 @@ void report_table_row(FILE *f, const struct sim_record *r)
             r->motor_v, r->armature_a, r->discharge_pct);
 }
 
-void report_recap(FILE *f, const struct sim_config *c, const struct sim_totals *t)
+void report_recap(FILE *f, const struct sim_config *c, const struct sim_totals *t,
+                  const struct sim_quality *q)
 {
     fprintf(f, "\n%s.\n", report_end_text(t->end));
     fprintf(f, "TOTAL CYCLE TIME (MIN) = %.4f\n", t->time_s / 60.0);
@@ -137,6 +138,10 @@ void report_recap(FILE *f, const struct sim_config *c, const struct sim_totals *
             t->fuel_l);
     fprintf(f, "RMS / MAX SPEED DEVIATION (KM/HR) = %.3f / %.3f\n", t->rms_deviation_kmh,
             t->max_deviation_kmh);
+    fprintf(f, "TOLERANCE BAND VIOLATIONS = %d (%.1f S)\n", q->violations, q->violation_s);
+    fprintf(f, "SAE J2951: ER %.2f %%, DR %.2f %%, EER %.2f %%, ASCR %.2f %%, IWR %.2f %%, "
+               "RMSSE %.3f KM/HR\n",
+            q->er, q->dr, q->eer, q->ascr, q->iwr, q->rmsse_kmh);
     if (t->end == SIM_END_BATTERY && c->schedule.repeat == 0)
         fprintf(f, "RANGE TO 100%% DISCHARGE (KM) = %.2f, ENDING AT %.1f KM/HR\n", t->distance_km,
                 t->end_speed_kmh);
@@ -174,7 +179,8 @@ static void json_num(FILE *f, const char *key, double v, bool comma)
         fprintf(f, "\"%s\": null%s", key, comma ? ", " : "");
 }
 
-void report_json_summary(FILE *f, const struct sim_config *c, const struct sim_totals *t)
+void report_json_summary(FILE *f, const struct sim_config *c, const struct sim_totals *t,
+                         const struct sim_quality *q)
 {
     fputc('{', f);
     json_num(f, "time_s", t->time_s, true);
@@ -199,6 +205,16 @@ void report_json_summary(FILE *f, const struct sim_config *c, const struct sim_t
     json_num(f, "end_speed_kmh", t->end_speed_kmh, true);
     json_num(f, "final_motor_kw", c->motor.rated_kw, true);
     json_num(f, "final_battery_kg", c->battery.mass_kg, true);
+    fprintf(f, "\"violations\": %d, ", q->violations);
+    json_num(f, "violation_s", q->violation_s, true);
+    fprintf(f, "\"j2951\": {");
+    json_num(f, "er", q->er, true);
+    json_num(f, "dr", q->dr, true);
+    json_num(f, "eer", q->eer, true);
+    json_num(f, "ascr", q->ascr, true);
+    json_num(f, "iwr", q->iwr, true);
+    json_num(f, "rmsse_kmh", q->rmsse_kmh, false);
+    fprintf(f, "}, ");
     fprintf(f, "\"passes\": %d, \"increments\": %ld, \"end\": \"%s\", \"compat\": \"%s\"}",
             t->passes, t->increments,
             t->end == SIM_END_BATTERY    ? "battery"

@@ -19,7 +19,8 @@ void report_table_header(FILE *f);
 void report_table_row(FILE *f, const struct sim_record *r);
 
 /* The recap at the end of a run (SPEC §8). */
-void report_recap(FILE *f, const struct sim_config *cfg, const struct sim_totals *t);
+void report_recap(FILE *f, const struct sim_config *cfg, const struct sim_totals *t,
+                  const struct sim_quality *q);
 
 /* The per-increment trace as CSV: header row with units, CRLF line ends. */
 void report_csv_header(FILE *f);
@@ -27,7 +28,8 @@ void report_csv_row(FILE *f, const struct sim_record *r);
 
 /* The summary as one JSON object (without a newline); final_cfg is the
  * vehicle as run (after a design), or cfg. */
-void report_json_summary(FILE *f, const struct sim_config *final_cfg, const struct sim_totals *t);
+void report_json_summary(FILE *f, const struct sim_config *final_cfg, const struct sim_totals *t,
+                         const struct sim_quality *q);
 
 /* A run's end in words. */
 const char *report_end_text(enum sim_end end);

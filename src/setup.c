@@ -27,6 +27,90 @@ static bool parse_double(const char *s, double *out)
     return end != s && *end == '\0' && isfinite(*out);
 }
 
+/* "operator", "micro:N", "lqr:CASE". */
+static bool parse_controller(const char *val, struct sim_driver_spec *spec)
+{
+    double n;
+
+    memset(spec, 0, sizeof *spec);
+    if (strcmp(val, "operator") == 0) {
+        spec->kind = SIM_DRIVER_OPERATOR;
+        return true;
+    }
+    if (strncmp(val, "micro:", 6) == 0 && parse_double(val + 6, &n) && n >= 1 && n <= 3
+        && n == floor(n)) {
+        spec->kind = SIM_DRIVER_MICRO;
+        spec->micro_type = (int)n;
+        return true;
+    }
+    if (strncmp(val, "lqr:", 4) == 0 && parse_double(val + 4, &n) && n >= 1 && n <= 8
+        && n == floor(n)) {
+        spec->kind = SIM_DRIVER_LQR;
+        spec->lqr_case = (int)n;
+        return true;
+    }
+    return false;
+}
+
+/* "A:B" or "A:B:C" numbers. */
+static int parse_tuple(const char *val, double *out, int most)
+{
+    char buf[128], *tok, *save = NULL;
+    int n = 0;
+
+    snprintf(buf, sizeof buf, "%s", val);
+    for (tok = strtok_r(buf, ":", &save); tok != NULL; tok = strtok_r(NULL, ":", &save)) {
+        if (n >= most || !parse_double(tok, &out[n]))
+            return -1;
+        n++;
+    }
+    return n;
+}
+
+/* The disturbance options: --grade PCT, --wind KMH, --gust KMH:PERIOD_S,
+ * --hill START_KM:LENGTH_KM:PCT. */
+static int parse_disturbance(const char *opt, const char *val, struct run_options *o)
+{
+    double v[3];
+
+    if (strcmp(opt, "--grade") == 0) {
+        if (!parse_double(val, &v[0]) || fabs(v[0]) > 30.0) {
+            cli_error("--grade %s: expected a grade from -30 to 30 %%", val);
+            return EXIT_BAD_INPUT;
+        }
+        o->grade_given = true;
+        o->grade_pct = v[0];
+    } else if (strcmp(opt, "--wind") == 0) {
+        if (!parse_double(val, &v[0]) || fabs(v[0]) > 200.0) {
+            cli_error("--wind %s: expected a head wind from -200 to 200 km/h", val);
+            return EXIT_BAD_INPUT;
+        }
+        o->wind_given = true;
+        o->wind_kmh = v[0];
+    } else if (strcmp(opt, "--gust") == 0) {
+        if (parse_tuple(val, v, 2) != 2 || v[0] < 0.0 || v[0] > 200.0 || v[1] < 1.0) {
+            cli_error("--gust %s: expected KMH:PERIOD_S, gusts of up to 200 km/h every 1 s or "
+                      "more",
+                      val);
+            return EXIT_BAD_INPUT;
+        }
+        o->gust_given = true;
+        o->gust_kmh = v[0];
+        o->gust_period_s = v[1];
+    } else {
+        if (parse_tuple(val, v, 3) != 3 || v[0] < 0.0 || v[1] <= 0.0 || fabs(v[2]) > 30.0) {
+            cli_error("--hill %s: expected START_KM:LENGTH_KM:PCT, a grade from -30 to 30 %%",
+                      val);
+            return EXIT_BAD_INPUT;
+        }
+        o->hill_given = true;
+        o->hill_start_km = v[0];
+        o->hill_length_km = v[1];
+        o->hill_pct = v[2];
+    }
+    return 1;
+}
+
 int setup_parse_option(int argc, char **argv, int *i, struct run_options *o)
 {
     const char *opt = argv[*i];
@@ -38,13 +122,37 @@ int setup_parse_option(int argc, char **argv, int *i, struct run_options *o)
         return 1;
     }
     if (strcmp(opt, "--compat") != 0 && strcmp(opt, "--schedule") != 0
-        && strcmp(opt, "--repeat") != 0 && strcmp(opt, "--step") != 0)
+        && strcmp(opt, "--repeat") != 0 && strcmp(opt, "--step") != 0
+        && strcmp(opt, "--controller") != 0 && strcmp(opt, "--states") != 0
+        && strcmp(opt, "--grade") != 0 && strcmp(opt, "--wind") != 0
+        && strcmp(opt, "--gust") != 0 && strcmp(opt, "--hill") != 0)
         return 0;
     if (val == NULL) {
         cli_error("%s needs a value", opt);
         return EXIT_BAD_INPUT;
     }
     (*i)++;
+    if (strcmp(opt, "--grade") == 0 || strcmp(opt, "--wind") == 0 || strcmp(opt, "--gust") == 0
+        || strcmp(opt, "--hill") == 0)
+        return parse_disturbance(opt, val, o);
+    if (strcmp(opt, "--controller") == 0) {
+        if (!parse_controller(val, &o->driver)) {
+            cli_error("--controller %s: expected operator, micro:1, micro:2, micro:3 or lqr:1 to "
+                      "lqr:8",
+                      val);
+            return EXIT_BAD_INPUT;
+        }
+        o->controller_given = true;
+        return 1;
+    }
+    if (strcmp(opt, "--states") == 0) {
+        if (!parse_double(val, &d) || (d != 3.0 && d != 6.0 && d != 256.0)) {
+            cli_error("--states %s: expected 3, 6 or 256 (Table IV's power stages)", val);
+            return EXIT_BAD_INPUT;
+        }
+        o->states = (int)d;
+        return 1;
+    }
     if (strcmp(opt, "--compat") == 0) {
         o->compat_given = true;
         if (strcmp(val, "1983") == 0) {
@@ -198,8 +306,38 @@ int setup_load(const struct run_options *o, struct run_setup *out)
         cfg->program.compat = o->compat;
     if (o->repeat_given)
         cfg->schedule.repeat = o->repeat;
+    if (o->grade_given)
+        cfg->env.grade_pct = o->grade_pct;
+    if (o->wind_given)
+        cfg->env.headwind_kmh = o->wind_kmh;
+    if (o->gust_given) {
+        cfg->env.gust_kmh = o->gust_kmh;
+        cfg->env.gust_period_s = o->gust_period_s;
+    }
+    if (o->hill_given) {
+        cfg->env.hill_start_km = o->hill_start_km;
+        cfg->env.hill_length_km = o->hill_length_km;
+        cfg->env.hill_grade_pct = o->hill_pct;
+    }
+    /* A controller works its power stage, and samples at 8 Hz: the run's
+     * increment is 1/8 s unless asked otherwise. */
+    out->controller = o->controller_given;
+    out->driver = o->driver;
+    out->states = o->controller_given ? sim_driver_states(&o->driver, o->states) : o->states;
+    if (out->states != SIM_STAGE_DECK) {
+        struct sim_config staged;
+
+        if (sim_config_power_stage(cfg, out->states, &staged) != SIM_OK) {
+            cli_error("no power stage of %d states", out->states);
+            setup_free(out);
+            return EXIT_BAD_INPUT;
+        }
+        *cfg = staged;
+    }
     if (o->step_s > 0.0)
         cfg->schedule.time_step_s = o->step_s;
+    else if (o->controller_given && cfg->schedule.time_step_s > 1.0 / SIM_SAMPLE_HZ)
+        cfg->schedule.time_step_s = 1.0 / SIM_SAMPLE_HZ;
     out->dt = cfg->schedule.time_step_s;
     if (o->schedule != NULL) {
         sim_schedule_free(out->schedule);

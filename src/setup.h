@@ -20,14 +20,24 @@ struct run_options {
     bool repeat_given;
     int repeat;                  /* --repeat N|until-empty (0) */
     double step_s;               /* --step SECONDS, or 0 for the deck's */
+    bool controller_given;       /* --controller */
+    struct sim_driver_spec driver;
+    int states;                  /* --states 3|6|256, or SIM_STAGE_DECK */
+    /* Disturbances (report ch. V). */
+    bool grade_given, wind_given, gust_given, hill_given;
+    double grade_pct, wind_kmh, gust_kmh, gust_period_s;
+    double hill_start_km, hill_length_km, hill_pct;
 };
 
 /* A configuration ready to run. */
 struct run_setup {
-    struct loaded_deck deck;
+    struct loaded_deck deck;     /* deck.cfg: with the overrides and the power stage applied */
     struct sim_schedule *schedule;
     double dt;                   /* the increment to run at */
     bool from_card;
+    bool controller;             /* a driver decides the commands (forward-facing) */
+    struct sim_driver_spec driver;
+    int states;                  /* the power stage the driver works */
 };
 
 /* Parse one common option at argv[*i] (advancing *i past its value).

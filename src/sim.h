@@ -59,11 +59,25 @@ struct sim_vehicle {
 };
 
 /* Table II, other parameters: the environment. */
+#define SIM_MAX_GRADE_POINTS 32
+
 struct sim_environment {
     double temperature_c;            /* T, ambient and electrolyte temperature, deg C */
     double electricity_cost_per_kwh; /* ECOST, price of mains electricity, $/kWh */
     double fuel_cost_per_litre;      /* FCOST, price of petrol, $/litre */
+    /* Disturbances (report ch. V): none in the report's evaluations. */
+    double grade_pct;                /* constant road grade, %, uphill positive */
+    int grade_points;                /* grade profile: (km, %) pairs, linear between */
+    double grade_profile[2 * SIM_MAX_GRADE_POINTS];
+    double hill_start_km, hill_length_km, hill_grade_pct;   /* one simulated hill */
+    double headwind_kmh;             /* constant head wind, km/h (negative: tail wind) */
+    double gust_kmh;                 /* gusts up to this on top of it, km/h */
+    double gust_period_s;            /* one gust every this, s */
 };
+
+/* Grade (%) at a distance (km) and head wind (km/h) at a time (s). */
+double sim_grade_pct(const struct sim_environment *env, double km);
+double sim_headwind_kmh(const struct sim_environment *env, double t_s);
 
 /* Table II, transmission: a multi-ratio gearbox or a CVT. */
 struct sim_transmission {
@@ -409,6 +423,148 @@ typedef void (*sim_design_fn)(void *ctx, const struct sim_design_step *step);
 enum sim_status sim_design(const struct sim_config *cfg, const struct sim_schedule *schedule,
                            double dt, sim_design_fn fn, void *ctx, struct sim_config *final,
                            struct sim_totals *totals);
+
+/* ---- Who decides the command (report ch. IV-V, SPEC §10). ---- */
+
+/* The power stage a controller drives (Table IV): the deck's own controller,
+ * three states (off, half and full pack: a contactor controller), six (off
+ * and five battery-switching steps) or 256 (an 8-bit chopper). */
+#define SIM_STAGE_DECK 0
+
+/* A vehicle whose controller is the power stage of `states` (3, 6, 256, or
+ * SIM_STAGE_DECK for cfg's own): the steps or chopper are built from cfg's
+ * pack and source resistances.  SIM_EDECK for another number. */
+enum sim_status sim_config_power_stage(const struct sim_config *cfg, int states,
+                                       struct sim_config *out);
+
+/* The vehicle's state, as a controller measures it. */
+struct sim_state {
+    double t_s;
+    double speed_kmh;
+    double motor_v;                  /* measured motor voltage (last increment) */
+    double armature_a;
+    int gear;                        /* 1-based; 0 with a CVT */
+    double pack_v;                   /* no-load pack voltage now */
+    double motor_v_max;              /* the most the power stage could give at rest, V */
+    double discharge_pct;
+    double distance_km;
+};
+
+void sim_get_state(const struct sim *s, struct sim_state *out);
+
+enum sim_driver_kind {
+    SIM_DRIVER_OPERATOR,             /* a simulated human at the pedals */
+    SIM_DRIVER_MICRO,                /* the microcomputer controllers, types 1-3 */
+    SIM_DRIVER_LQR                   /* the optimal set-point regulator, cases 1-8 */
+};
+
+struct sim_driver_spec {
+    enum sim_driver_kind kind;
+    int micro_type;                  /* SIM_DRIVER_MICRO: 1 (3 states), 2 (6), 3 (256) */
+    int lqr_case;                    /* SIM_DRIVER_LQR: 1-8 */
+};
+
+/* The power stage a driver works, asked for `requested` states (3, 6, 256
+ * or SIM_STAGE_DECK): micro types fix theirs (3, 6, 256), and the LQR takes
+ * the 8-bit stage unless asked otherwise. */
+int sim_driver_states(const struct sim_driver_spec *spec, int requested);
+
+struct sim_driver;
+
+/* A controller for the vehicle of s (whose config is already the power
+ * stage's), sampling at its own rate (the microcomputer and the LQR at 8 Hz,
+ * as the test bed's).  SIM_EDECK for a bad spec. */
+enum sim_status sim_driver_create(const struct sim_driver_spec *spec, const struct sim *s,
+                                  int states, struct sim_driver **out);
+void sim_driver_free(struct sim_driver *d);
+
+/* The command for the next increment: what the driver asked at its last
+ * sample, new samples taken as their moments come.  It reads the schedule
+ * ahead of the vehicle's time. */
+void sim_driver_command(struct sim_driver *d, const struct sim *s, struct sim_command *cmd);
+
+/* Its name for showing: "operator", "micro 2", "LQR case 3". */
+const char *sim_driver_name(const struct sim_driver *d);
+
+#define SIM_SAMPLE_HZ 8.0
+
+/* ---- Drive quality (SPEC §14). ---- */
+
+struct sim_quality {
+    int violations;                  /* excursions outside the tolerance band of 2 s or more */
+    double violation_s;              /* their total time */
+    double er, dr, eer, ascr, iwr;   /* SAE J2951 ratings, % */
+    double rmsse_kmh;                /* SAE J2951 RMS speed error */
+};
+
+/* Keep the trace that drive quality is judged on, from the start: call it
+ * before the first step.  A batch evaluation that reports no quality (the
+ * design option's trials, a benchmark) leaves it out and keeps no trace. */
+void sim_judge(struct sim *s);
+
+/* Drive quality of the run so far, of a sim judged from its start;
+ * SIM_ENOMEM if the trace could not be kept. */
+enum sim_status sim_get_quality(const struct sim *s, struct sim_quality *out);
+
+/* SAE J2951 of a driven trace against a target, both sampled at the same
+ * times t[0..n) (s, increasing), speeds km/h, for a vehicle of test_mass_kg
+ * whose road-load force at a speed comes from road(ctx, v_ms) (N). */
+enum sim_status sim_j2951(const double *t, const double *driven_kmh, const double *target_kmh,
+                          size_t n, double test_mass_kg, double (*road)(const void *ctx, double v_ms),
+                          const void *ctx, struct sim_quality *out);
+
+/* The tolerance band (SPEC §14) over a trace of n samples at times t (the
+ * sample standing for the dt before it): 3.2 km/h above the highest and below
+ * the lowest target within 1 s; count and seconds of excursions of 2 s or
+ * more, running slow at full power (full[i] nonzero) not counting. */
+void sim_tolerance(const double *t, const double *driven_kmh, const double *target_kmh,
+                   const unsigned char *full, size_t n, int *violations, double *violation_s);
+
+/* The band at sample i of a trace: the lower and upper limits, km/h. */
+void sim_tolerance_band(const double *t, const double *target_kmh, size_t n, size_t i,
+                        double *lower, double *upper);
+
+#define SIM_TOLERANCE_KMH 3.2            /* 2 mph */
+
+/* ---- The optimal set-point regulator (report ch. V, Eq 60-68). ---- */
+
+/* One regulator: its weights, the report's gains and its closed loop. */
+struct sim_lqr {
+    int case_no;                     /* 1-8 for Table V's cases, 0 for weights of one's own */
+    double q11, q22, r;              /* Eq 63's weights; NaN for case 8, which has none */
+    double k1, k2, k3;               /* Table VI's K1*, K2*, K3* (case 8: the operator's gain is K1*) */
+    double kx1, kx2;                 /* the state feedback on motor voltage (V/V) and speed (V per km/h) */
+    double eig_re[2], eig_im[2];     /* closed-loop eigenvalues, most negative first */
+    double residual;                 /* largest |entry| of Eq 66 at the answer */
+};
+
+/* Table V's case 1-7, or 8 (an operator as a pure gain of 1 on the velocity
+ * error).  SIM_EDECK for another number, SIM_ENUMERIC if GSL fails. */
+enum sim_status sim_lqr_case(int case_no, struct sim_lqr *out);
+
+/* A regulator for weights of one's own: q11, q22 >= 0, r > 0. */
+enum sim_status sim_lqr_weights(double q11, double q22, double r, struct sim_lqr *out);
+
+/* The reduced-order plant alone under a regulator (Eq 60-64): a set-point
+ * step from rest to 40 km/h (Fig 23), or at 40 km/h a 3 % hill from 2 s to
+ * 12 s (Fig 24); sampled every dt to t_end. */
+enum sim_lqr_test { SIM_LQR_STEP, SIM_LQR_HILL };
+
+struct sim_lqr_sample {
+    double t_s;
+    double motor_v;                  /* x1 */
+    double speed_kmh;                /* x2 */
+    double control_v;                /* u = V_c */
+    double disturbance;              /* d of Eq 60 */
+};
+
+typedef void (*sim_lqr_fn)(void *ctx, const struct sim_lqr_sample *sample);
+
+#define SIM_LQR_TEST_KMH 40.0
+#define SIM_LQR_HILL_PCT 3.0
+
+enum sim_status sim_lqr_response(const struct sim_lqr *g, enum sim_lqr_test test, double dt,
+                                 double t_end, sim_lqr_fn fn, void *ctx);
 
 /* ---- Original 1983 card decks (SPEC §13). ---- */
 

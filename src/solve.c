@@ -36,7 +36,7 @@ void solve_free(struct solver *s)
 }
 
 int solve_bracketed(struct solver *s, solve_fn f, void *params, double lo, double hi,
-                    double xtol, double ftol, double *root)
+                    const struct solve_tol *tol, double *root)
 {
     gsl_function fn = { f, params };
     double flo = f(lo, params), fhi = f(hi, params);
@@ -67,9 +67,14 @@ int solve_bracketed(struct solver *s, solve_fn f, void *params, double lo, doubl
         hi = gsl_root_fsolver_x_upper(s->brent);
         *root = gsl_root_fsolver_root(s->brent);
         /* The callers' f remembers its recent values, so this costs nothing. */
-        if (gsl_root_test_interval(lo, hi, xtol, 0.0) == GSL_SUCCESS
-            || (ftol > 0.0 && gsl_root_test_residual(f(*root, params), ftol) == GSL_SUCCESS))
+        if (gsl_root_test_interval(lo, hi, tol->xtol, 0.0) == GSL_SUCCESS)
             return GSL_SUCCESS;
+        if (tol->ftol > 0.0) {
+            double fr = fabs(f(*root, params));
+
+            if (fr <= tol->ftol * (tol->scale != NULL ? tol->scale(*root, params) : 1.0))
+                return GSL_SUCCESS;
+        }
     }
     return GSL_EMAXITER;
 }

@@ -13,12 +13,19 @@ typedef double (*solve_fn)(double x, void *params);
 struct solver *solve_new(void);
 void solve_free(struct solver *s);
 
+/* How close is close enough: x to within xtol, or |f(x)| <= ftol * scale(x)
+ * at the solver's estimate (scale NULL for 1; ftol 0 for the interval test
+ * only).  A scale lets the residual be judged against what f balances. */
+struct solve_tol {
+    double xtol, ftol;
+    solve_fn scale;
+};
+
 /* Find x in [lo, hi] with f(x) = 0, f(lo) and f(hi) of opposite signs (or
- * one of them zero): to within xtol in x, or as soon as |f| <= ftol at the
- * solver's estimate (0 to ask for the interval test only).  Returns 0 and sets
- * *root, or a GSL status (GSL_EINVAL for no sign change, GSL_EBADFUNC for a
- * non-finite f, GSL_EMAXITER). */
+ * one of them zero), to the tolerance.  Returns 0 and sets *root, or a GSL
+ * status (GSL_EINVAL for no sign change, GSL_EBADFUNC for a non-finite f,
+ * GSL_EMAXITER). */
 int solve_bracketed(struct solver *s, solve_fn f, void *params, double lo, double hi,
-                    double xtol, double ftol, double *root);
+                    const struct solve_tol *tol, double *root);
 
 #endif

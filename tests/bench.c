@@ -5,6 +5,7 @@
  * run (88 km/h until empty), a design run, a dashboard-rate drive (1/8 s
  * increments, forward-facing), and the peak resident memory.
  */
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -43,17 +44,22 @@ static void load(const char *name, struct sim_config *cfg, struct sim_schedule *
     }
 }
 
-/* One run to the end: backward-facing if cmd is NULL. */
+/* One run to the end: backward-facing if cmd is NULL; judged, with the
+ * drive quality evsim run reports. */
 static double run_once(const struct sim_config *cfg, const struct sim_schedule *sched, double dt,
-                       const struct sim_command *cmd)
+                       const struct sim_command *cmd, bool judged)
 {
     struct sim *s;
     struct sim_record r;
     struct sim_totals t;
     double t0 = now_s();
 
+    struct sim_quality q;
+
     if (sim_create(cfg, sched, &s) != SIM_OK)
         exit(1);
+    if (judged)
+        sim_judge(s);
     while (!sim_finished(s)) {
         if (sim_step(s, dt, cmd, &r) != SIM_OK) {
             fprintf(stderr, "bench: %s\n", sim_cause(s));
@@ -61,6 +67,8 @@ static double run_once(const struct sim_config *cfg, const struct sim_schedule *
         }
     }
     sim_get_totals(s, &t);
+    if (judged && sim_get_quality(s, &q) != SIM_OK)
+        exit(1);
     sim_free(s);
     return now_s() - t0;
 }
@@ -68,13 +76,13 @@ static double run_once(const struct sim_config *cfg, const struct sim_schedule *
 /* Median (and spread) of n timed runs after a warm-up. */
 static void report(const char *what, const struct sim_config *cfg,
                    const struct sim_schedule *sched, double dt, const struct sim_command *cmd,
-                   int n)
+                   bool judged, int n)
 {
     double *t = malloc((size_t)n * sizeof *t);
 
-    run_once(cfg, sched, dt, cmd);
+    run_once(cfg, sched, dt, cmd, judged);
     for (int i = 0; i < n; i++)
-        t[i] = run_once(cfg, sched, dt, cmd);
+        t[i] = run_once(cfg, sched, dt, cmd, judged);
     qsort(t, (size_t)n, sizeof *t, cmp_double);
     printf("%-46s median %9.1f us   p10 %9.1f   p90 %9.1f   (%d runs)\n", what, t[n / 2] * 1e6,
            t[n / 10] * 1e6, t[n * 9 / 10] * 1e6, n);
@@ -103,17 +111,20 @@ int main(int argc, char **argv)
             return 1;
     }
     printf("evsim benchmark (%s)\n", n == 400 ? "default run counts" : "custom run counts");
-    report("FUDS, testbed.deck (backward, 1 s)", &ref, udds, 1.0, NULL, n);
-    report("FUDS, testbed-chopper.deck (backward, 1 s)", &chop, udds_c, 1.0, NULL, n);
+    report("FUDS, testbed.deck (backward, 1 s)", &ref, udds, 1.0, NULL, false, n);
+    report("FUDS, testbed.deck, judged (backward, 1 s)", &ref, udds, 1.0, NULL, true, n);
+    report("FUDS, testbed-chopper.deck (backward, 1 s)", &chop, udds_c, 1.0, NULL, false, n);
     {
         struct sim_config c83 = ref;
 
         c83.program.compat = SIM_COMPAT_1983;
-        report("FUDS, testbed.deck, 1983 mode (backward, 1 s)", &c83, udds, 1.0, NULL, n / 4 + 1);
+        report("FUDS, testbed.deck, 1983 mode (backward, 1 s)", &c83, udds, 1.0, NULL, false,
+               n / 4 + 1);
     }
-    report("FUDS, testbed.deck (backward, 1/8 s)", &ref, udds, 0.125, NULL, n / 8 + 1);
-    report("FUDS, testbed.deck (forward, step 3, 1/8 s)", &ref, udds, 0.125, &pedal, n / 8 + 1);
-    report("range at 88 km/h until empty (backward, 1 s)", &cruise, cruise_s, 1.0, NULL,
+    report("FUDS, testbed.deck (backward, 1/8 s)", &ref, udds, 0.125, NULL, false, n / 8 + 1);
+    report("FUDS, testbed.deck (forward, step 3, 1/8 s)", &ref, udds, 0.125, &pedal, false,
+           n / 8 + 1);
+    report("range at 88 km/h until empty (backward, 1 s)", &cruise, cruise_s, 1.0, NULL, false,
            n / 40 + 1);
     {
         struct sim_config d = ref;

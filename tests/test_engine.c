@@ -106,6 +106,35 @@ static void fuds_met(void **state)
     sim_schedule_free(s);
 }
 
+/* Judged, a drive that meets the schedule never leaves the band and rates as
+ * the schedule itself in every SAE J2951 measure. */
+static void fuds_met_judged(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *sc;
+    struct sim *s;
+    struct sim_record r;
+    struct sim_quality q;
+
+    (void)state;
+    strong_car(&c);
+    sc = schedule_of(&c);
+    assert_int_equal(sim_create(&c, sc, &s), SIM_OK);
+    sim_judge(s);
+    while (!sim_finished(s))
+        assert_int_equal(sim_step(s, 1.0, NULL, &r), SIM_OK);
+    assert_int_equal(sim_get_quality(s, &q), SIM_OK);
+    assert_int_equal(q.violations, 0);
+    ENSURE_NEAR(q.violation_s, 0.0, 1e-12);
+    ENSURE_NEAR(q.er, 0.0, 0.05);
+    ENSURE_NEAR(q.dr, 0.0, 0.05);
+    ENSURE_NEAR(q.ascr, 0.0, 0.05);
+    ENSURE_NEAR(q.iwr, 0.0, 0.05);
+    assert_true(q.rmsse_kmh < 0.01);
+    sim_free(s);
+    sim_schedule_free(sc);
+}
+
 /* Energy balance, each side computed its own way: the cells' V_B0 I_B equals
  * the terminal output plus the I^2 R inside the pack and its network; the
  * terminal output equals the motor's input plus the chopper's loss (Eq 44-45);
@@ -483,6 +512,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(distance_is_integral),
         cmocka_unit_test(fuds_met),
+        cmocka_unit_test(fuds_met_judged),
         cmocka_unit_test(energy_balance),
         cmocka_unit_test(discharge_monotone),
         cmocka_unit_test(all_zero_schedule),

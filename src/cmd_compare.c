@@ -1,0 +1,230 @@
+/*
+ * cmd_compare.c - `evsim compare [DECK]`: the report's comparisons of who
+ * drives (ch. IV-V).  Table IV's shape: the operator, the microcomputer and
+ * the schedule-follower on power stages of 3, 6 and 256 states over the FUDS,
+ * with the range each gives (and its change against the operator on 3
+ * states) and the spread of its speed about the schedule.  Table VII's shape:
+ * LQR cases 1, 3 and 8 on a five-minute urban segment and on a cruise.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "setup.h"
+
+enum family { FAMILY_OPERATOR, FAMILY_MICRO, FAMILY_SCHEDULE };
+
+struct outcome {
+    double range_km;          /* distance per discharge, extrapolated to 100 % */
+    double sigma_kmh;         /* standard deviation of actual - scheduled */
+    double rms_kmh;
+    double battery_kwh;
+    double motor_kwh;
+    double distance_km;
+};
+
+/* One run of cfg over sched with a driver (or following the schedule). */
+static int run_one(const struct sim_config *base, const struct sim_schedule *sched, int states,
+                   const struct sim_driver_spec *spec, struct outcome *out)
+{
+    struct sim_config cfg;
+    struct sim *s;
+    struct sim_driver *drv = NULL;
+    struct sim_record r;
+    struct sim_command cmd;
+    struct sim_totals t;
+    double sum = 0.0, sum2 = 0.0, dt;
+
+    if (sim_config_power_stage(base, spec != NULL ? sim_driver_states(spec, states) : states,
+                               &cfg) != SIM_OK
+        || sim_create(&cfg, sched, &s) != SIM_OK)
+        return 1;
+    if (spec != NULL && sim_driver_create(spec, s, sim_driver_states(spec, states), &drv) != SIM_OK) {
+        sim_free(s);
+        return 1;
+    }
+    /* Drivers sample at 8 Hz; the schedule-follower takes the report's 1 s. */
+    dt = spec != NULL ? 1.0 / SIM_SAMPLE_HZ : cfg.schedule.time_step_s;
+    while (!sim_finished(s)) {
+        if (drv != NULL)
+            sim_driver_command(drv, s, &cmd);
+        if (sim_step(s, dt, drv != NULL ? &cmd : NULL, &r) != SIM_OK) {
+            cli_error("compare: %s", sim_cause(s));
+            sim_driver_free(drv);
+            sim_free(s);
+            return 1;
+        }
+        sum += r.deviation_kmh * dt;
+        sum2 += r.deviation_kmh * r.deviation_kmh * dt;
+    }
+    sim_get_totals(s, &t);
+    out->distance_km = t.distance_km;
+    out->range_km = t.discharge_pct > 0.0 ? t.distance_km * 100.0 / t.discharge_pct : 0.0;
+    out->rms_kmh = t.rms_deviation_kmh;
+    out->sigma_kmh = sqrt(fmax(sum2 / t.time_s - (sum / t.time_s) * (sum / t.time_s), 0.0));
+    out->battery_kwh = t.battery_kwh;
+    out->motor_kwh = t.motor_kwh;
+    sim_driver_free(drv);
+    sim_free(s);
+    return 0;
+}
+
+/* The first `seconds` of a schedule. */
+static struct sim_schedule *segment(const struct sim_schedule *s, double seconds)
+{
+    size_t n = sim_schedule_count(s), k = 0;
+    double *t = malloc(n * sizeof *t), *v = malloc(n * sizeof *v);
+    struct sim_schedule *out = NULL;
+
+    if (t != NULL && v != NULL) {
+        for (size_t i = 0; i < n && sim_schedule_time(s, i) <= seconds; i++, k++) {
+            t[k] = sim_schedule_time(s, i);
+            v[k] = sim_schedule_point_kmh(s, i);
+        }
+        if (sim_schedule_from_points(t, v, k, "udds, first five minutes", &out) != SIM_OK)
+            out = NULL;
+    }
+    free(t);
+    free(v);
+    return out;
+}
+
+static const char *const family_names[] = { "operator", "micro", "schedule" };
+static const int states_of[3] = { 3, 6, 256 };
+
+static int cmd_compare_exec(int argc, char **argv)
+{
+    struct run_options opts;
+    struct run_setup setup;
+    struct outcome t4[3][3], t7[3][2];
+    struct sim_schedule *urban = NULL, *cruise = NULL, *udds = NULL;
+    struct sim_schedule_ref ref;
+    struct sim_diags diags = { .file = "compare" };
+    const int cases[3] = { 1, 3, 8 };
+    bool json = false;
+    int rc;
+
+    memset(&opts, 0, sizeof opts);
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--json") == 0) {
+            json = true;
+        } else if (strcmp(argv[i], "--compat") == 0 || strcmp(argv[i], "--card") == 0) {
+            rc = setup_parse_option(argc, argv, &i, &opts);
+            if (rc != 1)
+                return rc == 0 ? EXIT_BAD_INPUT : rc;
+        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
+            cli_error("compare: unknown option '%s'\nusage: evsim compare [DECK] [--compat "
+                      "1983|default] [--json]",
+                      argv[i]);
+            return EXIT_BAD_INPUT;
+        } else if (opts.deck != NULL) {
+            cli_error("compare: one deck at a time");
+            return EXIT_BAD_INPUT;
+        } else {
+            opts.deck = argv[i];
+        }
+    }
+    rc = setup_load(&opts, &setup);
+    if (rc != 0)
+        return rc;
+    /* The comparisons are the report's: over the FUDS, once. */
+    setup.deck.cfg.schedule.repeat = 1;
+    setup.deck.cfg.schedule.time_step_s = 1.0;
+    ref = setup.deck.cfg.schedule;
+    ref.cycle = SIM_CYCLE_UDDS;
+    rc = 1;
+    if (sim_schedule_make(&ref, setup.deck.cfg.program.compat, &udds, &diags) != SIM_OK)
+        goto done;
+    ref.cycle = SIM_CYCLE_CRUISE;
+    ref.cruise_kmh = 88.0;
+    ref.cruise_s = 300.0;
+    ref.cruise_ramp_kmh_s = 3.0;
+    urban = segment(udds, 300.0);
+    if (urban == NULL || sim_schedule_make(&ref, setup.deck.cfg.program.compat, &cruise, &diags)
+                             != SIM_OK)
+        goto done;
+    for (int f = 0; f < 3; f++) {
+        for (int k = 0; k < 3; k++) {
+            struct sim_driver_spec spec = { f == FAMILY_OPERATOR ? SIM_DRIVER_OPERATOR
+                                                                 : SIM_DRIVER_MICRO,
+                                            k + 1, 0 };
+
+            if (run_one(&setup.deck.cfg, udds, states_of[k], f == FAMILY_SCHEDULE ? NULL : &spec,
+                        &t4[f][k])
+                != 0)
+                goto done;
+        }
+    }
+    for (int c = 0; c < 3; c++) {
+        struct sim_driver_spec spec = { SIM_DRIVER_LQR, 0, cases[c] };
+
+        if (run_one(&setup.deck.cfg, urban, SIM_STAGE_DECK, &spec, &t7[c][0]) != 0
+            || run_one(&setup.deck.cfg, cruise, SIM_STAGE_DECK, &spec, &t7[c][1]) != 0)
+            goto done;
+    }
+    if (json) {
+        printf("{\"table4\": [");
+        for (int f = 0; f < 3; f++) {
+            for (int k = 0; k < 3; k++) {
+                const struct outcome *o = &t4[f][k];
+
+                printf("{\"driver\": \"%s\", \"states\": %d, \"range_km\": %.6g, "
+                       "\"range_change_pct\": %.6g, \"sigma_kmh\": %.6g, \"battery_kwh\": %.6g, "
+                       "\"motor_kwh\": %.6g, \"distance_km\": %.6g}%s",
+                       family_names[f], states_of[k], o->range_km,
+                       (o->range_km / t4[0][0].range_km - 1.0) * 100.0, o->sigma_kmh,
+                       o->battery_kwh, o->motor_kwh, o->distance_km,
+                       f == 2 && k == 2 ? "" : ", ");
+            }
+        }
+        printf("], \"table7\": [");
+        for (int c = 0; c < 3; c++) {
+            for (int g = 0; g < 2; g++)
+                printf("{\"case\": %d, \"segment\": \"%s\", \"energy_kwh\": %.6g, "
+                       "\"rms_kmh\": %.6g}%s",
+                       cases[c], g == 0 ? "urban" : "cruise", t7[c][g].battery_kwh,
+                       t7[c][g].rms_kmh, c == 2 && g == 1 ? "" : ", ");
+        }
+        printf("]}\n");
+    } else {
+        printf("%s: who drives, as the report's Table IV compares it (FUDS)\n\n",
+               setup.deck.name);
+        printf("%-10s %28s %28s %28s\n", "", "3 states", "6 states", "256 states");
+        printf("%-10s", "");
+        for (int k = 0; k < 3; k++)
+            printf(" %9s %9s %8s", "range km", "change %", "sigma");
+        printf("\n");
+        for (int f = 0; f < 3; f++) {
+            printf("%-10s", family_names[f]);
+            for (int k = 0; k < 3; k++)
+                printf(" %9.1f %+9.1f %8.2f", t4[f][k].range_km,
+                       (t4[f][k].range_km / t4[0][0].range_km - 1.0) * 100.0, t4[f][k].sigma_kmh);
+            printf("\n");
+        }
+        printf("\nrange: distance per discharge, to 100 %%; change against the operator on 3 "
+               "states; sigma: spread of the speed about the schedule, km/h\n");
+        printf("operator and micro at 8 Hz on their stage (micro types 1, 2, 3); schedule: the "
+               "backward-facing run\n\n");
+        printf("the LQR cases, as the report's Table VII compares them (256 states)\n\n");
+        printf("%-6s %24s %24s\n", "", "urban, first 5 minutes", "cruise at 88 km/h, 5 min");
+        printf("%-6s %12s %11s %12s %11s\n", "case", "energy kWh", "rms km/h", "energy kWh",
+               "rms km/h");
+        for (int c = 0; c < 3; c++)
+            printf("%-6d %12.4f %11.2f %12.4f %11.2f\n", cases[c], t7[c][0].battery_kwh,
+                   t7[c][0].rms_kmh, t7[c][1].battery_kwh, t7[c][1].rms_kmh);
+    }
+    rc = 0;
+done:
+    if (rc != 0)
+        cli_error("compare: %s: a run could not be made", setup.deck.name);
+    sim_schedule_free(udds);
+    sim_schedule_free(urban);
+    sim_schedule_free(cruise);
+    setup_free(&setup);
+    return rc;
+}
+
+const struct cmd_entry cmd_compare_entry = {
+    "compare", "[DECK] [--json]", "who drives: the report's Tables IV and VII", cmd_compare_exec,
+};

@@ -1,0 +1,337 @@
+/*
+ * driver.c - who decides the command (report ch. IV-V, SPEC §10): a simulated
+ * human operator, the microcomputer controllers of types 1-3, and the LQR
+ * set-point regulator, each realised by the power stage in use.
+ *
+ * Every driver forms a motor-voltage demand and a brake, and the stage turns
+ * the demand into a state: the nearest of off and the steps at their no-load
+ * voltages, or a chopper voltage, in 255 levels for the 8-bit stage.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim.h"
+
+/* The microcomputer's acceleration limits on its set point (km/h per s): the
+ * FUDS climbs at up to 5.3 and falls at up to 5.3, so these only cut steps. */
+#define MICRO_ACCEL_KMH_S 6.0
+#define MICRO_DECEL_KMH_S 9.0
+
+/* Eq 67-68's steady state of the reduced plant: motor volts per km/h. */
+#define HOLD_V_PER_KMH (1.0 / 1.26)
+
+/* A contactor (relay) stage holds a state at least this long before it
+ * switches again: relays are not switched 8 times a second. */
+#define CONTACTOR_DWELL_S 0.5
+
+/* The automated drivers brake when they are this much faster than their
+ * set point with nothing asked of the motor, and fully this much further on. */
+#define BRAKE_DEAD_KMH 1.0
+#define BRAKE_FULL_KMH 6.0
+
+/* The operator (documented in evsim(1)): sees the speed as it was this long
+ * ago, aims at the schedule this far ahead, moves the pedal at most this
+ * often and in notches; errors within the band are let be. */
+#define OPERATOR_DELAY_S 0.8
+#define OPERATOR_PREVIEW_S 1.5
+#define OPERATOR_INTERVAL_S 1.0
+#define OPERATOR_BAND_KMH 1.5
+#define OPERATOR_NOTCHES 8           /* of a continuous (chopper) pedal */
+#define OPERATOR_HISTORY 64
+
+struct sim_driver {
+    struct sim_driver_spec spec;
+    int states;                      /* 3, 6, 256 or SIM_STAGE_DECK */
+    struct sim_command held;
+    double held_since;               /* when the held state last changed */
+    double next_sample_t;
+    double interval_s;
+    char name[32];
+    /* microcomputer and LQR */
+    double v_set;                    /* rate-limited set point, km/h */
+    double v_set_rate;               /* its climb, km/h per s */
+    double v_set_t;
+    double integral;                 /* type 3's integral of the error, km/h s */
+    struct sim_lqr lqr;
+    /* operator */
+    double hist_t[OPERATOR_HISTORY], hist_v[OPERATOR_HISTORY];
+    int hist_n, hist_next;
+    bool pedal_set;
+    double pedal_v;                  /* the pedal's motor voltage */
+};
+
+int sim_driver_states(const struct sim_driver_spec *spec, int requested)
+{
+    static const int micro_states[4] = { 0, 3, 6, 256 };
+
+    if (spec->kind == SIM_DRIVER_MICRO && spec->micro_type >= 1 && spec->micro_type <= 3)
+        return micro_states[spec->micro_type];
+    /* The report ran its regulators on the 8-bit stage (ch. V). */
+    if (spec->kind == SIM_DRIVER_LQR && requested == SIM_STAGE_DECK)
+        return 256;
+    return requested;
+}
+
+enum sim_status sim_driver_create(const struct sim_driver_spec *spec, const struct sim *s,
+                                  int states, struct sim_driver **out)
+{
+    struct sim_driver *d;
+    const struct sim_config *c = sim_get_config(s);
+
+    if ((spec->kind == SIM_DRIVER_MICRO && (spec->micro_type < 1 || spec->micro_type > 3))
+        || (spec->kind == SIM_DRIVER_LQR && (spec->lqr_case < 1 || spec->lqr_case > 8))
+        || (states != SIM_STAGE_DECK && states != 3 && states != 6 && states != 256))
+        return SIM_EDECK;
+    d = calloc(1, sizeof *d);
+    if (d == NULL)
+        return SIM_ENOMEM;
+    d->spec = *spec;
+    d->states = states;
+    d->held.clutch = -1;
+    d->interval_s = spec->kind == SIM_DRIVER_OPERATOR ? OPERATOR_INTERVAL_S : 1.0 / SIM_SAMPLE_HZ;
+    d->next_sample_t = sim_time(s);
+    d->v_set = sim_speed_kmh(s);
+    d->v_set_t = sim_time(s);
+    switch (spec->kind) {
+    case SIM_DRIVER_OPERATOR:
+        snprintf(d->name, sizeof d->name, "operator");
+        break;
+    case SIM_DRIVER_MICRO:
+        snprintf(d->name, sizeof d->name, "micro %d", spec->micro_type);
+        break;
+    case SIM_DRIVER_LQR:
+        snprintf(d->name, sizeof d->name, "LQR case %d", spec->lqr_case);
+        if (sim_lqr_case(spec->lqr_case, &d->lqr) != SIM_OK) {
+            free(d);
+            return SIM_ENUMERIC;
+        }
+        break;
+    }
+    (void)c;
+    *out = d;
+    return SIM_OK;
+}
+
+void sim_driver_free(struct sim_driver *d)
+{
+    free(d);
+}
+
+const char *sim_driver_name(const struct sim_driver *d)
+{
+    return d->name;
+}
+
+/* The power stage's states as no-load motor voltages: [0] off. */
+static int stage_voltages(const struct sim_config *c, const struct sim_state *st, double *v)
+{
+    if (c->ctl.type != SIM_CTL_STEP)
+        return 0;
+    v[0] = 0.0;
+    for (int i = 0; i < c->ctl.steps; i++)
+        v[i + 1] = c->ctl.fractions[i] * st->pack_v;
+    return c->ctl.steps + 1;
+}
+
+static double clamp(double v, double lo, double hi)
+{
+    return v < lo ? lo : v > hi ? hi : v;
+}
+
+/* The brake of the automated drivers: faster than the set point with the
+ * motor off. */
+static double brake_for(double demand_v, double speed_kmh, double set_kmh)
+{
+    double over = speed_kmh - set_kmh - BRAKE_DEAD_KMH;
+
+    return demand_v <= 0.0 && over > 0.0 ? clamp(over / BRAKE_FULL_KMH, 0.0, 1.0) : 0.0;
+}
+
+/* The power stage realises a motor-voltage demand. */
+static void realize(const struct sim_driver *d, const struct sim_config *c,
+                    const struct sim_state *st, double demand_v, double brake,
+                    struct sim_command *cmd)
+{
+    double v[SIM_MAX_STEPS + 1];
+    int n = stage_voltages(c, st, v);
+
+    cmd->clutch = -1;
+    cmd->brake = clamp(brake, 0.0, 1.0);
+    cmd->step = 0;
+    cmd->motor_v = 0.0;
+    if (n == 0) {
+        double vmax = st->motor_v_max, want = clamp(demand_v, 0.0, vmax);
+
+        if (d->states == 256 && vmax > 0.0)
+            want = round(want / vmax * 255.0) / 255.0 * vmax;
+        cmd->motor_v = want;
+        return;
+    }
+    for (int i = 1; i < n; i++) {
+        if (fabs(v[i] - demand_v) < fabs(v[cmd->step] - demand_v))
+            cmd->step = i;
+    }
+}
+
+/* The set point the microcomputer and the LQR follow: the schedule's speed
+ * now, through the acceleration limits. */
+static double set_point(struct sim_driver *d, const struct sim *s, const struct sim_state *st)
+{
+    double want = sim_schedule_speed_kmh(sim_get_schedule(s), st->t_s + d->interval_s);
+    double dt = st->t_s - d->v_set_t;
+
+    if (dt > 0.0) {
+        double next = clamp(want, d->v_set - MICRO_DECEL_KMH_S * dt,
+                            d->v_set + MICRO_ACCEL_KMH_S * dt);
+
+        d->v_set_rate = (next - d->v_set) / dt;
+        d->v_set = next;
+    }
+    d->v_set_t = st->t_s;
+    return d->v_set;
+}
+
+/* The microcomputer's law, the same for the three types so that they differ
+ * only in the states their stage has (Table IV): the voltage that holds the
+ * set point (Eq 67), 6 V per km/h/s of its climb, 4 V per km/h of error and
+ * 1 V per km/h s of its integral; the integral stands still while the stage
+ * is saturated and empties when the set point falls, so it cannot wind up.
+ * Types 1 and 2 realise it by table look-up of the nearest state (off and
+ * their steps); type 3 solves it for its 8-bit chopper. */
+static double micro_demand(struct sim_driver *d, const struct sim *s, const struct sim_state *st)
+{
+    double v_set = set_point(d, s, st), e = v_set - st->speed_kmh;
+    double out = HOLD_V_PER_KMH * v_set + 6.0 * d->v_set_rate + 4.0 * e + 1.0 * d->integral;
+    bool saturated = (out >= st->motor_v_max && e > 0.0) || (out <= 0.0 && e < 0.0);
+
+    if (d->v_set_rate < -0.5)
+        d->integral = 0.0;
+    else if (!saturated)
+        d->integral = clamp(d->integral + e * d->interval_s, -20.0, 20.0);
+    return out;
+}
+
+/* Eq 64 sampled at 8 Hz: V_c = -K1 x1 - K2 x2 + K3* v_as / 7.56 with x2 the
+ * measured speed.  The motor-voltage loop's pole (-57 to -61 s^-1, Table VI)
+ * settles within one 1/8 s sample (e^-7 < 0.001), so x1 is taken settled at
+ * 6 V_c (Eq 60's first row): V_c = (K3* v_as / 7.56 - K2 x2) / (1 + 6 K1).
+ * (Holding V_c over the sample against the continuous x1 would make that
+ * fast loop unstable at 8 Hz; feeding back the measured motor voltage would
+ * not do either, since a series motor at low speed needs far more voltage
+ * than the reduced model's x1 = x2 / 1.26.)  The stage applies x1 = 6 V_c. */
+static double lqr_demand(struct sim_driver *d, const struct sim *s, const struct sim_state *st,
+                         double *v_as)
+{
+    double u;
+
+    *v_as = sim_schedule_speed_kmh(sim_get_schedule(s), st->t_s + d->interval_s);
+    u = (d->lqr.k3 * *v_as / 7.56 - d->lqr.kx2 * st->speed_kmh) / (1.0 + 6.0 * d->lqr.kx1);
+    return 6.0 * fmax(u, 0.0);   /* the power stage gives no negative voltage */
+}
+
+/* The operator's memory of the speed, kept every increment. */
+static void operator_remember(struct sim_driver *d, const struct sim_state *st)
+{
+    d->hist_t[d->hist_next] = st->t_s;
+    d->hist_v[d->hist_next] = st->speed_kmh;
+    d->hist_next = (d->hist_next + 1) % OPERATOR_HISTORY;
+    if (d->hist_n < OPERATOR_HISTORY)
+        d->hist_n++;
+}
+
+/* The speed the operator sees: as it was OPERATOR_DELAY_S ago. */
+static double operator_sees(const struct sim_driver *d, const struct sim_state *st)
+{
+    double when = st->t_s - OPERATOR_DELAY_S, seen = st->speed_kmh;
+
+    for (int i = 0; i < d->hist_n; i++) {
+        int k = (d->hist_next - 1 - i + 2 * OPERATOR_HISTORY) % OPERATOR_HISTORY;
+
+        seen = d->hist_v[k];
+        if (d->hist_t[k] <= when)
+            break;
+    }
+    return seen;
+}
+
+/* The operator, once a second, sets the pedal for the speed the trace shows
+ * ahead: the voltage that would hold it, and more by 4 V per km/h it is short
+ * of the speed seen; a pedal of eighths on a chopper, the states of a step
+ * stage; the brake for a stop ahead or when well over the speed. */
+static double operator_demand(struct sim_driver *d, const struct sim *s, const struct sim_state *st,
+                              const struct sim_config *c, double *brake)
+{
+    double target = sim_schedule_speed_kmh(sim_get_schedule(s), st->t_s + OPERATOR_PREVIEW_S);
+    double seen = operator_sees(d, st), e = target - seen, v[SIM_MAX_STEPS + 1];
+    double want = HOLD_V_PER_KMH * target + 4.0 * e;
+    int n = stage_voltages(c, st, v);
+
+    *brake = 0.0;
+    if (e < -3.0 * OPERATOR_BAND_KMH || (target < 1.0 && seen > 1.0)) {
+        *brake = clamp(fmax(-e, seen - target) / 15.0, 0.1, 1.0);
+        return 0.0;
+    }
+    if (fabs(e) < OPERATOR_BAND_KMH && d->pedal_set)
+        return d->pedal_v;   /* close enough: the foot stays where it is */
+    d->pedal_set = true;
+    if (n > 0) {
+        int k = 0;
+
+        for (int i = 1; i < n; i++) {
+            if (fabs(v[i] - want) < fabs(v[k] - want))
+                k = i;
+        }
+        d->pedal_v = v[k];
+    } else {
+        double notch = st->motor_v_max / OPERATOR_NOTCHES;
+
+        d->pedal_v = clamp(round(want / notch), 0, OPERATOR_NOTCHES) * notch;
+    }
+    return d->pedal_v;
+}
+
+void sim_driver_command(struct sim_driver *d, const struct sim *s, struct sim_command *cmd)
+{
+    const struct sim_config *c = sim_get_config(s);
+    struct sim_state st;
+    double demand;
+
+    sim_get_state(s, &st);
+    if (d->spec.kind == SIM_DRIVER_OPERATOR)
+        operator_remember(d, &st);
+    if (st.t_s + 1e-9 >= d->next_sample_t) {
+        double brake = 0.0, set;
+
+        switch (d->spec.kind) {
+        case SIM_DRIVER_OPERATOR:
+            demand = operator_demand(d, s, &st, c, &brake);
+            break;
+        case SIM_DRIVER_MICRO:
+            demand = micro_demand(d, s, &st);
+            brake = brake_for(demand, st.speed_kmh, d->v_set);
+            break;
+        default:
+            demand = lqr_demand(d, s, &st, &set);
+            brake = brake_for(demand - set / 1.26, st.speed_kmh, set);
+            break;
+        }
+        {
+            struct sim_command next;
+
+            realize(d, c, &st, demand, brake, &next);
+            /* A step stage's contactors keep their state for the dwell time;
+             * the brake and a chopper answer at once. */
+            if (c->ctl.type == SIM_CTL_STEP && next.step != d->held.step
+                && st.t_s - d->held_since < CONTACTOR_DWELL_S - 1e-9)
+                next.step = d->held.step;
+            if (next.step != d->held.step || next.motor_v != d->held.motor_v)
+                d->held_since = st.t_s;
+            d->held = next;
+        }
+        while (d->next_sample_t <= st.t_s + 1e-9)
+            d->next_sample_t += d->interval_s;
+    }
+    *cmd = d->held;
+}

@@ -1,0 +1,156 @@
+/*
+ * regulator.c - the report's LQR cases (Table V, VI) and the reduced-order
+ * plant's responses under them (Fig 23, 24; Eq 60-68), the latter integrated
+ * with GSL's ODE driver.
+ */
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include "lqr.h"
+#include "sim.h"
+
+/* Eq 60's steady state: x1 = 6 u, x2 = 0.63 x1 / 0.5 = 7.56 u. */
+#define PLANT_DC_KMH_PER_V 7.56
+#define PLANT_DC_V_PER_V 6.0
+
+/* Table V. */
+static const double table5[7][3] = {
+    { 1, 1, 1 }, { 1, 10, 1 }, { 1, 100, 1 }, { 1, 1000, 1 }, { 1, 1, 10 }, { 1, 1, 100 },
+    { 1, 1, 1000 },
+};
+
+/* K3* of Table VI: the gain on the reference speed, referred to the open-loop
+ * command v_as / 7.56.  From Eq 64, 67-68 with the plant's exact ratios
+ * x1s = v_as / 1.26 and V_cs = v_as / 7.56: K3* = 1 + 6 K1 + 7.56 K2. */
+static double reference_gain(double kx1, double kx2)
+{
+    return 1.0 + PLANT_DC_V_PER_V * kx1 + PLANT_DC_KMH_PER_V * kx2;
+}
+
+static enum sim_status closed_loop(struct sim_lqr *out)
+{
+    struct lqr_plant p;
+    double k[2] = { out->kx1, out->kx2 };
+
+    lqr_reduced_plant(&p);
+    out->k3 = reference_gain(out->kx1, out->kx2);
+    return lqr_closed_loop_eigenvalues(&p, k, out->eig_re, out->eig_im) == GSL_SUCCESS
+               ? SIM_OK
+               : SIM_ENUMERIC;
+}
+
+enum sim_status sim_lqr_weights(double q11, double q22, double r, struct sim_lqr *out)
+{
+    struct lqr_plant p;
+    double q[2] = { q11, q22 }, pm[4], k[2];
+
+    memset(out, 0, sizeof *out);
+    out->q11 = q11;
+    out->q22 = q22;
+    out->r = r;
+    if (!(q11 >= 0.0) || !(q22 >= 0.0) || !(r > 0.0) || !isfinite(q11 + q22 + r))
+        return SIM_EDECK;
+    lqr_reduced_plant(&p);
+    if (lqr_care(&p, q, r, pm, &out->residual) != GSL_SUCCESS)
+        return SIM_ENUMERIC;
+    lqr_gain(&p, pm, r, k);
+    out->kx1 = out->k1 = k[0];
+    out->kx2 = out->k2 = k[1];
+    return closed_loop(out);
+}
+
+enum sim_status sim_lqr_case(int case_no, struct sim_lqr *out)
+{
+    enum sim_status st;
+
+    if (case_no >= 1 && case_no <= 7) {
+        st = sim_lqr_weights(table5[case_no - 1][0], table5[case_no - 1][1],
+                             table5[case_no - 1][2], out);
+        out->case_no = case_no;
+        return st;
+    }
+    if (case_no != 8)
+        return SIM_EDECK;
+    /* Case 8: an operator in the loop as a pure gain of 1 on the velocity
+     * error.  Table VI lists that gain as K1* = 1.0, K2* = 0.0; the state
+     * feedback is on the speed, which its eigenvalues -5.25 +- j3.86 show. */
+    memset(out, 0, sizeof *out);
+    out->case_no = 8;
+    out->q11 = out->q22 = out->r = (double)NAN;
+    out->k1 = 1.0;
+    out->k2 = 0.0;
+    out->kx1 = 0.0;
+    out->kx2 = 1.0;
+    return closed_loop(out);
+}
+
+struct response {
+    const struct sim_lqr *g;
+    enum sim_lqr_test test;
+    double v_as;
+};
+
+/* Eq 60 under Eq 64: x' = A x + b u + [0, 0.63] d. */
+static double hill(const struct response *r, double t)
+{
+    /* A 3 % grade decelerates by g 0.03 = 1.0595 km/h per s; Eq 60 writes
+     * it as 0.63 d. */
+    return r->test == SIM_LQR_HILL && t >= 2.0 && t < 12.0
+               ? -(SIM_LQR_HILL_PCT / 100.0) * 9.81 * 3.6 / 0.63
+               : 0.0;
+}
+
+static double control(const struct response *r, const double *x)
+{
+    return -r->g->kx1 * x[0] - r->g->kx2 * x[1] + r->g->k3 * r->v_as / PLANT_DC_KMH_PER_V;
+}
+
+static int plant_rhs(double t, const double *x, double *dx, void *params)
+{
+    const struct response *r = params;
+    double u = control(r, x);
+
+    dx[0] = -10.0 * x[0] + 60.0 * u;
+    dx[1] = 0.63 * x[0] - 0.5 * x[1] + 0.63 * hill(r, t);
+    return GSL_SUCCESS;
+}
+
+enum sim_status sim_lqr_response(const struct sim_lqr *g, enum sim_lqr_test test, double dt,
+                                 double t_end, sim_lqr_fn fn, void *ctx)
+{
+    struct response r = { g, test, SIM_LQR_TEST_KMH };
+    gsl_odeiv2_system sys = { plant_rhs, NULL, 2, &r };
+    gsl_odeiv2_driver *drv;
+    double x[2], t = 0.0;
+    enum sim_status st = SIM_OK;
+
+    if (!(dt > 0.0) || !(t_end > 0.0) || t_end / dt > 1e7)
+        return SIM_EDECK;
+    if (test == SIM_LQR_STEP) {
+        x[0] = x[1] = 0.0;
+    } else {
+        /* At the set point: x = x_s (Eq 67). */
+        x[1] = r.v_as;
+        x[0] = r.v_as / 1.26;
+    }
+    drv = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-4, 1e-10, 1e-10);
+    if (drv == NULL)
+        return SIM_ENOMEM;
+    for (long i = 0;; i++) {
+        struct sim_lqr_sample s = { t, x[0], x[1], control(&r, x), hill(&r, t) };
+        double next = (double)(i + 1) * dt;
+
+        fn(ctx, &s);
+        if (next > t_end + 1e-9)
+            break;
+        if (gsl_odeiv2_driver_apply(drv, &t, next, x) != GSL_SUCCESS) {
+            st = SIM_ENUMERIC;
+            break;
+        }
+    }
+    gsl_odeiv2_driver_free(drv);
+    return st;
+}

@@ -1,0 +1,110 @@
+#!/bin/sh
+# controllers_cli.sh - `evsim lqr`, `evsim compare` and `evsim run --controller`
+# as a user meets them: Table VI's gains in text and JSON, the reduced plant's
+# responses, Table IV's and VII's shapes and the findings the model bears out,
+# drive quality in the run's JSON, and bad arguments with exit status 2.
+. "$EVSIM_SRCDIR/tests/tap.sh"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+num() { sed -n "s/.*\"$1\": \\([-0-9.e]*\\).*/\\1/p"; }
+
+"$EVSIM" lqr >"$tmp/t" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] && [ "$(grep -c '^ *[1-8] ' "$tmp/t")" -eq 8 ] && grep -q -- '-60.80, -2.03' "$tmp/t" \
+    && grep -q -- '-5.25 + j3.90, -5.25 - j3.90' "$tmp/t"
+ok $? "lqr prints Table VI's eight cases" "$(cat "$tmp/t")"
+
+"$EVSIM" lqr --json >"$tmp/j" 2>&1
+n=$(grep -o '"case": [0-9]' "$tmp/j" | wc -l)
+[ "$n" -eq 8 ] && grep -q '^\[{' "$tmp/j" && grep -q '"eigenvalues": \[{"re": ' "$tmp/j"
+ok $? "lqr --json prints an array of eight objects" "$(cat "$tmp/j")"
+
+"$EVSIM" lqr --case 3 --json >"$tmp/c3" 2>&1
+k1=$(num k1 <"$tmp/c3")
+k2=$(num k2 <"$tmp/c3")
+awk -v a="$k1" -v b="$k2" 'BEGIN { exit !(a > 0.937 && a < 0.939 && b > 9.155 && b < 9.157) }' \
+    && grep -q '^{"case": 3, "q11": 1, "q22": 100, "r": 1,' "$tmp/c3"
+ok $? "lqr --case 3 --json: K1* 0.938, K2* 9.156 (Table VI: 0.937, 9.155)" "$(cat "$tmp/c3")"
+
+"$EVSIM" lqr --q11 5 --q22 50 --r 2 --json >"$tmp/w" 2>&1
+grep -q '"case": null, "q11": 5, "q22": 50, "r": 2,' "$tmp/w" && grep -q '"residual": ' "$tmp/w"
+ok $? "lqr takes weights of one's own" "$(cat "$tmp/w")"
+
+"$EVSIM" lqr --case 3 --step --duration 5 --dt 0.5 >"$tmp/s" 2>&1
+rows=$(grep -c '^ *[0-9]' "$tmp/s")
+last=$(tail -n 1 "$tmp/s" | awk '{ print $3 }')
+[ "$rows" -eq 11 ] && awk -v v="$last" 'BEGIN { exit !(v > 39.99 && v < 40.01) }'
+ok $? "lqr --step prints the time series and settles at 40 km/h" "$(cat "$tmp/s")"
+
+"$EVSIM" lqr --case 1 --hill --duration 20 --dt 1 >"$tmp/h" 2>&1
+low=$(awk '!/^#/ { if (m == "" || $3 < m) m = $3 } END { print m }' "$tmp/h")
+awk -v v="$low" 'BEGIN { exit !(v < 39 && v > 37) }'
+ok $? "lqr --hill sags under the 3 % hill (case 1: $low km/h)" "$(cat "$tmp/h")"
+
+"$EVSIM" compare --json >"$tmp/cmp" 2>&1
+rc=$?
+rows4=$(grep -o '"driver": "[a-z]*", "states": [0-9]*' "$tmp/cmp" | wc -l)
+rows7=$(grep -o '"case": [138], "segment": "[a-z]*"' "$tmp/cmp" | wc -l)
+[ "$rc" -eq 0 ] && [ "$rows4" -eq 9 ] && [ "$rows7" -eq 6 ] && grep -q '^{"table4": \[' "$tmp/cmp"
+ok $? "compare --json has Table IV's nine cells and Table VII's six" "$(cat "$tmp/cmp")"
+
+# One field of a table-4 cell, or of a table-7 cell.
+cell4() { grep -o "{\"driver\": \"$1\", \"states\": $2,[^}]*}" "$tmp/cmp" | num "$3"; }
+cell7() { grep -o "{\"case\": $1, \"segment\": \"$2\",[^}]*}" "$tmp/cmp" | num "$3"; }
+less() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a < b) }'; }
+
+for st in 3 6 256; do
+    less "$(cell4 micro $st sigma_kmh)" "$(cell4 operator $st sigma_kmh)"
+    ok $? "on $st states the microcomputer tracks better than the operator"
+    less "$(cell4 operator $st range_km)" "$(cell4 micro $st range_km)"
+    ok $? "on $st states the microcomputer goes further than the operator"
+done
+less "$(cell4 schedule 3 range_km)" "$(cell4 schedule 6 range_km)"
+ok $? "the schedule-follower goes further on 6 states than on 3"
+[ "$(cell4 operator 3 range_change_pct)" = "0" ]
+ok $? "range change is measured against the operator on 3 states"
+less "$(cell7 1 urban energy_kwh)" "$(cell7 3 urban energy_kwh)" \
+    && less "$(cell7 1 urban energy_kwh)" "$(cell7 8 urban energy_kwh)"
+ok $? "LQR case 1 uses the least energy on the urban segment"
+less "$(cell7 3 urban rms_kmh)" "$(cell7 1 urban rms_kmh)" && less "$(cell7 8 urban rms_kmh)" "$(cell7 1 urban rms_kmh)"
+ok $? "LQR cases 3 and 8 track better than case 1"
+
+"$EVSIM" compare >"$tmp/ct" 2>&1
+grep -q "Table IV" "$tmp/ct" && grep -q "Table VII" "$tmp/ct" && grep -q "^micro " "$tmp/ct"
+ok $? "compare prints both tables" "$(cat "$tmp/ct")"
+
+for c in operator micro:1 micro:2 micro:3 lqr:1 lqr:3 lqr:8; do
+    "$EVSIM" run --controller "$c" --json >"$tmp/r" 2>&1
+    grep -q '"increments": 10952' "$tmp/r" && grep -q '"violations": [0-9]' "$tmp/r" \
+        && grep -q '"j2951": {"er": [-0-9.e]*, "dr": [-0-9.e]*, "eer": [-0-9.e]*, "ascr": [-0-9.e]*, "iwr": [-0-9.e]*, "rmsse_kmh": [0-9.e]*}' "$tmp/r"
+    ok $? "run --controller $c drives the FUDS at 8 Hz and judges the drive" "$(cat "$tmp/r")"
+done
+
+"$EVSIM" run --controller micro:2 --summary >"$tmp/rs" 2>&1
+grep -q "DRIVEN BY micro 2 ON 6 STATES, SAMPLED AT 8 HZ" "$tmp/rs" && grep -q "TOLERANCE BAND VIOLATIONS" "$tmp/rs" \
+    && grep -q "SAE J2951: ER" "$tmp/rs"
+ok $? "the report names the driver and the drive quality" "$(cat "$tmp/rs")"
+
+level=$("$EVSIM" run --json | num battery_kwh)
+hill=$("$EVSIM" run --hill 2:2:4 --json | num battery_kwh)
+less "$level" "$hill"
+ok $? "a 4 % hill costs energy ($level against $hill kWh)"
+
+bad() {
+    want=$1
+    shift
+    "$EVSIM" "$@" >"$tmp/bad" 2>&1
+    rc=$?
+    [ "$rc" -eq 2 ] && grep -q -- "$want" "$tmp/bad" && sanitizer_clean "$tmp/bad"
+    ok $? "evsim $* fails with status 2" "status $rc" "$(cat "$tmp/bad")"
+}
+bad "--case takes 1 to 8" lqr --case 9
+bad "weights of one's own need all" lqr --q11 1
+bad "the weights need q11 >= 0" lqr --q11 1 --q22 1 --r 0
+bad "expected operator, micro:1" run --controller pilot
+bad "expected 3, 6 or 256" run --states 4
+bad "expected a grade from -30 to 30" run --grade 45
+bad "expected START_KM:LENGTH_KM:PCT" run --hill 1:2
+bad "unknown option '--fast'" compare --fast
+done_testing
