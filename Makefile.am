@@ -59,8 +59,24 @@ evsim_SOURCES = \
 	src/setup.c src/setup.h \
 	src/report.c src/report.h \
 	src/savefile.c src/savefile.h \
-	src/deckfile.c
+	src/deckfile.c \
+	src/cmd_drive.c \
+	$(UI_SOURCES)
+evsim_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS)
 evsim_LDADD = $(CORE_LIBS) $(NCURSESW_LIBS)
+
+# The dashboard: curses lives here and only here.
+UI_CORE = \
+	ui/session.c ui/session.h \
+	ui/canvas.c ui/canvas.h \
+	ui/layout.c ui/layout.h
+UI_SOURCES = $(UI_CORE) \
+	ui/dash.h ui/dashboard.c \
+	ui/keys.c ui/keys.h \
+	ui/terminal.c ui/terminal.h \
+	ui/theme.c ui/theme.h \
+	ui/widgets.c ui/widgets.h \
+	ui/view_trace.c ui/view_gauges.c ui/view_panels.c
 
 # --- What is installed besides the binary. ---
 dist_man_MANS = man/evsim.1 man/evsim-deck.5
@@ -72,7 +88,8 @@ MODEL_TESTS = \
 	tests/test_roadload tests/test_mass tests/test_transmission tests/test_motor \
 	tests/test_controller tests/test_battery tests/test_hybrid tests/test_interp \
 	tests/test_deck tests/test_schedule tests/test_engine tests/test_card \
-	tests/test_lqr tests/test_quality tests/test_driver
+	tests/test_lqr tests/test_quality tests/test_driver \
+	tests/test_session tests/test_ui
 check_PROGRAMS = $(MODEL_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
 TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
@@ -121,6 +138,14 @@ tests_test_quality_LDADD = $(TEST_LIBS)
 tests_test_driver_SOURCES = tests/test_driver.c tests/ensure.h tests/fixtures.c tests/fixtures.h
 tests_test_driver_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_driver_LDADD = $(TEST_LIBS)
+tests_test_session_SOURCES = tests/test_session.c tests/ensure.h tests/fixtures.c tests/fixtures.h \
+	ui/session.c ui/session.h
+tests_test_session_CPPFLAGS = $(TEST_CPPFLAGS) -I$(top_srcdir)/ui
+tests_test_session_LDADD = $(TEST_LIBS)
+tests_test_ui_SOURCES = tests/test_ui.c tests/ensure.h \
+	ui/canvas.c ui/canvas.h ui/layout.c ui/layout.h ui/keys.c ui/keys.h
+tests_test_ui_CPPFLAGS = $(TEST_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS)
+tests_test_ui_LDADD = $(TEST_LIBS) $(NCURSESW_LIBS)
 
 # The benchmark: `make bench` builds and runs it; its figures are printed, not asserted.
 EXTRA_PROGRAMS = tests/bench
@@ -132,7 +157,8 @@ bench: tests/bench$(EXEEXT)
 	./tests/bench$(EXEEXT)
 .PHONY: bench
 
-SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh tests/controllers_cli.sh
+SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh \
+	tests/controllers_cli.sh tests/dashboard.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
@@ -151,6 +177,7 @@ AM_TESTS_ENVIRONMENT = \
 EXTRA_DIST = \
 	README.md .ci/run build-aux/tap-driver.sh \
 	tools/embed.sh tools/refmap.py tools/make-bad-decks.py tools/reference-table.sh \
+	tools/dashboard-budget.sh \
 	docs \
 	tests/tap.sh tests/lsan.supp tests/bad-decks \
 	$(SCRIPT_TESTS)

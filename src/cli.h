@@ -26,6 +26,10 @@ extern const struct cmd_entry cmd_run_entry;
 extern const struct cmd_entry cmd_design_entry;
 extern const struct cmd_entry cmd_lqr_entry;
 extern const struct cmd_entry cmd_compare_entry;
+extern const struct cmd_entry cmd_drive_entry;
+
+/* The dashboard on argv's deck and options (argv[0] is the command name). */
+int cmd_drive_exec(int argc, char **argv);
 
 struct run_setup;
 

@@ -78,7 +78,6 @@ enum sim_status sim_driver_create(const struct sim_driver_spec *spec, const stru
                                   int states, struct sim_driver **out)
 {
     struct sim_driver *d;
-    const struct sim_config *c = sim_get_config(s);
 
     if ((spec->kind == SIM_DRIVER_MICRO && (spec->micro_type < 1 || spec->micro_type > 3))
         || (spec->kind == SIM_DRIVER_LQR && (spec->lqr_case < 1 || spec->lqr_case > 8))
@@ -109,7 +108,6 @@ enum sim_status sim_driver_create(const struct sim_driver_spec *spec, const stru
         }
         break;
     }
-    (void)c;
     *out = d;
     return SIM_OK;
 }

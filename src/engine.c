@@ -36,6 +36,7 @@
 
 struct sim {
     struct model m;
+    struct sim_config base;      /* the deck as created, before any power stage */
     struct solver *solver;       /* the terminal speed's; the model's own serves the chopper */
     struct sim_schedule *sched;
     double duration;             /* of the current pass, s */
@@ -422,6 +423,7 @@ enum sim_status sim_create(const struct sim_config *cfg, const struct sim_schedu
         free(s);
         return st;
     }
+    s->base = *cfg;
     s->sched = sim_schedule_clone(schedule);
     s->solver = solve_new();
     if (s->sched == NULL || s->solver == NULL) {
@@ -771,6 +773,26 @@ static double level_road_n(const void *ctx, double v_ms)
     p.sin_slope = 0.0;
     p.headwind_ms = 0.0;
     return roadload_rolling_n(&p, v_ms) + roadload_drag_n(&p, v_ms);
+}
+
+enum sim_status sim_set_power_stage(struct sim *s, int states)
+{
+    struct sim_config c;
+    struct model m;
+    enum sim_status st;
+
+    SIM_ASSERT(!s->in_step);
+    st = sim_config_power_stage(&s->base, states, &c);
+    if (st != SIM_OK)
+        return st;
+    st = model_build(&m, &c);
+    if (st != SIM_OK)
+        return st;
+    /* The state of the car (speed, gear, charge, totals) is the sim's own,
+     * not the model's: it carries over unchanged. */
+    model_free(&s->m);
+    s->m = m;
+    return SIM_OK;
 }
 
 void sim_judge(struct sim *s)

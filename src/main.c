@@ -9,12 +9,15 @@
 #include "build-config.h"
 
 static const struct cmd_entry *const cmd_table[] = {
+    &cmd_drive_entry,
     &cmd_check_entry,
     &cmd_run_entry,
     &cmd_design_entry,
     &cmd_lqr_entry,
     &cmd_compare_entry,
 };
+
+static char drive_name[] = "drive";
 
 static void usage(FILE *f)
 {
@@ -24,7 +27,8 @@ static void usage(FILE *f)
     for (size_t i = 0; i < sizeof cmd_table / sizeof cmd_table[0]; i++)
         fprintf(f, "  %-6s %-18s %s\n", cmd_table[i]->name, cmd_table[i]->usage,
                 cmd_table[i]->summary);
-    fprintf(f, "\nWithout a DECK, evsim uses its built-in reference deck (%s).\n"
+    fprintf(f, "\nevsim alone opens the dashboard on the reference deck and the FUDS.\n"
+               "Without a DECK, evsim uses its built-in reference deck (%s).\n"
                "See evsim(1) and evsim-deck(5).\n",
             CLI_REFERENCE_DECK);
 }
@@ -38,9 +42,11 @@ int main(int argc, char **argv)
     /* GSL's default handler aborts; every GSL status is checked instead. */
     gsl_set_error_handler_off();
 
+    /* evsim's main job: the dashboard on the reference deck. */
     if (argc < 2) {
-        usage(stderr);
-        return EXIT_BAD_INPUT;
+        char *drive_argv[] = { drive_name, NULL };
+
+        return cmd_drive_exec(1, drive_argv);
     }
     if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
         usage(stdout);
@@ -49,6 +55,11 @@ int main(int argc, char **argv)
     if (strcmp(argv[1], "--version") == 0) {
         printf("evsim %s\n", PACKAGE_VERSION);
         return 0;
+    }
+    /* Options alone are the dashboard's: evsim --paused, evsim --controller micro:3. */
+    if (argv[1][0] == '-' && argv[1][1] != '\0') {
+        argv[0] = drive_name;
+        return cmd_drive_exec(argc, argv);
     }
     for (size_t i = 0; i < sizeof cmd_table / sizeof cmd_table[0]; i++) {
         if (strcmp(argv[1], cmd_table[i]->name) == 0)

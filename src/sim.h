@@ -452,6 +452,11 @@ struct sim_state {
 
 void sim_get_state(const struct sim *s, struct sim_state *out);
 
+/* Change the power stage of a running sim (3, 6, 256 or SIM_STAGE_DECK, the
+ * deck's own), as a controller that brings its own stage takes over; the car
+ * carries on from where it is.  SIM_EDECK for another number, SIM_ENOMEM. */
+enum sim_status sim_set_power_stage(struct sim *s, int states);
+
 enum sim_driver_kind {
     SIM_DRIVER_OPERATOR,             /* a simulated human at the pedals */
     SIM_DRIVER_MICRO,                /* the microcomputer controllers, types 1-3 */

@@ -224,10 +224,46 @@ static void disturbed_runs(void **state)
     assert_true(wind > level);
 }
 
+/* A running sim takes another power stage and carries on where it is; a
+ * stage that is none of Table IV's is refused and changes nothing. */
+static void stage_mid_run(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct sim *sim;
+    struct sim_record r;
+    struct sim_command cmd = { 5, 0.0, 0.0, -1 };
+    double v, t;
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    s = udds(&c);
+    assert_int_equal(sim_create(&c, s, &sim), SIM_OK);
+    for (int i = 0; i < 80; i++)
+        assert_int_equal(sim_step(sim, 0.125, &cmd, &r), SIM_OK);
+    v = sim_speed_kmh(sim);
+    t = sim_time(sim);
+    assert_int_equal(sim_set_power_stage(sim, 7), SIM_EDECK);
+    assert_int_equal(sim_get_config(sim)->ctl.steps, 5);
+    assert_int_equal(sim_set_power_stage(sim, 256), SIM_OK);
+    assert_int_equal(sim_get_config(sim)->ctl.type, SIM_CTL_CHOPPER);
+    ENSURE_NEAR(sim_speed_kmh(sim), v, 0.0);
+    ENSURE_NEAR(sim_time(sim), t, 0.0);
+    cmd.motor_v = 40.0;
+    assert_int_equal(sim_step(sim, 0.125, &cmd, &r), SIM_OK);
+    assert_true(fabs(r.speed_kmh - v) < 1.0);
+    assert_int_equal(sim_set_power_stage(sim, SIM_STAGE_DECK), SIM_OK);
+    assert_int_equal(sim_get_config(sim)->ctl.type, SIM_CTL_STEP);
+    assert_int_equal(sim_get_config(sim)->ctl.steps, 5);
+    sim_free(sim);
+    sim_schedule_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(power_stages),
+        cmocka_unit_test(stage_mid_run),
         cmocka_unit_test(micro_types),
         cmocka_unit_test(operator_driver),
         cmocka_unit_test(lqr_in_vehicle),

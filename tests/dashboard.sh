@@ -1,0 +1,263 @@
+#!/bin/sh
+# dashboard.sh - the dashboard driven as a user drives it: the real binary in
+# tmux, keys sent, the screen read back.  Nothing waits on a guess: a drive
+# started --paused moves only when '.' (an increment) or '>' (a second) is
+# pressed, and every check waits for the screen to show what it expects.
+. "$EVSIM_SRCDIR/tests/tap.sh"
+tmp=$(mktemp -d)
+runs=0
+sock="evsim-test-$$-0"
+# The script's own greps read UTF-8; each drive gets its own LANG below.
+LC_ALL=C.UTF-8
+export LC_ALL
+tm() { tmux -L "$sock" -f /dev/null "$@"; }
+trap 'tm kill-server 2>/dev/null; rm -rf "$tmp"' EXIT
+
+if ! command -v tmux >/dev/null 2>&1; then
+    ok 1 "tmux is needed to test the dashboard (apt-get install tmux)"
+    done_testing
+    exit
+fi
+
+# start COLSxROWS COMMAND...: a fresh session running COMMAND in a shell,
+# which then reports the exit status and the terminal's modes.
+start() {
+    size=$1
+    shift
+    # A server of its own for each drive: no race with the last one's exit.
+    tm kill-server 2>/dev/null
+    runs=$((runs + 1))
+    sock="evsim-test-$$-$runs"
+    # The shell ignores SIGINT so that it outlives a Ctrl-C to report on it.
+    tm new-session -d -s t -x "${size%x*}" -y "${size#*x}" \
+        "trap '' INT; unset LC_ALL; LANG=${DASH_LANG:-C.UTF-8}; export LANG; $*; echo EXIT=\$?; stty -a | tr ' ;' '\\n\\n' | grep -E '^-?(icanon|echo)\$' | tr '\\n' ' '; echo MODES; sleep 600"
+}
+screen() { tm capture-pane -p -t t; }
+# The dashboard's process: the pane's shell's child.
+dash_pid() { pgrep -P "$(tm display-message -p -t t '#{pane_pid}')" | head -1; }
+keys() { tm send-keys -t t "$@"; }
+
+# wait_for PATTERN: until the screen shows it (grep -E), 20 s at most.
+wait_for() {
+    i=0
+    while [ $i -lt 200 ]; do
+        screen >"$tmp/screen"
+        grep -q -E -- "$1" "$tmp/screen" && return 0
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
+
+# Does the screen (on stdin) hold Braille cells (U+2800-28FF)?
+has_braille() { LC_ALL=C grep -q "$(printf '\342')[$(printf '\240-\243')]"; }
+# Or block elements (U+2580-259F) or the present-moment triangle (U+25B2)?
+has_blocks() { LC_ALL=C grep -q "$(printf '\342\226')"; }
+
+# The value after a gauge's label: "speed     35.3 km/h" -> 35.3.
+gauge() { screen | sed -n "s/.* $1  *\\([-+]*[0-9][0-9.]*\\).*/\\1/p" | head -1; }
+
+E="$EVSIM"
+
+# --- It opens on the reference deck: trace, gauges, battery bar. ---
+start 100x30 "$E"
+wait_for 'armature' && s=$(screen) && echo "$s" | grep -q 'testbed.deck (built in)' \
+    && echo "$s" | grep -q 'FUDS' && echo "$s" | grep -q 'km/h' && echo "$s" | grep -q 'schedule' \
+    && echo "$s" | grep -q 'battery  █' && echo "$s" | grep -q 'driver: you' \
+    && echo "$s" | grep -q '100 % left' && echo "$s" | has_braille && echo "$s" | grep -q ' s$'
+ok $? "evsim alone opens the dashboard on the reference deck: trace, gauges, battery bar" "$(screen)"
+wait_for 't [1-9][0-9.]* s'
+ok $? "at 1x the drive runs with the wall clock" "$(screen)"
+keys q
+wait_for 'Quit and lose this drive' && keys y && wait_for 'MODES' && grep -q 'EXIT=0' "$tmp/screen" \
+    && grep -q 'icanon echo MODES' "$tmp/screen"
+ok $? "q asks before losing a drive, y quits, and the terminal is sane afterwards" "$(screen)"
+
+# --- Stepping while paused, the accelerator, the brake. ---
+start 100x30 "$E --paused"
+wait_for 'PAUSED' && wait_for 't 0.0 s'
+ok $? "--paused opens paused at t = 0" "$(screen)"
+keys .
+wait_for 't 0.1 s'
+ok $? "'.' steps one increment (1/8 s)" "$(screen)"
+keys '>'
+wait_for 't 1.1 s'
+ok $? "'>' steps one second" "$(screen)"
+keys k k k
+wait_for 'pedal .* 3 of 5'
+ok $? "Up/k moves the accelerator a notch at a time" "$(screen)"
+for i in 1 2 3 4 5 6; do keys '>'; done
+wait_for 't 7.1 s'
+v=$(gauge speed)
+awk -v v="$v" 'BEGIN { exit !(v > 5) }'
+ok $? "pressing the accelerator raises the speed ($v km/h after 6 s)" "$(screen)"
+keys j j j j
+wait_for 'brake .* 25 %'
+ok $? "Down past off goes onto the brake" "$(screen)"
+for i in 1 2 3; do keys '>'; done
+wait_for 't 10.1 s'
+v2=$(gauge speed)
+awk -v a="$v" -v b="$v2" 'BEGIN { exit !(b < a) }'
+ok $? "the brake slows the car ($v -> $v2 km/h)" "$(screen)"
+keys 9
+wait_for 'pedal .* 5 of 5'
+ok $? "a digit sets the accelerator straight away (9: full), off the brake" "$(screen)"
+
+# --- Handing over: the microcomputer, the LQR, and back. ---
+keys c
+wait_for 'driver: micro 1' && wait_for 'stage +3 states'
+ok $? "c hands the wheel to the microcomputer, type 1 on its 3 states" "$(screen)"
+keys c
+wait_for 'driver: micro 2' && wait_for 'stage +6 states'
+ok $? "c again: type 2 on 6 states" "$(screen)"
+for i in $(seq 1 50); do keys '>'; done
+wait_for 't 60.1 s'
+sp=$(gauge speed)
+sc=$(gauge schedule)
+awk -v a="$sp" -v b="$sc" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 6 && b > 10) }'
+ok $? "the microcomputer follows the schedule ($sp km/h against $sc)" "$(screen)"
+keys l
+wait_for 'driver: LQR case 1' && wait_for 'stage +256 states'
+ok $? "l hands the wheel to the LQR, case 1 on the 8-bit stage" "$(screen)"
+keys l
+wait_for 'driver: LQR case 3'
+ok $? "l again: case 3" "$(screen)"
+for i in $(seq 1 40); do keys '>'; done
+wait_for 't 100.1 s'
+sp=$(gauge speed)
+sc=$(gauge schedule)
+awk -v a="$sp" -v b="$sc" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 6) }'
+ok $? "the LQR follows the schedule ($sp km/h against $sc)" "$(screen)"
+before=$(gauge speed)
+keys m
+wait_for 'driver: you' && wait_for "stage +deck's steps"
+keys .
+wait_for 't 100.2 s'
+after=$(gauge speed)
+awk -v a="$before" -v b="$after" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 2) }'
+ok $? "m takes the wheel back without a jump in speed ($before -> $after km/h)" "$(screen)"
+keys k
+wait_for 'pedal .* [1-5] of 5'
+ok $? "and the pedal answers again" "$(screen)"
+
+# --- Help, rate, redraw. ---
+keys '?'
+wait_for 'hand throttle' && grep -q 'LQR regulator drives' "$tmp/screen" && grep -q 'Ctrl-L' "$tmp/screen"
+ok $? "? shows the help with every key and the pedal's feel" "$(screen)"
+keys x
+wait_for 'Up/Down pedal'
+ok $? "any key closes the help" "$(screen)"
+keys +
+wait_for 'rate 2×' && wait_for '2× PAUSED'
+ok $? "+ raises the rate" "$(screen)"
+keys - -
+wait_for '½×'
+ok $? "- lowers it" "$(screen)"
+keys C-l
+wait_for 'armature'
+ok $? "Ctrl-L redraws" "$(screen)"
+
+# --- Resizing. ---
+tm resize-window -t t -x 60 -y 20
+wait_for 'terminal too small \(have 60×20, need 80×24\)'
+ok $? "at 60x20 the dashboard says the terminal is too small" "$(screen)"
+tm resize-window -t t -x 100 -y 30
+wait_for 'armature' && grep -q 'driver: you' "$tmp/screen" && grep -q 'battery' "$tmp/screen"
+ok $? "back at 100x30 the layout is restored" "$(screen)"
+tm resize-window -t t -x 80 -y 24
+wait_for 'armature' && grep -q 'OUT OF BAND' "$tmp/screen" && grep -q 'time ' "$tmp/screen"
+ok $? "at 80x24 everything still fits" "$(screen)"
+tm resize-window -t t -x 200 -y 60
+plot_rows() { screen | grep -c '^ *[0-9]* *[│┤]'; }
+i=0
+while [ "$(plot_rows)" -lt 40 ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
+[ "$(plot_rows)" -ge 40 ] && screen | grep -q 'armature'
+ok $? "at 200x60 the trace grows ($(plot_rows) rows)" "$(screen)"
+tm resize-window -t t -x 60 -y 20
+wait_for 'too small'
+keys q
+wait_for 'MODES' && grep -q 'EXIT=0' "$tmp/screen"
+ok $? "q still quits from the too-small screen" "$(screen)"
+
+# --- Signals put the terminal back. ---
+start 100x30 "$E"
+wait_for 'armature'
+kill -TERM "$(dash_pid)"
+wait_for 'MODES' && grep -q 'EXIT=143' "$tmp/screen" && grep -q 'icanon echo MODES' "$tmp/screen"
+ok $? "SIGTERM ends the drive and restores the terminal" "$(screen)"
+start 100x30 "$E"
+wait_for 'armature'
+kill -HUP "$(dash_pid)"
+wait_for 'MODES' && grep -q 'EXIT=129' "$tmp/screen" && grep -q 'icanon echo MODES' "$tmp/screen"
+ok $? "SIGHUP too" "$(screen)"
+start 100x30 "$E --paused"
+wait_for 'armature'
+keys C-c
+wait_for 'MODES' && grep -q 'EXIT=130' "$tmp/screen" && grep -q 'icanon echo MODES' "$tmp/screen"
+ok $? "Ctrl-C (SIGINT) does too" "$(screen)"
+
+# Ctrl-Z in a shell with job control: the shell's prompt, then fg brings the
+# dashboard back as it was.
+tm kill-server 2>/dev/null
+runs=$((runs + 1))
+sock="evsim-test-$$-$runs"
+tm new-session -d -s t -x 100 -y 30 "unset LC_ALL; PS1='prompt\$ ' bash --norc --noprofile -i"
+wait_for 'prompt'
+keys "LANG=C.UTF-8 $E --paused" Enter
+wait_for 'armature'
+keys C-z
+wait_for 'Stopped' && grep -q 'prompt' "$tmp/screen" && ! grep -q 'armature' "$tmp/screen"
+ok $? "Ctrl-Z suspends the dashboard and gives the shell its screen back" "$(screen)"
+keys fg Enter
+wait_for 'armature' && grep -q 'PAUSED' "$tmp/screen"
+ok $? "fg resumes it" "$(screen)"
+keys q
+wait_for 'prompt' && keys "stty -a | tr ' ;' '\\n\\n' | grep -E '^-?(icanon|echo)\$' | tr '\\n' ' '; echo MO''DES" Enter
+wait_for '^-?icanon -?echo MODES' && grep -q '^icanon echo MODES' "$tmp/screen"
+ok $? "and q leaves the shell's terminal sane" "$(screen)"
+
+# --- The end of the run. ---
+start 100x30 "$E --schedule j227a-b --rate max"
+wait_for 'The schedule is done' && grep -q 'SAE J2951' "$tmp/screen" && grep -q 'r  drive again' "$tmp/screen"
+ok $? "at the fastest rate a schedule runs to its end-of-run panel" "$(screen)"
+keys r
+wait_for 'a new drive'
+ok $? "r from the end panel drives again" "$(screen)"
+
+# --- Controllers from the command line, colour, ASCII. ---
+start 100x30 "$E --controller lqr:8 --paused"
+wait_for 'driver: LQR case 8'
+ok $? "--controller lqr:8 starts with the LQR at the wheel" "$(screen)"
+keys k
+wait_for 'has the wheel: m takes it back'
+ok $? "the pedal says who has the wheel while a controller drives" "$(screen)"
+tm capture-pane -e -p -t t >"$tmp/colour"
+grep -q "$(printf '\033')\\[[0-9;]*3[0-7]m" "$tmp/colour"
+ok $? "colours where the terminal has them" "$(head -5 "$tmp/colour")"
+start 100x30 "NO_COLOR=1 $E --paused"
+wait_for 'armature'
+tm capture-pane -e -p -t t >"$tmp/mono"
+! grep -q "$(printf '\033')\\[[0-9;]*3[0-7]m" "$tmp/mono" && grep -q 'armature' "$tmp/mono"
+ok $? "NO_COLOR: no colour, still every gauge" "$(head -5 "$tmp/mono")"
+start 100x30 "$E --no-color --paused"
+wait_for 'armature'
+tm capture-pane -e -p -t t >"$tmp/mono"
+! grep -q "$(printf '\033')\\[[0-9;]*3[0-7]m" "$tmp/mono"
+ok $? "--no-color too" "$(head -5 "$tmp/mono")"
+DASH_LANG=C
+start 100x30 "$E --paused"
+wait_for 'armature' && s=$(screen) && ! echo "$s" | has_braille && ! echo "$s" | has_blocks && echo "$s" | grep -q 'battery  #'
+ok $? "in a plain C locale the dashboard is clean ASCII" "$(screen)"
+unset DASH_LANG
+
+# --- Not on a terminal. ---
+"$E" </dev/null >"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "evsim run" "$tmp/err"
+ok $? "not on a terminal: exit 2 and a pointer to 'evsim run'" "rc=$rc" "$(cat "$tmp/err")"
+"$E" drive --rate 3 >"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 2 ] && grep -q -- "--rate takes" "$tmp/err"
+ok $? "a bad --rate is refused" "rc=$rc" "$(cat "$tmp/err")"
+
+done_testing

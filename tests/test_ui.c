@@ -1,0 +1,188 @@
+/* test_ui.c - the dashboard's parts that need no terminal: the canvas's
+ * Braille and ASCII cells, the layout at the sizes users have, and the keys. */
+#include "ensure.h"
+
+#include <curses.h>
+#include <string.h>
+
+#include "canvas.h"
+#include "keys.h"
+#include "layout.h"
+
+/* Unicode Braille: dots 1-8 are bits 0-7 of U+2800 + n; dot 1 top left,
+ * dot 4 top right, dots 7 and 8 the bottom row. */
+static void braille_cells(void **state)
+{
+    struct canvas c;
+    enum canvas_layer layer;
+
+    (void)state;
+    assert_true(canvas_init(&c, CANVAS_BRAILLE, 3, 2));
+    assert_int_equal(c.width, 6);
+    assert_int_equal(c.height, 8);
+    assert_int_equal(canvas_cell(&c, 0, 0, &layer), L' ');
+    assert_int_equal(layer, LAYER_NONE);
+    canvas_set(&c, 0, 0, LAYER_SCHEDULE);
+    assert_int_equal(canvas_cell(&c, 0, 0, &layer), 0x2801);
+    assert_int_equal(layer, LAYER_SCHEDULE);
+    canvas_set(&c, 1, 3, LAYER_BAND);   /* dot 8 */
+    assert_int_equal(canvas_cell(&c, 0, 0, &layer), 0x2881);
+    assert_int_equal(layer, LAYER_SCHEDULE);   /* the higher layer colours the cell */
+    for (int y = 4; y < 8; y++)
+        for (int x = 2; x < 4; x++)
+            canvas_set(&c, x, y, LAYER_ACTUAL);
+    assert_int_equal(canvas_cell(&c, 1, 1, &layer), 0x28ff);
+    assert_int_equal(layer, LAYER_ACTUAL);
+    /* A lower layer never covers a higher one. */
+    canvas_set(&c, 2, 4, LAYER_BAND);
+    assert_int_equal(c.px[4 * c.width + 2], LAYER_ACTUAL);
+    canvas_clear(&c);
+    assert_int_equal(canvas_cell(&c, 1, 1, &layer), L' ');
+    canvas_free(&c);
+}
+
+/* A line has both its ends and no gaps; off the canvas it is clipped. */
+static void lines(void **state)
+{
+    struct canvas c;
+    int set = 0;
+
+    (void)state;
+    assert_true(canvas_init(&c, CANVAS_ASCII, 10, 5));
+    canvas_line(&c, 0, 4, 9, 0, LAYER_ACTUAL);
+    assert_int_equal(c.px[4 * c.width + 0], LAYER_ACTUAL);
+    assert_int_equal(c.px[0 * c.width + 9], LAYER_ACTUAL);
+    for (int x = 0; x < 10; x++) {
+        int in_col = 0;
+
+        for (int y = 0; y < 5; y++)
+            in_col += c.px[y * c.width + x] != LAYER_NONE;
+        assert_true(in_col >= 1);
+        set += in_col;
+    }
+    assert_int_equal(set, 10);   /* a shallow line: one pixel a column */
+    canvas_line(&c, -50, -50, 60, 60, LAYER_SCHEDULE);   /* clipped, no crash */
+    canvas_free(&c);
+    assert_false(canvas_init(&c, CANVAS_ASCII, 0, 5));
+}
+
+/* In ASCII a cell is a pixel and each layer has its character. */
+static void ascii_cells(void **state)
+{
+    struct canvas c;
+    enum canvas_layer layer;
+
+    (void)state;
+    assert_true(canvas_init(&c, CANVAS_ASCII, 4, 1));
+    canvas_set(&c, 0, 0, LAYER_BAND);
+    canvas_set(&c, 1, 0, LAYER_SCHEDULE);
+    canvas_set(&c, 2, 0, LAYER_ACTUAL);
+    canvas_set(&c, 3, 0, LAYER_ACTUAL_OUT);
+    assert_int_equal(canvas_cell(&c, 0, 0, &layer), L'.');
+    assert_int_equal(canvas_cell(&c, 1, 0, &layer), L'-');
+    assert_int_equal(canvas_cell(&c, 2, 0, &layer), L'#');
+    assert_int_equal(canvas_cell(&c, 3, 0, &layer), L'@');
+    assert_int_equal(layer, LAYER_ACTUAL_OUT);
+    canvas_free(&c);
+}
+
+static bool inside(const struct rect *r, int cols, int rows)
+{
+    return r->x >= 0 && r->y >= 0 && r->w > 0 && r->h > 0 && r->x + r->w <= cols
+           && r->y + r->h <= rows;
+}
+
+/* From 80 x 24 up everything has its place, the gauges keep their height
+ * and the trace takes the rest; below, the too-small screen. */
+static void layouts(void **state)
+{
+    static const int sizes[][2] = { { 80, 24 }, { 100, 30 }, { 120, 40 }, { 200, 60 }, { 81, 25 } };
+    struct layout l;
+
+    (void)state;
+    for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++) {
+        int cols = sizes[i][0], rows = sizes[i][1];
+
+        layout_compute(cols, rows, &l);
+        assert_false(l.too_small);
+        assert_true(inside(&l.title, cols, rows));
+        assert_true(inside(&l.trace, cols, rows));
+        assert_true(inside(&l.annunciators, cols, rows));
+        assert_true(inside(&l.status, cols, rows));
+        assert_int_equal(l.trace.h, rows - 11);
+        assert_int_equal(l.trace.y, l.title.y + 1);
+        /* The gauges' columns side by side under the trace and its rule. */
+        assert_int_equal(l.gauges[0].y, l.trace.y + l.trace.h + 1);
+        assert_int_equal(l.gauges[0].x, 0);
+        for (int g = 0; g < 3; g++) {
+            assert_true(inside(&l.gauges[g], cols, rows));
+            assert_int_equal(l.gauges[g].h, LAYOUT_GAUGE_ROWS);
+            assert_true(l.gauges[g].w >= 26);
+            if (g > 0)
+                assert_int_equal(l.gauges[g].x, l.gauges[g - 1].x + l.gauges[g - 1].w);
+        }
+        assert_int_equal(l.gauges[2].x + l.gauges[2].w, cols);
+        assert_int_equal(l.annunciators.y, l.gauges[0].y + LAYOUT_GAUGE_ROWS);
+        assert_int_equal(l.status.y, rows - 1);
+    }
+    layout_compute(79, 24, &l);
+    assert_true(l.too_small);
+    layout_compute(80, 23, &l);
+    assert_true(l.too_small);
+    layout_compute(60, 20, &l);
+    assert_true(l.too_small);
+}
+
+/* The keys the issue names, and the help lists every one of them. */
+static void keys(void **state)
+{
+    static const struct {
+        int ch;
+        enum action act;
+        int arg;
+    } k[] = {
+        { KEY_UP, ACT_PEDAL, 1 }, { 'k', ACT_PEDAL, 1 }, { KEY_DOWN, ACT_PEDAL, -1 },
+        { 'j', ACT_PEDAL, -1 }, { KEY_PPAGE, ACT_PEDAL_BIG, 1 }, { KEY_NPAGE, ACT_PEDAL_BIG, -1 },
+        { '0', ACT_PEDAL_SET, 0 }, { '7', ACT_PEDAL_SET, 7 }, { ' ', ACT_BRAKE, 0 },
+        { 'b', ACT_BRAKE, 0 }, { 'B', ACT_BRAKE_FULL, 0 }, { 'm', ACT_MANUAL, 0 },
+        { 'c', ACT_MICRO, 0 }, { 'l', ACT_LQR, 0 }, { 'o', ACT_OPERATOR, 0 },
+        { 'e', ACT_CLUTCH, 0 }, { 'E', ACT_CLUTCH_AUTO, 0 }, { '?', ACT_HELP, 0 },
+        { KEY_F(1), ACT_HELP, 0 }, { 'q', ACT_QUIT, 0 }, { 'p', ACT_PAUSE, 0 },
+        { '+', ACT_FASTER, 0 }, { '-', ACT_SLOWER, 0 }, { 'r', ACT_RESTART, 0 },
+        { 12, ACT_REDRAW, 0 }, { '.', ACT_STEP, 0 }, { '>', ACT_STEP_SECOND, 0 },
+        { 'y', ACT_YES, 0 }, { 'n', ACT_NO, 0 }, { KEY_RESIZE, ACT_RESIZE, 0 },
+        { 'x', ACT_NONE, 0 },
+    };
+    static const char *const listed[] = { "Up k", "PgUp", "0-9", "space b", "e / E", "m", "c",
+                                          "l", "o", "p", ". / >", "+ / -", "r", "Ctrl-L", "? F1",
+                                          "q" };
+
+    (void)state;
+    for (size_t i = 0; i < sizeof k / sizeof k[0]; i++) {
+        struct key_action a = keys_decode(k[i].ch);
+
+        assert_int_equal(a.act, k[i].act);
+        assert_int_equal(a.arg, k[i].arg);
+    }
+    for (size_t i = 0; i < sizeof listed / sizeof listed[0]; i++) {
+        bool found = false;
+
+        for (int h = 0; keys_help[h].keys != NULL; h++)
+            found = found || strncmp(keys_help[h].keys, listed[i], strlen(listed[i])) == 0;
+        if (!found)
+            fail_msg("the help does not list '%s'", listed[i]);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(braille_cells),
+        cmocka_unit_test(lines),
+        cmocka_unit_test(ascii_cells),
+        cmocka_unit_test(layouts),
+        cmocka_unit_test(keys),
+    };
+
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

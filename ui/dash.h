@@ -1,0 +1,77 @@
+/*
+ * dash.h - the dashboard's state, shared by its loop (dashboard.c) and its
+ * views (view_*.c): the drive, how fast it runs, what is overlaid, and how
+ * the terminal can show it.
+ */
+#ifndef EVSIM_UI_DASH_H
+#define EVSIM_UI_DASH_H
+
+#include <stdbool.h>
+
+#include "canvas.h"
+#include "layout.h"
+#include "session.h"
+
+/* Rates of simulated to wall time; the last is as fast as it goes. */
+#define DASH_RATES 10
+#define DASH_RATE_ONE 2              /* index of 1x */
+#define DASH_RATE_MAX (DASH_RATES - 1)
+
+enum overlay {
+    OVERLAY_NONE,
+    OVERLAY_HELP,
+    OVERLAY_CONFIRM_QUIT,
+    OVERLAY_CONFIRM_RESTART,
+    OVERLAY_END                      /* the drive is over: totals, restart or quit */
+};
+
+struct dash {
+    struct session drive;
+    const char *deck_name;
+    const char *schedule_name;
+    int rate;                        /* index into the rates */
+    bool paused;
+    enum overlay overlay;
+    bool unicode;                    /* the locale can show Braille and block cells */
+    struct layout layout;
+    int cols, rows;
+    struct canvas canvas;
+    char message[160];               /* the status line's, until message_until (wall s) */
+    double message_until;
+    double now;                      /* wall clock, s */
+};
+
+/* The rate's factor (INFINITY for as fast as it goes) and its label. */
+double dash_rate_factor(int rate);
+const char *dash_rate_label(int rate, bool unicode);
+
+/* Put a message on the status line for a few seconds. */
+void dash_say(struct dash *d, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* The views: each draws its part of the layout on stdscr. */
+void view_title(const struct dash *d);
+void view_trace(struct dash *d);
+void view_gauges(const struct dash *d);
+void view_annunciators(const struct dash *d);
+void view_status(const struct dash *d);
+void view_help(const struct dash *d);
+void view_confirm(const struct dash *d, const char *question);
+void view_end(const struct dash *d);
+void view_too_small(const struct dash *d);
+
+/* The dashboard's options from the command line. */
+struct dash_options {
+    bool no_color;
+    bool ascii;                      /* plain ASCII even where Unicode would do */
+    bool paused;                     /* start paused (step with . and >) */
+    bool stats;                      /* on the way out, the frame rate and CPU used */
+    int rate;                        /* starting rate index */
+    bool driver_given;
+    struct sim_driver_spec driver;   /* who starts at the wheel */
+};
+
+/* Run the dashboard on a deck and schedule; returns the exit status. */
+int dashboard_run(const struct sim_config *deck, const struct sim_schedule *schedule,
+                  double dt, const char *deck_name, const struct dash_options *o);
+
+#endif

@@ -1,0 +1,500 @@
+/*
+ * dashboard.c - the dashboard's loop: read every key that is waiting, run
+ * the simulation for the wall time that has passed at the chosen rate, draw
+ * a frame, and wait for the next frame or a key, whichever comes first.  A
+ * key is drawn at once; the simulation never holds a frame up (at the
+ * fastest rate it gets a fixed share of each frame).
+ */
+#include <errno.h>
+#include <langinfo.h>
+#include <math.h>
+#include <poll.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <curses.h>
+
+#include "dash.h"
+#include "keys.h"
+#include "terminal.h"
+#include "theme.h"
+
+#define FRAME_S 0.04                 /* 25 frames a second */
+#define MAX_CATCHUP_S 0.25           /* wall time a frame can owe: a stopped process does not race */
+#define FAST_SHARE_S 0.03            /* simulation per frame at the fastest rate, */
+#define FAST_SIM_S 40.0              /* and no more than this much simulated time (1000x): the
+                                        trace is still seen to go by */
+#define QUALITY_EVERY_S 1.0          /* drive quality brought up to date this often */
+#define MESSAGE_S 4.0
+
+static const double rates[DASH_RATES] = { 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64, INFINITY };
+static const char *const rate_utf8[DASH_RATES] = {
+    "\u00bc\u00d7", "\u00bd\u00d7", "1\u00d7", "2\u00d7", "4\u00d7", "8\u00d7",
+    "16\u00d7", "32\u00d7", "64\u00d7", "max"
+};
+static const char *const rate_ascii[DASH_RATES] = {
+    "1/4x", "1/2x", "1x", "2x", "4x", "8x", "16x", "32x", "64x", "max"
+};
+static const int lqr_cases[] = { 1, 3, 8 };
+
+double dash_rate_factor(int rate)
+{
+    return rates[rate];
+}
+
+const char *dash_rate_label(int rate, bool unicode)
+{
+    return unicode ? rate_utf8[rate] : rate_ascii[rate];
+}
+
+void dash_say(struct dash *d, const char *fmt, ...)
+{
+    va_list ap;
+
+    va_start(ap, fmt);
+    vsnprintf(d->message, sizeof d->message, fmt, ap);
+    va_end(ap);
+    d->message_until = d->now + MESSAGE_S;
+}
+
+static double wall_now(void)
+{
+    struct timespec ts;
+
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+/* Does the drive wait: paused, over, or a question or help on the screen. */
+static bool held(const struct dash *d)
+{
+    return d->paused || d->drive.ended || d->overlay != OVERLAY_NONE || d->layout.too_small;
+}
+
+static void after_steps(struct dash *d)
+{
+    if (d->drive.ended && d->overlay == OVERLAY_NONE)
+        d->overlay = OVERLAY_END;
+}
+
+/* Run the simulation for `wall` seconds of wall time at the rate. */
+static void advance(struct dash *d, double wall, double *owed)
+{
+    struct session *s = &d->drive;
+    double rate = dash_rate_factor(d->rate);
+
+    if (isinf(rate)) {
+        double until = wall_now() + FAST_SHARE_S, sim_until = sim_time(s->sim) + FAST_SIM_S;
+
+        do {
+            for (int i = 0; i < 16 && !s->ended; i++)
+                session_step(s);
+        } while (!s->ended && wall_now() < until && sim_time(s->sim) < sim_until);
+        *owed = 0.0;
+    } else {
+        *owed += fmin(wall, MAX_CATCHUP_S) * rate;
+        while (*owed >= s->dt - 1e-9 && !s->ended) {
+            session_step(s);
+            *owed -= s->dt;
+        }
+    }
+    after_steps(d);
+}
+
+static void hand_over(struct dash *d, enum session_who who, int variant)
+{
+    struct session *s = &d->drive;
+    enum sim_status st = session_set_driver(s, who, variant);
+
+    if (st != SIM_OK) {
+        dash_say(d, "cannot hand over: %s", st == SIM_ENOMEM ? "out of memory" : "no such driver");
+        return;
+    }
+    switch (who) {
+    case WHO_MANUAL:
+        dash_say(d, "you have the wheel: the pedal is where the controller left it");
+        break;
+    case WHO_OPERATOR:
+        dash_say(d, "the simulated operator drives (m takes the wheel back)");
+        break;
+    case WHO_MICRO:
+        dash_say(d, "microcomputer type %d drives, on %d states (c for the next type)", variant,
+                 s->states);
+        break;
+    case WHO_LQR:
+        dash_say(d, "LQR case %d drives, on %d states (l for the next case)", variant, s->states);
+        break;
+    }
+}
+
+static void restart(struct dash *d, double *owed)
+{
+    if (session_restart(&d->drive) != SIM_OK) {
+        dash_say(d, "cannot restart: out of memory");
+        return;
+    }
+    *owed = 0.0;
+    d->overlay = OVERLAY_NONE;
+    dash_say(d, "a new drive");
+}
+
+static void step_paused(struct dash *d, int increments)
+{
+    if (!d->paused) {
+        dash_say(d, "pause first (p), then . steps an increment and > a second");
+        return;
+    }
+    for (int i = 0; i < increments && !d->drive.ended; i++)
+        session_step(&d->drive);
+    after_steps(d);
+}
+
+static void pedal_key(struct dash *d, const struct key_action *a)
+{
+    struct session *s = &d->drive;
+    int quarter = (session_pedal_notches(s) + 3) / 4;
+    bool done = false;
+
+    switch (a->act) {
+    case ACT_PEDAL:
+        done = session_pedal_move(s, a->arg);
+        break;
+    case ACT_PEDAL_BIG: {
+        /* A quarter of the accelerator, off the brake first; never onto it. */
+        int from = s->pedal, to;
+
+        if (a->arg > 0)
+            to = (from > 0 ? from : 0) + quarter;
+        else
+            to = from > quarter ? from - quarter : from > 0 ? 0 : from;
+        done = session_pedal_move(s, to - from);
+        break;
+    }
+    case ACT_PEDAL_SET:
+        done = session_pedal_set(s, a->arg / 9.0);
+        break;
+    case ACT_BRAKE:
+    case ACT_BRAKE_FULL:
+        done = session_brake(s, a->act == ACT_BRAKE_FULL);
+        break;
+    default:
+        return;
+    }
+    if (!done)
+        dash_say(d, "%s has the wheel: m takes it back", session_driver_name(s));
+}
+
+/* A key in the dashboard itself (no overlay). */
+static void drive_key(struct dash *d, const struct key_action *a, bool *quit, double *owed)
+{
+    struct session *s = &d->drive;
+
+    switch (a->act) {
+    case ACT_QUIT:
+        if (s->stepped)
+            d->overlay = OVERLAY_CONFIRM_QUIT;
+        else
+            *quit = true;
+        break;
+    case ACT_HELP:
+        d->overlay = OVERLAY_HELP;
+        break;
+    case ACT_PAUSE:
+        d->paused = !d->paused;
+        dash_say(d, d->paused ? "paused: p resumes, . steps an increment, > a second" : "running");
+        break;
+    case ACT_FASTER:
+    case ACT_SLOWER:
+        d->rate += a->act == ACT_FASTER ? 1 : -1;
+        d->rate = d->rate < 0 ? 0 : d->rate > DASH_RATE_MAX ? DASH_RATE_MAX : d->rate;
+        dash_say(d, "rate %s", dash_rate_label(d->rate, d->unicode));
+        break;
+    case ACT_RESTART:
+        if (s->stepped)
+            d->overlay = OVERLAY_CONFIRM_RESTART;
+        else
+            restart(d, owed);
+        break;
+    case ACT_STEP:
+        step_paused(d, 1);
+        break;
+    case ACT_STEP_SECOND:
+        step_paused(d, (int)lround(1.0 / s->dt));
+        break;
+    case ACT_PEDAL:
+    case ACT_PEDAL_BIG:
+    case ACT_PEDAL_SET:
+    case ACT_BRAKE:
+    case ACT_BRAKE_FULL:
+        pedal_key(d, a);
+        break;
+    case ACT_MANUAL:
+        if (s->driver != NULL)
+            hand_over(d, WHO_MANUAL, 0);
+        else
+            dash_say(d, "you have the wheel already");
+        break;
+    case ACT_OPERATOR:
+        hand_over(d, WHO_OPERATOR, 0);
+        break;
+    case ACT_MICRO:
+        hand_over(d, WHO_MICRO, s->who == WHO_MICRO ? s->micro_type % 3 + 1 : s->micro_type);
+        break;
+    case ACT_LQR: {
+        int next = lqr_cases[0];
+
+        for (int i = 0; i < 3; i++) {
+            if (lqr_cases[i] == s->lqr_case)
+                next = s->who == WHO_LQR ? lqr_cases[(i + 1) % 3] : s->lqr_case;
+        }
+        hand_over(d, WHO_LQR, next);
+        break;
+    }
+    case ACT_CLUTCH:
+        if (!session_clutch_toggle(s))
+            dash_say(d, "this car has no hybrid engine");
+        else
+            dash_say(d, "clutch %s by hand (E gives it back to the engagement speed)",
+                     s->clutch ? "in" : "out");
+        break;
+    case ACT_CLUTCH_AUTO:
+        if (!session_clutch_auto(s))
+            dash_say(d, "this car has no hybrid engine");
+        else
+            dash_say(d, "the clutch engages at %.0f km/h again", s->deck->hybrid.engage_kmh);
+        break;
+    default:
+        break;
+    }
+}
+
+static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
+{
+    struct key_action a = keys_decode(ch);
+
+    if (a.act == ACT_RESIZE)
+        return;
+    if (a.act == ACT_REDRAW) {
+        clearok(curscr, TRUE);
+        return;
+    }
+    /* Any key at all closes the help. */
+    if (d->overlay == OVERLAY_HELP && !d->layout.too_small) {
+        d->overlay = OVERLAY_NONE;
+        return;
+    }
+    if (a.act == ACT_NONE)
+        return;
+    if (d->layout.too_small) {
+        *quit = a.act == ACT_QUIT;
+        return;
+    }
+    switch (d->overlay) {
+    case OVERLAY_HELP:
+        return;
+    case OVERLAY_CONFIRM_QUIT:
+        d->overlay = OVERLAY_NONE;
+        *quit = a.act == ACT_YES;
+        return;
+    case OVERLAY_CONFIRM_RESTART:
+        d->overlay = OVERLAY_NONE;
+        if (a.act == ACT_YES)
+            restart(d, owed);
+        return;
+    case OVERLAY_END:
+        if (a.act == ACT_RESTART)
+            restart(d, owed);
+        else if (a.act == ACT_QUIT)
+            *quit = true;
+        return;
+    case OVERLAY_NONE:
+        drive_key(d, &a, quit, owed);
+        return;
+    }
+}
+
+static void draw(struct dash *d)
+{
+    int rows, cols;
+
+    getmaxyx(stdscr, rows, cols);
+    if (rows != d->rows || cols != d->cols) {
+        d->rows = rows;
+        d->cols = cols;
+        layout_compute(cols, rows, &d->layout);
+    }
+    erase();
+    if (d->layout.too_small) {
+        view_too_small(d);
+        refresh();
+        return;
+    }
+    view_title(d);
+    view_trace(d);
+    view_gauges(d);
+    view_annunciators(d);
+    view_status(d);
+    switch (d->overlay) {
+    case OVERLAY_HELP:
+        view_help(d);
+        break;
+    case OVERLAY_CONFIRM_QUIT:
+        view_confirm(d, "Quit and lose this drive?  y quits, any other key goes back");
+        break;
+    case OVERLAY_CONFIRM_RESTART:
+        view_confirm(d, "Start again and lose this drive?  y restarts, any other key goes back");
+        break;
+    case OVERLAY_END:
+        view_end(d);
+        break;
+    case OVERLAY_NONE:
+        break;
+    }
+    refresh();
+}
+
+/* How long to wait for a key: until the next frame while the car runs or a
+ * message is up, else until something happens. */
+static int wait_ms(const struct dash *d, double next_frame)
+{
+    double until = next_frame;
+
+    if (held(d)) {
+        if (d->message[0] == '\0' || d->now >= d->message_until)
+            return -1;
+        until = d->message_until;
+    }
+    return (int)fmax(0.0, ceil((until - wall_now()) * 1000.0));
+}
+
+static bool locale_is_utf8(void)
+{
+    const char *cs = nl_langinfo(CODESET);
+
+    return cs != NULL && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
+}
+
+/* What --stats reports on the way out: the budget's figures. */
+struct loop_stats {
+    double start;
+    long frames;
+    double key_to_screen_max;        /* from reading a key to the frame showing it, s */
+    double ended_after;              /* wall time to the drive's end, or 0 */
+};
+
+static int loop(struct dash *d, struct loop_stats *st)
+{
+    double last = wall_now(), next_frame = last, owed = 0.0, quality_at = last;
+    bool quit = false;
+    struct pollfd in = { STDIN_FILENO, POLLIN, 0 };
+
+    st->start = last;
+    while (!quit && term_stop_signal() == 0) {
+        int ch;
+        bool keyed = false;
+        double woke = wall_now();
+
+        d->now = woke;
+        while (!quit && (ch = getch()) != ERR) {
+            handle_key(d, ch, &quit, &owed);
+            keyed = true;
+        }
+        if (quit)
+            break;
+        d->now = wall_now();
+        if (!held(d))
+            advance(d, d->now - last, &owed);
+        last = d->now;
+        if (d->drive.ended && st->ended_after == 0.0)
+            st->ended_after = d->now - st->start;
+        if (d->now - quality_at >= QUALITY_EVERY_S && !d->drive.ended) {
+            session_update_quality(&d->drive);
+            quality_at = d->now;
+        }
+        if (keyed || d->now >= next_frame || held(d)) {
+            draw(d);
+            st->frames++;
+            next_frame = d->now + FRAME_S;
+            if (keyed)
+                st->key_to_screen_max = fmax(st->key_to_screen_max, wall_now() - woke);
+        }
+        if (poll(&in, 1, wait_ms(d, next_frame)) < 0 && errno != EINTR)
+            break;
+    }
+    return term_stop_signal();
+}
+
+static void print_stats(const struct loop_stats *st)
+{
+    struct rusage ru;
+    double wall = wall_now() - st->start, cpu;
+
+    getrusage(RUSAGE_SELF, &ru);
+    cpu = (double)ru.ru_utime.tv_sec + (double)ru.ru_utime.tv_usec * 1e-6
+          + (double)ru.ru_stime.tv_sec + (double)ru.ru_stime.tv_usec * 1e-6;
+    fprintf(stderr, "evsim: dashboard: %.1f s, %ld frames (%.1f a second), CPU %.2f s (%.2f %% of a core), "
+                    "key to screen at most %.1f ms",
+            wall, st->frames, wall > 0.0 ? (double)st->frames / wall : 0.0, cpu,
+            wall > 0.0 ? 100.0 * cpu / wall : 0.0, st->key_to_screen_max * 1e3);
+    if (st->ended_after > 0.0)
+        fprintf(stderr, ", the drive ended after %.2f s", st->ended_after);
+    fputc('\n', stderr);
+}
+
+int dashboard_run(const struct sim_config *deck, const struct sim_schedule *schedule,
+                  double dt, const char *deck_name, const struct dash_options *o)
+{
+    struct dash d;
+    enum sim_status st;
+    struct loop_stats stats = { 0.0, 0, 0.0, 0.0 };
+    int sig;
+
+    if (!term_is_tty()) {
+        fprintf(stderr, "evsim: the dashboard needs a terminal; for a batch run use 'evsim run' "
+                        "(evsim --help lists the commands)\n");
+        return 2;
+    }
+    memset(&d, 0, sizeof d);
+    st = session_start(&d.drive, deck, schedule, dt);
+    if (st == SIM_OK && o->driver_given) {
+        enum session_who who = o->driver.kind == SIM_DRIVER_MICRO ? WHO_MICRO
+                               : o->driver.kind == SIM_DRIVER_LQR ? WHO_LQR : WHO_OPERATOR;
+
+        st = session_set_driver(&d.drive, who, who == WHO_MICRO ? o->driver.micro_type
+                                                                : o->driver.lqr_case);
+    }
+    if (st != SIM_OK) {
+        fprintf(stderr, "evsim: %s: cannot start the drive (%s)\n", deck_name,
+                st == SIM_ENOMEM ? "out of memory" : "a model failed");
+        session_stop(&d.drive);
+        return 1;
+    }
+    d.deck_name = deck_name;
+    d.schedule_name = sim_schedule_name(schedule);
+    d.rate = o->rate;
+    d.paused = o->paused;
+    d.unicode = !o->ascii && locale_is_utf8();
+    if (!term_open()) {
+        session_stop(&d.drive);
+        return 1;
+    }
+    theme_init(theme_color_wanted(o->no_color));
+    d.now = wall_now();
+    if (d.drive.driver == NULL)
+        dash_say(&d, "you drive: Up/k presses the accelerator a notch, space brakes, ? shows every key");
+    else
+        dash_say(&d, "%s drives: m takes the wheel, ? shows every key", session_driver_name(&d.drive));
+    sig = loop(&d, &stats);
+    term_close();
+    if (o->stats)
+        print_stats(&stats);
+    canvas_free(&d.canvas);
+    session_stop(&d.drive);
+    if (sig != 0)
+        term_die_of(sig);
+    return 0;
+}

@@ -1,0 +1,67 @@
+/*
+ * keys.c - the dashboard's keys (keys.h).
+ */
+#include <curses.h>
+
+#include "keys.h"
+
+#define CTRL(c) ((c) & 0x1f)
+
+struct key_action keys_decode(int ch)
+{
+    struct key_action a = { ACT_NONE, 0 };
+
+    switch (ch) {
+    case 'q': case 'Q': a.act = ACT_QUIT; break;
+    case '?': case KEY_F(1): a.act = ACT_HELP; break;
+    case 'p': case 'P': a.act = ACT_PAUSE; break;
+    case '+': case '=': a.act = ACT_FASTER; break;
+    case '-': case '_': a.act = ACT_SLOWER; break;
+    case 'r': case 'R': a.act = ACT_RESTART; break;
+    case CTRL('L'): a.act = ACT_REDRAW; break;
+    case '.': a.act = ACT_STEP; break;
+    case '>': a.act = ACT_STEP_SECOND; break;
+    case KEY_UP: case 'k': a.act = ACT_PEDAL; a.arg = 1; break;
+    case KEY_DOWN: case 'j': a.act = ACT_PEDAL; a.arg = -1; break;
+    case KEY_PPAGE: a.act = ACT_PEDAL_BIG; a.arg = 1; break;
+    case KEY_NPAGE: a.act = ACT_PEDAL_BIG; a.arg = -1; break;
+    case ' ': case 'b': a.act = ACT_BRAKE; break;
+    case 'B': a.act = ACT_BRAKE_FULL; break;
+    case 'm': case 'M': a.act = ACT_MANUAL; break;
+    case 'o': case 'O': a.act = ACT_OPERATOR; break;
+    case 'c': case 'C': a.act = ACT_MICRO; break;
+    case 'l': case 'L': a.act = ACT_LQR; break;
+    case 'e': a.act = ACT_CLUTCH; break;
+    case 'E': a.act = ACT_CLUTCH_AUTO; break;
+    case 'y': case 'Y': a.act = ACT_YES; break;
+    case 'n': case 'N': case 27: a.act = ACT_NO; break;
+    case KEY_RESIZE: a.act = ACT_RESIZE; break;
+    default:
+        if (ch >= '0' && ch <= '9') {
+            a.act = ACT_PEDAL_SET;
+            a.arg = ch - '0';
+        }
+        break;
+    }
+    return a;
+}
+
+const struct key_help keys_help[] = {
+    { "Up k / Down j", "accelerator a notch on / off; past off, Down brakes" },
+    { "PgUp / PgDn", "accelerator a quarter on / off" },
+    { "0-9", "accelerator straight to 0 (off) .. 9 (full)" },
+    { "space b / B", "brake a notch firmer (25 % each) / full brake" },
+    { "e / E", "hybrid clutch in/out by hand / automatic again" },
+    { "m", "you drive (take the wheel back)" },
+    { "c", "microcomputer drives; again for type 1 -> 2 -> 3" },
+    { "l", "LQR regulator drives; again for case 1 -> 3 -> 8" },
+    { "o", "the simulated operator drives" },
+    { "p", "pause / resume" },
+    { ". / >", "when paused: one increment / one second" },
+    { "+ / -", "faster / slower: 1/4x .. 64x, then flat out" },
+    { "r", "restart the drive" },
+    { "Ctrl-L", "redraw the screen" },
+    { "? F1", "this help (any key closes it)" },
+    { "q", "quit" },
+    { NULL, NULL }
+};

@@ -1,0 +1,51 @@
+/*
+ * keys.h - what each key does in the dashboard, and the help that says so.
+ * One table serves both, so the help overlay and evsim(1) list the same keys.
+ */
+#ifndef EVSIM_UI_KEYS_H
+#define EVSIM_UI_KEYS_H
+
+enum action {
+    ACT_NONE,
+    ACT_QUIT,
+    ACT_HELP,
+    ACT_PAUSE,
+    ACT_FASTER,
+    ACT_SLOWER,
+    ACT_RESTART,
+    ACT_REDRAW,
+    ACT_STEP,                        /* paused: one increment */
+    ACT_STEP_SECOND,                 /* paused: one second */
+    ACT_PEDAL,                       /* arg: notches, + accelerator, - toward the brake */
+    ACT_PEDAL_BIG,                   /* arg: +1 or -1 quarter of the accelerator */
+    ACT_PEDAL_SET,                   /* arg: 0-9, the accelerator in ninths */
+    ACT_BRAKE,
+    ACT_BRAKE_FULL,
+    ACT_MANUAL,
+    ACT_OPERATOR,
+    ACT_MICRO,
+    ACT_LQR,
+    ACT_CLUTCH,
+    ACT_CLUTCH_AUTO,
+    ACT_YES,
+    ACT_NO,
+    ACT_RESIZE
+};
+
+struct key_action {
+    enum action act;
+    int arg;
+};
+
+/* The action of a key as curses reads it (a character or a KEY_ code). */
+struct key_action keys_decode(int ch);
+
+/* The help: a key's label and what it does, ending with a NULL label. */
+struct key_help {
+    const char *keys;
+    const char *what;
+};
+
+extern const struct key_help keys_help[];
+
+#endif

@@ -1,0 +1,322 @@
+/*
+ * session.c - one drive in the dashboard (see session.h).  Every command goes
+ * through the core's forward-facing sim_step(), whoever gives it: the pedal's
+ * notches become a step or a chopper voltage of the power stage in use, a
+ * controller's command is its own.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "session.h"
+
+#define BAND_WINDOW_S 1.0            /* SPEC §14: the band looks 1 s either side */
+#define BAND_SAMPLES 8               /* schedule samples per second of the window */
+
+static enum sim_status hist_push(struct session *s, double t, double kmh)
+{
+    if (s->hist_n == s->hist_cap) {
+        size_t cap = s->hist_cap ? 2 * s->hist_cap : 16384;
+        double *nt = realloc(s->hist_t, cap * sizeof *nt);
+        double *nv;
+
+        if (nt == NULL)
+            return SIM_ENOMEM;
+        s->hist_t = nt;
+        nv = realloc(s->hist_kmh, cap * sizeof *nv);
+        if (nv == NULL)
+            return SIM_ENOMEM;
+        s->hist_kmh = nv;
+        s->hist_cap = cap;
+    }
+    s->hist_t[s->hist_n] = t;
+    s->hist_kmh[s->hist_n] = kmh;
+    s->hist_n++;
+    return SIM_OK;
+}
+
+/* A fresh sim of the deck, at rest at t = 0, judged from its start. */
+static enum sim_status begin(struct session *s)
+{
+    enum sim_status st = sim_create(s->deck, s->schedule, &s->sim);
+
+    if (st != SIM_OK)
+        return st;
+    sim_judge(s->sim);
+    s->states = SIM_STAGE_DECK;
+    s->pedal = 0;
+    s->clutch = -1;
+    memset(&s->cmd, 0, sizeof s->cmd);
+    s->cmd.clutch = -1;
+    memset(&s->last, 0, sizeof s->last);
+    memset(&s->quality, 0, sizeof s->quality);
+    s->quality_t = 0.0;
+    s->stepped = false;
+    s->ended = false;
+    s->failed = SIM_OK;
+    s->hist_n = 0;
+    sim_get_totals(s->sim, &s->totals);
+    return hist_push(s, 0.0, 0.0);
+}
+
+enum sim_status session_start(struct session *s, const struct sim_config *deck,
+                              const struct sim_schedule *schedule, double dt)
+{
+    memset(s, 0, sizeof *s);
+    s->deck = deck;
+    s->schedule = schedule;
+    s->dt = dt;
+    s->who = WHO_MANUAL;
+    s->micro_type = 1;
+    s->lqr_case = 1;
+    return begin(s);
+}
+
+void session_stop(struct session *s)
+{
+    sim_driver_free(s->driver);
+    sim_free(s->sim);
+    free(s->hist_t);
+    free(s->hist_kmh);
+    memset(s, 0, sizeof *s);
+}
+
+enum sim_status session_restart(struct session *s)
+{
+    enum session_who who = s->who;
+    int variant = who == WHO_MICRO ? s->micro_type : s->lqr_case;
+    enum sim_status st;
+
+    sim_driver_free(s->driver);
+    s->driver = NULL;
+    s->who = WHO_MANUAL;
+    sim_free(s->sim);
+    s->sim = NULL;
+    st = begin(s);
+    if (st != SIM_OK || who == WHO_MANUAL)
+        return st;
+    return session_set_driver(s, who, variant);
+}
+
+int session_pedal_notches(const struct session *s)
+{
+    const struct sim_config *c = sim_get_config(s->sim);
+
+    return c->ctl.type == SIM_CTL_STEP ? c->ctl.steps : PEDAL_CHOPPER_NOTCHES;
+}
+
+/* Your command: the pedal's notch as the stage in use realises it. */
+static void pedal_command(const struct session *s, struct sim_command *cmd)
+{
+    const struct sim_config *c = sim_get_config(s->sim);
+    int notch = s->pedal > 0 ? s->pedal : 0;
+
+    memset(cmd, 0, sizeof *cmd);
+    if (c->ctl.type == SIM_CTL_STEP) {
+        cmd->step = notch;
+    } else {
+        struct sim_state st;
+
+        sim_get_state(s->sim, &st);
+        cmd->motor_v = (double)notch / PEDAL_CHOPPER_NOTCHES * st.motor_v_max;
+    }
+    cmd->brake = s->pedal < 0 ? (double)-s->pedal / PEDAL_BRAKE_NOTCHES : 0.0;
+    cmd->clutch = s->clutch;
+}
+
+void session_step(struct session *s)
+{
+    struct sim_command cmd;
+    enum sim_status st;
+
+    if (s->ended)
+        return;
+    if (s->driver != NULL) {
+        sim_driver_command(s->driver, s->sim, &cmd);
+        if (s->clutch >= 0)
+            cmd.clutch = s->clutch;
+    } else {
+        pedal_command(s, &cmd);
+    }
+    st = sim_step(s->sim, s->dt, &cmd, &s->last);
+    s->cmd = cmd;
+    s->stepped = true;
+    if (st == SIM_OK)
+        st = hist_push(s, s->last.t_s, s->last.speed_kmh);
+    sim_get_totals(s->sim, &s->totals);
+    if (st != SIM_OK) {
+        s->failed = st;
+        s->ended = true;
+    } else if (sim_finished(s->sim)) {
+        s->ended = true;
+    }
+    if (s->ended)
+        session_update_quality(s);
+}
+
+/* How far down the accelerator the last command was, 0-1 of the stage's most. */
+static double command_fraction(const struct session *s)
+{
+    const struct sim_config *c = sim_get_config(s->sim);
+
+    if (c->ctl.type == SIM_CTL_STEP)
+        return s->cmd.step > 0 ? c->ctl.fractions[s->cmd.step - 1] : 0.0;
+    {
+        struct sim_state st;
+
+        sim_get_state(s->sim, &st);
+        return st.motor_v_max > 0.0 ? fmin(s->cmd.motor_v / st.motor_v_max, 1.0) : 0.0;
+    }
+}
+
+/* The notch of the stage in use nearest a fraction of its most. */
+static int notch_for(const struct session *s, double fraction)
+{
+    const struct sim_config *c = sim_get_config(s->sim);
+    int best = 0;
+
+    if (c->ctl.type != SIM_CTL_STEP)
+        return (int)lround(fraction * PEDAL_CHOPPER_NOTCHES);
+    for (int k = 1; k <= c->ctl.steps; k++) {
+        double fb = best > 0 ? c->ctl.fractions[best - 1] : 0.0;
+
+        if (fabs(c->ctl.fractions[k - 1] - fraction) < fabs(fb - fraction))
+            best = k;
+    }
+    return best;
+}
+
+enum sim_status session_set_driver(struct session *s, enum session_who who, int variant)
+{
+    struct sim_driver_spec spec = { SIM_DRIVER_OPERATOR, 1, 1 };
+    struct sim_driver *d = NULL;
+    int states;
+    enum sim_status st;
+
+    if (who == WHO_MANUAL) {
+        double fraction = command_fraction(s);
+        int brake = (int)lround(s->cmd.brake * PEDAL_BRAKE_NOTCHES);
+
+        if (s->driver == NULL)
+            return SIM_OK;
+        sim_driver_free(s->driver);
+        s->driver = NULL;
+        s->who = WHO_MANUAL;
+        st = sim_set_power_stage(s->sim, SIM_STAGE_DECK);
+        s->states = SIM_STAGE_DECK;
+        s->pedal = brake > 0 ? -brake : notch_for(s, fraction);
+        return st;
+    }
+    if (who == WHO_MICRO) {
+        spec.kind = SIM_DRIVER_MICRO;
+        spec.micro_type = variant;
+    } else if (who == WHO_LQR) {
+        spec.kind = SIM_DRIVER_LQR;
+        spec.lqr_case = variant;
+    }
+    states = sim_driver_states(&spec, SIM_STAGE_DECK);
+    st = sim_set_power_stage(s->sim, states);
+    if (st == SIM_OK)
+        st = sim_driver_create(&spec, s->sim, states, &d);
+    if (st != SIM_OK) {
+        /* Leave the wheel where it was, on its own stage. */
+        sim_set_power_stage(s->sim, s->states);
+        return st;
+    }
+    sim_driver_free(s->driver);
+    s->driver = d;
+    s->who = who;
+    s->states = states;
+    if (who == WHO_MICRO)
+        s->micro_type = variant;
+    if (who == WHO_LQR)
+        s->lqr_case = variant;
+    return SIM_OK;
+}
+
+const char *session_driver_name(const struct session *s)
+{
+    return s->driver != NULL ? sim_driver_name(s->driver) : "you";
+}
+
+bool session_pedal_move(struct session *s, int notches)
+{
+    int top = session_pedal_notches(s), p;
+
+    if (s->driver != NULL)
+        return false;
+    p = s->pedal + notches;
+    s->pedal = p > top ? top : p < -PEDAL_BRAKE_NOTCHES ? -PEDAL_BRAKE_NOTCHES : p;
+    return true;
+}
+
+bool session_pedal_set(struct session *s, double fraction)
+{
+    int top = session_pedal_notches(s);
+
+    if (s->driver != NULL)
+        return false;
+    s->pedal = (int)lround(fmax(0.0, fmin(fraction, 1.0)) * top);
+    return true;
+}
+
+bool session_brake(struct session *s, bool full)
+{
+    if (s->driver != NULL)
+        return false;
+    if (full)
+        s->pedal = -PEDAL_BRAKE_NOTCHES;
+    else if (s->pedal >= 0)
+        s->pedal = -1;   /* the foot goes from the accelerator to the brake */
+    else if (s->pedal > -PEDAL_BRAKE_NOTCHES)
+        s->pedal--;
+    return true;
+}
+
+bool session_clutch_toggle(struct session *s)
+{
+    if (!s->deck->hybrid.present)
+        return false;
+    s->clutch = s->clutch < 0 ? !s->last.engine_engaged : !s->clutch;
+    return true;
+}
+
+bool session_clutch_auto(struct session *s)
+{
+    if (!s->deck->hybrid.present)
+        return false;
+    s->clutch = -1;
+    return true;
+}
+
+double session_schedule_kmh(const struct session *s, double t)
+{
+    int passes = s->deck->schedule.repeat;
+
+    /* Pass after pass the schedule starts again; after the last, rest. */
+    if (passes > 0 && t > sim_schedule_duration(s->schedule) * passes)
+        return 0.0;
+    return sim_schedule_speed_kmh(s->schedule, fmax(t, 0.0));
+}
+
+void session_band(const struct session *s, double t, double *lower, double *upper)
+{
+    double hi = -INFINITY, lo = INFINITY;
+    int n = (int)(BAND_WINDOW_S * BAND_SAMPLES);
+
+    for (int k = -n; k <= n; k++) {
+        double v = session_schedule_kmh(s, t + k / (double)BAND_SAMPLES);
+
+        hi = fmax(hi, v);
+        lo = fmin(lo, v);
+    }
+    *upper = hi + SIM_TOLERANCE_KMH;
+    *lower = fmax(lo - SIM_TOLERANCE_KMH, 0.0);
+}
+
+void session_update_quality(struct session *s)
+{
+    if (sim_get_quality(s->sim, &s->quality) == SIM_OK)
+        s->quality_t = sim_time(s->sim);
+}

@@ -1,0 +1,101 @@
+/*
+ * session.h - one drive in the dashboard: the simulation, who drives it (you
+ * at the pedal, or one of the core's controllers), the pedal itself, and the
+ * run's history the trace is drawn from.  No curses here: the views read a
+ * session, the keys change it, and the tests drive it directly.
+ */
+#ifndef EVSIM_UI_SESSION_H
+#define EVSIM_UI_SESSION_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "sim.h"
+
+/* Who has the wheel. */
+enum session_who {
+    WHO_MANUAL,                      /* you, at the keyboard */
+    WHO_OPERATOR,                    /* the simulated human operator */
+    WHO_MICRO,                       /* the microcomputer, types 1-3 */
+    WHO_LQR                          /* the LQR regulator, cases 1, 3, 8 */
+};
+
+/* The pedal is one axis of notches: above zero the accelerator, below it the
+ * brake.  It stays where it is left, since a terminal reports no releases. */
+#define PEDAL_BRAKE_NOTCHES 4        /* 25, 50, 75, 100 % brake */
+#define PEDAL_CHOPPER_NOTCHES 20     /* a chopper's accelerator in 5 % notches */
+
+struct session {
+    const struct sim_config *deck;   /* the vehicle as the deck gives it */
+    const struct sim_schedule *schedule;
+    double dt;                       /* the increment, s */
+    struct sim *sim;
+    struct sim_driver *driver;       /* NULL while you drive */
+    enum session_who who;
+    int micro_type;                  /* the last microcomputer type chosen */
+    int lqr_case;                    /* the last LQR case chosen */
+    int states;                      /* the power stage in use (SIM_STAGE_DECK: the deck's) */
+    int pedal;                       /* notches: > 0 accelerator, < 0 brake */
+    int clutch;                      /* -1 automatic, 0 out, 1 in (by hand) */
+    struct sim_command cmd;          /* the command of the last increment */
+    struct sim_record last;          /* and its record */
+    bool stepped;                    /* any increment run: a drive to lose */
+    /* The actual speed so far, one sample per increment (and t = 0). */
+    double *hist_t, *hist_kmh;
+    size_t hist_n, hist_cap;
+    struct sim_totals totals;
+    struct sim_quality quality;      /* as of quality_t */
+    double quality_t;
+    bool ended;
+    enum sim_status failed;          /* a step's failure, SIM_OK if none */
+};
+
+/* A new drive of deck over schedule at increments of dt, you at the pedal.
+ * SIM_OK, SIM_ENOMEM or SIM_ENUMERIC. */
+enum sim_status session_start(struct session *s, const struct sim_config *deck,
+                              const struct sim_schedule *schedule, double dt);
+void session_stop(struct session *s);
+
+/* The same drive from the start, with the same driver. */
+enum sim_status session_restart(struct session *s);
+
+/* One increment under the current driver; ends the drive at the schedule's
+ * end or an empty battery.  A failure ends it too (s->failed). */
+void session_step(struct session *s);
+
+/* Hand the wheel over: WHO_MICRO with type 1-3, WHO_LQR with case 1-8
+ * (variant ignored otherwise).  The car carries on at its speed; a
+ * controller bringing its own power stage (Table IV) fits it; taking back
+ * the wheel sets the pedal to the notch nearest the controller's command. */
+enum sim_status session_set_driver(struct session *s, enum session_who who, int variant);
+
+/* The driver's name for showing: "you", "operator", "micro 2", "LQR case 3". */
+const char *session_driver_name(const struct session *s);
+
+/* The pedal: move by notches, set the accelerator to a fraction (0-1), or
+ * the brake to its next notch.  While a controller drives, this changes
+ * nothing and returns false. */
+bool session_pedal_move(struct session *s, int notches);
+bool session_pedal_set(struct session *s, double fraction);
+bool session_brake(struct session *s, bool full);
+
+/* The accelerator's notches on the stage in use (its steps, or 20). */
+int session_pedal_notches(const struct session *s);
+
+/* The hybrid clutch: toggle it by hand, or give it back to the engagement
+ * speed.  False (and nothing done) for a car without a hybrid engine. */
+bool session_clutch_toggle(struct session *s);
+bool session_clutch_auto(struct session *s);
+
+/* The scheduled speed at drive time t, pass after pass; 0 after the last. */
+double session_schedule_kmh(const struct session *s, double t);
+
+/* The tolerance band (SPEC §14) at time t, from the schedule itself:
+ * 3.2 km/h outside its highest and lowest speed within 1 s. */
+void session_band(const struct session *s, double t, double *lower, double *upper);
+
+/* Bring the drive-quality figures up to now (they cost a pass over the run,
+ * so the dashboard asks about once a second). */
+void session_update_quality(struct session *s);
+
+#endif

@@ -1,0 +1,89 @@
+/*
+ * theme.c - styles as colour pairs plus attributes (theme.h).
+ */
+#include <stdlib.h>
+
+#include "theme.h"
+
+static bool use_color;
+
+/* Pair numbers: one per style and per trace layer. */
+enum { PAIR_STYLE = 1, PAIR_LAYER = PAIR_STYLE + STYLE_COUNT };
+
+static const struct {
+    short fg, bg;
+    attr_t mono;                     /* the attribute without colour */
+    attr_t extra;                    /* added with colour too */
+} styles[STYLE_COUNT] = {
+    [STYLE_NORMAL] = { -1, -1, A_NORMAL, A_NORMAL },
+    [STYLE_TITLE] = { COLOR_BLACK, COLOR_CYAN, A_REVERSE, A_NORMAL },
+    [STYLE_LABEL] = { COLOR_CYAN, -1, A_NORMAL, A_NORMAL },
+    [STYLE_VALUE] = { -1, -1, A_BOLD, A_BOLD },
+    [STYLE_BAR] = { COLOR_GREEN, -1, A_NORMAL, A_NORMAL },
+    [STYLE_BAR_WARN] = { COLOR_YELLOW, -1, A_BOLD, A_BOLD },
+    [STYLE_BAR_ALARM] = { COLOR_RED, -1, A_BOLD, A_BOLD },
+    [STYLE_ANN_OFF] = { -1, -1, A_DIM, A_DIM },
+    [STYLE_ANN_ON] = { COLOR_BLACK, COLOR_YELLOW, A_REVERSE | A_BOLD, A_BOLD },
+    [STYLE_ANN_ALARM] = { COLOR_WHITE, COLOR_RED, A_REVERSE | A_BOLD, A_BOLD },
+    [STYLE_DIM] = { -1, -1, A_DIM, A_DIM },
+};
+
+static const struct {
+    short fg;
+    attr_t mono, extra;
+} layers[LAYER_COUNT] = {
+    [LAYER_NONE] = { -1, A_NORMAL, A_NORMAL },
+    [LAYER_BAND] = { COLOR_BLUE, A_DIM, A_NORMAL },
+    [LAYER_SCHEDULE] = { COLOR_YELLOW, A_NORMAL, A_NORMAL },
+    [LAYER_GHOST] = { COLOR_MAGENTA, A_DIM, A_NORMAL },
+    [LAYER_ACTUAL] = { COLOR_GREEN, A_BOLD, A_BOLD },
+    [LAYER_ACTUAL_OUT] = { COLOR_RED, A_BOLD | A_UNDERLINE, A_BOLD },
+};
+
+bool theme_color_wanted(bool no_color_option)
+{
+    const char *nc = getenv("NO_COLOR");
+
+    return !no_color_option && (nc == NULL || nc[0] == '\0');
+}
+
+static short or_default(short c, short fallback, bool have_default)
+{
+    return c >= 0 || have_default ? c : fallback;
+}
+
+void theme_init(bool want_color)
+{
+    bool dflt;
+
+    use_color = want_color && has_colors() && start_color() == OK;
+    if (!use_color)
+        return;
+    /* The terminal's own colours where it can keep them, else white on black. */
+    dflt = use_default_colors() == OK;
+    for (int i = 0; i < STYLE_COUNT; i++)
+        init_pair((short)(PAIR_STYLE + i), or_default(styles[i].fg, COLOR_WHITE, dflt),
+                  or_default(styles[i].bg, COLOR_BLACK, dflt));
+    for (int i = 0; i < LAYER_COUNT; i++)
+        init_pair((short)(PAIR_LAYER + i), or_default(layers[i].fg, COLOR_WHITE, dflt),
+                  or_default(-1, COLOR_BLACK, dflt));
+}
+
+bool theme_has_color(void)
+{
+    return use_color;
+}
+
+attr_t theme_attr(enum style s)
+{
+    if (!use_color)
+        return styles[s].mono;
+    return COLOR_PAIR(PAIR_STYLE + (int)s) | styles[s].extra;
+}
+
+attr_t theme_layer_attr(enum canvas_layer layer)
+{
+    if (!use_color)
+        return layers[layer].mono;
+    return COLOR_PAIR(PAIR_LAYER + (int)layer) | layers[layer].extra;
+}

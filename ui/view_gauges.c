@@ -1,0 +1,214 @@
+/*
+ * view_gauges.c - the instruments under the trace, in three columns: the
+ * motor and its power stage, the battery and the trip, who drives and how
+ * well; and under them the annunciators, lit as on the test bed's
+ * microcomputer monitor.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "dash.h"
+#include "theme.h"
+#include "widgets.h"
+
+#define LABEL_W 9                    /* "armature " */
+#define BATTERY_LOW_PCT 80.0         /* discharge at which the battery is low */
+
+/* A labelled line: the label, then the value text, clipped to the column
+ * (16 characters at 80 columns: every value is written to fit). */
+static void line(const struct rect *c, int row, const char *label, const char *value)
+{
+    widget_text(c->y + row, c->x + 1, LABEL_W, theme_attr(STYLE_LABEL), "%s", label);
+    widget_text(c->y + row, c->x + 1 + LABEL_W, c->w - LABEL_W - 1, theme_attr(STYLE_VALUE), "%s",
+                value);
+}
+
+/* A labelled bar with its value after it. */
+static void bar_line(const struct dash *d, const struct rect *c, int row, const char *label,
+                     double fraction, enum style fill, const char *value)
+{
+    int value_w = 10;
+    int bar_w = c->w - LABEL_W - value_w - 2;
+
+    widget_text(c->y + row, c->x + 1, LABEL_W, theme_attr(STYLE_LABEL), "%s", label);
+    widget_bar(c->y + row, c->x + 1 + LABEL_W, bar_w, fraction, theme_attr(fill), d->unicode);
+    widget_text(c->y + row, c->x + 2 + LABEL_W + bar_w, value_w, theme_attr(STYLE_VALUE), "%s",
+                value);
+}
+
+static void motor_column(const struct dash *d, const struct rect *c)
+{
+    const struct session *s = &d->drive;
+    const struct sim_record *r = &s->last;
+    const struct sim_config *cfg = sim_get_config(s->sim);
+    double limit = cfg->motor.max_current_a, frac = limit > 0.0 ? fabs(r->armature_a) / limit : 0.0;
+    char v[64];
+
+    snprintf(v, sizeof v, "%.0f/%.0f A", fabs(r->armature_a), limit);
+    bar_line(d, c, 0, "armature", frac, r->current_limited ? STYLE_BAR_ALARM
+                                       : frac > 0.8 ? STYLE_BAR_WARN : STYLE_BAR, v);
+    if (cfg->ctl.type == SIM_CTL_STEP) {
+        snprintf(v, sizeof v, "%d of %d", r->step, cfg->ctl.steps);
+        bar_line(d, c, 1, "step", (double)r->step / cfg->ctl.steps, STYLE_BAR, v);
+    } else {
+        struct sim_state st;
+        double level;
+
+        sim_get_state(s->sim, &st);
+        level = st.motor_v_max > 0.0 ? fmin(r->motor_v / st.motor_v_max, 1.0) : 0.0;
+        snprintf(v, sizeof v, "%3.0f/255", level * 255.0);
+        bar_line(d, c, 1, "chopper", level, STYLE_BAR, v);
+    }
+    if (cfg->trans.type == SIM_TRANS_GEARS)
+        snprintf(v, sizeof v, "%d/%d %5.0f rpm", r->gear > 0 ? r->gear : 1, cfg->trans.gears,
+                 r->motor_rpm);
+    else
+        snprintf(v, sizeof v, "CVT %5.0f rpm", r->motor_rpm);
+    line(c, 2, "gear", v);
+    snprintf(v, sizeof v, "%4.1f V %5.2f kW", r->motor_v, r->motor_kw);
+    line(c, 3, "motor", v);
+    if (!cfg->hybrid.present)
+        snprintf(v, sizeof v, "none");
+    else if (r->engine_engaged)
+        snprintf(v, sizeof v, "in, %.2f kW", r->engine_kw);
+    else
+        snprintf(v, sizeof v, "out till %.0f km/h", cfg->hybrid.engage_kmh);
+    line(c, 4, "engine", v);
+    if (cfg->hybrid.present) {
+        snprintf(v, sizeof v, "%s", s->clutch < 0 ? "automatic" : s->clutch ? "by hand: in"
+                                                                           : "by hand: out");
+        line(c, 5, "clutch", v);
+    }
+    if (s->states == SIM_STAGE_DECK)
+        snprintf(v, sizeof v, "deck's %s", cfg->ctl.type == SIM_CTL_STEP ? "steps" : "chopper");
+    else
+        snprintf(v, sizeof v, "%d states", s->states);
+    line(c, 6, "stage", v);
+}
+
+static void battery_column(const struct dash *d, const struct rect *c)
+{
+    const struct session *s = &d->drive;
+    const struct sim_record *r = &s->last;
+    const struct sim_totals *t = &s->totals;
+    struct sim_state st;
+    double left = 100.0 - t->discharge_pct;
+    char v[64];
+
+    sim_get_state(s->sim, &st);
+    snprintf(v, sizeof v, "%.0f %% left", fmax(left, 0.0));
+    bar_line(d, c, 0, "battery", left / 100.0,
+             t->discharge_pct >= BATTERY_LOW_PCT ? STYLE_BAR_ALARM
+             : t->discharge_pct >= 0.5 * BATTERY_LOW_PCT ? STYLE_BAR_WARN : STYLE_BAR, v);
+    snprintf(v, sizeof v, "%.1f V %5.1f A", s->stepped ? r->battery_v : st.pack_v, r->battery_a);
+    line(c, 1, "pack", v);
+    snprintf(v, sizeof v, "%.3f km", t->distance_km);
+    line(c, 2, "distance", v);
+    snprintf(v, sizeof v, "%.3f kWh pack", t->battery_kwh);
+    line(c, 3, "energy", v);
+    snprintf(v, sizeof v, "%.3f kWh motor", t->motor_kwh);
+    line(c, 4, "", v);
+    snprintf(v, sizeof v, "$%.3f/km", t->electric_cost_per_km + t->fuel_cost_per_km);
+    line(c, 5, "cost", v);
+    if (sim_get_config(s->sim)->hybrid.present) {
+        snprintf(v, sizeof v, "%.3f L", t->fuel_l);
+        line(c, 6, "fuel", v);
+    }
+}
+
+static void driver_column(const struct dash *d, const struct rect *c)
+{
+    const struct session *s = &d->drive;
+    const struct sim_record *r = &s->last;
+    double now = sim_time(s->sim), sched = session_schedule_kmh(s, now);
+    char v[64];
+
+    line(c, 0, "driver", session_driver_name(s));
+    if (s->driver != NULL) {
+        snprintf(v, sizeof v, "%s", s->cmd.brake > 0.0 ? "braking" : "the controller's");
+        line(c, 1, "pedal", v);
+    } else if (s->pedal < 0) {
+        snprintf(v, sizeof v, "%3d %%", -s->pedal * 100 / PEDAL_BRAKE_NOTCHES);
+        bar_line(d, c, 1, "brake", (double)-s->pedal / PEDAL_BRAKE_NOTCHES, STYLE_BAR_WARN, v);
+    } else {
+        snprintf(v, sizeof v, "%d of %d", s->pedal, session_pedal_notches(s));
+        bar_line(d, c, 1, "pedal", (double)s->pedal / session_pedal_notches(s), STYLE_BAR, v);
+    }
+    snprintf(v, sizeof v, "%5.1f km/h", s->stepped ? r->speed_kmh : 0.0);
+    line(c, 2, "speed", v);
+    snprintf(v, sizeof v, "%5.1f km/h", sched);
+    line(c, 3, "schedule", v);
+    snprintf(v, sizeof v, "%+.1f, rms %.1f", s->stepped ? r->speed_kmh - sched : 0.0,
+             s->totals.rms_deviation_kmh);
+    line(c, 4, "off by", v);
+    snprintf(v, sizeof v, "%d out, %.1f s", s->quality.violations, s->quality.violation_s);
+    line(c, 5, "band", v);
+    snprintf(v, sizeof v, "%.1f of %.0f s", now, sim_schedule_duration(s->schedule));
+    line(c, 6, "time", v);
+}
+
+void view_gauges(const struct dash *d)
+{
+    const struct layout *l = &d->layout;
+    int rule = l->gauges[0].y - 1;
+
+    attrset(theme_attr(STYLE_DIM));
+    if (d->unicode) {
+        for (int x = 0; x < l->trace.w; x++)
+            mvaddstr(rule, x, "\u2500");
+    } else {
+        mvhline(rule, 0, '-', l->trace.w);
+    }
+    attrset(A_NORMAL);
+    motor_column(d, &l->gauges[0]);
+    battery_column(d, &l->gauges[1]);
+    driver_column(d, &l->gauges[2]);
+}
+
+void view_annunciators(const struct dash *d)
+{
+    const struct session *s = &d->drive;
+    const struct sim_record *r = &s->last;
+    double now = sim_time(s->sim), lo, hi;
+    bool out;
+    struct {
+        const char *name;
+        bool on, alarm;
+    } ann[6];
+    int x = d->layout.annunciators.x + 1, y = d->layout.annunciators.y;
+
+    session_band(s, now, &lo, &hi);
+    out = s->stepped && (r->speed_kmh > hi || r->speed_kmh < lo);
+    ann[0].name = "CURRENT LIMIT";
+    ann[0].on = s->stepped && r->current_limited;
+    ann[0].alarm = false;
+    ann[1].name = "VOLT LIMIT";
+    ann[1].on = s->stepped && r->voltage_limited && !r->current_limited;
+    ann[1].alarm = false;
+    ann[2].name = "BATTERY LOW";
+    ann[2].on = s->totals.discharge_pct >= BATTERY_LOW_PCT;
+    ann[2].alarm = true;
+    ann[3].name = "HYBRID";
+    ann[3].on = s->stepped && r->engine_engaged;
+    ann[3].alarm = false;
+    ann[4].name = "OUT OF BAND";
+    ann[4].on = out;
+    ann[4].alarm = true;
+    ann[5].name = "BRAKE";
+    ann[5].on = s->stepped && s->cmd.brake > 0.0;
+    ann[5].alarm = false;
+    move(y, 0);
+    clrtoeol();
+    for (int i = 0; i < 6; i++) {
+        int w = (int)strlen(ann[i].name) + 2;
+
+        if (x + w > d->cols)
+            break;
+        attrset(theme_attr(!ann[i].on ? STYLE_ANN_OFF : ann[i].alarm ? STYLE_ANN_ALARM
+                                                                     : STYLE_ANN_ON));
+        mvprintw(y, x, " %s ", ann[i].name);
+        x += w + 1;
+    }
+    attrset(A_NORMAL);
+}
