@@ -60,14 +60,18 @@ evsim_SOURCES = \
 	src/report.c src/report.h \
 	src/savefile.c src/savefile.h \
 	src/deckfile.c \
-	src/cmd_drive.c \
+	src/cmd_drive.c src/cmd_replay.c \
+	src/session.c src/session.h \
+	src/recording.c src/recording.h \
+	src/recorder.c src/recorder.h \
+	src/journal.c src/journal.h \
+	src/datadir.c src/datadir.h \
 	$(UI_SOURCES)
 evsim_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS)
 evsim_LDADD = $(CORE_LIBS) $(NCURSESW_LIBS)
 
 # The dashboard: curses lives here and only here.
 UI_CORE = \
-	ui/session.c ui/session.h \
 	ui/canvas.c ui/canvas.h \
 	ui/layout.c ui/layout.h
 UI_SOURCES = $(UI_CORE) \
@@ -79,7 +83,7 @@ UI_SOURCES = $(UI_CORE) \
 	ui/view_trace.c ui/view_gauges.c ui/view_panels.c
 
 # --- What is installed besides the binary. ---
-dist_man_MANS = man/evsim.1 man/evsim-deck.5
+dist_man_MANS = man/evsim.1 man/evsim-deck.5 man/evsim-recording.5
 decksdir = $(pkgdatadir)/decks
 dist_decks_DATA = $(EMBEDDED)
 
@@ -89,7 +93,7 @@ MODEL_TESTS = \
 	tests/test_controller tests/test_battery tests/test_hybrid tests/test_interp \
 	tests/test_deck tests/test_schedule tests/test_engine tests/test_card \
 	tests/test_lqr tests/test_quality tests/test_driver \
-	tests/test_session tests/test_ui
+	tests/test_session tests/test_ui tests/test_savefile
 check_PROGRAMS = $(MODEL_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
 TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
@@ -139,9 +143,13 @@ tests_test_driver_SOURCES = tests/test_driver.c tests/ensure.h tests/fixtures.c 
 tests_test_driver_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_driver_LDADD = $(TEST_LIBS)
 tests_test_session_SOURCES = tests/test_session.c tests/ensure.h tests/fixtures.c tests/fixtures.h \
-	ui/session.c ui/session.h
-tests_test_session_CPPFLAGS = $(TEST_CPPFLAGS) -I$(top_srcdir)/ui
+	src/session.c src/session.h
+tests_test_session_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_session_LDADD = $(TEST_LIBS)
+tests_test_savefile_SOURCES = tests/test_savefile.c tests/ensure.h \
+	src/savefile.c src/savefile.h src/recording.c src/recording.h
+tests_test_savefile_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_savefile_LDADD = $(TEST_LIBS)
 tests_test_ui_SOURCES = tests/test_ui.c tests/ensure.h \
 	ui/canvas.c ui/canvas.h ui/layout.c ui/layout.h ui/keys.c ui/keys.h
 tests_test_ui_CPPFLAGS = $(TEST_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS)
@@ -158,7 +166,7 @@ bench: tests/bench$(EXEEXT)
 .PHONY: bench
 
 SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh \
-	tests/controllers_cli.sh tests/dashboard.sh
+	tests/controllers_cli.sh tests/dashboard.sh tests/saved_drives.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

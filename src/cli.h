@@ -27,11 +27,28 @@ extern const struct cmd_entry cmd_design_entry;
 extern const struct cmd_entry cmd_lqr_entry;
 extern const struct cmd_entry cmd_compare_entry;
 extern const struct cmd_entry cmd_drive_entry;
+extern const struct cmd_entry cmd_replay_entry;
 
 /* The dashboard on argv's deck and options (argv[0] is the command name). */
 int cmd_drive_exec(int argc, char **argv);
 
 struct run_setup;
+struct recording;
+struct recording_result;
+
+/* What a run prints. */
+struct run_output {
+    const char *csv;          /* --csv FILE or "-" */
+    bool json;                /* --json */
+    bool table;               /* the table of increments in the report */
+    const char *record;       /* --record FILE */
+};
+
+/* A run's whole output (the report, or the JSON summary; the CSV trace):
+ * as `evsim run` makes it, or playing a recording back.  Its result to *res.
+ * 0, or an exit status after a message. */
+int cmd_run_output(struct run_setup *setup, const struct run_output *out,
+                   const struct recording *play, struct recording_result *res);
 
 /* The design option's iterations and the final vehicle's run, to report
  * (or NULL) and csv (or NULL); the JSON summary to stdout if json

@@ -10,7 +10,10 @@
 
 #include "cli.h"
 #include "dash.h"
+#include "journal.h"
+#include "recorder.h"
 #include "setup.h"
+#include "terminal.h"
 
 #define DRIVE_DT (1.0 / SIM_SAMPLE_HZ)   /* the test bed's 8 Hz */
 
@@ -20,26 +23,24 @@ static int usage_error(const char *what)
     return EXIT_BAD_INPUT;
 }
 
-/* --rate: 1/4, 1/2, 1 .. 64, or max. */
-static int parse_rate(const char *arg, int *rate)
+/* A drive a crash or a kill cut short, read back to offer it.  A journal
+ * that does not read is set aside (as .bad) so that it is not offered again. */
+static bool find_orphan(char *path, size_t n, struct recording *rec, struct run_setup *setup,
+                        long *at_k)
 {
-    for (int r = 0; r < DASH_RATES; r++) {
-        char num[16];
-        double f = dash_rate_factor(r);
+    char bad[4200];
 
-        if (isinf(f))
-            snprintf(num, sizeof num, "max");
-        else if (f < 1.0)
-            snprintf(num, sizeof num, "1/%.0f", 1.0 / f);
-        else
-            snprintf(num, sizeof num, "%.0f", f);
-        if (strcmp(arg, num) == 0 || (strcmp(arg, "0.25") == 0 && r == 0)
-            || (strcmp(arg, "0.5") == 0 && r == 1)) {
-            *rate = r;
-            return 0;
-        }
+    if (!journal_find_orphan(path, n))
+        return false;
+    if (journal_load(path, rec, at_k) == 0) {
+        if (recorder_setup(rec, setup) == 0)
+            return true;
+        recording_free(rec);
     }
-    return -1;
+    snprintf(bad, sizeof bad, "%s.bad", path);
+    if (rename(path, bad) == 0)
+        fprintf(stderr, "evsim: the cut-short drive cannot be recovered; set aside as %s\n", bad);
+    return false;
 }
 
 int cmd_drive_exec(int argc, char **argv)
@@ -48,18 +49,31 @@ int cmd_drive_exec(int argc, char **argv)
     struct run_setup setup;
     struct dash_options dash;
     char what[160];
+    char *kept[RECORDING_MAX_OPTIONS];
+    char orphan[4096];
+    struct recording rec;
+    struct run_setup rec_setup;
+    bool have_orphan;
     double dt = DRIVE_DT;
-    int rc;
+    int nkept = 0, rc;
 
     memset(&opts, 0, sizeof opts);
     memset(&dash, 0, sizeof dash);
     dash.rate = DASH_RATE_ONE;
     for (int i = 1; i < argc; i++) {
+        int from = i;
+
         rc = setup_parse_option(argc, argv, &i, &opts);
         if (rc == EXIT_BAD_INPUT)
             return rc;
-        if (rc == 1)
+        if (rc == 1) {
+            /* What the drive runs with, for its recording: who drives is the
+             * drive's own (an event), the stage the driver's. */
+            if (strcmp(argv[from], "--controller") != 0 && strcmp(argv[from], "--card") != 0)
+                for (int k = from; k <= i && nkept < RECORDING_MAX_OPTIONS; k++)
+                    kept[nkept++] = argv[k];
             continue;
+        }
         if (strcmp(argv[i], "--no-color") == 0) {
             dash.no_color = true;
         } else if (strcmp(argv[i], "--ascii") == 0) {
@@ -69,7 +83,7 @@ int cmd_drive_exec(int argc, char **argv)
         } else if (strcmp(argv[i], "--stats") == 0) {
             dash.stats = true;
         } else if (strcmp(argv[i], "--rate") == 0) {
-            if (i + 1 >= argc || parse_rate(argv[i + 1], &dash.rate) != 0)
+            if (i + 1 >= argc || dash_parse_rate(argv[i + 1], &dash.rate) != 0)
                 return usage_error("--rate takes 1/4, 1/2, 1, 2, 4, 8, 16, 32, 64 or max");
             i++;
         } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
@@ -81,6 +95,9 @@ int cmd_drive_exec(int argc, char **argv)
             opts.deck = argv[i];
         }
     }
+    if (opts.states != SIM_STAGE_DECK)
+        return usage_error("--states is for evsim run: the dashboard fits each controller's own "
+                           "stage (micro types 3, 6, 256 states; the LQR 256)");
     if (opts.step_s > 0.0) {
         if (opts.step_s > DRIVE_DT + 1e-12)
             return usage_error("--step: the dashboard steps at 1/8 s (0.125) or finer");
@@ -93,7 +110,22 @@ int cmd_drive_exec(int argc, char **argv)
     rc = setup_load(&opts, &setup);
     if (rc != 0)
         return rc;
+    setup.dt = dt;
+    dash.setup = &setup;
+    dash.argc = nkept;
+    dash.argv = kept;
+    have_orphan = term_is_tty() && find_orphan(orphan, sizeof orphan, &rec, &rec_setup,
+                                                &dash.recover_k);
+    if (have_orphan) {
+        dash.recover_path = orphan;
+        dash.recover = &rec;
+        dash.recover_setup = &rec_setup;
+    }
     rc = dashboard_run(&setup.deck.cfg, setup.schedule, dt, setup.deck.name, &dash);
+    if (have_orphan) {
+        setup_free(&rec_setup);
+        recording_free(&rec);
+    }
     setup_free(&setup);
     return rc;
 }

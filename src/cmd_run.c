@@ -3,15 +3,11 @@
 #include <string.h>
 
 #include "cli.h"
+#include "recorder.h"
 #include "report.h"
 #include "savefile.h"
+#include "session.h"
 #include "setup.h"
-
-struct run_output {
-    const char *csv;          /* --csv FILE or "-" */
-    bool json;                /* --json */
-    bool table;               /* the table of increments in the report */
-};
 
 static int usage_error(const char *what)
 {
@@ -19,15 +15,58 @@ static int usage_error(const char *what)
               "[--schedule NAME|FILE] [--repeat N|until-empty] [--step SECONDS] "
               "[--controller operator|micro:N|lqr:CASE] [--states 3|6|256] [--grade PCT] "
               "[--wind KMH] [--gust KMH:PERIOD] [--hill START:LENGTH:PCT] "
-              "[--csv FILE|-] [--json] [--summary]",
+              "[--csv FILE|-] [--json] [--summary] [--record FILE]",
               what);
     return EXIT_BAD_INPUT;
+}
+
+/* A dashboard drive played back: the session as the dashboard ran it, its
+ * recorded commands each at the increment it came. */
+static int play_drive(struct run_setup *setup, const struct run_output *o,
+                      const struct recording *play, FILE *report, FILE *csv,
+                      struct sim_totals *tot, struct sim_quality *q,
+                      struct recording_result *res)
+{
+    struct session s;
+    enum sim_status st = session_start(&s, &setup->deck.cfg, setup->schedule, setup->dt);
+
+    if (st != SIM_OK) {
+        cli_error("%s: cannot build the vehicle's models", setup->deck.name);
+        return 1;
+    }
+    session_play(&s, play->events, play->n_events);
+    if (report != NULL && o->table)
+        report_table_header(report);
+    if (csv != NULL)
+        report_csv_header(csv);
+    while (!s.ended) {
+        session_step(&s);
+        if (s.failed != SIM_OK) {
+            if (s.failed == SIM_EDECK)
+                cli_error("%s: a driver in the recording (before increment %ld) cannot drive",
+                          setup->deck.name, s.k + 1);
+            else
+                cli_error("%s: %s", setup->deck.name, sim_cause(s.sim));
+            session_stop(&s);
+            return 1;
+        }
+        if (report != NULL && o->table)
+            report_table_row(report, &s.last);
+        if (csv != NULL)
+            report_csv_row(csv, &s.last);
+    }
+    *tot = s.totals;
+    *q = s.quality;
+    res->increments = s.k;
+    res->trace_hash = s.trace_hash;
+    session_stop(&s);
+    return 0;
 }
 
 /* The run itself: every increment to the report and the CSV; a driver, if
  * one was asked for, decides each command. */
 static int drive(struct run_setup *setup, const struct run_output *o, FILE *report, FILE *csv,
-                 struct sim_totals *tot, struct sim_quality *q)
+                 struct sim_totals *tot, struct sim_quality *q, struct recording_result *res)
 {
     struct sim *s;
     struct sim_driver *drv = NULL;
@@ -54,10 +93,14 @@ static int drive(struct run_setup *setup, const struct run_output *o, FILE *repo
         report_table_header(report);
     if (csv != NULL)
         report_csv_header(csv);
+    res->increments = 0;
+    res->trace_hash = SESSION_HASH_START;
     while (!sim_finished(s)) {
         if (drv != NULL)
             sim_driver_command(drv, s, &cmd);
         st = sim_step(s, setup->dt, drv != NULL ? &cmd : NULL, &r);
+        res->increments++;
+        res->trace_hash = session_hash_record(res->trace_hash, &r);
         if (st != SIM_OK) {
             cli_error("%s: %s", setup->deck.name, sim_cause(s));
             sim_driver_free(drv);
@@ -110,7 +153,8 @@ int cmd_run_design(struct run_setup *setup, FILE *report, FILE *csv, bool table,
     struct sim_config final;
     struct sim_totals tot;
     struct sim_quality q;
-    struct run_output o = { NULL, json, table };
+    struct run_output o = { NULL, json, table, NULL };
+    struct recording_result res;
     enum sim_status st;
     int rc;
 
@@ -128,7 +172,7 @@ int cmd_run_design(struct run_setup *setup, FILE *report, FILE *csv, bool table,
         return 1;
     }
     setup->deck.cfg = final;
-    rc = drive(setup, &o, report, csv, &tot, &q);
+    rc = drive(setup, &o, report, csv, &tot, &q, &res);
     if (rc != 0)
         return rc;
     if (report != NULL) {
@@ -145,11 +189,9 @@ int cmd_run_design(struct run_setup *setup, FILE *report, FILE *csv, bool table,
     return 0;
 }
 
-static int cmd_run_exec(int argc, char **argv)
+int cmd_run_output(struct run_setup *setup, const struct run_output *out,
+                   const struct recording *play, struct recording_result *res)
 {
-    struct run_options opts;
-    struct run_output out = { NULL, false, true };
-    struct run_setup setup;
     struct savefile save;
     struct sim_totals tot;
     struct sim_quality q;
@@ -157,17 +199,102 @@ static int cmd_run_exec(int argc, char **argv)
     const char *why;
     int rc;
 
+    /* The report goes to the standard output unless something else does. */
+    if (out->json || (out->csv != NULL && strcmp(out->csv, "-") == 0))
+        report = NULL;
+    if (out->csv != NULL && strcmp(out->csv, "-") == 0) {
+        csv = stdout;
+    } else if (out->csv != NULL) {
+        if (savefile_open(&save, out->csv, &why) != 0) {
+            fprintf(stderr, "%s: cannot write: %s\n", out->csv, why);
+            return EXIT_BAD_INPUT;
+        }
+        csv = save.f;
+    }
+    if (report != NULL)
+        report_constants(report, &setup->deck.cfg, setup->schedule, setup->dt);
+    if (setup->deck.cfg.program.option == SIM_PROGRAM_DESIGN && play == NULL) {
+        rc = cmd_run_design(setup, report, csv, out->table, out->json);
+    } else {
+        if (play != NULL && play->kind == RECORDING_DRIVE)
+            rc = play_drive(setup, out, play, report, csv, &tot, &q, res);
+        else
+            rc = drive(setup, out, report, csv, &tot, &q, res);
+        if (rc == 0) {
+            res->time_s = tot.time_s;
+            res->distance_km = tot.distance_km;
+            res->battery_kwh = tot.battery_kwh;
+            res->discharge_pct = tot.discharge_pct;
+        }
+        if (rc == 0 && report != NULL)
+            report_recap(report, &setup->deck.cfg, &tot, &q);
+        if (rc == 0 && out->json) {
+            report_json_summary(stdout, &setup->deck.cfg, &tot, &q);
+            fputc('\n', stdout);
+        }
+    }
+    if (out->csv != NULL && strcmp(out->csv, "-") != 0) {
+        if (rc != 0) {
+            savefile_abort(&save);
+        } else if (savefile_commit(&save, &why) != 0) {
+            fprintf(stderr, "%s: cannot write: %s\n", out->csv, why);
+            rc = 1;
+        }
+    }
+    return rc;
+}
+
+/* --record FILE: the run as a recording, saved whole or not at all. */
+static int save_run(const struct run_setup *setup, const char *path, int argc, char **argv,
+                    const struct recording_result *res)
+{
+    struct recording rec;
+    const char *why;
+
+    if (recorder_begin(&rec, RECORDING_RUN, setup, argc, argv) != 0)
+        return 1;
+    rec.has_result = true;
+    rec.result = *res;
+    if (recorder_save(&rec, path, &why) != 0) {
+        fprintf(stderr, "%s: cannot save the recording: %s\n", path, why);
+        recording_free(&rec);
+        return 1;
+    }
+    recording_free(&rec);
+    return 0;
+}
+
+static int cmd_run_exec(int argc, char **argv)
+{
+    struct run_options opts;
+    struct run_output out = { NULL, false, true, NULL };
+    struct run_setup setup;
+    struct recording_result res;
+    char *kept[RECORDING_MAX_OPTIONS];
+    int nkept = 0, rc;
+
     memset(&opts, 0, sizeof opts);
     for (int i = 1; i < argc; i++) {
+        int from = i;
+
         rc = setup_parse_option(argc, argv, &i, &opts);
         if (rc == EXIT_BAD_INPUT)
             return rc;
-        if (rc == 1)
+        if (rc == 1) {
+            /* What the run ran with, for a recording of it. */
+            for (int k = from; k <= i && nkept < RECORDING_MAX_OPTIONS; k++)
+                if (strcmp(argv[k], "--card") != 0)
+                    kept[nkept++] = argv[k];
             continue;
+        }
         if (strcmp(argv[i], "--csv") == 0) {
             if (i + 1 >= argc)
                 return usage_error("--csv needs a file name or -");
             out.csv = argv[++i];
+        } else if (strcmp(argv[i], "--record") == 0) {
+            if (i + 1 >= argc)
+                return usage_error("--record needs a file name");
+            out.record = argv[++i];
         } else if (strcmp(argv[i], "--json") == 0) {
             out.json = true;
         } else if (strcmp(argv[i], "--summary") == 0) {
@@ -188,40 +315,13 @@ static int cmd_run_exec(int argc, char **argv)
     rc = setup_load(&opts, &setup);
     if (rc != 0)
         return rc;
-    /* The report goes to the standard output unless something else does. */
-    if (out.json || (out.csv != NULL && strcmp(out.csv, "-") == 0))
-        report = NULL;
-    if (out.csv != NULL && strcmp(out.csv, "-") == 0) {
-        csv = stdout;
-    } else if (out.csv != NULL) {
-        if (savefile_open(&save, out.csv, &why) != 0) {
-            fprintf(stderr, "%s: cannot write: %s\n", out.csv, why);
-            setup_free(&setup);
-            return EXIT_BAD_INPUT;
-        }
-        csv = save.f;
+    if (out.record != NULL && setup.deck.cfg.program.option == SIM_PROGRAM_DESIGN) {
+        setup_free(&setup);
+        return usage_error("--record keeps a run, not the design option's iterations");
     }
-    if (report != NULL)
-        report_constants(report, &setup.deck.cfg, setup.schedule, setup.dt);
-    if (setup.deck.cfg.program.option == SIM_PROGRAM_DESIGN) {
-        rc = cmd_run_design(&setup, report, csv, out.table, out.json);
-    } else {
-        rc = drive(&setup, &out, report, csv, &tot, &q);
-        if (rc == 0 && report != NULL)
-            report_recap(report, &setup.deck.cfg, &tot, &q);
-        if (rc == 0 && out.json) {
-            report_json_summary(stdout, &setup.deck.cfg, &tot, &q);
-            fputc('\n', stdout);
-        }
-    }
-    if (out.csv != NULL && strcmp(out.csv, "-") != 0) {
-        if (rc != 0) {
-            savefile_abort(&save);
-        } else if (savefile_commit(&save, &why) != 0) {
-            fprintf(stderr, "%s: cannot write: %s\n", out.csv, why);
-            rc = 1;
-        }
-    }
+    rc = cmd_run_output(&setup, &out, NULL, &res);
+    if (rc == 0 && out.record != NULL)
+        rc = save_run(&setup, out.record, nkept, kept, &res);
     setup_free(&setup);
     if (fflush(stdout) != 0) {
         cli_error("cannot write the standard output");

@@ -15,6 +15,7 @@ static const struct cmd_entry *const cmd_table[] = {
     &cmd_design_entry,
     &cmd_lqr_entry,
     &cmd_compare_entry,
+    &cmd_replay_entry,
 };
 
 static char drive_name[] = "drive";

@@ -1,5 +1,6 @@
 /* savefile.c - atomic replacement of a file: temporary, fsync, rename. */
 #include <errno.h>
+#include <sys/stat.h>
 #include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
@@ -7,9 +8,23 @@
 
 #include "savefile.h"
 
+static void (*stage_hook)(int stage);
+
+void savefile_set_stage_hook(void (*hook)(int stage))
+{
+    stage_hook = hook;
+}
+
+static void stage(int n)
+{
+    if (stage_hook != NULL)
+        stage_hook(n);
+}
+
 int savefile_open(struct savefile *s, const char *path, const char **why)
 {
     int fd;
+    mode_t mask;
 
     memset(s, 0, sizeof *s);
     if (strlen(path) + 16 > sizeof s->tmp) {
@@ -23,6 +38,10 @@ int savefile_open(struct savefile *s, const char *path, const char **why)
         *why = strerror(errno);
         return -1;
     }
+    /* mkstemp's 0600 would outlive the rename: the file gets the umask's mode. */
+    mask = umask(0);
+    umask(mask);
+    fchmod(fd, 0666 & ~mask);
     s->f = fdopen(fd, "w");
     if (s->f == NULL) {
         *why = strerror(errno);
@@ -30,6 +49,7 @@ int savefile_open(struct savefile *s, const char *path, const char **why)
         unlink(s->tmp);
         return -1;
     }
+    stage(SAVEFILE_STAGE_OPENED);
     return 0;
 }
 
@@ -39,6 +59,7 @@ int savefile_commit(struct savefile *s, const char **why)
     char *slash;
     int dfd;
 
+    stage(SAVEFILE_STAGE_WRITTEN);
     if (fflush(s->f) != 0 || ferror(s->f) || fsync(fileno(s->f)) != 0) {
         *why = strerror(errno != 0 ? errno : EIO);
         savefile_abort(s);
@@ -51,11 +72,13 @@ int savefile_commit(struct savefile *s, const char **why)
         return -1;
     }
     s->f = NULL;
+    stage(SAVEFILE_STAGE_SYNCED);
     if (rename(s->tmp, s->path) != 0) {
         *why = strerror(errno);
         unlink(s->tmp);
         return -1;
     }
+    stage(SAVEFILE_STAGE_RENAMED);
     /* The rename itself reaches the disk with the directory. */
     snprintf(dir, sizeof dir, "%s", s->path);
     slash = strrchr(dir, '/');

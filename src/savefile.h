@@ -22,4 +22,14 @@ int savefile_commit(struct savefile *s, const char **why);
 /* Give up: the temporary goes, the old file stays. */
 void savefile_abort(struct savefile *s);
 
+/* For the crash tests: a function called at each stage of a save, where a
+ * test can kill the process to see that the old file or the new one stays. */
+enum {
+    SAVEFILE_STAGE_OPENED = 1,       /* the temporary is open */
+    SAVEFILE_STAGE_WRITTEN,          /* all written, not yet flushed */
+    SAVEFILE_STAGE_SYNCED,           /* on disk, not yet renamed */
+    SAVEFILE_STAGE_RENAMED           /* in place, the directory not yet synced */
+};
+void savefile_set_stage_hook(void (*hook)(int stage));
+
 #endif

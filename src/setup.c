@@ -273,6 +273,38 @@ static int load_card(const struct run_options *o, struct run_setup *out)
     return 0;
 }
 
+/* A deck given as text (a recording's), INI or card by its content. */
+static int load_text(const struct run_options *o, struct run_setup *out)
+{
+    struct sim_diags diags;
+    enum sim_compat compat = o->compat_given ? o->compat : SIM_COMPAT_DEFAULT;
+    struct sim_config *cfg = &out->deck.cfg;
+
+    snprintf(out->deck.name, sizeof out->deck.name, "%s", o->deck != NULL ? o->deck : "deck");
+    out->deck.text = malloc(o->deck_len + 1);
+    if (out->deck.text == NULL) {
+        cli_error("out of memory");
+        return 1;
+    }
+    memcpy(out->deck.text, o->deck_text, o->deck_len);
+    out->deck.text[o->deck_len] = '\0';
+    out->deck.len = o->deck_len;
+    sim_config_default(cfg);
+    snprintf(diags.file, sizeof diags.file, "%s", out->deck.name);
+    if (sim_text_is_card_deck(o->deck_text, o->deck_len)) {
+        out->from_card = true;
+        if (sim_card_parse(out->deck.text, out->deck.len, compat, cfg, &out->schedule, &diags)
+            != SIM_OK) {
+            print_diags(&diags);
+            return EXIT_BAD_INPUT;
+        }
+    } else if (sim_deck_parse(out->deck.text, out->deck.len, cfg, &diags) != SIM_OK) {
+        print_diags(&diags);
+        return EXIT_BAD_INPUT;
+    }
+    return 0;
+}
+
 /* Is the file at path a card deck by its content? */
 static bool looks_like_card(const char *path)
 {
@@ -293,7 +325,9 @@ int setup_load(const struct run_options *o, struct run_setup *out)
     int rc;
 
     memset(out, 0, sizeof *out);
-    if (o->deck != NULL && (o->card || looks_like_card(o->deck)))
+    if (o->deck_text != NULL)
+        rc = load_text(o, out);
+    else if (o->deck != NULL && (o->card || looks_like_card(o->deck)))
         rc = load_card(o, out);
     else
         rc = deckfile_load(o->deck, &out->deck);
@@ -339,7 +373,16 @@ int setup_load(const struct run_options *o, struct run_setup *out)
     else if (o->controller_given && cfg->schedule.time_step_s > 1.0 / SIM_SAMPLE_HZ)
         cfg->schedule.time_step_s = 1.0 / SIM_SAMPLE_HZ;
     out->dt = cfg->schedule.time_step_s;
-    if (o->schedule != NULL) {
+    if (o->schedule_given != NULL) {
+        sim_schedule_free(out->schedule);
+        out->schedule = sim_schedule_clone(o->schedule_given);
+        cfg->schedule.cycle = SIM_CYCLE_FILE;
+        if (out->schedule == NULL) {
+            cli_error("out of memory");
+            setup_free(out);
+            return 1;
+        }
+    } else if (o->schedule != NULL) {
         sim_schedule_free(out->schedule);
         out->schedule = NULL;
         ref = cfg->schedule;

@@ -27,6 +27,10 @@ struct run_options {
     bool grade_given, wind_given, gust_given, hill_given;
     double grade_pct, wind_kmh, gust_kmh, gust_period_s;
     double hill_start_km, hill_length_km, hill_pct;
+    /* A replay's deck and schedule, from the recording rather than files. */
+    const char *deck_text;       /* with deck as its name */
+    size_t deck_len;
+    const struct sim_schedule *schedule_given;
 };
 
 /* A configuration ready to run. */

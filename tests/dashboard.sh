@@ -10,6 +10,9 @@ sock="evsim-test-$$-0"
 # The script's own greps read UTF-8; each drive gets its own LANG below.
 LC_ALL=C.UTF-8
 export LC_ALL
+# Journals and history of these drives stay here, not in the user's.
+XDG_DATA_HOME="$tmp/data"
+export XDG_DATA_HOME
 tm() { tmux -L "$sock" -f /dev/null "$@"; }
 trap 'tm kill-server 2>/dev/null; rm -rf "$tmp"' EXIT
 
@@ -29,8 +32,9 @@ start() {
     runs=$((runs + 1))
     sock="evsim-test-$$-$runs"
     # The shell ignores SIGINT so that it outlives a Ctrl-C to report on it.
+    # Each drive has a data directory of its own (journals), unless DATA says.
     tm new-session -d -s t -x "${size%x*}" -y "${size#*x}" \
-        "trap '' INT; unset LC_ALL; LANG=${DASH_LANG:-C.UTF-8}; export LANG; $*; echo EXIT=\$?; stty -a | tr ' ;' '\\n\\n' | grep -E '^-?(icanon|echo)\$' | tr '\\n' ' '; echo MODES; sleep 600"
+        "trap '' INT; unset LC_ALL; LANG=${DASH_LANG:-C.UTF-8}; export LANG; XDG_DATA_HOME=${DATA:-$tmp/data$runs}; export XDG_DATA_HOME; cd $tmp; $*; echo EXIT=\$?; stty -a | tr ' ;' '\\n\\n' | grep -E '^-?(icanon|echo)\$' | tr '\\n' ' '; echo MODES; sleep 600"
 }
 screen() { tm capture-pane -p -t t; }
 # The dashboard's process: the pane's shell's child.
@@ -69,7 +73,7 @@ ok $? "evsim alone opens the dashboard on the reference deck: trace, gauges, bat
 wait_for 't [1-9][0-9.]* s'
 ok $? "at 1x the drive runs with the wall clock" "$(screen)"
 keys q
-wait_for 'Quit and lose this drive' && keys y && wait_for 'MODES' && grep -q 'EXIT=0' "$tmp/screen" \
+wait_for 'Quit\?  s saves the drive first' && keys y && wait_for 'MODES' && grep -q 'EXIT=0' "$tmp/screen" \
     && grep -q 'icanon echo MODES' "$tmp/screen"
 ok $? "q asks before losing a drive, y quits, and the terminal is sane afterwards" "$(screen)"
 
@@ -176,8 +180,11 @@ ok $? "at 200x60 the trace grows ($(plot_rows) rows)" "$(screen)"
 tm resize-window -t t -x 60 -y 20
 wait_for 'too small'
 keys q
+wait_for 'q again quits without saving the drive'
+ok $? "too small a screen still asks before losing a drive" "$(screen)"
+keys q
 wait_for 'MODES' && grep -q 'EXIT=0' "$tmp/screen"
-ok $? "q still quits from the too-small screen" "$(screen)"
+ok $? "and q again quits" "$(screen)"
 
 # --- Signals put the terminal back. ---
 start 100x30 "$E"
@@ -201,7 +208,7 @@ ok $? "Ctrl-C (SIGINT) does too" "$(screen)"
 tm kill-server 2>/dev/null
 runs=$((runs + 1))
 sock="evsim-test-$$-$runs"
-tm new-session -d -s t -x 100 -y 30 "unset LC_ALL; PS1='prompt\$ ' bash --norc --noprofile -i"
+tm new-session -d -s t -x 100 -y 30 "unset LC_ALL; XDG_DATA_HOME=$tmp/data$runs; export XDG_DATA_HOME; PS1='prompt\$ ' bash --norc --noprofile -i"
 wait_for 'prompt'
 keys "LANG=C.UTF-8 $E --paused" Enter
 wait_for 'armature'
@@ -221,8 +228,8 @@ start 100x30 "$E --schedule j227a-b --rate max"
 wait_for 'The schedule is done' && grep -q 'SAE J2951' "$tmp/screen" && grep -q 'r  drive again' "$tmp/screen"
 ok $? "at the fastest rate a schedule runs to its end-of-run panel" "$(screen)"
 keys r
-wait_for 'a new drive'
-ok $? "r from the end panel drives again" "$(screen)"
+wait_for 'Start again\?  s saves this drive first' && keys y && wait_for 'a new drive'
+ok $? "r from the end panel drives again, asking first to save the drive" "$(screen)"
 
 # --- Controllers from the command line, colour, ASCII. ---
 start 100x30 "$E --controller lqr:8 --paused"

@@ -12,6 +12,10 @@
 #include "layout.h"
 #include "session.h"
 
+struct journal;
+struct recording;
+struct run_setup;
+
 /* Rates of simulated to wall time; the last is as fast as it goes. */
 #define DASH_RATES 10
 #define DASH_RATE_ONE 2              /* index of 1x */
@@ -22,6 +26,7 @@ enum overlay {
     OVERLAY_HELP,
     OVERLAY_CONFIRM_QUIT,
     OVERLAY_CONFIRM_RESTART,
+    OVERLAY_RECOVER,                 /* an interrupted drive's journal: recover it? */
     OVERLAY_END                      /* the drive is over: totals, restart or quit */
 };
 
@@ -39,6 +44,16 @@ struct dash {
     char message[160];               /* the status line's, until message_until (wall s) */
     double message_until;
     double now;                      /* wall clock, s */
+    const struct dash_options *opts;
+    long saved_events;               /* events in the drive when it was last saved, or -1 */
+    char saved_path[4096];
+    /* What a save needs (the options' or, once recovered, the journal's). */
+    const struct run_setup *setup;
+    int argc;
+    char *const *argv;
+    struct journal *journal;         /* the drive as it goes, or NULL */
+    bool lagging;                    /* the simulation could not keep up with the rate */
+    bool quit_armed;                 /* too small a screen: q pressed once */
 };
 
 /* The rate's factor (INFINITY for as fast as it goes) and its label. */
@@ -57,6 +72,7 @@ void view_status(const struct dash *d);
 void view_help(const struct dash *d);
 void view_confirm(const struct dash *d, const char *question);
 void view_end(const struct dash *d);
+void view_recover(const struct dash *d);
 void view_too_small(const struct dash *d);
 
 /* The dashboard's options from the command line. */
@@ -68,7 +84,21 @@ struct dash_options {
     int rate;                        /* starting rate index */
     bool driver_given;
     struct sim_driver_spec driver;   /* who starts at the wheel */
+    const struct recording *play;    /* a recording to play back, or NULL */
+    const char *play_file;
+    /* What a save needs: the run's setup and the options it ran with. */
+    const struct run_setup *setup;
+    int argc;
+    char *const *argv;
+    /* A drive cut short, to offer to recover: its journal, read back. */
+    const char *recover_path;
+    const struct recording *recover;
+    const struct run_setup *recover_setup;
+    long recover_k;                  /* increments it had run */
 };
+
+/* --rate's values: 1/4, 1/2, 1 .. 64, or max; 0, or -1 for another. */
+int dash_parse_rate(const char *arg, int *rate);
 
 /* Run the dashboard on a deck and schedule; returns the exit status. */
 int dashboard_run(const struct sim_config *deck, const struct sim_schedule *schedule,

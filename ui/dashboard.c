@@ -9,6 +9,7 @@
 #include <langinfo.h>
 #include <math.h>
 #include <poll.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -19,7 +20,9 @@
 #include <curses.h>
 
 #include "dash.h"
+#include "journal.h"
 #include "keys.h"
+#include "recorder.h"
 #include "terminal.h"
 #include "theme.h"
 
@@ -29,6 +32,7 @@
 #define FAST_SIM_S 40.0              /* and no more than this much simulated time (1000x): the
                                         trace is still seen to go by */
 #define QUALITY_EVERY_S 1.0          /* drive quality brought up to date this often */
+#define HELD_WAIT_MS 250             /* waiting for a key while held: still see signals */
 #define MESSAGE_S 4.0
 
 static const double rates[DASH_RATES] = { 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64, INFINITY };
@@ -40,6 +44,21 @@ static const char *const rate_ascii[DASH_RATES] = {
     "1/4x", "1/2x", "1x", "2x", "4x", "8x", "16x", "32x", "64x", "max"
 };
 static const int lqr_cases[] = { 1, 3, 8 };
+
+int dash_parse_rate(const char *arg, int *rate)
+{
+    static const char *const names[DASH_RATES] = { "1/4", "1/2", "1", "2", "4", "8", "16", "32",
+                                                   "64", "max" };
+
+    for (int r = 0; r < DASH_RATES; r++) {
+        if (strcmp(arg, names[r]) == 0 || (r == 0 && strcmp(arg, "0.25") == 0)
+            || (r == 1 && strcmp(arg, "0.5") == 0)) {
+            *rate = r;
+            return 0;
+        }
+    }
+    return -1;
+}
 
 double dash_rate_factor(int rate)
 {
@@ -96,10 +115,21 @@ static void advance(struct dash *d, double wall, double *owed)
         } while (!s->ended && wall_now() < until && sim_time(s->sim) < sim_until);
         *owed = 0.0;
     } else {
+        /* The simulation gets its share of the frame at any rate; what it
+         * cannot do in it is dropped, and the title says it lags. */
+        double until = wall_now() + FAST_SHARE_S;
+        int n = 0;
+
         *owed += fmin(wall, MAX_CATCHUP_S) * rate;
+        d->lagging = false;
         while (*owed >= s->dt - 1e-9 && !s->ended) {
             session_step(s);
             *owed -= s->dt;
+            if (++n % 16 == 0 && wall_now() >= until) {
+                d->lagging = *owed >= s->dt;
+                *owed = 0.0;
+                break;
+            }
         }
     }
     after_steps(d);
@@ -137,6 +167,8 @@ static void restart(struct dash *d, double *owed)
         dash_say(d, "cannot restart: out of memory");
         return;
     }
+    if (d->journal != NULL)
+        journal_restart(d->journal);
     *owed = 0.0;
     d->overlay = OVERLAY_NONE;
     dash_say(d, "a new drive");
@@ -150,6 +182,7 @@ static void step_paused(struct dash *d, int increments)
     }
     for (int i = 0; i < increments && !d->drive.ended; i++)
         session_step(&d->drive);
+    session_update_quality(&d->drive);
     after_steps(d);
 }
 
@@ -188,17 +221,163 @@ static void pedal_key(struct dash *d, const struct key_action *a)
         dash_say(d, "%s has the wheel: m takes it back", session_driver_name(s));
 }
 
+/* Would quitting or starting again lose a drive? */
+static bool unsaved(const struct dash *d)
+{
+    return d->opts->play == NULL && d->drive.stepped
+           && (long)d->drive.n_events + (d->drive.ended ? 1 : 0) != d->saved_events;
+}
+
+/* s: the drive as a recording, in the current directory unless saved
+ * before; written whole or not at all. */
+static bool save_drive(struct dash *d)
+{
+    struct recording rec;
+    const char *why;
+
+    if (d->opts->play != NULL) {
+        dash_say(d, "this is a recording already: %s", d->opts->play_file);
+        return false;
+    }
+    if (d->setup == NULL) {
+        dash_say(d, "this drive cannot be saved");
+        return false;
+    }
+    if (d->saved_path[0] == '\0') {
+        time_t now = time(NULL);
+        struct tm tm;
+
+        localtime_r(&now, &tm);
+        strftime(d->saved_path, sizeof d->saved_path, "evsim-drive-%Y%m%d-%H%M%S.evrec", &tm);
+    }
+    if (recorder_begin(&rec, RECORDING_DRIVE, d->setup, d->argc, d->argv) != 0
+        || recorder_take_session(&rec, &d->drive) != 0) {
+        recording_free(&rec);
+        dash_say(d, "cannot save: out of memory");
+        return false;
+    }
+    if (recorder_save(&rec, d->saved_path, &why) != 0) {
+        dash_say(d, "cannot save %s: %s", d->saved_path, why);
+        recording_free(&rec);
+        return false;
+    }
+    recording_free(&rec);
+    d->saved_events = (long)d->drive.n_events + (d->drive.ended ? 1 : 0);
+    dash_say(d, "saved to %s (evsim replay plays it back)", d->saved_path);
+    return true;
+}
+
+/* A replay: to t seconds (from the start if that is behind), at once. */
+static void seek(struct dash *d, double t, double *owed)
+{
+    struct session *s = &d->drive;
+
+    if (t < sim_time(s->sim) - 1e-9) {
+        if (session_restart(s) != SIM_OK) {
+            dash_say(d, "cannot seek: out of memory");
+            return;
+        }
+    }
+    while (!s->ended && sim_time(s->sim) < t - 1e-9)
+        session_step(s);
+    session_update_quality(s);
+    *owed = 0.0;
+    d->overlay = OVERLAY_NONE;
+    after_steps(d);
+    dash_say(d, "at %.1f s", sim_time(s->sim));
+}
+
+/* Begin this drive's journal (not for replays: they are recordings already). */
+static void journal_begin(struct dash *d)
+{
+    struct recording rec;
+    const char *why;
+
+    if (d->journal == NULL || d->opts->play != NULL || d->setup == NULL)
+        return;
+    if (recorder_begin(&rec, RECORDING_DRIVE, d->setup, d->argc, d->argv) != 0
+        || journal_open(d->journal, &rec, &why) != 0) {
+        dash_say(d, "no journal for this drive (a crash would lose it): %s", why);
+        d->journal = NULL;
+    }
+    recording_free(&rec);
+}
+
+static void discard_orphan(struct dash *d)
+{
+    if (unlink(d->opts->recover_path) == 0)
+        dash_say(d, "the cut-short drive is discarded");
+    else
+        dash_say(d, "cannot discard %s: %s", d->opts->recover_path, strerror(errno));
+}
+
+/* r at the question: the journal's drive, replayed to where it stopped,
+ * paused there for you to drive on. */
+static void recover(struct dash *d, double *owed)
+{
+    const struct dash_options *o = d->opts;
+    const struct run_setup *rs = o->recover_setup;
+    struct session *s = &d->drive;
+
+    session_stop(s);
+    if (session_start(s, &rs->deck.cfg, rs->schedule, rs->dt) != SIM_OK) {
+        dash_say(d, "cannot recover the drive: its vehicle does not build");
+        return;
+    }
+    session_play(s, o->recover->events, o->recover->n_events);
+    while (!s->ended && s->k < o->recover_k)
+        session_step(s);
+    session_play(s, NULL, 0);
+    session_update_quality(s);
+    d->setup = rs;
+    d->argc = o->recover->argc;
+    d->argv = o->recover->argv;
+    d->deck_name = rs->deck.name;
+    d->schedule_name = sim_schedule_name(rs->schedule);
+    d->paused = true;
+    *owed = 0.0;
+    /* The drive goes on in this process's journal; the old one has served. */
+    if (d->journal != NULL) {
+        journal_close(d->journal, true);
+        journal_begin(d);
+    }
+    unlink(o->recover_path);
+    after_steps(d);
+    dash_say(d, "recovered at %.1f s, paused: p drives on", sim_time(s->sim));
+}
+
 /* A key in the dashboard itself (no overlay). */
 static void drive_key(struct dash *d, const struct key_action *a, bool *quit, double *owed)
 {
     struct session *s = &d->drive;
 
+    if (d->opts->play != NULL) {
+        switch (a->act) {
+        case ACT_PEDAL: case ACT_PEDAL_BIG: case ACT_PEDAL_SET: case ACT_BRAKE:
+        case ACT_BRAKE_FULL: case ACT_MANUAL: case ACT_OPERATOR: case ACT_MICRO: case ACT_LQR:
+        case ACT_CLUTCH: case ACT_CLUTCH_AUTO:
+            dash_say(d, "a replay: the recording drives (Left/Right seek, r plays it again)");
+            return;
+        default:
+            break;
+        }
+    }
     switch (a->act) {
     case ACT_QUIT:
-        if (s->stepped)
+        if (unsaved(d))
             d->overlay = OVERLAY_CONFIRM_QUIT;
         else
             *quit = true;
+        break;
+    case ACT_SAVE:
+        save_drive(d);
+        break;
+    case ACT_SEEK:
+    case ACT_SEEK_START:
+        if (d->opts->play == NULL)
+            dash_say(d, "seeking is for replays (evsim replay FILE)");
+        else
+            seek(d, a->act == ACT_SEEK_START ? 0.0 : fmax(0.0, sim_time(s->sim) + a->arg), owed);
         break;
     case ACT_HELP:
         d->overlay = OVERLAY_HELP;
@@ -214,7 +393,7 @@ static void drive_key(struct dash *d, const struct key_action *a, bool *quit, do
         dash_say(d, "rate %s", dash_rate_label(d->rate, d->unicode));
         break;
     case ACT_RESTART:
-        if (s->stepped)
+        if (unsaved(d))
             d->overlay = OVERLAY_CONFIRM_RESTART;
         else
             restart(d, owed);
@@ -282,34 +461,58 @@ static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
         clearok(curscr, TRUE);
         return;
     }
-    /* Any key at all closes the help. */
+    /* Any key at all closes the help, or answers the question of recovery. */
     if (d->overlay == OVERLAY_HELP && !d->layout.too_small) {
         d->overlay = OVERLAY_NONE;
         return;
     }
+    if (d->overlay == OVERLAY_RECOVER && !d->layout.too_small) {
+        d->overlay = OVERLAY_NONE;
+        if (a.act == ACT_RESTART)
+            recover(d, owed);
+        else if (ch == 'd' || ch == 'D')
+            discard_orphan(d);
+        else
+            dash_say(d, "the cut-short drive is kept: evsim offers it again next time");
+        return;
+    }
     if (a.act == ACT_NONE)
         return;
+    /* Too small to ask properly: q, and q again if a drive would be lost. */
     if (d->layout.too_small) {
-        *quit = a.act == ACT_QUIT;
+        if (a.act == ACT_QUIT && (!unsaved(d) || d->quit_armed))
+            *quit = true;
+        else
+            d->quit_armed = a.act == ACT_QUIT;
         return;
     }
     switch (d->overlay) {
     case OVERLAY_HELP:
         return;
     case OVERLAY_CONFIRM_QUIT:
-        d->overlay = OVERLAY_NONE;
-        *quit = a.act == ACT_YES;
+        d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
+        *quit = a.act == ACT_YES || (a.act == ACT_SAVE && save_drive(d));
         return;
     case OVERLAY_CONFIRM_RESTART:
-        d->overlay = OVERLAY_NONE;
-        if (a.act == ACT_YES)
+        d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
+        if (a.act == ACT_YES || (a.act == ACT_SAVE && save_drive(d)))
             restart(d, owed);
         return;
+    case OVERLAY_RECOVER:
+        return;
     case OVERLAY_END:
-        if (a.act == ACT_RESTART)
+        if (a.act == ACT_RESTART && unsaved(d))
+            d->overlay = OVERLAY_CONFIRM_RESTART;
+        else if (a.act == ACT_RESTART)
             restart(d, owed);
+        else if (a.act == ACT_QUIT && unsaved(d))
+            d->overlay = OVERLAY_CONFIRM_QUIT;
         else if (a.act == ACT_QUIT)
             *quit = true;
+        else if (a.act == ACT_SAVE)
+            save_drive(d);
+        else if (a.act == ACT_SEEK || a.act == ACT_SEEK_START)
+            drive_key(d, &a, quit, owed);
         return;
     case OVERLAY_NONE:
         drive_key(d, &a, quit, owed);
@@ -343,10 +546,15 @@ static void draw(struct dash *d)
         view_help(d);
         break;
     case OVERLAY_CONFIRM_QUIT:
-        view_confirm(d, "Quit and lose this drive?  y quits, any other key goes back");
+        view_confirm(d, "Quit?  s saves the drive first, y quits without saving, any other key "
+                        "goes back");
         break;
     case OVERLAY_CONFIRM_RESTART:
-        view_confirm(d, "Start again and lose this drive?  y restarts, any other key goes back");
+        view_confirm(d, "Start again?  s saves this drive first, y starts without saving, any "
+                        "other key goes back");
+        break;
+    case OVERLAY_RECOVER:
+        view_recover(d);
         break;
     case OVERLAY_END:
         view_end(d);
@@ -365,8 +573,8 @@ static int wait_ms(const struct dash *d, double next_frame)
 
     if (held(d)) {
         if (d->message[0] == '\0' || d->now >= d->message_until)
-            return -1;
-        until = d->message_until;
+            return HELD_WAIT_MS;
+        until = fmin(d->message_until, d->now + HELD_WAIT_MS / 1000.0);
     }
     return (int)fmax(0.0, ceil((until - wall_now()) * 1000.0));
 }
@@ -411,6 +619,8 @@ static int loop(struct dash *d, struct loop_stats *st)
         last = d->now;
         if (d->drive.ended && st->ended_after == 0.0)
             st->ended_after = d->now - st->start;
+        if (d->journal != NULL)
+            journal_note(d->journal, &d->drive, d->now, held(d));
         if (d->now - quality_at >= QUALITY_EVERY_S && !d->drive.ended) {
             session_update_quality(&d->drive);
             quality_at = d->now;
@@ -424,6 +634,9 @@ static int loop(struct dash *d, struct loop_stats *st)
         }
         if (poll(&in, 1, wait_ms(d, next_frame)) < 0 && errno != EINTR)
             break;
+        /* The terminal has gone: as good as a hang-up. */
+        if ((in.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0)
+            return SIGHUP;
     }
     return term_stop_signal();
 }
@@ -451,6 +664,7 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     struct dash d;
     enum sim_status st;
     struct loop_stats stats = { 0.0, 0, 0.0, 0.0 };
+    struct journal journal;
     int sig;
 
     if (!term_is_tty()) {
@@ -473,6 +687,14 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
         session_stop(&d.drive);
         return 1;
     }
+    d.opts = o;
+    d.saved_events = -1;
+    d.setup = o->setup;
+    d.argc = o->argc;
+    d.argv = o->argv;
+    d.journal = &journal;
+    if (o->play != NULL)
+        session_play(&d.drive, o->play->events, o->play->n_events);
     d.deck_name = deck_name;
     d.schedule_name = sim_schedule_name(schedule);
     d.rate = o->rate;
@@ -484,12 +706,22 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     }
     theme_init(theme_color_wanted(o->no_color));
     d.now = wall_now();
-    if (d.drive.driver == NULL)
-        dash_say(&d, "you drive: Up/k presses the accelerator a notch, space brakes, ? shows every key");
+    memset(&journal, 0, sizeof journal);
+    journal_begin(&d);
+    if (o->play != NULL)
+        dash_say(&d, "replaying %s: Left/Right seek 10 s, p pauses, +/- the rate", o->play_file);
+    else if (d.drive.driver == NULL)
+        dash_say(&d, "you drive: Up/k a notch of accelerator, space brakes, ? every key");
     else
         dash_say(&d, "%s drives: m takes the wheel, ? shows every key", session_driver_name(&d.drive));
+    if (o->recover != NULL && o->play == NULL)
+        d.overlay = OVERLAY_RECOVER;
     sig = loop(&d, &stats);
     term_close();
+    /* Quit as asked, the journal has served; ended by a signal (a closed
+     * terminal, a kill), it stays to be recovered next time. */
+    if (d.journal != NULL)
+        journal_close(d.journal, sig == 0 || !d.drive.stepped);
     if (o->stats)
         print_stats(&stats);
     canvas_free(&d.canvas);

@@ -33,6 +33,10 @@ struct key_action keys_decode(int ch)
     case 'l': case 'L': a.act = ACT_LQR; break;
     case 'e': a.act = ACT_CLUTCH; break;
     case 'E': a.act = ACT_CLUTCH_AUTO; break;
+    case 's': case 'S': a.act = ACT_SAVE; break;
+    case KEY_RIGHT: a.act = ACT_SEEK; a.arg = 10; break;
+    case KEY_LEFT: a.act = ACT_SEEK; a.arg = -10; break;
+    case KEY_HOME: a.act = ACT_SEEK_START; break;
     case 'y': case 'Y': a.act = ACT_YES; break;
     case 'n': case 'N': case 27: a.act = ACT_NO; break;
     case KEY_RESIZE: a.act = ACT_RESIZE; break;
@@ -60,6 +64,8 @@ const struct key_help keys_help[] = {
     { ". / >", "when paused: one increment / one second" },
     { "+ / -", "faster / slower: 1/4x .. 64x, then flat out" },
     { "r", "restart the drive" },
+    { "s", "save the drive (a recording evsim replay plays back)" },
+    { "Left / Right", "a replay: seek 10 s back / ahead; Home: to the start" },
     { "Ctrl-L", "redraw the screen" },
     { "? F1", "this help (any key closes it)" },
     { "q", "quit" },

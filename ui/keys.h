@@ -27,6 +27,9 @@ enum action {
     ACT_LQR,
     ACT_CLUTCH,
     ACT_CLUTCH_AUTO,
+    ACT_SAVE,
+    ACT_SEEK,                        /* a replay: arg seconds, + ahead, - back */
+    ACT_SEEK_START,
     ACT_YES,
     ACT_NO,
     ACT_RESIZE

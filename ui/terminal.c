@@ -23,7 +23,10 @@ static size_t reset_len;
 static SCREEN *screen;
 
 static const int stop_signals[] = { SIGINT, SIGTERM, SIGHUP };
-static const int crash_signals[] = { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT };
+static const int crash_signals[] = { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGQUIT };
+/* A stack of its own for the crash handler, so that even a stack overflow
+ * puts the terminal back. */
+static char crash_stack[64 * 1024];
 
 bool term_is_tty(void)
 {
@@ -60,12 +63,13 @@ static void add_cap(const char *name)
     }
 }
 
-static void handle(const int *sigs, size_t n, void (*fn)(int))
+static void handle(const int *sigs, size_t n, void (*fn)(int), int flags)
 {
     struct sigaction sa;
 
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = fn;
+    sa.sa_flags = flags;
     sigemptyset(&sa.sa_mask);
     /* No SA_RESTART: the wait for input returns, and the loop sees it. */
     for (size_t i = 0; i < n; i++)
@@ -78,7 +82,7 @@ bool term_open(void)
 
     have_tios = tcgetattr(STDIN_FILENO, &saved_tios) == 0;
     /* Ours before curses starts, so curses leaves them to us. */
-    handle(stop_signals, sizeof stop_signals / sizeof stop_signals[0], on_stop);
+    handle(stop_signals, sizeof stop_signals / sizeof stop_signals[0], on_stop, 0);
     screen = newterm(NULL, stdout, stdin);
     if (screen == NULL) {
         fprintf(stderr, "evsim: cannot drive the terminal type '%s'; set TERM, or use 'evsim run'\n",
@@ -87,9 +91,17 @@ bool term_open(void)
     }
     set_term(screen);
     add_cap("sgr0");
+    add_cap("op");
     add_cap("cnorm");
+    add_cap("rmkx");
     add_cap("rmcup");
-    handle(crash_signals, sizeof crash_signals / sizeof crash_signals[0], on_crash);
+    {
+        stack_t ss = { .ss_sp = crash_stack, .ss_size = sizeof crash_stack, .ss_flags = 0 };
+
+        sigaltstack(&ss, NULL);
+    }
+    handle(crash_signals, sizeof crash_signals / sizeof crash_signals[0], on_crash,
+           SA_ONSTACK | SA_RESETHAND);
     cbreak();
     noecho();
     nonl();

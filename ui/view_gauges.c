@@ -72,6 +72,8 @@ static void motor_column(const struct dash *d, const struct rect *c)
         snprintf(v, sizeof v, "none");
     else if (r->engine_engaged)
         snprintf(v, sizeof v, "in, %.2f kW", r->engine_kw);
+    else if (s->clutch == 0)
+        snprintf(v, sizeof v, "out (by hand)");
     else
         snprintf(v, sizeof v, "out till %.0f km/h", cfg->hybrid.engage_kmh);
     line(c, 4, "engine", v);
@@ -144,7 +146,10 @@ static void driver_column(const struct dash *d, const struct rect *c)
     line(c, 4, "off by", v);
     snprintf(v, sizeof v, "%d out, %.1f s", s->quality.violations, s->quality.violation_s);
     line(c, 5, "band", v);
-    snprintf(v, sizeof v, "%.1f of %.0f s", now, sim_schedule_duration(s->schedule));
+    if (s->deck->schedule.repeat == 1)
+        snprintf(v, sizeof v, "%.1f of %.0f s", now, sim_schedule_duration(s->schedule));
+    else
+        snprintf(v, sizeof v, "%.0f s, pass %d", now, s->last.pass > 0 ? s->last.pass : 1);
     line(c, 6, "time", v);
 }
 

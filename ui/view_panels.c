@@ -9,27 +9,43 @@
 
 #include "dash.h"
 #include "keys.h"
+#include "recording.h"
+#include "setup.h"
 #include "theme.h"
 #include "widgets.h"
+
+/* Columns a UTF-8 string takes (every character here is one column wide). */
+static int columns(const char *s)
+{
+    int n = 0;
+
+    for (; *s != '\0'; s++)
+        n += ((unsigned char)*s & 0xc0) != 0x80;
+    return n;
+}
 
 void view_title(const struct dash *d)
 {
     const struct session *s = &d->drive;
     const struct rect *r = &d->layout.title;
-    char right[96];
-    int rl;
+    char right[128];
+    int rc;
 
+    snprintf(right, sizeof right, "driver: %s   %s%s%s   t %.1f s ", session_driver_name(s),
+             dash_rate_label(d->rate, d->unicode), d->paused ? " PAUSED" : "",
+             d->lagging && !d->paused ? " LAGGING" : "", sim_time(s->sim));
+    rc = columns(right);
     attrset(theme_attr(STYLE_TITLE));
     move(r->y, 0);
     for (int x = 0; x < r->w; x++)
         addch(' ');
-    mvprintw(r->y, 1, "evsim  %s  %s", d->deck_name,
-             strcmp(d->schedule_name, "udds") == 0 ? "FUDS" : d->schedule_name);
-    rl = snprintf(right, sizeof right, "driver: %s   %s%s   t %.1f s ", session_driver_name(s),
-                  dash_rate_label(d->rate, d->unicode), d->paused ? " PAUSED" : "",
-                  sim_time(s->sim));
-    if (rl < r->w)
-        mvaddstr(r->y, r->w - rl, right);
+    /* The deck's name gives way to who drives, the rate and the time. */
+    widget_text(r->y, 1, r->w - rc - 2, theme_attr(STYLE_TITLE), "evsim  %s%s  %s",
+                d->opts->play != NULL ? "replay of " : "", d->deck_name,
+                strcmp(d->schedule_name, "udds") == 0 ? "FUDS" : d->schedule_name);
+    attrset(theme_attr(STYLE_TITLE));
+    if (rc < r->w)
+        mvaddstr(r->y, r->w - rc, right);
     attrset(A_NORMAL);
 }
 
@@ -44,9 +60,11 @@ void view_status(const struct dash *d)
         widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_VALUE), "%s", d->message);
     else
         widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_DIM), "%s",
-                    d->drive.driver == NULL
-                        ? "Up/Down pedal  space brake  c micro  l LQR  p pause  +/- rate  ? help  q quit"
-                        : "m take the wheel  c micro  l LQR  p pause  +/- rate  ? help  q quit");
+                    d->opts->play != NULL
+                        ? "Left/Right seek 10 s  Home start  p pause  +/- rate  r again  ? help  q quit"
+                    : d->drive.driver == NULL
+                        ? "Up/Down pedal  space brake  c micro  l LQR  p pause  +/- rate  s save  ? help  q quit"
+                        : "m take the wheel  c micro  l LQR  p pause  +/- rate  s save  ? help  q quit");
 }
 
 void view_help(const struct dash *d)
@@ -66,9 +84,9 @@ void view_help(const struct dash *d)
     widget_text(in.y + n + 1, in.x, in.w, theme_attr(STYLE_DIM), "%s",
                 "The pedal stays where you leave it, as a hand throttle does: a terminal");
     widget_text(in.y + n + 2, in.x, in.w, theme_attr(STYLE_DIM), "%s",
-                "cannot tell when a key is let go.  Down past off goes onto the brake; any");
+                "cannot tell when a key is let go.  Down past off brakes harder, Up eases");
     widget_text(in.y + n + 3, in.x, in.w, theme_attr(STYLE_DIM), "%s",
-                "accelerator key takes the foot off it.  Press ? or any key to close.");
+                "the brake; PgUp or a digit lifts the foot off it.  Any key closes this.");
 }
 
 void view_confirm(const struct dash *d, const char *question)
@@ -100,7 +118,7 @@ void view_end(const struct dash *d)
     const struct session *s = &d->drive;
     const struct sim_totals *t = &s->totals;
     const struct sim_quality *q = &s->quality;
-    struct rect in = widget_box_centred(17, 64, end_reason(s), d->unicode);
+    struct rect in = widget_box_centred(14, 76, end_reason(s), d->unicode);
     int y = in.y, lw = 24;
     attr_t l = theme_attr(STYLE_LABEL), v = theme_attr(STYLE_VALUE);
 
@@ -130,7 +148,21 @@ void view_end(const struct dash *d)
         widget_text(y++, in.x, in.w, theme_attr(STYLE_BAR_ALARM), "%s", sim_cause(s->sim));
     y++;
     widget_text(in.y + in.h - 1, in.x, in.w, theme_attr(STYLE_VALUE), "%s",
-                "r  drive again        q  quit");
+                d->opts->play != NULL ? "r  play it again        q  quit"
+                                      : "r  drive again     s  save the drive     q  quit");
+}
+
+void view_recover(const struct dash *d)
+{
+    const struct dash_options *o = d->opts;
+    struct rect in = widget_box_centred(8, 72, "a drive was cut short", d->unicode);
+
+    widget_text(in.y, in.x, in.w, A_NORMAL, "%s over %s, stopped at %.1f s.",
+                o->recover->deck_name, sim_schedule_name(o->recover_setup->schedule),
+                (double)o->recover_k * o->recover->dt);
+    widget_text(in.y + 1, in.x, in.w, theme_attr(STYLE_DIM), "%s", o->recover_path);
+    widget_text(in.y + 3, in.x, in.w, theme_attr(STYLE_VALUE), "%s",
+                "r  recovers it      d  discards it      any other key: later");
 }
 
 void view_too_small(const struct dash *d)
@@ -147,6 +179,6 @@ void view_too_small(const struct dash *d)
     attrset(A_BOLD);
     mvaddnstr(rows / 2 - 1 > 0 ? rows / 2 - 1 : 0, len < cols ? (cols - len) / 2 : 0, msg, cols);
     attrset(A_NORMAL);
-    mvaddnstr(rows / 2 + 1 < rows ? rows / 2 + 1 : rows - 1, cols > 16 ? (cols - 16) / 2 : 0,
-              "q quits", cols);
+    mvaddnstr(rows / 2 + 1 < rows ? rows / 2 + 1 : rows - 1, cols > 44 ? (cols - 44) / 2 : 0,
+              d->quit_armed ? "q again quits without saving the drive" : "q quits", cols);
 }

@@ -1,11 +1,12 @@
 /*
- * session.h - one drive in the dashboard: the simulation, who drives it (you
- * at the pedal, or one of the core's controllers), the pedal itself, and the
- * run's history the trace is drawn from.  No curses here: the views read a
- * session, the keys change it, and the tests drive it directly.
+ * session.h - one drive as the dashboard runs it: the simulation, who drives
+ * it (you at the pedal, or one of the core's controllers), the pedal itself,
+ * and the run's history the trace is drawn from.  No curses and no I/O: the
+ * dashboard's views read a session and its keys change it, a replay plays
+ * one back, the tests drive it directly.
  */
-#ifndef EVSIM_UI_SESSION_H
-#define EVSIM_UI_SESSION_H
+#ifndef EVSIM_SESSION_H
+#define EVSIM_SESSION_H
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -24,6 +25,20 @@ enum session_who {
  * brake.  It stays where it is left, since a terminal reports no releases. */
 #define PEDAL_BRAKE_NOTCHES 4        /* 25, 50, 75, 100 % brake */
 #define PEDAL_CHOPPER_NOTCHES 20     /* a chopper's accelerator in 5 % notches */
+
+/* What the driver did, logged at the increment before which it took effect:
+ * all a recording needs to play the drive back exactly. */
+enum session_event_kind {
+    EVENT_PEDAL,                     /* a: the pedal's notch */
+    EVENT_CLUTCH,                    /* a: -1 automatic, 0 out, 1 in */
+    EVENT_DRIVER                     /* a: enum session_who, b: its type or case */
+};
+
+struct session_event {
+    long k;                          /* increments run before it */
+    enum session_event_kind kind;
+    int a, b;
+};
 
 struct session {
     const struct sim_config *deck;   /* the vehicle as the deck gives it */
@@ -48,6 +63,16 @@ struct session {
     double quality_t;
     bool ended;
     enum sim_status failed;          /* a step's failure, SIM_OK if none */
+    long k;                          /* increments run */
+    /* Every event of the drive so far, in order. */
+    struct session_event *events;
+    size_t n_events, events_cap;
+    bool events_failed;              /* out of memory logging them: no recording */
+    unsigned long long trace_hash;   /* of every increment's record, to check a replay */
+    /* A recording played back: its events, each applied before the increment
+     * it came before; the pedal is then the recording's, not yours. */
+    const struct session_event *script;
+    size_t script_n, script_next;
 };
 
 /* A new drive of deck over schedule at increments of dt, you at the pedal.
@@ -73,14 +98,26 @@ enum sim_status session_set_driver(struct session *s, enum session_who who, int 
 const char *session_driver_name(const struct session *s);
 
 /* The pedal: move by notches, set the accelerator to a fraction (0-1), or
- * the brake to its next notch.  While a controller drives, this changes
- * nothing and returns false. */
+ * the brake to its next notch.  While a controller drives or a recording
+ * plays, this changes nothing and returns false. */
 bool session_pedal_move(struct session *s, int notches);
 bool session_pedal_set(struct session *s, double fraction);
 bool session_brake(struct session *s, bool full);
 
 /* The accelerator's notches on the stage in use (its steps, or 20). */
 int session_pedal_notches(const struct session *s);
+
+/* A running hash of increment records (FNV-1a over the numbers that
+ * matter), so that two runs can be told apart without keeping either. */
+#define SESSION_HASH_START 14695981039346656037ULL
+unsigned long long session_hash_record(unsigned long long h, const struct sim_record *r);
+
+/* Play an event back (from a recording) as it was done. */
+enum sim_status session_apply(struct session *s, const struct session_event *e);
+
+/* Play a recording's events back from the start (the session must be at
+ * its start); they stay the caller's.  NULL stops playing. */
+void session_play(struct session *s, const struct session_event *events, size_t n);
 
 /* The hybrid clutch: toggle it by hand, or give it back to the engagement
  * speed.  False (and nothing done) for a car without a hybrid engine. */

@@ -1,5 +1,5 @@
 /*
- * session.c - one drive in the dashboard (see session.h).  Every command goes
+ * session.c - one drive as the dashboard runs it (see session.h).  Every command goes
  * through the core's forward-facing sim_step(), whoever gives it: the pedal's
  * notches become a step or a chopper voltage of the power stage in use, a
  * controller's command is its own.
@@ -36,13 +36,66 @@ static enum sim_status hist_push(struct session *s, double t, double kmh)
     return SIM_OK;
 }
 
-/* A fresh sim of the deck, at rest at t = 0, judged from its start. */
+static void log_event(struct session *s, enum session_event_kind kind, int a, int b)
+{
+    struct session_event *e;
+
+    if (s->events_failed)
+        return;
+    if (s->n_events == s->events_cap) {
+        size_t cap = s->events_cap ? 2 * s->events_cap : 256;
+
+        e = realloc(s->events, cap * sizeof *e);
+        if (e == NULL) {
+            s->events_failed = true;
+            return;
+        }
+        s->events = e;
+        s->events_cap = cap;
+    }
+    e = &s->events[s->n_events++];
+    e->k = s->k;
+    e->kind = kind;
+    e->a = a;
+    e->b = b;
+}
+
+unsigned long long session_hash_record(unsigned long long h, const struct sim_record *r)
+{
+    const double v[] = { r->t_s, r->speed_kmh, r->motor_kw, r->engine_kw, r->motor_v,
+                         r->armature_a, r->battery_a, r->battery_kw, r->discharge_pct };
+    const unsigned char *p = (const unsigned char *)v;
+
+    for (size_t i = 0; i < sizeof v; i++) {
+        h ^= p[i];
+        h *= 1099511628211ULL;
+    }
+    return h;
+}
+
+/* A fresh sim of the deck, made before anything of the old drive goes: a
+ * failure leaves the session as it was. */
 static enum sim_status begin(struct session *s)
 {
-    enum sim_status st = sim_create(s->deck, s->schedule, &s->sim);
+    struct sim *sim;
+    enum sim_status st = sim_create(s->deck, s->schedule, &sim);
 
     if (st != SIM_OK)
         return st;
+    if (s->hist_cap == 0) {
+        s->hist_t = malloc(16384 * sizeof *s->hist_t);
+        s->hist_kmh = malloc(16384 * sizeof *s->hist_kmh);
+        if (s->hist_t == NULL || s->hist_kmh == NULL) {
+            sim_free(sim);
+            return SIM_ENOMEM;
+        }
+        s->hist_cap = 16384;
+    }
+    sim_driver_free(s->driver);
+    s->driver = NULL;
+    s->who = WHO_MANUAL;
+    sim_free(s->sim);
+    s->sim = sim;
     sim_judge(s->sim);
     s->states = SIM_STAGE_DECK;
     s->pedal = 0;
@@ -56,7 +109,12 @@ static enum sim_status begin(struct session *s)
     s->ended = false;
     s->failed = SIM_OK;
     s->hist_n = 0;
+    s->k = 0;
+    s->n_events = 0;
+    s->events_failed = false;
+    s->trace_hash = SESSION_HASH_START;
     sim_get_totals(s->sim, &s->totals);
+    /* At rest at t = 0, judged from the start; the history has room. */
     return hist_push(s, 0.0, 0.0);
 }
 
@@ -79,6 +137,7 @@ void session_stop(struct session *s)
     sim_free(s->sim);
     free(s->hist_t);
     free(s->hist_kmh);
+    free(s->events);
     memset(s, 0, sizeof *s);
 }
 
@@ -86,17 +145,22 @@ enum sim_status session_restart(struct session *s)
 {
     enum session_who who = s->who;
     int variant = who == WHO_MICRO ? s->micro_type : s->lqr_case;
-    enum sim_status st;
+    enum sim_status st = begin(s);
 
-    sim_driver_free(s->driver);
-    s->driver = NULL;
-    s->who = WHO_MANUAL;
-    sim_free(s->sim);
-    s->sim = NULL;
-    st = begin(s);
-    if (st != SIM_OK || who == WHO_MANUAL)
+    if (st != SIM_OK)
+        return st;
+    /* A recording starts again as it began; a drive with its driver. */
+    s->script_next = 0;
+    if (who == WHO_MANUAL || s->script != NULL)
         return st;
     return session_set_driver(s, who, variant);
+}
+
+void session_play(struct session *s, const struct session_event *events, size_t n)
+{
+    s->script = events;
+    s->script_n = events != NULL ? n : 0;
+    s->script_next = 0;
 }
 
 int session_pedal_notches(const struct session *s)
@@ -132,6 +196,15 @@ void session_step(struct session *s)
 
     if (s->ended)
         return;
+    while (s->script != NULL && s->script_next < s->script_n
+           && s->script[s->script_next].k <= s->k) {
+        st = session_apply(s, &s->script[s->script_next++]);
+        if (st != SIM_OK) {
+            s->failed = st;
+            s->ended = true;
+            return;
+        }
+    }
     if (s->driver != NULL) {
         sim_driver_command(s->driver, s->sim, &cmd);
         if (s->clutch >= 0)
@@ -142,8 +215,11 @@ void session_step(struct session *s)
     st = sim_step(s->sim, s->dt, &cmd, &s->last);
     s->cmd = cmd;
     s->stepped = true;
-    if (st == SIM_OK)
+    s->k++;
+    if (st == SIM_OK) {
+        s->trace_hash = session_hash_record(s->trace_hash, &s->last);
         st = hist_push(s, s->last.t_s, s->last.speed_kmh);
+    }
     sim_get_totals(s->sim, &s->totals);
     if (st != SIM_OK) {
         s->failed = st;
@@ -206,6 +282,7 @@ enum sim_status session_set_driver(struct session *s, enum session_who who, int 
         st = sim_set_power_stage(s->sim, SIM_STAGE_DECK);
         s->states = SIM_STAGE_DECK;
         s->pedal = brake > 0 ? -brake : notch_for(s, fraction);
+        log_event(s, EVENT_DRIVER, WHO_MANUAL, 0);
         return st;
     }
     if (who == WHO_MICRO) {
@@ -220,8 +297,12 @@ enum sim_status session_set_driver(struct session *s, enum session_who who, int 
     if (st == SIM_OK)
         st = sim_driver_create(&spec, s->sim, states, &d);
     if (st != SIM_OK) {
-        /* Leave the wheel where it was, on its own stage. */
-        sim_set_power_stage(s->sim, s->states);
+        /* Leave the wheel where it was, on its own stage; if even that
+         * cannot be, the drive cannot go on. */
+        if (sim_set_power_stage(s->sim, s->states) != SIM_OK) {
+            s->failed = SIM_ENOMEM;
+            s->ended = true;
+        }
         return st;
     }
     sim_driver_free(s->driver);
@@ -232,6 +313,7 @@ enum sim_status session_set_driver(struct session *s, enum session_who who, int 
         s->micro_type = variant;
     if (who == WHO_LQR)
         s->lqr_case = variant;
+    log_event(s, EVENT_DRIVER, who, variant);
     return SIM_OK;
 }
 
@@ -240,14 +322,23 @@ const char *session_driver_name(const struct session *s)
     return s->driver != NULL ? sim_driver_name(s->driver) : "you";
 }
 
+/* The pedal to a notch, logged if it moved. */
+static void pedal_to(struct session *s, int notch)
+{
+    if (notch == s->pedal)
+        return;
+    s->pedal = notch;
+    log_event(s, EVENT_PEDAL, notch, 0);
+}
+
 bool session_pedal_move(struct session *s, int notches)
 {
     int top = session_pedal_notches(s), p;
 
-    if (s->driver != NULL)
+    if (s->driver != NULL || s->script != NULL)
         return false;
     p = s->pedal + notches;
-    s->pedal = p > top ? top : p < -PEDAL_BRAKE_NOTCHES ? -PEDAL_BRAKE_NOTCHES : p;
+    pedal_to(s, p > top ? top : p < -PEDAL_BRAKE_NOTCHES ? -PEDAL_BRAKE_NOTCHES : p);
     return true;
 }
 
@@ -255,39 +346,64 @@ bool session_pedal_set(struct session *s, double fraction)
 {
     int top = session_pedal_notches(s);
 
-    if (s->driver != NULL)
+    if (s->driver != NULL || s->script != NULL)
         return false;
-    s->pedal = (int)lround(fmax(0.0, fmin(fraction, 1.0)) * top);
+    pedal_to(s, (int)lround(fmax(0.0, fmin(fraction, 1.0)) * top));
     return true;
 }
 
 bool session_brake(struct session *s, bool full)
 {
-    if (s->driver != NULL)
+    if (s->driver != NULL || s->script != NULL)
         return false;
     if (full)
-        s->pedal = -PEDAL_BRAKE_NOTCHES;
+        pedal_to(s, -PEDAL_BRAKE_NOTCHES);
     else if (s->pedal >= 0)
-        s->pedal = -1;   /* the foot goes from the accelerator to the brake */
+        pedal_to(s, -1);   /* the foot goes from the accelerator to the brake */
     else if (s->pedal > -PEDAL_BRAKE_NOTCHES)
-        s->pedal--;
+        pedal_to(s, s->pedal - 1);
     return true;
+}
+
+static void clutch_to(struct session *s, int clutch)
+{
+    s->clutch = clutch;
+    log_event(s, EVENT_CLUTCH, clutch, 0);
 }
 
 bool session_clutch_toggle(struct session *s)
 {
-    if (!s->deck->hybrid.present)
+    if (!s->deck->hybrid.present || s->script != NULL)
         return false;
-    s->clutch = s->clutch < 0 ? !s->last.engine_engaged : !s->clutch;
+    clutch_to(s, s->clutch < 0 ? !s->last.engine_engaged : !s->clutch);
     return true;
 }
 
 bool session_clutch_auto(struct session *s)
 {
-    if (!s->deck->hybrid.present)
+    if (!s->deck->hybrid.present || s->script != NULL)
         return false;
-    s->clutch = -1;
+    clutch_to(s, -1);
     return true;
+}
+
+enum sim_status session_apply(struct session *s, const struct session_event *e)
+{
+    switch (e->kind) {
+    case EVENT_PEDAL:
+        if (s->driver == NULL)
+            pedal_to(s, e->a);
+        return SIM_OK;
+    case EVENT_CLUTCH:
+        if (s->deck->hybrid.present)
+            clutch_to(s, e->a < 0 ? -1 : e->a != 0);
+        return SIM_OK;
+    case EVENT_DRIVER:
+        if (e->a < WHO_MANUAL || e->a > WHO_LQR)
+            return SIM_EDECK;
+        return session_set_driver(s, (enum session_who)e->a, e->b);
+    }
+    return SIM_EDECK;
 }
 
 double session_schedule_kmh(const struct session *s, double t)

@@ -1,0 +1,148 @@
+/*
+ * recorder.c - recordings for the front ends (recorder.h).
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "recorder.h"
+#include "savefile.h"
+
+#define RECORDING_MAX_BYTES (64u << 20)
+
+int recorder_begin(struct recording *r, enum recording_kind kind, const struct run_setup *setup,
+                   int argc, char *const *argv)
+{
+    const struct sim_schedule *sc = setup->schedule;
+
+    memset(r, 0, sizeof *r);
+    r->format = RECORDING_FORMAT;
+    r->kind = kind;
+    r->dt = setup->dt;
+    snprintf(r->deck_name, sizeof r->deck_name, "%s", setup->deck.name);
+    r->deck_text = malloc(setup->deck.len + 1);
+    if (r->deck_text == NULL)
+        goto nomem;
+    memcpy(r->deck_text, setup->deck.text, setup->deck.len);
+    r->deck_text[setup->deck.len] = '\0';
+    r->deck_len = setup->deck.len;
+    for (int i = 0; i < argc && r->argc < RECORDING_MAX_OPTIONS; i++) {
+        r->argv[r->argc] = strdup(argv[i]);
+        if (r->argv[r->argc] == NULL)
+            goto nomem;
+        r->argc++;
+    }
+    /* A schedule read from a file goes in whole, so that the recording
+     * stands alone; the others the deck and options name. */
+    if (setup->deck.cfg.schedule.cycle == SIM_CYCLE_FILE && !setup->from_card) {
+        size_t n = sim_schedule_count(sc);
+
+        r->point_t = malloc(n * sizeof *r->point_t);
+        r->point_kmh = malloc(n * sizeof *r->point_kmh);
+        if (r->point_t == NULL || r->point_kmh == NULL)
+            goto nomem;
+        for (size_t i = 0; i < n; i++) {
+            r->point_t[i] = sim_schedule_time(sc, i);
+            r->point_kmh[i] = sim_schedule_point_kmh(sc, i);
+        }
+        r->points = n;
+        snprintf(r->schedule_name, sizeof r->schedule_name, "%s", sim_schedule_name(sc));
+    }
+    return 0;
+nomem:
+    recording_free(r);
+    cli_error("out of memory making the recording");
+    return 1;
+}
+
+int recorder_take_session(struct recording *r, const struct session *s)
+{
+    struct session_event *ev;
+
+    if (s->events_failed) {
+        cli_error("out of memory: the drive's commands were not all kept");
+        return 1;
+    }
+    ev = malloc((s->n_events ? s->n_events : 1) * sizeof *ev);
+    if (ev == NULL) {
+        cli_error("out of memory making the recording");
+        return 1;
+    }
+    memcpy(ev, s->events, s->n_events * sizeof *ev);
+    free(r->events);
+    r->events = ev;
+    r->n_events = s->n_events;
+    r->has_result = false;
+    if (s->ended && s->failed == SIM_OK)
+        recording_set_result(r, s->k, &s->totals, s->trace_hash);
+    return 0;
+}
+
+int recorder_save(const struct recording *r, const char *path, const char **why)
+{
+    struct savefile sf;
+
+    if (savefile_open(&sf, path, why) != 0)
+        return -1;
+    if (recording_write(sf.f, r) != 0) {
+        *why = "a write failed";
+        savefile_abort(&sf);
+        return -1;
+    }
+    return savefile_commit(&sf, why);
+}
+
+int recorder_load(const char *path, struct recording *r)
+{
+    const char *why;
+    size_t len;
+    char *text = deckfile_read(path, RECORDING_MAX_BYTES, &len, &why);
+    char err[600];
+
+    if (text == NULL) {
+        fprintf(stderr, "%s: cannot read the recording: %s\n", path, why);
+        return EXIT_BAD_INPUT;
+    }
+    if (recording_parse(text, len, path, r, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        free(text);
+        return EXIT_BAD_INPUT;
+    }
+    free(text);
+    return 0;
+}
+
+int recorder_setup(const struct recording *r, struct run_setup *out)
+{
+    struct run_options o;
+    struct sim_schedule *sc = NULL;
+    int rc;
+
+    memset(&o, 0, sizeof o);
+    for (int i = 0; i < r->argc; i++) {
+        char *argv[RECORDING_MAX_OPTIONS];
+
+        memcpy(argv, r->argv, (size_t)r->argc * sizeof argv[0]);
+        rc = setup_parse_option(r->argc, argv, &i, &o);
+        if (rc != 1) {
+            cli_error("%s: the recording's option '%s' is not one this evsim knows", r->deck_name,
+                      r->argv[i]);
+            return EXIT_BAD_INPUT;
+        }
+    }
+    if (r->points > 0
+        && sim_schedule_from_points(r->point_t, r->point_kmh, r->points, r->schedule_name, &sc)
+               != SIM_OK) {
+        cli_error("%s: the recording's schedule is not a schedule", r->deck_name);
+        return EXIT_BAD_INPUT;
+    }
+    o.deck = r->deck_name;
+    o.deck_text = r->deck_text;
+    o.deck_len = r->deck_len;
+    o.schedule_given = sc;
+    /* The step is the recording's, whatever the deck says. */
+    o.step_s = r->dt;
+    rc = setup_load(&o, out);
+    sim_schedule_free(sc);
+    return rc;
+}

@@ -1,0 +1,33 @@
+/*
+ * recorder.h - making and keeping recordings (recording.h) for the front
+ * ends: a recording of a run's setup and options, a dashboard drive's events
+ * and result, saving it so that a file is never half-written, reading one
+ * back, and the setup that replays it.
+ */
+#ifndef EVSIM_RECORDER_H
+#define EVSIM_RECORDER_H
+
+#include "recording.h"
+#include "session.h"
+#include "setup.h"
+
+/* A recording of a run about to be made from setup, with the run options
+ * argv[0..argc) as given.  0, or 1 (out of memory, after a message). */
+int recorder_begin(struct recording *r, enum recording_kind kind, const struct run_setup *setup,
+                   int argc, char *const *argv);
+
+/* The drive's events and, if it has ended, its result.  0, or 1 (no memory). */
+int recorder_take_session(struct recording *r, const struct session *s);
+
+/* Save atomically: the old file or the whole new one.  0, or -1 with *why. */
+int recorder_save(const struct recording *r, const char *path, const char **why);
+
+/* Read and check the recording at path; 0, or EXIT_BAD_INPUT after a message
+ * naming the file and line. */
+int recorder_load(const char *path, struct recording *r);
+
+/* The setup a recording ran with: its deck, options and schedule.  0, or an
+ * exit status after a message. */
+int recorder_setup(const struct recording *r, struct run_setup *out);
+
+#endif

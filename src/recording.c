@@ -1,0 +1,533 @@
+/*
+ * recording.c - reading and writing saved drives (recording.h).  The format
+ * is line by line, a keyword first:
+ *
+ *   evsim-recording 1
+ *   version 0.1.0
+ *   kind drive | run
+ *   deck-name NAME
+ *   option ARG                  (each run option, in order)
+ *   step SECONDS
+ *   deck N                      (then the deck's N lines, verbatim)
+ *   schedule N NAME             (optional: then N lines "t_s kmh")
+ *   events N                    (then N lines "K pedal NOTCH", "K clutch -1|0|1",
+ *                                "K driver WHO VARIANT")
+ *   result K TIME KM KWH PCT HASH
+ *   end
+ *
+ * Numbers are written with 17 significant digits, so they read back to the
+ * same doubles.  Lines starting with # are comments.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "build-config.h"
+#include "recording.h"
+
+static const char *const who_names[] = { "you", "operator", "micro", "lqr" };
+
+int recording_write(FILE *f, const struct recording *r)
+{
+    if (recording_write_head(f, r, "evsim-recording") != 0)
+        return -1;
+    fprintf(f, "events %zu\n", r->n_events);
+    for (size_t i = 0; i < r->n_events; i++)
+        recording_write_event(f, &r->events[i]);
+    if (r->has_result)
+        fprintf(f, "result %ld %.17g %.17g %.17g %.17g %016llx\n", r->result.increments,
+                r->result.time_s, r->result.distance_km, r->result.battery_kwh,
+                r->result.discharge_pct, r->result.trace_hash);
+    fprintf(f, "end\n");
+    return ferror(f) ? -1 : 0;
+}
+
+/* The reader's place in the text. */
+struct reader {
+    const char *p, *end;
+    const char *file;
+    int line;
+    char *err;
+    size_t errlen;
+    char buf[4096];
+};
+
+static int fail(struct reader *rd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+static int fail(struct reader *rd, const char *fmt, ...)
+{
+    char what[512];
+    va_list ap;
+
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    snprintf(rd->err, rd->errlen, "%s:%d: %s", rd->file, rd->line, what);
+    return -1;
+}
+
+/* The next line (without its newline) into rd->buf; false at the end. */
+static bool next_raw(struct reader *rd)
+{
+    const char *nl;
+    size_t n;
+
+    if (rd->p >= rd->end)
+        return false;
+    nl = memchr(rd->p, '\n', (size_t)(rd->end - rd->p));
+    n = nl != NULL ? (size_t)(nl - rd->p) : (size_t)(rd->end - rd->p);
+    if (n > 0 && rd->p[n - 1] == '\r')
+        n--;
+    if (n >= sizeof rd->buf)
+        n = sizeof rd->buf - 1;
+    memcpy(rd->buf, rd->p, n);
+    rd->buf[n] = '\0';
+    rd->p = nl != NULL ? nl + 1 : rd->end;
+    rd->line++;
+    return true;
+}
+
+/* The next line that is not a comment or blank. */
+static bool next_line(struct reader *rd)
+{
+    while (next_raw(rd)) {
+        if (rd->buf[0] != '#' && rd->buf[strspn(rd->buf, " \t")] != '\0')
+            return true;
+    }
+    return false;
+}
+
+/* "KEY VALUE": the value after key, or NULL if the line is another key. */
+static const char *value_of(const char *line, const char *key)
+{
+    size_t n = strlen(key);
+
+    if (strncmp(line, key, n) != 0 || (line[n] != ' ' && line[n] != '\0'))
+        return NULL;
+    return line[n] == ' ' ? line + n + 1 : line + n;
+}
+
+static bool to_double(const char *s, double *out)
+{
+    char *end;
+
+    errno = 0;
+    *out = strtod(s, &end);
+    return end != s && *end == '\0' && errno == 0 && isfinite(*out);
+}
+
+static bool to_count(const char *s, size_t *out)
+{
+    char *end;
+    unsigned long long v;
+
+    if (*s < '0' || *s > '9')
+        return false;
+    errno = 0;
+    v = strtoull(s, &end, 10);
+    if (*end != '\0' || errno != 0 || v > (1ULL << 31))
+        return false;
+    *out = (size_t)v;
+    return true;
+}
+
+static int expect_key(struct reader *rd, const char *key, const char **val)
+{
+    if (!next_line(rd))
+        return fail(rd, "the file ends before '%s' (is it cut short?)", key);
+    *val = value_of(rd->buf, key);
+    if (*val == NULL)
+        return fail(rd, "expected '%s', found '%.40s'", key, rd->buf);
+    return 0;
+}
+
+static int read_deck(struct reader *rd, struct recording *r, size_t lines)
+{
+    size_t cap = 4096, len = 0;
+    char *text = malloc(cap);
+
+    if (text == NULL)
+        return fail(rd, "out of memory");
+    for (size_t i = 0; i < lines; i++) {
+        const char *nl;
+        size_t n;
+
+        if (rd->p >= rd->end) {
+            free(text);
+            return fail(rd, "the deck ends after %zu of its %zu lines (is the file cut short?)", i,
+                        lines);
+        }
+        nl = memchr(rd->p, '\n', (size_t)(rd->end - rd->p));
+        n = nl != NULL ? (size_t)(nl - rd->p) : (size_t)(rd->end - rd->p);
+        while (len + n + 2 > cap) {
+            char *t = realloc(text, cap * 2);
+
+            if (t == NULL) {
+                free(text);
+                return fail(rd, "out of memory");
+            }
+            text = t;
+            cap *= 2;
+        }
+        memcpy(text + len, rd->p, n);
+        len += n;
+        text[len++] = '\n';
+        rd->p = nl != NULL ? nl + 1 : rd->end;
+        rd->line++;
+    }
+    text[len] = '\0';
+    r->deck_text = text;
+    r->deck_len = len;
+    return 0;
+}
+
+static int read_schedule(struct reader *rd, struct recording *r, size_t n)
+{
+    r->point_t = malloc((n ? n : 1) * sizeof *r->point_t);
+    r->point_kmh = malloc((n ? n : 1) * sizeof *r->point_kmh);
+    if (r->point_t == NULL || r->point_kmh == NULL)
+        return fail(rd, "out of memory");
+    for (size_t i = 0; i < n; i++) {
+        char *sp;
+
+        if (!next_line(rd))
+            return fail(rd, "the schedule ends after %zu of its %zu points (is the file cut short?)",
+                        i, n);
+        sp = strchr(rd->buf, ' ');
+        if (sp == NULL)
+            return fail(rd, "a schedule point: expected 'seconds km/h'");
+        *sp = '\0';
+        if (!to_double(rd->buf, &r->point_t[i]) || !to_double(sp + 1, &r->point_kmh[i]))
+            return fail(rd, "a schedule point: expected two numbers, 'seconds km/h'");
+    }
+    r->points = n;
+    return 0;
+}
+
+static int read_event(struct reader *rd, struct session_event *e)
+{
+    char kind[16], who[16];
+    long k;
+    int a, b, n = 0;
+
+    if (sscanf(rd->buf, "%ld %15s %n", &k, kind, &n) < 2 || n == 0 || k < 0)
+        return fail(rd, "an event: expected 'INCREMENT pedal|clutch|driver ...'");
+    e->k = k;
+    e->b = 0;
+    if (strcmp(kind, "pedal") == 0 && sscanf(rd->buf + n, "%d", &a) == 1
+        && a >= -PEDAL_BRAKE_NOTCHES && a <= SIM_MAX_STEPS + PEDAL_CHOPPER_NOTCHES) {
+        e->kind = EVENT_PEDAL;
+        e->a = a;
+        return 0;
+    }
+    if (strcmp(kind, "clutch") == 0 && sscanf(rd->buf + n, "%d", &a) == 1 && a >= -1 && a <= 1) {
+        e->kind = EVENT_CLUTCH;
+        e->a = a;
+        return 0;
+    }
+    if (strcmp(kind, "driver") == 0 && sscanf(rd->buf + n, "%15s %d", who, &b) == 2) {
+        for (int i = 0; i < 4; i++) {
+            if (strcmp(who, who_names[i]) == 0) {
+                e->kind = EVENT_DRIVER;
+                e->a = i;
+                e->b = b;
+                return 0;
+            }
+        }
+        return fail(rd, "driver '%s': expected you, operator, micro or lqr", who);
+    }
+    return fail(rd, "an event: expected 'INCREMENT pedal NOTCH', 'INCREMENT clutch -1|0|1' or "
+                    "'INCREMENT driver WHO VARIANT'");
+}
+
+static int read_events(struct reader *rd, struct recording *r, size_t n)
+{
+    r->events = calloc(n ? n : 1, sizeof *r->events);
+    if (r->events == NULL)
+        return fail(rd, "out of memory");
+    for (size_t i = 0; i < n; i++) {
+        if (!next_line(rd))
+            return fail(rd, "the events end after %zu of %zu (is the file cut short?)", i, n);
+        if (read_event(rd, &r->events[i]) != 0)
+            return -1;
+        if (i > 0 && r->events[i].k < r->events[i - 1].k)
+            return fail(rd, "events must be in order: increment %ld after %ld", r->events[i].k,
+                        r->events[i - 1].k);
+        r->n_events = i + 1;
+    }
+    return 0;
+}
+
+static int read_result(struct reader *rd, struct recording *r, const char *v)
+{
+    struct recording_result *res = &r->result;
+    char t[32], km[32], kwh[32], pct[32];
+    unsigned long long hash;
+
+    if (sscanf(v, "%ld %31s %31s %31s %31s %llx", &res->increments, t, km, kwh, pct, &hash) != 6
+        || !to_double(t, &res->time_s) || !to_double(km, &res->distance_km)
+        || !to_double(kwh, &res->battery_kwh) || !to_double(pct, &res->discharge_pct))
+        return fail(rd, "result: expected 'INCREMENTS SECONDS KM KWH PERCENT HASH'");
+    res->trace_hash = hash;
+    r->has_result = true;
+    return 0;
+}
+
+/* The head both a recording and a journal begin with, up to and with the
+ * schedule; leaves the next line in rd->buf. */
+static int parse_head(struct reader *rd, struct recording *r, const char *magic)
+{
+    const char *v;
+    size_t n;
+
+    if (!next_line(rd) || (v = value_of(rd->buf, magic)) == NULL)
+        return fail(rd, "not an %s (it should begin '%s %d')",
+                    strcmp(magic, "evsim-journal") == 0 ? "evsim journal" : "evsim recording",
+                    magic, RECORDING_FORMAT);
+    if (sscanf(v, "%d", &r->format) != 1 || r->format < 1)
+        return fail(rd, "evsim-recording: expected a format number");
+    if (r->format > RECORDING_FORMAT)
+        return fail(rd, "format %d is newer than this evsim reads (%d); a newer evsim made it",
+                    r->format, RECORDING_FORMAT);
+    if (expect_key(rd, "version", &v) != 0)
+        return -1;
+    snprintf(r->version, sizeof r->version, "%s", v);
+    if (expect_key(rd, "kind", &v) != 0)
+        return -1;
+    if (strcmp(v, "drive") != 0 && strcmp(v, "run") != 0)
+        return fail(rd, "kind '%s': expected drive or run", v);
+    r->kind = strcmp(v, "run") == 0 ? RECORDING_RUN : RECORDING_DRIVE;
+    if (expect_key(rd, "deck-name", &v) != 0)
+        return -1;
+    snprintf(r->deck_name, sizeof r->deck_name, "%s", v);
+    for (;;) {
+        if (!next_line(rd))
+            return fail(rd, "the file ends before 'step' (is it cut short?)");
+        if ((v = value_of(rd->buf, "option")) == NULL)
+            break;
+        if (r->argc == RECORDING_MAX_OPTIONS)
+            return fail(rd, "more than %d options", RECORDING_MAX_OPTIONS);
+        r->argv[r->argc] = strdup(v);
+        if (r->argv[r->argc] == NULL)
+            return fail(rd, "out of memory");
+        r->argc++;
+    }
+    if ((v = value_of(rd->buf, "step")) == NULL || !to_double(v, &r->dt) || r->dt <= 0.0
+        || r->dt > 10.0)
+        return fail(rd, "expected 'step SECONDS' (0 to 10)");
+    if (expect_key(rd, "deck", &v) != 0)
+        return -1;
+    if (!to_count(v, &n))
+        return fail(rd, "deck: expected its number of lines");
+    if (read_deck(rd, r, n) != 0)
+        return -1;
+    if (!next_line(rd))
+        return fail(rd, "the file ends before 'events' (is it cut short?)");
+    if ((v = value_of(rd->buf, "schedule")) != NULL) {
+        char count[32];
+        const char *sp = strchr(v, ' ');
+
+        snprintf(count, sizeof count, "%.*s", sp != NULL ? (int)(sp - v) : (int)strlen(v), v);
+        if (!to_count(count, &n) || n < 2)
+            return fail(rd, "schedule: expected its number of points (at least 2) and its name");
+        snprintf(r->schedule_name, sizeof r->schedule_name, "%s", sp != NULL ? sp + 1 : "recorded");
+        if (read_schedule(rd, r, n) != 0)
+            return -1;
+        if (!next_line(rd))
+            return fail(rd, "the file ends before 'events' (is it cut short?)");
+    }
+    return 0;
+}
+
+static int parse(struct reader *rd, struct recording *r)
+{
+    const char *v;
+    size_t n;
+
+    if (parse_head(rd, r, "evsim-recording") != 0)
+        return -1;
+    if ((v = value_of(rd->buf, "events")) == NULL || !to_count(v, &n))
+        return fail(rd, "expected 'events N'");
+    if (read_events(rd, r, n) != 0)
+        return -1;
+    if (!next_line(rd))
+        return fail(rd, "the file ends before 'end' (is it cut short?)");
+    if ((v = value_of(rd->buf, "result")) != NULL) {
+        if (read_result(rd, r, v) != 0)
+            return -1;
+        if (!next_line(rd))
+            return fail(rd, "the file ends before 'end' (is it cut short?)");
+    }
+    if (value_of(rd->buf, "end") == NULL)
+        return fail(rd, "expected 'end', found '%.40s'", rd->buf);
+    if (next_line(rd))
+        return fail(rd, "text after 'end'");
+    return 0;
+}
+
+int recording_parse(const char *text, size_t len, const char *file, struct recording *out,
+                    char *err, size_t errlen)
+{
+    struct reader rd = { text, text + len, file, 0, err, errlen, { 0 } };
+
+    memset(out, 0, sizeof *out);
+    if (memchr(text, '\0', len) != NULL) {
+        rd.line = 1;
+        fail(&rd, "not a text file");
+        return -1;
+    }
+    if (parse(&rd, out) != 0) {
+        recording_free(out);
+        return -1;
+    }
+    return 0;
+}
+
+/* A journal's events: appended as they came, "at K" as the drive went on,
+ * "restart" when it began again; a last line cut short is the crash's. */
+static int parse_journal(struct reader *rd, struct recording *r, long *at_k)
+{
+    size_t cap = 256;
+
+    if (parse_head(rd, r, "evsim-journal") != 0)
+        return -1;
+    if (value_of(rd->buf, "journal") == NULL)
+        return fail(rd, "expected 'journal'");
+    r->events = malloc(cap * sizeof *r->events);
+    if (r->events == NULL)
+        return fail(rd, "out of memory");
+    *at_k = 0;
+    while (rd->p < rd->end) {
+        const char *v;
+
+        if (memchr(rd->p, '\n', (size_t)(rd->end - rd->p)) == NULL)
+            break;   /* the line being written when the drive stopped */
+        if (!next_line(rd))
+            break;
+        if (value_of(rd->buf, "restart") != NULL) {
+            r->n_events = 0;
+            *at_k = 0;
+            continue;
+        }
+        if ((v = value_of(rd->buf, "at")) != NULL) {
+            long k;
+
+            if (sscanf(v, "%ld", &k) != 1 || k < *at_k)
+                return fail(rd, "at: expected the increments run so far");
+            *at_k = k;
+            continue;
+        }
+        if (r->n_events == cap) {
+            struct session_event *e = realloc(r->events, 2 * cap * sizeof *e);
+
+            if (e == NULL)
+                return fail(rd, "out of memory");
+            r->events = e;
+            cap *= 2;
+        }
+        if (read_event(rd, &r->events[r->n_events]) != 0)
+            return -1;
+        if (r->events[r->n_events].k > *at_k)
+            *at_k = r->events[r->n_events].k;
+        r->n_events++;
+    }
+    return 0;
+}
+
+int recording_parse_journal(const char *text, size_t len, const char *file,
+                            struct recording *out, long *at_k, char *err, size_t errlen)
+{
+    struct reader rd = { text, text + len, file, 0, err, errlen, { 0 } };
+
+    memset(out, 0, sizeof *out);
+    if (memchr(text, '\0', len) != NULL) {
+        rd.line = 1;
+        fail(&rd, "not a text file");
+        return -1;
+    }
+    if (parse_journal(&rd, out, at_k) != 0) {
+        recording_free(out);
+        return -1;
+    }
+    return 0;
+}
+
+int recording_write_head(FILE *f, const struct recording *r, const char *magic)
+{
+    const char *p = r->deck_text, *end = r->deck_text + r->deck_len;
+    size_t lines = 0;
+
+    for (const char *q = p; q < end; q++)
+        lines += *q == '\n';
+    if (r->deck_len > 0 && end[-1] != '\n')
+        lines++;
+    fprintf(f, "%s %d\n", magic, RECORDING_FORMAT);
+    fprintf(f, "# A drive saved by evsim %s; 'evsim replay FILE' plays it back.\n", PACKAGE_VERSION);
+    fprintf(f, "# See evsim-recording(5).\n");
+    fprintf(f, "version %s\n", PACKAGE_VERSION);
+    fprintf(f, "kind %s\n", r->kind == RECORDING_RUN ? "run" : "drive");
+    fprintf(f, "deck-name %s\n", r->deck_name);
+    for (int i = 0; i < r->argc; i++)
+        fprintf(f, "option %s\n", r->argv[i]);
+    fprintf(f, "step %.17g\n", r->dt);
+    fprintf(f, "deck %zu\n", lines);
+    while (p < end) {
+        const char *nl = memchr(p, '\n', (size_t)(end - p));
+        size_t n = nl != NULL ? (size_t)(nl - p) : (size_t)(end - p);
+
+        fwrite(p, 1, n, f);
+        fputc('\n', f);
+        p += n + (nl != NULL);
+    }
+    if (r->points > 0) {
+        fprintf(f, "schedule %zu %s\n", r->points, r->schedule_name);
+        for (size_t i = 0; i < r->points; i++)
+            fprintf(f, "%.17g %.17g\n", r->point_t[i], r->point_kmh[i]);
+    }
+    return ferror(f) ? -1 : 0;
+}
+
+int recording_write_event(FILE *f, const struct session_event *e)
+{
+    switch (e->kind) {
+    case EVENT_PEDAL:
+        return fprintf(f, "%ld pedal %d\n", e->k, e->a) < 0 ? -1 : 0;
+    case EVENT_CLUTCH:
+        return fprintf(f, "%ld clutch %d\n", e->k, e->a) < 0 ? -1 : 0;
+    case EVENT_DRIVER:
+        return fprintf(f, "%ld driver %s %d\n", e->k, who_names[e->a], e->b) < 0 ? -1 : 0;
+    }
+    return -1;
+}
+
+void recording_free(struct recording *r)
+{
+    free(r->deck_text);
+    for (int i = 0; i < r->argc; i++)
+        free(r->argv[i]);
+    free(r->point_t);
+    free(r->point_kmh);
+    free(r->events);
+    memset(r, 0, sizeof *r);
+}
+
+void recording_set_result(struct recording *r, long increments, const struct sim_totals *t,
+                          unsigned long long trace_hash)
+{
+    r->has_result = true;
+    r->result.increments = increments;
+    r->result.time_s = t->time_s;
+    r->result.distance_km = t->distance_km;
+    r->result.battery_kwh = t->battery_kwh;
+    r->result.discharge_pct = t->discharge_pct;
+    r->result.trace_hash = trace_hash;
+}
+
+bool recording_same_result(const struct recording_result *a, const struct recording_result *b)
+{
+    return a->increments == b->increments && a->time_s == b->time_s
+           && a->distance_km == b->distance_km && a->battery_kwh == b->battery_kwh
+           && a->discharge_pct == b->discharge_pct && a->trace_hash == b->trace_hash;
+}

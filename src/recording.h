@@ -1,0 +1,80 @@
+/*
+ * recording.h - a saved drive (evsim-recording(5)): a versioned text file
+ * that stands alone.  It holds the deck the drive ran (its text, embedded),
+ * the options it ran with, the schedule when it came from a file, every
+ * command at the increment it took effect, and the result, so that a replay
+ * can say whether it still reproduces the drive bit for bit.
+ */
+#ifndef EVSIM_RECORDING_H
+#define EVSIM_RECORDING_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "session.h"
+#include "sim.h"
+
+#define RECORDING_FORMAT 1
+#define RECORDING_MAX_OPTIONS 32
+
+enum recording_kind {
+    RECORDING_DRIVE,                 /* a dashboard drive: the session's events */
+    RECORDING_RUN                    /* an `evsim run`: its options say who drove */
+};
+
+struct recording_result {
+    long increments;
+    double time_s, distance_km, battery_kwh, discharge_pct;
+    unsigned long long trace_hash;   /* of every increment's record */
+};
+
+struct recording {
+    int format;
+    char version[32];                /* of the evsim that recorded it */
+    enum recording_kind kind;
+    char deck_name[SIM_PATH_MAX];
+    char *deck_text;                 /* owned */
+    size_t deck_len;
+    int argc;                        /* the run options, as given */
+    char *argv[RECORDING_MAX_OPTIONS];
+    double dt;
+    /* The schedule, when it came from a file (else the deck and options name it). */
+    size_t points;
+    double *point_t, *point_kmh;
+    char schedule_name[SIM_PATH_MAX];
+    struct session_event *events;    /* owned */
+    size_t n_events;
+    bool has_result;
+    struct recording_result result;
+};
+
+/* Write r; 0, or -1 on a write error. */
+int recording_write(FILE *f, const struct recording *r);
+
+/* Read a recording from text; 0, or -1 with the problem in err as
+ * "FILE:LINE: what was expected". */
+int recording_parse(const char *text, size_t len, const char *file, struct recording *out,
+                    char *err, size_t errlen);
+
+void recording_free(struct recording *r);
+
+/* A journal (recording.c's top comment): the head of a recording, then the
+ * events appended one line each as they come, "at K" as the drive goes on
+ * and "restart" when it begins again.  The parts, for the journal's writer: */
+int recording_write_head(FILE *f, const struct recording *r, const char *magic);
+int recording_write_event(FILE *f, const struct session_event *e);
+
+/* Read a journal back: its head and events into out, how far the drive had
+ * got (increments) to *at_k.  0, or -1 with the problem in err. */
+int recording_parse_journal(const char *text, size_t len, const char *file,
+                            struct recording *out, long *at_k, char *err, size_t errlen);
+
+/* Fill in the result of a run. */
+void recording_set_result(struct recording *r, long increments, const struct sim_totals *t,
+                          unsigned long long trace_hash);
+
+/* Do two results agree exactly? */
+bool recording_same_result(const struct recording_result *a, const struct recording_result *b);
+
+#endif

@@ -1,0 +1,201 @@
+#!/bin/sh
+# saved_drives.sh - drives kept and played back as a user keeps them: a run
+# recorded and replayed bit for bit, a keyboard drive saved in the dashboard
+# (tmux) and replayed, a recording that stands alone, one whose deck was
+# changed, corrupt ones, and a drive killed with -9 and recovered.
+. "$EVSIM_SRCDIR/tests/tap.sh"
+tmp=$(mktemp -d)
+runs=0
+sock="evsim-saved-$$-0"
+tm() { tmux -L "$sock" -f /dev/null "$@"; }
+trap 'tm kill-server 2>/dev/null; rm -rf "$tmp"' EXIT
+LC_ALL=C.UTF-8
+export LC_ALL
+XDG_DATA_HOME="$tmp/data"
+export XDG_DATA_HOME
+E="$EVSIM"
+cd "$tmp" || exit 1
+
+# --- evsim run --record, evsim replay --batch. ---
+for who in "--controller micro:2" "--controller lqr:8" "" "--schedule j227a-d --controller operator"; do
+    # shellcheck disable=SC2086
+    "$E" run $who --record r.evrec --csv a.csv --summary >a.txt 2>a.err
+    rc1=$?
+    "$E" replay --batch r.evrec --csv b.csv --summary >b.txt 2>b.err
+    rc2=$?
+    [ $rc1 -eq 0 ] && [ $rc2 -eq 0 ] && cmp -s a.csv b.csv && cmp -s a.txt b.txt && [ ! -s b.err ]
+    ok $? "run ${who:-following the schedule} --record, then replay --batch: the same report and trace, bit for bit" \
+        "rc $rc1 $rc2" "$(cat a.err b.err)" "$(diff a.txt b.txt | head -5)"
+done
+"$E" run --controller micro:3 --record r.evrec --json >a.json 2>/dev/null
+"$E" replay --batch r.evrec --json >b.json 2>/dev/null
+cmp -s a.json b.json && grep -q '"distance_km"' b.json
+ok $? "replay --batch --json prints run's JSON" "$(cat b.json)"
+head -1 r.evrec | grep -q '^evsim-recording 1$' && grep -q '^version ' r.evrec \
+    && grep -q '^deck [0-9]*$' r.evrec && grep -q '^\[vehicle\]' r.evrec && grep -q '^result ' r.evrec \
+    && tail -1 r.evrec | grep -q '^end$'
+ok $? "a recording is versioned text holding its deck and its result" "$(head -12 r.evrec)"
+
+# A schedule from a file goes into the recording: it stands alone.
+printf 'seconds,mph\n0,0\n10,20\n40,20\n50,0\n60,0\n' >mine.csv
+"$E" run --schedule mine.csv --controller micro:1 --record mine.evrec --summary >m1.txt 2>&1
+mkdir -p elsewhere && mv mine.evrec elsewhere/ && rm mine.csv
+(cd elsewhere && "$E" replay --batch mine.evrec --summary >../m2.txt 2>&1)
+rc=$?
+[ $rc -eq 0 ] && cmp -s m1.txt m2.txt && grep -q '^schedule 5 mine.csv$' elsewhere/mine.evrec
+ok $? "a recording carries its schedule file and replays without it" "rc $rc" "$(diff m1.txt m2.txt | head)"
+
+# A recording whose deck no longer gives its drive says so.
+sed 's/^payload_kg = .*/payload_kg = 500/' r.evrec >changed.evrec
+"$E" replay --batch changed.evrec --summary >/dev/null 2>c.err
+rc=$?
+[ $rc -eq 1 ] && grep -q 'no longer reproduces' c.err && grep -q 'evsim 0' c.err
+ok $? "a recording that no longer reproduces says so plainly (exit 1)" "rc $rc" "$(cat c.err)"
+
+# Corrupt and cut-short recordings: the file and line, exit 2.
+head -c 2000 r.evrec >cut.evrec
+"$E" replay --batch cut.evrec >/dev/null 2>cut.err
+rc=$?
+[ $rc -eq 2 ] && grep -q '^cut.evrec:[0-9]*: .*cut short' cut.err
+ok $? "a cut-short recording: its name, the line, exit 2" "rc $rc" "$(cat cut.err)"
+sed 's/ pedal / pedel /' r.evrec >bad.evrec
+printf '0 pedel 3\n' >>/dev/null
+awk '/^events/ { print "events 1"; print "0 shove 3"; skip = 1; next } skip && /^(result|end)/ { skip = 0 } !skip' r.evrec >bad.evrec
+"$E" replay --batch bad.evrec >/dev/null 2>bad.err
+rc=$?
+[ $rc -eq 2 ] && grep -q '^bad.evrec:[0-9]*: an event: expected' bad.err
+ok $? "a corrupt event line: its name, the line, what was expected" "rc $rc" "$(cat bad.err)"
+"$E" replay --batch nothing.evrec >/dev/null 2>no.err
+rc=$?
+[ $rc -eq 2 ] && grep -q '^nothing.evrec: cannot read the recording' no.err
+ok $? "a missing recording" "rc $rc" "$(cat no.err)"
+"$E" replay --batch /bin/sh >/dev/null 2>bin.err
+rc=$?
+[ $rc -eq 2 ] && grep -q 'not a text file\|not an evsim recording' bin.err
+ok $? "a binary file" "rc $rc" "$(cat bin.err)"
+
+# --- The dashboard: a keyboard drive saved with s, replayed. ---
+start() {
+    tm kill-server 2>/dev/null
+    runs=$((runs + 1))
+    sock="evsim-saved-$$-$runs"
+    tm new-session -d -s t -x 100 -y 30 \
+        "unset LC_ALL; LANG=C.UTF-8; export LANG; cd $tmp; $*; echo EXIT=\$?; echo DONE; sleep 600"
+}
+screen() { tm capture-pane -p -t t; }
+keys() { tm send-keys -t t "$@"; }
+wait_for() {
+    i=0
+    while [ $i -lt 200 ]; do
+        screen >"$tmp/screen"
+        grep -q -E -- "$1" "$tmp/screen" && return 0
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
+dash_pid() { pgrep -P "$(tm display-message -p -t t '#{pane_pid}')" | head -1; }
+
+start "$E --paused --schedule j227a-c"
+wait_for 'PAUSED'
+keys k k k; for i in 1 2 3 4 5 6 7 8; do keys '>'; done
+keys j j j j j; for i in 1 2 3; do keys '>'; done
+keys c; for i in 1 2 3 4 5; do keys '>'; done
+keys m k; for i in 1 2 3; do keys '>'; done
+keys l; for i in 1 2 3; do keys '>'; done
+keys m e; keys '>'; keys E
+wait_for 't 23.0 s'
+keys q
+wait_for 'Quit\?  s saves'
+ok $? "quitting an unsaved drive asks to save it" "$(screen)"
+keys s
+wait_for 'DONE'
+saved=$(ls evsim-drive-*.evrec 2>/dev/null | head -1)
+[ -n "$saved" ] && grep -q 'EXIT=0' "$tmp/screen" && grep -q '^[0-9]* driver micro 1$' "$saved" \
+    && grep -q '^[0-9]* driver lqr 1$' "$saved" && grep -q '^[0-9]* clutch 1$' "$saved" \
+    && grep -q '^[0-9]* pedal -1$' "$saved"
+ok $? "s at the question saves the drive, every command in it, and quits" "$(screen)" "$(sed -n '/^events/,$p' "$saved" 2>/dev/null)"
+"$E" replay --batch "$saved" --csv d1.csv --summary >d1.txt 2>d1.err
+rc1=$?
+"$E" replay --batch "$saved" --csv d2.csv --summary >d2.txt 2>d2.err
+rc2=$?
+[ $rc1 -eq 0 ] && [ $rc2 -eq 0 ] && cmp -s d1.csv d2.csv && grep -q 'not finished' d1.err \
+    && grep -q 'DISTANCE' d1.txt
+ok $? "a saved unfinished drive replays to its end, the same each time" "rc $rc1 $rc2" "$(cat d1.err)"
+rm -f "$saved"
+
+# A whole drive saved at its end carries its result, and the replay meets it.
+start "$E --paused --schedule j227a-b"
+wait_for 'PAUSED'
+keys k k k k k; for i in 1 2 3 4 5 6 7 8 9 10; do keys '>'; done
+keys c; for i in 1 2 3 4 5 6 7 8 9; do keys +; done; keys p
+wait_for 'The schedule is done'
+keys s
+wait_for 'saved to evsim-drive-'
+saved=$(ls evsim-drive-*.evrec 2>/dev/null | head -1)
+keys q
+wait_for 'DONE'
+grep -q '^result ' "$saved" && "$E" replay --batch "$saved" --summary >/dev/null 2>w.err && [ ! -s w.err ]
+ok $? "a finished drive saved from the end panel replays bit for bit (its result met)" "$(cat w.err)" "$(screen)"
+
+# Played back in the dashboard: the recording drives; seek; to its end.
+start "$E replay $saved --paused"
+wait_for 'replay of testbed.deck' && wait_for 'PAUSED'
+keys k
+wait_for 'a replay: the recording drives'
+ok $? "evsim replay plays it in the dashboard, where the recording has the wheel" "$(screen)"
+keys Right
+wait_for 'at 10.0 s' && wait_for 't 10.0 s'
+ok $? "Right seeks 10 s ahead" "$(screen)"
+keys Left
+wait_for 'at 0.0 s'
+ok $? "Left seeks back" "$(screen)"
+keys Right Right Right Right Right Right Right Right
+wait_for 'The schedule is done'
+ok $? "and it plays to the end" "$(screen)"
+keys q
+wait_for 'DONE'
+grep -q 'EXIT=0' "$tmp/screen"
+ok $? "a replay quits without asking (nothing to lose)" "$(screen)"
+
+# --- kill -9 mid-drive: the journal, recovery. ---
+DATA="$tmp/crash"
+start "XDG_DATA_HOME=$DATA $E --paused"
+wait_for 'PAUSED'
+keys k k k; for i in 1 2 3 4 5 6 7 8 9 10 11 12; do keys '>'; done
+wait_for 't 12.0 s'
+sleep 0.3
+kill -9 "$(dash_pid)"
+wait_for 'DONE'
+ls "$DATA"/evsim/journal/drive-*.journal >/dev/null 2>&1
+ok $? "a drive killed with -9 leaves its journal" "$(ls -R "$DATA" 2>&1)"
+start "XDG_DATA_HOME=$DATA $E"
+wait_for 'a drive was cut short' && grep -q 'stopped at 12.0 s' "$tmp/screen"
+ok $? "the next start offers to recover it" "$(screen)"
+keys r
+wait_for 'recovered at 12.0 s' && wait_for 'PAUSED' && wait_for 'pedal .* 3 of 5'
+ok $? "r recovers it where it stopped, paused, with the pedal as it was" "$(screen)"
+keys '>'
+wait_for 't 13.0 s'
+ok $? "and the drive goes on" "$(screen)"
+keys q
+wait_for 'Quit\?' && keys y
+wait_for 'DONE'
+! ls "$DATA"/evsim/journal/drive-*.journal >/dev/null 2>&1
+ok $? "quitting it leaves no journal behind" "$(ls -R "$DATA" 2>&1)"
+start "XDG_DATA_HOME=$DATA $E --paused"
+wait_for 'PAUSED' && ! grep -q 'cut short' "$tmp/screen"
+ok $? "and the next start asks nothing" "$(screen)"
+keys k '>' '>'
+wait_for 't 2.0 s'
+kill -9 "$(dash_pid)"
+wait_for 'DONE'
+orphan=$(ls "$DATA"/evsim/journal/drive-*.journal 2>/dev/null | head -1)
+start "XDG_DATA_HOME=$DATA $E --paused"
+wait_for 'a drive was cut short'
+keys d
+wait_for 'discarded'
+[ -n "$orphan" ] && [ ! -e "$orphan" ]
+ok $? "d discards a cut-short drive" "$orphan" "$(screen)"
+
+done_testing

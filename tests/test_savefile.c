@@ -1,0 +1,247 @@
+/* test_savefile.c - a save interrupted at every stage leaves the old file or
+ * the new one, whole: a child process saves and is killed (SIGKILL, as a
+ * crash or a power cut would stop it) midway through its writing and at each
+ * stage of the commit; the parent reads what is left.  And recordings that
+ * are cut short or corrupt are refused with the line that is wrong. */
+#include "ensure.h"
+
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "recording.h"
+#include "savefile.h"
+
+static int kill_at;
+
+static void killer(int stage)
+{
+    if (stage == kill_at)
+        raise(SIGKILL);
+}
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    char *buf = calloc(1, 1 << 16);
+
+    assert_non_null(f);
+    assert_non_null(buf);
+    fread(buf, 1, (1 << 16) - 1, f);
+    fclose(f);
+    return buf;
+}
+
+/* The child's save of text, killed at stage (0: halfway through writing). */
+static void save_killed(const char *path, const char *text, int stage)
+{
+    pid_t pid = fork();
+    int status;
+
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        struct savefile sf;
+        const char *why;
+        size_t n = strlen(text);
+
+        kill_at = stage;
+        savefile_set_stage_hook(killer);
+        if (savefile_open(&sf, path, &why) != 0)
+            _exit(3);
+        fwrite(text, 1, n / 2, sf.f);
+        if (stage == 0) {
+            fflush(sf.f);
+            raise(SIGKILL);
+        }
+        fwrite(text + n / 2, 1, n - n / 2, sf.f);
+        if (savefile_commit(&sf, &why) != 0)
+            _exit(4);
+        _exit(0);
+    }
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    /* Killed where asked; or, past the last stage, done. */
+    if (stage <= SAVEFILE_STAGE_RENAMED)
+        assert_true(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+}
+
+static void interrupted_saves(void **state)
+{
+    char dir[] = "/tmp/evsim-save-XXXXXX", path[256];
+    static const char old_text[] = "evsim-recording 1\nthe old drive, whole\nend\n";
+    char new_text[8192];
+
+    (void)state;
+    assert_non_null(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/drive.evrec", dir);
+    memset(new_text, 'x', sizeof new_text - 2);
+    memcpy(new_text, "evsim-recording 1\n", 18);
+    new_text[sizeof new_text - 2] = '\n';
+    new_text[sizeof new_text - 1] = '\0';
+    for (int stage = 0; stage <= SAVEFILE_STAGE_RENAMED + 1; stage++) {
+        FILE *f = fopen(path, "w");
+        char *got;
+
+        assert_non_null(f);
+        fputs(old_text, f);
+        fclose(f);
+        save_killed(path, new_text, stage);
+        got = slurp(path);
+        if (stage < SAVEFILE_STAGE_RENAMED)
+            assert_string_equal(got, old_text);
+        else
+            assert_string_equal(got, new_text);
+        free(got);
+    }
+    /* What a killed save leaves is its temporary, never the file itself. */
+    {
+        char cmd[512];
+
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+        assert_int_equal(system(cmd), 0);
+    }
+}
+
+static const char good[] =
+    "evsim-recording 1\n"
+    "version 0.1.0\n"
+    "kind drive\n"
+    "deck-name t.deck\n"
+    "option --schedule\n"
+    "option j227a-b\n"
+    "step 0.125\n"
+    "deck 2\n"
+    "[vehicle]\n"
+    "# a comment line of the deck, kept\n"
+    "events 3\n"
+    "0 pedal 3\n"
+    "40 driver micro 2\n"
+    "80 clutch -1\n"
+    "result 576 72 0.5 0.1 1.25 00000000000000ff\n"
+    "end\n";
+
+static void reads_back(void **state)
+{
+    struct recording r;
+    char err[600];
+    FILE *f;
+    char *buf;
+    size_t len;
+
+    (void)state;
+    assert_int_equal(recording_parse(good, strlen(good), "g", &r, err, sizeof err), 0);
+    assert_int_equal(r.kind, RECORDING_DRIVE);
+    assert_int_equal(r.argc, 2);
+    assert_string_equal(r.argv[1], "j227a-b");
+    ENSURE_NEAR(r.dt, 0.125, 0.0);
+    assert_string_equal(r.deck_text, "[vehicle]\n# a comment line of the deck, kept\n");
+    assert_int_equal(r.n_events, 3);
+    assert_int_equal(r.events[1].kind, EVENT_DRIVER);
+    assert_int_equal(r.events[1].a, WHO_MICRO);
+    assert_int_equal(r.events[1].b, 2);
+    assert_int_equal(r.events[2].a, -1);
+    assert_true(r.has_result);
+    assert_int_equal(r.result.increments, 576);
+    assert_true(r.result.trace_hash == 0xff);
+    /* Written out, it reads back the same. */
+    f = open_memstream(&buf, &len);
+    assert_int_equal(recording_write(f, &r), 0);
+    fclose(f);
+    {
+        struct recording r2;
+
+        assert_int_equal(recording_parse(buf, len, "w", &r2, err, sizeof err), 0);
+        assert_int_equal(r2.n_events, 3);
+        assert_string_equal(r2.deck_text, r.deck_text);
+        assert_true(recording_same_result(&r.result, &r2.result));
+        recording_free(&r2);
+    }
+    free(buf);
+    recording_free(&r);
+}
+
+/* Each way a recording goes wrong, with the line and what was expected. */
+static void refuses_bad(void **state)
+{
+    static const struct {
+        const char *from, *to;       /* replace in the good recording */
+        const char *expect;
+    } cases[] = {
+        { "evsim-recording 1", "evsim-recordng 1", "g:1: not an evsim recording" },
+        { "evsim-recording 1", "evsim-recording 9", "g:1: format 9 is newer" },
+        { "kind drive", "kind walk", "g:3: kind 'walk': expected drive or run" },
+        { "step 0.125", "step fast", "g:7: expected 'step SECONDS'" },
+        { "40 driver micro 2", "40 driver pilot 2", "g:13: driver 'pilot': expected you" },
+        { "0 pedal 3", "0 pedal", "g:12: an event: expected" },
+        { "80 clutch -1", "30 clutch -1", "g:14: events must be in order" },
+        { "events 3", "events 5", "g:15: an event: expected" },
+        { "result 576 72 0.5 0.1 1.25 00000000000000ff", "result 576 72 x 0.1 1.25 ff",
+          "g:15: result: expected" },
+        { "end\n", "", "g:15: the file ends before 'end' (is it cut short?)" },
+        { "deck 2", "deck 40", "the deck ends after" },
+    };
+    char text[2048], err[600];
+
+    (void)state;
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        const char *at = strstr(good, cases[i].from);
+        struct recording r;
+        size_t pre;
+
+        assert_non_null(at);
+        pre = (size_t)(at - good);
+        snprintf(text, sizeof text, "%.*s%s%s", (int)pre, good, cases[i].to,
+                 at + strlen(cases[i].from));
+        assert_int_equal(recording_parse(text, strlen(text), "g", &r, err, sizeof err), -1);
+        if (strstr(err, cases[i].expect) == NULL)
+            fail_msg("case %zu: got '%s', expected '%s'", i, err, cases[i].expect);
+    }
+    /* Cut short anywhere, it is refused, never half read. */
+    for (size_t n = 0; n < strlen(good) - 4; n += 7) {
+        struct recording r;
+
+        assert_int_equal(recording_parse(good, n, "g", &r, err, sizeof err), -1);
+    }
+    {
+        struct recording r;
+        static const char bin[] = "evsim-recording 1\n\0\1\2";
+
+        assert_int_equal(recording_parse(bin, sizeof bin, "b", &r, err, sizeof err), -1);
+        assert_non_null(strstr(err, "not a text file"));
+    }
+}
+
+/* A journal read back: its events, how far it got, and a last line the
+ * crash cut short left out. */
+static void journal_reads(void **state)
+{
+    static const char j[] =
+        "evsim-journal 1\nversion 0.1.0\nkind drive\ndeck-name t.deck\nstep 0.125\n"
+        "deck 1\n[vehicle]\njournal\n0 pedal 2\nat 8\n9 pedal 5\nrestart\n0 pedal 1\n"
+        "at 30\n31 driver lqr 3\nat 64\n70 pedal";
+    struct recording r;
+    long at;
+    char err[600];
+
+    (void)state;
+    assert_int_equal(recording_parse_journal(j, strlen(j), "j", &r, &at, err, sizeof err), 0);
+    assert_int_equal(r.n_events, 2);   /* after the restart: pedal 1, driver lqr 3 */
+    assert_int_equal(r.events[0].a, 1);
+    assert_int_equal(r.events[1].a, WHO_LQR);
+    assert_int_equal(at, 64);
+    recording_free(&r);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(interrupted_saves),
+        cmocka_unit_test(reads_back),
+        cmocka_unit_test(refuses_bad),
+        cmocka_unit_test(journal_reads),
+    };
+
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
