@@ -66,9 +66,10 @@ evsim_SOURCES = \
 	src/recorder.c src/recorder.h \
 	src/journal.c src/journal.h \
 	src/datadir.c src/datadir.h \
+	src/history.c src/history.h src/cmd_history.c \
 	$(UI_SOURCES)
-evsim_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS)
-evsim_LDADD = $(CORE_LIBS) $(NCURSESW_LIBS)
+evsim_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS) $(SQLITE3_CFLAGS)
+evsim_LDADD = $(CORE_LIBS) $(NCURSESW_LIBS) $(SQLITE3_LIBS)
 
 # The dashboard: curses lives here and only here.
 UI_CORE = \
@@ -80,7 +81,8 @@ UI_SOURCES = $(UI_CORE) \
 	ui/terminal.c ui/terminal.h \
 	ui/theme.c ui/theme.h \
 	ui/widgets.c ui/widgets.h \
-	ui/view_trace.c ui/view_gauges.c ui/view_panels.c
+	ui/view_trace.c ui/view_gauges.c ui/view_panels.c \
+	ui/dash_history.c
 
 # --- What is installed besides the binary. ---
 dist_man_MANS = man/evsim.1 man/evsim-deck.5 man/evsim-recording.5
@@ -93,7 +95,7 @@ MODEL_TESTS = \
 	tests/test_controller tests/test_battery tests/test_hybrid tests/test_interp \
 	tests/test_deck tests/test_schedule tests/test_engine tests/test_card \
 	tests/test_lqr tests/test_quality tests/test_driver \
-	tests/test_session tests/test_ui tests/test_savefile
+	tests/test_session tests/test_ui tests/test_savefile tests/test_history
 check_PROGRAMS = $(MODEL_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
 TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
@@ -150,6 +152,10 @@ tests_test_savefile_SOURCES = tests/test_savefile.c tests/ensure.h \
 	src/savefile.c src/savefile.h src/recording.c src/recording.h
 tests_test_savefile_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_savefile_LDADD = $(TEST_LIBS)
+tests_test_history_SOURCES = tests/test_history.c tests/ensure.h \
+	src/history.c src/history.h src/datadir.c src/datadir.h
+tests_test_history_CPPFLAGS = $(TEST_CPPFLAGS) $(SQLITE3_CFLAGS)
+tests_test_history_LDADD = $(TEST_LIBS) $(SQLITE3_LIBS)
 tests_test_ui_SOURCES = tests/test_ui.c tests/ensure.h \
 	ui/canvas.c ui/canvas.h ui/layout.c ui/layout.h ui/keys.c ui/keys.h
 tests_test_ui_CPPFLAGS = $(TEST_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS)
@@ -180,7 +186,11 @@ AM_TESTS_ENVIRONMENT = \
 	EVSIM_SRCDIR=$(abs_top_srcdir); export EVSIM_SRCDIR; \
 	ASAN_OPTIONS=abort_on_error=0:detect_leaks=1; export ASAN_OPTIONS; \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1; export UBSAN_OPTIONS; \
-	LSAN_OPTIONS=suppressions=$(abs_top_srcdir)/tests/lsan.supp; export LSAN_OPTIONS;
+	LSAN_OPTIONS=suppressions=$(abs_top_srcdir)/tests/lsan.supp; export LSAN_OPTIONS; \
+	XDG_DATA_HOME=$(abs_top_builddir)/tests/data; export XDG_DATA_HOME;
+# The tests' journals and history.
+clean-local:
+	rm -rf tests/data
 
 EXTRA_DIST = \
 	README.md .ci/run build-aux/tap-driver.sh \

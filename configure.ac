@@ -22,6 +22,9 @@ PKG_CHECK_MODULES([NCURSESW], [ncursesw])
 PKG_CHECK_MODULES([GSL], [gsl])
 PKG_CHECK_MODULES([INIH], [inih])
 PKG_CHECK_MODULES([CMOCKA], [cmocka])
+# SQLite for the history of drives: a well-kept store that takes two
+# processes writing at once, which a file of our own would not.
+PKG_CHECK_MODULES([SQLITE3], [sqlite3])
 AC_SEARCH_LIBS([sqrt], [m])
 
 # Which warnings does this compiler take?  The code builds cleanly with all of them.

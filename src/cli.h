@@ -28,6 +28,7 @@ extern const struct cmd_entry cmd_lqr_entry;
 extern const struct cmd_entry cmd_compare_entry;
 extern const struct cmd_entry cmd_drive_entry;
 extern const struct cmd_entry cmd_replay_entry;
+extern const struct cmd_entry cmd_history_entry;
 
 /* The dashboard on argv's deck and options (argv[0] is the command name). */
 int cmd_drive_exec(int argc, char **argv);
@@ -44,11 +45,29 @@ struct run_output {
     const char *record;       /* --record FILE */
 };
 
+/* What a run came to: the recording's result, its totals and quality. */
+struct run_outcome {
+    struct recording_result *res;
+    struct sim_totals tot;
+    struct sim_quality q;
+};
+
 /* A run's whole output (the report, or the JSON summary; the CSV trace):
- * as `evsim run` makes it, or playing a recording back.  Its result to *res.
- * 0, or an exit status after a message. */
+ * as `evsim run` makes it, or playing a recording back.  What it came to
+ * to *oc (whose res must point somewhere).  0, or an exit status after a
+ * message. */
 int cmd_run_output(struct run_setup *setup, const struct run_output *out,
-                   const struct recording *play, struct recording_result *res);
+                   const struct recording *play, struct run_outcome *oc);
+
+/* Keep a finished run in the history; a warning, not a failure, if it
+ * cannot be kept: to stderr, or into err if it is not NULL (the dashboard
+ * has the terminal).  The run's id, or 0. */
+long long cmd_keep_history(const char *kind, const struct run_setup *setup, const char *driver,
+                           int states, const struct sim_totals *t, const struct sim_quality *q,
+                           const char *recording, char *err, size_t errlen);
+
+/* A driver's name as the history and the reports give it. */
+void cli_driver_name(const struct sim_driver_spec *spec, char *out, size_t n);
 
 /* The design option's iterations and the final vehicle's run, to report
  * (or NULL) and csv (or NULL); the JSON summary to stdout if json

@@ -82,6 +82,10 @@ int cmd_drive_exec(int argc, char **argv)
             dash.paused = true;
         } else if (strcmp(argv[i], "--stats") == 0) {
             dash.stats = true;
+        } else if (strcmp(argv[i], "--ghost") == 0) {
+            if (i + 1 >= argc)
+                return usage_error("--ghost needs a recording to race");
+            dash.ghost = argv[++i];
         } else if (strcmp(argv[i], "--rate") == 0) {
             if (i + 1 >= argc || dash_parse_rate(argv[i + 1], &dash.rate) != 0)
                 return usage_error("--rate takes 1/4, 1/2, 1, 2, 4, 8, 16, 32, 64 or max");

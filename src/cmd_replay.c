@@ -51,11 +51,14 @@ static int cmd_replay_exec(int argc, char **argv)
     struct recording rec;
     struct run_setup setup;
     struct recording_result res;
+    struct run_outcome oc;
     const char *file = NULL;
     bool batch = false;
     int rc;
 
     memset(&dash, 0, sizeof dash);
+    memset(&oc, 0, sizeof oc);
+    oc.res = &res;
     dash.rate = DASH_RATE_ONE;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--batch") == 0) {
@@ -108,7 +111,7 @@ static int cmd_replay_exec(int argc, char **argv)
         return rc;
     }
     if (batch) {
-        rc = cmd_run_output(&setup, &out, &rec, &res);
+        rc = cmd_run_output(&setup, &out, &rec, &oc);
         if (rc == 0)
             rc = check_result(file, &rec, &res);
         if (fflush(stdout) != 0) {

@@ -1,8 +1,11 @@
 /* cmd_run.c - `evsim run [DECK]`: the EVSIM report of one run, or its CSV trace or JSON summary. */
+#include <limits.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
+#include "history.h"
 #include "recorder.h"
 #include "report.h"
 #include "savefile.h"
@@ -15,7 +18,7 @@ static int usage_error(const char *what)
               "[--schedule NAME|FILE] [--repeat N|until-empty] [--step SECONDS] "
               "[--controller operator|micro:N|lqr:CASE] [--states 3|6|256] [--grade PCT] "
               "[--wind KMH] [--gust KMH:PERIOD] [--hill START:LENGTH:PCT] "
-              "[--csv FILE|-] [--json] [--summary] [--record FILE]",
+              "[--csv FILE|-] [--json] [--summary] [--record FILE] [--no-history]",
               what);
     return EXIT_BAD_INPUT;
 }
@@ -190,11 +193,12 @@ int cmd_run_design(struct run_setup *setup, FILE *report, FILE *csv, bool table,
 }
 
 int cmd_run_output(struct run_setup *setup, const struct run_output *out,
-                   const struct recording *play, struct recording_result *res)
+                   const struct recording *play, struct run_outcome *oc)
 {
     struct savefile save;
     struct sim_totals tot;
     struct sim_quality q;
+    struct recording_result *res = oc->res;
     FILE *report = stdout, *csv = NULL;
     const char *why;
     int rc;
@@ -225,6 +229,8 @@ int cmd_run_output(struct run_setup *setup, const struct run_output *out,
             res->distance_km = tot.distance_km;
             res->battery_kwh = tot.battery_kwh;
             res->discharge_pct = tot.discharge_pct;
+            oc->tot = tot;
+            oc->q = q;
         }
         if (rc == 0 && report != NULL)
             report_recap(report, &setup->deck.cfg, &tot, &q);
@@ -270,10 +276,14 @@ static int cmd_run_exec(int argc, char **argv)
     struct run_output out = { NULL, false, true, NULL };
     struct run_setup setup;
     struct recording_result res;
+    struct run_outcome oc;
     char *kept[RECORDING_MAX_OPTIONS];
+    bool keep = true;
     int nkept = 0, rc;
 
     memset(&opts, 0, sizeof opts);
+    memset(&oc, 0, sizeof oc);
+    oc.res = &res;
     for (int i = 1; i < argc; i++) {
         int from = i;
 
@@ -299,6 +309,8 @@ static int cmd_run_exec(int argc, char **argv)
             out.json = true;
         } else if (strcmp(argv[i], "--summary") == 0) {
             out.table = false;
+        } else if (strcmp(argv[i], "--no-history") == 0) {
+            keep = false;
         } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
             char what[160];
 
@@ -319,9 +331,19 @@ static int cmd_run_exec(int argc, char **argv)
         setup_free(&setup);
         return usage_error("--record keeps a run, not the design option's iterations");
     }
-    rc = cmd_run_output(&setup, &out, NULL, &res);
+    rc = cmd_run_output(&setup, &out, NULL, &oc);
     if (rc == 0 && out.record != NULL)
         rc = save_run(&setup, out.record, nkept, kept, &res);
+    if (rc == 0 && keep && setup.deck.cfg.program.option != SIM_PROGRAM_DESIGN) {
+        char who[32];
+
+        if (setup.controller)
+            cli_driver_name(&setup.driver, who, sizeof who);
+        else
+            snprintf(who, sizeof who, "schedule");
+        cmd_keep_history("run", &setup, who, setup.states, &oc.tot, &oc.q,
+                         out.record != NULL ? out.record : "", NULL, 0);
+    }
     setup_free(&setup);
     if (fflush(stdout) != 0) {
         cli_error("cannot write the standard output");
@@ -334,3 +356,38 @@ const struct cmd_entry cmd_run_entry = {
     "run", "[DECK] [OPTIONS]", "run a deck over its schedule and print the EVSIM report",
     cmd_run_exec,
 };
+
+static void history_warning(const char *why, char *err, size_t errlen)
+{
+    if (err != NULL)
+        snprintf(err, errlen, "the run is not kept in the history: %s", why);
+    else
+        fprintf(stderr, "evsim: the run is not kept in the history: %s\n", why);
+}
+
+long long cmd_keep_history(const char *kind, const struct run_setup *setup, const char *driver,
+                           int states, const struct sim_totals *t, const struct sim_quality *q,
+                           const char *recording, char *errout, size_t errlen)
+{
+    char err[600], path[PATH_MAX];
+    struct history *h = history_open(NULL, err, sizeof err);
+    struct history_run run;
+    long long id = 0;
+
+    if (h == NULL) {
+        history_warning(err, errout, errlen);
+        return 0;
+    }
+    history_fill(&run, kind, setup->deck.name, setup->deck.text, setup->deck.len,
+                 sim_schedule_name(setup->schedule), driver,
+                 states == SIM_STAGE_DECK ? 0 : states, t, q);
+    /* Where the recording is, from anywhere. */
+    snprintf(run.recording, sizeof run.recording, "%s",
+             recording[0] != '\0' && realpath(recording, path) != NULL ? path : recording);
+    if (history_add(h, &run, &id, err, sizeof err) != 0) {
+        history_warning(err, errout, errlen);
+        id = 0;
+    }
+    history_close(h);
+    return id;
+}

@@ -16,6 +16,7 @@ static const struct cmd_entry *const cmd_table[] = {
     &cmd_lqr_entry,
     &cmd_compare_entry,
     &cmd_replay_entry,
+    &cmd_history_entry,
 };
 
 static char drive_name[] = "drive";

@@ -427,3 +427,18 @@ void setup_free(struct run_setup *s)
     sim_schedule_free(s->schedule);
     s->schedule = NULL;
 }
+
+void cli_driver_name(const struct sim_driver_spec *spec, char *out, size_t n)
+{
+    switch (spec->kind) {
+    case SIM_DRIVER_MICRO:
+        snprintf(out, n, "micro %d", spec->micro_type);
+        break;
+    case SIM_DRIVER_LQR:
+        snprintf(out, n, "LQR case %d", spec->lqr_case);
+        break;
+    case SIM_DRIVER_OPERATOR:
+        snprintf(out, n, "operator");
+        break;
+    }
+}

@@ -158,6 +158,49 @@ wait_for 'DONE'
 grep -q 'EXIT=0' "$tmp/screen"
 ok $? "a replay quits without asking (nothing to lose)" "$(screen)"
 
+# --- The history. ---
+"$E" run --schedule j227a-b --controller micro:2 --summary >/dev/null 2>&1
+"$E" run --schedule j227a-b --controller operator --summary >/dev/null 2>&1
+"$E" history >h.txt 2>h.err
+rc=$?
+[ $rc -eq 0 ] && grep -q 'micro 2' h.txt && grep -q 'LQR case 8' h.txt && grep -q ' schedule ' h.txt \
+    && grep -q '^ *[0-9]*  [0-9-]* [0-9:]*  drive ' h.txt && grep -q 'evsim-drive-.*\.evrec' h.txt
+ok $? "evsim history lists every finished run and drive, with the recording saved" "$(cat h.txt h.err)"
+"$E" history --driver micro --json >hj.txt 2>&1
+head -c 2 hj.txt | grep -q '^\[{' && grep -q '"driver": "micro 2"' hj.txt && ! grep -q '"driver": "operator"' hj.txt \
+    && grep -q '"j2951": {"er": ' hj.txt && grep -q '"deck_hash": "[0-9a-f]\{16\}"' hj.txt
+ok $? "history --driver micro --json: only the microcomputer's runs, as JSON" "$(head -c 600 hj.txt)"
+XDG_DATA_HOME="$tmp/fresh" "$E" history >f.txt 2>&1
+grep -q 'no runs kept yet' f.txt && [ -f "$tmp/fresh/evsim/history.sqlite" ]
+ok $? "a first use creates the database" "$(cat f.txt)"
+mkdir -p "$tmp/junk/evsim" && yes 'not a database' | head -300 >"$tmp/junk/evsim/history.sqlite"
+XDG_DATA_HOME="$tmp/junk" "$E" run --summary >/dev/null 2>j.err
+rc1=$?
+XDG_DATA_HOME="$tmp/junk" "$E" history >/dev/null 2>j2.err
+rc2=$?
+[ $rc1 -eq 0 ] && grep -q 'not kept in the history' j.err && [ $rc2 -eq 1 ] && grep -q 'history.sqlite' j2.err
+ok $? "a corrupt database: runs go on with a warning, history says what is wrong" "rc $rc1 $rc2" "$(cat j.err j2.err)"
+
+start "$E --schedule j227a-b --paused"
+wait_for 'PAUSED'
+keys h
+wait_for 'history: this deck and schedule' && grep -q 'you ' "$tmp/screen" && grep -q 'micro 2' "$tmp/screen" \
+    && grep -q 'operator' "$tmp/screen" && grep -q 'change %' "$tmp/screen"
+ok $? "h shows your drives beside the controllers' runs, in Table IV's shape" "$(screen)"
+keys x g
+wait_for 'racing your best' && wait_for 'ghost'
+ok $? "g races your best saved drive as a ghost" "$(screen)"
+keys g
+wait_for 'no ghost'
+ok $? "g again drops it" "$(screen)"
+keys q
+wait_for 'DONE'
+start "$E --schedule j227a-b --paused --ghost $saved"
+wait_for 'racing evsim-drive-'
+ok $? "--ghost FILE races a recording" "$(screen)"
+keys q
+wait_for 'DONE'
+
 # --- kill -9 mid-drive: the journal, recovery. ---
 DATA="$tmp/crash"
 start "XDG_DATA_HOME=$DATA $E --paused"

@@ -27,6 +27,7 @@ enum overlay {
     OVERLAY_CONFIRM_QUIT,
     OVERLAY_CONFIRM_RESTART,
     OVERLAY_RECOVER,                 /* an interrupted drive's journal: recover it? */
+    OVERLAY_HISTORY,                 /* your drives beside the controllers', Table IV's shape */
     OVERLAY_END                      /* the drive is over: totals, restart or quit */
 };
 
@@ -54,7 +55,22 @@ struct dash {
     struct journal *journal;         /* the drive as it goes, or NULL */
     bool lagging;                    /* the simulation could not keep up with the rate */
     bool quit_armed;                 /* too small a screen: q pressed once */
+    long long history_id;            /* the finished drive in the history, or 0 */
+    /* A ghost: another drive's speed to race, or none (ghost_n 0). */
+    double *ghost_t, *ghost_kmh;
+    size_t ghost_n;
+    char ghost_name[64];
 };
+
+/* The history (dash_history.c): keep the finished drive; note its
+ * recording once saved; draw the history view; load a ghost from a
+ * recording or your best drive.  Messages go to the status line. */
+void dash_keep_drive(struct dash *d);
+void dash_note_saved(struct dash *d);
+void view_history(const struct dash *d);
+bool dash_load_ghost(struct dash *d, const char *path);
+bool dash_ghost_best(struct dash *d);
+void dash_ghost_free(struct dash *d);
 
 /* The rate's factor (INFINITY for as fast as it goes) and its label. */
 double dash_rate_factor(int rate);
@@ -95,6 +111,7 @@ struct dash_options {
     const struct recording *recover;
     const struct run_setup *recover_setup;
     long recover_k;                  /* increments it had run */
+    const char *ghost;               /* --ghost FILE: a recording to race */
 };
 
 /* --rate's values: 1/4, 1/2, 1 .. 64, or max; 0, or -1 for another. */

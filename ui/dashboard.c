@@ -96,8 +96,10 @@ static bool held(const struct dash *d)
 
 static void after_steps(struct dash *d)
 {
-    if (d->drive.ended && d->overlay == OVERLAY_NONE)
+    if (d->drive.ended && d->overlay == OVERLAY_NONE) {
         d->overlay = OVERLAY_END;
+        dash_keep_drive(d);
+    }
 }
 
 /* Run the simulation for `wall` seconds of wall time at the rate. */
@@ -264,6 +266,7 @@ static bool save_drive(struct dash *d)
     recording_free(&rec);
     d->saved_events = (long)d->drive.n_events + (d->drive.ended ? 1 : 0);
     dash_say(d, "saved to %s (evsim replay plays it back)", d->saved_path);
+    dash_note_saved(d);
     return true;
 }
 
@@ -372,6 +375,17 @@ static void drive_key(struct dash *d, const struct key_action *a, bool *quit, do
     case ACT_SAVE:
         save_drive(d);
         break;
+    case ACT_HISTORY:
+        d->overlay = OVERLAY_HISTORY;
+        break;
+    case ACT_GHOST:
+        if (d->ghost_n > 0) {
+            dash_ghost_free(d);
+            dash_say(d, "no ghost");
+        } else {
+            dash_ghost_best(d);
+        }
+        break;
     case ACT_SEEK:
     case ACT_SEEK_START:
         if (d->opts->play == NULL)
@@ -461,9 +475,10 @@ static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
         clearok(curscr, TRUE);
         return;
     }
-    /* Any key at all closes the help, or answers the question of recovery. */
-    if (d->overlay == OVERLAY_HELP && !d->layout.too_small) {
-        d->overlay = OVERLAY_NONE;
+    /* Any key at all closes the help or the history, or answers the
+     * question of recovery. */
+    if ((d->overlay == OVERLAY_HELP || d->overlay == OVERLAY_HISTORY) && !d->layout.too_small) {
+        d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
         return;
     }
     if (d->overlay == OVERLAY_RECOVER && !d->layout.too_small) {
@@ -488,6 +503,7 @@ static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
     }
     switch (d->overlay) {
     case OVERLAY_HELP:
+    case OVERLAY_HISTORY:
         return;
     case OVERLAY_CONFIRM_QUIT:
         d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
@@ -511,7 +527,8 @@ static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
             *quit = true;
         else if (a.act == ACT_SAVE)
             save_drive(d);
-        else if (a.act == ACT_SEEK || a.act == ACT_SEEK_START)
+        else if (a.act == ACT_SEEK || a.act == ACT_SEEK_START || a.act == ACT_HISTORY
+                 || a.act == ACT_HELP)
             drive_key(d, &a, quit, owed);
         return;
     case OVERLAY_NONE:
@@ -555,6 +572,9 @@ static void draw(struct dash *d)
         break;
     case OVERLAY_RECOVER:
         view_recover(d);
+        break;
+    case OVERLAY_HISTORY:
+        view_history(d);
         break;
     case OVERLAY_END:
         view_end(d);
@@ -714,6 +734,8 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
         dash_say(&d, "you drive: Up/k a notch of accelerator, space brakes, ? every key");
     else
         dash_say(&d, "%s drives: m takes the wheel, ? shows every key", session_driver_name(&d.drive));
+    if (o->ghost != NULL)
+        dash_load_ghost(&d, o->ghost);
     if (o->recover != NULL && o->play == NULL)
         d.overlay = OVERLAY_RECOVER;
     sig = loop(&d, &stats);
@@ -725,6 +747,7 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     if (o->stats)
         print_stats(&stats);
     canvas_free(&d.canvas);
+    dash_ghost_free(&d);
     session_stop(&d.drive);
     if (sig != 0)
         term_die_of(sig);

@@ -34,6 +34,8 @@ struct key_action keys_decode(int ch)
     case 'e': a.act = ACT_CLUTCH; break;
     case 'E': a.act = ACT_CLUTCH_AUTO; break;
     case 's': case 'S': a.act = ACT_SAVE; break;
+    case 'h': case 'H': a.act = ACT_HISTORY; break;
+    case 'g': case 'G': a.act = ACT_GHOST; break;
     case KEY_RIGHT: a.act = ACT_SEEK; a.arg = 10; break;
     case KEY_LEFT: a.act = ACT_SEEK; a.arg = -10; break;
     case KEY_HOME: a.act = ACT_SEEK_START; break;
@@ -66,6 +68,8 @@ const struct key_help keys_help[] = {
     { "r", "restart the drive" },
     { "s", "save the drive (a recording evsim replay plays back)" },
     { "Left / Right", "a replay: seek 10 s back / ahead; Home: to the start" },
+    { "h", "history: your drives beside the controllers' (Table IV)" },
+    { "g", "race a ghost: your best saved drive; again to drop it" },
     { "Ctrl-L", "redraw the screen" },
     { "? F1", "this help (any key closes it)" },
     { "q", "quit" },

@@ -28,6 +28,8 @@ enum action {
     ACT_CLUTCH,
     ACT_CLUTCH_AUTO,
     ACT_SAVE,
+    ACT_HISTORY,
+    ACT_GHOST,
     ACT_SEEK,                        /* a replay: arg seconds, + ahead, - back */
     ACT_SEEK_START,
     ACT_YES,

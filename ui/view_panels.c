@@ -140,7 +140,11 @@ void view_end(const struct dash *d)
     widget_text(y, in.x, lw, l, "tolerance band");
     widget_text(y++, in.x + lw, in.w - lw, v, "%d violations, %.1f s", q->violations, q->violation_s);
     widget_text(y, in.x, lw, l, "SAE J2951 ER, DR, EER");
-    widget_text(y++, in.x + lw, in.w - lw, v, "%+.2f %%, %+.2f %%, %+.2f %%", q->er, q->dr, q->eer);
+    if (isfinite(q->eer))
+        widget_text(y++, in.x + lw, in.w - lw, v, "%+.2f %%, %+.2f %%, %+.2f %%", q->er, q->dr,
+                    q->eer);
+    else   /* no cycle energy driven: no energy economy rating */
+        widget_text(y++, in.x + lw, in.w - lw, v, "%+.2f %%, %+.2f %%, none", q->er, q->dr);
     widget_text(y, in.x, lw, l, "ASCR, IWR, RMSSE");
     widget_text(y++, in.x + lw, in.w - lw, v, "%+.2f %%, %+.2f %%, %.2f km/h", q->ascr, q->iwr,
                 q->rmsse_kmh);
@@ -148,8 +152,8 @@ void view_end(const struct dash *d)
         widget_text(y++, in.x, in.w, theme_attr(STYLE_BAR_ALARM), "%s", sim_cause(s->sim));
     y++;
     widget_text(in.y + in.h - 1, in.x, in.w, theme_attr(STYLE_VALUE), "%s",
-                d->opts->play != NULL ? "r  play it again        q  quit"
-                                      : "r  drive again     s  save the drive     q  quit");
+                d->opts->play != NULL ? "r  play it again     h  history     q  quit"
+                                      : "r  drive again     s  save the drive     h  history     q  quit");
 }
 
 void view_recover(const struct dash *d)

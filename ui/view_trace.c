@@ -122,6 +122,34 @@ static size_t first_at(const struct session *s, double t)
     return lo;
 }
 
+/* The ghost's speed, ahead of you and behind, over the whole view. */
+static void draw_ghost(struct canvas *c, const struct plot *p, const struct dash *d)
+{
+    size_t lo = 0, hi = d->ghost_n;
+    double t_end = p->t0 + (double)p->cols * SECONDS_PER_COL;
+    int px = 0, py = 0;
+    bool first = true;
+
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+
+        if (d->ghost_t[mid] < p->t0)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    for (size_t i = lo > 0 ? lo - 1 : 0; i < d->ghost_n; i++) {
+        int x = px_of_t(p, d->ghost_t[i]), y = px_of_v(p, d->ghost_kmh[i]);
+
+        canvas_line(c, first ? x : px, first ? y : py, x, y, LAYER_GHOST);
+        first = false;
+        px = x;
+        py = y;
+        if (d->ghost_t[i] > t_end)
+            break;
+    }
+}
+
 /* The car's speed so far, red where it left the band. */
 static void draw_actual(struct canvas *c, const struct plot *p, const struct session *s)
 {
@@ -188,6 +216,7 @@ static void draw_legend(const struct dash *d, const struct rect *r)
         enum canvas_layer layer;
         const char *uni, *ascii, *what;
     } keys[] = {
+        { LAYER_GHOST, "\u2500\u2500", "++", "ghost" },
         { LAYER_SCHEDULE, "\u2500\u2500", "--", "schedule" },
         { LAYER_BAND, "\u00b7\u00b7", "..", "band +-3.2 km/h" },
         { LAYER_ACTUAL, "\u2501\u2501", "##", "speed" },
@@ -199,7 +228,7 @@ static void draw_legend(const struct dash *d, const struct rect *r)
     clrtoeol();
     attrset(theme_attr(STYLE_LABEL));
     mvaddstr(r->y, r->x, "km/h");
-    for (int i = (int)(sizeof keys / sizeof keys[0]) - 1; i >= 0; i--) {
+    for (int i = (int)(sizeof keys / sizeof keys[0]) - 1; i >= (d->ghost_n > 0 ? 0 : 1); i--) {
         x -= 4 + (int)strlen(keys[i].what) + 1;
         attrset(theme_layer_attr(keys[i].layer));
         mvaddstr(r->y, x, d->unicode ? keys[i].uni : keys[i].ascii);
@@ -238,6 +267,8 @@ void view_trace(struct dash *d)
     p.t0 = sim_time(s->sim) - p.present * SECONDS_PER_COL;
 
     draw_schedule(&d->canvas, &p, s);
+    if (d->ghost_n > 0)
+        draw_ghost(&d->canvas, &p, d);
     draw_actual(&d->canvas, &p, s);
     for (int row = 0; row < p.rows; row++) {
         for (int col = 0; col < p.cols; col++) {

@@ -1,0 +1,81 @@
+/*
+ * history.h - every finished run kept in an SQLite database
+ * ($XDG_DATA_HOME/evsim/history.sqlite, made on first use): when, the deck
+ * (name and a hash of its text), the schedule, who drove, the totals, the
+ * drive quality and the recording, if one was saved.  The schema carries its
+ * version and is migrated forward on open; two evsim processes may use it at
+ * once (write-ahead log, waits for a busy database).
+ */
+#ifndef EVSIM_HISTORY_H
+#define EVSIM_HISTORY_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "sim.h"
+
+#define HISTORY_SCHEMA 2
+
+struct history;
+
+struct history_run {
+    long long id;
+    char at[32];                     /* local time, YYYY-MM-DD HH:MM:SS */
+    char kind[8];                    /* "drive" (the dashboard) or "run" */
+    char deck[SIM_PATH_MAX];
+    char deck_hash[17];
+    char schedule[64];
+    char driver[32];                 /* "you", "operator", "micro 2", "LQR case 3", "schedule" */
+    int states;                      /* the power stage (0: the deck's) */
+    double time_s, distance_km, battery_kwh, discharge_pct;
+    double range_km;                 /* distance per discharge, to 100 % */
+    double rms_kmh;
+    int violations;
+    double violation_s;
+    double er, dr, eer, ascr, iwr, rmsse_kmh;
+    char end[16];                    /* "schedule", "battery", ... */
+    char recording[4096];            /* the saved recording, or "" */
+    char version[32];
+};
+
+/* Open (creating or migrating) the database at path, or the default one if
+ * path is NULL.  NULL with the problem in err. */
+struct history *history_open(const char *path, char *err, size_t errlen);
+void history_close(struct history *h);
+
+/* The schema version a database at path has now (0: none yet). */
+int history_schema(struct history *h);
+
+/* Keep a finished run; its id to *id.  0, or -1 with the problem in err. */
+int history_add(struct history *h, const struct history_run *run, long long *id, char *err,
+                size_t errlen);
+
+/* A saved recording for a run kept before it was saved. */
+int history_set_recording(struct history *h, long long id, const char *path, char *err,
+                          size_t errlen);
+
+/* Runs matching the filters (NULL or "" for any), newest first, at most
+ * limit, each to fn.  0, or -1 with the problem in err. */
+struct history_filter {
+    const char *deck_hash;
+    const char *deck;                /* a substring of the name */
+    const char *schedule;
+    const char *driver;              /* a prefix: "micro" matches every type */
+    int limit;
+};
+
+typedef void (*history_fn)(void *ctx, const struct history_run *run);
+
+int history_list(struct history *h, const struct history_filter *f, history_fn fn, void *ctx,
+                 char *err, size_t errlen);
+
+/* Fill a history_run from a run's outcome. */
+void history_fill(struct history_run *run, const char *kind, const char *deck,
+                  const char *deck_text, size_t deck_len, const char *schedule,
+                  const char *driver, int states, const struct sim_totals *t,
+                  const struct sim_quality *q);
+
+/* The hash that names a deck's text (FNV-1a, 16 hex digits). */
+void history_deck_hash(const char *text, size_t len, char out[17]);
+
+#endif

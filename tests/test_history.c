@@ -1,0 +1,224 @@
+/* test_history.c - the history database: created on first use at the
+ * current schema, migrated from schema 1 with what it kept, refused when
+ * newer or not a database, and shared by processes writing at once. */
+#include "ensure.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <sqlite3.h>
+
+#include "history.h"
+
+static char dir[64];
+
+static int setup_dir(void **state)
+{
+    (void)state;
+    snprintf(dir, sizeof dir, "/tmp/evsim-history-XXXXXX");
+    return mkdtemp(dir) == NULL;
+}
+
+static int remove_dir(void **state)
+{
+    char cmd[128];
+
+    (void)state;
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    return system(cmd) != 0;
+}
+
+static void path_of(const char *name, char *out, size_t n)
+{
+    snprintf(out, n, "%s/%s", dir, name);
+}
+
+static void a_run(struct history_run *r, const char *driver, double km, double pct)
+{
+    struct sim_totals t;
+    struct sim_quality q;
+
+    memset(&t, 0, sizeof t);
+    memset(&q, 0, sizeof q);
+    t.time_s = 1369.0;
+    t.distance_km = km;
+    t.discharge_pct = pct;
+    t.battery_kwh = 1.5;
+    t.rms_deviation_kmh = 3.5;
+    t.end = SIM_END_SCHEDULE;
+    q.violations = 2;
+    q.er = 1.0;
+    history_fill(r, "run", "t.deck", "[vehicle]\n", 10, "udds", driver, 6, &t, &q);
+}
+
+struct count {
+    int n;
+    double range_km;
+    char driver[32];
+};
+
+static void counter(void *ctx, const struct history_run *r)
+{
+    struct count *c = ctx;
+
+    if (c->n++ == 0) {
+        c->range_km = r->range_km;
+        snprintf(c->driver, sizeof c->driver, "%s", r->driver);
+    }
+}
+
+/* First use: the file and the current schema; a run kept reads back. */
+static void created(void **state)
+{
+    char path[128], err[600];
+    struct history *h;
+    struct history_run r;
+    struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
+    struct count c = { 0, 0.0, "" };
+    long long id;
+
+    (void)state;
+    path_of("new.sqlite", path, sizeof path);
+    h = history_open(path, err, sizeof err);
+    assert_non_null(h);
+    assert_int_equal(history_schema(h), HISTORY_SCHEMA);
+    a_run(&r, "micro 2", 11.6, 12.5);
+    ENSURE_NEAR(r.range_km, 92.8, 1e-9);   /* 11.6 km for 12.5 %: 92.8 km to 100 % */
+    assert_int_equal(history_add(h, &r, &id, err, sizeof err), 0);
+    assert_true(id > 0);
+    assert_int_equal(history_set_recording(h, id, "/x/y.evrec", err, sizeof err), 0);
+    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(c.n, 1);
+    assert_string_equal(c.driver, "micro 2");
+    f.driver = "micro";
+    c.n = 0;
+    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(c.n, 1);
+    f.driver = "LQR";
+    c.n = 0;
+    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(c.n, 0);
+    history_close(h);
+}
+
+/* A database of schema 1 (who drove what, how far) is migrated: its runs
+ * kept, the range they imply filled in. */
+static void migrated(void **state)
+{
+    char path[128], err[600];
+    sqlite3 *db;
+    struct history *h;
+    struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
+    struct count c = { 0, 0.0, "" };
+
+    (void)state;
+    path_of("old.sqlite", path, sizeof path);
+    assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
+    assert_int_equal(sqlite3_exec(db,
+                                  "CREATE TABLE runs (id INTEGER PRIMARY KEY, at TEXT NOT NULL,"
+                                  " deck TEXT NOT NULL, schedule TEXT NOT NULL, driver TEXT NOT NULL,"
+                                  " time_s REAL, distance_km REAL, battery_kwh REAL,"
+                                  " discharge_pct REAL, rms_kmh REAL);"
+                                  "INSERT INTO runs (at, deck, schedule, driver, time_s, distance_km,"
+                                  " battery_kwh, discharge_pct, rms_kmh) VALUES ('2026-01-01 10:00:00',"
+                                  " 'old.deck', 'udds', 'you', 1369, 10.0, 1.4, 12.5, 4.0);"
+                                  "PRAGMA user_version = 1;",
+                                  NULL, NULL, NULL),
+                     SQLITE_OK);
+    sqlite3_close(db);
+    h = history_open(path, err, sizeof err);
+    if (h == NULL)
+        fail_msg("%s", err);
+    assert_int_equal(history_schema(h), 2);
+    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(c.n, 1);
+    assert_string_equal(c.driver, "you");
+    ENSURE_NEAR(c.range_km, 80.0, 1e-9);
+    history_close(h);
+    /* Opened again, nothing more to do. */
+    h = history_open(path, err, sizeof err);
+    assert_non_null(h);
+    assert_int_equal(history_schema(h), 2);
+    history_close(h);
+}
+
+static void refused(void **state)
+{
+    char path[128], err[600];
+    sqlite3 *db;
+    FILE *f;
+
+    (void)state;
+    path_of("newer.sqlite", path, sizeof path);
+    assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
+    assert_int_equal(sqlite3_exec(db, "PRAGMA user_version = 99;", NULL, NULL, NULL), SQLITE_OK);
+    sqlite3_close(db);
+    assert_null(history_open(path, err, sizeof err));
+    assert_non_null(strstr(err, "schema 99 is newer"));
+    path_of("junk.sqlite", path, sizeof path);
+    f = fopen(path, "w");
+    assert_non_null(f);
+    fputs("this is not a database, but it is where the history should be\n", f);
+    for (int i = 0; i < 200; i++)
+        fputs("junk junk junk junk junk junk junk junk\n", f);
+    fclose(f);
+    assert_null(history_open(path, err, sizeof err));
+    assert_non_null(strstr(err, path));
+}
+
+/* Two processes keeping runs at once: every run kept, none lost. */
+static void shared(void **state)
+{
+    char path[128], err[600];
+    struct history *h;
+    struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
+    struct count c = { 0, 0.0, "" };
+    pid_t kids[2];
+
+    (void)state;
+    path_of("shared.sqlite", path, sizeof path);
+    for (int k = 0; k < 2; k++) {
+        kids[k] = fork();
+        assert_true(kids[k] >= 0);
+        if (kids[k] == 0) {
+            struct history *mine = history_open(path, err, sizeof err);
+            struct history_run r;
+
+            if (mine == NULL)
+                _exit(2);
+            a_run(&r, k == 0 ? "you" : "operator", 10.0, 12.0);
+            for (int i = 0; i < 60; i++)
+                if (history_add(mine, &r, NULL, err, sizeof err) != 0)
+                    _exit(3);
+            history_close(mine);
+            _exit(0);
+        }
+    }
+    for (int k = 0; k < 2; k++) {
+        int status;
+
+        assert_int_equal(waitpid(kids[k], &status, 0), kids[k]);
+        assert_true(WIFEXITED(status));
+        assert_int_equal(WEXITSTATUS(status), 0);
+    }
+    h = history_open(path, err, sizeof err);
+    assert_non_null(h);
+    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(c.n, 120);
+    history_close(h);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(created),
+        cmocka_unit_test(migrated),
+        cmocka_unit_test(refused),
+        cmocka_unit_test(shared),
+    };
+
+    return cmocka_run_group_tests(tests, setup_dir, remove_dir);
+}

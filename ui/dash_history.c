@@ -1,0 +1,312 @@
+/*
+ * dash_history.c - the dashboard and the history of runs: a finished drive
+ * is kept, with its recording once saved; the history view sets your drives
+ * of this deck and schedule beside the controllers' runs, in the shape of
+ * the report's Table IV (the best range each driver got, its change against
+ * yours, the RMS speed deviation); and a ghost - a recording played in
+ * advance - races you on the trace.
+ */
+#include <fcntl.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "dash.h"
+#include "history.h"
+#include "recorder.h"
+#include "theme.h"
+#include "widgets.h"
+
+#define HISTORY_ROWS 12
+
+/* Who drove this drive, for the history: "you" if you drove any of it. */
+static void drive_label(const struct session *s, char *out, size_t n)
+{
+    bool you = s->n_events == 0 || s->events[0].kind != EVENT_DRIVER || s->events[0].k > 0;
+    const char *only = NULL;
+
+    for (size_t i = 0; i < s->n_events; i++) {
+        if (s->events[i].kind != EVENT_DRIVER)
+            continue;
+        if (s->events[i].a == WHO_MANUAL)
+            you = true;
+    }
+    if (!you && s->driver != NULL)
+        only = sim_driver_name(s->driver);
+    snprintf(out, n, "%s", you ? "you" : only != NULL ? only : "mixed");
+}
+
+static bool saved_whole(const struct dash *d)
+{
+    return d->saved_path[0] != '\0'
+           && d->saved_events == (long)d->drive.n_events + (d->drive.ended ? 1 : 0);
+}
+
+static void absolute(const char *path, char *out, size_t n)
+{
+    char buf[PATH_MAX];
+
+    snprintf(out, n, "%s", realpath(path, buf) != NULL ? buf : path);
+}
+
+void dash_keep_drive(struct dash *d)
+{
+    char who[32], rec[4096] = "";
+
+    if (d->opts->play != NULL || d->setup == NULL || d->history_id != 0 || d->drive.failed != SIM_OK)
+        return;
+    drive_label(&d->drive, who, sizeof who);
+    if (saved_whole(d))
+        absolute(d->saved_path, rec, sizeof rec);
+    d->message[0] = '\0';
+    d->history_id = cmd_keep_history("drive", d->setup, who, 0, &d->drive.totals,
+                                     &d->drive.quality, rec, d->message, sizeof d->message);
+    if (d->history_id == 0)
+        d->message_until = d->now + 6.0;
+}
+
+void dash_note_saved(struct dash *d)
+{
+    char err[600], rec[4096];
+    struct history *h;
+
+    if (d->history_id == 0)
+        return;
+    h = history_open(NULL, err, sizeof err);
+    absolute(d->saved_path, rec, sizeof rec);
+    if (h == NULL || history_set_recording(h, d->history_id, rec, err, sizeof err) != 0)
+        dash_say(d, "the history does not know the recording: %s", err);
+    history_close(h);
+}
+
+/* One driver's best in the history view. */
+struct best {
+    char driver[32];
+    int runs;
+    double range_km, rms_kmh;
+    int violations;
+};
+
+struct gather {
+    struct best rows[HISTORY_ROWS];
+    int n;
+    const char *schedule;
+};
+
+static int driver_order(const char *who)
+{
+    static const char *const order[] = { "you", "operator", "micro", "LQR", "schedule" };
+
+    for (int i = 0; i < 5; i++)
+        if (strncmp(who, order[i], strlen(order[i])) == 0)
+            return i;
+    return 5;
+}
+
+static void gather_run(void *ctx, const struct history_run *r)
+{
+    struct gather *g = ctx;
+    struct best *b = NULL;
+
+    if (strcmp(r->schedule, g->schedule) != 0 || strcmp(r->end, "schedule") != 0)
+        return;
+    for (int i = 0; i < g->n; i++)
+        if (strcmp(g->rows[i].driver, r->driver) == 0)
+            b = &g->rows[i];
+    if (b == NULL) {
+        if (g->n == HISTORY_ROWS)
+            return;
+        b = &g->rows[g->n++];
+        memset(b, 0, sizeof *b);
+        snprintf(b->driver, sizeof b->driver, "%s", r->driver);
+    }
+    b->runs++;
+    if (r->range_km > b->range_km) {
+        b->range_km = r->range_km;
+        b->rms_kmh = r->rms_kmh;
+        b->violations = r->violations;
+    }
+}
+
+static int by_driver(const void *a, const void *b)
+{
+    const struct best *x = a, *y = b;
+    int ox = driver_order(x->driver), oy = driver_order(y->driver);
+
+    return ox != oy ? ox - oy : strcmp(x->driver, y->driver);
+}
+
+void view_history(const struct dash *d)
+{
+    struct gather g;
+    struct history_filter f = { NULL, NULL, NULL, NULL, 500 };
+    char err[600], hash[17];
+    struct history *h = history_open(NULL, err, sizeof err);
+    struct rect in = widget_box_centred(HISTORY_ROWS + 8, 76, "history: this deck and schedule",
+                                        d->unicode);
+    double base = 0.0;
+    attr_t l = theme_attr(STYLE_LABEL), v = theme_attr(STYLE_VALUE);
+
+    memset(&g, 0, sizeof g);
+    g.schedule = d->schedule_name;
+    if (h == NULL) {
+        widget_text(in.y, in.x, in.w, A_NORMAL, "%s", err);
+        return;
+    }
+    history_deck_hash(d->setup != NULL ? d->setup->deck.text : "",
+                      d->setup != NULL ? d->setup->deck.len : 0, hash);
+    f.deck_hash = hash;
+    if (history_list(h, &f, gather_run, &g, err, sizeof err) != 0) {
+        widget_text(in.y, in.x, in.w, A_NORMAL, "%s", err);
+        history_close(h);
+        return;
+    }
+    history_close(h);
+    qsort(g.rows, (size_t)g.n, sizeof g.rows[0], by_driver);
+    /* The report's Table IV measures range against its operator: here, you. */
+    for (int i = 0; i < g.n && base == 0.0; i++)
+        if (strcmp(g.rows[i].driver, "you") == 0 || strcmp(g.rows[i].driver, "operator") == 0)
+            base = g.rows[i].range_km;
+    widget_text(in.y, in.x, in.w, l, "%-14s %5s %10s %9s %10s %6s", "driver", "runs", "range km",
+                "change %", "rms km/h", "band");
+    for (int i = 0; i < g.n; i++) {
+        const struct best *b = &g.rows[i];
+
+        widget_text(in.y + 1 + i, in.x, in.w, v, "%-14s %5d %10.1f %9s %10.2f %6d", b->driver,
+                    b->runs, b->range_km, "", b->rms_kmh, b->violations);
+        if (base > 0.0)
+            widget_text(in.y + 1 + i, in.x + 32, 9, v, "%+9.1f",
+                        (b->range_km - base) / base * 100.0);
+    }
+    if (g.n == 0)
+        widget_text(in.y + 1, in.x, in.w, A_NORMAL, "%s",
+                    "nothing yet: finish a drive, or 'evsim run --controller micro:2'");
+    widget_text(in.y + in.h - 2, in.x, in.w, theme_attr(STYLE_DIM), "%s",
+                "The best range each driver got over whole schedules (distance per discharge);");
+    widget_text(in.y + in.h - 1, in.x, in.w, theme_attr(STYLE_DIM), "%s",
+                "change against yours (or the operator's).  Any key closes.");
+}
+
+void dash_ghost_free(struct dash *d)
+{
+    free(d->ghost_t);
+    free(d->ghost_kmh);
+    d->ghost_t = d->ghost_kmh = NULL;
+    d->ghost_n = 0;
+}
+
+/* stderr away from the terminal while curses has it, and back. */
+static int quiet_stderr(void)
+{
+    int saved = dup(STDERR_FILENO), null = open("/dev/null", O_WRONLY);
+
+    if (null >= 0) {
+        dup2(null, STDERR_FILENO);
+        close(null);
+    }
+    return saved;
+}
+
+static void loud_stderr(int saved)
+{
+    if (saved >= 0) {
+        dup2(saved, STDERR_FILENO);
+        close(saved);
+    }
+}
+
+/* Play the recording at path through to its end, keeping its speeds. */
+static bool play_ghost(struct dash *d, const char *path, const char *name)
+{
+    struct recording rec;
+    struct run_setup setup;
+    struct session s;
+    bool ok = false;
+    int saved = quiet_stderr();
+    int rc = recorder_load(path, &rec);
+
+    if (rc == 0 && (rec.kind != RECORDING_DRIVE || recorder_setup(&rec, &setup) != 0)) {
+        recording_free(&rec);
+        rc = 1;
+    }
+    loud_stderr(saved);
+    if (rc != 0) {
+        dash_say(d, "cannot race %s: not a dashboard drive this evsim can play", path);
+        return false;
+    }
+    if (strcmp(sim_schedule_name(setup.schedule), d->schedule_name) != 0) {
+        dash_say(d, "the ghost drove %s, not %s", sim_schedule_name(setup.schedule),
+                 d->schedule_name);
+    } else if (session_start(&s, &setup.deck.cfg, setup.schedule, setup.dt) == SIM_OK) {
+        session_play(&s, rec.events, rec.n_events);
+        while (!s.ended)
+            session_step(&s);
+        dash_ghost_free(d);
+        d->ghost_t = s.hist_t;
+        d->ghost_kmh = s.hist_kmh;
+        d->ghost_n = s.hist_n;
+        s.hist_t = s.hist_kmh = NULL;
+        snprintf(d->ghost_name, sizeof d->ghost_name, "%s", name);
+        session_stop(&s);
+        ok = true;
+        dash_say(d, "racing %s (g to drop it)", name);
+    }
+    setup_free(&setup);
+    recording_free(&rec);
+    return ok;
+}
+
+bool dash_load_ghost(struct dash *d, const char *path)
+{
+    const char *slash = strrchr(path, '/');
+
+    return play_ghost(d, path, slash != NULL ? slash + 1 : path);
+}
+
+struct pick {
+    const char *schedule;
+    double rms;
+    char path[4096];
+};
+
+static void pick_best(void *ctx, const struct history_run *r)
+{
+    struct pick *p = ctx;
+
+    if (strcmp(r->driver, "you") != 0 || r->recording[0] == '\0'
+        || strcmp(r->schedule, p->schedule) != 0 || strcmp(r->end, "schedule") != 0)
+        return;
+    if (p->path[0] == '\0' || r->rms_kmh < p->rms) {
+        p->rms = r->rms_kmh;
+        snprintf(p->path, sizeof p->path, "%s", r->recording);
+    }
+}
+
+bool dash_ghost_best(struct dash *d)
+{
+    struct history_filter f = { NULL, NULL, NULL, "you", 500 };
+    struct pick p;
+    char err[600], hash[17];
+    struct history *h = history_open(NULL, err, sizeof err);
+
+    memset(&p, 0, sizeof p);
+    p.schedule = d->schedule_name;
+    if (h == NULL || d->setup == NULL) {
+        dash_say(d, "no history: %s", h == NULL ? err : "this drive has no deck to match");
+        history_close(h);
+        return false;
+    }
+    history_deck_hash(d->setup->deck.text, d->setup->deck.len, hash);
+    f.deck_hash = hash;
+    history_list(h, &f, pick_best, &p, err, sizeof err);
+    history_close(h);
+    if (p.path[0] == '\0') {
+        dash_say(d, "no saved drive of yours over this deck and schedule to race yet");
+        return false;
+    }
+    return play_ghost(d, p.path, "your best");
+}
