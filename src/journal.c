@@ -47,7 +47,7 @@ void journal_note(struct journal *j, const struct session *s, double now, bool s
     if (j->f == NULL)
         return;
     for (; j->written < s->n_events; j->written++) {
-        recording_write_event(j->f, &s->events[j->written]);
+        recording_write_event(j->f, &s->events[j->written], s->dt);
         wrote = true;
     }
     if (s->k != j->at && (sync || wrote || now - j->synced >= JOURNAL_SYNC_S)) {

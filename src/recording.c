@@ -10,8 +10,9 @@
  *   step SECONDS
  *   deck N                      (then the deck's N lines, verbatim)
  *   schedule N NAME             (optional: then N lines "t_s kmh")
- *   events N                    (then N lines "K pedal NOTCH", "K clutch -1|0|1",
- *                                "K driver WHO VARIANT")
+ *   events N                    (then N lines "K T pedal NOTCH", "K T clutch -1|0|1",
+ *                                "K T driver WHO VARIANT": K increments run
+ *                                before it, T the simulation time then)
  *   result K TIME KM KWH PCT HASH
  *   end
  *
@@ -35,7 +36,7 @@ int recording_write(FILE *f, const struct recording *r)
         return -1;
     fprintf(f, "events %zu\n", r->n_events);
     for (size_t i = 0; i < r->n_events; i++)
-        recording_write_event(f, &r->events[i]);
+        recording_write_event(f, &r->events[i], r->dt);
     if (r->has_result)
         fprintf(f, "result %ld %.17g %.17g %.17g %.17g %016llx\n", r->result.increments,
                 r->result.time_s, r->result.distance_km, r->result.battery_kwh,
@@ -210,10 +211,11 @@ static int read_event(struct reader *rd, struct session_event *e)
 {
     char kind[16], who[16];
     long k;
+    double t;
     int a, b, n = 0;
 
-    if (sscanf(rd->buf, "%ld %15s %n", &k, kind, &n) < 2 || n == 0 || k < 0)
-        return fail(rd, "an event: expected 'INCREMENT pedal|clutch|driver ...'");
+    if (sscanf(rd->buf, "%ld %lf %15s %n", &k, &t, kind, &n) < 3 || n == 0 || k < 0)
+        return fail(rd, "an event: expected 'INCREMENT SECONDS pedal|clutch|driver ...'");
     e->k = k;
     e->b = 0;
     if (strcmp(kind, "pedal") == 0 && sscanf(rd->buf + n, "%d", &a) == 1
@@ -238,8 +240,8 @@ static int read_event(struct reader *rd, struct session_event *e)
         }
         return fail(rd, "driver '%s': expected you, operator, micro or lqr", who);
     }
-    return fail(rd, "an event: expected 'INCREMENT pedal NOTCH', 'INCREMENT clutch -1|0|1' or "
-                    "'INCREMENT driver WHO VARIANT'");
+    return fail(rd, "an event: expected 'INCREMENT SECONDS pedal NOTCH', "
+                    "'INCREMENT SECONDS clutch -1|0|1' or 'INCREMENT SECONDS driver WHO VARIANT'");
 }
 
 static int read_events(struct reader *rd, struct recording *r, size_t n)
@@ -489,15 +491,18 @@ int recording_write_head(FILE *f, const struct recording *r, const char *magic)
     return ferror(f) ? -1 : 0;
 }
 
-int recording_write_event(FILE *f, const struct session_event *e)
+int recording_write_event(FILE *f, const struct session_event *e, double dt)
 {
+    /* The increment is what a replay goes by; the time is for reading. */
+    double t = (double)e->k * dt;
+
     switch (e->kind) {
     case EVENT_PEDAL:
-        return fprintf(f, "%ld pedal %d\n", e->k, e->a) < 0 ? -1 : 0;
+        return fprintf(f, "%ld %.3f pedal %d\n", e->k, t, e->a) < 0 ? -1 : 0;
     case EVENT_CLUTCH:
-        return fprintf(f, "%ld clutch %d\n", e->k, e->a) < 0 ? -1 : 0;
+        return fprintf(f, "%ld %.3f clutch %d\n", e->k, t, e->a) < 0 ? -1 : 0;
     case EVENT_DRIVER:
-        return fprintf(f, "%ld driver %s %d\n", e->k, who_names[e->a], e->b) < 0 ? -1 : 0;
+        return fprintf(f, "%ld %.3f driver %s %d\n", e->k, t, who_names[e->a], e->b) < 0 ? -1 : 0;
     }
     return -1;
 }

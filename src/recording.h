@@ -63,7 +63,7 @@ void recording_free(struct recording *r);
  * events appended one line each as they come, "at K" as the drive goes on
  * and "restart" when it begins again.  The parts, for the journal's writer: */
 int recording_write_head(FILE *f, const struct recording *r, const char *magic);
-int recording_write_event(FILE *f, const struct session_event *e);
+int recording_write_event(FILE *f, const struct session_event *e, double dt);
 
 /* Read a journal back: its head and events into out, how far the drive had
  * got (increments) to *at_k.  0, or -1 with the problem in err. */

@@ -58,9 +58,7 @@ head -c 2000 r.evrec >cut.evrec
 rc=$?
 [ $rc -eq 2 ] && grep -q '^cut.evrec:[0-9]*: .*cut short' cut.err
 ok $? "a cut-short recording: its name, the line, exit 2" "rc $rc" "$(cat cut.err)"
-sed 's/ pedal / pedel /' r.evrec >bad.evrec
-printf '0 pedel 3\n' >>/dev/null
-awk '/^events/ { print "events 1"; print "0 shove 3"; skip = 1; next } skip && /^(result|end)/ { skip = 0 } !skip' r.evrec >bad.evrec
+awk '/^events/ { print "events 1"; print "0 0.000 shove 3"; skip = 1; next } skip && /^(result|end)/ { skip = 0 } !skip' r.evrec >bad.evrec
 "$E" replay --batch bad.evrec >/dev/null 2>bad.err
 rc=$?
 [ $rc -eq 2 ] && grep -q '^bad.evrec:[0-9]*: an event: expected' bad.err
@@ -111,9 +109,9 @@ ok $? "quitting an unsaved drive asks to save it" "$(screen)"
 keys s
 wait_for 'DONE'
 saved=$(ls evsim-drive-*.evrec 2>/dev/null | head -1)
-[ -n "$saved" ] && grep -q 'EXIT=0' "$tmp/screen" && grep -q '^[0-9]* driver micro 1$' "$saved" \
-    && grep -q '^[0-9]* driver lqr 1$' "$saved" && grep -q '^[0-9]* clutch 1$' "$saved" \
-    && grep -q '^[0-9]* pedal -1$' "$saved"
+[ -n "$saved" ] && grep -q 'EXIT=0' "$tmp/screen" && grep -q '^[0-9]* [0-9.]* driver micro 1$' "$saved" \
+    && grep -q '^[0-9]* [0-9.]* driver lqr 1$' "$saved" && grep -q '^[0-9]* [0-9.]* clutch 1$' "$saved" \
+    && grep -q '^[0-9]* [0-9.]* pedal -1$' "$saved"
 ok $? "s at the question saves the drive, every command in it, and quits" "$(screen)" "$(sed -n '/^events/,$p' "$saved" 2>/dev/null)"
 "$E" replay --batch "$saved" --csv d1.csv --summary >d1.txt 2>d1.err
 rc1=$?

@@ -116,9 +116,9 @@ static const char good[] =
     "[vehicle]\n"
     "# a comment line of the deck, kept\n"
     "events 3\n"
-    "0 pedal 3\n"
-    "40 driver micro 2\n"
-    "80 clutch -1\n"
+    "0 0.000 pedal 3\n"
+    "40 5.000 driver micro 2\n"
+    "80 10.000 clutch -1\n"
     "result 576 72 0.5 0.1 1.25 00000000000000ff\n"
     "end\n";
 
@@ -173,9 +173,10 @@ static void refuses_bad(void **state)
         { "evsim-recording 1", "evsim-recording 9", "g:1: format 9 is newer" },
         { "kind drive", "kind walk", "g:3: kind 'walk': expected drive or run" },
         { "step 0.125", "step fast", "g:7: expected 'step SECONDS'" },
-        { "40 driver micro 2", "40 driver pilot 2", "g:13: driver 'pilot': expected you" },
-        { "0 pedal 3", "0 pedal", "g:12: an event: expected" },
-        { "80 clutch -1", "30 clutch -1", "g:14: events must be in order" },
+        { "40 5.000 driver micro 2", "40 5.000 driver pilot 2", "g:13: driver 'pilot': expected you" },
+        { "0 0.000 pedal 3", "0 0.000 pedal", "g:12: an event: expected" },
+        { "0 0.000 pedal 3", "0 pedal 3", "g:12: an event: expected" },
+        { "80 10.000 clutch -1", "30 3.750 clutch -1", "g:14: events must be in order" },
         { "events 3", "events 5", "g:15: an event: expected" },
         { "result 576 72 0.5 0.1 1.25 00000000000000ff", "result 576 72 x 0.1 1.25 ff",
           "g:15: result: expected" },
@@ -219,8 +220,8 @@ static void journal_reads(void **state)
 {
     static const char j[] =
         "evsim-journal 1\nversion 0.1.0\nkind drive\ndeck-name t.deck\nstep 0.125\n"
-        "deck 1\n[vehicle]\njournal\n0 pedal 2\nat 8\n9 pedal 5\nrestart\n0 pedal 1\n"
-        "at 30\n31 driver lqr 3\nat 64\n70 pedal";
+        "deck 1\n[vehicle]\njournal\n0 0 pedal 2\nat 8\n9 1.125 pedal 5\nrestart\n0 0 pedal 1\n"
+        "at 30\n31 3.875 driver lqr 3\nat 64\n70 8.75 pedal";
     struct recording r;
     long at;
     char err[600];
