@@ -6,7 +6,8 @@
 . "$EVSIM_SRCDIR/tests/tap.sh"
 tmp=$(mktemp -d)
 runs=0
-sock="evsim-test-$$-0"
+sockbase="evsim-test-$$"
+sock="$sockbase-0"
 # The script's own greps read UTF-8; each drive gets its own LANG below.
 LC_ALL=C.UTF-8
 export LC_ALL
@@ -14,7 +15,8 @@ export LC_ALL
 XDG_DATA_HOME="$tmp/data"
 export XDG_DATA_HOME
 tm() { tmux -L "$sock" -f /dev/null "$@"; }
-trap 'tm kill-server 2>/dev/null; rm -rf "$tmp"' EXIT
+# The servers go, and the sockets they leave.
+trap 'tm kill-server 2>/dev/null; rm -rf "$tmp"; rm -f "${TMUX_TMPDIR:-/tmp}/tmux-$(id -u)/$sockbase"-*' EXIT
 
 if ! command -v tmux >/dev/null 2>&1; then
     ok 1 "tmux is needed to test the dashboard (apt-get install tmux)"

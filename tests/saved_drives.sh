@@ -6,9 +6,11 @@
 . "$EVSIM_SRCDIR/tests/tap.sh"
 tmp=$(mktemp -d)
 runs=0
-sock="evsim-saved-$$-0"
+sockbase="evsim-saved-$$"
+sock="$sockbase-0"
 tm() { tmux -L "$sock" -f /dev/null "$@"; }
-trap 'tm kill-server 2>/dev/null; rm -rf "$tmp"' EXIT
+# The servers go, and the sockets they leave.
+trap 'tm kill-server 2>/dev/null; rm -rf "$tmp"; rm -f "${TMUX_TMPDIR:-/tmp}/tmux-$(id -u)/$sockbase"-*' EXIT
 LC_ALL=C.UTF-8
 export LC_ALL
 XDG_DATA_HOME="$tmp/data"

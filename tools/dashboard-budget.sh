@@ -9,9 +9,16 @@ secs=${2:-60}
 tmp=$(mktemp -d)
 sock="evsim-budget-$$"
 tm() { tmux -L "$sock" -f /dev/null "$@"; }
-trap 'tm kill-server 2>/dev/null; rm -rf "$tmp"' EXIT
+# Its own data directory: the drives' journals and history are not the user's.
+XDG_DATA_HOME="$tmp/data"
+export XDG_DATA_HOME
+trap 'tm kill-server 2>/dev/null; rm -rf "$tmp"; rm -f "${TMUX_TMPDIR:-/tmp}/tmux-$(id -u)/evsim-budget-$$"-*' EXIT
 
+runs=0
 run() {
+    # A server of its own each time: no race with the last one's exit.
+    runs=$((runs + 1))
+    sock="evsim-budget-$$-$runs"
     tm new-session -d -s b -x 120 -y 40 "LANG=C.UTF-8 $evsim --stats $* 2>$tmp/stats; sleep 600"
 }
 finish() {
@@ -45,7 +52,4 @@ while ! tm capture-pane -p -t b | grep -q 'The schedule is done' && [ $i -lt 300
     sleep 0.1
     i=$((i + 1))
 done
-tm send-keys -t b q
-i=0
-while [ ! -s "$tmp/stats" ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
-cat "$tmp/stats"
+finish
