@@ -197,5 +197,5 @@ EXTRA_DIST = \
 	tools/embed.sh tools/refmap.py tools/make-bad-decks.py tools/reference-table.sh \
 	tools/dashboard-budget.sh \
 	docs \
-	tests/tap.sh tests/lsan.supp tests/bad-decks \
+	tests/tap.sh tests/tmux.sh tests/lsan.supp tests/bad-decks \
 	$(SCRIPT_TESTS)

@@ -92,10 +92,16 @@ struct loaded_deck {
 int deckfile_load(const char *path, struct loaded_deck *out);
 void deckfile_free(struct loaded_deck *d);
 
+/* Print a deck's problems to stderr, one a line, and how many more. */
+void deckfile_print_diags(const struct sim_diags *diags);
+
 /* Read a whole file (at most max bytes) into a NUL-terminated buffer.  On
  * failure return NULL with *why set to a message such as "No such file or
  * directory" or "is a directory". */
 char *deckfile_read(const char *path, size_t max, size_t *len, const char **why);
+
+/* A command-line number: all of s, finite.  False for anything else. */
+bool cli_number(const char *s, double *out);
 
 /* Print "evsim: " and the message to stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));

@@ -18,10 +18,7 @@ static int usage_error(const char *what)
 
 static bool limit_value(const char *s, double *out)
 {
-    char *end;
-
-    *out = strtod(s, &end);
-    return end != s && *end == '\0' && isfinite(*out) && *out > 0.0;
+    return cli_number(s, out) && *out > 0.0;
 }
 
 static int cmd_design_exec(int argc, char **argv)
@@ -31,6 +28,7 @@ static int cmd_design_exec(int argc, char **argv)
     struct sim_program *p;
     double dsmax = 0.0, dvmax = 0.0;
     bool json = false, table = true;
+    char what[160];
     int rc;
 
     memset(&opts, 0, sizeof opts);
@@ -56,15 +54,8 @@ static int cmd_design_exec(int argc, char **argv)
             json = true;
         } else if (strcmp(argv[i], "--summary") == 0) {
             table = false;
-        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            char what[160];
-
-            snprintf(what, sizeof what, "unknown option '%s'", argv[i]);
+        } else if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0) {
             return usage_error(what);
-        } else if (opts.deck != NULL) {
-            return usage_error("one deck at a time");
-        } else {
-            opts.deck = argv[i];
         }
     }
     rc = setup_load(&opts, &setup);

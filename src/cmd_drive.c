@@ -49,7 +49,7 @@ int cmd_drive_exec(int argc, char **argv)
     struct run_setup setup;
     struct dash_options dash;
     char what[160];
-    char *kept[RECORDING_MAX_OPTIONS];
+    char *kept[SETUP_MAX_ARGS];
     char orphan[4096];
     struct recording rec;
     struct run_setup rec_setup;
@@ -61,43 +61,31 @@ int cmd_drive_exec(int argc, char **argv)
     memset(&dash, 0, sizeof dash);
     dash.rate = DASH_RATE_ONE;
     for (int i = 1; i < argc; i++) {
-        int from = i;
-
         rc = setup_parse_option(argc, argv, &i, &opts);
         if (rc == EXIT_BAD_INPUT)
             return rc;
-        if (rc == 1) {
-            /* What the drive runs with, for its recording: who drives is the
-             * drive's own (an event), the stage the driver's. */
-            if (strcmp(argv[from], "--controller") != 0 && strcmp(argv[from], "--card") != 0)
-                for (int k = from; k <= i && nkept < RECORDING_MAX_OPTIONS; k++)
-                    kept[nkept++] = argv[k];
+        if (rc == 1)
             continue;
-        }
-        if (strcmp(argv[i], "--no-color") == 0) {
-            dash.no_color = true;
-        } else if (strcmp(argv[i], "--ascii") == 0) {
-            dash.ascii = true;
-        } else if (strcmp(argv[i], "--paused") == 0) {
-            dash.paused = true;
-        } else if (strcmp(argv[i], "--stats") == 0) {
-            dash.stats = true;
-        } else if (strcmp(argv[i], "--ghost") == 0) {
+        rc = dash_parse_option(argc, argv, &i, &dash, what, sizeof what);
+        if (rc < 0)
+            return usage_error(what);
+        if (rc == 1)
+            continue;
+        if (strcmp(argv[i], "--ghost") == 0) {
             if (i + 1 >= argc)
                 return usage_error("--ghost needs a recording to race");
             dash.ghost = argv[++i];
-        } else if (strcmp(argv[i], "--rate") == 0) {
-            if (i + 1 >= argc || dash_parse_rate(argv[i + 1], &dash.rate) != 0)
-                return usage_error("--rate takes 1/4, 1/2, 1, 2, 4, 8, 16, 32, 64 or max");
-            i++;
-        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            snprintf(what, sizeof what, "unknown option '%s'", argv[i]);
+        } else if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0) {
             return usage_error(what);
-        } else if (opts.deck != NULL) {
-            return usage_error("one deck at a time");
-        } else {
-            opts.deck = argv[i];
         }
+    }
+    /* What the drive runs with, for its recording: who drives is the
+     * drive's own (an event in it), not an option. */
+    for (int k = 0; k < opts.nargs; k++) {
+        if (strcmp(opts.args[k], "--controller") == 0)
+            k++;
+        else
+            kept[nkept++] = opts.args[k];
     }
     if (opts.states != SIM_STAGE_DECK)
         return usage_error("--states is for evsim run: the dashboard fits each controller's own "

@@ -2,13 +2,13 @@
  * cmd_history.c - `evsim history`: the runs kept, newest first, filtered by
  * deck, schedule and driver; as a table, or --json.
  */
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
 #include "history.h"
+#include "report.h"
 
 static int usage_error(const char *what)
 {
@@ -22,29 +22,6 @@ struct printer {
     bool json;
     int n;
 };
-
-static void json_string(const char *s)
-{
-    putchar('"');
-    for (; *s != '\0'; s++) {
-        if (*s == '"' || *s == '\\')
-            printf("\\%c", *s);
-        else if ((unsigned char)*s < 0x20)
-            printf("\\u%04x", *s);
-        else
-            putchar(*s);
-    }
-    putchar('"');
-}
-
-/* ", KEY: number" in JSON (sep first), null when there is none. */
-static void json_number(const char *sep, const char *key, double v)
-{
-    if (isfinite(v))
-        printf("%s\"%s\": %.10g", sep, key, v);
-    else
-        printf("%s\"%s\": null", sep, key);
-}
 
 static void print_run(void *ctx, const struct history_run *r)
 {
@@ -61,41 +38,31 @@ static void print_run(void *ctx, const struct history_run *r)
         p->n++;
         return;
     }
-    printf("%s{\"id\": %lld, \"at\": ", p->n == 0 ? "" : ", ", r->id);
-    json_string(r->at);
-    printf(", \"kind\": ");
-    json_string(r->kind);
-    printf(", \"deck\": ");
-    json_string(r->deck);
-    printf(", \"deck_hash\": ");
-    json_string(r->deck_hash);
-    printf(", \"schedule\": ");
-    json_string(r->schedule);
-    printf(", \"driver\": ");
-    json_string(r->driver);
-    printf(", \"states\": %d", r->states);
-    json_number(", ", "time_s", r->time_s);
-    json_number(", ", "distance_km", r->distance_km);
-    json_number(", ", "battery_kwh", r->battery_kwh);
-    json_number(", ", "discharge_pct", r->discharge_pct);
-    json_number(", ", "range_km", r->range_km);
-    json_number(", ", "rms_deviation_kmh", r->rms_kmh);
-    printf(", \"violations\": %d", r->violations);
-    json_number(", ", "violation_s", r->violation_s);
-    printf(", \"j2951\": {");
-    json_number("", "er", r->er);
-    json_number(", ", "dr", r->dr);
-    json_number(", ", "eer", r->eer);
-    json_number(", ", "ascr", r->ascr);
-    json_number(", ", "iwr", r->iwr);
-    json_number(", ", "rmsse_kmh", r->rmsse_kmh);
-    printf("}, \"end\": ");
-    json_string(r->end);
-    printf(", \"recording\": ");
-    json_string(r->recording);
-    printf(", \"version\": ");
-    json_string(r->version);
-    printf("}");
+    {
+        const struct sim_quality q = { r->violations, r->violation_s, r->er, r->dr, r->eer,
+                                       r->ascr, r->iwr, r->rmsse_kmh };
+
+        printf("%s{\"id\": %lld, ", p->n == 0 ? "" : ", ", r->id);
+        report_json_string(stdout, "at", r->at, true);
+        report_json_string(stdout, "kind", r->kind, true);
+        report_json_string(stdout, "deck", r->deck, true);
+        report_json_string(stdout, "deck_hash", r->deck_hash, true);
+        report_json_string(stdout, "schedule", r->schedule, true);
+        report_json_string(stdout, "driver", r->driver, true);
+        printf("\"states\": %d, ", r->states);
+        report_json_number(stdout, "time_s", r->time_s, true);
+        report_json_number(stdout, "distance_km", r->distance_km, true);
+        report_json_number(stdout, "battery_kwh", r->battery_kwh, true);
+        report_json_number(stdout, "discharge_pct", r->discharge_pct, true);
+        report_json_number(stdout, "range_km", r->range_km, true);
+        report_json_number(stdout, "rms_deviation_kmh", r->rms_kmh, true);
+        report_json_quality(stdout, &q);
+        printf(", ");
+        report_json_string(stdout, "end", r->end, true);
+        report_json_string(stdout, "recording", r->recording, true);
+        report_json_string(stdout, "version", r->version, false);
+        printf("}");
+    }
     p->n++;
 }
 

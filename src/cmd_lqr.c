@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "report.h"
 
 static int usage_error(const char *what)
 {
@@ -11,14 +12,6 @@ static int usage_error(const char *what)
               "[--step | --hill] [--dt SECONDS] [--duration SECONDS]",
               what);
     return EXIT_BAD_INPUT;
-}
-
-static bool number(const char *s, double *out)
-{
-    char *end;
-
-    *out = strtod(s, &end);
-    return end != s && *end == '\0' && isfinite(*out);
 }
 
 static void print_eigenvalue(FILE *f, double re, double im)
@@ -50,14 +43,6 @@ static void print_text(const struct sim_lqr *g)
     printf("\n");
 }
 
-static void json_weight(const char *key, double v)
-{
-    if (isnan(v))
-        printf("\"%s\": null, ", key);
-    else
-        printf("\"%s\": %.10g, ", key, v);
-}
-
 static void print_json(const struct sim_lqr *g)
 {
     printf("{\"case\": ");
@@ -65,9 +50,9 @@ static void print_json(const struct sim_lqr *g)
         printf("%d, ", g->case_no);
     else
         printf("null, ");
-    json_weight("q11", g->q11);
-    json_weight("q22", g->q22);
-    json_weight("r", g->r);
+    report_json_number(stdout, "q11", g->q11, true);
+    report_json_number(stdout, "q22", g->q22, true);
+    report_json_number(stdout, "r", g->r, true);
     printf("\"k1\": %.10g, \"k2\": %.10g, \"k3\": %.10g, \"feedback\": [%.10g, %.10g], "
            "\"eigenvalues\": [{\"re\": %.10g, \"im\": %.10g}, {\"re\": %.10g, \"im\": %.10g}], "
            "\"residual\": %.3g}",
@@ -99,7 +84,7 @@ static int cmd_lqr_exec(int argc, char **argv)
         if (takes) {
             char what[96];
 
-            if (i + 1 >= argc || !number(argv[i + 1], &v)) {
+            if (i + 1 >= argc || !cli_number(argv[i + 1], &v)) {
                 snprintf(what, sizeof what, "%s needs a number", o);
                 return usage_error(what);
             }

@@ -53,6 +53,7 @@ static int cmd_replay_exec(int argc, char **argv)
     struct recording_result res;
     struct run_outcome oc;
     const char *file = NULL;
+    char what[160];
     bool batch = false;
     int rc;
 
@@ -61,31 +62,16 @@ static int cmd_replay_exec(int argc, char **argv)
     oc.res = &res;
     dash.rate = DASH_RATE_ONE;
     for (int i = 1; i < argc; i++) {
+        rc = setup_parse_output(argc, argv, &i, &out, what, sizeof what);
+        if (rc == 0)
+            rc = dash_parse_option(argc, argv, &i, &dash, what, sizeof what);
+        if (rc < 0)
+            return usage_error(what);
+        if (rc == 1)
+            continue;
         if (strcmp(argv[i], "--batch") == 0) {
             batch = true;
-        } else if (strcmp(argv[i], "--json") == 0) {
-            out.json = true;
-        } else if (strcmp(argv[i], "--summary") == 0) {
-            out.table = false;
-        } else if (strcmp(argv[i], "--csv") == 0) {
-            if (i + 1 >= argc)
-                return usage_error("--csv needs a file name or -");
-            out.csv = argv[++i];
-        } else if (strcmp(argv[i], "--no-color") == 0) {
-            dash.no_color = true;
-        } else if (strcmp(argv[i], "--ascii") == 0) {
-            dash.ascii = true;
-        } else if (strcmp(argv[i], "--paused") == 0) {
-            dash.paused = true;
-        } else if (strcmp(argv[i], "--stats") == 0) {
-            dash.stats = true;
-        } else if (strcmp(argv[i], "--rate") == 0) {
-            if (i + 1 >= argc || dash_parse_rate(argv[i + 1], &dash.rate) != 0)
-                return usage_error("--rate takes 1/4, 1/2, 1, 2, 4, 8, 16, 32, 64 or max");
-            i++;
         } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            char what[160];
-
             snprintf(what, sizeof what, "unknown option '%s'", argv[i]);
             return usage_error(what);
         } else if (file != NULL) {

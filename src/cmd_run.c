@@ -277,49 +277,32 @@ static int cmd_run_exec(int argc, char **argv)
     struct run_setup setup;
     struct recording_result res;
     struct run_outcome oc;
-    char *kept[RECORDING_MAX_OPTIONS];
+    char what[160];
     bool keep = true;
-    int nkept = 0, rc;
+    int rc;
 
     memset(&opts, 0, sizeof opts);
     memset(&oc, 0, sizeof oc);
     oc.res = &res;
     for (int i = 1; i < argc; i++) {
-        int from = i;
-
         rc = setup_parse_option(argc, argv, &i, &opts);
         if (rc == EXIT_BAD_INPUT)
             return rc;
-        if (rc == 1) {
-            /* What the run ran with, for a recording of it. */
-            for (int k = from; k <= i && nkept < RECORDING_MAX_OPTIONS; k++)
-                if (strcmp(argv[k], "--card") != 0)
-                    kept[nkept++] = argv[k];
+        if (rc == 1)
             continue;
-        }
-        if (strcmp(argv[i], "--csv") == 0) {
-            if (i + 1 >= argc)
-                return usage_error("--csv needs a file name or -");
-            out.csv = argv[++i];
-        } else if (strcmp(argv[i], "--record") == 0) {
+        rc = setup_parse_output(argc, argv, &i, &out, what, sizeof what);
+        if (rc < 0)
+            return usage_error(what);
+        if (rc == 1)
+            continue;
+        if (strcmp(argv[i], "--record") == 0) {
             if (i + 1 >= argc)
                 return usage_error("--record needs a file name");
             out.record = argv[++i];
-        } else if (strcmp(argv[i], "--json") == 0) {
-            out.json = true;
-        } else if (strcmp(argv[i], "--summary") == 0) {
-            out.table = false;
         } else if (strcmp(argv[i], "--no-history") == 0) {
             keep = false;
-        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            char what[160];
-
-            snprintf(what, sizeof what, "unknown option '%s'", argv[i]);
+        } else if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0) {
             return usage_error(what);
-        } else if (opts.deck != NULL) {
-            return usage_error("one deck at a time");
-        } else {
-            opts.deck = argv[i];
         }
     }
     if (out.json && out.csv != NULL && strcmp(out.csv, "-") == 0)
@@ -333,7 +316,7 @@ static int cmd_run_exec(int argc, char **argv)
     }
     rc = cmd_run_output(&setup, &out, NULL, &oc);
     if (rc == 0 && out.record != NULL)
-        rc = save_run(&setup, out.record, nkept, kept, &res);
+        rc = save_run(&setup, out.record, opts.nargs, opts.args, &res);
     if (rc == 0 && keep && setup.deck.cfg.program.option != SIM_PROGRAM_DESIGN) {
         char who[32];
 

@@ -68,9 +68,9 @@ char *deckfile_read(const char *path, size_t max, size_t *len, const char **why)
     return buf;
 }
 
-static void print_diags(const struct sim_diags *diags)
+void deckfile_print_diags(const struct sim_diags *diags)
 {
-    char line[SIM_PATH_MAX + 320];
+    char line[SIM_PATH_MAX + 400];
 
     for (int i = 0; i < diags->count; i++) {
         sim_diag_format(diags, i, line, sizeof line);
@@ -119,7 +119,7 @@ int deckfile_load(const char *path, struct loaded_deck *out)
     sim_config_default(&out->cfg);
     snprintf(diags.file, sizeof diags.file, "%s", out->name);
     if (sim_deck_parse(out->text, out->len, &out->cfg, &diags) != SIM_OK) {
-        print_diags(&diags);
+        deckfile_print_diags(&diags);
         deckfile_free(out);
         return EXIT_BAD_INPUT;
     }

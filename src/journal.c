@@ -16,6 +16,12 @@
 #define JOURNAL_PREFIX "drive-"
 #define JOURNAL_SUFFIX ".journal"
 
+static int fail_note(const char **why)
+{
+    *why = strerror(errno != 0 ? errno : EIO);
+    return -1;
+}
+
 int journal_open(struct journal *j, const struct recording *rec, const char **why)
 {
     char name[64];
@@ -40,39 +46,43 @@ int journal_open(struct journal *j, const struct recording *rec, const char **wh
     return 0;
 }
 
-void journal_note(struct journal *j, const struct session *s, double now, bool sync)
+int journal_note(struct journal *j, const struct session *s, double now, bool sync,
+                 const char **why)
 {
     bool wrote = false;
+    int bad = 0;
 
     if (j->f == NULL)
-        return;
+        return 0;
     for (; j->written < s->n_events; j->written++) {
-        recording_write_event(j->f, &s->events[j->written], s->dt);
+        bad |= recording_write_event(j->f, &s->events[j->written], s->dt);
         wrote = true;
     }
     if (s->k != j->at && (sync || wrote || now - j->synced >= JOURNAL_SYNC_S)) {
-        fprintf(j->f, "at %ld\n", s->k);
+        bad |= fprintf(j->f, "at %ld\n", s->k) < 0;
         j->at = s->k;
         wrote = true;
     }
     if (!wrote)
-        return;
+        return bad ? fail_note(why) : 0;
     /* Flushed, a killed process loses nothing; synced, a power cut at most a second. */
-    fflush(j->f);
+    bad |= fflush(j->f) != 0;
     if (now - j->synced >= JOURNAL_SYNC_S || sync) {
-        fdatasync(fileno(j->f));
+        bad |= fdatasync(fileno(j->f)) != 0;
         j->synced = now;
     }
+    return bad ? fail_note(why) : 0;
 }
 
-void journal_restart(struct journal *j)
+int journal_restart(struct journal *j, const char **why)
 {
     if (j->f == NULL)
-        return;
-    fputs("restart\n", j->f);
-    fflush(j->f);
+        return 0;
     j->written = 0;
     j->at = 0;
+    if (fputs("restart\n", j->f) < 0 || fflush(j->f) != 0)
+        return fail_note(why);
+    return 0;
 }
 
 void journal_close(struct journal *j, bool remove_it)

@@ -27,11 +27,13 @@ struct journal {
 int journal_open(struct journal *j, const struct recording *rec, const char **why);
 
 /* Write what the session did since the last note; now is the wall clock
- * (s), and sync says whether to note how far it got even if it is soon. */
-void journal_note(struct journal *j, const struct session *s, double now, bool sync);
+ * (s), and sync says whether to note how far it got even if it is soon.
+ * 0, or -1 with *why when the disk refuses it (the journal is then no use). */
+int journal_note(struct journal *j, const struct session *s, double now, bool sync,
+                 const char **why);
 
-/* The session started again: its earlier events are void. */
-void journal_restart(struct journal *j);
+/* The session started again: its earlier events are void.  0, or -1 with *why. */
+int journal_restart(struct journal *j, const char **why);
 
 /* Close; remove it too when the drive needs no recovering (quit cleanly). */
 void journal_close(struct journal *j, bool remove_it);

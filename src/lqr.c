@@ -176,6 +176,7 @@ done:
     return st;
 }
 
+/* Eq 65: K' = b' P / r. */
 void lqr_gain(const struct lqr_plant *p, const double *pm, double r, double *k)
 {
     size_t n = p->n;
@@ -239,6 +240,7 @@ int lqr_care(const struct lqr_plant *p, const double *q, double r, double *pm, d
     return GSL_SUCCESS;
 }
 
+/* The closed loop of Eq 60 under Eq 64: the eigenvalues of A - b K'. */
 int lqr_closed_loop_eigenvalues(const struct lqr_plant *p, const double *k, double *re, double *im)
 {
     size_t n = p->n;

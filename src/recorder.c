@@ -116,13 +116,12 @@ int recorder_setup(const struct recording *r, struct run_setup *out)
 {
     struct run_options o;
     struct sim_schedule *sc = NULL;
+    char *argv[RECORDING_MAX_OPTIONS];
     int rc;
 
     memset(&o, 0, sizeof o);
+    memcpy(argv, r->argv, sizeof argv);
     for (int i = 0; i < r->argc; i++) {
-        char *argv[RECORDING_MAX_OPTIONS];
-
-        memcpy(argv, r->argv, (size_t)r->argc * sizeof argv[0]);
         rc = setup_parse_option(r->argc, argv, &i, &o);
         if (rc != 1) {
             cli_error("%s: the recording's option '%s' is not one this evsim knows", r->deck_name,

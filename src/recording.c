@@ -343,11 +343,12 @@ static int parse_head(struct reader *rd, struct recording *r, const char *magic)
     return 0;
 }
 
-static int parse(struct reader *rd, struct recording *r)
+static int parse(struct reader *rd, struct recording *r, long *unused)
 {
     const char *v;
     size_t n;
 
+    (void)unused;
     if (parse_head(rd, r, "evsim-recording") != 0)
         return -1;
     if ((v = value_of(rd->buf, "events")) == NULL || !to_count(v, &n))
@@ -369,22 +370,30 @@ static int parse(struct reader *rd, struct recording *r)
     return 0;
 }
 
-int recording_parse(const char *text, size_t len, const char *file, struct recording *out,
-                    char *err, size_t errlen)
+/* Read text with one of the parsers: a text file only, and nothing kept
+ * of one that fails. */
+static int read_with(int (*parser)(struct reader *, struct recording *, long *), const char *text,
+                     size_t len, const char *file, struct recording *out, long *at_k, char *err,
+                     size_t errlen)
 {
     struct reader rd = { text, text + len, file, 0, err, errlen, { 0 } };
 
     memset(out, 0, sizeof *out);
     if (memchr(text, '\0', len) != NULL) {
         rd.line = 1;
-        fail(&rd, "not a text file");
-        return -1;
+        return fail(&rd, "not a text file");
     }
-    if (parse(&rd, out) != 0) {
+    if (parser(&rd, out, at_k) != 0) {
         recording_free(out);
         return -1;
     }
     return 0;
+}
+
+int recording_parse(const char *text, size_t len, const char *file, struct recording *out,
+                    char *err, size_t errlen)
+{
+    return read_with(parse, text, len, file, out, NULL, err, errlen);
 }
 
 /* A journal's events: appended as they came, "at K" as the drive went on,
@@ -441,19 +450,7 @@ static int parse_journal(struct reader *rd, struct recording *r, long *at_k)
 int recording_parse_journal(const char *text, size_t len, const char *file,
                             struct recording *out, long *at_k, char *err, size_t errlen)
 {
-    struct reader rd = { text, text + len, file, 0, err, errlen, { 0 } };
-
-    memset(out, 0, sizeof *out);
-    if (memchr(text, '\0', len) != NULL) {
-        rd.line = 1;
-        fail(&rd, "not a text file");
-        return -1;
-    }
-    if (parse_journal(&rd, out, at_k) != 0) {
-        recording_free(out);
-        return -1;
-    }
-    return 0;
+    return read_with(parse_journal, text, len, file, out, at_k, err, errlen);
 }
 
 int recording_write_head(FILE *f, const struct recording *r, const char *magic)

@@ -30,6 +30,7 @@ static double reference_gain(double kx1, double kx2)
     return 1.0 + PLANT_DC_V_PER_V * kx1 + PLANT_DC_KMH_PER_V * kx2;
 }
 
+/* Table VI's K3* and the eigenvalues of Eq 60's A - b K' under the gains. */
 static enum sim_status closed_loop(struct sim_lqr *out)
 {
     struct lqr_plant p;
@@ -103,11 +104,13 @@ static double hill(const struct response *r, double t)
                : 0.0;
 }
 
+/* Eq 64's set-point law, the reference in the report's convention (K3*). */
 static double control(const struct response *r, const double *x)
 {
     return -r->g->kx1 * x[0] - r->g->kx2 * x[1] + r->g->k3 * r->v_as / PLANT_DC_KMH_PER_V;
 }
 
+/* Eq 60 closed by Eq 64, for GSL's integrator. */
 static int plant_rhs(double t, const double *x, double *dx, void *params)
 {
     const struct response *r = params;

@@ -171,7 +171,7 @@ void report_csv_row(FILE *f, const struct sim_record *r)
 }
 
 /* JSON has no infinity or NaN; a number that is not finite is null. */
-static void json_num(FILE *f, const char *key, double v, bool comma)
+void report_json_number(FILE *f, const char *key, double v, bool comma)
 {
     if (isfinite(v))
         fprintf(f, "\"%s\": %.10g%s", key, v, comma ? ", " : "");
@@ -179,42 +179,63 @@ static void json_num(FILE *f, const char *key, double v, bool comma)
         fprintf(f, "\"%s\": null%s", key, comma ? ", " : "");
 }
 
+void report_json_string(FILE *f, const char *key, const char *s, bool comma)
+{
+    fprintf(f, "\"%s\": \"", key);
+    for (; *s != '\0'; s++) {
+        if (*s == '"' || *s == '\\')
+            fprintf(f, "\\%c", *s);
+        else if ((unsigned char)*s < 0x20)
+            fprintf(f, "\\u%04x", *s);
+        else
+            fputc(*s, f);
+    }
+    fprintf(f, "\"%s", comma ? ", " : "");
+}
+
+void report_json_quality(FILE *f, const struct sim_quality *q)
+{
+    fprintf(f, "\"violations\": %d, ", q->violations);
+    report_json_number(f, "violation_s", q->violation_s, true);
+    fprintf(f, "\"j2951\": {");
+    report_json_number(f, "er", q->er, true);
+    report_json_number(f, "dr", q->dr, true);
+    report_json_number(f, "eer", q->eer, true);
+    report_json_number(f, "ascr", q->ascr, true);
+    report_json_number(f, "iwr", q->iwr, true);
+    report_json_number(f, "rmsse_kmh", q->rmsse_kmh, false);
+    fprintf(f, "}");
+}
+
+
 void report_json_summary(FILE *f, const struct sim_config *c, const struct sim_totals *t,
                          const struct sim_quality *q)
 {
     fputc('{', f);
-    json_num(f, "time_s", t->time_s, true);
-    json_num(f, "distance_km", t->distance_km, true);
-    json_num(f, "motor_kwh", t->motor_kwh, true);
-    json_num(f, "motor_input_kwh", t->motor_input_kwh, true);
-    json_num(f, "engine_kwh", t->engine_kwh, true);
-    json_num(f, "regen_kwh", t->regen_kwh, true);
-    json_num(f, "battery_kwh", t->battery_kwh, true);
-    json_num(f, "discharge_pct", t->discharge_pct, true);
-    json_num(f, "fuel_l", t->fuel_l, true);
-    json_num(f, "electric_cost_per_km", t->electric_cost_per_km, true);
-    json_num(f, "fuel_cost_per_km", t->fuel_cost_per_km, true);
+    report_json_number(f, "time_s", t->time_s, true);
+    report_json_number(f, "distance_km", t->distance_km, true);
+    report_json_number(f, "motor_kwh", t->motor_kwh, true);
+    report_json_number(f, "motor_input_kwh", t->motor_input_kwh, true);
+    report_json_number(f, "engine_kwh", t->engine_kwh, true);
+    report_json_number(f, "regen_kwh", t->regen_kwh, true);
+    report_json_number(f, "battery_kwh", t->battery_kwh, true);
+    report_json_number(f, "discharge_pct", t->discharge_pct, true);
+    report_json_number(f, "fuel_l", t->fuel_l, true);
+    report_json_number(f, "electric_cost_per_km", t->electric_cost_per_km, true);
+    report_json_number(f, "fuel_cost_per_km", t->fuel_cost_per_km, true);
     fprintf(f, "\"cost_basis\": \"%s\", ", t->cost_from_motor ? "motor" : "battery");
-    json_num(f, "rms_deviation_kmh", t->rms_deviation_kmh, true);
-    json_num(f, "max_deviation_kmh", t->max_deviation_kmh, true);
-    json_num(f, "max_behind_kmh", t->max_behind_kmh, true);
+    report_json_number(f, "rms_deviation_kmh", t->rms_deviation_kmh, true);
+    report_json_number(f, "max_deviation_kmh", t->max_deviation_kmh, true);
+    report_json_number(f, "max_behind_kmh", t->max_behind_kmh, true);
     if (t->end == SIM_END_BATTERY && c->schedule.repeat == 0)
-        json_num(f, "range_km", t->distance_km, true);
+        report_json_number(f, "range_km", t->distance_km, true);
     else
         fprintf(f, "\"range_km\": null, ");
-    json_num(f, "end_speed_kmh", t->end_speed_kmh, true);
-    json_num(f, "final_motor_kw", c->motor.rated_kw, true);
-    json_num(f, "final_battery_kg", c->battery.mass_kg, true);
-    fprintf(f, "\"violations\": %d, ", q->violations);
-    json_num(f, "violation_s", q->violation_s, true);
-    fprintf(f, "\"j2951\": {");
-    json_num(f, "er", q->er, true);
-    json_num(f, "dr", q->dr, true);
-    json_num(f, "eer", q->eer, true);
-    json_num(f, "ascr", q->ascr, true);
-    json_num(f, "iwr", q->iwr, true);
-    json_num(f, "rmsse_kmh", q->rmsse_kmh, false);
-    fprintf(f, "}, ");
+    report_json_number(f, "end_speed_kmh", t->end_speed_kmh, true);
+    report_json_number(f, "final_motor_kw", c->motor.rated_kw, true);
+    report_json_number(f, "final_battery_kg", c->battery.mass_kg, true);
+    report_json_quality(f, q);
+    fprintf(f, ", ");
     fprintf(f, "\"passes\": %d, \"increments\": %ld, \"end\": \"%s\", \"compat\": \"%s\"}",
             t->passes, t->increments,
             t->end == SIM_END_BATTERY    ? "battery"

@@ -38,10 +38,12 @@ int savefile_open(struct savefile *s, const char *path, const char **why)
         *why = strerror(errno);
         return -1;
     }
-    /* mkstemp's 0600 would outlive the rename: the file gets the umask's mode. */
+    /* mkstemp's 0600 would outlive the rename: the file gets the umask's
+     * mode.  Should that fail, 0600 is the safe side to err on. */
     mask = umask(0);
     umask(mask);
-    fchmod(fd, 0666 & ~mask);
+    if (fchmod(fd, 0666 & ~mask) != 0)
+        errno = 0;
     s->f = fdopen(fd, "w");
     if (s->f == NULL) {
         *why = strerror(errno);

@@ -11,13 +11,16 @@
 
 #include "session.h"
 
-#define BAND_WINDOW_S 1.0            /* SPEC §14: the band looks 1 s either side */
-#define BAND_SAMPLES 8               /* schedule samples per second of the window */
+#define BAND_WINDOW_S 1.0            /* the band looks 1 s either side (sim_tolerance_band) */
+#define BAND_SAMPLES 8               /* schedule samples each side: the drive's 8 Hz */
 
+#define HIST_FIRST 16384              /* samples: a FUDS at 1/8 s, with room */
+
+/* A sample onto the history, which begin() has given room. */
 static enum sim_status hist_push(struct session *s, double t, double kmh)
 {
     if (s->hist_n == s->hist_cap) {
-        size_t cap = s->hist_cap ? 2 * s->hist_cap : 16384;
+        size_t cap = 2 * s->hist_cap;
         double *nt = realloc(s->hist_t, cap * sizeof *nt);
         double *nv;
 
@@ -83,13 +86,13 @@ static enum sim_status begin(struct session *s)
     if (st != SIM_OK)
         return st;
     if (s->hist_cap == 0) {
-        s->hist_t = malloc(16384 * sizeof *s->hist_t);
-        s->hist_kmh = malloc(16384 * sizeof *s->hist_kmh);
+        s->hist_t = malloc(HIST_FIRST * sizeof *s->hist_t);
+        s->hist_kmh = malloc(HIST_FIRST * sizeof *s->hist_kmh);
         if (s->hist_t == NULL || s->hist_kmh == NULL) {
             sim_free(sim);
             return SIM_ENOMEM;
         }
-        s->hist_cap = 16384;
+        s->hist_cap = HIST_FIRST;
     }
     sim_driver_free(s->driver);
     s->driver = NULL;
@@ -418,17 +421,15 @@ double session_schedule_kmh(const struct session *s, double t)
 
 void session_band(const struct session *s, double t, double *lower, double *upper)
 {
-    double hi = -INFINITY, lo = INFINITY;
-    int n = (int)(BAND_WINDOW_S * BAND_SAMPLES);
+    /* The schedule sampled across the window, judged as a trace is. */
+    enum { N = 2 * BAND_SAMPLES + 1 };
+    double ts[N], kmh[N];
 
-    for (int k = -n; k <= n; k++) {
-        double v = session_schedule_kmh(s, t + k / (double)BAND_SAMPLES);
-
-        hi = fmax(hi, v);
-        lo = fmin(lo, v);
+    for (int k = 0; k < N; k++) {
+        ts[k] = t + (k - BAND_SAMPLES) / (double)BAND_SAMPLES * BAND_WINDOW_S;
+        kmh[k] = session_schedule_kmh(s, ts[k]);
     }
-    *upper = hi + SIM_TOLERANCE_KMH;
-    *lower = fmax(lo - SIM_TOLERANCE_KMH, 0.0);
+    sim_tolerance_band(ts, kmh, N, BAND_SAMPLES, lower, upper);
 }
 
 void session_update_quality(struct session *s)

@@ -7,19 +7,7 @@
 
 #define SCHEDULE_MAX_BYTES (64u << 20)
 
-static void print_diags(const struct sim_diags *diags)
-{
-    char line[SIM_PATH_MAX + 400];
-
-    for (int i = 0; i < diags->count; i++) {
-        sim_diag_format(diags, i, line, sizeof line);
-        fprintf(stderr, "%s\n", line);
-    }
-    if (diags->dropped > 0)
-        fprintf(stderr, "%s: and %d more problems\n", diags->file, diags->dropped);
-}
-
-static bool parse_double(const char *s, double *out)
+bool cli_number(const char *s, double *out)
 {
     char *end;
 
@@ -37,13 +25,13 @@ static bool parse_controller(const char *val, struct sim_driver_spec *spec)
         spec->kind = SIM_DRIVER_OPERATOR;
         return true;
     }
-    if (strncmp(val, "micro:", 6) == 0 && parse_double(val + 6, &n) && n >= 1 && n <= 3
+    if (strncmp(val, "micro:", 6) == 0 && cli_number(val + 6, &n) && n >= 1 && n <= 3
         && n == floor(n)) {
         spec->kind = SIM_DRIVER_MICRO;
         spec->micro_type = (int)n;
         return true;
     }
-    if (strncmp(val, "lqr:", 4) == 0 && parse_double(val + 4, &n) && n >= 1 && n <= 8
+    if (strncmp(val, "lqr:", 4) == 0 && cli_number(val + 4, &n) && n >= 1 && n <= 8
         && n == floor(n)) {
         spec->kind = SIM_DRIVER_LQR;
         spec->lqr_case = (int)n;
@@ -60,7 +48,7 @@ static int parse_tuple(const char *val, double *out, int most)
 
     snprintf(buf, sizeof buf, "%s", val);
     for (tok = strtok_r(buf, ":", &save); tok != NULL; tok = strtok_r(NULL, ":", &save)) {
-        if (n >= most || !parse_double(tok, &out[n]))
+        if (n >= most || !cli_number(tok, &out[n]))
             return -1;
         n++;
     }
@@ -74,14 +62,14 @@ static int parse_disturbance(const char *opt, const char *val, struct run_option
     double v[3];
 
     if (strcmp(opt, "--grade") == 0) {
-        if (!parse_double(val, &v[0]) || fabs(v[0]) > 30.0) {
+        if (!cli_number(val, &v[0]) || fabs(v[0]) > 30.0) {
             cli_error("--grade %s: expected a grade from -30 to 30 %%", val);
             return EXIT_BAD_INPUT;
         }
         o->grade_given = true;
         o->grade_pct = v[0];
     } else if (strcmp(opt, "--wind") == 0) {
-        if (!parse_double(val, &v[0]) || fabs(v[0]) > 200.0) {
+        if (!cli_number(val, &v[0]) || fabs(v[0]) > 200.0) {
             cli_error("--wind %s: expected a head wind from -200 to 200 km/h", val);
             return EXIT_BAD_INPUT;
         }
@@ -111,7 +99,7 @@ static int parse_disturbance(const char *opt, const char *val, struct run_option
     return 1;
 }
 
-int setup_parse_option(int argc, char **argv, int *i, struct run_options *o)
+static int parse_one(int argc, char **argv, int *i, struct run_options *o)
 {
     const char *opt = argv[*i];
     const char *val = *i + 1 < argc ? argv[*i + 1] : NULL;
@@ -146,7 +134,7 @@ int setup_parse_option(int argc, char **argv, int *i, struct run_options *o)
         return 1;
     }
     if (strcmp(opt, "--states") == 0) {
-        if (!parse_double(val, &d) || (d != 3.0 && d != 6.0 && d != 256.0)) {
+        if (!cli_number(val, &d) || (d != 3.0 && d != 6.0 && d != 256.0)) {
             cli_error("--states %s: expected 3, 6 or 256 (Table IV's power stages)", val);
             return EXIT_BAD_INPUT;
         }
@@ -169,7 +157,7 @@ int setup_parse_option(int argc, char **argv, int *i, struct run_options *o)
         o->repeat_given = true;
         if (strcmp(val, "until-empty") == 0) {
             o->repeat = 0;
-        } else if (parse_double(val, &d) && d >= 1.0 && d <= 100000.0 && d == floor(d)) {
+        } else if (cli_number(val, &d) && d >= 1.0 && d <= 100000.0 && d == floor(d)) {
             o->repeat = (int)d;
         } else {
             cli_error("--repeat %s: expected a whole number of passes from 1 to 100000, or "
@@ -178,11 +166,56 @@ int setup_parse_option(int argc, char **argv, int *i, struct run_options *o)
             return EXIT_BAD_INPUT;
         }
     } else {
-        if (!parse_double(val, &d) || d < 0.001 || d > 10.0) {
+        if (!cli_number(val, &d) || d < 0.001 || d > 10.0) {
             cli_error("--step %s: expected an increment from 0.001 to 10 seconds", val);
             return EXIT_BAD_INPUT;
         }
         o->step_s = d;
+    }
+    return 1;
+}
+
+int setup_parse_option(int argc, char **argv, int *i, struct run_options *o)
+{
+    int from = *i, rc = parse_one(argc, argv, i, o);
+
+    /* What the run runs with, for a recording of it: --card only says how
+     * to read the deck, whose text the recording holds. */
+    if (rc == 1 && strcmp(argv[from], "--card") != 0)
+        for (int k = from; k <= *i && o->nargs < SETUP_MAX_ARGS; k++)
+            o->args[o->nargs++] = argv[k];
+    return rc;
+}
+
+int setup_take_deck(const char *arg, struct run_options *o, char *why, size_t n)
+{
+    if (arg[0] == '-' && arg[1] != '\0')
+        snprintf(why, n, "unknown option '%s'", arg);
+    else if (o->deck != NULL)
+        snprintf(why, n, "one deck at a time");
+    else {
+        o->deck = arg;
+        return 0;
+    }
+    return -1;
+}
+
+int setup_parse_output(int argc, char **argv, int *i, struct run_output *out, char *why, size_t n)
+{
+    const char *opt = argv[*i];
+
+    if (strcmp(opt, "--json") == 0) {
+        out->json = true;
+    } else if (strcmp(opt, "--summary") == 0) {
+        out->table = false;
+    } else if (strcmp(opt, "--csv") == 0) {
+        if (*i + 1 >= argc) {
+            snprintf(why, n, "--csv needs a file name or -");
+            return -1;
+        }
+        out->csv = argv[++*i];
+    } else {
+        return 0;
     }
     return 1;
 }
@@ -206,7 +239,7 @@ bool setup_schedule_name(const char *arg, struct sim_schedule_ref *ref)
             return true;
         }
     }
-    if (strncmp(arg, "cruise:", 7) == 0 && parse_double(arg + 7, &kmh) && kmh > 0.0
+    if (strncmp(arg, "cruise:", 7) == 0 && cli_number(arg + 7, &kmh) && kmh > 0.0
         && kmh <= 300.0) {
         ref->cycle = SIM_CYCLE_CRUISE;
         ref->cruise_kmh = kmh;
@@ -242,7 +275,7 @@ static int load_schedule_file(const char *path, const char *dir, enum sim_speed_
     }
     memcpy(diags.file, full, sizeof full);
     if (sim_schedule_parse(text, len, unit, compat, out, &diags) != SIM_OK) {
-        print_diags(&diags);
+        deckfile_print_diags(&diags);
         free(text);
         return EXIT_BAD_INPUT;
     }
@@ -266,7 +299,7 @@ static int load_card(const struct run_options *o, struct run_setup *out)
     snprintf(diags.file, sizeof diags.file, "%s", o->deck);
     if (sim_card_parse(out->deck.text, out->deck.len, compat, &out->deck.cfg, &out->schedule,
                        &diags) != SIM_OK) {
-        print_diags(&diags);
+        deckfile_print_diags(&diags);
         return EXIT_BAD_INPUT;
     }
     out->from_card = true;
@@ -295,11 +328,11 @@ static int load_text(const struct run_options *o, struct run_setup *out)
         out->from_card = true;
         if (sim_card_parse(out->deck.text, out->deck.len, compat, cfg, &out->schedule, &diags)
             != SIM_OK) {
-            print_diags(&diags);
+            deckfile_print_diags(&diags);
             return EXIT_BAD_INPUT;
         }
     } else if (sim_deck_parse(out->deck.text, out->deck.len, cfg, &diags) != SIM_OK) {
-        print_diags(&diags);
+        deckfile_print_diags(&diags);
         return EXIT_BAD_INPUT;
     }
     return 0;
@@ -412,7 +445,7 @@ int setup_load(const struct run_options *o, struct run_setup *out)
             snprintf(diags.file, sizeof diags.file, "%s", out->deck.name);
             if (sim_schedule_make(&cfg->schedule, cfg->program.compat, &out->schedule, &diags)
                 != SIM_OK) {
-                print_diags(&diags);
+                deckfile_print_diags(&diags);
                 setup_free(out);
                 return EXIT_BAD_INPUT;
             }

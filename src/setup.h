@@ -10,6 +10,8 @@
 
 #include "cli.h"
 
+#define SETUP_MAX_ARGS 32
+
 /* The command-line overrides every run takes. */
 struct run_options {
     const char *deck;            /* path, or NULL for the built-in reference deck */
@@ -27,6 +29,9 @@ struct run_options {
     bool grade_given, wind_given, gust_given, hill_given;
     double grade_pct, wind_kmh, gust_kmh, gust_period_s;
     double hill_start_km, hill_length_km, hill_pct;
+    /* The options as given, for a recording of the run (--card left out). */
+    char *args[SETUP_MAX_ARGS];
+    int nargs;
     /* A replay's deck and schedule, from the recording rather than files. */
     const char *deck_text;       /* with deck as its name */
     size_t deck_len;
@@ -48,6 +53,14 @@ struct run_setup {
  * Returns 1 if it was one, 0 if not, or EXIT_BAD_INPUT (after a message)
  * for a bad value. */
 int setup_parse_option(int argc, char **argv, int *i, struct run_options *o);
+
+/* A command's argument that is none of its options: the deck, if it is the
+ * first and not an option.  0, or -1 with why ("unknown option '-x'"). */
+int setup_take_deck(const char *arg, struct run_options *o, char *why, size_t n);
+
+/* Parse an output option at argv[*i] (--json, --summary, --csv FILE|-),
+ * advancing *i past its value.  1 if it was one, 0 if not, -1 with why. */
+int setup_parse_output(int argc, char **argv, int *i, struct run_output *out, char *why, size_t n);
 
 /* Read the deck and the schedule with the overrides applied.  Prints every
  * problem; returns 0, EXIT_BAD_INPUT or 1. */

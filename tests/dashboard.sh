@@ -5,18 +5,13 @@
 # pressed, and every check waits for the screen to show what it expects.
 . "$EVSIM_SRCDIR/tests/tap.sh"
 tmp=$(mktemp -d)
-runs=0
-sockbase="evsim-test-$$"
-sock="$sockbase-0"
+. "$EVSIM_SRCDIR/tests/tmux.sh"
 # The script's own greps read UTF-8; each drive gets its own LANG below.
 LC_ALL=C.UTF-8
 export LC_ALL
 # Journals and history of these drives stay here, not in the user's.
 XDG_DATA_HOME="$tmp/data"
 export XDG_DATA_HOME
-tm() { tmux -L "$sock" -f /dev/null "$@"; }
-# The servers go, and the sockets they leave.
-trap 'tm kill-server 2>/dev/null; rm -rf "$tmp"; rm -f "${TMUX_TMPDIR:-/tmp}/tmux-$(id -u)/$sockbase"-*' EXIT
 
 if ! command -v tmux >/dev/null 2>&1; then
     ok 1 "tmux is needed to test the dashboard (apt-get install tmux)"
@@ -29,32 +24,12 @@ fi
 start() {
     size=$1
     shift
-    # A server of its own for each drive: no race with the last one's exit.
-    tm kill-server 2>/dev/null
-    runs=$((runs + 1))
-    sock="evsim-test-$$-$runs"
+    new_server
     # The shell ignores SIGINT so that it outlives a Ctrl-C to report on it.
     # Each drive has a data directory of its own (journals), unless DATA says.
     tm new-session -d -s t -x "${size%x*}" -y "${size#*x}" \
-        "trap '' INT; unset LC_ALL; LANG=${DASH_LANG:-C.UTF-8}; export LANG; XDG_DATA_HOME=${DATA:-$tmp/data$runs}; export XDG_DATA_HOME; cd $tmp; $*; echo EXIT=\$?; stty -a | tr ' ;' '\\n\\n' | grep -E '^-?(icanon|echo)\$' | tr '\\n' ' '; echo MODES; sleep 600"
+        "trap '' INT; unset LC_ALL; LANG=${DASH_LANG:-C.UTF-8}; export LANG; XDG_DATA_HOME=${DATA:-$tmp/data$tmux_runs}; export XDG_DATA_HOME; cd $tmp; $*; echo EXIT=\$?; stty -a | tr ' ;' '\\n\\n' | grep -E '^-?(icanon|echo)\$' | tr '\\n' ' '; echo MODES; sleep 600"
 }
-screen() { tm capture-pane -p -t t; }
-# The dashboard's process: the pane's shell's child.
-dash_pid() { pgrep -P "$(tm display-message -p -t t '#{pane_pid}')" | head -1; }
-keys() { tm send-keys -t t "$@"; }
-
-# wait_for PATTERN: until the screen shows it (grep -E), 20 s at most.
-wait_for() {
-    i=0
-    while [ $i -lt 200 ]; do
-        screen >"$tmp/screen"
-        grep -q -E -- "$1" "$tmp/screen" && return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
-
 # Does the screen (on stdin) hold Braille cells (U+2800-28FF)?
 has_braille() { LC_ALL=C grep -q "$(printf '\342')[$(printf '\240-\243')]"; }
 # Or block elements (U+2580-259F) or the present-moment triangle (U+25B2)?
@@ -207,10 +182,8 @@ ok $? "Ctrl-C (SIGINT) does too" "$(screen)"
 
 # Ctrl-Z in a shell with job control: the shell's prompt, then fg brings the
 # dashboard back as it was.
-tm kill-server 2>/dev/null
-runs=$((runs + 1))
-sock="evsim-test-$$-$runs"
-tm new-session -d -s t -x 100 -y 30 "unset LC_ALL; XDG_DATA_HOME=$tmp/data$runs; export XDG_DATA_HOME; PS1='prompt\$ ' bash --norc --noprofile -i"
+new_server
+tm new-session -d -s t -x 100 -y 30 "unset LC_ALL; XDG_DATA_HOME=$tmp/data$tmux_runs; export XDG_DATA_HOME; PS1='prompt\$ ' bash --norc --noprofile -i"
 wait_for 'prompt'
 keys "LANG=C.UTF-8 $E --paused" Enter
 wait_for 'armature'

@@ -5,12 +5,7 @@
 # changed, corrupt ones, and a drive killed with -9 and recovered.
 . "$EVSIM_SRCDIR/tests/tap.sh"
 tmp=$(mktemp -d)
-runs=0
-sockbase="evsim-saved-$$"
-sock="$sockbase-0"
-tm() { tmux -L "$sock" -f /dev/null "$@"; }
-# The servers go, and the sockets they leave.
-trap 'tm kill-server 2>/dev/null; rm -rf "$tmp"; rm -f "${TMUX_TMPDIR:-/tmp}/tmux-$(id -u)/$sockbase"-*' EXIT
+. "$EVSIM_SRCDIR/tests/tmux.sh"
 LC_ALL=C.UTF-8
 export LC_ALL
 XDG_DATA_HOME="$tmp/data"
@@ -76,25 +71,10 @@ ok $? "a binary file" "rc $rc" "$(cat bin.err)"
 
 # --- The dashboard: a keyboard drive saved with s, replayed. ---
 start() {
-    tm kill-server 2>/dev/null
-    runs=$((runs + 1))
-    sock="evsim-saved-$$-$runs"
+    new_server
     tm new-session -d -s t -x 100 -y 30 \
         "unset LC_ALL; LANG=C.UTF-8; export LANG; cd $tmp; $*; echo EXIT=\$?; echo DONE; sleep 600"
 }
-screen() { tm capture-pane -p -t t; }
-keys() { tm send-keys -t t "$@"; }
-wait_for() {
-    i=0
-    while [ $i -lt 200 ]; do
-        screen >"$tmp/screen"
-        grep -q -E -- "$1" "$tmp/screen" && return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
-dash_pid() { pgrep -P "$(tm display-message -p -t t '#{pane_pid}')" | head -1; }
 
 start "$E --paused --schedule j227a-c"
 wait_for 'PAUSED'

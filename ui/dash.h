@@ -31,6 +31,23 @@ enum overlay {
     OVERLAY_END                      /* the drive is over: totals, restart or quit */
 };
 
+/* The history view: each driver's best over this deck and schedule. */
+#define DASH_HISTORY_ROWS 12
+
+struct dash_history_best {
+    char driver[32];
+    int runs;
+    double range_km, rms_kmh;
+    int violations;
+};
+
+struct dash_history_table {
+    struct dash_history_best rows[DASH_HISTORY_ROWS];
+    int n;
+    double base_km;                  /* the range changes are against: yours, or the operator's */
+    char err[600];                   /* why there is none to show, or "" */
+};
+
 struct dash {
     struct session drive;
     const char *deck_name;
@@ -59,14 +76,19 @@ struct dash {
     /* A ghost: another drive's speed to race, or none (ghost_n 0). */
     double *ghost_t, *ghost_kmh;
     size_t ghost_n;
-    char ghost_name[64];
+    struct dash_history_table history;    /* read when the history view opens */
+    /* The trace's speed axis, for the schedule it was found for. */
+    const struct sim_schedule *top_for;
+    double top_kmh;
 };
 
 /* The history (dash_history.c): keep the finished drive; note its
- * recording once saved; draw the history view; load a ghost from a
- * recording or your best drive.  Messages go to the status line. */
+ * recording once saved; read the history view's table as it opens, and
+ * draw it; load a ghost from a recording or your best drive.  Messages go
+ * to the status line. */
 void dash_keep_drive(struct dash *d);
 void dash_note_saved(struct dash *d);
+void dash_open_history(struct dash *d);
 void view_history(const struct dash *d);
 bool dash_load_ghost(struct dash *d, const char *path);
 bool dash_ghost_best(struct dash *d);
@@ -114,8 +136,10 @@ struct dash_options {
     const char *ghost;               /* --ghost FILE: a recording to race */
 };
 
-/* --rate's values: 1/4, 1/2, 1 .. 64, or max; 0, or -1 for another. */
-int dash_parse_rate(const char *arg, int *rate);
+/* Parse a dashboard option at argv[*i] (--no-color, --ascii, --paused,
+ * --stats, --rate 1/4|1/2|1..64|max), advancing *i past its value.  1 if it
+ * was one, 0 if not, -1 with why. */
+int dash_parse_option(int argc, char **argv, int *i, struct dash_options *o, char *why, size_t n);
 
 /* Run the dashboard on a deck and schedule; returns the exit status. */
 int dashboard_run(const struct sim_config *deck, const struct sim_schedule *schedule,

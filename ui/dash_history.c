@@ -21,8 +21,6 @@
 #include "theme.h"
 #include "widgets.h"
 
-#define HISTORY_ROWS 12
-
 /* Who drove this drive, for the history: "you" if you drove any of it. */
 static void drive_label(const struct session *s, char *out, size_t n)
 {
@@ -83,17 +81,9 @@ void dash_note_saved(struct dash *d)
     history_close(h);
 }
 
-/* One driver's best in the history view. */
-struct best {
-    char driver[32];
-    int runs;
-    double range_km, rms_kmh;
-    int violations;
-};
-
+/* The runs being gathered for the history view. */
 struct gather {
-    struct best rows[HISTORY_ROWS];
-    int n;
+    struct dash_history_table *t;
     const char *schedule;
 };
 
@@ -110,17 +100,18 @@ static int driver_order(const char *who)
 static void gather_run(void *ctx, const struct history_run *r)
 {
     struct gather *g = ctx;
-    struct best *b = NULL;
+    struct dash_history_table *t = g->t;
+    struct dash_history_best *b = NULL;
 
     if (strcmp(r->schedule, g->schedule) != 0 || strcmp(r->end, "schedule") != 0)
         return;
-    for (int i = 0; i < g->n; i++)
-        if (strcmp(g->rows[i].driver, r->driver) == 0)
-            b = &g->rows[i];
+    for (int i = 0; i < t->n; i++)
+        if (strcmp(t->rows[i].driver, r->driver) == 0)
+            b = &t->rows[i];
     if (b == NULL) {
-        if (g->n == HISTORY_ROWS)
+        if (t->n == DASH_HISTORY_ROWS)
             return;
-        b = &g->rows[g->n++];
+        b = &t->rows[t->n++];
         memset(b, 0, sizeof *b);
         snprintf(b->driver, sizeof b->driver, "%s", r->driver);
     }
@@ -134,55 +125,67 @@ static void gather_run(void *ctx, const struct history_run *r)
 
 static int by_driver(const void *a, const void *b)
 {
-    const struct best *x = a, *y = b;
+    const struct dash_history_best *x = a, *y = b;
     int ox = driver_order(x->driver), oy = driver_order(y->driver);
 
     return ox != oy ? ox - oy : strcmp(x->driver, y->driver);
 }
 
+/* The hash of the deck being driven, which the history knows it by. */
+static void deck_hash(const struct dash *d, char out[17])
+{
+    history_deck_hash(d->setup != NULL ? d->setup->deck.text : "",
+                      d->setup != NULL ? d->setup->deck.len : 0, out);
+}
+
+void dash_open_history(struct dash *d)
+{
+    struct dash_history_table *t = &d->history;
+    struct gather g = { t, d->schedule_name };
+    struct history_filter f = { NULL, NULL, NULL, NULL, 500 };
+    char hash[17];
+    struct history *h;
+
+    memset(t, 0, sizeof *t);
+    d->overlay = OVERLAY_HISTORY;
+    h = history_open(NULL, t->err, sizeof t->err);
+    if (h == NULL)
+        return;
+    deck_hash(d, hash);
+    f.deck_hash = hash;
+    if (history_list(h, &f, gather_run, &g, t->err, sizeof t->err) != 0)
+        t->n = 0;
+    history_close(h);
+    qsort(t->rows, (size_t)t->n, sizeof t->rows[0], by_driver);
+    /* The report's Table IV measures range against its operator: here, you. */
+    for (int i = 0; i < t->n && t->base_km == 0.0; i++)
+        if (strcmp(t->rows[i].driver, "you") == 0 || strcmp(t->rows[i].driver, "operator") == 0)
+            t->base_km = t->rows[i].range_km;
+}
+
 void view_history(const struct dash *d)
 {
-    struct gather g;
-    struct history_filter f = { NULL, NULL, NULL, NULL, 500 };
-    char err[600], hash[17];
-    struct history *h = history_open(NULL, err, sizeof err);
-    struct rect in = widget_box_centred(HISTORY_ROWS + 8, 76, "history: this deck and schedule",
-                                        d->unicode);
-    double base = 0.0;
+    const struct dash_history_table *t = &d->history;
+    struct rect in = widget_box_centred(DASH_HISTORY_ROWS + 8, 76,
+                                        "history: this deck and schedule", d->unicode);
     attr_t l = theme_attr(STYLE_LABEL), v = theme_attr(STYLE_VALUE);
 
-    memset(&g, 0, sizeof g);
-    g.schedule = d->schedule_name;
-    if (h == NULL) {
-        widget_text(in.y, in.x, in.w, A_NORMAL, "%s", err);
+    if (t->err[0] != '\0') {
+        widget_text(in.y, in.x, in.w, A_NORMAL, "%s", t->err);
         return;
     }
-    history_deck_hash(d->setup != NULL ? d->setup->deck.text : "",
-                      d->setup != NULL ? d->setup->deck.len : 0, hash);
-    f.deck_hash = hash;
-    if (history_list(h, &f, gather_run, &g, err, sizeof err) != 0) {
-        widget_text(in.y, in.x, in.w, A_NORMAL, "%s", err);
-        history_close(h);
-        return;
-    }
-    history_close(h);
-    qsort(g.rows, (size_t)g.n, sizeof g.rows[0], by_driver);
-    /* The report's Table IV measures range against its operator: here, you. */
-    for (int i = 0; i < g.n && base == 0.0; i++)
-        if (strcmp(g.rows[i].driver, "you") == 0 || strcmp(g.rows[i].driver, "operator") == 0)
-            base = g.rows[i].range_km;
     widget_text(in.y, in.x, in.w, l, "%-14s %5s %10s %9s %10s %6s", "driver", "runs", "range km",
                 "change %", "rms km/h", "band");
-    for (int i = 0; i < g.n; i++) {
-        const struct best *b = &g.rows[i];
+    for (int i = 0; i < t->n; i++) {
+        const struct dash_history_best *b = &t->rows[i];
 
         widget_text(in.y + 1 + i, in.x, in.w, v, "%-14s %5d %10.1f %9s %10.2f %6d", b->driver,
                     b->runs, b->range_km, "", b->rms_kmh, b->violations);
-        if (base > 0.0)
+        if (t->base_km > 0.0)
             widget_text(in.y + 1 + i, in.x + 32, 9, v, "%+9.1f",
-                        (b->range_km - base) / base * 100.0);
+                        (b->range_km - t->base_km) / t->base_km * 100.0);
     }
-    if (g.n == 0)
+    if (t->n == 0)
         widget_text(in.y + 1, in.x, in.w, A_NORMAL, "%s",
                     "nothing yet: finish a drive, or 'evsim run --controller micro:2'");
     widget_text(in.y + in.h - 2, in.x, in.w, theme_attr(STYLE_DIM), "%s",
@@ -250,7 +253,6 @@ static bool play_ghost(struct dash *d, const char *path, const char *name)
         d->ghost_kmh = s.hist_kmh;
         d->ghost_n = s.hist_n;
         s.hist_t = s.hist_kmh = NULL;
-        snprintf(d->ghost_name, sizeof d->ghost_name, "%s", name);
         session_stop(&s);
         ok = true;
         dash_say(d, "racing %s (g to drop it)", name);
@@ -300,9 +302,13 @@ bool dash_ghost_best(struct dash *d)
         history_close(h);
         return false;
     }
-    history_deck_hash(d->setup->deck.text, d->setup->deck.len, hash);
+    deck_hash(d, hash);
     f.deck_hash = hash;
-    history_list(h, &f, pick_best, &p, err, sizeof err);
+    if (history_list(h, &f, pick_best, &p, err, sizeof err) != 0) {
+        history_close(h);
+        dash_say(d, "cannot read the history: %s", err);
+        return false;
+    }
     history_close(h);
     if (p.path[0] == '\0') {
         dash_say(d, "no saved drive of yours over this deck and schedule to race yet");

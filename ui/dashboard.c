@@ -45,7 +45,7 @@ static const char *const rate_ascii[DASH_RATES] = {
 };
 static const int lqr_cases[] = { 1, 3, 8 };
 
-int dash_parse_rate(const char *arg, int *rate)
+static int parse_rate(const char *arg, int *rate)
 {
     static const char *const names[DASH_RATES] = { "1/4", "1/2", "1", "2", "4", "8", "16", "32",
                                                    "64", "max" };
@@ -58,6 +58,30 @@ int dash_parse_rate(const char *arg, int *rate)
         }
     }
     return -1;
+}
+
+int dash_parse_option(int argc, char **argv, int *i, struct dash_options *o, char *why, size_t n)
+{
+    const char *opt = argv[*i];
+
+    if (strcmp(opt, "--no-color") == 0) {
+        o->no_color = true;
+    } else if (strcmp(opt, "--ascii") == 0) {
+        o->ascii = true;
+    } else if (strcmp(opt, "--paused") == 0) {
+        o->paused = true;
+    } else if (strcmp(opt, "--stats") == 0) {
+        o->stats = true;
+    } else if (strcmp(opt, "--rate") == 0) {
+        if (*i + 1 >= argc || parse_rate(argv[*i + 1], &o->rate) != 0) {
+            snprintf(why, n, "--rate takes 1/4, 1/2, 1, 2, 4, 8, 16, 32, 64 or max");
+            return -1;
+        }
+        ++*i;
+    } else {
+        return 0;
+    }
+    return 1;
 }
 
 double dash_rate_factor(int rate)
@@ -163,14 +187,24 @@ static void hand_over(struct dash *d, enum session_who who, int variant)
     }
 }
 
+/* The journal cannot be written: the drive goes on without it, and says so. */
+static void journal_failed(struct dash *d, const char *why)
+{
+    dash_say(d, "the journal stopped (%s): a crash would lose this drive; s saves it", why);
+    journal_close(d->journal, true);
+    d->journal = NULL;
+}
+
 static void restart(struct dash *d, double *owed)
 {
+    const char *why;
+
     if (session_restart(&d->drive) != SIM_OK) {
         dash_say(d, "cannot restart: out of memory");
         return;
     }
-    if (d->journal != NULL)
-        journal_restart(d->journal);
+    if (d->journal != NULL && journal_restart(d->journal, &why) != 0)
+        journal_failed(d, why);
     *owed = 0.0;
     d->overlay = OVERLAY_NONE;
     dash_say(d, "a new drive");
@@ -376,7 +410,7 @@ static void drive_key(struct dash *d, const struct key_action *a, bool *quit, do
         save_drive(d);
         break;
     case ACT_HISTORY:
-        d->overlay = OVERLAY_HISTORY;
+        dash_open_history(d);
         break;
     case ACT_GHOST:
         if (d->ghost_n > 0) {
@@ -619,6 +653,7 @@ static int loop(struct dash *d, struct loop_stats *st)
     double last = wall_now(), next_frame = last, owed = 0.0, quality_at = last;
     bool quit = false;
     struct pollfd in = { STDIN_FILENO, POLLIN, 0 };
+    const char *why;
 
     st->start = last;
     while (!quit && term_stop_signal() == 0) {
@@ -639,8 +674,8 @@ static int loop(struct dash *d, struct loop_stats *st)
         last = d->now;
         if (d->drive.ended && st->ended_after == 0.0)
             st->ended_after = d->now - st->start;
-        if (d->journal != NULL)
-            journal_note(d->journal, &d->drive, d->now, held(d));
+        if (d->journal != NULL && journal_note(d->journal, &d->drive, d->now, held(d), &why) != 0)
+            journal_failed(d, why);
         if (d->now - quality_at >= QUALITY_EVERY_S && !d->drive.ended) {
             session_update_quality(&d->drive);
             quality_at = d->now;

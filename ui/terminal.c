@@ -97,11 +97,13 @@ bool term_open(void)
     add_cap("rmcup");
     {
         stack_t ss = { .ss_sp = crash_stack, .ss_size = sizeof crash_stack, .ss_flags = 0 };
+        /* Without a stack of its own the handler still runs, but not after a
+         * stack overflow. */
+        int on_stack = sigaltstack(&ss, NULL) == 0 ? SA_ONSTACK : 0;
 
-        sigaltstack(&ss, NULL);
+        handle(crash_signals, sizeof crash_signals / sizeof crash_signals[0], on_crash,
+               on_stack | SA_RESETHAND);
     }
-    handle(crash_signals, sizeof crash_signals / sizeof crash_signals[0], on_crash,
-           SA_ONSTACK | SA_RESETHAND);
     cbreak();
     noecho();
     nonl();

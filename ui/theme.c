@@ -69,11 +69,6 @@ void theme_init(bool want_color)
                   or_default(-1, COLOR_BLACK, dflt));
 }
 
-bool theme_has_color(void)
-{
-    return use_color;
-}
-
 attr_t theme_attr(enum style s)
 {
     if (!use_color)

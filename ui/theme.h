@@ -29,8 +29,7 @@ enum style {
 
 /* Set the styles up once curses is started; colour if wanted and possible. */
 void theme_init(bool want_color);
-bool theme_has_color(void);
-
+/* The look of a style, and of a trace layer's cells. */
 attr_t theme_attr(enum style s);
 attr_t theme_layer_attr(enum canvas_layer layer);
 

@@ -137,11 +137,11 @@ static void driver_column(const struct dash *d, const struct rect *c)
         snprintf(v, sizeof v, "%d of %d", s->pedal, session_pedal_notches(s));
         bar_line(d, c, 1, "pedal", (double)s->pedal / session_pedal_notches(s), STYLE_BAR, v);
     }
-    snprintf(v, sizeof v, "%5.1f km/h", s->stepped ? r->speed_kmh : 0.0);
+    snprintf(v, sizeof v, "%5.1f km/h", r->speed_kmh);
     line(c, 2, "speed", v);
     snprintf(v, sizeof v, "%5.1f km/h", sched);
     line(c, 3, "schedule", v);
-    snprintf(v, sizeof v, "%+.1f, rms %.1f", s->stepped ? r->speed_kmh - sched : 0.0,
+    snprintf(v, sizeof v, "%+.1f, rms %.1f", r->speed_kmh - sched,
              s->totals.rms_deviation_kmh);
     line(c, 4, "off by", v);
     snprintf(v, sizeof v, "%d out, %.1f s", s->quality.violations, s->quality.violation_s);
@@ -176,33 +176,22 @@ void view_annunciators(const struct dash *d)
     const struct session *s = &d->drive;
     const struct sim_record *r = &s->last;
     double now = sim_time(s->sim), lo, hi;
-    bool out;
-    struct {
-        const char *name;
-        bool on, alarm;
-    } ann[6];
     int x = d->layout.annunciators.x + 1, y = d->layout.annunciators.y;
 
+    /* Before the first increment the record is all zero: nothing lit. */
     session_band(s, now, &lo, &hi);
-    out = s->stepped && (r->speed_kmh > hi || r->speed_kmh < lo);
-    ann[0].name = "CURRENT LIMIT";
-    ann[0].on = s->stepped && r->current_limited;
-    ann[0].alarm = false;
-    ann[1].name = "VOLT LIMIT";
-    ann[1].on = s->stepped && r->voltage_limited && !r->current_limited;
-    ann[1].alarm = false;
-    ann[2].name = "BATTERY LOW";
-    ann[2].on = s->totals.discharge_pct >= BATTERY_LOW_PCT;
-    ann[2].alarm = true;
-    ann[3].name = "HYBRID";
-    ann[3].on = s->stepped && r->engine_engaged;
-    ann[3].alarm = false;
-    ann[4].name = "OUT OF BAND";
-    ann[4].on = out;
-    ann[4].alarm = true;
-    ann[5].name = "BRAKE";
-    ann[5].on = s->stepped && s->cmd.brake > 0.0;
-    ann[5].alarm = false;
+    const struct {
+        const char *name;
+        bool on, alarm;
+    } ann[6] = {
+        { "CURRENT LIMIT", r->current_limited, false },
+        { "VOLT LIMIT", r->voltage_limited && !r->current_limited, false },
+        { "BATTERY LOW", s->totals.discharge_pct >= BATTERY_LOW_PCT, true },
+        { "HYBRID", r->engine_engaged, false },
+        { "OUT OF BAND", r->speed_kmh > hi || r->speed_kmh < lo, true },
+        { "BRAKE", s->cmd.brake > 0.0, false },
+    };
+
     move(y, 0);
     clrtoeol();
     for (int i = 0; i < 6; i++) {

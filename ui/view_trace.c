@@ -39,14 +39,20 @@ static bool band_room(int w)
     return true;
 }
 
-/* The speed axis: the schedule's top and some room, in whole ticks. */
-static double speed_top(const struct session *s)
+/* The speed axis: the schedule's top and some room, in whole ticks; found
+ * once for each schedule the dashboard drives. */
+static double speed_top(struct dash *d)
 {
+    const struct sim_schedule *sc = d->drive.schedule;
     double top = 0.0;
 
-    for (size_t i = 0; i < sim_schedule_count(s->schedule); i++)
-        top = fmax(top, sim_schedule_point_kmh(s->schedule, i));
-    return fmax(2.0, ceil((top + 5.0) / SPEED_TICK_KMH)) * SPEED_TICK_KMH;
+    if (d->top_for == sc)
+        return d->top_kmh;
+    for (size_t i = 0; i < sim_schedule_count(sc); i++)
+        top = fmax(top, sim_schedule_point_kmh(sc, i));
+    d->top_for = sc;
+    d->top_kmh = fmax(2.0, ceil((top + 5.0) / SPEED_TICK_KMH)) * SPEED_TICK_KMH;
+    return d->top_kmh;
 }
 
 struct plot {
@@ -106,15 +112,15 @@ static void draw_schedule(struct canvas *c, const struct plot *p, const struct s
     }
 }
 
-/* The first history sample at or after t. */
-static size_t first_at(const struct session *s, double t)
+/* The first of n sample times at or after t. */
+static size_t first_at(const double *ts, size_t n, double t)
 {
-    size_t lo = 0, hi = s->hist_n;
+    size_t lo = 0, hi = n;
 
     while (lo < hi) {
         size_t mid = lo + (hi - lo) / 2;
 
-        if (s->hist_t[mid] < t)
+        if (ts[mid] < t)
             lo = mid + 1;
         else
             hi = mid;
@@ -122,55 +128,30 @@ static size_t first_at(const struct session *s, double t)
     return lo;
 }
 
-/* The ghost's speed, ahead of you and behind, over the whole view. */
-static void draw_ghost(struct canvas *c, const struct plot *p, const struct dash *d)
+/* A speed series across the view, from the sample before its left edge so
+ * that the line enters it, to the first past its right.  Judged, a sample
+ * outside the band takes the layer that says so. */
+static void draw_series(struct canvas *c, const struct plot *p, const double *ts,
+                        const double *kmh, size_t n, enum canvas_layer layer, bool judged)
 {
-    size_t lo = 0, hi = d->ghost_n;
+    size_t i = first_at(ts, n, p->t0);
     double t_end = p->t0 + (double)p->cols * SECONDS_PER_COL;
     int px = 0, py = 0;
     bool first = true;
 
-    while (lo < hi) {
-        size_t mid = lo + (hi - lo) / 2;
-
-        if (d->ghost_t[mid] < p->t0)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    for (size_t i = lo > 0 ? lo - 1 : 0; i < d->ghost_n; i++) {
-        int x = px_of_t(p, d->ghost_t[i]), y = px_of_v(p, d->ghost_kmh[i]);
-
-        canvas_line(c, first ? x : px, first ? y : py, x, y, LAYER_GHOST);
-        first = false;
-        px = x;
-        py = y;
-        if (d->ghost_t[i] > t_end)
-            break;
-    }
-}
-
-/* The car's speed so far, red where it left the band. */
-static void draw_actual(struct canvas *c, const struct plot *p, const struct session *s)
-{
-    size_t i = first_at(s, p->t0);
-    int px = 0, py = 0;
-    bool first = true;
-
-    /* From the sample before the left edge, so the line enters it. */
-    if (i > 0)
-        i--;
-    for (; i < s->hist_n; i++) {
-        int x = px_of_t(p, s->hist_t[i]), y = px_of_v(p, s->hist_kmh[i]);
-        enum canvas_layer layer = LAYER_ACTUAL;
+    for (i = i > 0 ? i - 1 : 0; i < n; i++) {
+        int x = px_of_t(p, ts[i]), y = px_of_v(p, kmh[i]);
         int bx = x < 0 ? 0 : x >= c->width ? c->width - 1 : x;
+        enum canvas_layer l = layer;
 
-        if (s->hist_kmh[i] > band_hi[bx] + 1e-9 || s->hist_kmh[i] < band_lo[bx] - 1e-9)
-            layer = LAYER_ACTUAL_OUT;
-        canvas_line(c, first ? x : px, first ? y : py, x, y, layer);
+        if (judged && (kmh[i] > band_hi[bx] + 1e-9 || kmh[i] < band_lo[bx] - 1e-9))
+            l = LAYER_ACTUAL_OUT;
+        canvas_line(c, first ? x : px, first ? y : py, x, y, l);
         first = false;
         px = x;
         py = y;
+        if (ts[i] > t_end)
+            break;
     }
 }
 
@@ -260,16 +241,15 @@ void view_trace(struct dash *d)
     canvas_clear(&d->canvas);
     p.pw = canvas_px_per_col(mode);
     p.ph = canvas_px_per_row(mode);
-    p.top_kmh = speed_top(s);
+    p.top_kmh = speed_top(d);
     p.present = (int)(p.cols * PRESENT_AT);
     if ((p.cols - p.present) * SECONDS_PER_COL < MIN_AHEAD_S)
         p.present = p.cols - (int)ceil(MIN_AHEAD_S / SECONDS_PER_COL);
     p.t0 = sim_time(s->sim) - p.present * SECONDS_PER_COL;
 
     draw_schedule(&d->canvas, &p, s);
-    if (d->ghost_n > 0)
-        draw_ghost(&d->canvas, &p, d);
-    draw_actual(&d->canvas, &p, s);
+    draw_series(&d->canvas, &p, d->ghost_t, d->ghost_kmh, d->ghost_n, LAYER_GHOST, false);
+    draw_series(&d->canvas, &p, s->hist_t, s->hist_kmh, s->hist_n, LAYER_ACTUAL, true);
     for (int row = 0; row < p.rows; row++) {
         for (int col = 0; col < p.cols; col++) {
             enum canvas_layer layer;
