@@ -593,6 +593,8 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
     const struct sim_config *c = &m->cfg;
     struct pt_increment inc;
     struct match mt;
+    struct sim_command limited;
+    bool held_back = false;
     double tau, sched_kmh, grade, pass_end = s->pass_start + s->duration;
     size_t seg;
     enum sim_phase phase;
@@ -651,7 +653,17 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
                                               s->gear, s->v, c->vehicle.rolling_radius_m,
                                               c->vehicle.axle_ratio, c->trans.upshift_rpm,
                                               c->trans.downshift_rpm);
+        if (c->ctl.type == SIM_CTL_STEP && inc.cmd->step > 1) {
+            limited = *inc.cmd;
+            limited.step = pt_step_within_current(&inc, inc.cmd->step);
+            if (limited.step != inc.cmd->step) {
+                inc.cmd = &limited;
+                held_back = true;
+            }
+        }
         match_forward(&mt);
+        if (held_back && mt.trial.drawn)
+            mt.trial.ctl.current_limited = true;
     } else {
         double target = sched_kmh;
 

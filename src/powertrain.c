@@ -159,6 +159,28 @@ void pt_trial_backward(struct pt_increment *inc, double v1_kmh, struct pt_trial 
         engine_shortfall(inc, t);
 }
 
+int pt_step_within_current(const struct pt_increment *inc, int step)
+{
+    const struct model *m = inc->m;
+    const struct sim_config *c = &m->cfg;
+    double rpm = c->motor.base_rpm, i_a;
+
+    if (c->trans.type == SIM_TRANS_GEARS)
+        rpm = trans_motor_rpm(inc->v0_ms, c->vehicle.rolling_radius_m, c->vehicle.axle_ratio,
+                              c->trans.ratios[inc->hold_gear >= 0 ? inc->hold_gear : inc->gear]);
+    /* VSTEP's rule (SPEC §5): no step above the first may draw more than the
+     * maximum armature current.  The stage judges the current at the speed
+     * the increment starts from, as a current relay would, so the terminal
+     * speed's balance stays continuous. */
+    while (step > 1) {
+        (void)ctl_step_bound_w(&m->steps, &m->motor, step - 1, rpm, inc->vb0, &i_a);
+        if (i_a <= m->motor.max_current_a)
+            break;
+        step--;
+    }
+    return step;
+}
+
 void pt_trial_forward(struct pt_increment *inc, double v1_kmh, struct pt_trial *t)
 {
     struct model *m = inc->m;

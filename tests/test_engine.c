@@ -390,6 +390,7 @@ static void forward_commands(void **state)
     struct sim_command off = { 0, 0.0, 0.0, -1 }, go = { 3, 0.0, 0.0, -1 };
     struct sim_command brake = { 0, 0.0, 1.0, -1 };
     double v, coast_v;
+    int step = 1;
 
     (void)state;
     fixture_config("testbed.deck", &c);
@@ -403,7 +404,16 @@ static void forward_commands(void **state)
     for (int i = 0; i < 40; i++) {
         assert_int_equal(sim_step(sim, 0.125, &go, &r), SIM_OK);
         assert_true(r.speed_kmh > v);
-        assert_int_equal(r.step, 3);
+        /* At rest every step above the first would pass the motor's 400 A
+         * (36 V over 0.049 ohm is 735 A): the stage holds the command back
+         * (VSTEP's rule) until the back-EMF allows it. */
+        if (i == 0)
+            assert_int_equal(r.step, 1);
+        assert_true(r.step >= step && r.step <= 3);
+        assert_true(r.current_limited == (r.step < 3));
+        if (i >= 8)
+            assert_int_equal(r.step, 3);   /* within the first second */
+        step = r.step;
         v = r.speed_kmh;
     }
     assert_true(v > 10.0);   /* 36 V in first and second gear: 13.5 km/h after 5 s */

@@ -70,14 +70,20 @@ static void pedal_is_the_step(void **state)
     assert_true(session_pedal_move(&f->s, 3));
     session_step(&f->s);
     assert_int_equal(f->s.cmd.step, 3);
+    /* From rest half the pack would draw more than the motor's 400 A: the
+     * stage starts on its first step and says so. */
+    assert_int_equal(f->s.last.step, 1);
+    assert_true(f->s.last.current_limited);
+    for (int i = 0; i < 8 && f->s.last.step < 3; i++)
+        session_step(&f->s);
     assert_int_equal(f->s.last.step, 3);
+    assert_false(f->s.last.current_limited);
     ENSURE_NEAR(f->s.cmd.brake, 0.0, 0.0);
     assert_true(f->s.stepped);
     assert_true(session_pedal_set(&f->s, 1.0));
     run_for(&f->s, 5.0);
     assert_true(f->s.last.speed_kmh > 15.0);
-    assert_int_equal(f->s.hist_n, 1 + 1 + 40);
-    ENSURE_NEAR(f->s.hist_t[f->s.hist_n - 1], 5.125, 1e-9);
+    ENSURE_NEAR(f->s.hist_t[f->s.hist_n - 1], (f->s.hist_n - 1) * 0.125, 1e-9);
     close_drive(f);
 }
 
