@@ -21,8 +21,21 @@ struct outcome {
     double rms_kmh;
     double battery_kwh;
     double motor_kwh;
+    double engine_kwh;
     double distance_km;
 };
+
+/* Distance per motor output energy, km/kWh: the report's simulation counted
+ * the motor's output (its listing's W), not the battery's. */
+static double motor_km_per_kwh(const struct outcome *o)
+{
+    return o->motor_kwh > 0.0 ? o->distance_km / o->motor_kwh : 0.0;
+}
+
+static double change_pct(double x, double base)
+{
+    return (x / base - 1.0) * 100.0;
+}
 
 /* One run of cfg over sched with a driver (or following the schedule). */
 static int run_one(const struct sim_config *base, const struct sim_schedule *sched, int states,
@@ -65,6 +78,7 @@ static int run_one(const struct sim_config *base, const struct sim_schedule *sch
     out->sigma_kmh = sqrt(fmax(sum2 / t.time_s - (sum / t.time_s) * (sum / t.time_s), 0.0));
     out->battery_kwh = t.battery_kwh;
     out->motor_kwh = t.motor_kwh;
+    out->engine_kwh = t.engine_kwh;
     sim_driver_free(drv);
     sim_free(s);
     return 0;
@@ -102,6 +116,7 @@ static int cmd_compare_exec(int argc, char **argv)
     struct sim_schedule_ref ref;
     struct sim_diags diags = { .file = "compare" };
     const int cases[3] = { 1, 3, 8 };
+    struct sim_config electric;
     bool json = false;
     int rc;
 
@@ -144,13 +159,20 @@ static int cmd_compare_exec(int argc, char **argv)
     if (urban == NULL || sim_schedule_make(&ref, setup.deck.cfg.program.compat, &cruise, &diags)
                              != SIM_OK)
         goto done;
+    /* Table IV compares the stages on the electric drive.  A hybrid engine
+     * stays aboard (its mass counts) but is never engaged: it helps only at a
+     * stage's top state, which a coarse stage reaches far more often, so its
+     * fuel would pay for the coarse stages' climbs and the range would no
+     * longer compare the stages.  (Table VII's cases share one stage.) */
+    electric = setup.deck.cfg;
+    electric.hybrid.engage_kmh = INFINITY;
     for (int f = 0; f < 3; f++) {
         for (int k = 0; k < 3; k++) {
             struct sim_driver_spec spec = { f == FAMILY_OPERATOR ? SIM_DRIVER_OPERATOR
                                                                  : SIM_DRIVER_MICRO,
                                             k + 1, 0 };
 
-            if (run_one(&setup.deck.cfg, udds, states_of[k], f == FAMILY_SCHEDULE ? NULL : &spec,
+            if (run_one(&electric, udds, states_of[k], f == FAMILY_SCHEDULE ? NULL : &spec,
                         &t4[f][k])
                 != 0)
                 goto done;
@@ -171,10 +193,13 @@ static int cmd_compare_exec(int argc, char **argv)
 
                 printf("{\"driver\": \"%s\", \"states\": %d, \"range_km\": %.6g, "
                        "\"range_change_pct\": %.6g, \"sigma_kmh\": %.6g, \"battery_kwh\": %.6g, "
-                       "\"motor_kwh\": %.6g, \"distance_km\": %.6g}%s",
+                       "\"motor_kwh\": %.6g, \"engine_kwh\": %.6g, \"distance_km\": %.6g, "
+                       "\"motor_km_per_kwh\": %.6g, \"motor_change_pct\": %.6g}%s",
                        family_names[f], states_of[k], o->range_km,
-                       (o->range_km / t4[0][0].range_km - 1.0) * 100.0, o->sigma_kmh,
-                       o->battery_kwh, o->motor_kwh, o->distance_km,
+                       change_pct(o->range_km, t4[0][0].range_km), o->sigma_kmh,
+                       o->battery_kwh, o->motor_kwh, o->engine_kwh, o->distance_km,
+                       motor_km_per_kwh(o),
+                       change_pct(motor_km_per_kwh(o), motor_km_per_kwh(&t4[0][0])),
                        f == 2 && k == 2 ? "" : ", ");
             }
         }
@@ -199,13 +224,28 @@ static int cmd_compare_exec(int argc, char **argv)
             printf("%-10s", family_names[f]);
             for (int k = 0; k < 3; k++)
                 printf(" %9.1f %+9.1f %8.2f", t4[f][k].range_km,
-                       (t4[f][k].range_km / t4[0][0].range_km - 1.0) * 100.0, t4[f][k].sigma_kmh);
+                       change_pct(t4[f][k].range_km, t4[0][0].range_km), t4[f][k].sigma_kmh);
             printf("\n");
+        }
+        printf("\non the report's basis, the motor's output energy:\n");
+        printf("%-10s", "");
+        for (int k = 0; k < 3; k++)
+            printf(" %9s %9s%s", "km/kWh", "change %", k < 2 ? "         " : "\n");
+        for (int f = 0; f < 3; f++) {
+            printf("%-10s", family_names[f]);
+            for (int k = 0; k < 3; k++)
+                printf(" %9.2f %+9.1f%s", motor_km_per_kwh(&t4[f][k]),
+                       change_pct(motor_km_per_kwh(&t4[f][k]), motor_km_per_kwh(&t4[0][0])),
+                       k < 2 ? "         " : "\n");
         }
         printf("\nrange: distance per discharge, to 100 %%; change against the operator on 3 "
                "states; sigma: spread of the speed about the schedule, km/h\n");
         printf("operator and micro at 8 Hz on their stage (micro types 1, 2, 3); schedule: the "
-               "backward-facing run\n\n");
+               "backward-facing run\n");
+        if (setup.deck.cfg.hybrid.present)
+            printf("the hybrid engine rides along but is not engaged: the stages are compared "
+                   "on the electric drive\n");
+        printf("\n");
         printf("the LQR cases, as the report's Table VII compares them (256 states)\n\n");
         printf("%-6s %24s %24s\n", "", "urban, first 5 minutes", "cruise at 88 km/h, 5 min");
         printf("%-6s %12s %11s %12s %11s\n", "case", "energy kWh", "rms km/h", "energy kWh",

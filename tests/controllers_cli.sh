@@ -60,8 +60,22 @@ for st in 3 6 256; do
     less "$(cell4 operator $st range_km)" "$(cell4 micro $st range_km)"
     ok $? "on $st states the microcomputer goes further than the operator"
 done
-less "$(cell4 schedule 3 range_km)" "$(cell4 schedule 6 range_km)"
-ok $? "the schedule-follower goes further on 6 states than on 3"
+for f in operator micro schedule; do
+    less "$(cell4 $f 3 range_km)" "$(cell4 $f 6 range_km)"
+    ok $? "the $f goes further on 6 states than on 3"
+done
+for f in micro schedule; do
+    less "$(cell4 $f 6 motor_km_per_kwh)" "$(cell4 $f 256 motor_km_per_kwh)"
+    ok $? "on the report's basis the $f goes further on 256 states than on 6"
+done
+for f in operator micro schedule; do
+    used=""
+    for st in 3 6 256; do
+        [ "$(cell4 $f $st engine_kwh)" = "0" ] || used="$used $st"
+    done
+    [ -z "$used" ]
+    ok $? "the $f's runs leave the built-in deck's hybrid engine out" "engine used on:$used"
+done
 [ "$(cell4 operator 3 range_change_pct)" = "0" ]
 ok $? "range change is measured against the operator on 3 states"
 less "$(cell7 1 urban energy_kwh)" "$(cell7 3 urban energy_kwh)" \
