@@ -54,6 +54,20 @@ wait_for 'Quit\?  s saves the drive first' && keys y && wait_for 'MODES' && grep
     && grep -q 'icanon echo MODES' "$tmp/screen"
 ok $? "q asks before losing a drive, y quits, and the terminal is sane afterwards" "$(screen)"
 
+# --- The stage's current limit: a full pedal from rest starts on step 1. ---
+start 100x30 "$E --paused"
+wait_for 't 0.0 s' && keys 9 && wait_for 'pedal .* 5 of 5' && keys .
+wait_for 't 0.1 s' && grep -q 'step .* 1 of 5' "$tmp/screen" \
+    && a=$(sed -n 's/.*armature .* \([0-9][0-9]*\)\/400 A.*/\1/p' "$tmp/screen") \
+    && [ -n "$a" ] && [ "$a" -le 400 ]
+ok $? "a full pedal from rest starts on step 1, within the motor's 400 A ($a A)" "$(screen)"
+keys '>' '>'
+wait_for 't 2.1 s' && grep -q 'step .* 5 of 5' "$tmp/screen" \
+    && a=$(sed -n 's/.*armature .* \([0-9][0-9]*\)\/400 A.*/\1/p' "$tmp/screen") \
+    && [ -n "$a" ] && [ "$a" -le 400 ]
+ok $? "as the car gathers speed the stage lets the pedal's step in ($a A)" "$(screen)"
+keys q y
+
 # --- Stepping while paused, the accelerator, the brake. ---
 start 100x30 "$E --paused"
 wait_for 'PAUSED' && wait_for 't 0.0 s'
