@@ -7,6 +7,7 @@
  * Opening a database migrates it forward in one transaction.
  */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,6 +20,7 @@
 #include "history.h"
 
 #define BUSY_WAIT_MS 10000           /* another evsim writing: wait this long */
+#define WAL_RETRY_MS 5               /* between asks for the WAL journal */
 
 struct history {
     sqlite3 *db;
@@ -65,6 +67,33 @@ static int exec(struct history *h, const char *sql, const char *what, char *err,
     if (sqlite3_exec(h->db, sql, NULL, NULL, NULL) != SQLITE_OK)
         return sql_fail(h, what, err, errlen);
     return 0;
+}
+
+/* The journal in WAL mode.  WAL is kept in the file, so once one open has
+ * converted it there is nothing to do; but the conversion needs the file to
+ * itself and SQLite does not wait for that through the busy handler, so two
+ * evsims opening a new history at once would see "database is locked".  It
+ * is asked again, a few milliseconds apart, within the busy wait. */
+static int set_wal(struct history *h, char *err, size_t errlen)
+{
+    for (int waited = 0;; waited += WAL_RETRY_MS) {
+        sqlite3_stmt *st;
+        int rc = sqlite3_prepare_v2(h->db, "PRAGMA journal_mode = WAL;", -1, &st, NULL);
+        bool wal = false;
+
+        if (rc == SQLITE_OK) {
+            rc = sqlite3_step(st);
+            wal = rc == SQLITE_ROW
+                  && strcmp((const char *)sqlite3_column_text(st, 0), "wal") == 0;
+            sqlite3_finalize(st);
+        }
+        if (wal)
+            return 0;
+        if ((rc != SQLITE_BUSY && rc != SQLITE_LOCKED && rc != SQLITE_ROW)
+            || waited >= BUSY_WAIT_MS)
+            return sql_fail(h, "not an SQLite database, or unreadable", err, errlen);
+        sqlite3_sleep(WAL_RETRY_MS);
+    }
 }
 
 int history_schema(struct history *h)
@@ -135,9 +164,7 @@ struct history *history_open(const char *path, char *err, size_t errlen)
     }
     sqlite3_busy_timeout(h->db, BUSY_WAIT_MS);
     /* Readers and a writer at once, and a crash mid-write loses nothing kept. */
-    if (exec(h, "PRAGMA journal_mode = WAL;", "not an SQLite database, or unreadable", err,
-             errlen) != 0
-        || migrate(h, err, errlen) != 0) {
+    if (set_wal(h, err, errlen) != 0 || migrate(h, err, errlen) != 0) {
         history_close(h);
         return NULL;
     }

@@ -169,35 +169,51 @@ static void refused(void **state)
     assert_non_null(strstr(err, path));
 }
 
-/* Two processes keeping runs at once: every run kept, none lost. */
+/* Processes opening a new history at once and keeping runs: every run kept,
+ * none lost, no "database is locked". */
 static void shared(void **state)
 {
     char path[128], err[600];
     struct history *h;
     struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
     struct count c = { 0, 0.0, "" };
-    pid_t kids[2];
+    pid_t kids[6];
+    int gate[2];
 
     (void)state;
     path_of("shared.sqlite", path, sizeof path);
-    for (int k = 0; k < 2; k++) {
+    /* The children open together: each waits for the gate to close. */
+    assert_int_equal(pipe(gate), 0);
+    for (int k = 0; k < 6; k++) {
         kids[k] = fork();
         assert_true(kids[k] >= 0);
         if (kids[k] == 0) {
-            struct history *mine = history_open(path, err, sizeof err);
+            struct history *mine;
             struct history_run r;
+            char byte;
 
-            if (mine == NULL)
+            close(gate[1]);
+            if (read(gate[0], &byte, 1) != 0)
+                _exit(4);
+            mine = history_open(path, err, sizeof err);
+
+            if (mine == NULL) {
+                fprintf(stderr, "# child %d: %s\n", k, err);
                 _exit(2);
+            }
             a_run(&r, k == 0 ? "you" : "operator", 10.0, 12.0);
-            for (int i = 0; i < 60; i++)
-                if (history_add(mine, &r, NULL, err, sizeof err) != 0)
+            for (int i = 0; i < 20; i++)
+                if (history_add(mine, &r, NULL, err, sizeof err) != 0) {
+                    fprintf(stderr, "# child %d: %s\n", k, err);
                     _exit(3);
+                }
             history_close(mine);
             _exit(0);
         }
     }
-    for (int k = 0; k < 2; k++) {
+    close(gate[0]);
+    close(gate[1]);
+    for (int k = 0; k < 6; k++) {
         int status;
 
         assert_int_equal(waitpid(kids[k], &status, 0), kids[k]);
