@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "report.h"
 #include "setup.h"
 
 enum family { FAMILY_OPERATOR, FAMILY_MICRO, FAMILY_SCHEDULE };
@@ -29,7 +30,7 @@ struct outcome {
  * the motor's output (its listing's W), not the battery's. */
 static double motor_km_per_kwh(const struct outcome *o)
 {
-    return o->motor_kwh > 0.0 ? o->distance_km / o->motor_kwh : 0.0;
+    return o->motor_kwh > 0.0 ? o->distance_km / o->motor_kwh : (double)NAN;
 }
 
 static double change_pct(double x, double base)
@@ -73,7 +74,7 @@ static int run_one(const struct sim_config *base, const struct sim_schedule *sch
     }
     sim_get_totals(s, &t);
     out->distance_km = t.distance_km;
-    out->range_km = t.discharge_pct > 0.0 ? t.distance_km * 100.0 / t.discharge_pct : 0.0;
+    out->range_km = t.discharge_pct > 0.0 ? t.distance_km * 100.0 / t.discharge_pct : (double)NAN;
     out->rms_kmh = t.rms_deviation_kmh;
     out->sigma_kmh = sqrt(fmax(sum2 / t.time_s - (sum / t.time_s) * (sum / t.time_s), 0.0));
     out->battery_kwh = t.battery_kwh;
@@ -191,25 +192,31 @@ static int cmd_compare_exec(int argc, char **argv)
             for (int k = 0; k < 3; k++) {
                 const struct outcome *o = &t4[f][k];
 
-                printf("{\"driver\": \"%s\", \"states\": %d, \"range_km\": %.6g, "
-                       "\"range_change_pct\": %.6g, \"sigma_kmh\": %.6g, \"battery_kwh\": %.6g, "
-                       "\"motor_kwh\": %.6g, \"engine_kwh\": %.6g, \"distance_km\": %.6g, "
-                       "\"motor_km_per_kwh\": %.6g, \"motor_change_pct\": %.6g}%s",
-                       family_names[f], states_of[k], o->range_km,
-                       change_pct(o->range_km, t4[0][0].range_km), o->sigma_kmh,
-                       o->battery_kwh, o->motor_kwh, o->engine_kwh, o->distance_km,
-                       motor_km_per_kwh(o),
-                       change_pct(motor_km_per_kwh(o), motor_km_per_kwh(&t4[0][0])),
-                       f == 2 && k == 2 ? "" : ", ");
+                printf("{\"driver\": \"%s\", \"states\": %d, ", family_names[f], states_of[k]);
+                report_json_number(stdout, "range_km", o->range_km, true);
+                report_json_number(stdout, "range_change_pct",
+                                   change_pct(o->range_km, t4[0][0].range_km), true);
+                report_json_number(stdout, "sigma_kmh", o->sigma_kmh, true);
+                report_json_number(stdout, "battery_kwh", o->battery_kwh, true);
+                report_json_number(stdout, "motor_kwh", o->motor_kwh, true);
+                report_json_number(stdout, "engine_kwh", o->engine_kwh, true);
+                report_json_number(stdout, "distance_km", o->distance_km, true);
+                report_json_number(stdout, "motor_km_per_kwh", motor_km_per_kwh(o), true);
+                report_json_number(stdout, "motor_change_pct",
+                                   change_pct(motor_km_per_kwh(o), motor_km_per_kwh(&t4[0][0])),
+                                   false);
+                printf("}%s", f == 2 && k == 2 ? "" : ", ");
             }
         }
         printf("], \"table7\": [");
         for (int c = 0; c < 3; c++) {
-            for (int g = 0; g < 2; g++)
-                printf("{\"case\": %d, \"segment\": \"%s\", \"energy_kwh\": %.6g, "
-                       "\"rms_kmh\": %.6g}%s",
-                       cases[c], g == 0 ? "urban" : "cruise", t7[c][g].battery_kwh,
-                       t7[c][g].rms_kmh, c == 2 && g == 1 ? "" : ", ");
+            for (int g = 0; g < 2; g++) {
+                printf("{\"case\": %d, \"segment\": \"%s\", ", cases[c],
+                       g == 0 ? "urban" : "cruise");
+                report_json_number(stdout, "energy_kwh", t7[c][g].battery_kwh, true);
+                report_json_number(stdout, "rms_kmh", t7[c][g].rms_kmh, false);
+                printf("}%s", c == 2 && g == 1 ? "" : ", ");
+            }
         }
         printf("]}\n");
     } else {

@@ -41,6 +41,18 @@
 #define OPERATOR_NOTCHES 8           /* of a continuous (chopper) pedal */
 #define OPERATOR_HISTORY 64
 
+/* The microcomputer's stored data: the acceleration each state of its stage
+ * gives on a level road, every TABLE_STEP_KMH from rest; for the chopper,
+ * TABLE_LEVELS voltages from off to full. */
+#define TABLE_STEP_KMH 2.0
+#define TABLE_BINS 64
+#define TABLE_LEVELS 33
+/* Its velocity feedback: the acceleration asked is the set point's climb and
+ * the error over MICRO_TRACK_S, the error's integral over
+ * MICRO_TRACK_S * MICRO_RESET_S. */
+#define MICRO_TRACK_S 1.5
+#define MICRO_RESET_S 6.0
+
 struct sim_driver {
     struct sim_driver_spec spec;
     int states;                      /* 3, 6, 256 or SIM_STAGE_DECK */
@@ -60,7 +72,51 @@ struct sim_driver {
     int hist_n, hist_next;
     bool pedal_set;
     double pedal_v;                  /* the pedal's motor voltage */
+    /* micro: km/h per s by state (0 off) or chopper voltage, and speed bin */
+    int table_rows;
+    double table_v[TABLE_LEVELS];    /* the chopper's voltage of each row */
+    double table[TABLE_LEVELS][TABLE_BINS];
 };
+
+/* The micro's table, made as it takes the wheel (the test bed's EPROM held
+ * it): one increment of each state, or chopper voltage, from each speed. */
+static enum sim_status table_build(struct sim_driver *d, struct sim *s)
+{
+    const struct sim_config *c = sim_get_config(s);
+    struct sim_state now;
+
+    sim_get_state(s, &now);
+    d->table_rows = c->ctl.type == SIM_CTL_STEP ? c->ctl.steps + 1 : TABLE_LEVELS;
+    for (int k = 0; k < d->table_rows; k++) {
+        struct sim_command cmd = { k, 0.0, 0.0, 0 };
+
+        if (c->ctl.type != SIM_CTL_STEP) {
+            d->table_v[k] = now.motor_v_max * k / (TABLE_LEVELS - 1);
+            cmd.step = 0;
+            cmd.motor_v = d->table_v[k];
+        }
+
+        for (int j = 0; j < TABLE_BINS; j++) {
+            enum sim_status st = sim_probe_accel(s, j * TABLE_STEP_KMH, &cmd, 1.0 / SIM_SAMPLE_HZ,
+                                                 &d->table[k][j]);
+
+            if (st != SIM_OK)
+                return st;
+        }
+    }
+    return SIM_OK;
+}
+
+/* State k's acceleration at speed v, between the table's speeds. */
+static double table_accel(const struct sim_driver *d, int k, double v_kmh)
+{
+    double x = fmax(v_kmh, 0.0) / TABLE_STEP_KMH;
+    int j = (int)x;
+
+    if (j >= TABLE_BINS - 1)
+        return d->table[k][TABLE_BINS - 1];
+    return d->table[k][j] + (x - j) * (d->table[k][j + 1] - d->table[k][j]);
+}
 
 int sim_driver_states(const struct sim_driver_spec *spec, int requested)
 {
@@ -74,10 +130,11 @@ int sim_driver_states(const struct sim_driver_spec *spec, int requested)
     return requested;
 }
 
-enum sim_status sim_driver_create(const struct sim_driver_spec *spec, const struct sim *s,
+enum sim_status sim_driver_create(const struct sim_driver_spec *spec, struct sim *s,
                                   int states, struct sim_driver **out)
 {
     struct sim_driver *d;
+    enum sim_status st;
 
     if ((spec->kind == SIM_DRIVER_MICRO && (spec->micro_type < 1 || spec->micro_type > 3))
         || (spec->kind == SIM_DRIVER_LQR && (spec->lqr_case < 1 || spec->lqr_case > 8))
@@ -99,6 +156,10 @@ enum sim_status sim_driver_create(const struct sim_driver_spec *spec, const stru
         break;
     case SIM_DRIVER_MICRO:
         snprintf(d->name, sizeof d->name, "micro %d", spec->micro_type);
+        if ((st = table_build(d, s)) != SIM_OK) {
+            free(d);
+            return st;
+        }
         break;
     case SIM_DRIVER_LQR:
         snprintf(d->name, sizeof d->name, "LQR case %d", spec->lqr_case);
@@ -173,6 +234,15 @@ static void realize(const struct sim_driver *d, const struct sim_config *c,
     }
 }
 
+/* A step stage's state, as the micro's table names it. */
+static void realize_step(int step, double brake, struct sim_command *cmd)
+{
+    cmd->clutch = -1;
+    cmd->brake = clamp(brake, 0.0, 1.0);
+    cmd->step = step;
+    cmd->motor_v = 0.0;
+}
+
 /* The set point the microcomputer and the LQR follow: the schedule's speed
  * now, through the acceleration limits. */
 static double set_point(struct sim_driver *d, const struct sim *s, const struct sim_state *st)
@@ -191,24 +261,58 @@ static double set_point(struct sim_driver *d, const struct sim *s, const struct 
     return d->v_set;
 }
 
-/* The microcomputer's law, the same for the three types so that they differ
- * only in the states their stage has (Table IV): the voltage that holds the
- * set point (Eq 67), 6 V per km/h/s of its climb, 4 V per km/h of error and
- * 1 V per km/h s of its integral; the integral stands still while the stage
- * is saturated and empties when the set point falls, so it cannot wind up.
- * Types 1 and 2 realise it by table look-up of the nearest state (off and
- * their steps); type 3 solves it for its 8-bit chopper. */
-static double micro_demand(struct sim_driver *d, const struct sim *s, const struct sim_state *st)
+/* The microcomputer's velocity feedback, the same for the three types: the
+ * acceleration that brings the speed to the set point.  The integral stands
+ * still while the stage cannot give what is asked and empties when the set
+ * point falls, so it cannot wind up. */
+static double micro_want(struct sim_driver *d, const struct sim *s, const struct sim_state *st,
+                         double *v_set)
 {
-    double v_set = set_point(d, s, st), e = v_set - st->speed_kmh;
-    double out = HOLD_V_PER_KMH * v_set + 6.0 * d->v_set_rate + 4.0 * e + 1.0 * d->integral;
-    bool saturated = (out >= st->motor_v_max && e > 0.0) || (out <= 0.0 && e < 0.0);
+    double e, want, lo, hi;
 
+    *v_set = set_point(d, s, st);
+    e = *v_set - st->speed_kmh;
+    want = d->v_set_rate + (e + d->integral / MICRO_RESET_S) / MICRO_TRACK_S;
+    lo = table_accel(d, 0, st->speed_kmh);
+    hi = table_accel(d, d->table_rows - 1, st->speed_kmh);
     if (d->v_set_rate < -0.5)
         d->integral = 0.0;
-    else if (!saturated)
+    else if (!((want >= hi && e > 0.0) || (want <= lo && e < 0.0)))
         d->integral = clamp(d->integral + e * d->interval_s, -20.0, 20.0);
-    return out;
+    return want;
+}
+
+/* Types 1 and 2 (the report: "stored data and a subsequent table look up"):
+ * of the states' accelerations at the speed now, the nearest to the want. */
+static int micro_table_state(const struct sim_driver *d, double speed_kmh, double want)
+{
+    int best = 0;
+
+    for (int k = 1; k < d->table_rows; k++) {
+        if (fabs(table_accel(d, k, speed_kmh) - want) < fabs(table_accel(d, best, speed_kmh) - want))
+            best = k;
+    }
+    return best;
+}
+
+/* Type 3 ("solved an equation"): the chopper voltage whose acceleration at
+ * the speed now is the want, between the table's voltages (the acceleration
+ * rises with the voltage). */
+static double micro_chopper_v(const struct sim_driver *d, double speed_kmh, double want)
+{
+    double a_lo = table_accel(d, 0, speed_kmh);
+
+    if (want <= a_lo)
+        return 0.0;
+    for (int k = 1; k < d->table_rows; k++) {
+        double a_hi = table_accel(d, k, speed_kmh);
+
+        if (want <= a_hi)
+            return d->table_v[k - 1]
+                   + (want - a_lo) / fmax(a_hi - a_lo, 1e-9) * (d->table_v[k] - d->table_v[k - 1]);
+        a_lo = a_hi;
+    }
+    return d->table_v[d->table_rows - 1];
 }
 
 /* Eq 64 sampled at 8 Hz: V_c = -K1 x1 - K2 x2 + K3* v_as / 7.56 with x2 the
@@ -294,22 +398,31 @@ void sim_driver_command(struct sim_driver *d, const struct sim *s, struct sim_co
 {
     const struct sim_config *c = sim_get_config(s);
     struct sim_state st;
-    double demand;
+    double demand = 0.0;
 
     sim_get_state(s, &st);
     if (d->spec.kind == SIM_DRIVER_OPERATOR)
         operator_remember(d, &st);
     if (st.t_s + 1e-9 >= d->next_sample_t) {
         double brake = 0.0, set;
+        int table_step = -1;
 
         switch (d->spec.kind) {
         case SIM_DRIVER_OPERATOR:
             demand = operator_demand(d, s, &st, c, &brake);
             break;
-        case SIM_DRIVER_MICRO:
-            demand = micro_demand(d, s, &st);
-            brake = brake_for(demand, st.speed_kmh, d->v_set);
+        case SIM_DRIVER_MICRO: {
+            double want = micro_want(d, s, &st, &set);
+
+            if (c->ctl.type == SIM_CTL_STEP) {
+                table_step = micro_table_state(d, st.speed_kmh, want);
+                brake = brake_for(table_step, st.speed_kmh, set);
+            } else {
+                demand = micro_chopper_v(d, st.speed_kmh, want);
+                brake = brake_for(demand, st.speed_kmh, set);
+            }
             break;
+        }
         default:
             demand = lqr_demand(d, s, &st, &set);
             brake = brake_for(demand - set / 1.26, st.speed_kmh, set);
@@ -318,7 +431,10 @@ void sim_driver_command(struct sim_driver *d, const struct sim *s, struct sim_co
         {
             struct sim_command next;
 
-            realize(d, c, &st, demand, brake, &next);
+            if (table_step >= 0)
+                realize_step(table_step, brake, &next);   /* the table names the state */
+            else
+                realize(d, c, &st, demand, brake, &next);
             /* A step stage's contactors keep their state for the dwell time;
              * the brake and a chopper answer at once. */
             if (c->ctl.type == SIM_CTL_STEP && next.step != d->held.step

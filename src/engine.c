@@ -372,6 +372,27 @@ static void match_forward(struct match *mt)
     solve_between(mt, lo, flo, hi, fhi);
 }
 
+/* Forward-facing under the increment's command as the power stage lets it
+ * through: a step stage holds back a step that would pass the current limit. */
+static void match_command(struct match *mt)
+{
+    struct pt_increment *inc = mt->inc;
+    const struct sim_command *asked = inc->cmd;
+    struct sim_command limited = *asked;
+    int top = inc->m->steps.steps, within = 0;
+
+    if (inc->m->cfg.ctl.type == SIM_CTL_STEP) {
+        /* A step past the stage's top is its top; then the current limit. */
+        within = asked->step < 0 ? 0 : asked->step > top ? top : asked->step;
+        limited.step = within > 1 ? pt_step_within_current(inc, within) : within;
+        inc->cmd = &limited;
+    }
+    match_forward(mt);
+    if (limited.step < within && mt->trial.drawn)
+        mt->trial.ctl.current_limited = true;
+    inc->cmd = asked;
+}
+
 /* The trace drive quality is judged on; out of memory it stops, and says so. */
 static void trace_point(struct sim *s, double t, double driven, double target, bool full)
 {
@@ -593,8 +614,6 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
     const struct sim_config *c = &m->cfg;
     struct pt_increment inc;
     struct match mt;
-    struct sim_command limited;
-    bool held_back = false;
     double tau, sched_kmh, grade, pass_end = s->pass_start + s->duration;
     size_t seg;
     enum sim_phase phase;
@@ -653,17 +672,7 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
                                               s->gear, s->v, c->vehicle.rolling_radius_m,
                                               c->vehicle.axle_ratio, c->trans.upshift_rpm,
                                               c->trans.downshift_rpm);
-        if (c->ctl.type == SIM_CTL_STEP && inc.cmd->step > 1) {
-            limited = *inc.cmd;
-            limited.step = pt_step_within_current(&inc, inc.cmd->step);
-            if (limited.step != inc.cmd->step) {
-                inc.cmd = &limited;
-                held_back = true;
-            }
-        }
-        match_forward(&mt);
-        if (held_back && mt.trial.drawn)
-            mt.trial.ctl.current_limited = true;
+        match_command(&mt);
     } else {
         double target = sched_kmh;
 
@@ -696,6 +705,47 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
     account(s, &inc, &mt.trial, sched_kmh, phase, out);
     advance(s);
     s->in_step = false;
+    return SIM_OK;
+}
+
+enum sim_status sim_probe_accel(struct sim *s, double v_kmh, const struct sim_command *cmd,
+                                double dt, double *accel_kmh_s)
+{
+    struct model *m = &s->m;
+    const struct sim_config *c = &m->cfg;
+    double slope = m->road.sin_slope, wind = m->road.headwind_ms;
+    struct pt_increment inc;
+    struct match mt;
+
+    SIM_ASSERT(!s->in_step);
+    SIM_ASSERT(dt > 0.0 && v_kmh >= 0.0 && isfinite(v_kmh));
+    memset(&inc, 0, sizeof inc);
+    release(&inc);
+    inc.m = m;
+    inc.v0_ms = v_kmh / 3.6;
+    inc.dt_s = dt;
+    inc.vb0 = battery_pack_noload_v(s->df, c->battery.nominal_v);
+    inc.gear = 0;
+    inc.cmd = cmd;
+    inc.brake_n = fmin(fmax(cmd->brake, 0.0), 1.0) * SIM_BRAKE_MAX_G * ROADLOAD_G * m->test_mass_kg;
+    if (c->trans.type == SIM_TRANS_GEARS)
+        inc.hold_gear = trans_select_gear(c->trans.ratios, pt_top_gear(m, false), 0, inc.v0_ms,
+                                          c->vehicle.rolling_radius_m, c->vehicle.axle_ratio,
+                                          c->trans.upshift_rpm, c->trans.downshift_rpm);
+    memset(&mt, 0, sizeof mt);
+    mt.inc = &inc;
+    mt.solver = s->solver;
+    mt.forward = true;
+    mt.trial.v1_kmh = (double)NAN;
+    /* A level road in still air; the model's road is the sim's again after. */
+    m->road.sin_slope = 0.0;
+    m->road.headwind_ms = 0.0;
+    match_command(&mt);
+    m->road.sin_slope = slope;
+    m->road.headwind_ms = wind;
+    if (inc.status != 0 || !isfinite(mt.trial.v1_kmh))
+        return SIM_ENUMERIC;
+    *accel_kmh_s = (mt.trial.v1_kmh - v_kmh) / dt;
     return SIM_OK;
 }
 

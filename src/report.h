@@ -26,8 +26,6 @@ void report_recap(FILE *f, const struct sim_config *cfg, const struct sim_totals
 void report_csv_header(FILE *f);
 void report_csv_row(FILE *f, const struct sim_record *r);
 
-/* The summary as one JSON object (without a newline); final_cfg is the
- * vehicle as run (after a design), or cfg. */
 /* JSON pieces the commands share: "KEY": number (null if not finite),
  * "KEY": "string" (escaped), each with ", " after if comma; and a run's
  * drive quality as "violations", "violation_s" and the "j2951" object. */
@@ -35,6 +33,8 @@ void report_json_number(FILE *f, const char *key, double v, bool comma);
 void report_json_string(FILE *f, const char *key, const char *s, bool comma);
 void report_json_quality(FILE *f, const struct sim_quality *q);
 
+/* The summary as one JSON object (without a newline); final_cfg is the
+ * vehicle as run (after a design), or cfg. */
 void report_json_summary(FILE *f, const struct sim_config *final_cfg, const struct sim_totals *t,
                          const struct sim_quality *q);
 

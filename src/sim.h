@@ -377,6 +377,13 @@ void sim_free(struct sim *s);
 enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd,
                          struct sim_record *out);
 
+/* What a command would do from v_kmh on a level, still road with the pack
+ * as it is now, over one increment of dt with the electric drive alone: the
+ * acceleration, km/h per s.  The sim is left as it was.  SIM_ENUMERIC if the
+ * balance cannot be solved. */
+enum sim_status sim_probe_accel(struct sim *s, double v_kmh, const struct sim_command *cmd,
+                                double dt, double *accel_kmh_s);
+
 /* Has the run ended, and why; the totals so far. */
 bool sim_finished(const struct sim *s);
 void sim_get_totals(const struct sim *s, struct sim_totals *out);
@@ -479,7 +486,7 @@ struct sim_driver;
 /* A controller for the vehicle of s (whose config is already the power
  * stage's), sampling at its own rate (the microcomputer and the LQR at 8 Hz,
  * as the test bed's).  SIM_EDECK for a bad spec. */
-enum sim_status sim_driver_create(const struct sim_driver_spec *spec, const struct sim *s,
+enum sim_status sim_driver_create(const struct sim_driver_spec *spec, struct sim *s,
                                   int states, struct sim_driver **out);
 void sim_driver_free(struct sim_driver *d);
 

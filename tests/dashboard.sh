@@ -35,6 +35,13 @@ has_braille() { LC_ALL=C grep -q "$(printf '\342')[$(printf '\240-\243')]"; }
 # Or block elements (U+2580-259F) or the present-moment triangle (U+25B2)?
 has_blocks() { LC_ALL=C grep -q "$(printf '\342\226')"; }
 
+# Is an annunciator lit?  Its label is always shown; lit, it is drawn on
+# yellow (or red, an alarm), so the colour just before it says.
+lit() {
+    tm capture-pane -e -p -t t >"$tmp/attrs"
+    grep -o "$(printf '\033')\\[[0-9;]*m[^$(printf '\033')]*$1" "$tmp/attrs" | grep -q '4[13]'
+}
+
 # The value after a gauge's label: "speed     35.3 km/h" -> 35.3.
 gauge() { screen | sed -n "s/.* $1  *\\([-+]*[0-9][0-9.]*\\).*/\\1/p" | head -1; }
 
@@ -56,16 +63,18 @@ ok $? "q asks before losing a drive, y quits, and the terminal is sane afterward
 
 # --- The stage's current limit: a full pedal from rest starts on step 1. ---
 start 100x30 "$E --paused"
-wait_for 't 0.0 s' && keys 9 && wait_for 'pedal .* 5 of 5' && keys .
+wait_for 't 0.0 s' && ! lit 'CURRENT LIMIT' && keys 9 && wait_for 'pedal .* 5 of 5' && keys .
 wait_for 't 0.1 s' && grep -q 'step .* 1 of 5' "$tmp/screen" \
     && a=$(sed -n 's/.*armature .* \([0-9][0-9]*\)\/400 A.*/\1/p' "$tmp/screen") \
-    && [ -n "$a" ] && [ "$a" -le 400 ]
-ok $? "a full pedal from rest starts on step 1, within the motor's 400 A ($a A)" "$(screen)"
+    && [ -n "$a" ] && [ "$a" -le 400 ] && lit 'CURRENT LIMIT'
+ok $? "a full pedal from rest starts on step 1 within the motor's 400 A ($a A), CURRENT LIMIT lit" \
+    "$(cat "$tmp/attrs")"
 keys '>' '>'
 wait_for 't 2.1 s' && grep -q 'step .* 5 of 5' "$tmp/screen" \
     && a=$(sed -n 's/.*armature .* \([0-9][0-9]*\)\/400 A.*/\1/p' "$tmp/screen") \
-    && [ -n "$a" ] && [ "$a" -le 400 ]
-ok $? "as the car gathers speed the stage lets the pedal's step in ($a A)" "$(screen)"
+    && [ -n "$a" ] && [ "$a" -le 400 ] && ! lit 'CURRENT LIMIT'
+ok $? "as the car gathers speed the stage lets the pedal's step in ($a A), CURRENT LIMIT out" \
+    "$(cat "$tmp/attrs")"
 keys q y
 
 # --- Stepping while paused, the accelerator, the brake. ---

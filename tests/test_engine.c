@@ -5,6 +5,7 @@
  */
 #include "ensure.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -432,6 +433,76 @@ static void forward_commands(void **state)
     sim_schedule_free(s);
 }
 
+/* The probe the microcomputer builds its table from: coasting from 50 km/h
+ * it gives the road load's deceleration by hand (Eq 1-7 in 4th gear: the
+ * motor would turn 1405 rpm there, under the 1500 rpm upshift, and 2012 in
+ * 3rd); more steps give more acceleration; and the sim is left as it was,
+ * to the bit. */
+static void probe_accel(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct sim *a, *b;
+    struct sim_record ra, rb;
+    struct sim_command off = { 0, 0.0, 0.0, -1 }, go = { 2, 0.0, 0.0, -1 };
+    double acc, last = -1e9, vm, v, mcf, f_r, f_d, want;
+
+    (void)state;
+    fixture_config("testbed-electric.deck", &c);
+    s = schedule_of(&c);
+    assert_int_equal(sim_create(&c, s, &a), SIM_OK);
+    assert_int_equal(sim_create(&c, s, &b), SIM_OK);
+    vm = sim_test_mass_kg(a);
+    v = 50.0 / 3.6;
+    mcf = 1.02 + 0.000294 * pow(4.13 * 0.88 / 0.343, 2.0);
+    f_r = (0.0105 + 2.09e-7 * pow(v, 2.8)) * vm * 9.81;
+    f_d = 176.4 / (273.0 + 27.0) * v * v * 1.80 * 0.42;
+    want = -(f_r + f_d) / (vm * mcf) * 3.6;   /* km/h per s, about -0.5 */
+    assert_int_equal(sim_probe_accel(a, 50.0, &off, 0.125, &acc), SIM_OK);
+    ENSURE_NEAR(acc, want, 0.01 * fabs(want));
+    for (int k = 1; k <= 5; k++) {
+        struct sim_command step = { k, 0.0, 0.0, -1 };
+
+        assert_int_equal(sim_probe_accel(a, 30.0, &step, 0.125, &acc), SIM_OK);
+        assert_true(acc > last);
+        last = acc;
+    }
+    /* A step past the top is the top. */
+    assert_int_equal(sim_probe_accel(a, 30.0, &(struct sim_command){ 9, 0.0, 0.0, -1 }, 0.125,
+                                     &acc), SIM_OK);
+    ENSURE_NEAR(acc, last, 0.0);
+    /* From rest the stage starts on its first step whatever is asked. */
+    assert_int_equal(sim_probe_accel(a, 0.0, &go, 0.125, &acc), SIM_OK);
+    assert_int_equal(sim_probe_accel(a, 0.0, &(struct sim_command){ 1, 0.0, 0.0, -1 }, 0.125,
+                                     &last), SIM_OK);
+    ENSURE_NEAR(acc, last, 0.0);
+    sim_free(a);
+    sim_free(b);
+    /* On a grade in a wind, probing on the level and in still air leaves the
+     * drive as it was. */
+    c.env.grade_pct = 2.0;
+    c.env.headwind_kmh = 10.0;
+    assert_int_equal(sim_create(&c, s, &a), SIM_OK);
+    assert_int_equal(sim_create(&c, s, &b), SIM_OK);
+    for (int i = 0; i < 80; i++) {
+        if (i % 10 == 5)
+            assert_int_equal(sim_probe_accel(a, 10.0 * i / 8.0, &off, 0.125, &acc), SIM_OK);
+        assert_int_equal(sim_step(a, 0.125, &go, &ra), SIM_OK);
+        assert_int_equal(sim_step(b, 0.125, &go, &rb), SIM_OK);
+        ENSURE_NEAR(ra.speed_kmh, rb.speed_kmh, 0.0);
+        ENSURE_NEAR(ra.armature_a, rb.armature_a, 0.0);
+        ENSURE_NEAR(ra.f_roll_n, rb.f_roll_n, 0.0);
+        ENSURE_NEAR(ra.f_air_n, rb.f_air_n, 0.0);
+        ENSURE_NEAR(ra.discharge_pct, rb.discharge_pct, 0.0);
+        assert_int_equal(ra.gear, rb.gear);
+        assert_int_equal(ra.step, rb.step);
+    }
+    assert_true(ra.speed_kmh > 5.0);   /* the comparison was of a car on the move */
+    sim_free(a);
+    sim_free(b);
+    sim_schedule_free(s);
+}
+
 /* The hybrid's clutch: held in, the engine adds its power at the top step. */
 static void forward_clutch(void **state)
 {
@@ -532,6 +603,7 @@ int main(void)
         cmocka_unit_test(deterministic),
         cmocka_unit_test(forward_commands),
         cmocka_unit_test(forward_clutch),
+        cmocka_unit_test(probe_accel),
         cmocka_unit_test(j227a_phases),
         cmocka_unit_test(design_converges),
     };

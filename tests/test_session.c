@@ -65,6 +65,8 @@ static void starts_at_rest(void **state)
 static void pedal_is_the_step(void **state)
 {
     struct fixture *f = open_drive("testbed.deck");
+    double t0;
+    int n0;
 
     (void)state;
     assert_true(session_pedal_move(&f->s, 3));
@@ -81,9 +83,13 @@ static void pedal_is_the_step(void **state)
     ENSURE_NEAR(f->s.cmd.brake, 0.0, 0.0);
     assert_true(f->s.stepped);
     assert_true(session_pedal_set(&f->s, 1.0));
+    n0 = f->s.hist_n;
+    t0 = f->s.hist_t[n0 - 1];
     run_for(&f->s, 5.0);
     assert_true(f->s.last.speed_kmh > 15.0);
-    ENSURE_NEAR(f->s.hist_t[f->s.hist_n - 1], (f->s.hist_n - 1) * 0.125, 1e-9);
+    /* The history keeps every increment. */
+    assert_int_equal(f->s.hist_n, n0 + 40);
+    ENSURE_NEAR(f->s.hist_t[f->s.hist_n - 1], t0 + 5.0, 1e-9);
     close_drive(f);
 }
 
@@ -164,8 +170,9 @@ static void hand_over_and_back(void **state)
     assert_int_equal(s->states, SIM_STAGE_DECK);
     assert_int_equal(sim_get_config(s->sim)->ctl.type, SIM_CTL_STEP);
     ENSURE_NEAR(sim_speed_kmh(s->sim), v, 0.0);
-    /* The pedal is the notch nearest the controller's last command. */
-    if (s->cmd.brake > 0.0)
+    /* The pedal is the notch nearest the controller's last command: a
+     * brake of less than half a notch (12.5 %) rounds to off. */
+    if (s->cmd.brake >= 0.5 / PEDAL_BRAKE_NOTCHES)
         assert_true(s->pedal < 0);
     else
         assert_true(s->pedal >= 0 && s->pedal <= 5);
