@@ -193,7 +193,7 @@ clean-local:
 	rm -rf tests/data
 
 EXTRA_DIST = \
-	README.md .ci/run build-aux/tap-driver.sh \
+	README.md NEWS.md .ci/run build-aux/tap-driver.sh \
 	tools/embed.sh tools/refmap.py tools/make-bad-decks.py tools/reference-table.sh \
 	tools/dashboard-budget.sh \
 	docs \

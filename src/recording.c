@@ -3,7 +3,7 @@
  * is line by line, a keyword first:
  *
  *   evsim-recording 1
- *   version 0.1.0
+ *   version 0.2.0
  *   kind drive | run
  *   deck-name NAME
  *   option ARG                  (each run option, in order)
