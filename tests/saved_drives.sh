@@ -176,8 +176,16 @@ ok $? "g again drops it" "$(screen)"
 keys q
 wait_for 'DONE'
 start "$E --schedule j227a-b --paused --ghost $saved"
-wait_for 'racing evsim-drive-'
+wait_for 'racing evsim-drive-' && ! grep -q 'no longer drives' "$tmp/screen"
 ok $? "--ghost FILE races a recording" "$(screen)"
+keys q
+wait_for 'DONE'
+# A recording whose drive went otherwise (as one made by another evsim may):
+# the ghost still runs, and the status line says it is not the drive that was.
+sed 's/^\(result [0-9]* [^ ]* \)[^ ]*/\199.5/' "$saved" >"$tmp/other.evrec"
+start "$E --schedule j227a-b --paused --ghost $tmp/other.evrec"
+wait_for 'racing other.evrec' && grep -q 'no longer drives as it went' "$tmp/screen"
+ok $? "a ghost that no longer drives as it went says so" "$(screen)" "$(grep '^result' "$tmp/other.evrec")"
 keys q
 wait_for 'DONE'
 

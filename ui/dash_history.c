@@ -245,9 +245,17 @@ static bool play_ghost(struct dash *d, const char *path, const char *name)
         dash_say(d, "the ghost drove %s, not %s", sim_schedule_name(setup.schedule),
                  d->schedule_name);
     } else if (session_start(&s, &setup.deck.cfg, setup.schedule, setup.dt) == SIM_OK) {
+        struct recording_result got;
+
         session_play(&s, rec.events, rec.n_events);
         while (!s.ended)
             session_step(&s);
+        got.increments = s.k;
+        got.trace_hash = s.trace_hash;
+        got.time_s = s.totals.time_s;
+        got.distance_km = s.totals.distance_km;
+        got.battery_kwh = s.totals.battery_kwh;
+        got.discharge_pct = s.totals.discharge_pct;
         dash_ghost_free(d);
         d->ghost_t = s.hist_t;
         d->ghost_kmh = s.hist_kmh;
@@ -255,7 +263,13 @@ static bool play_ghost(struct dash *d, const char *path, const char *name)
         s.hist_t = s.hist_kmh = NULL;
         session_stop(&s);
         ok = true;
-        dash_say(d, "racing %s (g to drop it)", name);
+        /* The ghost is the drive played again; a changed evsim may drive it
+         * otherwise than it went. */
+        if (rec.has_result && !recording_same_result(&rec.result, &got))
+            dash_say(d, "racing %s (g to drop it); made by evsim %s, it no longer drives as "
+                        "it went", name, rec.version);
+        else
+            dash_say(d, "racing %s (g to drop it)", name);
     }
     setup_free(&setup);
     recording_free(&rec);
