@@ -38,6 +38,21 @@ static double change_pct(double x, double base)
     return (x / base - 1.0) * 100.0;
 }
 
+/* A table cell: the figure to `decimals` (with its sign if `sign`), or "-"
+ * where it has no value.  Four to a printf at most (the buffers take turns). */
+static const char *cell(double v, int decimals, bool sign)
+{
+    static char buf[4][32];
+    static int next;
+    char *b = buf[next++ % 4];
+
+    if (isfinite(v))
+        snprintf(b, sizeof buf[0], sign ? "%+.*f" : "%.*f", decimals, v);
+    else
+        snprintf(b, sizeof buf[0], "-");
+    return b;
+}
+
 /* One run of cfg over sched with a driver (or following the schedule). */
 static int run_one(const struct sim_config *base, const struct sim_schedule *sched, int states,
                    const struct sim_driver_spec *spec, struct outcome *out)
@@ -230,8 +245,9 @@ static int cmd_compare_exec(int argc, char **argv)
         for (int f = 0; f < 3; f++) {
             printf("%-10s", family_names[f]);
             for (int k = 0; k < 3; k++)
-                printf(" %9.1f %+9.1f %8.2f", t4[f][k].range_km,
-                       change_pct(t4[f][k].range_km, t4[0][0].range_km), t4[f][k].sigma_kmh);
+                printf(" %9s %9s %8.2f", cell(t4[f][k].range_km, 1, false),
+                       cell(change_pct(t4[f][k].range_km, t4[0][0].range_km), 1, true),
+                       t4[f][k].sigma_kmh);
             printf("\n");
         }
         printf("\non the report's basis, the motor's output energy:\n");
@@ -241,8 +257,9 @@ static int cmd_compare_exec(int argc, char **argv)
         for (int f = 0; f < 3; f++) {
             printf("%-10s", family_names[f]);
             for (int k = 0; k < 3; k++)
-                printf(" %9.2f %+9.1f%s", motor_km_per_kwh(&t4[f][k]),
-                       change_pct(motor_km_per_kwh(&t4[f][k]), motor_km_per_kwh(&t4[0][0])),
+                printf(" %9s %9s%s", cell(motor_km_per_kwh(&t4[f][k]), 2, false),
+                       cell(change_pct(motor_km_per_kwh(&t4[f][k]), motor_km_per_kwh(&t4[0][0])),
+                            1, true),
                        k < 2 ? "         " : "\n");
         }
         printf("\nrange: distance per discharge, to 100 %%; change against the operator on 3 "

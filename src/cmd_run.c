@@ -83,8 +83,11 @@ static int drive(struct run_setup *setup, const struct run_output *o, FILE *repo
         return 1;
     }
     sim_judge(s);
-    if (setup->controller && sim_driver_create(&setup->driver, s, setup->states, &drv) != SIM_OK) {
-        cli_error("%s: cannot create the controller", setup->deck.name);
+    if (setup->controller && (st = sim_driver_create(&setup->driver, s, setup->states, &drv))
+                                 != SIM_OK) {
+        cli_error("%s: cannot create the controller (%s)", setup->deck.name,
+                  st == SIM_ENOMEM ? "out of memory" : st == SIM_ENUMERIC ? sim_cause(s)
+                                                                            : "no such controller");
         sim_free(s);
         return 1;
     }

@@ -3,9 +3,11 @@
  * human operator, the microcomputer controllers of types 1-3, and the LQR
  * set-point regulator, each realised by the power stage in use.
  *
- * Every driver forms a motor-voltage demand and a brake, and the stage turns
- * the demand into a state: the nearest of off and the steps at their no-load
- * voltages, or a chopper voltage, in 255 levels for the 8-bit stage.
+ * The operator and the LQR form a motor-voltage demand and a brake, and the
+ * stage turns the demand into a state: the nearest of off and the steps at
+ * their no-load voltages, or a chopper voltage, in 255 levels for the 8-bit
+ * stage.  The microcomputer asks for an acceleration and meets it from its
+ * table of what each state gives: a state (types 1, 2) or a voltage (type 3).
  */
 #include <math.h>
 #include <stdio.h>
@@ -262,9 +264,12 @@ static double set_point(struct sim_driver *d, const struct sim *s, const struct 
 }
 
 /* The microcomputer's velocity feedback, the same for the three types: the
- * acceleration that brings the speed to the set point.  The integral stands
- * still while the stage cannot give what is asked and empties when the set
- * point falls, so it cannot wind up. */
+ * acceleration that brings the speed to the set point.  It also keeps the
+ * error's integral, which stands still while the stage cannot give what is
+ * asked (more than its top state's tabulated acceleration, or the last
+ * increment at its current or voltage limit: the table is of a level road
+ * and the pack as it was) and empties when the set point falls, so it cannot
+ * wind up. */
 static double micro_want(struct sim_driver *d, const struct sim *s, const struct sim_state *st,
                          double *v_set)
 {
@@ -277,22 +282,26 @@ static double micro_want(struct sim_driver *d, const struct sim *s, const struct
     hi = table_accel(d, d->table_rows - 1, st->speed_kmh);
     if (d->v_set_rate < -0.5)
         d->integral = 0.0;
-    else if (!((want >= hi && e > 0.0) || (want <= lo && e < 0.0)))
+    else if (!(((want >= hi || st->limited) && e > 0.0) || (want <= lo && e < 0.0)))
         d->integral = clamp(d->integral + e * d->interval_s, -20.0, 20.0);
     return want;
 }
 
 /* Types 1 and 2 (the report: "stored data and a subsequent table look up"):
- * of the states' accelerations at the speed now, the nearest to the want. */
+ * off if coasting gives the want, else the lowest state that gives at least
+ * it (the top if none does).  A coarse stage then alternates a state that
+ * gives too much with off, held by the contactor dwell; taking the nearest
+ * state instead would leave the car at rest while the set point climbs, the
+ * first step's surge from rest being far from any want. */
 static int micro_table_state(const struct sim_driver *d, double speed_kmh, double want)
 {
-    int best = 0;
-
+    if (want <= table_accel(d, 0, speed_kmh))
+        return 0;
     for (int k = 1; k < d->table_rows; k++) {
-        if (fabs(table_accel(d, k, speed_kmh) - want) < fabs(table_accel(d, best, speed_kmh) - want))
-            best = k;
+        if (table_accel(d, k, speed_kmh) >= want)
+            return k;
     }
-    return best;
+    return d->table_rows - 1;
 }
 
 /* Type 3 ("solved an equation"): the chopper voltage whose acceleration at
@@ -440,6 +449,12 @@ void sim_driver_command(struct sim_driver *d, const struct sim *s, struct sim_co
             if (c->ctl.type == SIM_CTL_STEP && next.step != d->held.step
                 && st.t_s - d->held_since < CONTACTOR_DWELL_S - 1e-9)
                 next.step = d->held.step;
+            /* Never the brake against the motor: a contactor state held on
+             * keeps the brake off, and the brake takes the chopper off. */
+            if (next.step > 0)
+                next.brake = 0.0;
+            else if (next.brake > 0.0)
+                next.motor_v = 0.0;
             if (next.step != d->held.step || next.motor_v != d->held.motor_v)
                 d->held_since = st.t_s;
             d->held = next;

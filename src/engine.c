@@ -388,7 +388,7 @@ static void match_command(struct match *mt)
         inc->cmd = &limited;
     }
     match_forward(mt);
-    if (limited.step < within && mt->trial.drawn)
+    if (inc->m->cfg.ctl.type == SIM_CTL_STEP && limited.step < within && mt->trial.drawn)
         mt->trial.ctl.current_limited = true;
     inc->cmd = asked;
 }
@@ -743,8 +743,12 @@ enum sim_status sim_probe_accel(struct sim *s, double v_kmh, const struct sim_co
     match_command(&mt);
     m->road.sin_slope = slope;
     m->road.headwind_ms = wind;
-    if (inc.status != 0 || !isfinite(mt.trial.v1_kmh))
+    if (inc.status != 0 || !isfinite(mt.trial.v1_kmh)) {
+        snprintf(s->cause, sizeof s->cause,
+                 "the power balance from %.1f km/h could not be solved (%s)", v_kmh,
+                 inc.status != 0 ? gsl_strerror(inc.status) : "not a number");
         return SIM_ENUMERIC;
+    }
     *accel_kmh_s = (mt.trial.v1_kmh - v_kmh) / dt;
     return SIM_OK;
 }
@@ -824,6 +828,7 @@ void sim_get_state(const struct sim *s, struct sim_state *out)
                            : (vb0 - CTL_CHOPPER_JUNCTION_V) / (1.0 + CTL_CHOPPER_RESISTIVE);
     out->discharge_pct = 100.0 * s->df;
     out->distance_km = s->tot.distance_km;
+    out->limited = s->last.current_limited || s->last.voltage_limited;
 }
 
 /* The road-load force of Eq 1-5 on the level at a speed, for J2951. */

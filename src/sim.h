@@ -380,7 +380,7 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
 /* What a command would do from v_kmh on a level, still road with the pack
  * as it is now, over one increment of dt with the electric drive alone: the
  * acceleration, km/h per s.  The sim is left as it was.  SIM_ENUMERIC if the
- * balance cannot be solved. */
+ * balance cannot be solved (sim_cause says why). */
 enum sim_status sim_probe_accel(struct sim *s, double v_kmh, const struct sim_command *cmd,
                                 double dt, double *accel_kmh_s);
 
@@ -453,6 +453,7 @@ struct sim_state {
     int gear;                        /* 1-based; 0 with a CVT */
     double pack_v;                   /* no-load pack voltage now */
     double motor_v_max;              /* the most the power stage could give at rest, V */
+    bool limited;                    /* the last increment met the current or voltage limit */
     double discharge_pct;
     double distance_km;
 };
@@ -485,7 +486,9 @@ struct sim_driver;
 
 /* A controller for the vehicle of s (whose config is already the power
  * stage's), sampling at its own rate (the microcomputer and the LQR at 8 Hz,
- * as the test bed's).  SIM_EDECK for a bad spec. */
+ * as the test bed's).  The microcomputer tabulates its stage from s as it is
+ * (sim_probe_accel).  SIM_EDECK for a bad spec, SIM_ENOMEM, SIM_ENUMERIC if
+ * the table cannot be made (sim_cause says why). */
 enum sim_status sim_driver_create(const struct sim_driver_spec *spec, struct sim *s,
                                   int states, struct sim_driver **out);
 void sim_driver_free(struct sim_driver *d);

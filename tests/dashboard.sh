@@ -39,7 +39,8 @@ has_blocks() { LC_ALL=C grep -q "$(printf '\342\226')"; }
 # yellow (or red, an alarm), so the colour just before it says.
 lit() {
     tm capture-pane -e -p -t t >"$tmp/attrs"
-    grep -o "$(printf '\033')\\[[0-9;]*m[^$(printf '\033')]*$1" "$tmp/attrs" | grep -q '4[13]'
+    grep -o "$(printf '\033')\\[[0-9;]*m[^$(printf '\033')]*$1" "$tmp/attrs" \
+        | grep -Eq '[[;]4[13][;m]'
 }
 
 # The value after a gauge's label: "speed     35.3 km/h" -> 35.3.

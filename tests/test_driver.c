@@ -60,6 +60,7 @@ struct drive {
     struct sim_command last;
     bool off_grid;                   /* a command changed between 8 Hz samples */
     int max_step;
+    double stall_s, longest_stall_s; /* at rest while the schedule is above 3 km/h */
 };
 
 /* Drive the FUDS with a driver at dt, watching its commands. */
@@ -86,6 +87,8 @@ static void drive(const struct sim_config *base, const struct sim_driver_spec *s
         double now = sim_time(sim);
 
         sim_driver_command(d, sim, &cmd);
+        /* No driver brakes against its own motor. */
+        assert_false(cmd.brake > 0.0 && (cmd.step > 0 || cmd.motor_v > 0.0));
         if (cmd.step != out->last.step) {
             out->min_step_gap = fmin(out->min_step_gap, now - out->last_change[0]);
             out->last_change[0] = now;
@@ -103,6 +106,8 @@ static void drive(const struct sim_config *base, const struct sim_driver_spec *s
             out->max_step = cmd.step;
         out->last = cmd;
         assert_int_equal(sim_step(sim, dt, &cmd, &r), SIM_OK);
+        out->stall_s = r.speed_kmh < 0.05 && r.sched_kmh > 3.0 ? out->stall_s + dt : 0.0;
+        out->longest_stall_s = fmax(out->longest_stall_s, out->stall_s);
         out->sum += r.deviation_kmh * dt;
         out->sum2 += r.deviation_kmh * r.deviation_kmh * dt;
         out->t += dt;
@@ -143,6 +148,9 @@ static void micro_types(void **state)
         assert_true(d.max_step <= steps[type]);
         if (type < 3)
             assert_true(d.min_step_gap >= 0.5 - 1e-9);
+        /* It leaves rest with the set point: never a second at rest while
+         * the schedule is above 3 km/h. */
+        assert_true(d.longest_stall_s < 1.0);
         assert_true(sigma(&d) < 4.5);
         ENSURE_NEAR(d.distance_km, 11.99, 0.5);
     }

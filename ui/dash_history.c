@@ -250,6 +250,14 @@ static bool play_ghost(struct dash *d, const char *path, const char *name)
         session_play(&s, rec.events, rec.n_events);
         while (!s.ended)
             session_step(&s);
+        if (s.failed != SIM_OK) {
+            dash_say(d, "cannot race %s: played again it stops at t = %.1f s (%s)", name,
+                     sim_time(s.sim), sim_cause(s.sim));
+            session_stop(&s);
+            setup_free(&setup);
+            recording_free(&rec);
+            return false;
+        }
         got.increments = s.k;
         got.trace_hash = s.trace_hash;
         got.time_s = s.totals.time_s;

@@ -167,7 +167,9 @@ static void hand_over(struct dash *d, enum session_who who, int variant)
     enum sim_status st = session_set_driver(s, who, variant);
 
     if (st != SIM_OK) {
-        dash_say(d, "cannot hand over: %s", st == SIM_ENOMEM ? "out of memory" : "no such driver");
+        dash_say(d, "cannot hand over: %s",
+                 st == SIM_ENOMEM ? "out of memory"
+                 : st == SIM_ENUMERIC ? sim_cause(s->sim) : "no such driver");
         return;
     }
     switch (who) {
