@@ -8,6 +8,7 @@
 #include <stdbool.h>
 #include <stdio.h>
 
+#include "recording.h"
 #include "sim.h"
 
 /* Exit statuses. */
@@ -34,8 +35,6 @@ extern const struct cmd_entry cmd_history_entry;
 int cmd_drive_exec(int argc, char **argv);
 
 struct run_setup;
-struct recording;
-struct recording_result;
 
 /* What a run prints. */
 struct run_output {
@@ -47,15 +46,14 @@ struct run_output {
 
 /* What a run came to: the recording's result, its totals and quality. */
 struct run_outcome {
-    struct recording_result *res;
+    struct recording_result res;
     struct sim_totals tot;
     struct sim_quality q;
 };
 
 /* A run's whole output (the report, or the JSON summary; the CSV trace):
  * as `evsim run` makes it, or playing a recording back.  What it came to
- * to *oc (whose res must point somewhere).  0, or an exit status after a
- * message. */
+ * to *oc.  0, or an exit status after a message. */
 int cmd_run_output(struct run_setup *setup, const struct run_output *out,
                    const struct recording *play, struct run_outcome *oc);
 

@@ -63,13 +63,19 @@ static int run_one(const struct sim_config *base, const struct sim_schedule *sch
     struct sim_record r;
     struct sim_command cmd;
     struct sim_totals t;
+    enum sim_status st;
     double sum = 0.0, sum2 = 0.0, dt;
 
     if (sim_config_power_stage(base, spec != NULL ? sim_driver_states(spec, states) : states,
                                &cfg) != SIM_OK
         || sim_create(&cfg, sched, &s) != SIM_OK)
         return 1;
-    if (spec != NULL && sim_driver_create(spec, s, sim_driver_states(spec, states), &drv) != SIM_OK) {
+    if (spec != NULL
+        && (st = sim_driver_create(spec, s, sim_driver_states(spec, states), &drv)) != SIM_OK) {
+        cli_error("compare: a driver cannot take the wheel (%s)",
+                  st == SIM_ENOMEM              ? "out of memory"
+                  : sim_cause(s)[0] != '\0' ? sim_cause(s)
+                                              : "its law has no solution");
         sim_free(s);
         return 1;
     }

@@ -50,7 +50,6 @@ static int cmd_replay_exec(int argc, char **argv)
     struct dash_options dash;
     struct recording rec;
     struct run_setup setup;
-    struct recording_result res;
     struct run_outcome oc;
     const char *file = NULL;
     char what[160];
@@ -59,7 +58,6 @@ static int cmd_replay_exec(int argc, char **argv)
 
     memset(&dash, 0, sizeof dash);
     memset(&oc, 0, sizeof oc);
-    oc.res = &res;
     dash.rate = DASH_RATE_ONE;
     for (int i = 1; i < argc; i++) {
         rc = setup_parse_output(argc, argv, &i, &out, what, sizeof what);
@@ -99,7 +97,7 @@ static int cmd_replay_exec(int argc, char **argv)
     if (batch) {
         rc = cmd_run_output(&setup, &out, &rec, &oc);
         if (rc == 0)
-            rc = check_result(file, &rec, &res);
+            rc = check_result(file, &rec, &oc.res);
         if (fflush(stdout) != 0) {
             cli_error("cannot write the standard output");
             rc = 1;

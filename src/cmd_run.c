@@ -201,7 +201,7 @@ int cmd_run_output(struct run_setup *setup, const struct run_output *out,
     struct savefile save;
     struct sim_totals tot;
     struct sim_quality q;
-    struct recording_result *res = oc->res;
+    struct recording_result *res = &oc->res;
     FILE *report = stdout, *csv = NULL;
     const char *why;
     int rc;
@@ -228,10 +228,7 @@ int cmd_run_output(struct run_setup *setup, const struct run_output *out,
         else
             rc = drive(setup, out, report, csv, &tot, &q, res);
         if (rc == 0) {
-            res->time_s = tot.time_s;
-            res->distance_km = tot.distance_km;
-            res->battery_kwh = tot.battery_kwh;
-            res->discharge_pct = tot.discharge_pct;
+            recording_result_of(res->increments, &tot, res->trace_hash, res);
             oc->tot = tot;
             oc->q = q;
         }
@@ -278,7 +275,6 @@ static int cmd_run_exec(int argc, char **argv)
     struct run_options opts;
     struct run_output out = { NULL, false, true, NULL };
     struct run_setup setup;
-    struct recording_result res;
     struct run_outcome oc;
     char what[160];
     bool keep = true;
@@ -286,7 +282,6 @@ static int cmd_run_exec(int argc, char **argv)
 
     memset(&opts, 0, sizeof opts);
     memset(&oc, 0, sizeof oc);
-    oc.res = &res;
     for (int i = 1; i < argc; i++) {
         rc = setup_parse_option(argc, argv, &i, &opts);
         if (rc == EXIT_BAD_INPUT)
@@ -319,7 +314,7 @@ static int cmd_run_exec(int argc, char **argv)
     }
     rc = cmd_run_output(&setup, &out, NULL, &oc);
     if (rc == 0 && out.record != NULL)
-        rc = save_run(&setup, out.record, opts.nargs, opts.args, &res);
+        rc = save_run(&setup, out.record, opts.nargs, opts.args, &oc.res);
     if (rc == 0 && keep && setup.deck.cfg.program.option != SIM_PROGRAM_DESIGN) {
         char who[32];
 

@@ -54,6 +54,8 @@
  * MICRO_TRACK_S * MICRO_RESET_S. */
 #define MICRO_TRACK_S 1.5
 #define MICRO_RESET_S 6.0
+/* A step stage's off and steps fit the table's rows. */
+_Static_assert(SIM_MAX_STEPS + 1 <= TABLE_LEVELS, "a step stage has more states than rows");
 
 struct sim_driver {
     struct sim_driver_spec spec;
@@ -109,15 +111,17 @@ static enum sim_status table_build(struct sim_driver *d, struct sim *s)
     return SIM_OK;
 }
 
-/* State k's acceleration at speed v, between the table's speeds. */
-static double table_accel(const struct sim_driver *d, int k, double v_kmh)
+/* Every row's acceleration at speed v, between the table's speeds (evenly
+ * spaced, so the bin is found by division, not searched), held at its ends. */
+static void table_column(const struct sim_driver *d, double v_kmh, double *accel)
 {
     double x = fmax(v_kmh, 0.0) / TABLE_STEP_KMH;
     int j = (int)x;
 
-    if (j >= TABLE_BINS - 1)
-        return d->table[k][TABLE_BINS - 1];
-    return d->table[k][j] + (x - j) * (d->table[k][j + 1] - d->table[k][j]);
+    for (int k = 0; k < d->table_rows; k++)
+        accel[k] = j >= TABLE_BINS - 1
+                       ? d->table[k][TABLE_BINS - 1]
+                       : d->table[k][j] + (x - j) * (d->table[k][j + 1] - d->table[k][j]);
 }
 
 int sim_driver_states(const struct sim_driver_spec *spec, int requested)
@@ -201,13 +205,13 @@ static double clamp(double v, double lo, double hi)
     return v < lo ? lo : v > hi ? hi : v;
 }
 
-/* The brake of the automated drivers: faster than the set point with the
- * motor off. */
-static double brake_for(double demand_v, double speed_kmh, double set_kmh)
+/* The brake of the automated drivers: faster than the set point with
+ * nothing asked of the motor. */
+static double brake_for(bool motor_asked, double speed_kmh, double set_kmh)
 {
     double over = speed_kmh - set_kmh - BRAKE_DEAD_KMH;
 
-    return demand_v <= 0.0 && over > 0.0 ? clamp(over / BRAKE_FULL_KMH, 0.0, 1.0) : 0.0;
+    return !motor_asked && over > 0.0 ? clamp(over / BRAKE_FULL_KMH, 0.0, 1.0) : 0.0;
 }
 
 /* The power stage realises a motor-voltage demand. */
@@ -264,27 +268,27 @@ static double set_point(struct sim_driver *d, const struct sim *s, const struct 
 }
 
 /* The microcomputer's velocity feedback, the same for the three types: the
- * acceleration that brings the speed to the set point.  It also keeps the
- * error's integral, which stands still while the stage cannot give what is
- * asked (more than its top state's tabulated acceleration, or the last
- * increment at its current or voltage limit: the table is of a level road
- * and the pack as it was) and empties when the set point falls, so it cannot
- * wind up. */
-static double micro_want(struct sim_driver *d, const struct sim *s, const struct sim_state *st,
-                         double *v_set)
+ * acceleration that brings the speed (error e) to the set point. */
+static double micro_want(const struct sim_driver *d, double e)
 {
-    double e, want, lo, hi;
+    return d->v_set_rate + (e + d->integral / MICRO_RESET_S) / MICRO_TRACK_S;
+}
 
-    *v_set = set_point(d, s, st);
-    e = *v_set - st->speed_kmh;
-    want = d->v_set_rate + (e + d->integral / MICRO_RESET_S) / MICRO_TRACK_S;
-    lo = table_accel(d, 0, st->speed_kmh);
-    hi = table_accel(d, d->table_rows - 1, st->speed_kmh);
+/* The error's integral, after the want was formed from it: it stands still
+ * while the stage cannot give what is asked (past its first or last row at
+ * the speed now, or the last increment at its current or voltage limit: the
+ * table is of a level road and the pack as it was) and empties when the set
+ * point falls, so it cannot wind up. */
+static void micro_integrate(struct sim_driver *d, const struct sim_state *st, const double *accel,
+                            double e, double want)
+{
+    bool stuck = ((want >= accel[d->table_rows - 1] || st->limited) && e > 0.0)
+                 || (want <= accel[0] && e < 0.0);
+
     if (d->v_set_rate < -0.5)
         d->integral = 0.0;
-    else if (!(((want >= hi || st->limited) && e > 0.0) || (want <= lo && e < 0.0)))
+    else if (!stuck)
         d->integral = clamp(d->integral + e * d->interval_s, -20.0, 20.0);
-    return want;
 }
 
 /* Types 1 and 2 (the report: "stored data and a subsequent table look up"):
@@ -293,12 +297,12 @@ static double micro_want(struct sim_driver *d, const struct sim *s, const struct
  * gives too much with off, held by the contactor dwell; taking the nearest
  * state instead would leave the car at rest while the set point climbs, the
  * first step's surge from rest being far from any want. */
-static int micro_table_state(const struct sim_driver *d, double speed_kmh, double want)
+static int micro_table_state(const struct sim_driver *d, const double *accel, double want)
 {
-    if (want <= table_accel(d, 0, speed_kmh))
+    if (want <= accel[0])
         return 0;
     for (int k = 1; k < d->table_rows; k++) {
-        if (table_accel(d, k, speed_kmh) >= want)
+        if (accel[k] >= want)
             return k;
     }
     return d->table_rows - 1;
@@ -307,19 +311,14 @@ static int micro_table_state(const struct sim_driver *d, double speed_kmh, doubl
 /* Type 3 ("solved an equation"): the chopper voltage whose acceleration at
  * the speed now is the want, between the table's voltages (the acceleration
  * rises with the voltage). */
-static double micro_chopper_v(const struct sim_driver *d, double speed_kmh, double want)
+static double micro_chopper_v(const struct sim_driver *d, const double *accel, double want)
 {
-    double a_lo = table_accel(d, 0, speed_kmh);
-
-    if (want <= a_lo)
+    if (want <= accel[0])
         return 0.0;
     for (int k = 1; k < d->table_rows; k++) {
-        double a_hi = table_accel(d, k, speed_kmh);
-
-        if (want <= a_hi)
-            return d->table_v[k - 1]
-                   + (want - a_lo) / fmax(a_hi - a_lo, 1e-9) * (d->table_v[k] - d->table_v[k - 1]);
-        a_lo = a_hi;
+        if (want <= accel[k])
+            return d->table_v[k - 1] + (want - accel[k - 1]) / fmax(accel[k] - accel[k - 1], 1e-9)
+                                           * (d->table_v[k] - d->table_v[k - 1]);
     }
     return d->table_v[d->table_rows - 1];
 }
@@ -421,20 +420,27 @@ void sim_driver_command(struct sim_driver *d, const struct sim *s, struct sim_co
             demand = operator_demand(d, s, &st, c, &brake);
             break;
         case SIM_DRIVER_MICRO: {
-            double want = micro_want(d, s, &st, &set);
+            double accel[TABLE_LEVELS], e, want;
 
+            set = set_point(d, s, &st);
+            e = set - st.speed_kmh;
+            want = micro_want(d, e);
+            table_column(d, st.speed_kmh, accel);
+            micro_integrate(d, &st, accel, e, want);
             if (c->ctl.type == SIM_CTL_STEP) {
-                table_step = micro_table_state(d, st.speed_kmh, want);
-                brake = brake_for(table_step, st.speed_kmh, set);
+                table_step = micro_table_state(d, accel, want);
+                brake = brake_for(table_step > 0, st.speed_kmh, set);
             } else {
-                demand = micro_chopper_v(d, st.speed_kmh, want);
-                brake = brake_for(demand, st.speed_kmh, set);
+                demand = micro_chopper_v(d, accel, want);
+                brake = brake_for(demand > 0.0, st.speed_kmh, set);
             }
             break;
         }
         default:
             demand = lqr_demand(d, s, &st, &set);
-            brake = brake_for(demand - set / 1.26, st.speed_kmh, set);
+            /* Below the voltage that holds the set point (Eq 67) it asks to
+             * slow down. */
+            brake = brake_for(demand > HOLD_V_PER_KMH * set, st.speed_kmh, set);
             break;
         }
         {

@@ -329,6 +329,51 @@ static void match_backward_1983(struct match *mt, double v_s)
     }
 }
 
+/* An increment of dt from v0_ms under cmd (NULL: following the schedule),
+ * from gear from_gear (0-based), with the pack as the discharge so far
+ * leaves it and the engine out until the caller engages it. */
+static void increment_begin(struct sim *s, double v0_ms, double dt, int from_gear,
+                            const struct sim_command *cmd, struct pt_increment *inc)
+{
+    struct model *m = &s->m;
+
+    memset(inc, 0, sizeof *inc);
+    release(inc);
+    inc->m = m;
+    inc->v0_ms = v0_ms;
+    inc->dt_s = dt;
+    inc->vb0 = battery_pack_noload_v(s->df, m->cfg.battery.nominal_v);
+    inc->gear = from_gear;
+    inc->cmd = cmd;
+    if (cmd != NULL)
+        inc->brake_n = fmin(fmax(cmd->brake, 0.0), 1.0) * SIM_BRAKE_MAX_G * ROADLOAD_G
+                       * m->test_mass_kg;
+}
+
+/* A forward increment holds the gear the shift rule gives from from_gear at
+ * the speed it starts from. */
+static void hold_start_gear(struct pt_increment *inc, int from_gear)
+{
+    const struct sim_config *c = &inc->m->cfg;
+
+    if (c->trans.type == SIM_TRANS_GEARS)
+        inc->hold_gear = trans_select_gear(c->trans.ratios, pt_top_gear(inc->m, inc->engaged),
+                                           from_gear, inc->v0_ms, c->vehicle.rolling_radius_m,
+                                           c->vehicle.axle_ratio, c->trans.upshift_rpm,
+                                           c->trans.downshift_rpm);
+}
+
+/* The solver's view of inc, nothing tried yet. */
+static void match_begin(struct match *mt, struct pt_increment *inc, struct solver *solver)
+{
+    mt->inc = inc;
+    mt->solver = solver;
+    mt->forward = inc->cmd != NULL;
+    mt->memo_n = 0;
+    mt->memo_next = 0;
+    mt->trial.v1_kmh = (double)NAN;
+}
+
 /* Forward-facing: the terminal speed at which the command's power balances
  * the road load.  The balance falls as the speed rises. */
 static void match_forward(struct match *mt)
@@ -373,22 +418,24 @@ static void match_forward(struct match *mt)
 }
 
 /* Forward-facing under the increment's command as the power stage lets it
- * through: a step stage holds back a step that would pass the current limit. */
+ * through: a step past a step stage's top is its top, and the stage holds
+ * back a step that would pass the current limit. */
 static void match_command(struct match *mt)
 {
     struct pt_increment *inc = mt->inc;
     const struct sim_command *asked = inc->cmd;
     struct sim_command limited = *asked;
-    int top = inc->m->steps.steps, within = 0;
+    int top = inc->m->steps.steps, within;
 
-    if (inc->m->cfg.ctl.type == SIM_CTL_STEP) {
-        /* A step past the stage's top is its top; then the current limit. */
-        within = asked->step < 0 ? 0 : asked->step > top ? top : asked->step;
-        limited.step = within > 1 ? pt_step_within_current(inc, within) : within;
-        inc->cmd = &limited;
+    if (inc->m->cfg.ctl.type != SIM_CTL_STEP) {
+        match_forward(mt);
+        return;
     }
+    within = asked->step < 0 ? 0 : asked->step > top ? top : asked->step;
+    limited.step = within > 1 ? pt_step_within_current(inc, within) : within;
+    inc->cmd = &limited;
     match_forward(mt);
-    if (inc->m->cfg.ctl.type == SIM_CTL_STEP && limited.step < within && mt->trial.drawn)
+    if (limited.step < within && mt->trial.drawn)
         mt->trial.ctl.current_limited = true;
     inc->cmd = asked;
 }
@@ -636,17 +683,7 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
     grade = sim_grade_pct(&c->env, s->tot.distance_km);
     m->road.sin_slope = grade != 0.0 ? sin(atan(grade / 100.0)) : 0.0;
     m->road.headwind_ms = sim_headwind_kmh(&c->env, s->t + 0.5 * dt) / 3.6;
-    memset(&inc, 0, sizeof inc);
-    release(&inc);
-    inc.m = m;
-    inc.v0_ms = s->v;
-    inc.dt_s = dt;
-    inc.vb0 = battery_pack_noload_v(s->df, c->battery.nominal_v);
-    inc.gear = s->gear;
-    inc.cmd = cmd;
-    if (cmd != NULL)
-        inc.brake_n = fmin(fmax(cmd->brake, 0.0), 1.0) * SIM_BRAKE_MAX_G * ROADLOAD_G
-                      * m->test_mass_kg;
+    increment_begin(s, s->v, dt, s->gear, cmd, &inc);
     /* The physics engages the engine for the increment from the speed at its
      * start; the driver may hold the clutch in or out. */
     inc.engaged = c->hybrid.present && s->v * 3.6 >= c->hybrid.engage_kmh;
@@ -657,21 +694,11 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
         inc.cmd = &coast;
         inc.engaged = false;
     }
-    mt.inc = &inc;
-    mt.solver = s->solver;
-    mt.forward = inc.cmd != NULL;
-    mt.memo_n = 0;
-    mt.memo_next = 0;
-    mt.trial.v1_kmh = (double)NAN;
+    match_begin(&mt, &inc, s->solver);
     if (phase != SIM_PHASE_BRAKE)
         s->braking = false;
     if (mt.forward) {
-        /* The gear for the increment from the speed at its start. */
-        if (c->trans.type == SIM_TRANS_GEARS)
-            inc.hold_gear = trans_select_gear(c->trans.ratios, pt_top_gear(m, inc.engaged),
-                                              s->gear, s->v, c->vehicle.rolling_radius_m,
-                                              c->vehicle.axle_ratio, c->trans.upshift_rpm,
-                                              c->trans.downshift_rpm);
+        hold_start_gear(&inc, s->gear);
         match_command(&mt);
     } else {
         double target = sched_kmh;
@@ -712,31 +739,16 @@ enum sim_status sim_probe_accel(struct sim *s, double v_kmh, const struct sim_co
                                 double dt, double *accel_kmh_s)
 {
     struct model *m = &s->m;
-    const struct sim_config *c = &m->cfg;
     double slope = m->road.sin_slope, wind = m->road.headwind_ms;
     struct pt_increment inc;
     struct match mt;
 
     SIM_ASSERT(!s->in_step);
     SIM_ASSERT(dt > 0.0 && v_kmh >= 0.0 && isfinite(v_kmh));
-    memset(&inc, 0, sizeof inc);
-    release(&inc);
-    inc.m = m;
-    inc.v0_ms = v_kmh / 3.6;
-    inc.dt_s = dt;
-    inc.vb0 = battery_pack_noload_v(s->df, c->battery.nominal_v);
-    inc.gear = 0;
-    inc.cmd = cmd;
-    inc.brake_n = fmin(fmax(cmd->brake, 0.0), 1.0) * SIM_BRAKE_MAX_G * ROADLOAD_G * m->test_mass_kg;
-    if (c->trans.type == SIM_TRANS_GEARS)
-        inc.hold_gear = trans_select_gear(c->trans.ratios, pt_top_gear(m, false), 0, inc.v0_ms,
-                                          c->vehicle.rolling_radius_m, c->vehicle.axle_ratio,
-                                          c->trans.upshift_rpm, c->trans.downshift_rpm);
-    memset(&mt, 0, sizeof mt);
-    mt.inc = &inc;
-    mt.solver = s->solver;
-    mt.forward = true;
-    mt.trial.v1_kmh = (double)NAN;
+    /* From first gear up, as the shift rule takes a car to that speed. */
+    increment_begin(s, v_kmh / 3.6, dt, 0, cmd, &inc);
+    hold_start_gear(&inc, 0);
+    match_begin(&mt, &inc, s->solver);
     /* A level road in still air; the model's road is the sim's again after. */
     m->road.sin_slope = 0.0;
     m->road.headwind_ms = 0.0;

@@ -82,9 +82,11 @@ static int set_wal(struct history *h, char *err, size_t errlen)
         bool wal = false;
 
         if (rc == SQLITE_OK) {
+            const unsigned char *mode;
+
             rc = sqlite3_step(st);
-            wal = rc == SQLITE_ROW
-                  && strcmp((const char *)sqlite3_column_text(st, 0), "wal") == 0;
+            mode = rc == SQLITE_ROW ? sqlite3_column_text(st, 0) : NULL;
+            wal = mode != NULL && strcmp((const char *)mode, "wal") == 0;
             sqlite3_finalize(st);
         }
         if (wal)

@@ -17,6 +17,16 @@ int pt_top_gear(const struct model *m, bool engaged)
     return m->top_gear;
 }
 
+/* The motor's speed at v_ms in gear (0-based; PTRSPD), or its base speed
+ * behind a CVT. */
+static double motor_rpm_at(const struct sim_config *c, double v_ms, int gear)
+{
+    if (c->trans.type != SIM_TRANS_GEARS)
+        return c->motor.base_rpm;
+    return trans_motor_rpm(v_ms, c->vehicle.rolling_radius_m, c->vehicle.axle_ratio,
+                           c->trans.ratios[gear]);
+}
+
 /* Road load and drivetrain efficiency at v1: everything before the motor. */
 static void road_and_drivetrain(struct pt_increment *inc, double v1_kmh, struct pt_trial *t)
 {
@@ -43,8 +53,7 @@ static void road_and_drivetrain(struct pt_increment *inc, double v1_kmh, struct 
         /* Eq 19 with the gear in use. */
         mcf = roadload_mcf(c->vehicle.axle_ratio, c->trans.ratios[t->gear],
                            c->vehicle.rolling_radius_m);
-        t->rpm = trans_motor_rpm(t->vbar_ms, c->vehicle.rolling_radius_m, c->vehicle.axle_ratio,
-                                 c->trans.ratios[t->gear]);
+        t->rpm = motor_rpm_at(c, t->vbar_ms, t->gear);
         if (m->listing)
             inc->gear = t->gear;   /* PTRSPD changes KK for the next trial too */
     } else {
@@ -163,11 +172,8 @@ int pt_step_within_current(const struct pt_increment *inc, int step)
 {
     const struct model *m = inc->m;
     const struct sim_config *c = &m->cfg;
-    double rpm = c->motor.base_rpm, i_a;
-
-    if (c->trans.type == SIM_TRANS_GEARS)
-        rpm = trans_motor_rpm(inc->v0_ms, c->vehicle.rolling_radius_m, c->vehicle.axle_ratio,
-                              c->trans.ratios[inc->hold_gear >= 0 ? inc->hold_gear : inc->gear]);
+    double rpm = motor_rpm_at(c, inc->v0_ms, inc->hold_gear >= 0 ? inc->hold_gear : inc->gear);
+    double i_a;
     /* VSTEP's rule (SPEC §5): no step above the first may draw more than the
      * maximum armature current.  The stage judges the current at the speed
      * the increment starts from, as a current relay would, so the terminal

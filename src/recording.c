@@ -515,16 +515,22 @@ void recording_free(struct recording *r)
     memset(r, 0, sizeof *r);
 }
 
+void recording_result_of(long increments, const struct sim_totals *t,
+                         unsigned long long trace_hash, struct recording_result *out)
+{
+    out->increments = increments;
+    out->time_s = t->time_s;
+    out->distance_km = t->distance_km;
+    out->battery_kwh = t->battery_kwh;
+    out->discharge_pct = t->discharge_pct;
+    out->trace_hash = trace_hash;
+}
+
 void recording_set_result(struct recording *r, long increments, const struct sim_totals *t,
                           unsigned long long trace_hash)
 {
     r->has_result = true;
-    r->result.increments = increments;
-    r->result.time_s = t->time_s;
-    r->result.distance_km = t->distance_km;
-    r->result.battery_kwh = t->battery_kwh;
-    r->result.discharge_pct = t->discharge_pct;
-    r->result.trace_hash = trace_hash;
+    recording_result_of(increments, t, trace_hash, &r->result);
 }
 
 bool recording_same_result(const struct recording_result *a, const struct recording_result *b)

@@ -70,6 +70,10 @@ int recording_write_event(FILE *f, const struct session_event *e, double dt);
 int recording_parse_journal(const char *text, size_t len, const char *file,
                             struct recording *out, long *at_k, char *err, size_t errlen);
 
+/* The result of a run of `increments` increments with totals t. */
+void recording_result_of(long increments, const struct sim_totals *t,
+                         unsigned long long trace_hash, struct recording_result *out);
+
 /* Fill in the result of a run. */
 void recording_set_result(struct recording *r, long increments, const struct sim_totals *t,
                           unsigned long long trace_hash);

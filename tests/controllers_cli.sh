@@ -105,14 +105,6 @@ hill=$("$EVSIM" run --hill 2:2:4 --json | num battery_kwh)
 less "$level" "$hill"
 ok $? "a 4 % hill costs energy ($level against $hill kWh)"
 
-bad() {
-    want=$1
-    shift
-    "$EVSIM" "$@" >"$tmp/bad" 2>&1
-    rc=$?
-    [ "$rc" -eq 2 ] && grep -q -- "$want" "$tmp/bad" && sanitizer_clean "$tmp/bad"
-    ok $? "evsim $* fails with status 2" "status $rc" "$(cat "$tmp/bad")"
-}
 bad "--case takes 1 to 8" lqr --case 9
 bad "weights of one's own need all" lqr --q11 1
 bad "the weights need q11 >= 0" lqr --q11 1 --q22 1 --r 0

@@ -6,12 +6,6 @@
 . "$EVSIM_SRCDIR/tests/tap.sh"
 tmp=$(mktemp -d)
 . "$EVSIM_SRCDIR/tests/tmux.sh"
-# The script's own greps read UTF-8; each drive gets its own LANG below.
-LC_ALL=C.UTF-8
-export LC_ALL
-# Journals and history of these drives stay here, not in the user's.
-XDG_DATA_HOME="$tmp/data"
-export XDG_DATA_HOME
 
 if ! command -v tmux >/dev/null 2>&1; then
     ok 1 "tmux is needed to test the dashboard (apt-get install tmux)"

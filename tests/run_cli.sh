@@ -110,14 +110,6 @@ rc=$?
 [ "$rc" -eq 2 ] && grep -q "the design option needs its limits" "$tmp/d"
 ok $? "design without limits says which are missing" "$(cat "$tmp/d")"
 
-bad() {
-    want=$1
-    shift
-    "$EVSIM" "$@" >"$tmp/bad" 2>&1
-    rc=$?
-    [ "$rc" -eq 2 ] && grep -q -- "$want" "$tmp/bad" && sanitizer_clean "$tmp/bad"
-    ok $? "evsim $* fails with status 2: $want" "status $rc" "$(cat "$tmp/bad")"
-}
 bad "unknown option '--bogus'" run --bogus
 bad "expected a whole number of passes" run --repeat 0
 bad "expected an increment from 0.001 to 10 seconds" run --step 99

@@ -6,10 +6,6 @@
 . "$EVSIM_SRCDIR/tests/tap.sh"
 tmp=$(mktemp -d)
 . "$EVSIM_SRCDIR/tests/tmux.sh"
-LC_ALL=C.UTF-8
-export LC_ALL
-XDG_DATA_HOME="$tmp/data"
-export XDG_DATA_HOME
 E="$EVSIM"
 cd "$tmp" || exit 1
 

@@ -28,3 +28,14 @@ done_testing() {
 sanitizer_clean() {
     ! grep -q -e 'AddressSanitizer' -e 'LeakSanitizer' -e 'runtime error:' -e 'Segmentation' "$@"
 }
+
+# bad WANT ARGS...: one test that `evsim ARGS` exits with status 2 and says
+# WANT, with no sanitizer's mark (its output is left in $tmp/bad).
+bad() {
+    want=$1
+    shift
+    "$EVSIM" "$@" >"$tmp/bad" 2>&1
+    rc=$?
+    [ "$rc" -eq 2 ] && grep -q -- "$want" "$tmp/bad" && sanitizer_clean "$tmp/bad"
+    ok $? "evsim $* fails with status 2: $want" "status $rc" "$(cat "$tmp/bad")"
+}

@@ -7,6 +7,13 @@
 #   wait_for RE   until the screen matches (grep -E), 20 s at most; the
 #                 screen it matched is in $tmp/screen
 #   dash_pid      the process the pane's shell runs
+#
+# The script's own greps read UTF-8 (each drive gets its own LANG), and the
+# journals and history of its drives stay in $tmp/data, not in the user's.
+LC_ALL=C.UTF-8
+export LC_ALL
+XDG_DATA_HOME="$tmp/data"
+export XDG_DATA_HOME
 tmux_runs=0
 tmux_base="evsim-$(basename "$0" .sh)-$$"
 sock="$tmux_base-0"

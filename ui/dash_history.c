@@ -258,12 +258,7 @@ static bool play_ghost(struct dash *d, const char *path, const char *name)
             recording_free(&rec);
             return false;
         }
-        got.increments = s.k;
-        got.trace_hash = s.trace_hash;
-        got.time_s = s.totals.time_s;
-        got.distance_km = s.totals.distance_km;
-        got.battery_kwh = s.totals.battery_kwh;
-        got.discharge_pct = s.totals.discharge_pct;
+        recording_result_of(s.k, &s.totals, s.trace_hash, &got);
         dash_ghost_free(d);
         d->ghost_t = s.hist_t;
         d->ghost_kmh = s.hist_kmh;
