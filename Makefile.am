@@ -30,7 +30,7 @@ src_libevsim_a_SOURCES = \
 	src/lqr.c src/lqr.h \
 	src/regulator.c \
 	src/stage.c \
-	src/driver.c \
+	src/driver.c src/driver.h src/driver_operator.c src/driver_micro.c src/driver_lqr.c \
 	src/quality.c \
 	src/disturb.c \
 	src/summary.c \

@@ -64,9 +64,6 @@ long long cmd_keep_history(const char *kind, const struct run_setup *setup, cons
                            int states, const struct sim_totals *t, const struct sim_quality *q,
                            const char *recording, char *err, size_t errlen);
 
-/* A driver's name as the history and the reports give it. */
-void cli_driver_name(const struct sim_driver_spec *spec, char *out, size_t n);
-
 /* The design option's iterations and the final vehicle's run, to report
  * (or NULL) and csv (or NULL); the JSON summary to stdout if json
  * (cmd_run.c, shared with `evsim design`). */

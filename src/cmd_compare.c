@@ -14,7 +14,16 @@
 #include "report.h"
 #include "setup.h"
 
-enum family { FAMILY_OPERATOR, FAMILY_MICRO, FAMILY_SCHEDULE };
+/* Table IV's rows: the classes compared on each stage, then the schedule
+ * itself; Table VII's: each shown variant of the regulators. */
+#define MAX_ROWS 8
+
+struct rows {
+    const struct sim_driver_class *t4[MAX_ROWS];   /* NULL: the schedule-follower */
+    int n4;
+    struct sim_driver_spec t7[MAX_ROWS];
+    int n7;
+};
 
 struct outcome {
     double range_km;          /* distance per discharge, extrapolated to 100 % */
@@ -82,8 +91,13 @@ static int run_one(const struct sim_config *base, const struct sim_schedule *sch
     /* Drivers sample at 8 Hz; the schedule-follower takes the report's 1 s. */
     dt = spec != NULL ? 1.0 / SIM_SAMPLE_HZ : cfg.schedule.time_step_s;
     while (!sim_finished(s)) {
-        if (drv != NULL)
-            sim_driver_command(drv, s, &cmd);
+        if (drv != NULL && sim_driver_command(drv, s, &cmd) != SIM_OK) {
+            cli_error("compare: %s at t = %.3f s: %s", sim_driver_name(drv), sim_time(s),
+                      sim_driver_cause(drv));
+            sim_driver_free(drv);
+            sim_free(s);
+            return 1;
+        }
         if (sim_step(s, dt, drv != NULL ? &cmd : NULL, &r) != SIM_OK) {
             cli_error("compare: %s", sim_cause(s));
             sim_driver_free(drv);
@@ -126,18 +140,39 @@ static struct sim_schedule *segment(const struct sim_schedule *s, double seconds
     return out;
 }
 
-static const char *const family_names[] = { "operator", "micro", "schedule" };
 static const int states_of[3] = { 3, 6, 256 };
+
+/* The rows from the core's table of drivers. */
+static void find_rows(struct rows *r)
+{
+    const struct sim_driver_class *c;
+
+    memset(r, 0, sizeof *r);
+    for (size_t i = 0; (c = sim_driver_class_at(i)) != NULL; i++) {
+        if ((c->compare & SIM_COMPARE_STAGES) != 0 && r->n4 < MAX_ROWS - 1)
+            r->t4[r->n4++] = c;
+        for (int k = 0; (c->compare & SIM_COMPARE_REGULATORS) != 0 && k < SIM_DRIVER_SHOWN_MAX
+                        && c->shown[k] != 0 && r->n7 < MAX_ROWS;
+             k++)
+            r->t7[r->n7++] = (struct sim_driver_spec){ c, c->shown[k] };
+    }
+    r->t4[r->n4++] = NULL;
+}
+
+static const char *row_name(const struct sim_driver_class *c)
+{
+    return c != NULL ? c->name : "schedule";
+}
 
 static int cmd_compare_exec(int argc, char **argv)
 {
     struct run_options opts;
     struct run_setup setup;
-    struct outcome t4[3][3], t7[3][2];
+    struct outcome t4[MAX_ROWS][3], t7[MAX_ROWS][2];
+    struct rows rows;
     struct sim_schedule *urban = NULL, *cruise = NULL, *udds = NULL;
     struct sim_schedule_ref ref;
     struct sim_diags diags = { .file = "compare" };
-    const int cases[3] = { 1, 3, 8 };
     struct sim_config electric;
     bool json = false;
     int rc;
@@ -188,32 +223,32 @@ static int cmd_compare_exec(int argc, char **argv)
      * longer compare the stages.  (Table VII's cases share one stage.) */
     electric = setup.deck.cfg;
     electric.hybrid.engage_kmh = INFINITY;
-    for (int f = 0; f < 3; f++) {
+    find_rows(&rows);
+    for (int f = 0; f < rows.n4; f++) {
         for (int k = 0; k < 3; k++) {
-            struct sim_driver_spec spec = { f == FAMILY_OPERATOR ? SIM_DRIVER_OPERATOR
-                                                                 : SIM_DRIVER_MICRO,
-                                            k + 1, 0 };
+            struct sim_driver_spec spec = { rows.t4[f], 0 };
 
-            if (run_one(&electric, udds, states_of[k], f == FAMILY_SCHEDULE ? NULL : &spec,
+            if (spec.cls != NULL)
+                spec.variant = sim_driver_variant_for(spec.cls, states_of[k]);
+            if (run_one(&electric, udds, states_of[k], spec.cls != NULL ? &spec : NULL,
                         &t4[f][k])
                 != 0)
                 goto done;
         }
     }
-    for (int c = 0; c < 3; c++) {
-        struct sim_driver_spec spec = { SIM_DRIVER_LQR, 0, cases[c] };
-
-        if (run_one(&setup.deck.cfg, urban, SIM_STAGE_DECK, &spec, &t7[c][0]) != 0
-            || run_one(&setup.deck.cfg, cruise, SIM_STAGE_DECK, &spec, &t7[c][1]) != 0)
+    for (int c = 0; c < rows.n7; c++) {
+        if (run_one(&setup.deck.cfg, urban, SIM_STAGE_DECK, &rows.t7[c], &t7[c][0]) != 0
+            || run_one(&setup.deck.cfg, cruise, SIM_STAGE_DECK, &rows.t7[c], &t7[c][1]) != 0)
             goto done;
     }
     if (json) {
         printf("{\"table4\": [");
-        for (int f = 0; f < 3; f++) {
+        for (int f = 0; f < rows.n4; f++) {
             for (int k = 0; k < 3; k++) {
                 const struct outcome *o = &t4[f][k];
 
-                printf("{\"driver\": \"%s\", \"states\": %d, ", family_names[f], states_of[k]);
+                printf("{\"driver\": \"%s\", \"states\": %d, ", row_name(rows.t4[f]),
+                       states_of[k]);
                 report_json_number(stdout, "range_km", o->range_km, true);
                 report_json_number(stdout, "range_change_pct",
                                    change_pct(o->range_km, t4[0][0].range_km), true);
@@ -226,17 +261,17 @@ static int cmd_compare_exec(int argc, char **argv)
                 report_json_number(stdout, "motor_change_pct",
                                    change_pct(motor_km_per_kwh(o), motor_km_per_kwh(&t4[0][0])),
                                    false);
-                printf("}%s", f == 2 && k == 2 ? "" : ", ");
+                printf("}%s", f == rows.n4 - 1 && k == 2 ? "" : ", ");
             }
         }
         printf("], \"table7\": [");
-        for (int c = 0; c < 3; c++) {
+        for (int c = 0; c < rows.n7; c++) {
             for (int g = 0; g < 2; g++) {
-                printf("{\"case\": %d, \"segment\": \"%s\", ", cases[c],
-                       g == 0 ? "urban" : "cruise");
+                printf("{\"%s\": %d, \"segment\": \"%s\", ", rows.t7[c].cls->variant_word,
+                       rows.t7[c].variant, g == 0 ? "urban" : "cruise");
                 report_json_number(stdout, "energy_kwh", t7[c][g].battery_kwh, true);
                 report_json_number(stdout, "rms_kmh", t7[c][g].rms_kmh, false);
-                printf("}%s", c == 2 && g == 1 ? "" : ", ");
+                printf("}%s", c == rows.n7 - 1 && g == 1 ? "" : ", ");
             }
         }
         printf("]}\n");
@@ -248,8 +283,8 @@ static int cmd_compare_exec(int argc, char **argv)
         for (int k = 0; k < 3; k++)
             printf(" %9s %9s %8s", "range km", "change %", "sigma");
         printf("\n");
-        for (int f = 0; f < 3; f++) {
-            printf("%-10s", family_names[f]);
+        for (int f = 0; f < rows.n4; f++) {
+            printf("%-10s", row_name(rows.t4[f]));
             for (int k = 0; k < 3; k++)
                 printf(" %9s %9s %8.2f", cell(t4[f][k].range_km, 1, false),
                        cell(change_pct(t4[f][k].range_km, t4[0][0].range_km), 1, true),
@@ -260,8 +295,8 @@ static int cmd_compare_exec(int argc, char **argv)
         printf("%-10s", "");
         for (int k = 0; k < 3; k++)
             printf(" %9s %9s%s", "km/kWh", "change %", k < 2 ? "         " : "\n");
-        for (int f = 0; f < 3; f++) {
-            printf("%-10s", family_names[f]);
+        for (int f = 0; f < rows.n4; f++) {
+            printf("%-10s", row_name(rows.t4[f]));
             for (int k = 0; k < 3; k++)
                 printf(" %9s %9s%s", cell(motor_km_per_kwh(&t4[f][k]), 2, false),
                        cell(change_pct(motor_km_per_kwh(&t4[f][k]), motor_km_per_kwh(&t4[0][0])),
@@ -280,9 +315,10 @@ static int cmd_compare_exec(int argc, char **argv)
         printf("%-6s %24s %24s\n", "", "urban, first 5 minutes", "cruise at 88 km/h, 5 min");
         printf("%-6s %12s %11s %12s %11s\n", "case", "energy kWh", "rms km/h", "energy kWh",
                "rms km/h");
-        for (int c = 0; c < 3; c++)
-            printf("%-6d %12.4f %11.2f %12.4f %11.2f\n", cases[c], t7[c][0].battery_kwh,
-                   t7[c][0].rms_kmh, t7[c][1].battery_kwh, t7[c][1].rms_kmh);
+        for (int c = 0; c < rows.n7; c++)
+            printf("%-6d %12.4f %11.2f %12.4f %11.2f\n", rows.t7[c].variant,
+                   t7[c][0].battery_kwh, t7[c][0].rms_kmh, t7[c][1].battery_kwh,
+                   t7[c][1].rms_kmh);
     }
     rc = 0;
 done:

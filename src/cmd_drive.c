@@ -96,9 +96,8 @@ int cmd_drive_exec(int argc, char **argv)
         dt = opts.step_s;
     }
     /* The session fits each driver's power stage itself, on the deck as it is. */
-    dash.driver_given = opts.controller_given;
     dash.driver = opts.driver;
-    opts.controller_given = false;
+    memset(&opts.driver, 0, sizeof opts.driver);
     rc = setup_load(&opts, &setup);
     if (rc != 0)
         return rc;

@@ -83,8 +83,8 @@ static int drive(struct run_setup *setup, const struct run_output *o, FILE *repo
         return 1;
     }
     sim_judge(s);
-    if (setup->controller && (st = sim_driver_create(&setup->driver, s, setup->states, &drv))
-                                 != SIM_OK) {
+    if (setup->driver.cls != NULL
+        && (st = sim_driver_create(&setup->driver, s, setup->states, &drv)) != SIM_OK) {
         cli_error("%s: cannot create the controller (%s)", setup->deck.name,
                   st == SIM_ENOMEM ? "out of memory" : st == SIM_ENUMERIC ? sim_cause(s)
                                                                             : "no such controller");
@@ -102,8 +102,13 @@ static int drive(struct run_setup *setup, const struct run_output *o, FILE *repo
     res->increments = 0;
     res->trace_hash = SESSION_HASH_START;
     while (!sim_finished(s)) {
-        if (drv != NULL)
-            sim_driver_command(drv, s, &cmd);
+        if (drv != NULL && sim_driver_command(drv, s, &cmd) != SIM_OK) {
+            cli_error("%s: at t = %.3f s: %s", setup->deck.name, sim_time(s),
+                      sim_driver_cause(drv));
+            sim_driver_free(drv);
+            sim_free(s);
+            return 1;
+        }
         st = sim_step(s, setup->dt, drv != NULL ? &cmd : NULL, &r);
         res->increments++;
         res->trace_hash = session_hash_record(res->trace_hash, &r);
@@ -318,8 +323,8 @@ static int cmd_run_exec(int argc, char **argv)
     if (rc == 0 && keep && setup.deck.cfg.program.option != SIM_PROGRAM_DESIGN) {
         char who[32];
 
-        if (setup.controller)
-            cli_driver_name(&setup.driver, who, sizeof who);
+        if (setup.driver.cls != NULL)
+            sim_driver_describe(&setup.driver, who, sizeof who);
         else
             snprintf(who, sizeof who, "schedule");
         cmd_keep_history("run", &setup, who, setup.states, &oc.tot, &oc.q,

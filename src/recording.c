@@ -28,7 +28,9 @@
 #include "build-config.h"
 #include "recording.h"
 
-static const char *const who_names[] = { "you", "operator", "micro", "lqr" };
+/* The driver events name who takes the wheel by the class's name, "you" for
+ * nobody: the names are the table's (sim_driver_class_find), never positions. */
+#define RECORDING_YOU "you"
 
 int recording_write(FILE *f, const struct recording *r)
 {
@@ -217,7 +219,7 @@ static int read_event(struct reader *rd, struct session_event *e)
     if (sscanf(rd->buf, "%ld %lf %15s %n", &k, &t, kind, &n) < 3 || n == 0 || k < 0)
         return fail(rd, "an event: expected 'INCREMENT SECONDS pedal|clutch|driver ...'");
     e->k = k;
-    e->b = 0;
+    e->driver = NULL;
     if (strcmp(kind, "pedal") == 0 && sscanf(rd->buf + n, "%d", &a) == 1
         && a >= -PEDAL_BRAKE_NOTCHES && a <= SIM_MAX_STEPS + PEDAL_CHOPPER_NOTCHES) {
         e->kind = EVENT_PEDAL;
@@ -230,15 +232,22 @@ static int read_event(struct reader *rd, struct session_event *e)
         return 0;
     }
     if (strcmp(kind, "driver") == 0 && sscanf(rd->buf + n, "%15s %d", who, &b) == 2) {
-        for (int i = 0; i < 4; i++) {
-            if (strcmp(who, who_names[i]) == 0) {
-                e->kind = EVENT_DRIVER;
-                e->a = i;
-                e->b = b;
-                return 0;
-            }
+        char names[200];
+
+        e->kind = EVENT_DRIVER;
+        e->a = b;
+        e->driver = sim_driver_class_find(who);
+        if (e->driver != NULL || strcmp(who, RECORDING_YOU) == 0)
+            return 0;
+        snprintf(names, sizeof names, RECORDING_YOU);
+        for (size_t i = 0; sim_driver_class_at(i) != NULL; i++) {
+            size_t used = strlen(names);
+
+            snprintf(names + used, sizeof names - used, "%s%s",
+                     sim_driver_class_at(i + 1) != NULL ? ", " : " or ",
+                     sim_driver_class_at(i)->name);
         }
-        return fail(rd, "driver '%s': expected you, operator, micro or lqr", who);
+        return fail(rd, "driver '%s': expected %s", who, names);
     }
     return fail(rd, "an event: expected 'INCREMENT SECONDS pedal NOTCH', "
                     "'INCREMENT SECONDS clutch -1|0|1' or 'INCREMENT SECONDS driver WHO VARIANT'");
@@ -498,8 +507,11 @@ int recording_write_event(FILE *f, const struct session_event *e, double dt)
         return fprintf(f, "%ld %.3f pedal %d\n", e->k, t, e->a) < 0 ? -1 : 0;
     case EVENT_CLUTCH:
         return fprintf(f, "%ld %.3f clutch %d\n", e->k, t, e->a) < 0 ? -1 : 0;
-    case EVENT_DRIVER:
-        return fprintf(f, "%ld %.3f driver %s %d\n", e->k, t, who_names[e->a], e->b) < 0 ? -1 : 0;
+    case EVENT_DRIVER: {
+        const char *who = e->driver != NULL ? e->driver->name : RECORDING_YOU;
+
+        return fprintf(f, "%ld %.3f driver %s %d\n", e->k, t, who, e->a) < 0 ? -1 : 0;
+    }
     }
     return -1;
 }

@@ -39,7 +39,8 @@ static enum sim_status hist_push(struct session *s, double t, double kmh)
     return SIM_OK;
 }
 
-static void log_event(struct session *s, enum session_event_kind kind, int a, int b)
+static void log_event(struct session *s, enum session_event_kind kind, int a,
+                      const struct sim_driver_class *driver)
 {
     struct session_event *e;
 
@@ -60,7 +61,7 @@ static void log_event(struct session *s, enum session_event_kind kind, int a, in
     e->k = s->k;
     e->kind = kind;
     e->a = a;
-    e->b = b;
+    e->driver = driver;
 }
 
 unsigned long long session_hash_record(unsigned long long h, const struct sim_record *r)
@@ -96,7 +97,7 @@ static enum sim_status begin(struct session *s)
     }
     sim_driver_free(s->driver);
     s->driver = NULL;
-    s->who = WHO_MANUAL;
+    memset(&s->who, 0, sizeof s->who);
     sim_free(s->sim);
     s->sim = sim;
     sim_judge(s->sim);
@@ -128,9 +129,6 @@ enum sim_status session_start(struct session *s, const struct sim_config *deck,
     s->deck = deck;
     s->schedule = schedule;
     s->dt = dt;
-    s->who = WHO_MANUAL;
-    s->micro_type = 1;
-    s->lqr_case = 1;
     return begin(s);
 }
 
@@ -146,17 +144,16 @@ void session_stop(struct session *s)
 
 enum sim_status session_restart(struct session *s)
 {
-    enum session_who who = s->who;
-    int variant = who == WHO_MICRO ? s->micro_type : s->lqr_case;
+    struct sim_driver_spec who = s->who;
     enum sim_status st = begin(s);
 
     if (st != SIM_OK)
         return st;
     /* A recording starts again as it began; a drive with its driver. */
     s->script_next = 0;
-    if (who == WHO_MANUAL || s->script != NULL)
+    if (who.cls == NULL || s->script != NULL)
         return st;
-    return session_set_driver(s, who, variant);
+    return session_set_driver(s, &who);
 }
 
 void session_play(struct session *s, const struct session_event *events, size_t n)
@@ -209,7 +206,11 @@ void session_step(struct session *s)
         }
     }
     if (s->driver != NULL) {
-        sim_driver_command(s->driver, s->sim, &cmd);
+        if (sim_driver_command(s->driver, s->sim, &cmd) != SIM_OK) {
+            s->failed = SIM_EDRIVER;
+            s->ended = true;
+            return;
+        }
         if (s->clutch >= 0)
             cmd.clutch = s->clutch;
     } else {
@@ -266,14 +267,13 @@ static int notch_for(const struct session *s, double fraction)
     return best;
 }
 
-enum sim_status session_set_driver(struct session *s, enum session_who who, int variant)
+enum sim_status session_set_driver(struct session *s, const struct sim_driver_spec *who)
 {
-    struct sim_driver_spec spec = { SIM_DRIVER_OPERATOR, 1, 1 };
     struct sim_driver *d = NULL;
     int states;
     enum sim_status st;
 
-    if (who == WHO_MANUAL) {
+    if (who->cls == NULL) {
         double fraction = command_fraction(s);
         int brake = (int)lround(s->cmd.brake * PEDAL_BRAKE_NOTCHES);
 
@@ -281,24 +281,17 @@ enum sim_status session_set_driver(struct session *s, enum session_who who, int 
             return SIM_OK;
         sim_driver_free(s->driver);
         s->driver = NULL;
-        s->who = WHO_MANUAL;
+        memset(&s->who, 0, sizeof s->who);
         st = sim_set_power_stage(s->sim, SIM_STAGE_DECK);
         s->states = SIM_STAGE_DECK;
         s->pedal = brake > 0 ? -brake : notch_for(s, fraction);
-        log_event(s, EVENT_DRIVER, WHO_MANUAL, 0);
+        log_event(s, EVENT_DRIVER, 0, NULL);
         return st;
     }
-    if (who == WHO_MICRO) {
-        spec.kind = SIM_DRIVER_MICRO;
-        spec.micro_type = variant;
-    } else if (who == WHO_LQR) {
-        spec.kind = SIM_DRIVER_LQR;
-        spec.lqr_case = variant;
-    }
-    states = sim_driver_states(&spec, SIM_STAGE_DECK);
+    states = sim_driver_states(who, SIM_STAGE_DECK);
     st = sim_set_power_stage(s->sim, states);
     if (st == SIM_OK)
-        st = sim_driver_create(&spec, s->sim, states, &d);
+        st = sim_driver_create(who, s->sim, states, &d);
     if (st != SIM_OK) {
         /* Leave the wheel where it was, on its own stage; if even that
          * cannot be, the drive cannot go on. */
@@ -310,13 +303,9 @@ enum sim_status session_set_driver(struct session *s, enum session_who who, int 
     }
     sim_driver_free(s->driver);
     s->driver = d;
-    s->who = who;
+    s->who = *who;
     s->states = states;
-    if (who == WHO_MICRO)
-        s->micro_type = variant;
-    if (who == WHO_LQR)
-        s->lqr_case = variant;
-    log_event(s, EVENT_DRIVER, who, variant);
+    log_event(s, EVENT_DRIVER, who->variant, who->cls);
     return SIM_OK;
 }
 
@@ -331,7 +320,7 @@ static void pedal_to(struct session *s, int notch)
     if (notch == s->pedal)
         return;
     s->pedal = notch;
-    log_event(s, EVENT_PEDAL, notch, 0);
+    log_event(s, EVENT_PEDAL, notch, NULL);
 }
 
 bool session_pedal_move(struct session *s, int notches)
@@ -371,7 +360,7 @@ bool session_brake(struct session *s, bool full)
 static void clutch_to(struct session *s, int clutch)
 {
     s->clutch = clutch;
-    log_event(s, EVENT_CLUTCH, clutch, 0);
+    log_event(s, EVENT_CLUTCH, clutch, NULL);
 }
 
 bool session_clutch_toggle(struct session *s)
@@ -401,10 +390,11 @@ enum sim_status session_apply(struct session *s, const struct session_event *e)
         if (s->deck->hybrid.present)
             clutch_to(s, e->a < 0 ? -1 : e->a != 0);
         return SIM_OK;
-    case EVENT_DRIVER:
-        if (e->a < WHO_MANUAL || e->a > WHO_LQR)
-            return SIM_EDECK;
-        return session_set_driver(s, (enum session_who)e->a, e->b);
+    case EVENT_DRIVER: {
+        struct sim_driver_spec who = { e->driver, e->a };
+
+        return session_set_driver(s, &who);
+    }
     }
     return SIM_EDECK;
 }

@@ -13,14 +13,6 @@
 
 #include "sim.h"
 
-/* Who has the wheel. */
-enum session_who {
-    WHO_MANUAL,                      /* you, at the keyboard */
-    WHO_OPERATOR,                    /* the simulated human operator */
-    WHO_MICRO,                       /* the microcomputer, types 1-3 */
-    WHO_LQR                          /* the LQR regulator, cases 1, 3, 8 */
-};
-
 /* The pedal is one axis of notches: above zero the accelerator, below it the
  * brake.  It stays where it is left, since a terminal reports no releases. */
 #define PEDAL_BRAKE_NOTCHES 4        /* 25, 50, 75, 100 % brake */
@@ -31,13 +23,14 @@ enum session_who {
 enum session_event_kind {
     EVENT_PEDAL,                     /* a: the pedal's notch */
     EVENT_CLUTCH,                    /* a: -1 automatic, 0 out, 1 in */
-    EVENT_DRIVER                     /* a: enum session_who, b: its type or case */
+    EVENT_DRIVER                     /* driver: who takes the wheel (NULL: you), a: the variant */
 };
 
 struct session_event {
     long k;                          /* increments run before it */
     enum session_event_kind kind;
-    int a, b;
+    int a;
+    const struct sim_driver_class *driver;
 };
 
 struct session {
@@ -46,9 +39,7 @@ struct session {
     double dt;                       /* the increment, s */
     struct sim *sim;
     struct sim_driver *driver;       /* NULL while you drive */
-    enum session_who who;
-    int micro_type;                  /* the last microcomputer type chosen */
-    int lqr_case;                    /* the last LQR case chosen */
+    struct sim_driver_spec who;      /* who drives: cls NULL while you do */
     int states;                      /* the power stage in use (SIM_STAGE_DECK: the deck's) */
     int pedal;                       /* notches: > 0 accelerator, < 0 brake */
     int clutch;                      /* -1 automatic, 0 out, 1 in (by hand) */
@@ -88,11 +79,11 @@ enum sim_status session_restart(struct session *s);
  * end or an empty battery.  A failure ends it too (s->failed). */
 void session_step(struct session *s);
 
-/* Hand the wheel over: WHO_MICRO with type 1-3, WHO_LQR with case 1-8
- * (variant ignored otherwise).  The car carries on at its speed; a
- * controller bringing its own power stage (Table IV) fits it; taking back
- * the wheel sets the pedal to the notch nearest the controller's command. */
-enum sim_status session_set_driver(struct session *s, enum session_who who, int variant);
+/* Hand the wheel to a driver of the core's table, or take it (cls NULL).
+ * The car carries on at its speed; a controller bringing its own power stage
+ * (Table IV) fits it; taking back the wheel sets the pedal to the notch
+ * nearest the controller's command. */
+enum sim_status session_set_driver(struct session *s, const struct sim_driver_spec *who);
 
 /* The driver's name for showing: "you", "operator", "micro 2", "LQR case 3". */
 const char *session_driver_name(const struct session *s);

@@ -15,31 +15,6 @@ bool cli_number(const char *s, double *out)
     return end != s && *end == '\0' && isfinite(*out);
 }
 
-/* "operator", "micro:N", "lqr:CASE". */
-static bool parse_controller(const char *val, struct sim_driver_spec *spec)
-{
-    double n;
-
-    memset(spec, 0, sizeof *spec);
-    if (strcmp(val, "operator") == 0) {
-        spec->kind = SIM_DRIVER_OPERATOR;
-        return true;
-    }
-    if (strncmp(val, "micro:", 6) == 0 && cli_number(val + 6, &n) && n >= 1 && n <= 3
-        && n == floor(n)) {
-        spec->kind = SIM_DRIVER_MICRO;
-        spec->micro_type = (int)n;
-        return true;
-    }
-    if (strncmp(val, "lqr:", 4) == 0 && cli_number(val + 4, &n) && n >= 1 && n <= 8
-        && n == floor(n)) {
-        spec->kind = SIM_DRIVER_LQR;
-        spec->lqr_case = (int)n;
-        return true;
-    }
-    return false;
-}
-
 /* "A:B" or "A:B:C" numbers. */
 static int parse_tuple(const char *val, double *out, int most)
 {
@@ -124,13 +99,13 @@ static int parse_one(int argc, char **argv, int *i, struct run_options *o)
         || strcmp(opt, "--hill") == 0)
         return parse_disturbance(opt, val, o);
     if (strcmp(opt, "--controller") == 0) {
-        if (!parse_controller(val, &o->driver)) {
-            cli_error("--controller %s: expected operator, micro:1, micro:2, micro:3 or lqr:1 to "
-                      "lqr:8",
-                      val);
+        if (!sim_driver_parse(val, &o->driver)) {
+            char choices[300];
+
+            sim_driver_choices(choices, sizeof choices);
+            cli_error("--controller %s: expected %s", val, choices);
             return EXIT_BAD_INPUT;
         }
-        o->controller_given = true;
         return 1;
     }
     if (strcmp(opt, "--states") == 0) {
@@ -388,9 +363,8 @@ int setup_load(const struct run_options *o, struct run_setup *out)
     }
     /* A controller works its power stage, and samples at 8 Hz: the run's
      * increment is 1/8 s unless asked otherwise. */
-    out->controller = o->controller_given;
     out->driver = o->driver;
-    out->states = o->controller_given ? sim_driver_states(&o->driver, o->states) : o->states;
+    out->states = o->driver.cls != NULL ? sim_driver_states(&o->driver, o->states) : o->states;
     if (out->states != SIM_STAGE_DECK) {
         struct sim_config staged;
 
@@ -403,7 +377,7 @@ int setup_load(const struct run_options *o, struct run_setup *out)
     }
     if (o->step_s > 0.0)
         cfg->schedule.time_step_s = o->step_s;
-    else if (o->controller_given && cfg->schedule.time_step_s > 1.0 / SIM_SAMPLE_HZ)
+    else if (o->driver.cls != NULL && cfg->schedule.time_step_s > 1.0 / SIM_SAMPLE_HZ)
         cfg->schedule.time_step_s = 1.0 / SIM_SAMPLE_HZ;
     out->dt = cfg->schedule.time_step_s;
     if (o->schedule_given != NULL) {
@@ -459,19 +433,4 @@ void setup_free(struct run_setup *s)
     deckfile_free(&s->deck);
     sim_schedule_free(s->schedule);
     s->schedule = NULL;
-}
-
-void cli_driver_name(const struct sim_driver_spec *spec, char *out, size_t n)
-{
-    switch (spec->kind) {
-    case SIM_DRIVER_MICRO:
-        snprintf(out, n, "micro %d", spec->micro_type);
-        break;
-    case SIM_DRIVER_LQR:
-        snprintf(out, n, "LQR case %d", spec->lqr_case);
-        break;
-    case SIM_DRIVER_OPERATOR:
-        snprintf(out, n, "operator");
-        break;
-    }
 }

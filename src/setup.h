@@ -22,8 +22,7 @@ struct run_options {
     bool repeat_given;
     int repeat;                  /* --repeat N|until-empty (0) */
     double step_s;               /* --step SECONDS, or 0 for the deck's */
-    bool controller_given;       /* --controller */
-    struct sim_driver_spec driver;
+    struct sim_driver_spec driver;   /* --controller: cls NULL if not given */
     int states;                  /* --states 3|6|256, or SIM_STAGE_DECK */
     /* Disturbances (report ch. V). */
     bool grade_given, wind_given, gust_given, hill_given;
@@ -44,8 +43,8 @@ struct run_setup {
     struct sim_schedule *schedule;
     double dt;                   /* the increment to run at */
     bool from_card;
-    bool controller;             /* a driver decides the commands (forward-facing) */
-    struct sim_driver_spec driver;
+    struct sim_driver_spec driver;   /* who decides the commands (forward-facing); cls NULL:
+                                        the schedule itself (backward-facing) */
     int states;                  /* the power stage the driver works */
 };
 

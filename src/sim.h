@@ -191,7 +191,8 @@ enum sim_status {
     SIM_ENOMEM,
     SIM_ENUMERIC,                    /* a GSL call failed; the message says which */
     SIM_EFINISHED,                   /* the run has already ended */
-    SIM_ENOCONVERGE                  /* the design option found no vehicle */
+    SIM_ENOCONVERGE,                 /* the design option found no vehicle */
+    SIM_EDRIVER                      /* a driver failed; sim_driver_cause() says how */
 };
 
 /* Fill *cfg with the defaults of every optional key (see evsim-deck(5));
@@ -465,17 +466,60 @@ void sim_get_state(const struct sim *s, struct sim_state *out);
  * carries on from where it is.  SIM_EDECK for another number, SIM_ENOMEM. */
 enum sim_status sim_set_power_stage(struct sim *s, int states);
 
-enum sim_driver_kind {
-    SIM_DRIVER_OPERATOR,             /* a simulated human at the pedals */
-    SIM_DRIVER_MICRO,                /* the microcomputer controllers, types 1-3 */
-    SIM_DRIVER_LQR                   /* the optimal set-point regulator, cases 1-8 */
+/* A kind of driver, as htop's meter classes are kinds of meter: one row of
+ * the core's table, which the command line, recordings, the history, the
+ * dashboard and `evsim compare` all look drivers up in.  The table is the
+ * core's (sim_driver_class_at); a new controller is one file and one row. */
+struct sim_driver_ops;               /* what the class does: the core's own */
+
+/* Which of the report's comparisons a class takes part in (`evsim compare`). */
+#define SIM_COMPARE_STAGES 1         /* Table IV: on each power stage of 3, 6 and 256 states */
+#define SIM_COMPARE_REGULATORS 2     /* Table VII: its shown variants on the 8-bit stage */
+
+#define SIM_DRIVER_SHOWN_MAX 4
+
+struct sim_driver_class {
+    const char *name;                /* the command-line word (--controller NAME[:VARIANT]),
+                                        and the recordings' and the history's */
+    const char *title;               /* in a sentence: "the microcomputer" */
+    const char *variant_word;        /* what a variant is called: "type", "case"; NULL for none */
+    int variant_min, variant_max;    /* the variants it takes; 0, 0 for none */
+    int shown[SIM_DRIVER_SHOWN_MAX]; /* those the report compares and the dashboard's key steps
+                                        through, 0-ended; the first is the default */
+    const char *arg;                 /* a controller of the user's own: what follows "NAME:"
+                                        ("FILE", "COMMAND"); NULL for the built-in ones */
+    char key;                        /* the dashboard's key that hands it the wheel (again: its
+                                        next shown variant), 0 for none */
+    const char *key_label;           /* the key's word on the status line, NULL to leave it off */
+    unsigned compare;                /* SIM_COMPARE_* */
+    const struct sim_driver_ops *ops;
 };
 
+/* The table, from 0 until NULL; a class by its name, NULL if none. */
+const struct sim_driver_class *sim_driver_class_at(size_t i);
+const struct sim_driver_class *sim_driver_class_find(const char *name);
+
+/* Who drives, as a front end asks for it.  cls NULL is nobody: you at the
+ * pedal in the dashboard, the schedule itself in a batch run. */
 struct sim_driver_spec {
-    enum sim_driver_kind kind;
-    int micro_type;                  /* SIM_DRIVER_MICRO: 1 (3 states), 2 (6), 3 (256) */
-    int lqr_case;                    /* SIM_DRIVER_LQR: 1-8 */
+    const struct sim_driver_class *cls;
+    int variant;                     /* micro type 1-3, LQR case 1-8; 0 for a class without */
 };
+
+/* "operator", "micro:3", "lqr:8": the spec it names, false if none.  For a
+ * class without variants the word is its name alone. */
+bool sim_driver_parse(const char *word, struct sim_driver_spec *out);
+
+/* What --controller takes, for a message: "operator, micro:1, micro:2, ..." */
+void sim_driver_choices(char *out, size_t n);
+
+/* The spec's name for showing: "operator", "micro 2", "LQR case 3". */
+void sim_driver_describe(const struct sim_driver_spec *spec, char *out, size_t n);
+
+/* The first variant of the class that works the power stage of `states`
+ * states by itself (a micro type brings its own), or -1 if none: how Table
+ * IV puts a class on each stage. */
+int sim_driver_variant_for(const struct sim_driver_class *cls, int states);
 
 /* The power stage a driver works, asked for `requested` states (3, 6, 256
  * or SIM_STAGE_DECK): micro types fix theirs (3, 6, 256), and the LQR takes
@@ -495,11 +539,17 @@ void sim_driver_free(struct sim_driver *d);
 
 /* The command for the next increment: what the driver asked at its last
  * sample, new samples taken as their moments come.  It reads the schedule
- * ahead of the vehicle's time. */
-void sim_driver_command(struct sim_driver *d, const struct sim *s, struct sim_command *cmd);
+ * ahead of the vehicle's time.  SIM_OK, or SIM_EDRIVER when the driver
+ * itself failed (sim_driver_cause says how); *cmd is then the last command. */
+enum sim_status sim_driver_command(struct sim_driver *d, const struct sim *s,
+                                   struct sim_command *cmd);
 
-/* Its name for showing: "operator", "micro 2", "LQR case 3". */
+/* Its name for showing, as sim_driver_describe gives it; why it failed. */
 const char *sim_driver_name(const struct sim_driver *d);
+const char *sim_driver_cause(const struct sim_driver *d);
+
+/* The spec it was made from. */
+const struct sim_driver_spec *sim_driver_spec(const struct sim_driver *d);
 
 #define SIM_SAMPLE_HZ 8.0
 

@@ -9,6 +9,10 @@
 #include "fixtures.h"
 #include "sim.h"
 
+#define OPERATOR sim_driver_class_find("operator")
+#define MICRO sim_driver_class_find("micro")
+#define LQR sim_driver_class_find("lqr")
+
 static struct sim_schedule *udds(const struct sim_config *c)
 {
     struct sim_diags d = { .file = "t" };
@@ -47,10 +51,63 @@ static void power_stages(void **state)
     assert_int_equal(o.ctl.steps, 5);
     ENSURE_NEAR(o.ctl.resistances_ohm[0], 0.036 / 36.0, 1e-15);
     ENSURE_NEAR(o.ctl.resistances_ohm[2], 0.009, 1e-15);
-    assert_int_equal(sim_driver_states(&(struct sim_driver_spec){ SIM_DRIVER_MICRO, 2, 0 }, 3), 6);
-    assert_int_equal(sim_driver_states(&(struct sim_driver_spec){ SIM_DRIVER_LQR, 0, 1 }, 0), 256);
-    assert_int_equal(sim_driver_states(&(struct sim_driver_spec){ SIM_DRIVER_OPERATOR, 0, 0 }, 3),
-                     3);
+    assert_int_equal(sim_driver_states(&(struct sim_driver_spec){ MICRO, 2 }, 3), 6);
+    assert_int_equal(sim_driver_states(&(struct sim_driver_spec){ LQR, 1 }, 0), 256);
+    assert_int_equal(sim_driver_states(&(struct sim_driver_spec){ OPERATOR, 0 }, 3), 3);
+}
+
+/* The table of driver classes: one row each, looked up by name; the words
+ * --controller takes, their names for showing, and the stages they bring. */
+static void class_table(void **state)
+{
+    const struct sim_driver_class *c;
+    struct sim_driver_spec spec;
+    char buf[300];
+    size_t n = 0;
+
+    (void)state;
+    for (; (c = sim_driver_class_at(n)) != NULL; n++) {
+        assert_ptr_equal(sim_driver_class_find(c->name), c);
+        assert_non_null(c->ops);
+        assert_non_null(c->title);
+        for (size_t j = 0; j < n; j++) {
+            assert_string_not_equal(sim_driver_class_at(j)->name, c->name);
+            assert_false(c->key != 0 && sim_driver_class_at(j)->key == c->key);
+        }
+        /* Every shown variant is one it takes; the first is its default. */
+        for (int k = 0; k < SIM_DRIVER_SHOWN_MAX && c->shown[k] != 0; k++)
+            assert_true(c->shown[k] >= c->variant_min && c->shown[k] <= c->variant_max);
+    }
+    assert_true(n >= 3);
+    assert_null(sim_driver_class_find("pilot"));
+    assert_true(sim_driver_parse("micro:3", &spec));
+    assert_ptr_equal(spec.cls, MICRO);
+    assert_int_equal(spec.variant, 3);
+    assert_true(sim_driver_parse("lqr:8", &spec));
+    assert_ptr_equal(spec.cls, LQR);
+    assert_true(sim_driver_parse("operator", &spec));
+    assert_ptr_equal(spec.cls, OPERATOR);
+    assert_int_equal(spec.variant, 0);
+    assert_false(sim_driver_parse("micro", &spec));
+    assert_false(sim_driver_parse("micro:4", &spec));
+    assert_false(sim_driver_parse("micro:1x", &spec));
+    assert_false(sim_driver_parse("lqr:0", &spec));
+    assert_false(sim_driver_parse("operator:1", &spec));
+    assert_false(sim_driver_parse("microscope:1", &spec));
+    sim_driver_choices(buf, sizeof buf);
+    assert_string_equal(buf, "operator, micro:1, micro:2, micro:3 or lqr:1 to lqr:8");
+    sim_driver_describe(&(struct sim_driver_spec){ LQR, 3 }, buf, sizeof buf);
+    assert_string_equal(buf, "LQR case 3");
+    sim_driver_describe(&(struct sim_driver_spec){ MICRO, 2 }, buf, sizeof buf);
+    assert_string_equal(buf, "micro 2");
+    /* Table IV puts each class on a stage by the variant that brings it. */
+    assert_int_equal(sim_driver_variant_for(MICRO, 3), 1);
+    assert_int_equal(sim_driver_variant_for(MICRO, 6), 2);
+    assert_int_equal(sim_driver_variant_for(MICRO, 256), 3);
+    assert_int_equal(sim_driver_variant_for(OPERATOR, 6), 0);
+    assert_true(OPERATOR->compare & SIM_COMPARE_STAGES);
+    assert_true(LQR->compare & SIM_COMPARE_REGULATORS);
+    assert_false(LQR->compare & SIM_COMPARE_STAGES);
 }
 
 struct drive {
@@ -86,7 +143,7 @@ static void drive(const struct sim_config *base, const struct sim_driver_spec *s
         struct sim_command cmd;
         double now = sim_time(sim);
 
-        sim_driver_command(d, sim, &cmd);
+        assert_int_equal(sim_driver_command(d, sim, &cmd), SIM_OK);
         /* No driver brakes against its own motor. */
         assert_false(cmd.brake > 0.0 && (cmd.step > 0 || cmd.motor_v > 0.0));
         if (cmd.step != out->last.step) {
@@ -139,7 +196,7 @@ static void micro_types(void **state)
     (void)state;
     fixture_config("testbed.deck", &c);
     for (int type = 1; type <= 3; type++) {
-        struct sim_driver_spec spec = { SIM_DRIVER_MICRO, type, 0 };
+        struct sim_driver_spec spec = { MICRO, type };
         struct drive d;
 
         drive(&c, &spec, SIM_STAGE_DECK, 1.0 / 16.0, &d);
@@ -161,7 +218,7 @@ static void micro_types(void **state)
 static void operator_driver(void **state)
 {
     struct sim_config c;
-    struct sim_driver_spec op = { SIM_DRIVER_OPERATOR, 0, 0 }, mc = { SIM_DRIVER_MICRO, 2, 0 };
+    struct sim_driver_spec op = { OPERATOR, 0 }, mc = { MICRO, 2 };
     struct drive a, b;
 
     (void)state;
@@ -184,7 +241,7 @@ static void lqr_in_vehicle(void **state)
     (void)state;
     fixture_config("testbed.deck", &c);
     for (int i = 0; i < 3; i++) {
-        struct sim_driver_spec spec = { SIM_DRIVER_LQR, 0, cases[i] };
+        struct sim_driver_spec spec = { LQR, cases[i] };
 
         drive(&c, &spec, SIM_STAGE_DECK, 1.0 / 8.0, &d[i]);
     }
@@ -270,6 +327,7 @@ static void stage_mid_run(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(class_table),
         cmocka_unit_test(power_stages),
         cmocka_unit_test(stage_mid_run),
         cmocka_unit_test(micro_types),

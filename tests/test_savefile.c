@@ -139,8 +139,8 @@ static void reads_back(void **state)
     assert_string_equal(r.deck_text, "[vehicle]\n# a comment line of the deck, kept\n");
     assert_int_equal(r.n_events, 3);
     assert_int_equal(r.events[1].kind, EVENT_DRIVER);
-    assert_int_equal(r.events[1].a, WHO_MICRO);
-    assert_int_equal(r.events[1].b, 2);
+    assert_ptr_equal(r.events[1].driver, sim_driver_class_find("micro"));
+    assert_int_equal(r.events[1].a, 2);
     assert_int_equal(r.events[2].a, -1);
     assert_true(r.has_result);
     assert_int_equal(r.result.increments, 576);
@@ -230,7 +230,8 @@ static void journal_reads(void **state)
     assert_int_equal(recording_parse_journal(j, strlen(j), "j", &r, &at, err, sizeof err), 0);
     assert_int_equal(r.n_events, 2);   /* after the restart: pedal 1, driver lqr 3 */
     assert_int_equal(r.events[0].a, 1);
-    assert_int_equal(r.events[1].a, WHO_LQR);
+    assert_ptr_equal(r.events[1].driver, sim_driver_class_find("lqr"));
+    assert_int_equal(r.events[1].a, 3);
     assert_int_equal(at, 64);
     recording_free(&r);
 }

@@ -10,6 +10,9 @@
 #include "session.h"
 #include "sim.h"
 
+#define MICRO sim_driver_class_find("micro")
+#define LQR sim_driver_class_find("lqr")
+
 struct fixture {
     struct sim_config cfg;
     struct sim_schedule *sched;
@@ -50,7 +53,7 @@ static void starts_at_rest(void **state)
     struct fixture *f = open_drive("testbed.deck");
 
     (void)state;
-    assert_int_equal(f->s.who, WHO_MANUAL);
+    assert_null(f->s.who.cls);
     assert_false(f->s.stepped);
     assert_int_equal(f->s.hist_n, 1);
     ENSURE_NEAR(f->s.hist_t[0], 0.0, 0.0);
@@ -153,8 +156,8 @@ static void hand_over_and_back(void **state)
     t = sim_time(s->sim);
     dis = s->totals.discharge_pct;
     assert_true(v > 20.0);
-    assert_int_equal(session_set_driver(s, WHO_MICRO, 3), SIM_OK);
-    assert_int_equal(s->who, WHO_MICRO);
+    assert_int_equal(session_set_driver(s, &(struct sim_driver_spec){ MICRO, 3 }), SIM_OK);
+    assert_ptr_equal(s->who.cls, MICRO);
     assert_int_equal(s->states, 256);
     assert_int_equal(sim_get_config(s->sim)->ctl.type, SIM_CTL_CHOPPER);
     ENSURE_NEAR(sim_speed_kmh(s->sim), v, 0.0);
@@ -165,8 +168,8 @@ static void hand_over_and_back(void **state)
     assert_false(session_brake(s, false));
     run_for(s, 5.0);
     v = sim_speed_kmh(s->sim);
-    assert_int_equal(session_set_driver(s, WHO_MANUAL, 0), SIM_OK);
-    assert_int_equal(s->who, WHO_MANUAL);
+    assert_int_equal(session_set_driver(s, &(struct sim_driver_spec){ NULL, 0 }), SIM_OK);
+    assert_null(s->who.cls);
     assert_int_equal(s->states, SIM_STAGE_DECK);
     assert_int_equal(sim_get_config(s->sim)->ctl.type, SIM_CTL_STEP);
     ENSURE_NEAR(sim_speed_kmh(s->sim), v, 0.0);
@@ -186,16 +189,13 @@ static void hand_over_and_back(void **state)
  * it; the drive ends, judged. */
 static void controllers_drive_the_fuds(void **state)
 {
-    static const struct {
-        enum session_who who;
-        int variant;
-    } drivers[] = { { WHO_MICRO, 2 }, { WHO_LQR, 8 } };
+    const struct sim_driver_spec drivers[] = { { MICRO, 2 }, { LQR, 8 } };
 
     (void)state;
     for (size_t i = 0; i < sizeof drivers / sizeof drivers[0]; i++) {
         struct fixture *f = open_drive("testbed.deck");
 
-        assert_int_equal(session_set_driver(&f->s, drivers[i].who, drivers[i].variant), SIM_OK);
+        assert_int_equal(session_set_driver(&f->s, &drivers[i]), SIM_OK);
         run_for(&f->s, 2000.0);
         assert_true(f->s.ended);
         assert_int_equal(f->s.failed, SIM_OK);
@@ -213,13 +213,14 @@ static void restart_keeps_driver(void **state)
     struct fixture *f = open_drive("testbed.deck");
 
     (void)state;
-    assert_int_equal(session_set_driver(&f->s, WHO_LQR, 3), SIM_OK);
+    assert_int_equal(session_set_driver(&f->s, &(struct sim_driver_spec){ LQR, 3 }), SIM_OK);
     run_for(&f->s, 40.0);
     assert_int_equal(session_restart(&f->s), SIM_OK);
     ENSURE_NEAR(sim_time(f->s.sim), 0.0, 0.0);
     assert_false(f->s.stepped);
     assert_int_equal(f->s.hist_n, 1);
-    assert_int_equal(f->s.who, WHO_LQR);
+    assert_ptr_equal(f->s.who.cls, LQR);
+    assert_int_equal(f->s.who.variant, 3);
     assert_string_equal(session_driver_name(&f->s), "LQR case 3");
     close_drive(f);
 }

@@ -8,6 +8,7 @@
 #include "canvas.h"
 #include "keys.h"
 #include "layout.h"
+#include "sim.h"
 
 /* Unicode Braille: dots 1-8 are bits 0-7 of U+2800 + n; dot 1 top left,
  * dot 4 top right, dots 7 and 8 the bottom row. */
@@ -145,7 +146,8 @@ static void keys(void **state)
         { 'j', ACT_PEDAL, -1 }, { KEY_PPAGE, ACT_PEDAL_BIG, 1 }, { KEY_NPAGE, ACT_PEDAL_BIG, -1 },
         { '0', ACT_PEDAL_SET, 0 }, { '7', ACT_PEDAL_SET, 7 }, { ' ', ACT_BRAKE, 0 },
         { 'b', ACT_BRAKE, 0 }, { 'B', ACT_BRAKE_FULL, 0 }, { 'm', ACT_MANUAL, 0 },
-        { 'c', ACT_MICRO, 0 }, { 'l', ACT_LQR, 0 }, { 'o', ACT_OPERATOR, 0 },
+        { 'c', ACT_HAND_OVER, 1 }, { 'l', ACT_HAND_OVER, 2 }, { 'o', ACT_HAND_OVER, 0 },
+        { 'C', ACT_HAND_OVER, 1 },
         { 'e', ACT_CLUTCH, 0 }, { 'E', ACT_CLUTCH_AUTO, 0 }, { '?', ACT_HELP, 0 },
         { KEY_F(1), ACT_HELP, 0 }, { 'q', ACT_QUIT, 0 }, { 'p', ACT_PAUSE, 0 },
         { '+', ACT_FASTER, 0 }, { '-', ACT_SLOWER, 0 }, { 'r', ACT_RESTART, 0 },
@@ -157,7 +159,14 @@ static void keys(void **state)
                                           "l", "o", "p", ". / >", "+ / -", "r", "Ctrl-L", "? F1",
                                           "q" };
 
+    struct key_help help[KEYS_HELP_MAX];
+    int n = keys_help_lines(help);
+
     (void)state;
+    /* The hand-over keys are the table's: the operator, micro and LQR rows. */
+    assert_string_equal(sim_driver_class_at(0)->name, "operator");
+    assert_string_equal(sim_driver_class_at(1)->name, "micro");
+    assert_string_equal(sim_driver_class_at(2)->name, "lqr");
     for (size_t i = 0; i < sizeof k / sizeof k[0]; i++) {
         struct key_action a = keys_decode(k[i].ch);
 
@@ -167,8 +176,8 @@ static void keys(void **state)
     for (size_t i = 0; i < sizeof listed / sizeof listed[0]; i++) {
         bool found = false;
 
-        for (int h = 0; keys_help[h].keys != NULL; h++)
-            found = found || strncmp(keys_help[h].keys, listed[i], strlen(listed[i])) == 0;
+        for (int h = 0; h < n; h++)
+            found = found || strncmp(help[h].keys, listed[i], strlen(listed[i])) == 0;
         if (!found)
             fail_msg("the help does not list '%s'", listed[i]);
     }

@@ -31,6 +31,9 @@ enum overlay {
     OVERLAY_END                      /* the drive is over: totals, restart or quit */
 };
 
+/* Driver classes the dashboard keeps a variant for. */
+#define DASH_DRIVER_CLASSES 16
+
 /* The history view: each driver's best over this deck and schedule. */
 #define DASH_HISTORY_ROWS 12
 
@@ -77,6 +80,9 @@ struct dash {
     double *ghost_t, *ghost_kmh;
     size_t ghost_n;
     struct dash_history_table history;    /* read when the history view opens */
+    /* Each driver class's variant last handed the wheel (by its place in
+     * the core's table), for its key to go on from. */
+    int last_variant[DASH_DRIVER_CLASSES];
     /* The trace's speed axis, for the schedule it was found for. */
     const struct sim_schedule *top_for;
     double top_kmh;
@@ -120,8 +126,7 @@ struct dash_options {
     bool paused;                     /* start paused (step with . and >) */
     bool stats;                      /* on the way out, the frame rate and CPU used */
     int rate;                        /* starting rate index */
-    bool driver_given;
-    struct sim_driver_spec driver;   /* who starts at the wheel */
+    struct sim_driver_spec driver;   /* who starts at the wheel (cls NULL: you) */
     const struct recording *play;    /* a recording to play back, or NULL */
     const char *play_file;
     /* What a save needs: the run's setup and the options it ran with. */

@@ -30,7 +30,7 @@ static void drive_label(const struct session *s, char *out, size_t n)
     for (size_t i = 0; i < s->n_events; i++) {
         if (s->events[i].kind != EVENT_DRIVER)
             continue;
-        if (s->events[i].a == WHO_MANUAL)
+        if (s->events[i].driver == NULL)
             you = true;
     }
     if (!you && s->driver != NULL)
@@ -87,14 +87,28 @@ struct gather {
     const char *schedule;
 };
 
+/* You first, then the drivers in the core's table's order, then the
+ * schedule-follower: a row's driver is the name its class gives. */
 static int driver_order(const char *who)
 {
-    static const char *const order[] = { "you", "operator", "micro", "LQR", "schedule" };
+    const struct sim_driver_class *c;
+    size_t i;
 
-    for (int i = 0; i < 5; i++)
-        if (strncmp(who, order[i], strlen(order[i])) == 0)
-            return i;
-    return 5;
+    if (strcmp(who, "you") == 0)
+        return 0;
+    for (i = 0; (c = sim_driver_class_at(i)) != NULL; i++) {
+        struct sim_driver_spec spec = { c, c->shown[0] };
+        char name[64];
+        size_t n;
+
+        /* "micro 2" is the micro's; the name up to its variant says. */
+        sim_driver_describe(&spec, name, sizeof name);
+        n = c->variant_max > 0 && strrchr(name, ' ') != NULL ? (size_t)(strrchr(name, ' ') - name)
+                                                             : strlen(name);
+        if (strncmp(who, name, n) == 0)
+            return (int)i + 1;
+    }
+    return strcmp(who, "schedule") == 0 ? (int)i + 1 : (int)i + 2;
 }
 
 static void gather_run(void *ctx, const struct history_run *r)

@@ -43,7 +43,6 @@ static const char *const rate_utf8[DASH_RATES] = {
 static const char *const rate_ascii[DASH_RATES] = {
     "1/4x", "1/2x", "1x", "2x", "4x", "8x", "16x", "32x", "64x", "max"
 };
-static const int lqr_cases[] = { 1, 3, 8 };
 
 static int parse_rate(const char *arg, int *rate)
 {
@@ -161,10 +160,11 @@ static void advance(struct dash *d, double wall, double *owed)
     after_steps(d);
 }
 
-static void hand_over(struct dash *d, enum session_who who, int variant)
+static void hand_over(struct dash *d, const struct sim_driver_spec *who)
 {
     struct session *s = &d->drive;
-    enum sim_status st = session_set_driver(s, who, variant);
+    enum sim_status st = session_set_driver(s, who);
+    const struct sim_driver_class *c = who->cls;
 
     if (st != SIM_OK) {
         dash_say(d, "cannot hand over: %s",
@@ -172,21 +172,32 @@ static void hand_over(struct dash *d, enum session_who who, int variant)
                  : st == SIM_ENUMERIC ? sim_cause(s->sim) : "no such driver");
         return;
     }
-    switch (who) {
-    case WHO_MANUAL:
+    if (c == NULL)
         dash_say(d, "you have the wheel: the pedal is where the controller left it");
-        break;
-    case WHO_OPERATOR:
-        dash_say(d, "the simulated operator drives (m takes the wheel back)");
-        break;
-    case WHO_MICRO:
-        dash_say(d, "microcomputer type %d drives, on %d states (c for the next type)", variant,
-                 s->states);
-        break;
-    case WHO_LQR:
-        dash_say(d, "LQR case %d drives, on %d states (l for the next case)", variant, s->states);
-        break;
-    }
+    else if (c->shown[1] != 0)
+        dash_say(d, "%s drives, on %d states (%c for the next %s)", session_driver_name(s),
+                 s->states, c->key, c->variant_word);
+    else
+        dash_say(d, "%s drives (m takes the wheel back)", c->title);
+}
+
+/* A driver's key: its last variant if another drives, the next shown one
+ * if it drives already. */
+static void hand_over_key(struct dash *d, size_t index)
+{
+    const struct sim_driver_class *c = sim_driver_class_at(index);
+    struct sim_driver_spec who = { c, c->shown[0] };
+    int k = 0;
+
+    while (k < SIM_DRIVER_SHOWN_MAX && c->shown[k] != 0 && c->shown[k] != d->last_variant[index])
+        k++;
+    if (k < SIM_DRIVER_SHOWN_MAX && c->shown[k] != 0)
+        who.variant = d->drive.who.cls != c ? c->shown[k]
+                      : k + 1 < SIM_DRIVER_SHOWN_MAX && c->shown[k + 1] != 0 ? c->shown[k + 1]
+                                                                             : c->shown[0];
+    hand_over(d, &who);
+    if (d->drive.who.cls == c)
+        d->last_variant[index] = who.variant;
 }
 
 /* The journal cannot be written: the drive goes on without it, and says so. */
@@ -393,8 +404,8 @@ static void drive_key(struct dash *d, const struct key_action *a, bool *quit, do
     if (d->opts->play != NULL) {
         switch (a->act) {
         case ACT_PEDAL: case ACT_PEDAL_BIG: case ACT_PEDAL_SET: case ACT_BRAKE:
-        case ACT_BRAKE_FULL: case ACT_MANUAL: case ACT_OPERATOR: case ACT_MICRO: case ACT_LQR:
-        case ACT_CLUTCH: case ACT_CLUTCH_AUTO:
+        case ACT_BRAKE_FULL: case ACT_MANUAL: case ACT_HAND_OVER: case ACT_CLUTCH:
+        case ACT_CLUTCH_AUTO:
             dash_say(d, "a replay: the recording drives (Left/Right seek, r plays it again)");
             return;
         default:
@@ -463,26 +474,13 @@ static void drive_key(struct dash *d, const struct key_action *a, bool *quit, do
         break;
     case ACT_MANUAL:
         if (s->driver != NULL)
-            hand_over(d, WHO_MANUAL, 0);
+            hand_over(d, &(struct sim_driver_spec){ NULL, 0 });
         else
             dash_say(d, "you have the wheel already");
         break;
-    case ACT_OPERATOR:
-        hand_over(d, WHO_OPERATOR, 0);
+    case ACT_HAND_OVER:
+        hand_over_key(d, (size_t)a->arg);
         break;
-    case ACT_MICRO:
-        hand_over(d, WHO_MICRO, s->who == WHO_MICRO ? s->micro_type % 3 + 1 : s->micro_type);
-        break;
-    case ACT_LQR: {
-        int next = lqr_cases[0];
-
-        for (int i = 0; i < 3; i++) {
-            if (lqr_cases[i] == s->lqr_case)
-                next = s->who == WHO_LQR ? lqr_cases[(i + 1) % 3] : s->lqr_case;
-        }
-        hand_over(d, WHO_LQR, next);
-        break;
-    }
     case ACT_CLUTCH:
         if (!session_clutch_toggle(s))
             dash_say(d, "this car has no hybrid engine");
@@ -731,13 +729,8 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     }
     memset(&d, 0, sizeof d);
     st = session_start(&d.drive, deck, schedule, dt);
-    if (st == SIM_OK && o->driver_given) {
-        enum session_who who = o->driver.kind == SIM_DRIVER_MICRO ? WHO_MICRO
-                               : o->driver.kind == SIM_DRIVER_LQR ? WHO_LQR : WHO_OPERATOR;
-
-        st = session_set_driver(&d.drive, who, who == WHO_MICRO ? o->driver.micro_type
-                                                                : o->driver.lqr_case);
-    }
+    if (st == SIM_OK && o->driver.cls != NULL)
+        st = session_set_driver(&d.drive, &o->driver);
     if (st != SIM_OK) {
         fprintf(stderr, "evsim: %s: cannot start the drive (%s)\n", deck_name,
                 st == SIM_ENOMEM ? "out of memory" : "a model failed");
@@ -746,6 +739,12 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     }
     d.opts = o;
     d.saved_events = -1;
+    for (size_t i = 0; i < DASH_DRIVER_CLASSES && sim_driver_class_at(i) != NULL; i++)
+        d.last_variant[i] = sim_driver_class_at(i)->shown[0];
+    if (o->driver.cls != NULL)
+        for (size_t i = 0; i < DASH_DRIVER_CLASSES && sim_driver_class_at(i) != NULL; i++)
+            if (sim_driver_class_at(i) == o->driver.cls)
+                d.last_variant[i] = o->driver.variant;
     d.setup = o->setup;
     d.argc = o->argc;
     d.argv = o->argv;

@@ -1,9 +1,14 @@
 /*
  * keys.c - the dashboard's keys (keys.h).
  */
+#include <ctype.h>
+#include <stdio.h>
+#include <string.h>
+
 #include <curses.h>
 
 #include "keys.h"
+#include "sim.h"
 
 #define CTRL(c) ((c) & 0x1f)
 
@@ -28,9 +33,6 @@ struct key_action keys_decode(int ch)
     case ' ': case 'b': a.act = ACT_BRAKE; break;
     case 'B': a.act = ACT_BRAKE_FULL; break;
     case 'm': case 'M': a.act = ACT_MANUAL; break;
-    case 'o': case 'O': a.act = ACT_OPERATOR; break;
-    case 'c': case 'C': a.act = ACT_MICRO; break;
-    case 'l': case 'L': a.act = ACT_LQR; break;
     case 'e': a.act = ACT_CLUTCH; break;
     case 'E': a.act = ACT_CLUTCH_AUTO; break;
     case 's': case 'S': a.act = ACT_SAVE; break;
@@ -47,21 +49,28 @@ struct key_action keys_decode(int ch)
             a.act = ACT_PEDAL_SET;
             a.arg = ch - '0';
         }
+        /* A driver's key, in either case, hands it the wheel. */
+        for (size_t i = 0; sim_driver_class_at(i) != NULL && ch > 0 && ch < 128; i++) {
+            if (sim_driver_class_at(i)->key != 0 && sim_driver_class_at(i)->key == tolower(ch)) {
+                a.act = ACT_HAND_OVER;
+                a.arg = (int)i;
+            }
+        }
         break;
     }
     return a;
 }
 
-const struct key_help keys_help[] = {
+/* The help's lines before the drivers' keys, and after. */
+static const char *const help_before[][2] = {
     { "Up k / Down j", "accelerator a notch on / off; past off, Down brakes" },
     { "PgUp / PgDn", "accelerator a quarter on / off" },
     { "0-9", "accelerator straight to 0 (off) .. 9 (full)" },
     { "space b / B", "brake a notch firmer (25 % each) / full brake" },
     { "e / E", "hybrid clutch in/out by hand / automatic again" },
     { "m", "you drive (take the wheel back)" },
-    { "c", "microcomputer drives; again for type 1 -> 2 -> 3" },
-    { "l", "LQR regulator drives; again for case 1 -> 3 -> 8" },
-    { "o", "the simulated operator drives" },
+};
+static const char *const help_after[][2] = {
     { "p", "pause / resume" },
     { ". / >", "when paused: one increment / one second" },
     { "+ / -", "faster / slower: 1/4x .. 64x, then flat out" },
@@ -73,5 +82,46 @@ const struct key_help keys_help[] = {
     { "Ctrl-L", "redraw the screen" },
     { "? F1", "this help (any key closes it)" },
     { "q", "quit" },
-    { NULL, NULL }
 };
+
+#define COUNT(a) (sizeof (a) / sizeof (a)[0])
+
+static void help_line(struct key_help *h, const char *keys, const char *what)
+{
+    snprintf(h->keys, sizeof h->keys, "%s", keys);
+    snprintf(h->what, sizeof h->what, "%s", what);
+}
+
+/* "the microcomputer drives; again for type 1 -> 2 -> 3". */
+static void driver_line(struct key_help *h, const struct sim_driver_class *c)
+{
+    size_t used;
+
+    snprintf(h->keys, sizeof h->keys, "%c", c->key);
+    snprintf(h->what, sizeof h->what, "%s drives", c->title);
+    if (c->shown[1] == 0)
+        return;
+    used = strlen(h->what);
+    snprintf(h->what + used, sizeof h->what - used, "; again for %s %d", c->variant_word,
+             c->shown[0]);
+    for (int k = 1; k < SIM_DRIVER_SHOWN_MAX && c->shown[k] != 0; k++) {
+        used = strlen(h->what);
+        snprintf(h->what + used, sizeof h->what - used, " -> %d", c->shown[k]);
+    }
+}
+
+int keys_help_lines(struct key_help *out)
+{
+    int n = 0;
+
+    for (size_t i = 0; i < COUNT(help_before); i++)
+        help_line(&out[n++], help_before[i][0], help_before[i][1]);
+    for (size_t i = 0; sim_driver_class_at(i) != NULL && n < KEYS_HELP_MAX - (int)COUNT(help_after);
+         i++) {
+        if (sim_driver_class_at(i)->key != 0)
+            driver_line(&out[n++], sim_driver_class_at(i));
+    }
+    for (size_t i = 0; i < COUNT(help_after); i++)
+        help_line(&out[n++], help_after[i][0], help_after[i][1]);
+    return n;
+}

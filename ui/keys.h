@@ -22,9 +22,7 @@ enum action {
     ACT_BRAKE,
     ACT_BRAKE_FULL,
     ACT_MANUAL,
-    ACT_OPERATOR,
-    ACT_MICRO,
-    ACT_LQR,
+    ACT_HAND_OVER,                   /* arg: the driver class's place in the core's table */
     ACT_CLUTCH,
     ACT_CLUTCH_AUTO,
     ACT_SAVE,
@@ -45,12 +43,16 @@ struct key_action {
 /* The action of a key as curses reads it (a character or a KEY_ code). */
 struct key_action keys_decode(int ch);
 
-/* The help: a key's label and what it does, ending with a NULL label. */
+/* The help: a key's label and what it does. */
 struct key_help {
-    const char *keys;
-    const char *what;
+    char keys[24];
+    char what[80];
 };
 
-extern const struct key_help keys_help[];
+#define KEYS_HELP_MAX 32
+
+/* The help's lines into out (room for KEYS_HELP_MAX); how many.  The
+ * hand-over keys are the core's table of drivers'. */
+int keys_help_lines(struct key_help *out);
 
 #endif

@@ -49,31 +49,46 @@ void view_title(const struct dash *d)
     attrset(A_NORMAL);
 }
 
+/* The drivers' keys the status line names: "c micro  l LQR". */
+static void driver_keys(char *out, size_t n)
+{
+    const struct sim_driver_class *c;
+    size_t used = 0;
+
+    out[0] = '\0';
+    for (size_t i = 0; (c = sim_driver_class_at(i)) != NULL && used < n; i++) {
+        if (c->key != 0 && c->key_label != NULL)
+            used += (size_t)snprintf(out + used, n - used, "%c %s  ", c->key, c->key_label);
+    }
+}
+
 void view_status(const struct dash *d)
 {
     const struct rect *r = &d->layout.status;
     bool say = d->message[0] != '\0' && d->now < d->message_until;
+    char keys[80];
 
     move(r->y, 0);
     clrtoeol();
+    driver_keys(keys, sizeof keys);
     if (say)
         widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_VALUE), "%s", d->message);
-    else
+    else if (d->opts->play != NULL)
         widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_DIM), "%s",
-                    d->opts->play != NULL
-                        ? "Left/Right seek 10 s  Home start  p pause  +/- rate  r again  ? help  q quit"
-                    : d->drive.driver == NULL
-                        ? "Up/Down pedal  space brake  c micro  l LQR  p pause  +/- rate  s save  ? help  q quit"
-                        : "m take the wheel  c micro  l LQR  p pause  +/- rate  s save  ? help  q quit");
+                    "Left/Right seek 10 s  Home start  p pause  +/- rate  r again  ? help  q quit");
+    else
+        widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_DIM),
+                    "%s  %sp pause  +/- rate  s save  ? help  q quit",
+                    d->drive.driver == NULL ? "Up/Down pedal  space brake" : "m take the wheel",
+                    keys);
 }
 
 void view_help(const struct dash *d)
 {
-    int n = 0, h, w = 78;
+    struct key_help keys_help[KEYS_HELP_MAX];
+    int n = keys_help_lines(keys_help), h, w = 78;
     struct rect in;
 
-    while (keys_help[n].keys != NULL)
-        n++;
     h = n + 7;
     in = widget_box_centred(h, w, "keys", d->unicode);
     for (int i = 0; i < n && i < in.h; i++) {

@@ -1,0 +1,74 @@
+/*
+ * driver.h - what every driver shares (report ch. IV-V, SPEC §10): the class's
+ * functions, the sampling frame driver.c runs them in, and the power stage
+ * that turns what a driver asks into a command.  One driver a file:
+ * driver_operator.c, driver_micro.c, driver_lqr.c; the table is driver.c's.
+ */
+#ifndef EVSIM_DRIVER_H
+#define EVSIM_DRIVER_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "sim.h"
+
+/* Eq 67-68's steady state of the reduced plant: motor volts per km/h. */
+#define DRIVER_HOLD_V_PER_KMH (1.0 / 1.26)
+
+/* What a driver asks of the power stage at a sample. */
+struct driver_ask {
+    double motor_v;                  /* a motor voltage, V: the stage's nearest state, or the
+                                        chopper's voltage (in 255 levels on the 8-bit stage) */
+    int state;                       /* or, if >= 0, a step stage's state by number (0 off) */
+    double brake;                    /* 0 (off) to 1 */
+};
+
+/* The frame each driver runs in: the sampling clock, the command held
+ * between samples and the contactors' dwell. */
+struct sim_driver {
+    const struct sim_driver_class *cls;
+    struct sim_driver_spec spec;
+    void *self;                      /* the class's own state */
+    int states;                      /* 3, 6, 256 or SIM_STAGE_DECK */
+    double interval_s;               /* between samples, s: the class sets it */
+    struct sim_command held;
+    double held_since;               /* when the held state last changed, s */
+    double next_sample_t;
+    char name[64];
+    char cause[300];                 /* why it failed, for sim_driver_cause */
+};
+
+struct sim_driver_ops {
+    /* The power stage it works, asked for `requested` (sim_driver_states). */
+    int (*states)(int variant, int requested);
+    /* Fill d->self and d->interval_s for the vehicle of s as it is now. */
+    enum sim_status (*create)(struct sim_driver *d, struct sim *s);
+    /* Every increment, before any sample (NULL: nothing to watch). */
+    void (*watch)(void *self, const struct sim_state *st);
+    /* A sample: what to ask of the stage.  SIM_OK, or SIM_EDRIVER with
+     * d->cause filled. */
+    enum sim_status (*sample)(struct sim_driver *d, const struct sim *s,
+                              const struct sim_state *st, struct driver_ask *ask);
+    /* The name for showing. */
+    void (*describe)(const struct sim_driver_spec *spec, char *out, size_t n);
+    void (*free)(void *self);
+};
+
+extern const struct sim_driver_class driver_operator_class;
+extern const struct sim_driver_class driver_micro_class;
+extern const struct sim_driver_class driver_lqr_class;
+
+/* The power stage's states as no-load motor voltages, [0] off; 0 for a
+ * chopper, which has a voltage rather than states. */
+int driver_stage_voltages(const struct sim_config *c, const struct sim_state *st, double *v);
+
+/* The brake of the automated drivers: faster than the set point with
+ * nothing asked of the motor. */
+double driver_brake_for(bool motor_asked, double speed_kmh, double set_kmh);
+
+double driver_clamp(double v, double lo, double hi);
+
+/* A class's own power stage: the one asked for (the deck's by default). */
+int driver_states_asked(int variant, int requested);
+
+#endif
