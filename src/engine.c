@@ -330,16 +330,18 @@ static void match_backward_1983(struct match *mt, double v_s)
 }
 
 /* An increment of dt from v0_ms under cmd (NULL: following the schedule),
- * from gear from_gear (0-based), with the pack as the discharge so far
- * leaves it and the engine out until the caller engages it. */
+ * from gear from_gear (0-based), on the way given, with the pack as the
+ * discharge so far leaves it and the engine out until the caller engages it. */
 static void increment_begin(struct sim *s, double v0_ms, double dt, int from_gear,
-                            const struct sim_command *cmd, struct pt_increment *inc)
+                            const struct sim_command *cmd, const struct roadload_way *way,
+                            struct pt_increment *inc)
 {
     struct model *m = &s->m;
 
     memset(inc, 0, sizeof *inc);
     release(inc);
     inc->m = m;
+    inc->way = *way;
     inc->v0_ms = v0_ms;
     inc->dt_s = dt;
     inc->vb0 = battery_pack_noload_v(s->df, m->cfg.battery.nominal_v);
@@ -662,6 +664,7 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
     struct pt_increment inc;
     struct match mt;
     double tau, sched_kmh, grade, pass_end = s->pass_start + s->duration;
+    struct roadload_way way;
     size_t seg;
     enum sim_phase phase;
 
@@ -681,9 +684,9 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
     /* Report ch. V's disturbances: the grade where the car is, the wind now;
      * the grade enters Eq 3 through C_R* (ch. II). */
     grade = sim_grade_pct(&c->env, s->tot.distance_km);
-    m->road.sin_slope = grade != 0.0 ? sin(atan(grade / 100.0)) : 0.0;
-    m->road.headwind_ms = sim_headwind_kmh(&c->env, s->t + 0.5 * dt) / 3.6;
-    increment_begin(s, s->v, dt, s->gear, cmd, &inc);
+    way.sin_slope = grade != 0.0 ? sin(atan(grade / 100.0)) : 0.0;
+    way.headwind_ms = sim_headwind_kmh(&c->env, s->t + 0.5 * dt) / 3.6;
+    increment_begin(s, s->v, dt, s->gear, cmd, &way, &inc);
     /* The physics engages the engine for the increment from the speed at its
      * start; the driver may hold the clutch in or out. */
     inc.engaged = c->hybrid.present && s->v * 3.6 >= c->hybrid.engage_kmh;
@@ -738,23 +741,17 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
 enum sim_status sim_probe_accel(struct sim *s, double v_kmh, const struct sim_command *cmd,
                                 double dt, double *accel_kmh_s)
 {
-    struct model *m = &s->m;
-    double slope = m->road.sin_slope, wind = m->road.headwind_ms;
     struct pt_increment inc;
     struct match mt;
 
     SIM_ASSERT(!s->in_step);
     SIM_ASSERT(dt > 0.0 && v_kmh >= 0.0 && isfinite(v_kmh));
-    /* From first gear up, as the shift rule takes a car to that speed. */
-    increment_begin(s, v_kmh / 3.6, dt, 0, cmd, &inc);
+    /* From first gear up, as the shift rule takes a car to that speed, on a
+     * level road in still air. */
+    increment_begin(s, v_kmh / 3.6, dt, 0, cmd, &roadload_level, &inc);
     hold_start_gear(&inc, 0);
     match_begin(&mt, &inc, s->solver);
-    /* A level road in still air; the model's road is the sim's again after. */
-    m->road.sin_slope = 0.0;
-    m->road.headwind_ms = 0.0;
     match_command(&mt);
-    m->road.sin_slope = slope;
-    m->road.headwind_ms = wind;
     if (inc.status != 0 || !isfinite(mt.trial.v1_kmh)) {
         snprintf(s->cause, sizeof s->cause,
                  "the power balance from %.1f km/h could not be solved (%s)", v_kmh,
@@ -847,11 +844,9 @@ void sim_get_state(const struct sim *s, struct sim_state *out)
 static double level_road_n(const void *ctx, double v_ms)
 {
     const struct model *m = ctx;
-    struct roadload_params p = m->road;
 
-    p.sin_slope = 0.0;
-    p.headwind_ms = 0.0;
-    return roadload_rolling_n(&p, v_ms) + roadload_drag_n(&p, v_ms);
+    return roadload_rolling_n(&m->road, &roadload_level, v_ms)
+           + roadload_drag_n(&m->road, &roadload_level, v_ms);
 }
 
 enum sim_status sim_set_power_stage(struct sim *s, int states)

@@ -22,7 +22,7 @@ struct model {
     double motor_mass_kg;            /* MM with the hybrid engine, Eq 42-43 */
     double test_mass_kg;             /* VM, Eq 18 */
     double pmax_w;                   /* maximum motor power, the rated power of Eq 23's PP */
-    struct roadload_params road;     /* Eq 1-5 constants (grade and wind 0) */
+    struct roadload_params road;     /* Eq 1-5 constants (an increment brings its grade and wind) */
     struct motor_model motor;        /* Eq 27-43, rating-scaled */
     struct step_stage steps;         /* step fractions and resistances at T and BM */
     double chopper_r_ohm;            /* chopper source resistance at T and BM */

@@ -65,7 +65,7 @@ static void road_and_drivetrain(struct pt_increment *inc, double v1_kmh, struct 
     }
     /* Eq 1-12 at the average speed. */
     t->mcf = mcf;
-    roadload_increment(&m->road, mcf, inc->v0_ms, v1, inc->dt_s, &t->rl);
+    roadload_increment(&m->road, &inc->way, mcf, inc->v0_ms, v1, inc->dt_s, &t->rl);
     t->demand_w = t->rl.power_w + inc->brake_n * t->vbar_ms;
     if (t->vbar_ms == 0.0 || t->demand_w == 0.0)
         return;

@@ -19,6 +19,7 @@ struct pt_increment {
     double v0_ms;                 /* speed at the start */
     double dt_s;
     double vb0;                   /* no-load pack voltage from the discharge so far */
+    struct roadload_way way;      /* the grade where the car is and the wind now */
     int gear;                     /* gear to shift from, 0-based (1983: each trial's) */
     bool engaged;                 /* hybrid engine engaged (default mode: for the increment) */
     const struct sim_command *cmd;   /* forward-facing command, or NULL */

@@ -3,21 +3,25 @@
 
 #include "roadload.h"
 
+const struct roadload_way roadload_level = { 0.0, 0.0 };
+
 /* Eq 1-3: F_R = (C_R* + 2.09e-7 v^2.8) VM g.  The report adds the sine of the
  * slope to C_R* (ch. II), so a grade acts through the same term. */
-double roadload_rolling_n(const struct roadload_params *p, double v_ms)
+double roadload_rolling_n(const struct roadload_params *p, const struct roadload_way *w,
+                          double v_ms)
 {
     double speed_term = v_ms > 0.0 ? 2.09e-7 * pow(v_ms, 2.8) : 0.0;
 
-    return (p->rolling_coefficient + p->sin_slope + speed_term) * p->mass_kg * ROADLOAD_G;
+    return (p->rolling_coefficient + w->sin_slope + speed_term) * p->mass_kg * ROADLOAD_G;
 }
 
 /* Eq 4-5: F_D = 176.4/(273 + T) v^2 A C_D, air density at standard pressure.
  * A head wind w makes the air speed v + w; the sign is kept so that a tail
  * wind stronger than the car pushes it. */
-double roadload_drag_n(const struct roadload_params *p, double v_ms)
+double roadload_drag_n(const struct roadload_params *p, const struct roadload_way *w,
+                       double v_ms)
 {
-    double air = v_ms + p->headwind_ms;
+    double air = v_ms + w->headwind_ms;
 
     return 176.4 / (273.0 + p->temperature_c) * air * fabs(air) * p->area_m2
            * p->drag_coefficient;
@@ -40,13 +44,14 @@ double roadload_accel_n(double mass_kg, double mcf, double v0_ms, double v1_ms, 
 
 /* Eq 8-12: with constant acceleration over the increment the forces are taken
  * at the average speed, and W = F v-bar dt exactly (Eq 11). */
-void roadload_increment(const struct roadload_params *p, double mcf, double v0_ms,
-                        double v1_ms, double dt_s, struct roadload *out)
+void roadload_increment(const struct roadload_params *p, const struct roadload_way *w,
+                        double mcf, double v0_ms, double v1_ms, double dt_s,
+                        struct roadload *out)
 {
     double vbar = 0.5 * (v0_ms + v1_ms);
 
-    out->rolling_n = roadload_rolling_n(p, vbar);
-    out->drag_n = roadload_drag_n(p, vbar);
+    out->rolling_n = roadload_rolling_n(p, w, vbar);
+    out->drag_n = roadload_drag_n(p, w, vbar);
     out->accel_n = roadload_accel_n(p->mass_kg, mcf, v0_ms, v1_ms, dt_s);
     out->total_n = out->rolling_n + out->drag_n + out->accel_n;
     out->power_w = out->total_n * vbar;

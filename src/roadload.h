@@ -7,16 +7,23 @@
 
 #define ROADLOAD_G 9.81   /* m/s^2, as the listing */
 
-/* What the road loads depend on besides speed. */
+/* The vehicle's constants the road loads depend on besides speed. */
 struct roadload_params {
     double mass_kg;             /* VM, test mass (Eq 18) */
     double rolling_coefficient; /* C_R* (Eq 2) */
-    double sin_slope;           /* grade, added to C_R* (ch. II) */
     double area_m2;             /* FA */
     double drag_coefficient;    /* C_D */
     double temperature_c;       /* T, for the air density of Eq 5 */
+};
+
+/* The road and the air one increment meets (report ch. V's disturbances). */
+struct roadload_way {
+    double sin_slope;           /* grade, added to C_R* (ch. II) */
     double headwind_ms;         /* w, added to the air speed */
 };
+
+/* A level road in still air. */
+extern const struct roadload_way roadload_level;
 
 /* The forces of one increment and the power at the wheels. */
 struct roadload {
@@ -28,10 +35,12 @@ struct roadload {
 };
 
 /* Eq 1-3: rolling resistance at speed v (m/s). */
-double roadload_rolling_n(const struct roadload_params *p, double v_ms);
+double roadload_rolling_n(const struct roadload_params *p, const struct roadload_way *w,
+                          double v_ms);
 
 /* Eq 4-5: aerodynamic drag at speed v (m/s); a head wind adds to the air speed. */
-double roadload_drag_n(const struct roadload_params *p, double v_ms);
+double roadload_drag_n(const struct roadload_params *p, const struct roadload_way *w,
+                       double v_ms);
 
 /* Eq 19: mass correction factor for an overall reduction AR*GR and radius r. */
 double roadload_mcf(double axle_ratio, double gear_ratio, double radius_m);
@@ -41,7 +50,8 @@ double roadload_accel_n(double mass_kg, double mcf, double v0_ms, double v1_ms, 
 
 /* Eq 8-12: the three forces at the average speed of the increment and the
  * wheel power P = F * (v0 + v1) / 2; the increment's energy is P * dt. */
-void roadload_increment(const struct roadload_params *p, double mcf, double v0_ms,
-                        double v1_ms, double dt_s, struct roadload *out);
+void roadload_increment(const struct roadload_params *p, const struct roadload_way *w,
+                        double mcf, double v0_ms, double v1_ms, double dt_s,
+                        struct roadload *out);
 
 #endif

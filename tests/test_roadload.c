@@ -9,19 +9,19 @@
 static const struct roadload_params reference = {
     .mass_kg = 1268.5,
     .rolling_coefficient = 0.0105,
-    .sin_slope = 0.0,
     .area_m2 = 1.80,
     .drag_coefficient = 0.42,
     .temperature_c = 27.0,
-    .headwind_ms = 0.0,
 };
+
+#define LEVEL (&roadload_level)
 
 /* Eq 1-3 at rest: F_R = C_R* VM g = 0.0105 * 1268.5 * 9.81 = 0.0105 * 12443.985
  * = 130.662 N. */
 static void rolling_at_rest(void **state)
 {
     (void)state;
-    ENSURE_NEAR(roadload_rolling_n(&reference, 0.0), 130.6618, 1e-3);
+    ENSURE_NEAR(roadload_rolling_n(&reference, LEVEL, 0.0), 130.6618, 1e-3);
 }
 
 /* Eq 3 at 25 m/s (90 km/h): 25^2.8 = e^(2.8 ln 25) = e^9.01285 = 8207.90;
@@ -29,26 +29,25 @@ static void rolling_at_rest(void **state)
 static void rolling_at_speed(void **state)
 {
     (void)state;
-    ENSURE_NEAR(roadload_rolling_n(&reference, 25.0), 152.0089, 1e-3);
+    ENSURE_NEAR(roadload_rolling_n(&reference, LEVEL, 25.0), 152.0089, 1e-3);
 }
 
 /* Ch. II: a 2 % grade adds sin(atan 0.02) = 0.019996 to C_R*:
  * (0.0105 + 0.019996) * 12443.985 = 379.49 N at rest. */
 static void rolling_on_grade(void **state)
 {
-    struct roadload_params p = reference;
+    struct roadload_way w = { sin(atan(0.02)), 0.0 };
 
     (void)state;
-    p.sin_slope = sin(atan(0.02));
-    ENSURE_NEAR(roadload_rolling_n(&p, 0.0), (0.0105 + 0.0199960) * 12443.985, 1e-2);
+    ENSURE_NEAR(roadload_rolling_n(&reference, &w, 0.0), (0.0105 + 0.0199960) * 12443.985, 1e-2);
 }
 
 /* Eq 5 at 25 m/s: 176.4 / (273 + 27) = 0.588; 0.588 * 625 * 1.80 * 0.42 = 277.83 N. */
 static void drag_at_speed(void **state)
 {
     (void)state;
-    ENSURE_NEAR(roadload_drag_n(&reference, 25.0), 277.83, 1e-6);
-    ENSURE_NEAR(roadload_drag_n(&reference, 0.0), 0.0, 0.0);
+    ENSURE_NEAR(roadload_drag_n(&reference, LEVEL, 25.0), 277.83, 1e-6);
+    ENSURE_NEAR(roadload_drag_n(&reference, LEVEL, 0.0), 0.0, 0.0);
 }
 
 /* Eq 5 with wind: 20 m/s into a 5 m/s head wind is the air speed of 25 m/s
@@ -56,13 +55,12 @@ static void drag_at_speed(void **state)
  * 0.588 * (-3)|-3| * 0.756 = -4.0008 N. */
 static void drag_with_wind(void **state)
 {
-    struct roadload_params p = reference;
+    struct roadload_way w = { 0.0, 5.0 };
 
     (void)state;
-    p.headwind_ms = 5.0;
-    ENSURE_NEAR(roadload_drag_n(&p, 20.0), 277.83, 1e-6);
-    p.headwind_ms = -5.0;
-    ENSURE_NEAR(roadload_drag_n(&p, 2.0), -4.000752, 1e-6);
+    ENSURE_NEAR(roadload_drag_n(&reference, &w, 20.0), 277.83, 1e-6);
+    w.headwind_ms = -5.0;
+    ENSURE_NEAR(roadload_drag_n(&reference, &w, 2.0), -4.000752, 1e-6);
 }
 
 /* Eq 5: colder air is denser; at 0 C, 176.4/273 = 0.64615 against 0.588. */
@@ -72,8 +70,8 @@ static void drag_with_temperature(void **state)
 
     (void)state;
     p.temperature_c = 0.0;
-    ENSURE_NEAR(roadload_drag_n(&p, 25.0), 176.4 / 273.0 * 625.0 * 0.756, 1e-9);
-    assert_true(roadload_drag_n(&p, 25.0) > roadload_drag_n(&reference, 25.0));
+    ENSURE_NEAR(roadload_drag_n(&p, LEVEL, 25.0), 176.4 / 273.0 * 625.0 * 0.756, 1e-9);
+    assert_true(roadload_drag_n(&p, LEVEL, 25.0) > roadload_drag_n(&reference, LEVEL, 25.0));
 }
 
 /* Eq 19, first gear: 4.13 * 3.80 / 0.343 = 45.7551; squared 2093.53;
@@ -109,7 +107,7 @@ static void increment_power(void **state)
     struct roadload out;
 
     (void)state;
-    roadload_increment(&reference, roadload_mcf(4.13, 1.26, 0.343), 10.0, 12.0, 1.0, &out);
+    roadload_increment(&reference, LEVEL, roadload_mcf(4.13, 1.26, 0.343), 10.0, 12.0, 1.0, &out);
     ENSURE_NEAR(out.rolling_n, 132.80476, 1e-3);
     ENSURE_NEAR(out.drag_n, 53.787888, 1e-5);
     ENSURE_NEAR(out.accel_n, 2759.4204, 1e-3);
@@ -125,8 +123,8 @@ static void increment_time_step(void **state)
     double mcf = roadload_mcf(4.13, 1.26, 0.343);
 
     (void)state;
-    roadload_increment(&reference, mcf, 10.0, 12.0, 1.0, &one);
-    roadload_increment(&reference, mcf, 10.0, 12.0, 0.5, &half);
+    roadload_increment(&reference, LEVEL, mcf, 10.0, 12.0, 1.0, &one);
+    roadload_increment(&reference, LEVEL, mcf, 10.0, 12.0, 0.5, &half);
     ENSURE_NEAR(half.accel_n, 2.0 * one.accel_n, 1e-9);
     ENSURE_NEAR(half.rolling_n + half.drag_n, one.rolling_n + one.drag_n, 1e-9);
 }
@@ -137,7 +135,7 @@ static void increment_at_rest(void **state)
     struct roadload out;
 
     (void)state;
-    roadload_increment(&reference, 1.6, 0.0, 0.0, 1.0, &out);
+    roadload_increment(&reference, LEVEL, 1.6, 0.0, 0.0, 1.0, &out);
     ENSURE_NEAR(out.power_w, 0.0, 0.0);
     ENSURE_NEAR(out.accel_n, 0.0, 0.0);
     ENSURE_NEAR(out.rolling_n, 130.6618, 1e-3);
@@ -152,7 +150,7 @@ static void steady_load_rises_with_speed(void **state)
     for (double v = 0.0; v <= 45.0; v += 0.5) {
         struct roadload out;
 
-        roadload_increment(&reference, 1.05, v, v, 1.0, &out);
+        roadload_increment(&reference, LEVEL, 1.05, v, v, 1.0, &out);
         assert_true(out.power_w > last || (v == 0.0 && out.power_w == 0.0));
         last = out.power_w;
     }
@@ -174,12 +172,12 @@ static void steady_load_rises_with_speed(void **state)
  * test holds the model to its own equations, not to the estimate. */
 static double sanity_motor_kw(double kmh)
 {
-    struct roadload_params p = { 1200.0, 0.0105, 0.0, 1.9, 0.42, 25.0, 0.0 };
+    struct roadload_params p = { 1200.0, 0.0105, 1.9, 0.42, 25.0 };
     struct roadload out;
     double v = kmh / 3.6, pspd = kmh / 112.0 * 100.0, pp;
     double eta_a, eta_t;
 
-    roadload_increment(&p, 1.05, v, v, 1.0, &out);
+    roadload_increment(&p, LEVEL, 1.05, v, v, 1.0, &out);
     pp = out.power_w / 24000.0 * 100.0;
     eta_a = trans_axle_eff_pct(pspd, pp);
     eta_t = trans_gearbox_eff_pct(trans_gear_factor(0.88, false), pspd, pp);
