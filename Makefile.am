@@ -22,6 +22,7 @@ src_libevsim_a_SOURCES = \
 	src/deck.c src/deck_keys.c src/deck_keys.h \
 	src/config.c src/config.h \
 	src/diag.c src/diag.h \
+	src/fault.c src/fault.h \
 	src/model.c src/model.h \
 	src/schedule.c src/schedule.h \
 	src/powertrain.c src/powertrain.h \

@@ -11,20 +11,12 @@
 #include <gsl/gsl_errno.h>
 
 #include "battery.h"
+#include "fault.h"
 #include "hybrid.h"
 #include "powertrain.h"
 #include "schedule.h"
 #include "solve.h"
 #include "transmission.h"
-
-/* Programming errors (not bad input) stop here rather than run on. */
-#define SIM_ASSERT(cond)                                                                          \
-    do {                                                                                          \
-        if (!(cond)) {                                                                            \
-            fprintf(stderr, "evsim: internal error: %s (%s:%d)\n", #cond, __FILE__, __LINE__);    \
-            abort();                                                                              \
-        }                                                                                         \
-    } while (0)
 
 #define ENGINE_SCAN_KMH 0.5      /* first bracket step when the slope says nothing */
 #define ENGINE_XTOL_KMH 1e-4     /* terminal speeds to within this: about 0.4 W of balance */
@@ -487,7 +479,6 @@ enum sim_status sim_create(const struct sim_config *cfg, const struct sim_schedu
 
     if (s == NULL)
         return SIM_ENOMEM;
-    gsl_set_error_handler_off();
     st = model_build(&s->m, cfg);
     if (st != SIM_OK) {
         free(s);

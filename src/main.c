@@ -21,6 +21,13 @@ static const struct cmd_entry *const cmd_table[] = {
 
 static char drive_name[] = "drive";
 
+/* A programming error in the core: say where, then the core aborts (and the
+ * dashboard's crash handler puts the terminal back). */
+static void internal_error(const char *cond, const char *file, int line)
+{
+    fprintf(stderr, "evsim: internal error: %s (%s:%d)\n", cond, file, line);
+}
+
 static void usage(FILE *f)
 {
     fprintf(f, "usage: evsim COMMAND [ARGS]\n\n"
@@ -43,6 +50,7 @@ int main(int argc, char **argv)
     setlocale(LC_NUMERIC, "C");
     /* GSL's default handler aborts; every GSL status is checked instead. */
     gsl_set_error_handler_off();
+    sim_set_assert_hook(internal_error);
 
     /* evsim's main job: the dashboard on the reference deck. */
     if (argc < 2) {

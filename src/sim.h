@@ -6,6 +6,9 @@
  * read with sim_deck_parse()), checks it with sim_config_validate() and asks
  * for a sim_summary.  The core never prints, never reads files and never
  * exits: decks come in as text buffers, problems go out as sim_diag records.
+ *
+ * The core checks every GSL status itself: a front end turns GSL's aborting
+ * handler off (gsl_set_error_handler_off) before it uses the core.
  */
 #ifndef EVSIM_SIM_H
 #define EVSIM_SIM_H
@@ -194,6 +197,13 @@ enum sim_status {
     SIM_ENOCONVERGE,                 /* the design option found no vehicle */
     SIM_EDRIVER                      /* a driver failed; sim_driver_cause() says how */
 };
+
+/* A programming error in the core (a step re-entered, an argument no
+ * caller should give) is told to this hook, what failed and where; the core
+ * then aborts, unless the hook does not return (a test's longjmp).  By
+ * default nothing is said. */
+typedef void (*sim_assert_fn)(const char *cond, const char *file, int line);
+void sim_set_assert_hook(sim_assert_fn fn);
 
 /* Fill *cfg with the defaults of every optional key (see evsim-deck(5));
  * required keys are left NaN or unset so that a deck must give them. */

@@ -12,6 +12,14 @@
 #include <stdint.h>
 
 #include <cmocka.h>
+#include <gsl/gsl_errno.h>
+
+/* What a test program does first, as evsim's main does: GSL's aborting
+ * handler off, since the core checks every status itself. */
+static inline void ensure_main(void)
+{
+    gsl_set_error_handler_off();
+}
 
 /* |actual - expected| <= tol, with both values printed when it fails. */
 #define ENSURE_NEAR(actual, expected, tol)                                                \
@@ -29,6 +37,6 @@
         ENSURE_NEAR(actual, ensure_e2_, (rel) * fabs(ensure_e2_));                        \
     } while (0)
 
-#define RUN_TESTS(tests) cmocka_run_group_tests_name(__FILE__, tests, NULL, NULL)
+#define RUN_TESTS(tests) (ensure_main(), cmocka_run_group_tests_name(__FILE__, tests, NULL, NULL))
 
 #endif

@@ -277,5 +277,6 @@ int main(void)
         cmocka_unit_test(chopper_listing_current),
     };
 
+    ensure_main();
     return cmocka_run_group_tests_name(__FILE__, tests, setup, teardown);
 }

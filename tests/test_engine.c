@@ -6,6 +6,8 @@
 #include "ensure.h"
 
 #include <math.h>
+#include <setjmp.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -238,6 +240,43 @@ static void all_zero_schedule(void **state)
     c.schedule.repeat = 0;
     run(&c, s, 1.0, NULL, NULL, NULL, &t);
     assert_int_equal(t.end, SIM_END_NO_DRAIN);
+    sim_schedule_free(s);
+}
+
+/* A programming error goes to the front end's hook, what failed and where,
+ * and the core says nothing itself: judging a run already under way is one. */
+static jmp_buf assert_back;
+static char assert_cond[200];
+
+static void catch_assert(const char *cond, const char *file, int line)
+{
+    snprintf(assert_cond, sizeof assert_cond, "%s at %s:%d", cond, file, line);
+    longjmp(assert_back, 1);
+}
+
+static void assert_hook(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct sim *sim;
+    struct sim_record r;
+    volatile int tripped = 0;
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    s = schedule_of(&c);
+    assert_int_equal(sim_create(&c, s, &sim), SIM_OK);
+    assert_int_equal(sim_step(sim, 1.0, NULL, &r), SIM_OK);
+    sim_set_assert_hook(catch_assert);
+    if (setjmp(assert_back) == 0)
+        sim_judge(sim);
+    else
+        tripped = 1;
+    sim_set_assert_hook(NULL);
+    assert_true(tripped);
+    assert_non_null(strstr(assert_cond, "s->t == 0.0"));
+    assert_non_null(strstr(assert_cond, "engine.c:"));
+    sim_free(sim);
     sim_schedule_free(s);
 }
 
@@ -592,6 +631,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(distance_is_integral),
+        cmocka_unit_test(assert_hook),
         cmocka_unit_test(fuds_met),
         cmocka_unit_test(fuds_met_judged),
         cmocka_unit_test(energy_balance),

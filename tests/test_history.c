@@ -236,5 +236,6 @@ int main(void)
         cmocka_unit_test(shared),
     };
 
+    ensure_main();
     return cmocka_run_group_tests(tests, setup_dir, remove_dir);
 }

@@ -208,5 +208,6 @@ int main(void)
         cmocka_unit_test(rating_scale),
     };
 
+    ensure_main();
     return cmocka_run_group_tests_name(__FILE__, tests, setup, teardown);
 }

@@ -245,5 +245,6 @@ int main(void)
         cmocka_unit_test(journal_reads),
     };
 
+    ensure_main();
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

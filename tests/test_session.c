@@ -296,5 +296,6 @@ int main(void)
         cmocka_unit_test(band),
     };
 
+    ensure_main();
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

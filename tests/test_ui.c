@@ -193,5 +193,6 @@ int main(void)
         cmocka_unit_test(keys),
     };
 
+    ensure_main();
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
