@@ -52,38 +52,49 @@ src/builtin_data.c: $(EMBEDDED) $(top_srcdir)/tools/embed.sh
 
 CORE_LIBS = src/libevsim.a $(GSL_LIBS) $(INIH_LIBS) $(LIBS)
 
-# --- The front ends. ---
-bin_PROGRAMS = evsim
-evsim_SOURCES = \
-	src/main.c src/cli.h \
-	src/cmd_check.c src/cmd_run.c src/cmd_design.c src/cmd_lqr.c src/cmd_compare.c \
+# --- The application layer (app.h): decks and schedules from files, the
+# command line's overrides, sessions, recordings and journals, the history,
+# a batch run's output.  It prints and reads files; the core does not. ---
+noinst_LIBRARIES += src/libevsimapp.a
+src_libevsimapp_a_CPPFLAGS = $(AM_CPPFLAGS) $(SQLITE3_CFLAGS)
+src_libevsimapp_a_SOURCES = \
+	src/app.h \
+	src/cli.c src/cli.h \
+	src/deckfile.c src/deckfile.h \
 	src/setup.c src/setup.h \
 	src/report.c src/report.h \
 	src/savefile.c src/savefile.h \
-	src/deckfile.c \
-	src/cmd_drive.c src/cmd_replay.c \
 	src/session.c src/session.h \
 	src/recording.c src/recording.h \
 	src/recorder.c src/recorder.h \
 	src/journal.c src/journal.h \
 	src/datadir.c src/datadir.h \
-	src/history.c src/history.h src/cmd_history.c \
-	$(UI_SOURCES)
-evsim_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS) $(SQLITE3_CFLAGS)
-evsim_LDADD = $(CORE_LIBS) $(NCURSESW_LIBS) $(SQLITE3_LIBS)
+	src/history.c src/history.h \
+	src/batch.c src/batch.h
+APP_LIBS = src/libevsimapp.a $(SQLITE3_LIBS) $(CORE_LIBS)
 
-# The dashboard: curses lives here and only here.
-UI_CORE = \
+# --- The dashboard: curses lives here and only here; src/ never includes ui/. ---
+noinst_LIBRARIES += ui/libevsimui.a
+ui_libevsimui_a_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS)
+ui_libevsimui_a_SOURCES = \
 	ui/canvas.c ui/canvas.h \
-	ui/layout.c ui/layout.h
-UI_SOURCES = $(UI_CORE) \
+	ui/layout.c ui/layout.h \
 	ui/dash.h ui/dashboard.c \
 	ui/keys.c ui/keys.h \
 	ui/terminal.c ui/terminal.h \
 	ui/theme.c ui/theme.h \
 	ui/widgets.c ui/widgets.h \
 	ui/view_trace.c ui/view_gauges.c ui/view_panels.c \
-	ui/dash_history.c
+	ui/dash_history.c \
+	ui/cmd_drive.c ui/cmd_replay.c
+
+# --- The command line: main and the batch commands. ---
+bin_PROGRAMS = evsim
+evsim_SOURCES = \
+	src/main.c \
+	src/cmd_check.c src/cmd_run.c src/cmd_design.c src/cmd_lqr.c src/cmd_compare.c \
+	src/cmd_history.c
+evsim_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_LIBS)
 
 # --- What is installed besides the binary. ---
 dist_man_MANS = man/evsim.1 man/evsim-deck.5 man/evsim-recording.5
@@ -100,6 +111,7 @@ MODEL_TESTS = \
 check_PROGRAMS = $(MODEL_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
 TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
+APP_TEST_LIBS = $(APP_LIBS) $(CMOCKA_LIBS)
 tests_test_roadload_SOURCES = tests/test_roadload.c tests/ensure.h
 tests_test_roadload_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_roadload_LDADD = $(TEST_LIBS)
@@ -145,22 +157,18 @@ tests_test_quality_LDADD = $(TEST_LIBS)
 tests_test_driver_SOURCES = tests/test_driver.c tests/ensure.h tests/fixtures.c tests/fixtures.h
 tests_test_driver_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_driver_LDADD = $(TEST_LIBS)
-tests_test_session_SOURCES = tests/test_session.c tests/ensure.h tests/fixtures.c tests/fixtures.h \
-	src/session.c src/session.h
+tests_test_session_SOURCES = tests/test_session.c tests/ensure.h tests/fixtures.c tests/fixtures.h
 tests_test_session_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_session_LDADD = $(TEST_LIBS)
-tests_test_savefile_SOURCES = tests/test_savefile.c tests/ensure.h \
-	src/savefile.c src/savefile.h src/recording.c src/recording.h
+tests_test_session_LDADD = $(APP_TEST_LIBS)
+tests_test_savefile_SOURCES = tests/test_savefile.c tests/ensure.h
 tests_test_savefile_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_savefile_LDADD = $(TEST_LIBS)
-tests_test_history_SOURCES = tests/test_history.c tests/ensure.h \
-	src/history.c src/history.h src/datadir.c src/datadir.h
+tests_test_savefile_LDADD = $(APP_TEST_LIBS)
+tests_test_history_SOURCES = tests/test_history.c tests/ensure.h
 tests_test_history_CPPFLAGS = $(TEST_CPPFLAGS) $(SQLITE3_CFLAGS)
-tests_test_history_LDADD = $(TEST_LIBS) $(SQLITE3_LIBS)
-tests_test_ui_SOURCES = tests/test_ui.c tests/ensure.h \
-	ui/canvas.c ui/canvas.h ui/layout.c ui/layout.h ui/keys.c ui/keys.h
+tests_test_history_LDADD = $(APP_TEST_LIBS)
+tests_test_ui_SOURCES = tests/test_ui.c tests/ensure.h
 tests_test_ui_CPPFLAGS = $(TEST_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS)
-tests_test_ui_LDADD = $(TEST_LIBS) $(NCURSESW_LIBS)
+tests_test_ui_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_TEST_LIBS)
 
 # The benchmark: `make bench` builds and runs it; its figures are printed, not asserted.
 EXTRA_PROGRAMS = tests/bench

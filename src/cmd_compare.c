@@ -10,9 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
-#include "report.h"
-#include "setup.h"
+#include "app.h"
 
 /* Table IV's rows: the classes compared on each stage, then the schedule
  * itself; Table VII's: each shown variant of the regulators. */

@@ -3,9 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
-#include "report.h"
-#include "setup.h"
+#include "app.h"
 
 static int usage_error(const char *what)
 {
@@ -76,7 +74,7 @@ static int cmd_design_exec(int argc, char **argv)
     p->option = SIM_PROGRAM_DESIGN;
     if (!json)
         report_constants(stdout, &setup.deck.cfg, setup.schedule, setup.dt);
-    rc = cmd_run_design(&setup, json ? NULL : stdout, NULL, table, json);
+    rc = batch_design(&setup, json ? NULL : stdout, NULL, table, json);
     setup_free(&setup);
     return rc;
 }

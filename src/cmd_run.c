@@ -1,16 +1,8 @@
 /* cmd_run.c - `evsim run [DECK]`: the EVSIM report of one run, or its CSV trace or JSON summary. */
-#include <limits.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
-#include "history.h"
-#include "recorder.h"
-#include "report.h"
-#include "savefile.h"
-#include "session.h"
-#include "setup.h"
+#include "app.h"
 
 static int usage_error(const char *what)
 {
@@ -21,238 +13,6 @@ static int usage_error(const char *what)
               "[--csv FILE|-] [--json] [--summary] [--record FILE] [--no-history]",
               what);
     return EXIT_BAD_INPUT;
-}
-
-/* A dashboard drive played back: the session as the dashboard ran it, its
- * recorded commands each at the increment it came. */
-static int play_drive(struct run_setup *setup, const struct run_output *o,
-                      const struct recording *play, FILE *report, FILE *csv,
-                      struct sim_totals *tot, struct sim_quality *q,
-                      struct recording_result *res)
-{
-    struct session s;
-    enum sim_status st = session_start(&s, &setup->deck.cfg, setup->schedule, setup->dt);
-
-    if (st != SIM_OK) {
-        cli_error("%s: cannot build the vehicle's models", setup->deck.name);
-        return 1;
-    }
-    session_play(&s, play->events, play->n_events);
-    if (report != NULL && o->table)
-        report_table_header(report);
-    if (csv != NULL)
-        report_csv_header(csv);
-    while (!s.ended) {
-        session_step(&s);
-        if (s.failed != SIM_OK) {
-            if (s.failed == SIM_EDECK)
-                cli_error("%s: a driver in the recording (before increment %ld) cannot drive",
-                          setup->deck.name, s.k + 1);
-            else
-                cli_error("%s: %s", setup->deck.name, sim_cause(s.sim));
-            session_stop(&s);
-            return 1;
-        }
-        if (report != NULL && o->table)
-            report_table_row(report, &s.last);
-        if (csv != NULL)
-            report_csv_row(csv, &s.last);
-    }
-    *tot = s.totals;
-    *q = s.quality;
-    res->increments = s.k;
-    res->trace_hash = s.trace_hash;
-    session_stop(&s);
-    return 0;
-}
-
-/* The run itself: every increment to the report and the CSV; a driver, if
- * one was asked for, decides each command. */
-static int drive(struct run_setup *setup, const struct run_output *o, FILE *report, FILE *csv,
-                 struct sim_totals *tot, struct sim_quality *q, struct recording_result *res)
-{
-    struct sim *s;
-    struct sim_driver *drv = NULL;
-    struct sim_record r;
-    struct sim_command cmd;
-    enum sim_status st = sim_create(&setup->deck.cfg, setup->schedule, &s);
-
-    if (st != SIM_OK) {
-        cli_error("%s: cannot build the vehicle's models (%s)", setup->deck.name,
-                  st == SIM_ENOMEM ? "out of memory" : "a map is not a table");
-        return 1;
-    }
-    sim_judge(s);
-    if (setup->driver.cls != NULL
-        && (st = sim_driver_create(&setup->driver, s, setup->states, &drv)) != SIM_OK) {
-        cli_error("%s: cannot create the controller (%s)", setup->deck.name,
-                  st == SIM_ENOMEM ? "out of memory" : st == SIM_ENUMERIC ? sim_cause(s)
-                                                                            : "no such controller");
-        sim_free(s);
-        return 1;
-    }
-    if (report != NULL && drv != NULL)
-        fprintf(report, "DRIVEN BY %s ON %d STATES, SAMPLED AT %.0f HZ\n\n",
-                sim_driver_name(drv), setup->states == SIM_STAGE_DECK ? 0 : setup->states,
-                SIM_SAMPLE_HZ);
-    if (report != NULL && o->table)
-        report_table_header(report);
-    if (csv != NULL)
-        report_csv_header(csv);
-    res->increments = 0;
-    res->trace_hash = SESSION_HASH_START;
-    while (!sim_finished(s)) {
-        if (drv != NULL && sim_driver_command(drv, s, &cmd) != SIM_OK) {
-            cli_error("%s: at t = %.3f s: %s", setup->deck.name, sim_time(s),
-                      sim_driver_cause(drv));
-            sim_driver_free(drv);
-            sim_free(s);
-            return 1;
-        }
-        st = sim_step(s, setup->dt, drv != NULL ? &cmd : NULL, &r);
-        res->increments++;
-        res->trace_hash = session_hash_record(res->trace_hash, &r);
-        if (st != SIM_OK) {
-            cli_error("%s: %s", setup->deck.name, sim_cause(s));
-            sim_driver_free(drv);
-            sim_free(s);
-            return 1;
-        }
-        if (report != NULL && o->table)
-            report_table_row(report, &r);
-        if (csv != NULL)
-            report_csv_row(csv, &r);
-    }
-    sim_get_totals(s, tot);
-    if (sim_get_quality(s, q) != SIM_OK) {
-        cli_error("%s: out of memory judging the drive's quality", setup->deck.name);
-        sim_driver_free(drv);
-        sim_free(s);
-        return 1;
-    }
-    sim_driver_free(drv);
-    sim_free(s);
-    return 0;
-}
-
-/* The design option: each iteration's reason, as the listing prints it. */
-static void print_iteration(void *ctx, const struct sim_design_step *step)
-{
-    FILE *f = ctx;
-
-    if (f == NULL)
-        return;
-    if (step->reason == SIM_DESIGN_MET) {
-        fprintf(f, "ITERATION %d: THE SCHEDULE WAS MET (DISCHARGE %.1f %%, AT MOST %.1f KM/HR "
-                   "BEHIND)\n",
-                step->iteration, step->discharge_pct, -step->deviation_kmh);
-        return;
-    }
-    fprintf(f, "ITERATION %d: CYCLE TERMINATED AT %.0f S DUE TO INSUFFICIENT %s (%s)\n",
-            step->iteration, step->stopped_s,
-            step->reason == SIM_DESIGN_BATTERY ? "BATTERY CAPACITY" : "POWER",
-            step->reason == SIM_DESIGN_BATTERY ? "discharge over the limit"
-                                                : "too far behind the schedule");
-    fprintf(f, "    NEXT ITERATION WILL USE: MOTOR POWER = %.1f KW, BATTERY MASS = %.0f KG, "
-               "TEST MASS = %.1f KG, FRONTAL AREA = %.3f M^2\n",
-            step->motor_kw, step->battery_kg, step->test_mass_kg, step->frontal_area_m2);
-}
-
-/* Run the design option, then the final vehicle once more for its trace. */
-int cmd_run_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, bool json)
-{
-    struct sim_config final;
-    struct sim_totals tot;
-    struct sim_quality q;
-    struct run_output o = { NULL, json, table, NULL };
-    struct recording_result res;
-    enum sim_status st;
-    int rc;
-
-    st = sim_design(&setup->deck.cfg, setup->schedule, setup->dt, print_iteration, report, &final,
-                    &tot);
-    if (st == SIM_ENOCONVERGE) {
-        cli_error("%s: the design option found no vehicle in %d iterations (ended at %.1f kW, "
-                  "%.0f kg)",
-                  setup->deck.name, SIM_DESIGN_MAX_ITERATIONS, final.motor.rated_kw,
-                  final.battery.mass_kg);
-        return 1;
-    }
-    if (st != SIM_OK) {
-        cli_error("%s: the design option failed (status %d)", setup->deck.name, (int)st);
-        return 1;
-    }
-    setup->deck.cfg = final;
-    rc = drive(setup, &o, report, csv, &tot, &q, &res);
-    if (rc != 0)
-        return rc;
-    if (report != NULL) {
-        fprintf(report, "\nFINAL VEHICLE PARAMETERS ARE:\n");
-        fprintf(report, "    MOTOR POWER = %.1f KW   BATTERY MASS = %.0f KG\n",
-                final.motor.rated_kw, final.battery.mass_kg);
-        fprintf(report, "    FRONTAL AREA = %.3f M^2\n", final.vehicle.frontal_area_m2);
-        report_recap(report, &final, &tot, &q);
-    }
-    if (json) {
-        report_json_summary(stdout, &final, &tot, &q);
-        fputc('\n', stdout);
-    }
-    return 0;
-}
-
-int cmd_run_output(struct run_setup *setup, const struct run_output *out,
-                   const struct recording *play, struct run_outcome *oc)
-{
-    struct savefile save;
-    struct sim_totals tot;
-    struct sim_quality q;
-    struct recording_result *res = &oc->res;
-    FILE *report = stdout, *csv = NULL;
-    const char *why;
-    int rc;
-
-    /* The report goes to the standard output unless something else does. */
-    if (out->json || (out->csv != NULL && strcmp(out->csv, "-") == 0))
-        report = NULL;
-    if (out->csv != NULL && strcmp(out->csv, "-") == 0) {
-        csv = stdout;
-    } else if (out->csv != NULL) {
-        if (savefile_open(&save, out->csv, &why) != 0) {
-            fprintf(stderr, "%s: cannot write: %s\n", out->csv, why);
-            return EXIT_BAD_INPUT;
-        }
-        csv = save.f;
-    }
-    if (report != NULL)
-        report_constants(report, &setup->deck.cfg, setup->schedule, setup->dt);
-    if (setup->deck.cfg.program.option == SIM_PROGRAM_DESIGN && play == NULL) {
-        rc = cmd_run_design(setup, report, csv, out->table, out->json);
-    } else {
-        if (play != NULL && play->kind == RECORDING_DRIVE)
-            rc = play_drive(setup, out, play, report, csv, &tot, &q, res);
-        else
-            rc = drive(setup, out, report, csv, &tot, &q, res);
-        if (rc == 0) {
-            recording_result_of(res->increments, &tot, res->trace_hash, res);
-            oc->tot = tot;
-            oc->q = q;
-        }
-        if (rc == 0 && report != NULL)
-            report_recap(report, &setup->deck.cfg, &tot, &q);
-        if (rc == 0 && out->json) {
-            report_json_summary(stdout, &setup->deck.cfg, &tot, &q);
-            fputc('\n', stdout);
-        }
-    }
-    if (out->csv != NULL && strcmp(out->csv, "-") != 0) {
-        if (rc != 0) {
-            savefile_abort(&save);
-        } else if (savefile_commit(&save, &why) != 0) {
-            fprintf(stderr, "%s: cannot write: %s\n", out->csv, why);
-            rc = 1;
-        }
-    }
-    return rc;
 }
 
 /* --record FILE: the run as a recording, saved whole or not at all. */
@@ -278,9 +38,9 @@ static int save_run(const struct run_setup *setup, const char *path, int argc, c
 static int cmd_run_exec(int argc, char **argv)
 {
     struct run_options opts;
-    struct run_output out = { NULL, false, true, NULL };
+    struct batch_output out = { NULL, false, true, NULL };
     struct run_setup setup;
-    struct run_outcome oc;
+    struct batch_outcome oc;
     char what[160];
     bool keep = true;
     int rc;
@@ -317,7 +77,7 @@ static int cmd_run_exec(int argc, char **argv)
         setup_free(&setup);
         return usage_error("--record keeps a run, not the design option's iterations");
     }
-    rc = cmd_run_output(&setup, &out, NULL, &oc);
+    rc = batch_run(&setup, &out, NULL, &oc);
     if (rc == 0 && out.record != NULL)
         rc = save_run(&setup, out.record, opts.nargs, opts.args, &oc.res);
     if (rc == 0 && keep && setup.deck.cfg.program.option != SIM_PROGRAM_DESIGN) {
@@ -327,7 +87,7 @@ static int cmd_run_exec(int argc, char **argv)
             sim_driver_describe(&setup.driver, who, sizeof who);
         else
             snprintf(who, sizeof who, "schedule");
-        cmd_keep_history("run", &setup, who, setup.states, &oc.tot, &oc.q,
+        batch_keep("run", &setup, who, setup.states, &oc.tot, &oc.q,
                          out.record != NULL ? out.record : "", NULL, 0);
     }
     setup_free(&setup);
@@ -343,37 +103,3 @@ const struct cmd_entry cmd_run_entry = {
     cmd_run_exec,
 };
 
-static void history_warning(const char *why, char *err, size_t errlen)
-{
-    if (err != NULL)
-        snprintf(err, errlen, "the run is not kept in the history: %s", why);
-    else
-        fprintf(stderr, "evsim: the run is not kept in the history: %s\n", why);
-}
-
-long long cmd_keep_history(const char *kind, const struct run_setup *setup, const char *driver,
-                           int states, const struct sim_totals *t, const struct sim_quality *q,
-                           const char *recording, char *errout, size_t errlen)
-{
-    char err[600], path[PATH_MAX];
-    struct history *h = history_open(NULL, err, sizeof err);
-    struct history_run run;
-    long long id = 0;
-
-    if (h == NULL) {
-        history_warning(err, errout, errlen);
-        return 0;
-    }
-    history_fill(&run, kind, setup->deck.name, setup->deck.text, setup->deck.len,
-                 sim_schedule_name(setup->schedule), driver,
-                 states == SIM_STAGE_DECK ? 0 : states, t, q);
-    /* Where the recording is, from anywhere. */
-    snprintf(run.recording, sizeof run.recording, "%s",
-             recording[0] != '\0' && realpath(recording, path) != NULL ? path : recording);
-    if (history_add(h, &run, &id, err, sizeof err) != 0) {
-        history_warning(err, errout, errlen);
-        id = 0;
-    }
-    history_close(h);
-    return id;
-}

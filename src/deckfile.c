@@ -1,24 +1,13 @@
 /* deckfile.c - reading decks from disk (or the built-in reference) for the front ends. */
 #include <errno.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "deckfile.h"
 
 #define DECK_MAX_BYTES (4u << 20)   /* a deck is a page of text; refuse a disk image */
-
-void cli_error(const char *fmt, ...)
-{
-    va_list ap;
-
-    fputs("evsim: ", stderr);
-    va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
-    va_end(ap);
-    fputc('\n', stderr);
-}
 
 char *deckfile_read(const char *path, size_t max, size_t *len, const char **why)
 {

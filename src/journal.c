@@ -10,6 +10,7 @@
 
 #include "cli.h"
 #include "datadir.h"
+#include "deckfile.h"
 #include "journal.h"
 
 #define JOURNAL_SYNC_S 1.0           /* to disk at most this often */

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "deckfile.h"
 #include "recorder.h"
 #include "savefile.h"
 

@@ -3,17 +3,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "batch.h"
+#include "deckfile.h"
 #include "setup.h"
 
 #define SCHEDULE_MAX_BYTES (64u << 20)
-
-bool cli_number(const char *s, double *out)
-{
-    char *end;
-
-    *out = strtod(s, &end);
-    return end != s && *end == '\0' && isfinite(*out);
-}
 
 /* "A:B" or "A:B:C" numbers. */
 static int parse_tuple(const char *val, double *out, int most)
@@ -175,7 +169,7 @@ int setup_take_deck(const char *arg, struct run_options *o, char *why, size_t n)
     return -1;
 }
 
-int setup_parse_output(int argc, char **argv, int *i, struct run_output *out, char *why, size_t n)
+int setup_parse_output(int argc, char **argv, int *i, struct batch_output *out, char *why, size_t n)
 {
     const char *opt = argv[*i];
 

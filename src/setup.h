@@ -9,6 +9,7 @@
 #include <stdbool.h>
 
 #include "cli.h"
+#include "deckfile.h"
 
 #define SETUP_MAX_ARGS 32
 
@@ -59,7 +60,9 @@ int setup_take_deck(const char *arg, struct run_options *o, char *why, size_t n)
 
 /* Parse an output option at argv[*i] (--json, --summary, --csv FILE|-),
  * advancing *i past its value.  1 if it was one, 0 if not, -1 with why. */
-int setup_parse_output(int argc, char **argv, int *i, struct run_output *out, char *why, size_t n);
+struct batch_output;
+
+int setup_parse_output(int argc, char **argv, int *i, struct batch_output *out, char *why, size_t n);
 
 /* Read the deck and the schedule with the overrides applied.  Prints every
  * problem; returns 0, EXIT_BAD_INPUT or 1. */

@@ -11,7 +11,7 @@
 
 #include <sqlite3.h>
 
-#include "history.h"
+#include "app.h"
 
 static char dir[64];
 

@@ -12,8 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "recording.h"
-#include "savefile.h"
+#include "app.h"
 
 static int kill_at;
 

@@ -6,8 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "app.h"
 #include "fixtures.h"
-#include "session.h"
 #include "sim.h"
 
 #define MICRO sim_driver_class_find("micro")

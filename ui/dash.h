@@ -8,9 +8,9 @@
 
 #include <stdbool.h>
 
+#include "app.h"
 #include "canvas.h"
 #include "layout.h"
-#include "session.h"
 
 struct journal;
 struct recording;

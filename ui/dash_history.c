@@ -14,10 +14,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "cli.h"
+#include "app.h"
 #include "dash.h"
-#include "history.h"
-#include "recorder.h"
 #include "theme.h"
 #include "widgets.h"
 
@@ -61,7 +59,7 @@ void dash_keep_drive(struct dash *d)
     if (saved_whole(d))
         absolute(d->saved_path, rec, sizeof rec);
     d->message[0] = '\0';
-    d->history_id = cmd_keep_history("drive", d->setup, who, 0, &d->drive.totals,
+    d->history_id = batch_keep("drive", d->setup, who, 0, &d->drive.totals,
                                      &d->drive.quality, rec, d->message, sizeof d->message);
     if (d->history_id == 0)
         d->message_until = d->now + 6.0;

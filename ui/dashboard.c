@@ -19,10 +19,9 @@
 
 #include <curses.h>
 
+#include "app.h"
 #include "dash.h"
-#include "journal.h"
 #include "keys.h"
-#include "recorder.h"
 #include "terminal.h"
 #include "theme.h"
 

@@ -7,10 +7,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "app.h"
 #include "dash.h"
 #include "keys.h"
-#include "recording.h"
-#include "setup.h"
 #include "theme.h"
 #include "widgets.h"
 

@@ -8,11 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
+#include "app.h"
 #include "dash.h"
-#include "journal.h"
-#include "recorder.h"
-#include "setup.h"
 #include "terminal.h"
 
 #define DRIVE_DT (1.0 / SIM_SAMPLE_HZ)   /* the test bed's 8 Hz */

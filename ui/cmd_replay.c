@@ -7,11 +7,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "app.h"
 #include "build-config.h"
-#include "cli.h"
 #include "dash.h"
-#include "recorder.h"
-#include "setup.h"
 
 static int usage_error(const char *what)
 {
@@ -46,11 +44,11 @@ static int check_result(const char *file, const struct recording *rec,
 
 static int cmd_replay_exec(int argc, char **argv)
 {
-    struct run_output out = { NULL, false, true, NULL };
+    struct batch_output out = { NULL, false, true, NULL };
     struct dash_options dash;
     struct recording rec;
     struct run_setup setup;
-    struct run_outcome oc;
+    struct batch_outcome oc;
     const char *file = NULL;
     char what[160];
     bool batch = false;
@@ -95,7 +93,7 @@ static int cmd_replay_exec(int argc, char **argv)
         return rc;
     }
     if (batch) {
-        rc = cmd_run_output(&setup, &out, &rec, &oc);
+        rc = batch_run(&setup, &out, &rec, &oc);
         if (rc == 0)
             rc = check_result(file, &rec, &oc.res);
         if (fflush(stdout) != 0) {

@@ -1,0 +1,49 @@
+/*
+ * batch.h - a batch run's whole output, as `evsim run`, `evsim design` and
+ * `evsim replay --batch` make it, and a finished run kept in the history.
+ */
+#ifndef EVSIM_BATCH_H
+#define EVSIM_BATCH_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "recording.h"
+#include "sim.h"
+
+struct run_setup;
+
+/* What a run prints. */
+struct batch_output {
+    const char *csv;          /* --csv FILE or "-" */
+    bool json;                /* --json */
+    bool table;               /* the table of increments in the report */
+    const char *record;       /* --record FILE */
+};
+
+/* What a run came to: the recording's result, its totals and quality. */
+struct batch_outcome {
+    struct recording_result res;
+    struct sim_totals tot;
+    struct sim_quality q;
+};
+
+/* A run's whole output (the report, or the JSON summary; the CSV trace):
+ * as `evsim run` makes it, or playing a recording back.  What it came to
+ * to *oc.  0, or an exit status after a message. */
+int batch_run(struct run_setup *setup, const struct batch_output *out,
+              const struct recording *play, struct batch_outcome *oc);
+
+/* The design option's iterations and the final vehicle's run, to report
+ * (or NULL) and csv (or NULL); the JSON summary to stdout if json. */
+int batch_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, bool json);
+
+/* Keep a finished run in the history; a warning, not a failure, if it
+ * cannot be kept: to stderr, or into err if it is not NULL (the dashboard
+ * has the terminal).  The run's id, or 0. */
+long long batch_keep(const char *kind, const struct run_setup *setup, const char *driver,
+                     int states, const struct sim_totals *t, const struct sim_quality *q,
+                     const char *recording, char *err, size_t errlen);
+
+#endif
