@@ -60,6 +60,7 @@ src_libevsimapp_a_CPPFLAGS = $(AM_CPPFLAGS) $(SQLITE3_CFLAGS)
 src_libevsimapp_a_SOURCES = \
 	src/app.h \
 	src/cli.c src/cli.h \
+	src/options.c src/options.h \
 	src/deckfile.c src/deckfile.h \
 	src/setup.c src/setup.h \
 	src/report.c src/report.h \

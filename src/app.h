@@ -13,6 +13,8 @@
 
 /* Exit statuses, errors on stderr, command-line numbers; the commands. */
 #include "cli.h"
+/* Each command's options as tables, read with getopt_long. */
+#include "options.h"
 /* A deck from a file or built in, with its text. */
 #include "deckfile.h"
 /* A run's configuration: the deck, the overrides, the schedule. */

@@ -15,6 +15,29 @@
 #include "session.h"
 #include "setup.h"
 
+enum { OUT_JSON, OUT_SUMMARY, OUT_CSV };
+
+const struct option_def batch_output_options[] = {
+    { "json", NULL, "the summary as one JSON object, instead of the report", OUT_JSON, NULL },
+    { "summary", NULL, "the report without its table of increments", OUT_SUMMARY, NULL },
+    { "csv", "FILE|-", "the trace of every increment as CSV, to a file or the standard output",
+      OUT_CSV, NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
+int batch_take_output(void *ctx, int id, const char *value)
+{
+    struct batch_output *out = ctx;
+
+    if (id == OUT_JSON)
+        out->json = true;
+    else if (id == OUT_SUMMARY)
+        out->table = false;
+    else
+        out->csv = value;
+    return 0;
+}
+
 /* A dashboard drive played back: the session as the dashboard ran it, its
  * recorded commands each at the increment it came. */
 static int play_drive(struct run_setup *setup, const struct batch_output *o,

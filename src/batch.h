@@ -9,6 +9,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "options.h"
 #include "recording.h"
 #include "sim.h"
 
@@ -21,6 +22,11 @@ struct batch_output {
     bool table;               /* the table of increments in the report */
     const char *record;       /* --record FILE */
 };
+
+/* The output options: --json, --summary, --csv FILE|-; an option_group's
+ * function takes them into a batch_output (ctx). */
+extern const struct option_def batch_output_options[];
+int batch_take_output(void *ctx, int id, const char *value);
 
 /* What a run came to: the recording's result, its totals and quality. */
 struct batch_outcome {

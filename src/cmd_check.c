@@ -73,16 +73,30 @@ static void print_summary(const struct loaded_deck *d)
            sim_compat_name(c->program.compat));
 }
 
+#define USAGE "[DECK...]"
+
+static const struct option_def check_options[] = {
+    { NULL, NULL, NULL, 0, NULL },
+};
+
+static int take_none(void *ctx, int id, const char *value)
+{
+    (void)ctx;
+    (void)id;
+    (void)value;
+    return 0;
+}
+
 static int cmd_check_exec(int argc, char **argv)
 {
+    const struct option_group groups[] = { { check_options, take_none, NULL } };
     struct loaded_deck d;
-    int rc, status = 0;
+    int rc, status = 0, first;
 
-    if (argc > 1 && argv[1][0] == '-' && argv[1][1] != '\0') {
-        cli_error("check: unknown option '%s'; usage: evsim check [DECK...]", argv[1]);
-        return EXIT_BAD_INPUT;
-    }
-    if (argc == 1) {
+    rc = options_parse("check", USAGE, argc, argv, groups, 1, &first);
+    if (rc != 0)
+        return rc == OPTIONS_HELP ? 0 : rc;
+    if (first == argc) {
         rc = deckfile_load(NULL, &d);
         if (rc != 0)
             return rc;
@@ -90,7 +104,7 @@ static int cmd_check_exec(int argc, char **argv)
         deckfile_free(&d);
         return 0;
     }
-    for (int i = 1; i < argc; i++) {
+    for (int i = first; i < argc; i++) {
         rc = deckfile_load(argv[i], &d);
         if (rc != 0) {
             status = rc;
@@ -103,5 +117,5 @@ static int cmd_check_exec(int argc, char **argv)
 }
 
 const struct cmd_entry cmd_check_entry = {
-    "check", "[DECK...]", "validate decks and summarise each vehicle", cmd_check_exec,
+    "check", USAGE, "validate decks and summarise each vehicle", cmd_check_exec,
 };

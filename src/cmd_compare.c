@@ -162,6 +162,23 @@ static const char *row_name(const struct sim_driver_class *c)
     return c != NULL ? c->name : "schedule";
 }
 
+#define USAGE "[DECK] [OPTIONS]"
+
+static const struct option_def compare_options[] = {
+    { "json", NULL, "both tables as one JSON object", 0, NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
+static int take_own(void *ctx, int id, const char *value)
+{
+    bool *json = ctx;
+
+    (void)id;
+    (void)value;
+    *json = true;
+    return 0;
+}
+
 static int cmd_compare_exec(int argc, char **argv)
 {
     struct run_options opts;
@@ -173,27 +190,22 @@ static int cmd_compare_exec(int argc, char **argv)
     struct sim_diags diags = { .file = "compare" };
     struct sim_config electric;
     bool json = false;
-    int rc;
+    const struct option_group groups[] = {
+        { setup_deck_options, setup_take, &opts },
+        { compare_options, take_own, &json },
+    };
+    int rc, first;
 
     memset(&opts, 0, sizeof opts);
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--json") == 0) {
-            json = true;
-        } else if (strcmp(argv[i], "--compat") == 0 || strcmp(argv[i], "--card") == 0) {
-            rc = setup_parse_option(argc, argv, &i, &opts);
-            if (rc != 1)
-                return rc == 0 ? EXIT_BAD_INPUT : rc;
-        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            cli_error("compare: unknown option '%s'\nusage: evsim compare [DECK] [--compat "
-                      "1983|default] [--json]",
-                      argv[i]);
-            return EXIT_BAD_INPUT;
-        } else if (opts.deck != NULL) {
-            cli_error("compare: one deck at a time");
-            return EXIT_BAD_INPUT;
-        } else {
-            opts.deck = argv[i];
-        }
+    rc = options_parse("compare", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0],
+                       &first);
+    if (rc != 0)
+        return rc == OPTIONS_HELP ? 0 : rc;
+    for (int i = first; i < argc; i++) {
+        char what[160];
+
+        if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0)
+            return options_usage_error("compare", USAGE, what);
     }
     rc = setup_load(&opts, &setup);
     if (rc != 0)
@@ -330,5 +342,5 @@ done:
 }
 
 const struct cmd_entry cmd_compare_entry = {
-    "compare", "[DECK] [--json]", "who drives: the report's Tables IV and VII", cmd_compare_exec,
+    "compare", USAGE, "who drives: the report's Tables IV and VII", cmd_compare_exec,
 };

@@ -5,18 +5,47 @@
 
 #include "app.h"
 
+#define USAGE "[DECK] [OPTIONS]"
+
 static int usage_error(const char *what)
 {
-    cli_error("design: %s\nusage: evsim design [DECK] [--max-discharge PCT] "
-              "[--max-deviation KMH] [--card] [--compat 1983|default] [--schedule NAME|FILE] "
-              "[--repeat N|until-empty] [--step SECONDS] [--json] [--summary]",
-              what);
-    return EXIT_BAD_INPUT;
+    return options_usage_error("design", USAGE, what);
 }
 
-static bool limit_value(const char *s, double *out)
+/* design's own options: its two limits, and what it prints. */
+struct design_own {
+    double dsmax, dvmax;
+    bool json, table;
+};
+
+enum { OPT_MAX_DISCHARGE, OPT_MAX_DEVIATION, OPT_JSON, OPT_SUMMARY };
+
+static const struct option_def design_options[] = {
+    { "max-discharge", "PCT", "the discharge the battery may reach (DSMAX)", OPT_MAX_DISCHARGE,
+      NULL },
+    { "max-deviation", "KMH", "how far behind the schedule the car may fall (DVMAX)",
+      OPT_MAX_DEVIATION, NULL },
+    { "json", NULL, "the final vehicle's summary as one JSON object", OPT_JSON, NULL },
+    { "summary", NULL, "the report without its table of increments", OPT_SUMMARY, NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
+static int take_own(void *ctx, int id, const char *value)
 {
-    return cli_number(s, out) && *out > 0.0;
+    struct design_own *own = ctx;
+    bool discharge = id == OPT_MAX_DISCHARGE;
+    double v;
+
+    if (id == OPT_JSON || id == OPT_SUMMARY) {
+        *(id == OPT_JSON ? &own->json : &own->table) = id == OPT_JSON;
+        return 0;
+    }
+    if (!cli_number(value, &v) || !(v > 0.0) || (discharge && v > 100.0)
+        || (!discharge && v > 200.0))
+        return usage_error(discharge ? "--max-discharge takes a percentage above 0 and at most 100"
+                                     : "--max-deviation takes km/h above 0 and at most 200");
+    *(discharge ? &own->dsmax : &own->dvmax) = v;
+    return 0;
 }
 
 static int cmd_design_exec(int argc, char **argv)
@@ -24,46 +53,32 @@ static int cmd_design_exec(int argc, char **argv)
     struct run_options opts;
     struct run_setup setup;
     struct sim_program *p;
-    double dsmax = 0.0, dvmax = 0.0;
-    bool json = false, table = true;
+    struct design_own own = { 0.0, 0.0, false, true };
+    const struct option_group groups[] = {
+        { setup_deck_options, setup_take, &opts },
+        { setup_run_options, setup_take, &opts },
+        { design_options, take_own, &own },
+    };
     char what[160];
-    int rc;
+    int rc, first;
 
     memset(&opts, 0, sizeof opts);
-    for (int i = 1; i < argc; i++) {
-        rc = setup_parse_option(argc, argv, &i, &opts);
-        if (rc == EXIT_BAD_INPUT)
-            return rc;
-        if (rc == 1)
-            continue;
-        if (strcmp(argv[i], "--max-discharge") == 0 || strcmp(argv[i], "--max-deviation") == 0) {
-            bool discharge = strcmp(argv[i], "--max-discharge") == 0;
-            double v;
-
-            if (i + 1 >= argc || !limit_value(argv[i + 1], &v)
-                || (discharge && v > 100.0) || (!discharge && v > 200.0))
-                return usage_error(discharge ? "--max-discharge takes a percentage above 0 and "
-                                               "at most 100"
-                                             : "--max-deviation takes km/h above 0 and at most "
-                                               "200");
-            *(discharge ? &dsmax : &dvmax) = v;
-            i++;
-        } else if (strcmp(argv[i], "--json") == 0) {
-            json = true;
-        } else if (strcmp(argv[i], "--summary") == 0) {
-            table = false;
-        } else if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0) {
+    rc = options_parse("design", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0],
+                       &first);
+    if (rc != 0)
+        return rc == OPTIONS_HELP ? 0 : rc;
+    for (int i = first; i < argc; i++) {
+        if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0)
             return usage_error(what);
-        }
     }
     rc = setup_load(&opts, &setup);
     if (rc != 0)
         return rc;
     p = &setup.deck.cfg.program;
-    if (dsmax > 0.0)
-        p->max_discharge_pct = dsmax;
-    if (dvmax > 0.0)
-        p->max_deviation_kmh = dvmax;
+    if (own.dsmax > 0.0)
+        p->max_discharge_pct = own.dsmax;
+    if (own.dvmax > 0.0)
+        p->max_deviation_kmh = own.dvmax;
     if (!(p->max_discharge_pct > 0.0) || !(p->max_deviation_kmh > 0.0)) {
         cli_error("%s: the design option needs its limits: [program] max_discharge_pct and "
                   "max_speed_deviation_kmh in the deck, or --max-discharge and --max-deviation",
@@ -72,14 +87,14 @@ static int cmd_design_exec(int argc, char **argv)
         return EXIT_BAD_INPUT;
     }
     p->option = SIM_PROGRAM_DESIGN;
-    if (!json)
+    if (!own.json)
         report_constants(stdout, &setup.deck.cfg, setup.schedule, setup.dt);
-    rc = batch_design(&setup, json ? NULL : stdout, NULL, table, json);
+    rc = batch_design(&setup, own.json ? NULL : stdout, NULL, own.table, own.json);
     setup_free(&setup);
     return rc;
 }
 
 const struct cmd_entry cmd_design_entry = {
-    "design", "[DECK] [OPTIONS]", "grow battery and motor until the limits hold (design option)",
+    "design", USAGE, "grow battery and motor until the limits hold (design option)",
     cmd_design_exec,
 };

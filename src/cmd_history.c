@@ -8,12 +8,61 @@
 
 #include "app.h"
 
+#define USAGE "[OPTIONS]"
+
 static int usage_error(const char *what)
 {
-    cli_error("history: %s\nusage: evsim history [--deck NAME] [--schedule NAME] "
-              "[--driver WHO] [--limit N] [--json] [--db FILE]",
-              what);
-    return EXIT_BAD_INPUT;
+    return options_usage_error("history", USAGE, what);
+}
+
+/* What the options ask for. */
+struct history_args {
+    struct history_filter f;
+    const char *db;
+    bool json;
+};
+
+enum { OPT_DECK, OPT_SCHEDULE, OPT_DRIVER, OPT_LIMIT, OPT_JSON, OPT_DB };
+
+static const struct option_def history_options[] = {
+    { "deck", "NAME", "runs of decks whose name holds NAME", OPT_DECK, NULL },
+    { "schedule", "NAME", "runs over this schedule", OPT_SCHEDULE, NULL },
+    { "driver", "WHO", "runs of drivers whose name begins so (micro: every type)", OPT_DRIVER,
+      NULL },
+    { "limit", "N", "the newest N runs", OPT_LIMIT, NULL },
+    { "json", NULL, "the runs as a JSON array", OPT_JSON, NULL },
+    { "db", "FILE", "another history than evsim's own", OPT_DB, NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
+static int take_arg(void *ctx, int id, const char *value)
+{
+    struct history_args *a = ctx;
+    char *end;
+
+    switch (id) {
+    case OPT_DECK:
+        a->f.deck = value;
+        break;
+    case OPT_SCHEDULE:
+        a->f.schedule = value;
+        break;
+    case OPT_DRIVER:
+        a->f.driver = value;
+        break;
+    case OPT_DB:
+        a->db = value;
+        break;
+    case OPT_JSON:
+        a->json = true;
+        break;
+    default:
+        a->f.limit = (int)strtol(value, &end, 10);
+        if (a->f.limit <= 0 || *end != '\0')
+            return usage_error("--limit takes a number of runs, 1 or more");
+        break;
+    }
+    return 0;
 }
 
 struct printer {
@@ -66,52 +115,36 @@ static void print_run(void *ctx, const struct history_run *r)
 
 static int cmd_history_exec(int argc, char **argv)
 {
-    struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
+    struct history_args a = { { NULL, NULL, NULL, NULL, 0 }, NULL, false };
+    const struct option_group groups[] = { { history_options, take_arg, &a } };
+    struct history_filter *f = &a.f;
     struct printer p = { false, 0 };
-    const char *db = NULL;
     struct history *h;
     char err[600];
-    int rc;
+    int rc, first;
 
-    for (int i = 1; i < argc; i++) {
-        const char **val = strcmp(argv[i], "--deck") == 0       ? &f.deck
-                           : strcmp(argv[i], "--schedule") == 0 ? &f.schedule
-                           : strcmp(argv[i], "--driver") == 0   ? &f.driver
-                           : strcmp(argv[i], "--db") == 0       ? &db
-                                                                : NULL;
+    rc = options_parse("history", USAGE, argc, argv, groups, 1, &first);
+    if (rc != 0)
+        return rc == OPTIONS_HELP ? 0 : rc;
+    if (first < argc) {
+        char what[160];
 
-        if (val != NULL) {
-            if (i + 1 >= argc)
-                return usage_error("an option needs its value");
-            *val = argv[++i];
-        } else if (strcmp(argv[i], "--limit") == 0) {
-            char *end;
-
-            if (i + 1 >= argc || (f.limit = (int)strtol(argv[i + 1], &end, 10)) <= 0
-                || *end != '\0')
-                return usage_error("--limit takes a number of runs, 1 or more");
-            i++;
-        } else if (strcmp(argv[i], "--json") == 0) {
-            p.json = true;
-        } else {
-            char what[160];
-
-            snprintf(what, sizeof what, "unknown option '%s'", argv[i]);
-            return usage_error(what);
-        }
+        snprintf(what, sizeof what, "'%s': history takes only options", argv[first]);
+        return usage_error(what);
     }
-    h = history_open(db, err, sizeof err);
+    p.json = a.json;
+    h = history_open(a.db, err, sizeof err);
     if (h == NULL) {
         fprintf(stderr, "evsim: %s\n", err);
         return 1;
     }
     if (p.json)
         putchar('[');
-    rc = history_list(h, &f, print_run, &p, err, sizeof err);
+    rc = history_list(h, f, print_run, &p, err, sizeof err);
     if (p.json)
         printf("]\n");
     else if (rc == 0 && p.n == 0)
-        printf("no runs kept%s\n", f.deck || f.schedule || f.driver ? " that match" : " yet");
+        printf("no runs kept%s\n", f->deck || f->schedule || f->driver ? " that match" : " yet");
     history_close(h);
     if (rc != 0) {
         fprintf(stderr, "evsim: %s\n", err);
@@ -121,6 +154,6 @@ static int cmd_history_exec(int argc, char **argv)
 }
 
 const struct cmd_entry cmd_history_entry = {
-    "history", "[OPTIONS]", "the runs kept: when, deck, driver, totals, quality",
+    "history", USAGE, "the runs kept: when, deck, driver, totals, quality",
     cmd_history_exec,
 };

@@ -5,12 +5,85 @@
 
 #include "app.h"
 
+#define USAGE "[--case N | --q11 X --q22 Y --r Z] [--json] [--step | --hill] [OPTIONS]"
+
 static int usage_error(const char *what)
 {
-    cli_error("lqr: %s\nusage: evsim lqr [--case N | --q11 X --q22 Y --r Z] [--json] "
-              "[--step | --hill] [--dt SECONDS] [--duration SECONDS]",
-              what);
-    return EXIT_BAD_INPUT;
+    return options_usage_error("lqr", USAGE, what);
+}
+
+/* What the options ask for. */
+struct lqr_args {
+    int case_no, test;
+    double q11, q22, r, dt, duration;
+    bool json;
+};
+
+enum { OPT_CASE, OPT_Q11, OPT_Q22, OPT_R, OPT_DT, OPT_DURATION, OPT_JSON, OPT_STEP, OPT_HILL };
+
+static const struct option_def lqr_options[] = {
+    { "case", "N", "Table V's case 1-7, or 8 (the operator as a gain)", OPT_CASE, NULL },
+    { "q11", "X", "a weight of one's own on the motor voltage (Eq 63)", OPT_Q11, NULL },
+    { "q22", "Y", "... on the speed", OPT_Q22, NULL },
+    { "r", "Z", "... on the control", OPT_R, NULL },
+    { "json", NULL, "the gains and eigenvalues as JSON", OPT_JSON, NULL },
+    { "step", NULL, "the reduced plant's response to a set-point step to 40 km/h (Fig 23)",
+      OPT_STEP, NULL },
+    { "hill", NULL, "its response at 40 km/h to a 3 % hill from 2 to 12 s (Fig 24)", OPT_HILL,
+      NULL },
+    { "dt", "SECONDS", "the response's sampling, 0.0001 to 10 s (0.05)", OPT_DT, NULL },
+    { "duration", "SECONDS", "the response's length, up to 3600 s (20)", OPT_DURATION, NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
+static int take_arg(void *ctx, int id, const char *value)
+{
+    struct lqr_args *a = ctx;
+    double v = 0.0;
+
+    if (id == OPT_JSON || id == OPT_STEP || id == OPT_HILL) {
+        if (id == OPT_JSON)
+            a->json = true;
+        else
+            a->test = id == OPT_STEP ? SIM_LQR_STEP : SIM_LQR_HILL;
+        return 0;
+    }
+    if (!cli_number(value, &v)) {
+        const struct option_def *d = lqr_options;
+        char what[96];
+
+        while (d->id != id)
+            d++;
+        snprintf(what, sizeof what, "--%s needs a number", d->name);
+        return usage_error(what);
+    }
+    switch (id) {
+    case OPT_CASE:
+        if (v != floor(v) || v < 1 || v > 8)
+            return usage_error("--case takes 1 to 8 (Table V's seven and the operator's 8)");
+        a->case_no = (int)v;
+        break;
+    case OPT_Q11:
+        a->q11 = v;
+        break;
+    case OPT_Q22:
+        a->q22 = v;
+        break;
+    case OPT_R:
+        a->r = v;
+        break;
+    case OPT_DT:
+        if (!(v >= 1e-4 && v <= 10.0))
+            return usage_error("--dt takes 0.0001 to 10 seconds");
+        a->dt = v;
+        break;
+    default:
+        if (!(v > 0.0 && v <= 3600.0))
+            return usage_error("--duration takes up to 3600 seconds");
+        a->duration = v;
+        break;
+    }
+    return 0;
 }
 
 static void print_eigenvalue(FILE *f, double re, double im)
@@ -68,80 +141,43 @@ static void print_sample(void *ctx, const struct sim_lqr_sample *s)
 
 static int cmd_lqr_exec(int argc, char **argv)
 {
-    int case_no = 0, test = -1;
-    double q11 = NAN, q22 = NAN, r = NAN, dt = 0.05, duration = 20.0, v;
-    bool json = false;
+    struct lqr_args a = { 0, -1, NAN, NAN, NAN, 0.05, 20.0, false };
+    const struct option_group groups[] = { { lqr_options, take_arg, &a } };
     struct sim_lqr g;
     enum sim_status st;
+    int rc, first;
 
-    for (int i = 1; i < argc; i++) {
-        const char *o = argv[i];
-        bool takes = strcmp(o, "--case") == 0 || strcmp(o, "--q11") == 0
-                     || strcmp(o, "--q22") == 0 || strcmp(o, "--r") == 0
-                     || strcmp(o, "--dt") == 0 || strcmp(o, "--duration") == 0;
+    rc = options_parse("lqr", USAGE, argc, argv, groups, 1, &first);
+    if (rc != 0)
+        return rc == OPTIONS_HELP ? 0 : rc;
+    if (first < argc) {
+        char what[160];
 
-        if (takes) {
-            char what[96];
-
-            if (i + 1 >= argc || !cli_number(argv[i + 1], &v)) {
-                snprintf(what, sizeof what, "%s needs a number", o);
-                return usage_error(what);
-            }
-            i++;
-            if (strcmp(o, "--case") == 0) {
-                if (v != floor(v) || v < 1 || v > 8)
-                    return usage_error("--case takes 1 to 8 (Table V's seven and the operator's 8)");
-                case_no = (int)v;
-            } else if (strcmp(o, "--q11") == 0) {
-                q11 = v;
-            } else if (strcmp(o, "--q22") == 0) {
-                q22 = v;
-            } else if (strcmp(o, "--r") == 0) {
-                r = v;
-            } else if (strcmp(o, "--dt") == 0) {
-                if (!(v >= 1e-4 && v <= 10.0))
-                    return usage_error("--dt takes 0.0001 to 10 seconds");
-                dt = v;
-            } else {
-                if (!(v > 0.0 && v <= 3600.0))
-                    return usage_error("--duration takes up to 3600 seconds");
-                duration = v;
-            }
-        } else if (strcmp(o, "--json") == 0) {
-            json = true;
-        } else if (strcmp(o, "--step") == 0) {
-            test = SIM_LQR_STEP;
-        } else if (strcmp(o, "--hill") == 0) {
-            test = SIM_LQR_HILL;
-        } else {
-            char what[96];
-
-            snprintf(what, sizeof what, "unknown option '%s'", o);
-            return usage_error(what);
-        }
+        snprintf(what, sizeof what, "'%s': lqr takes no deck, only options", argv[first]);
+        return usage_error(what);
     }
-    if (!isnan(q11) || !isnan(q22) || !isnan(r)) {
-        if (case_no != 0)
+    if (!isnan(a.q11) || !isnan(a.q22) || !isnan(a.r)) {
+        if (a.case_no != 0)
             return usage_error("give --case or the weights, not both");
-        if (isnan(q11) || isnan(q22) || isnan(r))
+        if (isnan(a.q11) || isnan(a.q22) || isnan(a.r))
             return usage_error("weights of one's own need all of --q11, --q22 and --r");
-        st = sim_lqr_weights(q11, q22, r, &g);
+        st = sim_lqr_weights(a.q11, a.q22, a.r, &g);
         if (st == SIM_EDECK)
             return usage_error("the weights need q11 >= 0, q22 >= 0 and r > 0");
         if (st != SIM_OK) {
             cli_error("lqr: no stabilising Riccati solution for these weights");
             return 1;
         }
-    } else if (case_no != 0) {
-        if (sim_lqr_case(case_no, &g) != SIM_OK) {
-            cli_error("lqr: case %d could not be solved", case_no);
+    } else if (a.case_no != 0) {
+        if (sim_lqr_case(a.case_no, &g) != SIM_OK) {
+            cli_error("lqr: case %d could not be solved", a.case_no);
             return 1;
         }
-    } else if (test >= 0) {
+    } else if (a.test >= 0) {
         return usage_error("--step and --hill need a --case or weights");
     } else {
         /* All eight cases: Table VI's shape. */
-        if (json)
+        if (a.json)
             printf("[");
         else
             print_text_header();
@@ -150,7 +186,7 @@ static int cmd_lqr_exec(int argc, char **argv)
                 cli_error("lqr: case %d could not be solved", c);
                 return 1;
             }
-            if (json) {
+            if (a.json) {
                 print_json(&g);
                 printf(c < 8 ? ", " : "]\n");
             } else {
@@ -159,24 +195,24 @@ static int cmd_lqr_exec(int argc, char **argv)
         }
         return 0;
     }
-    if (test >= 0) {
-        printf("# %s response of the reduced-order plant (Eq 60-64), ", test == SIM_LQR_STEP
-                                                                           ? "set-point step"
-                                                                           : "hill");
+    if (a.test >= 0) {
+        printf("# %s response of the reduced-order plant (Eq 60-64), ",
+               a.test == SIM_LQR_STEP ? "set-point step" : "hill");
         if (g.case_no > 0)
             printf("case %d\n", g.case_no);
         else
             printf("q11 %g q22 %g r %g\n", g.q11, g.q22, g.r);
         printf("# %6s %10s %10s %10s %10s\n", "t_s", "motor_v", "speed_kmh", "control_v",
                "disturbance");
-        st = sim_lqr_response(&g, (enum sim_lqr_test)test, dt, duration, print_sample, NULL);
+        st = sim_lqr_response(&g, (enum sim_lqr_test)a.test, a.dt, a.duration, print_sample,
+                              NULL);
         if (st != SIM_OK) {
             cli_error("lqr: the response could not be integrated");
             return 1;
         }
         return 0;
     }
-    if (json) {
+    if (a.json) {
         print_json(&g);
         printf("\n");
     } else {
@@ -187,5 +223,5 @@ static int cmd_lqr_exec(int argc, char **argv)
 }
 
 const struct cmd_entry cmd_lqr_entry = {
-    "lqr", "[OPTIONS]", "the report's LQR regulators: gains, eigenvalues, responses", cmd_lqr_exec,
+    "lqr", USAGE, "the report's LQR regulators: gains, eigenvalues, responses", cmd_lqr_exec,
 };

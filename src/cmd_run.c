@@ -4,20 +4,42 @@
 
 #include "app.h"
 
+#define USAGE "[DECK] [OPTIONS]"
+
 static int usage_error(const char *what)
 {
-    cli_error("run: %s\nusage: evsim run [DECK] [--card] [--compat 1983|default] "
-              "[--schedule NAME|FILE] [--repeat N|until-empty] [--step SECONDS] "
-              "[--controller operator|micro:N|lqr:CASE] [--states 3|6|256] [--grade PCT] "
-              "[--wind KMH] [--gust KMH:PERIOD] [--hill START:LENGTH:PCT] "
-              "[--csv FILE|-] [--json] [--summary] [--record FILE] [--no-history]",
-              what);
-    return EXIT_BAD_INPUT;
+    return options_usage_error("run", USAGE, what);
+}
+
+/* run's own options. */
+struct run_own {
+    const char *record;
+    bool keep;
+};
+
+enum { OPT_RECORD, OPT_NO_HISTORY };
+
+static const struct option_def run_options[] = {
+    { "record", "FILE", "keep the run as a recording (evsim replay plays it back)", OPT_RECORD,
+      NULL },
+    { "no-history", NULL, "do not keep the run in the history", OPT_NO_HISTORY, NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
+static int take_own(void *ctx, int id, const char *value)
+{
+    struct run_own *own = ctx;
+
+    if (id == OPT_RECORD)
+        own->record = value;
+    else
+        own->keep = false;
+    return 0;
 }
 
 /* --record FILE: the run as a recording, saved whole or not at all. */
-static int save_run(const struct run_setup *setup, const char *path, int argc, char **argv,
-                    const struct recording_result *res)
+static int save_run(const struct run_setup *setup, const char *path, int argc,
+                    const char *const *argv, const struct recording_result *res)
 {
     struct recording rec;
     const char *why;
@@ -39,35 +61,28 @@ static int cmd_run_exec(int argc, char **argv)
 {
     struct run_options opts;
     struct batch_output out = { NULL, false, true, NULL };
+    struct run_own own = { NULL, true };
     struct run_setup setup;
     struct batch_outcome oc;
+    const struct option_group groups[] = {
+        { setup_deck_options, setup_take, &opts },
+        { setup_run_options, setup_take, &opts },
+        { batch_output_options, batch_take_output, &out },
+        { run_options, take_own, &own },
+    };
     char what[160];
-    bool keep = true;
-    int rc;
+    int rc, first;
 
     memset(&opts, 0, sizeof opts);
     memset(&oc, 0, sizeof oc);
-    for (int i = 1; i < argc; i++) {
-        rc = setup_parse_option(argc, argv, &i, &opts);
-        if (rc == EXIT_BAD_INPUT)
-            return rc;
-        if (rc == 1)
-            continue;
-        rc = setup_parse_output(argc, argv, &i, &out, what, sizeof what);
-        if (rc < 0)
+    rc = options_parse("run", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &first);
+    if (rc != 0)
+        return rc == OPTIONS_HELP ? 0 : rc;
+    for (int i = first; i < argc; i++) {
+        if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0)
             return usage_error(what);
-        if (rc == 1)
-            continue;
-        if (strcmp(argv[i], "--record") == 0) {
-            if (i + 1 >= argc)
-                return usage_error("--record needs a file name");
-            out.record = argv[++i];
-        } else if (strcmp(argv[i], "--no-history") == 0) {
-            keep = false;
-        } else if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0) {
-            return usage_error(what);
-        }
     }
+    out.record = own.record;
     if (out.json && out.csv != NULL && strcmp(out.csv, "-") == 0)
         return usage_error("--json and --csv - both want the standard output");
     rc = setup_load(&opts, &setup);
@@ -80,7 +95,7 @@ static int cmd_run_exec(int argc, char **argv)
     rc = batch_run(&setup, &out, NULL, &oc);
     if (rc == 0 && out.record != NULL)
         rc = save_run(&setup, out.record, opts.nargs, opts.args, &oc.res);
-    if (rc == 0 && keep && setup.deck.cfg.program.option != SIM_PROGRAM_DESIGN) {
+    if (rc == 0 && own.keep && setup.deck.cfg.program.option != SIM_PROGRAM_DESIGN) {
         char who[32];
 
         if (setup.driver.cls != NULL)
@@ -88,7 +103,7 @@ static int cmd_run_exec(int argc, char **argv)
         else
             snprintf(who, sizeof who, "schedule");
         batch_keep("run", &setup, who, setup.states, &oc.tot, &oc.q,
-                         out.record != NULL ? out.record : "", NULL, 0);
+                   out.record != NULL ? out.record : "", NULL, 0);
     }
     setup_free(&setup);
     if (fflush(stdout) != 0) {
@@ -99,7 +114,7 @@ static int cmd_run_exec(int argc, char **argv)
 }
 
 const struct cmd_entry cmd_run_entry = {
-    "run", "[DECK] [OPTIONS]", "run a deck over its schedule and print the EVSIM report",
+    "run", USAGE, "run a deck over its schedule and print the EVSIM report",
     cmd_run_exec,
 };
 

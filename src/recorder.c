@@ -12,7 +12,7 @@
 #define RECORDING_MAX_BYTES (64u << 20)
 
 int recorder_begin(struct recording *r, enum recording_kind kind, const struct run_setup *setup,
-                   int argc, char *const *argv)
+                   int argc, const char *const *argv)
 {
     const struct sim_schedule *sc = setup->schedule;
 
@@ -117,19 +117,26 @@ int recorder_setup(const struct recording *r, struct run_setup *out)
 {
     struct run_options o;
     struct sim_schedule *sc = NULL;
-    char *argv[RECORDING_MAX_OPTIONS];
-    int rc;
+    const struct option_group groups[] = {
+        { setup_deck_options, setup_take, &o },
+        { setup_run_options, setup_take, &o },
+    };
+    char *argv[RECORDING_MAX_OPTIONS + 1];
+    char what[] = "the recording's options";
+    int rc, first;
 
     memset(&o, 0, sizeof o);
-    memcpy(argv, r->argv, sizeof argv);
-    for (int i = 0; i < r->argc; i++) {
-        rc = setup_parse_option(r->argc, argv, &i, &o);
-        if (rc != 1) {
-            cli_error("%s: the recording's option '%s' is not one this evsim knows", r->deck_name,
-                      r->argv[i]);
-            return EXIT_BAD_INPUT;
-        }
+    argv[0] = what;
+    memcpy(argv + 1, r->argv, (size_t)r->argc * sizeof argv[0]);
+    rc = options_parse(what, NULL, r->argc + 1, argv, groups, sizeof groups / sizeof groups[0],
+                       &first);
+    if (rc == 0 && first < r->argc + 1) {
+        cli_error("%s: the recording's option '%s' is not one this evsim knows", r->deck_name,
+                  argv[first]);
+        rc = EXIT_BAD_INPUT;
     }
+    if (rc != 0)
+        return rc == OPTIONS_HELP ? EXIT_BAD_INPUT : rc;
     if (r->points > 0
         && sim_schedule_from_points(r->point_t, r->point_kmh, r->points, r->schedule_name, &sc)
                != SIM_OK) {

@@ -14,7 +14,7 @@
 /* A recording of a run about to be made from setup, with the run options
  * argv[0..argc) as given.  0, or 1 (out of memory, after a message). */
 int recorder_begin(struct recording *r, enum recording_kind kind, const struct run_setup *setup,
-                   int argc, char *const *argv);
+                   int argc, const char *const *argv);
 
 /* The drive's events and, if it has ended, its result.  0, or 1 (no memory). */
 int recorder_take_session(struct recording *r, const struct session *s);

@@ -3,8 +3,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "batch.h"
 #include "deckfile.h"
+#include "options.h"
 #include "setup.h"
 
 #define SCHEDULE_MAX_BYTES (64u << 20)
@@ -24,27 +24,57 @@ static int parse_tuple(const char *val, double *out, int most)
     return n;
 }
 
+/* The ids of the run options. */
+enum {
+    OPT_CARD, OPT_COMPAT, OPT_SCHEDULE, OPT_REPEAT, OPT_STEP, OPT_CONTROLLER, OPT_STATES,
+    OPT_GRADE, OPT_WIND, OPT_GUST, OPT_HILL
+};
+
+const struct option_def setup_deck_options[] = {
+    { "card", NULL, "read DECK as an original 1983 card deck (found by its content anyway)",
+      OPT_CARD, NULL },
+    { "compat", "1983|default", "follow the 1983 listing's arithmetic, or the report's physics",
+      OPT_COMPAT, NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
+const struct option_def setup_run_options[] = {
+    { "schedule", "NAME|FILE", "udds (fuds), hwfet, us06, j227a-b/c/d, cruise:KMH, or a file",
+      OPT_SCHEDULE, NULL },
+    { "repeat", "N|until-empty", "passes of the schedule, or until the battery is empty",
+      OPT_REPEAT, NULL },
+    { "step", "SECONDS", "the increment, 0.001 to 10 s", OPT_STEP, NULL },
+    { "controller", "DRIVER", "who drives:", OPT_CONTROLLER, sim_driver_choices },
+    { "states", "3|6|256", "the driver's power stage (Table IV)", OPT_STATES, NULL },
+    { "grade", "PCT", "a constant road grade, -30 to 30 %", OPT_GRADE, NULL },
+    { "wind", "KMH", "a constant head wind (negative: tail wind)", OPT_WIND, NULL },
+    { "gust", "KMH:PERIOD", "gusts of up to KMH every PERIOD seconds", OPT_GUST, NULL },
+    { "hill", "START:LENGTH:PCT", "one hill: where it starts and how long, km, and its grade",
+      OPT_HILL, NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
 /* The disturbance options: --grade PCT, --wind KMH, --gust KMH:PERIOD_S,
  * --hill START_KM:LENGTH_KM:PCT. */
-static int parse_disturbance(const char *opt, const char *val, struct run_options *o)
+static int take_disturbance(int id, const char *val, struct run_options *o)
 {
     double v[3];
 
-    if (strcmp(opt, "--grade") == 0) {
+    if (id == OPT_GRADE) {
         if (!cli_number(val, &v[0]) || fabs(v[0]) > 30.0) {
             cli_error("--grade %s: expected a grade from -30 to 30 %%", val);
             return EXIT_BAD_INPUT;
         }
         o->grade_given = true;
         o->grade_pct = v[0];
-    } else if (strcmp(opt, "--wind") == 0) {
+    } else if (id == OPT_WIND) {
         if (!cli_number(val, &v[0]) || fabs(v[0]) > 200.0) {
             cli_error("--wind %s: expected a head wind from -200 to 200 km/h", val);
             return EXIT_BAD_INPUT;
         }
         o->wind_given = true;
         o->wind_kmh = v[0];
-    } else if (strcmp(opt, "--gust") == 0) {
+    } else if (id == OPT_GUST) {
         if (parse_tuple(val, v, 2) != 2 || v[0] < 0.0 || v[0] > 200.0 || v[1] < 1.0) {
             cli_error("--gust %s: expected KMH:PERIOD_S, gusts of up to 200 km/h every 1 s or "
                       "more",
@@ -65,34 +95,18 @@ static int parse_disturbance(const char *opt, const char *val, struct run_option
         o->hill_length_km = v[1];
         o->hill_pct = v[2];
     }
-    return 1;
+    return 0;
 }
 
-static int parse_one(int argc, char **argv, int *i, struct run_options *o)
+static int take_one(struct run_options *o, int id, const char *val)
 {
-    const char *opt = argv[*i];
-    const char *val = *i + 1 < argc ? argv[*i + 1] : NULL;
     double d;
 
-    if (strcmp(opt, "--card") == 0) {
+    switch (id) {
+    case OPT_CARD:
         o->card = true;
-        return 1;
-    }
-    if (strcmp(opt, "--compat") != 0 && strcmp(opt, "--schedule") != 0
-        && strcmp(opt, "--repeat") != 0 && strcmp(opt, "--step") != 0
-        && strcmp(opt, "--controller") != 0 && strcmp(opt, "--states") != 0
-        && strcmp(opt, "--grade") != 0 && strcmp(opt, "--wind") != 0
-        && strcmp(opt, "--gust") != 0 && strcmp(opt, "--hill") != 0)
         return 0;
-    if (val == NULL) {
-        cli_error("%s needs a value", opt);
-        return EXIT_BAD_INPUT;
-    }
-    (*i)++;
-    if (strcmp(opt, "--grade") == 0 || strcmp(opt, "--wind") == 0 || strcmp(opt, "--gust") == 0
-        || strcmp(opt, "--hill") == 0)
-        return parse_disturbance(opt, val, o);
-    if (strcmp(opt, "--controller") == 0) {
+    case OPT_CONTROLLER:
         if (!sim_driver_parse(val, &o->driver)) {
             char choices[300];
 
@@ -100,17 +114,15 @@ static int parse_one(int argc, char **argv, int *i, struct run_options *o)
             cli_error("--controller %s: expected %s", val, choices);
             return EXIT_BAD_INPUT;
         }
-        return 1;
-    }
-    if (strcmp(opt, "--states") == 0) {
+        return 0;
+    case OPT_STATES:
         if (!cli_number(val, &d) || (d != 3.0 && d != 6.0 && d != 256.0)) {
             cli_error("--states %s: expected 3, 6 or 256 (Table IV's power stages)", val);
             return EXIT_BAD_INPUT;
         }
         o->states = (int)d;
-        return 1;
-    }
-    if (strcmp(opt, "--compat") == 0) {
+        return 0;
+    case OPT_COMPAT:
         o->compat_given = true;
         if (strcmp(val, "1983") == 0) {
             o->compat = SIM_COMPAT_1983;
@@ -120,9 +132,11 @@ static int parse_one(int argc, char **argv, int *i, struct run_options *o)
             cli_error("--compat %s: expected 1983 or default", val);
             return EXIT_BAD_INPUT;
         }
-    } else if (strcmp(opt, "--schedule") == 0) {
+        return 0;
+    case OPT_SCHEDULE:
         o->schedule = val;
-    } else if (strcmp(opt, "--repeat") == 0) {
+        return 0;
+    case OPT_REPEAT:
         o->repeat_given = true;
         if (strcmp(val, "until-empty") == 0) {
             o->repeat = 0;
@@ -134,59 +148,57 @@ static int parse_one(int argc, char **argv, int *i, struct run_options *o)
                       val);
             return EXIT_BAD_INPUT;
         }
-    } else {
+        return 0;
+    case OPT_STEP:
         if (!cli_number(val, &d) || d < 0.001 || d > 10.0) {
             cli_error("--step %s: expected an increment from 0.001 to 10 seconds", val);
             return EXIT_BAD_INPUT;
         }
         o->step_s = d;
+        return 0;
+    default:
+        return take_disturbance(id, val, o);
     }
-    return 1;
 }
 
-int setup_parse_option(int argc, char **argv, int *i, struct run_options *o)
+/* The option's name as the tables give it, for a recording. */
+static const char *option_name(int id)
 {
-    int from = *i, rc = parse_one(argc, argv, i, o);
+    for (const struct option_def *d = setup_run_options; d->name != NULL; d++)
+        if (d->id == id)
+            return d->name;
+    for (const struct option_def *d = setup_deck_options; d->name != NULL; d++)
+        if (d->id == id)
+            return d->name;
+    return "";
+}
 
-    /* What the run runs with, for a recording of it: --card only says how
-     * to read the deck, whose text the recording holds. */
-    if (rc == 1 && strcmp(argv[from], "--card") != 0)
-        for (int k = from; k <= *i && o->nargs < SETUP_MAX_ARGS; k++)
-            o->args[o->nargs++] = argv[k];
+int setup_take(void *ctx, int id, const char *value)
+{
+    struct run_options *o = ctx;
+    int rc = take_one(o, id, value);
+
+    /* What the run runs with, for a recording of it, by the option's whole
+     * name: --card only says how to read the deck, whose text the recording
+     * holds. */
+    if (rc == 0 && id != OPT_CARD && o->nargs + 2 <= SETUP_MAX_ARGS) {
+        snprintf(o->names[o->nargs], sizeof o->names[0], "--%s", option_name(id));
+        o->args[o->nargs] = o->names[o->nargs];
+        o->nargs++;
+        if (value != NULL)
+            o->args[o->nargs++] = value;
+    }
     return rc;
 }
 
 int setup_take_deck(const char *arg, struct run_options *o, char *why, size_t n)
 {
-    if (arg[0] == '-' && arg[1] != '\0')
-        snprintf(why, n, "unknown option '%s'", arg);
-    else if (o->deck != NULL)
+    if (o->deck != NULL) {
         snprintf(why, n, "one deck at a time");
-    else {
-        o->deck = arg;
-        return 0;
+        return -1;
     }
-    return -1;
-}
-
-int setup_parse_output(int argc, char **argv, int *i, struct batch_output *out, char *why, size_t n)
-{
-    const char *opt = argv[*i];
-
-    if (strcmp(opt, "--json") == 0) {
-        out->json = true;
-    } else if (strcmp(opt, "--summary") == 0) {
-        out->table = false;
-    } else if (strcmp(opt, "--csv") == 0) {
-        if (*i + 1 >= argc) {
-            snprintf(why, n, "--csv needs a file name or -");
-            return -1;
-        }
-        out->csv = argv[++*i];
-    } else {
-        return 0;
-    }
-    return 1;
+    o->deck = arg;
+    return 0;
 }
 
 bool setup_schedule_name(const char *arg, struct sim_schedule_ref *ref)

@@ -10,6 +10,7 @@
 
 #include "cli.h"
 #include "deckfile.h"
+#include "options.h"
 
 #define SETUP_MAX_ARGS 32
 
@@ -29,8 +30,10 @@ struct run_options {
     bool grade_given, wind_given, gust_given, hill_given;
     double grade_pct, wind_kmh, gust_kmh, gust_period_s;
     double hill_start_km, hill_length_km, hill_pct;
-    /* The options as given, for a recording of the run (--card left out). */
-    char *args[SETUP_MAX_ARGS];
+    /* The options as given, for a recording of the run (--card left out),
+     * each by its whole name. */
+    const char *args[SETUP_MAX_ARGS];
+    char names[SETUP_MAX_ARGS][24];
     int nargs;
     /* A replay's deck and schedule, from the recording rather than files. */
     const char *deck_text;       /* with deck as its name */
@@ -49,20 +52,17 @@ struct run_setup {
     int states;                  /* the power stage the driver works */
 };
 
-/* Parse one common option at argv[*i] (advancing *i past its value).
- * Returns 1 if it was one, 0 if not, or EXIT_BAD_INPUT (after a message)
- * for a bad value. */
-int setup_parse_option(int argc, char **argv, int *i, struct run_options *o);
+/* The options every run takes: how to read the deck (--card, --compat), and
+ * what to run it with (the schedule, the driver, the disturbances). */
+extern const struct option_def setup_deck_options[];
+extern const struct option_def setup_run_options[];
 
-/* A command's argument that is none of its options: the deck, if it is the
- * first and not an option.  0, or -1 with why ("unknown option '-x'"). */
+/* Take one of them (an option_group's function; ctx is a run_options):
+ * 0, or EXIT_BAD_INPUT after a message for a bad value. */
+int setup_take(void *ctx, int id, const char *value);
+
+/* The deck, a command's one argument.  0, or -1 with why. */
 int setup_take_deck(const char *arg, struct run_options *o, char *why, size_t n);
-
-/* Parse an output option at argv[*i] (--json, --summary, --csv FILE|-),
- * advancing *i past its value.  1 if it was one, 0 if not, -1 with why. */
-struct batch_output;
-
-int setup_parse_output(int argc, char **argv, int *i, struct batch_output *out, char *why, size_t n);
 
 /* Read the deck and the schedule with the overrides applied.  Prints every
  * problem; returns 0, EXIT_BAD_INPUT or 1. */

@@ -120,6 +120,26 @@ bad "one deck at a time" run a.deck b.deck
 bad "both want the standard output" run --json --csv -
 bad "cannot read deck: No such file or directory" run "$tmp/nosuch.deck"
 bad "unknown command 'fly'" fly
+bad "ambiguous option '--s': it could be --schedule, --step, --states, --summary" run --s 1
+bad "run: --csv needs FILE|-" run --csv
+bad "--rate takes 1/4" drive --rate 3
+bad "'extra': lqr takes no deck" lqr extra
+bad "one recording at a time" replay a.evrec b.evrec
+
+# Each command's options are a table: --help lists them and exits 0; an
+# option may be shortened or take its value after '='.
+for c in check run design lqr compare drive replay history; do
+    "$EVSIM" $c --help >"$tmp/h" 2>&1
+    rc=$?
+    [ "$rc" -eq 0 ] && head -1 "$tmp/h" | grep -q "^usage: evsim $c " && grep -q -- '--help  *this help' "$tmp/h"
+    ok $? "evsim $c --help prints its usage and options" "rc=$rc" "$(cat "$tmp/h")"
+done
+"$EVSIM" run --help | grep -q -- '--controller DRIVER  *who drives: operator, micro:1, micro:2, micro:3 or lqr:1 to lqr:8'
+ok $? "run --help names every driver of the core's table"
+a=$("$EVSIM" run --controller micro:2 --sched j227a-b --json --no-history 2>&1)
+b=$("$EVSIM" run --controller=micro:2 --schedule=j227a-b --json --no-history 2>&1)
+[ -n "$a" ] && [ "$a" = "$b" ] && echo "$a" | grep -q '"increments": '
+ok $? "options shortened, or with '=', run the same" "$a" "$b"
 
 printf '0.42 1.80 270 325\n27 0.05 0.35\n0.343 0.0105 4.13 4 112\n3.8 2.06 1.26\n' >"$tmp/short.card"
 bad "short.card:4: READ 4 (GR(1..IS) or PRATT ITSTP): the deck ends after 3 of its 4 values" \

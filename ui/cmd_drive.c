@@ -14,10 +14,25 @@
 
 #define DRIVE_DT (1.0 / SIM_SAMPLE_HZ)   /* the test bed's 8 Hz */
 
+#define USAGE "[DECK] [OPTIONS]"
+
 static int usage_error(const char *what)
 {
-    cli_error("drive: %s; see 'man evsim'", what);
-    return EXIT_BAD_INPUT;
+    return options_usage_error("drive", USAGE, what);
+}
+
+static const struct option_def drive_options[] = {
+    { "ghost", "FILE", "race a recording's drive as a ghost on the trace", 0, NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
+static int take_ghost(void *ctx, int id, const char *value)
+{
+    struct dash_options *dash = ctx;
+
+    (void)id;
+    dash->ghost = value;
+    return 0;
 }
 
 /* A drive a crash or a kill cut short, read back to offer it.  A journal
@@ -45,36 +60,31 @@ int cmd_drive_exec(int argc, char **argv)
     struct run_options opts;
     struct run_setup setup;
     struct dash_options dash;
+    const struct option_group groups[] = {
+        { setup_deck_options, setup_take, &opts },
+        { setup_run_options, setup_take, &opts },
+        { dash_option_defs, dash_take_option, &dash },
+        { drive_options, take_ghost, &dash },
+    };
     char what[160];
-    char *kept[SETUP_MAX_ARGS];
+    const char *kept[SETUP_MAX_ARGS];
     char orphan[4096];
     struct recording rec;
     struct run_setup rec_setup;
     bool have_orphan;
     double dt = DRIVE_DT;
-    int nkept = 0, rc;
+    int nkept = 0, rc, first;
 
     memset(&opts, 0, sizeof opts);
     memset(&dash, 0, sizeof dash);
     dash.rate = DASH_RATE_ONE;
-    for (int i = 1; i < argc; i++) {
-        rc = setup_parse_option(argc, argv, &i, &opts);
-        if (rc == EXIT_BAD_INPUT)
-            return rc;
-        if (rc == 1)
-            continue;
-        rc = dash_parse_option(argc, argv, &i, &dash, what, sizeof what);
-        if (rc < 0)
+    rc = options_parse("drive", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0],
+                       &first);
+    if (rc != 0)
+        return rc == OPTIONS_HELP ? 0 : rc;
+    for (int i = first; i < argc; i++) {
+        if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0)
             return usage_error(what);
-        if (rc == 1)
-            continue;
-        if (strcmp(argv[i], "--ghost") == 0) {
-            if (i + 1 >= argc)
-                return usage_error("--ghost needs a recording to race");
-            dash.ghost = argv[++i];
-        } else if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0) {
-            return usage_error(what);
-        }
     }
     /* What the drive runs with, for its recording: who drives is the
      * drive's own (an event in it), not an option. */
@@ -119,6 +129,6 @@ int cmd_drive_exec(int argc, char **argv)
 }
 
 const struct cmd_entry cmd_drive_entry = {
-    "drive", "[DECK] [OPTIONS]", "drive a deck live in the dashboard (evsim alone: the reference deck)",
+    "drive", USAGE, "drive a deck live in the dashboard (evsim alone: the reference deck)",
     cmd_drive_exec,
 };

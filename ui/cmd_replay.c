@@ -11,12 +11,26 @@
 #include "build-config.h"
 #include "dash.h"
 
+#define USAGE "FILE [--batch [--json] [--csv FILE|-] [--summary]] [OPTIONS]"
+
 static int usage_error(const char *what)
 {
-    cli_error("replay: %s\nusage: evsim replay FILE [--batch [--json] [--csv FILE|-] [--summary]] "
-              "[--rate R] [--paused] [--no-color] [--ascii]",
-              what);
-    return EXIT_BAD_INPUT;
+    return options_usage_error("replay", USAGE, what);
+}
+
+static const struct option_def replay_options[] = {
+    { "batch", NULL, "play it without the dashboard: the report evsim run prints", 0, NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
+static int take_batch(void *ctx, int id, const char *value)
+{
+    bool *batch = ctx;
+
+    (void)id;
+    (void)value;
+    *batch = true;
+    return 0;
 }
 
 /* Does the replay give what was recorded?  Says so on stderr if not. */
@@ -50,32 +64,25 @@ static int cmd_replay_exec(int argc, char **argv)
     struct run_setup setup;
     struct batch_outcome oc;
     const char *file = NULL;
-    char what[160];
     bool batch = false;
-    int rc;
+    const struct option_group groups[] = {
+        { replay_options, take_batch, &batch },
+        { batch_output_options, batch_take_output, &out },
+        { dash_option_defs, dash_take_option, &dash },
+    };
+    int rc, first;
 
     memset(&dash, 0, sizeof dash);
     memset(&oc, 0, sizeof oc);
     dash.rate = DASH_RATE_ONE;
-    for (int i = 1; i < argc; i++) {
-        rc = setup_parse_output(argc, argv, &i, &out, what, sizeof what);
-        if (rc == 0)
-            rc = dash_parse_option(argc, argv, &i, &dash, what, sizeof what);
-        if (rc < 0)
-            return usage_error(what);
-        if (rc == 1)
-            continue;
-        if (strcmp(argv[i], "--batch") == 0) {
-            batch = true;
-        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            snprintf(what, sizeof what, "unknown option '%s'", argv[i]);
-            return usage_error(what);
-        } else if (file != NULL) {
-            return usage_error("one recording at a time");
-        } else {
-            file = argv[i];
-        }
-    }
+    rc = options_parse("replay", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0],
+                       &first);
+    if (rc != 0)
+        return rc == OPTIONS_HELP ? 0 : rc;
+    if (argc - first > 1)
+        return usage_error("one recording at a time");
+    if (first < argc)
+        file = argv[first];
     if (file == NULL)
         return usage_error("which recording?");
     if (!batch && (out.json || out.csv != NULL || !out.table))

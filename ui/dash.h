@@ -71,7 +71,7 @@ struct dash {
     /* What a save needs (the options' or, once recovered, the journal's). */
     const struct run_setup *setup;
     int argc;
-    char *const *argv;
+    const char *const *argv;
     struct journal *journal;         /* the drive as it goes, or NULL */
     bool lagging;                    /* the simulation could not keep up with the rate */
     bool quit_armed;                 /* too small a screen: q pressed once */
@@ -132,7 +132,7 @@ struct dash_options {
     /* What a save needs: the run's setup and the options it ran with. */
     const struct run_setup *setup;
     int argc;
-    char *const *argv;
+    const char *const *argv;
     /* A drive cut short, to offer to recover: its journal, read back. */
     const char *recover_path;
     const struct recording *recover;
@@ -141,10 +141,11 @@ struct dash_options {
     const char *ghost;               /* --ghost FILE: a recording to race */
 };
 
-/* Parse a dashboard option at argv[*i] (--no-color, --ascii, --paused,
- * --stats, --rate 1/4|1/2|1..64|max), advancing *i past its value.  1 if it
- * was one, 0 if not, -1 with why. */
-int dash_parse_option(int argc, char **argv, int *i, struct dash_options *o, char *why, size_t n);
+/* The dashboard's options (--no-color, --ascii, --paused, --stats, --rate
+ * 1/4|1/2|1..64|max), and an option_group's function that takes them into a
+ * dash_options (ctx). */
+extern const struct option_def dash_option_defs[];
+int dash_take_option(void *ctx, int id, const char *value);
 
 /* Run the dashboard on a deck and schedule; returns the exit status. */
 int dashboard_run(const struct sim_config *deck, const struct sim_schedule *schedule,

@@ -58,28 +58,43 @@ static int parse_rate(const char *arg, int *rate)
     return -1;
 }
 
-int dash_parse_option(int argc, char **argv, int *i, struct dash_options *o, char *why, size_t n)
-{
-    const char *opt = argv[*i];
+enum { OPT_NO_COLOR, OPT_ASCII, OPT_PAUSED, OPT_STATS, OPT_RATE };
 
-    if (strcmp(opt, "--no-color") == 0) {
+const struct option_def dash_option_defs[] = {
+    { "no-color", NULL, "no colour (so does NO_COLOR in the environment)", OPT_NO_COLOR, NULL },
+    { "ascii", NULL, "plain ASCII, even where Unicode would do", OPT_ASCII, NULL },
+    { "paused", NULL, "start paused: . steps an increment, > a second", OPT_PAUSED, NULL },
+    { "stats", NULL, "on the way out, the frame rate and CPU used", OPT_STATS, NULL },
+    { "rate", "R", "the starting rate: 1/4, 1/2, 1, 2, 4, 8, 16, 32, 64 or max", OPT_RATE,
+      NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
+int dash_take_option(void *ctx, int id, const char *value)
+{
+    struct dash_options *o = ctx;
+
+    switch (id) {
+    case OPT_NO_COLOR:
         o->no_color = true;
-    } else if (strcmp(opt, "--ascii") == 0) {
+        break;
+    case OPT_ASCII:
         o->ascii = true;
-    } else if (strcmp(opt, "--paused") == 0) {
+        break;
+    case OPT_PAUSED:
         o->paused = true;
-    } else if (strcmp(opt, "--stats") == 0) {
+        break;
+    case OPT_STATS:
         o->stats = true;
-    } else if (strcmp(opt, "--rate") == 0) {
-        if (*i + 1 >= argc || parse_rate(argv[*i + 1], &o->rate) != 0) {
-            snprintf(why, n, "--rate takes 1/4, 1/2, 1, 2, 4, 8, 16, 32, 64 or max");
-            return -1;
+        break;
+    default:
+        if (parse_rate(value, &o->rate) != 0) {
+            cli_error("--rate takes 1/4, 1/2, 1, 2, 4, 8, 16, 32, 64 or max, not '%s'", value);
+            return EXIT_BAD_INPUT;
         }
-        ++*i;
-    } else {
-        return 0;
+        break;
     }
-    return 1;
+    return 0;
 }
 
 double dash_rate_factor(int rate)
@@ -380,7 +395,7 @@ static void recover(struct dash *d, double *owed)
     session_update_quality(s);
     d->setup = rs;
     d->argc = o->recover->argc;
-    d->argv = o->recover->argv;
+    d->argv = (const char *const *)o->recover->argv;
     d->deck_name = rs->deck.name;
     d->schedule_name = sim_schedule_name(rs->schedule);
     d->paused = true;
