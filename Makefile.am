@@ -7,7 +7,7 @@ AM_LDFLAGS = $(EVSIM_SAN_CFLAGS)
 
 # --- The simulation core: never curses, never terminal or file I/O. ---
 noinst_LIBRARIES = src/libevsim.a
-src_libevsim_a_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS)
+src_libevsim_a_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(LUA_CFLAGS)
 src_libevsim_a_SOURCES = \
 	src/sim.h \
 	src/roadload.c src/roadload.h \
@@ -31,7 +31,9 @@ src_libevsim_a_SOURCES = \
 	src/lqr.c src/lqr.h \
 	src/regulator.c \
 	src/stage.c \
-	src/driver.c src/driver.h src/driver_operator.c src/driver_micro.c src/driver_lqr.c \
+	src/driver.c src/driver.h src/driver_view.c \
+	src/driver_operator.c src/driver_micro.c src/driver_lqr.c src/driver_lua.c \
+	src/driver_exec.c \
 	src/quality.c \
 	src/disturb.c \
 	src/summary.c \
@@ -50,7 +52,7 @@ src/builtin_data.c: $(EMBEDDED) $(top_srcdir)/tools/embed.sh
 	$(AM_V_GEN)$(MKDIR_P) src && \
 	$(SHELL) $(top_srcdir)/tools/embed.sh $(top_srcdir) $(EMBEDDED) > $@-t && mv $@-t $@
 
-CORE_LIBS = src/libevsim.a $(GSL_LIBS) $(INIH_LIBS) $(LIBS)
+CORE_LIBS = src/libevsim.a $(GSL_LIBS) $(INIH_LIBS) $(LUA_LIBS) $(LIBS)
 
 # --- The application layer (app.h): decks and schedules from files, the
 # command line's overrides, sessions, recordings and journals, the history,
@@ -71,6 +73,7 @@ src_libevsimapp_a_SOURCES = \
 	src/journal.c src/journal.h \
 	src/datadir.c src/datadir.h \
 	src/history.c src/history.h \
+	src/program.c src/program.h \
 	src/batch.c src/batch.h
 APP_LIBS = src/libevsimapp.a $(SQLITE3_LIBS) $(CORE_LIBS)
 
@@ -98,9 +101,11 @@ evsim_SOURCES = \
 evsim_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_LIBS)
 
 # --- What is installed besides the binary. ---
-dist_man_MANS = man/evsim.1 man/evsim-deck.5 man/evsim-recording.5
+dist_man_MANS = man/evsim.1 man/evsim-deck.5 man/evsim-recording.5 man/evsim-controller.7
 decksdir = $(pkgdatadir)/decks
-dist_decks_DATA = $(EMBEDDED)
+# Controllers of the user's own to start from (evsim-controller(7)).
+EXAMPLES = decks/pi-speed.lua decks/eco-lookahead.lua decks/pi-speed.py
+dist_decks_DATA = $(EMBEDDED) $(EXAMPLES)
 
 # --- Tests: cmocka programs and shell scripts, all speaking TAP. ---
 MODEL_TESTS = \
@@ -108,7 +113,8 @@ MODEL_TESTS = \
 	tests/test_controller tests/test_battery tests/test_hybrid tests/test_interp \
 	tests/test_deck tests/test_schedule tests/test_engine tests/test_card \
 	tests/test_lqr tests/test_quality tests/test_driver \
-	tests/test_session tests/test_ui tests/test_savefile tests/test_history
+	tests/test_session tests/test_ui tests/test_savefile tests/test_history \
+	tests/test_user_controller
 check_PROGRAMS = $(MODEL_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
 TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
@@ -167,6 +173,10 @@ tests_test_savefile_LDADD = $(APP_TEST_LIBS)
 tests_test_history_SOURCES = tests/test_history.c tests/ensure.h
 tests_test_history_CPPFLAGS = $(TEST_CPPFLAGS) $(SQLITE3_CFLAGS)
 tests_test_history_LDADD = $(APP_TEST_LIBS)
+tests_test_user_controller_SOURCES = tests/test_user_controller.c tests/ensure.h \
+	tests/fixtures.c tests/fixtures.h
+tests_test_user_controller_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_user_controller_LDADD = $(APP_TEST_LIBS)
 tests_test_ui_SOURCES = tests/test_ui.c tests/ensure.h
 tests_test_ui_CPPFLAGS = $(TEST_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS)
 tests_test_ui_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_TEST_LIBS)
@@ -182,7 +192,7 @@ bench: tests/bench$(EXEEXT)
 .PHONY: bench
 
 SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh \
-	tests/controllers_cli.sh tests/dashboard.sh tests/saved_drives.sh
+	tests/controllers_cli.sh tests/dashboard.sh tests/saved_drives.sh tests/user_controllers.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

@@ -22,6 +22,10 @@ PKG_CHECK_MODULES([NCURSESW], [ncursesw])
 PKG_CHECK_MODULES([GSL], [gsl])
 PKG_CHECK_MODULES([INIH], [inih])
 PKG_CHECK_MODULES([CMOCKA], [cmocka])
+# Lua 5.4 for controllers of the user's own: a small, well-kept language made
+# to be embedded and sandboxed, which control engineers already script in.
+PKG_CHECK_MODULES([LUA], [lua5.4], [],
+  [PKG_CHECK_MODULES([LUA], [lua-5.4], [], [PKG_CHECK_MODULES([LUA], [lua54])])])
 # SQLite for the history of drives: a well-kept store that takes two
 # processes writing at once, which a file of our own would not.
 PKG_CHECK_MODULES([SQLITE3], [sqlite3])

@@ -38,12 +38,40 @@ int batch_take_output(void *ctx, int id, const char *value)
     return 0;
 }
 
-/* A dashboard drive played back: the session as the dashboard ran it, its
- * recorded commands each at the increment it came. */
-static int play_drive(struct run_setup *setup, const struct batch_output *o,
-                      const struct recording *play, FILE *report, FILE *csv,
-                      struct sim_totals *tot, struct sim_quality *q,
-                      struct recording_result *res)
+/* A driver that failed: its message; exit 2 for a fault of its own making
+ * (a script that does not load or run, an answer that is not one), 1 for
+ * one that went silent (its program exited or did not answer). */
+static int driver_failed(const struct sim_driver_fault *f)
+{
+    cli_error("%s", f->text);
+    return f->kind == SIM_FAULT_CONTROLLER ? EXIT_BAD_INPUT : 1;
+}
+
+/* Who drives a run: the session's driver, or the first a recording of a
+ * run hands the wheel to; "" for none. */
+static void driven_by(const struct session *s, const struct recording *play, char *out,
+                      size_t n)
+{
+    out[0] = '\0';
+    if (play == NULL) {
+        snprintf(out, n, "%s", session_driver_name(s));
+    } else if (play->n_events > 0 && play->events[0].kind == EVENT_DRIVER
+               && play->events[0].k == 0 && play->events[0].driver != NULL) {
+        struct sim_driver_spec who = { .cls = play->events[0].driver,
+                                       .variant = play->events[0].a,
+                                       .source = play->events[0].source };
+
+        sim_driver_describe(&who, out, n);
+    }
+}
+
+/* A run through a session: a dashboard drive or a controller of the user's
+ * own played back, its recorded commands each at the increment it came; or
+ * a controller of the user's own driving, what it asks kept for a
+ * recording (into oc). */
+static int drive_session(struct run_setup *setup, const struct batch_output *o,
+                         const struct recording *play, FILE *report, FILE *csv,
+                         struct batch_outcome *oc)
 {
     struct session s;
     enum sim_status st = session_start(&s, &setup->deck.cfg, setup->schedule, setup->dt);
@@ -52,7 +80,27 @@ static int play_drive(struct run_setup *setup, const struct batch_output *o,
         cli_error("%s: cannot build the vehicle's models", setup->deck.name);
         return 1;
     }
-    session_play(&s, play->events, play->n_events);
+    if (play != NULL) {
+        session_play(&s, play->events, play->n_events);
+    } else if ((st = session_set_driver(&s, &setup->driver)) != SIM_OK) {
+        int rc = st == SIM_EDRIVER ? driver_failed(&s.fault) : 1;
+
+        if (st != SIM_EDRIVER)
+            cli_error("%s: cannot create the controller (%s)", setup->deck.name,
+                      st == SIM_ENOMEM ? "out of memory" : "no such controller");
+        session_stop(&s);
+        return rc;
+    }
+    /* A run by a controller of the user's own names it, played back or not
+     * (its sample rate is its own affair). */
+    if (report != NULL && (play == NULL || play->kind == RECORDING_RUN)) {
+        char name[300];
+
+        driven_by(&s, play, name, sizeof name);
+        if (name[0] != '\0')
+            fprintf(report, "DRIVEN BY %s ON %d STATES, A CONTROLLER OF YOUR OWN\n\n", name,
+                    setup->states == SIM_STAGE_DECK ? 0 : setup->states);
+    }
     if (report != NULL && o->table)
         report_table_header(report);
     if (csv != NULL)
@@ -60,23 +108,33 @@ static int play_drive(struct run_setup *setup, const struct batch_output *o,
     while (!s.ended) {
         session_step(&s);
         if (s.failed != SIM_OK) {
-            if (s.failed == SIM_EDECK)
+            int rc = 1;
+
+            if (s.failed == SIM_EDRIVER)
+                rc = driver_failed(&s.fault);
+            else if (s.failed == SIM_EDECK)
                 cli_error("%s: a driver in the recording (before increment %ld) cannot drive",
                           setup->deck.name, s.k + 1);
             else
                 cli_error("%s: %s", setup->deck.name, sim_cause(s.sim));
             session_stop(&s);
-            return 1;
+            return rc;
         }
         if (report != NULL && o->table)
             report_table_row(report, &s.last);
         if (csv != NULL)
             report_csv_row(csv, &s.last);
     }
-    *tot = s.totals;
-    *q = s.quality;
-    res->increments = s.k;
-    res->trace_hash = s.trace_hash;
+    oc->tot = s.totals;
+    oc->q = s.quality;
+    oc->res.increments = s.k;
+    oc->res.trace_hash = s.trace_hash;
+    if (play == NULL) {
+        /* The session's events are the recording's: it keeps them. */
+        oc->events = s.events;
+        oc->n_events = s.n_events;
+        s.events = NULL;
+    }
     session_stop(&s);
     return 0;
 }
@@ -99,7 +157,7 @@ static int drive(struct run_setup *setup, const struct batch_output *o, FILE *re
     }
     sim_judge(s);
     if (setup->driver.cls != NULL
-        && (st = sim_driver_create(&setup->driver, s, setup->states, &drv)) != SIM_OK) {
+        && (st = sim_driver_create(&setup->driver, s, setup->states, &drv, NULL)) != SIM_OK) {
         cli_error("%s: cannot create the controller (%s)", setup->deck.name,
                   st == SIM_ENOMEM ? "out of memory" : st == SIM_ENUMERIC ? sim_cause(s)
                                                                             : "no such controller");
@@ -118,11 +176,11 @@ static int drive(struct run_setup *setup, const struct batch_output *o, FILE *re
     res->trace_hash = SESSION_HASH_START;
     while (!sim_finished(s)) {
         if (drv != NULL && sim_driver_command(drv, s, &cmd) != SIM_OK) {
-            cli_error("%s: at t = %.3f s: %s", setup->deck.name, sim_time(s),
-                      sim_driver_cause(drv));
+            int rc = driver_failed(sim_driver_fault(drv));
+
             sim_driver_free(drv);
             sim_free(s);
-            return 1;
+            return rc;
         }
         st = sim_step(s, setup->dt, drv != NULL ? &cmd : NULL, &r);
         res->increments++;
@@ -243,10 +301,19 @@ int batch_run(struct run_setup *setup, const struct batch_output *out,
     if (setup->deck.cfg.program.option == SIM_PROGRAM_DESIGN && play == NULL) {
         rc = batch_design(setup, report, csv, out->table, out->json);
     } else {
-        if (play != NULL && play->kind == RECORDING_DRIVE)
-            rc = play_drive(setup, out, play, report, csv, &tot, &q, res);
-        else
+        /* A drive, or a run by a controller of the user's own, is played
+         * from its recorded commands; such a controller drives a session,
+         * which keeps what it asks. */
+        bool played = play != NULL && (play->kind == RECORDING_DRIVE || play->n_events > 0);
+        bool yours = play == NULL && setup->driver.cls != NULL && setup->driver.cls->arg != NULL;
+
+        if (played || yours) {
+            rc = drive_session(setup, out, play, report, csv, oc);
+            tot = oc->tot;
+            q = oc->q;
+        } else {
             rc = drive(setup, out, report, csv, &tot, &q, res);
+        }
         if (rc == 0) {
             recording_result_of(res->increments, &tot, res->trace_hash, res);
             oc->tot = tot;
@@ -268,6 +335,13 @@ int batch_run(struct run_setup *setup, const struct batch_output *out,
         }
     }
     return rc;
+}
+
+void batch_outcome_free(struct batch_outcome *oc)
+{
+    free(oc->events);
+    oc->events = NULL;
+    oc->n_events = 0;
 }
 
 static void history_warning(const char *why, char *err, size_t errlen)

@@ -28,12 +28,18 @@ struct batch_output {
 extern const struct option_def batch_output_options[];
 int batch_take_output(void *ctx, int id, const char *value);
 
-/* What a run came to: the recording's result, its totals and quality. */
+/* What a run came to: the recording's result, its totals and quality; for
+ * a controller of the user's own, every command it gave (owned; a
+ * recording of the run plays them back). */
 struct batch_outcome {
     struct recording_result res;
     struct sim_totals tot;
     struct sim_quality q;
+    struct session_event *events;
+    size_t n_events;
 };
+
+void batch_outcome_free(struct batch_outcome *oc);
 
 /* A run's whole output (the report, or the JSON summary; the CSV trace):
  * as `evsim run` makes it, or playing a recording back.  What it came to

@@ -17,7 +17,7 @@
 #define MAX_ROWS 8
 
 struct rows {
-    const struct sim_driver_class *t4[MAX_ROWS];   /* NULL: the schedule-follower */
+    struct sim_driver_spec t4[MAX_ROWS];   /* cls NULL: the schedule-follower */
     int n4;
     struct sim_driver_spec t7[MAX_ROWS];
     int n7;
@@ -60,6 +60,14 @@ static const char *cell(double v, int decimals, bool sign)
     return b;
 }
 
+/* A driver that failed: its message; exit 2 for a fault of its own making,
+ * 1 for one that went silent. */
+static int driver_failed(const struct sim_driver_fault *f)
+{
+    cli_error("compare: %s", f->text);
+    return f->kind == SIM_FAULT_CONTROLLER ? EXIT_BAD_INPUT : 1;
+}
+
 /* One run of cfg over sched with a driver (or following the schedule). */
 static int run_one(const struct sim_config *base, const struct sim_schedule *sched, int states,
                    const struct sim_driver_spec *spec, struct outcome *out)
@@ -70,6 +78,7 @@ static int run_one(const struct sim_config *base, const struct sim_schedule *sch
     struct sim_record r;
     struct sim_command cmd;
     struct sim_totals t;
+    struct sim_driver_fault fault;
     enum sim_status st;
     double sum = 0.0, sum2 = 0.0, dt;
 
@@ -77,8 +86,13 @@ static int run_one(const struct sim_config *base, const struct sim_schedule *sch
                                &cfg) != SIM_OK
         || sim_create(&cfg, sched, &s) != SIM_OK)
         return 1;
-    if (spec != NULL
-        && (st = sim_driver_create(spec, s, sim_driver_states(spec, states), &drv)) != SIM_OK) {
+    if (spec != NULL && (st = sim_driver_create(spec, s, sim_driver_states(spec, states), &drv,
+                                                &fault))
+                            != SIM_OK) {
+        if (st == SIM_EDRIVER) {
+            sim_free(s);
+            return driver_failed(&fault);
+        }
         cli_error("compare: a driver cannot take the wheel (%s)",
                   st == SIM_ENOMEM              ? "out of memory"
                   : sim_cause(s)[0] != '\0' ? sim_cause(s)
@@ -90,11 +104,11 @@ static int run_one(const struct sim_config *base, const struct sim_schedule *sch
     dt = spec != NULL ? 1.0 / SIM_SAMPLE_HZ : cfg.schedule.time_step_s;
     while (!sim_finished(s)) {
         if (drv != NULL && sim_driver_command(drv, s, &cmd) != SIM_OK) {
-            cli_error("compare: %s at t = %.3f s: %s", sim_driver_name(drv), sim_time(s),
-                      sim_driver_cause(drv));
+            int rc = driver_failed(sim_driver_fault(drv));
+
             sim_driver_free(drv);
             sim_free(s);
-            return 1;
+            return rc;
         }
         if (sim_step(s, dt, drv != NULL ? &cmd : NULL, &r) != SIM_OK) {
             cli_error("compare: %s", sim_cause(s));
@@ -140,26 +154,44 @@ static struct sim_schedule *segment(const struct sim_schedule *s, double seconds
 
 static const int states_of[3] = { 3, 6, 256 };
 
-/* The rows from the core's table of drivers. */
-static void find_rows(struct rows *r)
+/* The rows from the core's table of drivers, and the user's controller
+ * (cls NULL if none) after the built-in ones. */
+static void find_rows(struct rows *r, const struct sim_driver_spec *yours)
 {
     const struct sim_driver_class *c;
 
     memset(r, 0, sizeof *r);
     for (size_t i = 0; (c = sim_driver_class_at(i)) != NULL; i++) {
-        if ((c->compare & SIM_COMPARE_STAGES) != 0 && r->n4 < MAX_ROWS - 1)
-            r->t4[r->n4++] = c;
+        if (c->arg != NULL)
+            continue;
+        if ((c->compare & SIM_COMPARE_STAGES) != 0 && r->n4 < MAX_ROWS - 2)
+            r->t4[r->n4++].cls = c;
         for (int k = 0; (c->compare & SIM_COMPARE_REGULATORS) != 0 && k < SIM_DRIVER_SHOWN_MAX
-                        && c->shown[k] != 0 && r->n7 < MAX_ROWS;
+                        && c->shown[k] != 0 && r->n7 < MAX_ROWS - 1;
              k++)
-            r->t7[r->n7++] = (struct sim_driver_spec){ c, c->shown[k] };
+            r->t7[r->n7++] = (struct sim_driver_spec){ .cls = c, .variant = c->shown[k] };
     }
-    r->t4[r->n4++] = NULL;
+    if (yours->cls != NULL && (yours->cls->compare & SIM_COMPARE_STAGES) != 0)
+        r->t4[r->n4++] = *yours;
+    if (yours->cls != NULL && (yours->cls->compare & SIM_COMPARE_REGULATORS) != 0)
+        r->t7[r->n7++] = *yours;
+    r->n4++;   /* the schedule-follower, cls NULL */
 }
 
-static const char *row_name(const struct sim_driver_class *c)
+/* A row's name: a built-in class's ("micro"), or the user's controller's
+ * ("lua pi.lua"). */
+static const char *row_name(const struct sim_driver_spec *spec)
 {
-    return c != NULL ? c->name : "schedule";
+    static char name[4][64];
+    static int next;
+    char *b = name[next++ % 4];
+
+    if (spec->cls == NULL)
+        return "schedule";
+    if (spec->cls->arg == NULL)
+        return spec->cls->name;
+    sim_driver_describe(spec, b, sizeof name[0]);
+    return b;
 }
 
 #define USAGE "[DECK] [OPTIONS]"
@@ -192,6 +224,7 @@ static int cmd_compare_exec(int argc, char **argv)
     bool json = false;
     const struct option_group groups[] = {
         { setup_deck_options, setup_take, &opts },
+        { setup_driver_options, setup_take, &opts },
         { compare_options, take_own, &json },
     };
     int rc, first;
@@ -207,6 +240,12 @@ static int cmd_compare_exec(int argc, char **argv)
         if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0)
             return options_usage_error("compare", USAGE, what);
     }
+    if (opts.driver.cls != NULL && opts.driver.cls->arg == NULL)
+        return options_usage_error("compare", USAGE, "--controller adds a controller of your own "
+                                                     "(lua:FILE or exec:COMMAND); the built-in "
+                                                     "ones are all compared");
+    /* Each row's stage is fitted below; the deck keeps its own. */
+    opts.session_stages = true;
     rc = setup_load(&opts, &setup);
     if (rc != 0)
         return rc;
@@ -233,22 +272,24 @@ static int cmd_compare_exec(int argc, char **argv)
      * longer compare the stages.  (Table VII's cases share one stage.) */
     electric = setup.deck.cfg;
     electric.hybrid.engage_kmh = INFINITY;
-    find_rows(&rows);
+    find_rows(&rows, &setup.driver);
     for (int f = 0; f < rows.n4; f++) {
         for (int k = 0; k < 3; k++) {
-            struct sim_driver_spec spec = { rows.t4[f], 0 };
+            struct sim_driver_spec spec = rows.t4[f];
 
-            if (spec.cls != NULL)
+            if (spec.cls != NULL && spec.cls->arg == NULL)
                 spec.variant = sim_driver_variant_for(spec.cls, states_of[k]);
-            if (run_one(&electric, udds, states_of[k], spec.cls != NULL ? &spec : NULL,
-                        &t4[f][k])
-                != 0)
+            rc = run_one(&electric, udds, states_of[k], spec.cls != NULL ? &spec : NULL,
+                         &t4[f][k]);
+            if (rc != 0)
                 goto done;
         }
     }
     for (int c = 0; c < rows.n7; c++) {
-        if (run_one(&setup.deck.cfg, urban, SIM_STAGE_DECK, &rows.t7[c], &t7[c][0]) != 0
-            || run_one(&setup.deck.cfg, cruise, SIM_STAGE_DECK, &rows.t7[c], &t7[c][1]) != 0)
+        rc = run_one(&setup.deck.cfg, urban, SIM_STAGE_DECK, &rows.t7[c], &t7[c][0]);
+        if (rc == 0)
+            rc = run_one(&setup.deck.cfg, cruise, SIM_STAGE_DECK, &rows.t7[c], &t7[c][1]);
+        if (rc != 0)
             goto done;
     }
     if (json) {
@@ -257,7 +298,7 @@ static int cmd_compare_exec(int argc, char **argv)
             for (int k = 0; k < 3; k++) {
                 const struct outcome *o = &t4[f][k];
 
-                printf("{\"driver\": \"%s\", \"states\": %d, ", row_name(rows.t4[f]),
+                printf("{\"driver\": \"%s\", \"states\": %d, ", row_name(&rows.t4[f]),
                        states_of[k]);
                 report_json_number(stdout, "range_km", o->range_km, true);
                 report_json_number(stdout, "range_change_pct",
@@ -277,8 +318,12 @@ static int cmd_compare_exec(int argc, char **argv)
         printf("], \"table7\": [");
         for (int c = 0; c < rows.n7; c++) {
             for (int g = 0; g < 2; g++) {
-                printf("{\"%s\": %d, \"segment\": \"%s\", ", rows.t7[c].cls->variant_word,
-                       rows.t7[c].variant, g == 0 ? "urban" : "cruise");
+                const struct sim_driver_spec *r7 = &rows.t7[c];
+
+                printf("{\"driver\": \"%s\", ", row_name(r7));
+                if (r7->cls->variant_word != NULL)
+                    printf("\"%s\": %d, ", r7->cls->variant_word, r7->variant);
+                printf("\"segment\": \"%s\", ", g == 0 ? "urban" : "cruise");
                 report_json_number(stdout, "energy_kwh", t7[c][g].battery_kwh, true);
                 report_json_number(stdout, "rms_kmh", t7[c][g].rms_kmh, false);
                 printf("}%s", c == rows.n7 - 1 && g == 1 ? "" : ", ");
@@ -286,15 +331,21 @@ static int cmd_compare_exec(int argc, char **argv)
         }
         printf("]}\n");
     } else {
+        /* The rows' names, in a column as wide as the longest. */
+        int w = 10;
+
+        for (int f = 0; f < rows.n4; f++)
+            w = (int)strlen(row_name(&rows.t4[f])) + 1 > w ? (int)strlen(row_name(&rows.t4[f])) + 1
+                                                         : w;
         printf("%s: who drives, as the report's Table IV compares it (FUDS)\n\n",
                setup.deck.name);
-        printf("%-10s %28s %28s %28s\n", "", "3 states", "6 states", "256 states");
-        printf("%-10s", "");
+        printf("%-*s %28s %28s %28s\n", w, "", "3 states", "6 states", "256 states");
+        printf("%-*s", w, "");
         for (int k = 0; k < 3; k++)
             printf(" %9s %9s %8s", "range km", "change %", "sigma");
         printf("\n");
         for (int f = 0; f < rows.n4; f++) {
-            printf("%-10s", row_name(rows.t4[f]));
+            printf("%-*s", w, row_name(&rows.t4[f]));
             for (int k = 0; k < 3; k++)
                 printf(" %9s %9s %8.2f", cell(t4[f][k].range_km, 1, false),
                        cell(change_pct(t4[f][k].range_km, t4[0][0].range_km), 1, true),
@@ -302,11 +353,11 @@ static int cmd_compare_exec(int argc, char **argv)
             printf("\n");
         }
         printf("\non the report's basis, the motor's output energy:\n");
-        printf("%-10s", "");
+        printf("%-*s", w, "");
         for (int k = 0; k < 3; k++)
             printf(" %9s %9s%s", "km/kWh", "change %", k < 2 ? "         " : "\n");
         for (int f = 0; f < rows.n4; f++) {
-            printf("%-10s", row_name(rows.t4[f]));
+            printf("%-*s", w, row_name(&rows.t4[f]));
             for (int k = 0; k < 3; k++)
                 printf(" %9s %9s%s", cell(motor_km_per_kwh(&t4[f][k]), 2, false),
                        cell(change_pct(motor_km_per_kwh(&t4[f][k]), motor_km_per_kwh(&t4[0][0])),
@@ -322,17 +373,23 @@ static int cmd_compare_exec(int argc, char **argv)
                    "on the electric drive\n");
         printf("\n");
         printf("the LQR cases, as the report's Table VII compares them (256 states)\n\n");
-        printf("%-6s %24s %24s\n", "", "urban, first 5 minutes", "cruise at 88 km/h, 5 min");
-        printf("%-6s %12s %11s %12s %11s\n", "case", "energy kWh", "rms km/h", "energy kWh",
+        printf("%-*s %24s %24s\n", w, "", "urban, first 5 minutes", "cruise at 88 km/h, 5 min");
+        printf("%-*s %12s %11s %12s %11s\n", w, "case", "energy kWh", "rms km/h", "energy kWh",
                "rms km/h");
-        for (int c = 0; c < rows.n7; c++)
-            printf("%-6d %12.4f %11.2f %12.4f %11.2f\n", rows.t7[c].variant,
-                   t7[c][0].battery_kwh, t7[c][0].rms_kmh, t7[c][1].battery_kwh,
-                   t7[c][1].rms_kmh);
+        for (int c = 0; c < rows.n7; c++) {
+            char label[64];
+
+            if (rows.t7[c].cls->arg == NULL)
+                snprintf(label, sizeof label, "%d", rows.t7[c].variant);
+            else
+                snprintf(label, sizeof label, "%s", row_name(&rows.t7[c]));
+            printf("%-*s %12.4f %11.2f %12.4f %11.2f\n", w, label, t7[c][0].battery_kwh,
+                   t7[c][0].rms_kmh, t7[c][1].battery_kwh, t7[c][1].rms_kmh);
+        }
     }
     rc = 0;
 done:
-    if (rc != 0)
+    if (rc == 1)
         cli_error("compare: %s: a run could not be made", setup.deck.name);
     sim_schedule_free(udds);
     sim_schedule_free(urban);

@@ -56,6 +56,7 @@ static int cmd_design_exec(int argc, char **argv)
     struct design_own own = { 0.0, 0.0, false, true };
     const struct option_group groups[] = {
         { setup_deck_options, setup_take, &opts },
+        { setup_driver_options, setup_take, &opts },
         { setup_run_options, setup_take, &opts },
         { design_options, take_own, &own },
     };

@@ -39,15 +39,29 @@ static int take_own(void *ctx, int id, const char *value)
 
 /* --record FILE: the run as a recording, saved whole or not at all. */
 static int save_run(const struct run_setup *setup, const char *path, int argc,
-                    const char *const *argv, const struct recording_result *res)
+                    const char *const *argv, const struct batch_outcome *oc)
 {
+    const char *kept[SETUP_MAX_ARGS];
     struct recording rec;
     const char *why;
+    int n = 0;
 
-    if (recorder_begin(&rec, RECORDING_RUN, setup, argc, argv) != 0)
+    /* A controller of the user's own is played back from what it asked,
+     * which the recording holds; it is not named among the options. */
+    for (int i = 0; i < argc; i++) {
+        if (oc->events != NULL && strcmp(argv[i], "--controller") == 0)
+            i++;
+        else
+            kept[n++] = argv[i];
+    }
+    if (recorder_begin(&rec, RECORDING_RUN, setup, n, kept) != 0)
         return 1;
+    if (oc->events != NULL && recorder_take_events(&rec, oc->events, oc->n_events) != 0) {
+        recording_free(&rec);
+        return 1;
+    }
     rec.has_result = true;
-    rec.result = *res;
+    rec.result = oc->res;
     if (recorder_save(&rec, path, &why) != 0) {
         fprintf(stderr, "%s: cannot save the recording: %s\n", path, why);
         recording_free(&rec);
@@ -66,6 +80,7 @@ static int cmd_run_exec(int argc, char **argv)
     struct batch_outcome oc;
     const struct option_group groups[] = {
         { setup_deck_options, setup_take, &opts },
+        { setup_driver_options, setup_take, &opts },
         { setup_run_options, setup_take, &opts },
         { batch_output_options, batch_take_output, &out },
         { run_options, take_own, &own },
@@ -94,7 +109,7 @@ static int cmd_run_exec(int argc, char **argv)
     }
     rc = batch_run(&setup, &out, NULL, &oc);
     if (rc == 0 && out.record != NULL)
-        rc = save_run(&setup, out.record, opts.nargs, opts.args, &oc.res);
+        rc = save_run(&setup, out.record, opts.nargs, opts.args, &oc);
     if (rc == 0 && own.keep && setup.deck.cfg.program.option != SIM_PROGRAM_DESIGN) {
         char who[32];
 
@@ -105,6 +120,7 @@ static int cmd_run_exec(int argc, char **argv)
         batch_keep("run", &setup, who, setup.states, &oc.tot, &oc.q,
                    out.record != NULL ? out.record : "", NULL, 0);
     }
+    batch_outcome_free(&oc);
     setup_free(&setup);
     if (fflush(stdout) != 0) {
         cli_error("cannot write the standard output");

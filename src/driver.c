@@ -7,6 +7,7 @@
  * and a step stage's contactors hold a state for their dwell time.
  */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,6 +19,8 @@ static const struct sim_driver_class *const classes[] = {
     &driver_operator_class,
     &driver_micro_class,
     &driver_lqr_class,
+    &driver_lua_class,
+    &driver_exec_class,
 };
 
 #define N_CLASSES (sizeof classes / sizeof classes[0])
@@ -71,7 +74,12 @@ bool sim_driver_parse(const char *word, struct sim_driver_spec *out)
 
         if (strlen(c->name) != n || strncmp(c->name, word, n) != 0)
             continue;
-        if (c->variant_max == 0 ? colon != NULL
+        if (c->arg != NULL) {
+            /* A controller of the user's own: its file or command follows. */
+            if (colon == NULL || colon[1] == '\0')
+                return false;
+            out->source = colon + 1;
+        } else if (c->variant_max == 0 ? colon != NULL
                                 : colon == NULL
                                       || !whole_in(colon + 1, c->variant_min, c->variant_max,
                                                    &out->variant))
@@ -128,7 +136,7 @@ int sim_driver_states(const struct sim_driver_spec *spec, int requested)
 
 int sim_driver_variant_for(const struct sim_driver_class *cls, int states)
 {
-    struct sim_driver_spec spec = { cls, 0 };
+    struct sim_driver_spec spec = { .cls = cls, .variant = 0 };
 
     for (int v = cls->variant_min; v <= cls->variant_max; v++) {
         spec.variant = v;
@@ -144,8 +152,20 @@ int driver_states_asked(int variant, int requested)
     return requested;
 }
 
+enum sim_status driver_fail(struct sim_driver *d, enum sim_fault_kind kind, const char *fmt, ...)
+{
+    va_list ap;
+
+    d->fault.kind = kind;
+    va_start(ap, fmt);
+    vsnprintf(d->fault.text, sizeof d->fault.text, fmt, ap);
+    va_end(ap);
+    return SIM_EDRIVER;
+}
+
 enum sim_status sim_driver_create(const struct sim_driver_spec *spec, struct sim *s,
-                                  int states, struct sim_driver **out)
+                                  int states, struct sim_driver **out,
+                                  struct sim_driver_fault *fault)
 {
     const struct sim_driver_class *c = spec->cls;
     struct sim_driver *d;
@@ -164,9 +184,13 @@ enum sim_status sim_driver_create(const struct sim_driver_spec *spec, struct sim
     d->held.clutch = -1;
     d->interval_s = 1.0 / SIM_SAMPLE_HZ;
     d->next_sample_t = sim_time(s);
+    d->seen_t = sim_time(s);
+    d->seen_kmh = sim_speed_kmh(s);
     c->ops->describe(spec, d->name, sizeof d->name);
     st = c->ops->create(d, s);
     if (st != SIM_OK) {
+        if (fault != NULL)
+            *fault = d->fault;
         free(d);
         return st;
     }
@@ -187,14 +211,19 @@ const char *sim_driver_name(const struct sim_driver *d)
     return d->name;
 }
 
-const char *sim_driver_cause(const struct sim_driver *d)
+const struct sim_driver_fault *sim_driver_fault(const struct sim_driver *d)
 {
-    return d->cause;
+    return &d->fault;
 }
 
 const struct sim_driver_spec *sim_driver_spec(const struct sim_driver *d)
 {
     return &d->spec;
+}
+
+double sim_driver_sample_hz(const struct sim_driver *d)
+{
+    return 1.0 / d->interval_s;
 }
 
 int driver_stage_voltages(const struct sim_config *c, const struct sim_state *st, double *v)
@@ -281,6 +310,11 @@ enum sim_status sim_driver_command(struct sim_driver *d, const struct sim *s,
     enum sim_status status = SIM_OK;
 
     sim_get_state(s, &st);
+    if (st.t_s > d->seen_t + 1e-12) {
+        d->accel_kmh_s = (st.speed_kmh - d->seen_kmh) / (st.t_s - d->seen_t);
+        d->seen_t = st.t_s;
+        d->seen_kmh = st.speed_kmh;
+    }
     if (d->cls->ops->watch != NULL)
         d->cls->ops->watch(d->self, &st);
     if (st.t_s + 1e-9 >= d->next_sample_t) {

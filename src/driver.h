@@ -34,19 +34,22 @@ struct sim_driver {
     struct sim_command held;
     double held_since;               /* when the held state last changed, s */
     double next_sample_t;
-    char name[64];
-    char cause[300];                 /* why it failed, for sim_driver_cause */
+    double seen_t, seen_kmh;         /* the speed at the last increment, for its acceleration */
+    double accel_kmh_s;              /* over the last increment */
+    char name[300];
+    struct sim_driver_fault fault;   /* why it failed, for sim_driver_fault */
 };
 
 struct sim_driver_ops {
     /* The power stage it works, asked for `requested` (sim_driver_states). */
     int (*states)(int variant, int requested);
-    /* Fill d->self and d->interval_s for the vehicle of s as it is now. */
+    /* Fill d->self and d->interval_s for the vehicle of s as it is now;
+     * SIM_EDRIVER with d->fault filled if it cannot start. */
     enum sim_status (*create)(struct sim_driver *d, struct sim *s);
     /* Every increment, before any sample (NULL: nothing to watch). */
     void (*watch)(void *self, const struct sim_state *st);
     /* A sample: what to ask of the stage.  SIM_OK, or SIM_EDRIVER with
-     * d->cause filled. */
+     * d->fault filled (driver_fail). */
     enum sim_status (*sample)(struct sim_driver *d, const struct sim *s,
                               const struct sim_state *st, struct driver_ask *ask);
     /* The name for showing. */
@@ -54,9 +57,40 @@ struct sim_driver_ops {
     void (*free)(void *self);
 };
 
+/* What a controller of the user's own sees at a sample: the same fields,
+ * by the same names, for a Lua script (the table s) and a program (its
+ * JSON line); evsim-controller(7) documents them. */
+enum driver_view_kind { VIEW_NUMBER, VIEW_BOOL };
+
+struct driver_view_field {
+    const char *name;
+    enum driver_view_kind kind;
+    const char *what;                /* with its unit, for the documentation */
+};
+
+#define DRIVER_VIEW_FIELDS 18
+#define DRIVER_AHEAD_S 10            /* the program's ahead_kmh: the schedule 1 s .. 10 s on */
+
+extern const struct driver_view_field driver_view_fields[DRIVER_VIEW_FIELDS];
+
+/* The fields' values now, in the order of driver_view_fields. */
+void driver_view(const struct sim_driver *d, const struct sim *s, const struct sim_state *st,
+                 double *values);
+
+/* The scheduled speed at drive time t (km/h), pass after pass, at rest
+ * after the last; what schedule_at(t) and ahead_kmh give. */
+double driver_schedule_at(const struct sim *s, double t);
+
+/* A power stage's state for an accelerator of 0-1 and a brake of 0-1, as the
+ * operator's pedal is met: the motor voltage of that share of the most. */
+void driver_ask_pedal(const struct sim_state *st, double accel, double brake,
+                      struct driver_ask *ask);
+
 extern const struct sim_driver_class driver_operator_class;
 extern const struct sim_driver_class driver_micro_class;
 extern const struct sim_driver_class driver_lqr_class;
+extern const struct sim_driver_class driver_lua_class;
+extern const struct sim_driver_class driver_exec_class;
 
 /* The power stage's states as no-load motor voltages, [0] off; 0 for a
  * chopper, which has a voltage rather than states. */
@@ -70,5 +104,9 @@ double driver_clamp(double v, double lo, double hi);
 
 /* A class's own power stage: the one asked for (the deck's by default). */
 int driver_states_asked(int variant, int requested);
+
+/* The driver failed: fill its fault; SIM_EDRIVER. */
+enum sim_status driver_fail(struct sim_driver *d, enum sim_fault_kind kind, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 
 #endif

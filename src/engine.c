@@ -820,6 +820,8 @@ void sim_get_state(const struct sim *s, struct sim_state *out)
     out->speed_kmh = s->v * 3.6;
     out->motor_v = s->last.motor_v;
     out->armature_a = s->last.armature_a;
+    out->motor_rpm = s->last.motor_rpm;
+    out->step = s->last.step;
     out->gear = m->cfg.trans.type == SIM_TRANS_GEARS ? s->gear + 1 : 0;
     out->pack_v = vb0;
     /* Eq 47 at rest for a chopper; the top step's no-load voltage. */

@@ -17,7 +17,7 @@ int recorder_begin(struct recording *r, enum recording_kind kind, const struct r
     const struct sim_schedule *sc = setup->schedule;
 
     memset(r, 0, sizeof *r);
-    r->format = RECORDING_FORMAT;
+    r->format = 1;
     r->kind = kind;
     r->dt = setup->dt;
     snprintf(r->deck_name, sizeof r->deck_name, "%s", setup->deck.name);
@@ -32,6 +32,20 @@ int recorder_begin(struct recording *r, enum recording_kind kind, const struct r
         if (r->argv[r->argc] == NULL)
             goto nomem;
         r->argc++;
+    }
+    /* A Lua controller's script goes in for reference: a replay plays its
+     * commands back. */
+    if (setup->driver.cls != NULL && setup->driver.cls->arg != NULL) {
+        r->format = 2;
+        if (setup->driver.text != NULL) {
+            r->script_text = malloc(setup->driver.len + 1);
+            if (r->script_text == NULL)
+                goto nomem;
+            memcpy(r->script_text, setup->driver.text, setup->driver.len);
+            r->script_text[setup->driver.len] = '\0';
+            r->script_len = setup->driver.len;
+            snprintf(r->script_name, sizeof r->script_name, "%s", setup->driver.source);
+        }
     }
     /* A schedule read from a file goes in whole, so that the recording
      * stands alone; the others the deck and options name. */
@@ -56,23 +70,29 @@ nomem:
     return 1;
 }
 
-int recorder_take_session(struct recording *r, const struct session *s)
+int recorder_take_events(struct recording *r, const struct session_event *events, size_t n)
 {
-    struct session_event *ev;
+    struct session_event *ev = malloc((n ? n : 1) * sizeof *ev);
 
-    if (s->events_failed) {
-        cli_error("out of memory: the drive's commands were not all kept");
-        return 1;
-    }
-    ev = malloc((s->n_events ? s->n_events : 1) * sizeof *ev);
     if (ev == NULL) {
         cli_error("out of memory making the recording");
         return 1;
     }
-    memcpy(ev, s->events, s->n_events * sizeof *ev);
+    memcpy(ev, events, n * sizeof *ev);
     free(r->events);
     r->events = ev;
-    r->n_events = s->n_events;
+    r->n_events = n;
+    return 0;
+}
+
+int recorder_take_session(struct recording *r, const struct session *s)
+{
+    if (s->events_failed) {
+        cli_error("out of memory: the drive's commands were not all kept");
+        return 1;
+    }
+    if (recorder_take_events(r, s->events, s->n_events) != 0)
+        return 1;
     r->has_result = false;
     if (s->ended && s->failed == SIM_OK)
         recording_set_result(r, s->k, &s->totals, s->trace_hash);
@@ -119,6 +139,7 @@ int recorder_setup(const struct recording *r, struct run_setup *out)
     struct sim_schedule *sc = NULL;
     const struct option_group groups[] = {
         { setup_deck_options, setup_take, &o },
+        { setup_driver_options, setup_take, &o },
         { setup_run_options, setup_take, &o },
     };
     char *argv[RECORDING_MAX_OPTIONS + 1];
@@ -137,6 +158,13 @@ int recorder_setup(const struct recording *r, struct run_setup *out)
     }
     if (rc != 0)
         return rc == OPTIONS_HELP ? EXIT_BAD_INPUT : rc;
+    /* A recording plays from what it holds: never a file or program it names. */
+    if (o.driver.cls != NULL && o.driver.cls->arg != NULL) {
+        cli_error("%s: the recording's options name a controller of the user's own "
+                  "(--controller %s:%s); a recording holds what it asked instead",
+                  r->deck_name, o.driver.cls->name, o.driver.source);
+        return EXIT_BAD_INPUT;
+    }
     if (r->points > 0
         && sim_schedule_from_points(r->point_t, r->point_kmh, r->points, r->schedule_name, &sc)
                != SIM_OK) {

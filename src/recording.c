@@ -10,9 +10,11 @@
  *   step SECONDS
  *   deck N                      (then the deck's N lines, verbatim)
  *   schedule N NAME             (optional: then N lines "t_s kmh")
+ *   script N NAME               (format 2, optional: a Lua controller's N lines)
  *   events N                    (then N lines "K T pedal NOTCH", "K T clutch -1|0|1",
- *                                "K T driver WHO VARIANT": K increments run
- *                                before it, T the simulation time then)
+ *                                "K T driver WHO VARIANT [SOURCE]",
+ *                                "K T command STEP MOTOR_V BRAKE CLUTCH" (format 2):
+ *                                K increments run before it, T the simulation time)
  *   result K TIME KM KWH PCT HASH
  *   end
  *
@@ -31,6 +33,17 @@
 /* The driver events name who takes the wheel by the class's name, "you" for
  * nobody: the names are the table's (sim_driver_class_find), never positions. */
 #define RECORDING_YOU "you"
+
+int recording_format_of(const struct recording *r)
+{
+    if (r->format >= 2 || r->script_text != NULL)
+        return 2;
+    for (size_t i = 0; i < r->n_events; i++) {
+        if (r->events[i].kind == EVENT_COMMAND || r->events[i].source != NULL)
+            return 2;
+    }
+    return 1;
+}
 
 int recording_write(FILE *f, const struct recording *r)
 {
@@ -146,7 +159,9 @@ static int expect_key(struct reader *rd, const char *key, const char **val)
     return 0;
 }
 
-static int read_deck(struct reader *rd, struct recording *r, size_t lines)
+/* N lines verbatim (a deck, a script) into *out, NUL-terminated. */
+static int read_lines(struct reader *rd, const char *what, size_t lines, char **out,
+                      size_t *out_len)
 {
     size_t cap = 4096, len = 0;
     char *text = malloc(cap);
@@ -159,8 +174,8 @@ static int read_deck(struct reader *rd, struct recording *r, size_t lines)
 
         if (rd->p >= rd->end) {
             free(text);
-            return fail(rd, "the deck ends after %zu of its %zu lines (is the file cut short?)", i,
-                        lines);
+            return fail(rd, "the %s ends after %zu of its %zu lines (is the file cut short?)", what,
+                        i, lines);
         }
         nl = memchr(rd->p, '\n', (size_t)(rd->end - rd->p));
         n = nl != NULL ? (size_t)(nl - rd->p) : (size_t)(rd->end - rd->p);
@@ -181,8 +196,8 @@ static int read_deck(struct reader *rd, struct recording *r, size_t lines)
         rd->line++;
     }
     text[len] = '\0';
-    r->deck_text = text;
-    r->deck_len = len;
+    *out = text;
+    *out_len = len;
     return 0;
 }
 
@@ -209,17 +224,57 @@ static int read_schedule(struct reader *rd, struct recording *r, size_t n)
     return 0;
 }
 
-static int read_event(struct reader *rd, struct session_event *e)
+/* A string the recording keeps (a driver event's source). */
+static const char *keep_string(struct recording *r, const char *text)
+{
+    char **more = realloc(r->strings, (r->n_strings + 1) * sizeof *more);
+    char *copy = strdup(text);
+
+    if (more != NULL)
+        r->strings = more;
+    if (more == NULL || copy == NULL) {
+        free(copy);
+        return NULL;
+    }
+    r->strings[r->n_strings++] = copy;
+    return copy;
+}
+
+/* "STEP MOTOR_V BRAKE CLUTCH": what a controller of the user's own asked. */
+static bool read_command(const char *v, struct sim_command *cmd)
+{
+    char mv[40], br[40];
+    int step, clutch, n = 0;
+    double motor_v, brake;
+
+    if (sscanf(v, "%d %39s %39s %d%n", &step, mv, br, &clutch, &n) != 4 || v[n] != '\0'
+        || !to_double(mv, &motor_v) || !to_double(br, &brake) || step < 0
+        || step > SIM_MAX_STEPS || motor_v < 0.0 || brake < 0.0 || brake > 1.0 || clutch < -1
+        || clutch > 1)
+        return false;
+    *cmd = (struct sim_command){ step, motor_v, brake, clutch };
+    return true;
+}
+
+static int read_event(struct reader *rd, struct recording *r, struct session_event *e)
 {
     char kind[16], who[16];
     long k;
     double t;
-    int a, b, n = 0;
+    int a, b, n = 0, m = 0;
 
     if (sscanf(rd->buf, "%ld %lf %15s %n", &k, &t, kind, &n) < 3 || n == 0 || k < 0)
         return fail(rd, "an event: expected 'INCREMENT SECONDS pedal|clutch|driver ...'");
+    memset(e, 0, sizeof *e);
     e->k = k;
-    e->driver = NULL;
+    if (strcmp(kind, "command") == 0 && r->format >= 2) {
+        e->kind = EVENT_COMMAND;
+        if (!read_command(rd->buf + n, &e->cmd))
+            return fail(rd, "command: expected 'STEP MOTOR_V BRAKE CLUTCH' (a step of 0 to %d, "
+                            "volts, a brake of 0 to 1, a clutch of -1, 0 or 1)",
+                        SIM_MAX_STEPS);
+        return 0;
+    }
     if (strcmp(kind, "pedal") == 0 && sscanf(rd->buf + n, "%d", &a) == 1
         && a >= -PEDAL_BRAKE_NOTCHES && a <= SIM_MAX_STEPS + PEDAL_CHOPPER_NOTCHES) {
         e->kind = EVENT_PEDAL;
@@ -231,12 +286,19 @@ static int read_event(struct reader *rd, struct session_event *e)
         e->a = a;
         return 0;
     }
-    if (strcmp(kind, "driver") == 0 && sscanf(rd->buf + n, "%15s %d", who, &b) == 2) {
+    if (strcmp(kind, "driver") == 0 && sscanf(rd->buf + n, "%15s %d%n", who, &b, &m) == 2) {
+        const char *source = rd->buf + n + m;
         char names[200];
 
         e->kind = EVENT_DRIVER;
         e->a = b;
         e->driver = sim_driver_class_find(who);
+        /* A controller of the user's own names its file or command. */
+        if (*source == ' ' && source[1] != '\0' && r->format >= 2) {
+            e->source = keep_string(r, source + 1);
+            if (e->source == NULL)
+                return fail(rd, "out of memory");
+        }
         if (e->driver != NULL || strcmp(who, RECORDING_YOU) == 0)
             return 0;
         snprintf(names, sizeof names, RECORDING_YOU);
@@ -261,7 +323,7 @@ static int read_events(struct reader *rd, struct recording *r, size_t n)
     for (size_t i = 0; i < n; i++) {
         if (!next_line(rd))
             return fail(rd, "the events end after %zu of %zu (is the file cut short?)", i, n);
-        if (read_event(rd, &r->events[i]) != 0)
+        if (read_event(rd, r, &r->events[i]) != 0)
             return -1;
         if (i > 0 && r->events[i].k < r->events[i - 1].k)
             return fail(rd, "events must be in order: increment %ld after %ld", r->events[i].k,
@@ -332,7 +394,7 @@ static int parse_head(struct reader *rd, struct recording *r, const char *magic)
         return -1;
     if (!to_count(v, &n))
         return fail(rd, "deck: expected its number of lines");
-    if (read_deck(rd, r, n) != 0)
+    if (read_lines(rd, "deck", n, &r->deck_text, &r->deck_len) != 0)
         return -1;
     if (!next_line(rd))
         return fail(rd, "the file ends before 'events' (is it cut short?)");
@@ -345,6 +407,19 @@ static int parse_head(struct reader *rd, struct recording *r, const char *magic)
             return fail(rd, "schedule: expected its number of points (at least 2) and its name");
         snprintf(r->schedule_name, sizeof r->schedule_name, "%s", sp != NULL ? sp + 1 : "recorded");
         if (read_schedule(rd, r, n) != 0)
+            return -1;
+        if (!next_line(rd))
+            return fail(rd, "the file ends before 'events' (is it cut short?)");
+    }
+    if ((v = value_of(rd->buf, "script")) != NULL && r->format >= 2) {
+        char count[32];
+        const char *sp = strchr(v, ' ');
+
+        snprintf(count, sizeof count, "%.*s", sp != NULL ? (int)(sp - v) : (int)strlen(v), v);
+        if (!to_count(count, &n))
+            return fail(rd, "script: expected its number of lines and its name");
+        snprintf(r->script_name, sizeof r->script_name, "%s", sp != NULL ? sp + 1 : "script");
+        if (read_lines(rd, "script", n, &r->script_text, &r->script_len) != 0)
             return -1;
         if (!next_line(rd))
             return fail(rd, "the file ends before 'events' (is it cut short?)");
@@ -447,7 +522,7 @@ static int parse_journal(struct reader *rd, struct recording *r, long *at_k)
             r->events = e;
             cap *= 2;
         }
-        if (read_event(rd, &r->events[r->n_events]) != 0)
+        if (read_event(rd, r, &r->events[r->n_events]) != 0)
             return -1;
         if (r->events[r->n_events].k > *at_k)
             *at_k = r->events[r->n_events].k;
@@ -462,16 +537,35 @@ int recording_parse_journal(const char *text, size_t len, const char *file,
     return read_with(parse_journal, text, len, file, out, at_k, err, errlen);
 }
 
-int recording_write_head(FILE *f, const struct recording *r, const char *magic)
+/* The lines of text[0..len): a last one without its newline counts. */
+static size_t count_lines(const char *text, size_t len)
 {
-    const char *p = r->deck_text, *end = r->deck_text + r->deck_len;
     size_t lines = 0;
 
-    for (const char *q = p; q < end; q++)
-        lines += *q == '\n';
-    if (r->deck_len > 0 && end[-1] != '\n')
-        lines++;
-    fprintf(f, "%s %d\n", magic, RECORDING_FORMAT);
+    for (size_t i = 0; i < len; i++)
+        lines += text[i] == '\n';
+    return lines + (len > 0 && text[len - 1] != '\n');
+}
+
+/* text[0..len) a line at a time, each with its newline. */
+static void write_lines(FILE *f, const char *text, size_t len)
+{
+    const char *p = text, *end = text + len;
+
+    while (p < end) {
+        const char *nl = memchr(p, '\n', (size_t)(end - p));
+        size_t n = nl != NULL ? (size_t)(nl - p) : (size_t)(end - p);
+
+        fwrite(p, 1, n, f);
+        fputc('\n', f);
+        p += n + (nl != NULL);
+    }
+}
+
+int recording_write_head(FILE *f, const struct recording *r, const char *magic)
+{
+    size_t lines = count_lines(r->deck_text, r->deck_len);
+    fprintf(f, "%s %d\n", magic, recording_format_of(r));
     fprintf(f, "# A drive saved by evsim %s; 'evsim replay FILE' plays it back.\n", PACKAGE_VERSION);
     fprintf(f, "# See evsim-recording(5).\n");
     fprintf(f, "version %s\n", PACKAGE_VERSION);
@@ -481,18 +575,15 @@ int recording_write_head(FILE *f, const struct recording *r, const char *magic)
         fprintf(f, "option %s\n", r->argv[i]);
     fprintf(f, "step %.17g\n", r->dt);
     fprintf(f, "deck %zu\n", lines);
-    while (p < end) {
-        const char *nl = memchr(p, '\n', (size_t)(end - p));
-        size_t n = nl != NULL ? (size_t)(nl - p) : (size_t)(end - p);
-
-        fwrite(p, 1, n, f);
-        fputc('\n', f);
-        p += n + (nl != NULL);
-    }
+    write_lines(f, r->deck_text, r->deck_len);
     if (r->points > 0) {
         fprintf(f, "schedule %zu %s\n", r->points, r->schedule_name);
         for (size_t i = 0; i < r->points; i++)
             fprintf(f, "%.17g %.17g\n", r->point_t[i], r->point_kmh[i]);
+    }
+    if (r->script_text != NULL) {
+        fprintf(f, "script %zu %s\n", count_lines(r->script_text, r->script_len), r->script_name);
+        write_lines(f, r->script_text, r->script_len);
     }
     return ferror(f) ? -1 : 0;
 }
@@ -501,24 +592,35 @@ int recording_write_event(FILE *f, const struct session_event *e, double dt)
 {
     /* The increment is what a replay goes by; the time is for reading. */
     double t = (double)e->k * dt;
+    const char *who = e->driver != NULL ? e->driver->name : RECORDING_YOU;
+    int w = -1;
 
     switch (e->kind) {
     case EVENT_PEDAL:
-        return fprintf(f, "%ld %.3f pedal %d\n", e->k, t, e->a) < 0 ? -1 : 0;
+        w = fprintf(f, "%ld %.3f pedal %d\n", e->k, t, e->a);
+        break;
     case EVENT_CLUTCH:
-        return fprintf(f, "%ld %.3f clutch %d\n", e->k, t, e->a) < 0 ? -1 : 0;
-    case EVENT_DRIVER: {
-        const char *who = e->driver != NULL ? e->driver->name : RECORDING_YOU;
-
-        return fprintf(f, "%ld %.3f driver %s %d\n", e->k, t, who, e->a) < 0 ? -1 : 0;
+        w = fprintf(f, "%ld %.3f clutch %d\n", e->k, t, e->a);
+        break;
+    case EVENT_DRIVER:
+        w = fprintf(f, "%ld %.3f driver %s %d%s%s\n", e->k, t, who, e->a,
+                    e->source != NULL ? " " : "", e->source != NULL ? e->source : "");
+        break;
+    case EVENT_COMMAND:
+        w = fprintf(f, "%ld %.3f command %d %.17g %.17g %d\n", e->k, t, e->cmd.step,
+                    e->cmd.motor_v, e->cmd.brake, e->cmd.clutch);
+        break;
     }
-    }
-    return -1;
+    return w < 0 ? -1 : 0;
 }
 
 void recording_free(struct recording *r)
 {
     free(r->deck_text);
+    free(r->script_text);
+    for (size_t i = 0; i < r->n_strings; i++)
+        free(r->strings[i]);
+    free(r->strings);
     for (int i = 0; i < r->argc; i++)
         free(r->argv[i]);
     free(r->point_t);

@@ -15,7 +15,10 @@
 #include "session.h"
 #include "sim.h"
 
-#define RECORDING_FORMAT 1
+/* Format 1, or 2 for a recording that holds a controller of the user's own
+ * (its script, and the commands it gave); a recording is written in the
+ * lowest format that holds it. */
+#define RECORDING_FORMAT 2
 #define RECORDING_MAX_OPTIONS 32
 
 enum recording_kind {
@@ -43,11 +46,22 @@ struct recording {
     size_t points;
     double *point_t, *point_kmh;
     char schedule_name[SIM_PATH_MAX];
-    struct session_event *events;    /* owned */
+    /* A Lua controller's script, kept for reference (a replay plays its
+     * commands back, it does not run it); NULL if none. */
+    char *script_text;               /* owned */
+    size_t script_len;
+    char script_name[SIM_PATH_MAX];
+    struct session_event *events;    /* owned; their sources are the recording's strings */
     size_t n_events;
+    char **strings;                  /* owned: the driver events' sources, read back */
+    size_t n_strings;
     bool has_result;
     struct recording_result result;
 };
+
+/* The format r must be written in: 2 if it holds a controller of the
+ * user's own, else 1. */
+int recording_format_of(const struct recording *r);
 
 /* Write r; 0, or -1 on a write error. */
 int recording_write(FILE *f, const struct recording *r);

@@ -39,29 +39,31 @@ static enum sim_status hist_push(struct session *s, double t, double kmh)
     return SIM_OK;
 }
 
-static void log_event(struct session *s, enum session_event_kind kind, int a,
-                      const struct sim_driver_class *driver)
+static struct session_event *log_event(struct session *s, enum session_event_kind kind, int a,
+                                       const struct sim_driver_class *driver)
 {
     struct session_event *e;
 
     if (s->events_failed)
-        return;
+        return NULL;
     if (s->n_events == s->events_cap) {
         size_t cap = s->events_cap ? 2 * s->events_cap : 256;
 
         e = realloc(s->events, cap * sizeof *e);
         if (e == NULL) {
             s->events_failed = true;
-            return;
+            return NULL;
         }
         s->events = e;
         s->events_cap = cap;
     }
     e = &s->events[s->n_events++];
+    memset(e, 0, sizeof *e);
     e->k = s->k;
     e->kind = kind;
     e->a = a;
     e->driver = driver;
+    return e;
 }
 
 unsigned long long session_hash_record(unsigned long long h, const struct sim_record *r)
@@ -98,6 +100,7 @@ static enum sim_status begin(struct session *s)
     sim_driver_free(s->driver);
     s->driver = NULL;
     memset(&s->who, 0, sizeof s->who);
+    memset(&s->fault, 0, sizeof s->fault);
     sim_free(s->sim);
     s->sim = sim;
     sim_judge(s->sim);
@@ -161,6 +164,8 @@ void session_play(struct session *s, const struct session_event *events, size_t 
     s->script = events;
     s->script_n = events != NULL ? n : 0;
     s->script_next = 0;
+    if (events == NULL && s->who.cls != NULL && s->driver == NULL)
+        session_set_driver(s, &(struct sim_driver_spec){ .cls = NULL });
 }
 
 int session_pedal_notches(const struct session *s)
@@ -189,6 +194,48 @@ static void pedal_command(const struct session *s, struct sim_command *cmd)
     cmd->clutch = s->clutch;
 }
 
+/* A controller of the user's own is not run again in a replay: what it
+ * asks is kept whenever it changes. */
+static void log_command(struct session *s, const struct sim_command *cmd)
+{
+    const struct session_event *last = NULL;
+    struct session_event *e;
+
+    for (size_t i = s->n_events; i-- > 0;) {
+        if (s->events[i].kind == EVENT_COMMAND) {
+            last = &s->events[i];
+            break;
+        }
+        if (s->events[i].kind == EVENT_DRIVER)
+            break;
+    }
+    if (last != NULL && memcmp(&last->cmd, cmd, sizeof *cmd) == 0)
+        return;
+    e = log_event(s, EVENT_COMMAND, 0, NULL);
+    if (e != NULL)
+        e->cmd = *cmd;
+}
+
+/* The controller's command into *cmd.  A controller that fails hands the
+ * wheel back to you in a forgiving session (the dashboard: you then drive
+ * this increment), or ends the drive: false. */
+static bool controller_command(struct session *s, struct sim_command *cmd)
+{
+    if (sim_driver_command(s->driver, s->sim, cmd) == SIM_OK) {
+        if (s->who.cls->arg != NULL)
+            log_command(s, cmd);
+        return true;
+    }
+    s->fault = *sim_driver_fault(s->driver);
+    if (!s->forgiving) {
+        s->failed = SIM_EDRIVER;
+        s->ended = true;
+        return false;
+    }
+    session_set_driver(s, &(struct sim_driver_spec){ .cls = NULL });
+    return true;
+}
+
 void session_step(struct session *s)
 {
     struct sim_command cmd;
@@ -205,12 +252,11 @@ void session_step(struct session *s)
             return;
         }
     }
-    if (s->driver != NULL) {
-        if (sim_driver_command(s->driver, s->sim, &cmd) != SIM_OK) {
-            s->failed = SIM_EDRIVER;
-            s->ended = true;
-            return;
-        }
+    if (s->driver != NULL && !controller_command(s, &cmd))
+        return;
+    if (s->driver == NULL && s->who.cls != NULL)
+        cmd = s->played;             /* a recording plays the controller back */
+    if (s->who.cls != NULL) {
         if (s->clutch >= 0)
             cmd.clutch = s->clutch;
     } else {
@@ -267,8 +313,15 @@ static int notch_for(const struct session *s, double fraction)
     return best;
 }
 
+/* The name of who drives, kept while it drives. */
+static void describe_driver(struct session *s)
+{
+    sim_driver_describe(&s->who, s->who_name, sizeof s->who_name);
+}
+
 enum sim_status session_set_driver(struct session *s, const struct sim_driver_spec *who)
 {
+    struct session_event *e;
     struct sim_driver *d = NULL;
     int states;
     enum sim_status st;
@@ -277,7 +330,7 @@ enum sim_status session_set_driver(struct session *s, const struct sim_driver_sp
         double fraction = command_fraction(s);
         int brake = (int)lround(s->cmd.brake * PEDAL_BRAKE_NOTCHES);
 
-        if (s->driver == NULL)
+        if (s->who.cls == NULL)
             return SIM_OK;
         sim_driver_free(s->driver);
         s->driver = NULL;
@@ -290,8 +343,15 @@ enum sim_status session_set_driver(struct session *s, const struct sim_driver_sp
     }
     states = sim_driver_states(who, SIM_STAGE_DECK);
     st = sim_set_power_stage(s->sim, states);
-    if (st == SIM_OK)
-        st = sim_driver_create(who, s->sim, states, &d);
+    /* A recording plays a controller of the user's own back from what it
+     * asked; the built-in ones drive again, as they drove. */
+    if (st == SIM_OK && (who->cls->arg == NULL || s->script == NULL)) {
+        st = sim_driver_create(who, s->sim, states, &d, &s->fault);
+        if (st == SIM_EDRIVER && s->forgiving) {
+            sim_set_power_stage(s->sim, s->states);
+            return st;
+        }
+    }
     if (st != SIM_OK) {
         /* Leave the wheel where it was, on its own stage; if even that
          * cannot be, the drive cannot go on. */
@@ -305,13 +365,22 @@ enum sim_status session_set_driver(struct session *s, const struct sim_driver_sp
     s->driver = d;
     s->who = *who;
     s->states = states;
-    log_event(s, EVENT_DRIVER, who->variant, who->cls);
+    s->played = (struct sim_command){ 0, 0.0, 0.0, -1 };
+    e = log_event(s, EVENT_DRIVER, who->variant, who->cls);
+    if (e != NULL)
+        e->source = who->source;
+    describe_driver(s);
     return SIM_OK;
 }
 
 const char *session_driver_name(const struct session *s)
 {
-    return s->driver != NULL ? sim_driver_name(s->driver) : "you";
+    return s->who.cls != NULL ? s->who_name : "you";
+}
+
+bool session_controlled(const struct session *s)
+{
+    return s->who.cls != NULL;
 }
 
 /* The pedal to a notch, logged if it moved. */
@@ -327,7 +396,7 @@ bool session_pedal_move(struct session *s, int notches)
 {
     int top = session_pedal_notches(s), p;
 
-    if (s->driver != NULL || s->script != NULL)
+    if (s->who.cls != NULL || s->script != NULL)
         return false;
     p = s->pedal + notches;
     pedal_to(s, p > top ? top : p < -PEDAL_BRAKE_NOTCHES ? -PEDAL_BRAKE_NOTCHES : p);
@@ -338,7 +407,7 @@ bool session_pedal_set(struct session *s, double fraction)
 {
     int top = session_pedal_notches(s);
 
-    if (s->driver != NULL || s->script != NULL)
+    if (s->who.cls != NULL || s->script != NULL)
         return false;
     pedal_to(s, (int)lround(fmax(0.0, fmin(fraction, 1.0)) * top));
     return true;
@@ -346,7 +415,7 @@ bool session_pedal_set(struct session *s, double fraction)
 
 bool session_brake(struct session *s, bool full)
 {
-    if (s->driver != NULL || s->script != NULL)
+    if (s->who.cls != NULL || s->script != NULL)
         return false;
     if (full)
         pedal_to(s, -PEDAL_BRAKE_NOTCHES);
@@ -383,15 +452,18 @@ enum sim_status session_apply(struct session *s, const struct session_event *e)
 {
     switch (e->kind) {
     case EVENT_PEDAL:
-        if (s->driver == NULL)
+        if (s->who.cls == NULL)
             pedal_to(s, e->a);
+        return SIM_OK;
+    case EVENT_COMMAND:
+        s->played = e->cmd;
         return SIM_OK;
     case EVENT_CLUTCH:
         if (s->deck->hybrid.present)
             clutch_to(s, e->a < 0 ? -1 : e->a != 0);
         return SIM_OK;
     case EVENT_DRIVER: {
-        struct sim_driver_spec who = { e->driver, e->a };
+        struct sim_driver_spec who = { .cls = e->driver, .variant = e->a, .source = e->source };
 
         return session_set_driver(s, &who);
     }

@@ -23,7 +23,10 @@
 enum session_event_kind {
     EVENT_PEDAL,                     /* a: the pedal's notch */
     EVENT_CLUTCH,                    /* a: -1 automatic, 0 out, 1 in */
-    EVENT_DRIVER                     /* driver: who takes the wheel (NULL: you), a: the variant */
+    EVENT_DRIVER,                    /* driver: who takes the wheel (NULL: you), a: the variant,
+                                        source: a controller of the user's own's file or command */
+    EVENT_COMMAND                    /* cmd: what a controller of the user's own asked, which a
+                                        replay plays back instead of running it */
 };
 
 struct session_event {
@@ -31,6 +34,8 @@ struct session_event {
     enum session_event_kind kind;
     int a;
     const struct sim_driver_class *driver;
+    const char *source;              /* the spec's, or the recording's own copy */
+    struct sim_command cmd;
 };
 
 struct session {
@@ -38,8 +43,14 @@ struct session {
     const struct sim_schedule *schedule;
     double dt;                       /* the increment, s */
     struct sim *sim;
-    struct sim_driver *driver;       /* NULL while you drive */
+    struct sim_driver *driver;       /* the controller driving, NULL while you drive or a
+                                        recording plays a controller of the user's own back */
     struct sim_driver_spec who;      /* who drives: cls NULL while you do */
+    char who_name[300];              /* its name for showing */
+    struct sim_command played;       /* that controller's command, from the recording */
+    bool forgiving;                  /* a controller that fails hands the wheel back (the
+                                        dashboard); otherwise the drive ends (s->failed) */
+    struct sim_driver_fault fault;   /* the last controller's failure, kind NONE if none */
     int states;                      /* the power stage in use (SIM_STAGE_DECK: the deck's) */
     int pedal;                       /* notches: > 0 accelerator, < 0 brake */
     int clutch;                      /* -1 automatic, 0 out, 1 in (by hand) */
@@ -85,8 +96,12 @@ void session_step(struct session *s);
  * nearest the controller's command. */
 enum sim_status session_set_driver(struct session *s, const struct sim_driver_spec *who);
 
-/* The driver's name for showing: "you", "operator", "micro 2", "LQR case 3". */
+/* The driver's name for showing: "you", "operator", "micro 2", "LQR case 3",
+ * "lua pi.lua". */
 const char *session_driver_name(const struct session *s);
+
+/* Does a controller drive (live, or played back from a recording)? */
+bool session_controlled(const struct session *s);
 
 /* The pedal: move by notches, set the accelerator to a fraction (0-1), or
  * the brake to its next notch.  While a controller drives or a recording
@@ -107,7 +122,9 @@ unsigned long long session_hash_record(unsigned long long h, const struct sim_re
 enum sim_status session_apply(struct session *s, const struct session_event *e);
 
 /* Play a recording's events back from the start (the session must be at
- * its start); they stay the caller's.  NULL stops playing. */
+ * its start); they stay the caller's.  NULL stops playing: a controller of
+ * the user's own that the recording was playing back hands the wheel to
+ * you (its own state is not in the recording). */
 void session_play(struct session *s, const struct session_event *events, size_t n);
 
 /* The hybrid clutch: toggle it by hand, or give it back to the engagement

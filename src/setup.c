@@ -1,5 +1,6 @@
 /* setup.c - decks, card decks, overrides and schedules for the front ends. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -27,8 +28,10 @@ static int parse_tuple(const char *val, double *out, int most)
 /* The ids of the run options. */
 enum {
     OPT_CARD, OPT_COMPAT, OPT_SCHEDULE, OPT_REPEAT, OPT_STEP, OPT_CONTROLLER, OPT_STATES,
-    OPT_GRADE, OPT_WIND, OPT_GUST, OPT_HILL
+    OPT_TIMEOUT, OPT_GRADE, OPT_WIND, OPT_GUST, OPT_HILL
 };
+
+#define CONTROLLER_MAX_BYTES (1u << 20)   /* a script is a page or two; refuse a disk image */
 
 const struct option_def setup_deck_options[] = {
     { "card", NULL, "read DECK as an original 1983 card deck (found by its content anyway)",
@@ -38,13 +41,19 @@ const struct option_def setup_deck_options[] = {
     { NULL, NULL, NULL, 0, NULL },
 };
 
+const struct option_def setup_driver_options[] = {
+    { "controller", "DRIVER", "who drives:", OPT_CONTROLLER, sim_driver_choices },
+    { "controller-timeout", "SECONDS", "how long an exec: controller may take to answer (2)",
+      OPT_TIMEOUT, NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
 const struct option_def setup_run_options[] = {
     { "schedule", "NAME|FILE", "udds (fuds), hwfet, us06, j227a-b/c/d, cruise:KMH, or a file",
       OPT_SCHEDULE, NULL },
     { "repeat", "N|until-empty", "passes of the schedule, or until the battery is empty",
       OPT_REPEAT, NULL },
     { "step", "SECONDS", "the increment, 0.001 to 10 s", OPT_STEP, NULL },
-    { "controller", "DRIVER", "who drives:", OPT_CONTROLLER, sim_driver_choices },
     { "states", "3|6|256", "the driver's power stage (Table IV)", OPT_STATES, NULL },
     { "grade", "PCT", "a constant road grade, -30 to 30 %", OPT_GRADE, NULL },
     { "wind", "KMH", "a constant head wind (negative: tail wind)", OPT_WIND, NULL },
@@ -149,6 +158,13 @@ static int take_one(struct run_options *o, int id, const char *val)
             return EXIT_BAD_INPUT;
         }
         return 0;
+    case OPT_TIMEOUT:
+        if (!cli_number(val, &d) || !(d > 0.0) || d > 3600.0) {
+            cli_error("--controller-timeout %s: expected seconds above 0, up to 3600", val);
+            return EXIT_BAD_INPUT;
+        }
+        o->controller_timeout_s = d;
+        return 0;
     case OPT_STEP:
         if (!cli_number(val, &d) || d < 0.001 || d > 10.0) {
             cli_error("--step %s: expected an increment from 0.001 to 10 seconds", val);
@@ -168,6 +184,9 @@ static const char *option_name(int id)
         if (d->id == id)
             return d->name;
     for (const struct option_def *d = setup_deck_options; d->name != NULL; d++)
+        if (d->id == id)
+            return d->name;
+    for (const struct option_def *d = setup_driver_options; d->name != NULL; d++)
         if (d->id == id)
             return d->name;
     return "";
@@ -331,6 +350,39 @@ static bool looks_like_card(const char *path)
     return card;
 }
 
+/* The stderr of batch runs: a controller's lines, named. */
+static void say_to_stderr(void *ctx, const char *line)
+{
+    const struct program_service *sv = ctx;
+
+    fprintf(stderr, "%s: %s\n", sv->name, line);
+}
+
+/* A controller of the user's own: a Lua script's text, read now; for both,
+ * the host that serves it. */
+static int load_controller(const struct run_options *o, struct run_setup *out)
+{
+    out->service.timeout_s = o->controller_timeout_s > 0.0 ? o->controller_timeout_s
+                                                           : PROGRAM_TIMEOUT_S;
+    out->service.say = say_to_stderr;
+    out->service.say_ctx = &out->service;
+    out->service.name = o->driver.source;
+    program_host(&out->host, &out->service);
+    out->driver.host = &out->host;
+    if (o->driver.cls->wants_text) {
+        const char *why;
+
+        out->controller_text = deckfile_read(o->driver.source, CONTROLLER_MAX_BYTES,
+                                             &out->driver.len, &why);
+        if (out->controller_text == NULL) {
+            fprintf(stderr, "%s: cannot read the controller: %s\n", o->driver.source, why);
+            return EXIT_BAD_INPUT;
+        }
+        out->driver.text = out->controller_text;
+    }
+    return 0;
+}
+
 int setup_load(const struct run_options *o, struct run_setup *out)
 {
     struct sim_config *cfg;
@@ -370,7 +422,14 @@ int setup_load(const struct run_options *o, struct run_setup *out)
     /* A controller works its power stage, and samples at 8 Hz: the run's
      * increment is 1/8 s unless asked otherwise. */
     out->driver = o->driver;
-    out->states = o->driver.cls != NULL ? sim_driver_states(&o->driver, o->states) : o->states;
+    if (o->driver.cls != NULL && o->driver.cls->arg != NULL
+        && (rc = load_controller(o, out)) != 0) {
+        setup_free(out);
+        return rc;
+    }
+    out->states = o->driver.cls != NULL && !o->session_stages
+                      ? sim_driver_states(&o->driver, o->states)
+                      : o->states;
     if (out->states != SIM_STAGE_DECK) {
         struct sim_config staged;
 
@@ -383,7 +442,8 @@ int setup_load(const struct run_options *o, struct run_setup *out)
     }
     if (o->step_s > 0.0)
         cfg->schedule.time_step_s = o->step_s;
-    else if (o->driver.cls != NULL && cfg->schedule.time_step_s > 1.0 / SIM_SAMPLE_HZ)
+    else if (o->driver.cls != NULL && !o->session_stages
+             && cfg->schedule.time_step_s > 1.0 / SIM_SAMPLE_HZ)
         cfg->schedule.time_step_s = 1.0 / SIM_SAMPLE_HZ;
     out->dt = cfg->schedule.time_step_s;
     if (o->schedule_given != NULL) {
@@ -436,6 +496,8 @@ int setup_load(const struct run_options *o, struct run_setup *out)
 
 void setup_free(struct run_setup *s)
 {
+    free(s->controller_text);
+    s->controller_text = NULL;
     deckfile_free(&s->deck);
     sim_schedule_free(s->schedule);
     s->schedule = NULL;

@@ -11,6 +11,7 @@
 #include "cli.h"
 #include "deckfile.h"
 #include "options.h"
+#include "program.h"
 
 #define SETUP_MAX_ARGS 32
 
@@ -25,6 +26,9 @@ struct run_options {
     int repeat;                  /* --repeat N|until-empty (0) */
     double step_s;               /* --step SECONDS, or 0 for the deck's */
     struct sim_driver_spec driver;   /* --controller: cls NULL if not given */
+    double controller_timeout_s;     /* --controller-timeout, or 0 for PROGRAM_TIMEOUT_S */
+    bool session_stages;             /* the dashboard: each driver fits its stage as it takes the
+                                        wheel, so the deck keeps its own */
     int states;                  /* --states 3|6|256, or SIM_STAGE_DECK */
     /* Disturbances (report ch. V). */
     bool grade_given, wind_given, gust_given, hill_given;
@@ -50,11 +54,18 @@ struct run_setup {
     struct sim_driver_spec driver;   /* who decides the commands (forward-facing); cls NULL:
                                         the schedule itself (backward-facing) */
     int states;                  /* the power stage the driver works */
+    /* A controller of the user's own: the script's text (driver.text), and
+     * the host that serves it, its lines to stderr. */
+    char *controller_text;
+    struct sim_driver_host host;
+    struct program_service service;
 };
 
-/* The options every run takes: how to read the deck (--card, --compat), and
- * what to run it with (the schedule, the driver, the disturbances). */
+/* The options every run takes: how to read the deck (--card, --compat),
+ * who drives (--controller and its timeout), and what to run it with (the
+ * schedule, the power stage, the disturbances). */
 extern const struct option_def setup_deck_options[];
+extern const struct option_def setup_driver_options[];
 extern const struct option_def setup_run_options[];
 
 /* Take one of them (an option_group's function; ctx is a run_options):

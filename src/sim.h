@@ -461,6 +461,8 @@ struct sim_state {
     double speed_kmh;
     double motor_v;                  /* measured motor voltage (last increment) */
     double armature_a;
+    double motor_rpm;                /* last increment */
+    int step;                        /* step stage: the step in use (0 off); chopper: 0 */
     int gear;                        /* 1-based; 0 with a CVT */
     double pack_v;                   /* no-load pack voltage now */
     double motor_v_max;              /* the most the power stage could give at rest, V */
@@ -498,6 +500,7 @@ struct sim_driver_class {
                                         through, 0-ended; the first is the default */
     const char *arg;                 /* a controller of the user's own: what follows "NAME:"
                                         ("FILE", "COMMAND"); NULL for the built-in ones */
+    bool wants_text;                 /* the front end reads the file arg names into the spec */
     char key;                        /* the dashboard's key that hands it the wheel (again: its
                                         next shown variant), 0 for none */
     const char *key_label;           /* the key's word on the status line, NULL to leave it off */
@@ -509,15 +512,50 @@ struct sim_driver_class {
 const struct sim_driver_class *sim_driver_class_at(size_t i);
 const struct sim_driver_class *sim_driver_class_find(const char *name);
 
+/* How a front end serves a controller of the user's own: the core never
+ * starts a program or prints, so the front end does it for the driver. */
+struct sim_driver_host {
+    void *ctx;
+    /* exec: start the program `command` (split as a shell would, no shell);
+     * 0 with *link its handle, or -1 with why. */
+    int (*start)(void *ctx, const char *command, void **link, char *why, size_t n);
+    /* Send it one line and wait for one back (without their newlines): 0;
+     * -1 with why if it exited or did not answer within its time. */
+    int (*ask)(void *ctx, void *link, const char *line, char *reply, size_t n, char *why,
+               size_t why_n);
+    /* End it (its input closed, then killed if it lingers) and reap it. */
+    void (*stop)(void *ctx, void *link);
+    /* A line the controller printed (lua's print, a program's stderr), or
+     * NULL to drop them. */
+    void (*say)(void *ctx, const char *line);
+};
+
 /* Who drives, as a front end asks for it.  cls NULL is nobody: you at the
  * pedal in the dashboard, the schedule itself in a batch run. */
 struct sim_driver_spec {
     const struct sim_driver_class *cls;
     int variant;                     /* micro type 1-3, LQR case 1-8; 0 for a class without */
+    /* A controller of the user's own (a class with an arg): */
+    const char *source;              /* lua: the script's file; exec: the command, as given */
+    const char *text;                /* lua: the script, text[0..len), which the front end
+                                        read and keeps while the driver lives */
+    size_t len;
+    const struct sim_driver_host *host;   /* the front end's services, or NULL */
 };
 
-/* "operator", "micro:3", "lqr:8": the spec it names, false if none.  For a
- * class without variants the word is its name alone. */
+/* Why a driver failed: a fault of the controller's own making (a script
+ * that does not load or run, a reply that is not one), or a controller that
+ * went silent (its program exited or did not answer in time). */
+enum sim_fault_kind { SIM_FAULT_NONE, SIM_FAULT_CONTROLLER, SIM_FAULT_SILENT };
+
+struct sim_driver_fault {
+    enum sim_fault_kind kind;
+    char text[400];                  /* "pi.lua:12: attempt to ...", what the program said */
+};
+
+/* "operator", "micro:3", "lqr:8", "lua:FILE": the spec it names, false if
+ * none.  For a class without variants the word is its name alone; for one
+ * of the user's own, source points into word after the colon. */
 bool sim_driver_parse(const char *word, struct sim_driver_spec *out);
 
 /* What --controller takes, for a message: "operator, micro:1, micro:2, ..." */
@@ -542,24 +580,28 @@ struct sim_driver;
  * stage's), sampling at its own rate (the microcomputer and the LQR at 8 Hz,
  * as the test bed's).  The microcomputer tabulates its stage from s as it is
  * (sim_probe_accel).  SIM_EDECK for a bad spec, SIM_ENOMEM, SIM_ENUMERIC if
- * the table cannot be made (sim_cause says why). */
+ * the table cannot be made (sim_cause says why), SIM_EDRIVER if a
+ * controller of the user's own cannot start (*fault says why; fault may be
+ * NULL). */
 enum sim_status sim_driver_create(const struct sim_driver_spec *spec, struct sim *s,
-                                  int states, struct sim_driver **out);
+                                  int states, struct sim_driver **out,
+                                  struct sim_driver_fault *fault);
 void sim_driver_free(struct sim_driver *d);
 
 /* The command for the next increment: what the driver asked at its last
  * sample, new samples taken as their moments come.  It reads the schedule
  * ahead of the vehicle's time.  SIM_OK, or SIM_EDRIVER when the driver
- * itself failed (sim_driver_cause says how); *cmd is then the last command. */
+ * itself failed (sim_driver_fault says how); *cmd is then the last command. */
 enum sim_status sim_driver_command(struct sim_driver *d, const struct sim *s,
                                    struct sim_command *cmd);
 
 /* Its name for showing, as sim_driver_describe gives it; why it failed. */
 const char *sim_driver_name(const struct sim_driver *d);
-const char *sim_driver_cause(const struct sim_driver *d);
+const struct sim_driver_fault *sim_driver_fault(const struct sim_driver *d);
 
-/* The spec it was made from. */
+/* The spec it was made from; how often it samples, Hz. */
 const struct sim_driver_spec *sim_driver_spec(const struct sim_driver *d);
+double sim_driver_sample_hz(const struct sim_driver *d);
 
 #define SIM_SAMPLE_HZ 8.0
 

@@ -45,13 +45,13 @@ ok $? "lqr --hill sags under the 3 % hill (case 1: $low km/h)" "$(cat "$tmp/h")"
 "$EVSIM" compare --json >"$tmp/cmp" 2>&1
 rc=$?
 rows4=$(grep -o '"driver": "[a-z]*", "states": [0-9]*' "$tmp/cmp" | wc -l)
-rows7=$(grep -o '"case": [138], "segment": "[a-z]*"' "$tmp/cmp" | wc -l)
+rows7=$(grep -o '"driver": "lqr", "case": [138], "segment": "[a-z]*"' "$tmp/cmp" | wc -l)
 [ "$rc" -eq 0 ] && [ "$rows4" -eq 9 ] && [ "$rows7" -eq 6 ] && grep -q '^{"table4": \[' "$tmp/cmp"
 ok $? "compare --json has Table IV's nine cells and Table VII's six" "$(cat "$tmp/cmp")"
 
 # One field of a table-4 cell, or of a table-7 cell.
 cell4() { grep -o "{\"driver\": \"$1\", \"states\": $2,[^}]*}" "$tmp/cmp" | num "$3"; }
-cell7() { grep -o "{\"case\": $1, \"segment\": \"$2\",[^}]*}" "$tmp/cmp" | num "$3"; }
+cell7() { grep -o "{\"driver\": \"lqr\", \"case\": $1, \"segment\": \"$2\",[^}]*}" "$tmp/cmp" | num "$3"; }
 less() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a < b) }'; }
 
 for st in 3 6 256; do

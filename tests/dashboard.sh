@@ -224,6 +224,59 @@ keys r
 wait_for 'Start again\?  s saves this drive first' && keys y && wait_for 'a new drive'
 ok $? "r from the end panel drives again, asking first to save the drive" "$(screen)"
 
+# --- Your own controller: named on the title and the gauges, handed over
+# with u, and a failing one gives the wheel back with its message. ---
+cat >"$tmp/mine.lua" <<'LUA'
+function control(s)
+  local e = s.schedule_at(s.t + 1) - s.speed_kmh
+  if s.t > 30 then
+    local broken = nil
+    return broken.pedal
+  end
+  return math.max(0, math.min(1, 0.15 * e)), 0
+end
+LUA
+start 100x30 "$E --controller lua:mine.lua --paused"
+wait_for 'driver: lua mine.lua' && grep -q 'driver   lua mine.lua' "$tmp/screen"
+ok $? "--controller lua:FILE drives from the start, named on the title and the gauges" "$(screen)"
+keys m
+wait_for 'driver: you'
+keys u
+wait_for 'lua mine.lua drives, sampling at 8 Hz' && wait_for 'driver: lua mine.lua'
+ok $? "m takes the wheel, u gives it back to your controller" "$(screen)"
+keys '?'
+wait_for 'your controller drives' && grep -q 'u  *your controller drives (--controller lua:FILE, exec:CMD)' "$tmp/screen"
+ok $? "the help names the key for your controller" "$(screen)"
+keys x
+i=0
+while [ $i -lt 35 ]; do keys '>'; i=$((i + 1)); done
+wait_for 'you have the wheel: mine.lua:5: attempt to index a nil value' && wait_for 'driver: you'
+ok $? "a script that fails gives the wheel back to you, its FILE:LINE on the status line" "$(screen)"
+keys q y
+
+# A drive your controller made, saved in the dashboard, replays bit for bit
+# from its recorded commands, the script gone.
+cat >"$tmp/p.lua" <<'LUA'
+function control(s)
+  local want = s.schedule_at(s.t + 1)
+  local e = want - s.speed_kmh
+  if e < -2 then return 0, math.min(1, -e / 10) end
+  return math.max(0, math.min(1, 0.15 * e + want / 100)), 0
+end
+LUA
+start 100x30 "$E --schedule j227a-c --controller lua:p.lua --rate max"
+wait_for 'The schedule is done' && keys s && wait_for 'saved to evsim-drive-'
+saved=$(sed -n 's/.*saved to \(evsim-drive-[0-9-]*\.evrec\).*/\1/p' "$tmp/screen" | head -1)
+keys q
+mv "$tmp/p.lua" "$tmp/p.lua.away"
+"$E" replay --batch "$tmp/$saved" --summary >"$tmp/replayed" 2>&1
+rc=$?
+[ -n "$saved" ] && [ $rc -eq 0 ] && ! grep -q 'no longer reproduces' "$tmp/replayed" \
+    && grep -q '^0 0.000 driver lua 0 p.lua$' "$tmp/$saved" && grep -q ' command ' "$tmp/$saved" \
+    && grep -q '^script 6 p.lua$' "$tmp/$saved"
+ok $? "a drive by your controller, saved, replays bit for bit without its script" "rc $rc" \
+    "$(cat "$tmp/replayed" | tail -5)"
+
 # --- Controllers from the command line, colour, ASCII. ---
 start 100x30 "$E --controller lqr:8 --paused"
 wait_for 'driver: LQR case 8'

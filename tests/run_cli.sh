@@ -134,7 +134,7 @@ for c in check run design lqr compare drive replay history; do
     [ "$rc" -eq 0 ] && head -1 "$tmp/h" | grep -q "^usage: evsim $c " && grep -q -- '--help  *this help' "$tmp/h"
     ok $? "evsim $c --help prints its usage and options" "rc=$rc" "$(cat "$tmp/h")"
 done
-"$EVSIM" run --help | grep -q -- '--controller DRIVER  *who drives: operator, micro:1, micro:2, micro:3 or lqr:1 to lqr:8'
+"$EVSIM" run --help | grep -q -- '--controller DRIVER  *who drives: operator, micro:1, micro:2, micro:3, lqr:1 to lqr:8, lua:FILE or exec:COMMAND'
 ok $? "run --help names every driver of the core's table"
 a=$("$EVSIM" run --controller micro:2 --sched j227a-b --json --no-history 2>&1)
 b=$("$EVSIM" run --controller=micro:2 --schedule=j227a-b --json --no-history 2>&1)

@@ -51,9 +51,9 @@ static void power_stages(void **state)
     assert_int_equal(o.ctl.steps, 5);
     ENSURE_NEAR(o.ctl.resistances_ohm[0], 0.036 / 36.0, 1e-15);
     ENSURE_NEAR(o.ctl.resistances_ohm[2], 0.009, 1e-15);
-    assert_int_equal(sim_driver_states(&(struct sim_driver_spec){ MICRO, 2 }, 3), 6);
-    assert_int_equal(sim_driver_states(&(struct sim_driver_spec){ LQR, 1 }, 0), 256);
-    assert_int_equal(sim_driver_states(&(struct sim_driver_spec){ OPERATOR, 0 }, 3), 3);
+    assert_int_equal(sim_driver_states(&(struct sim_driver_spec){ .cls = MICRO, .variant = 2 }, 3), 6);
+    assert_int_equal(sim_driver_states(&(struct sim_driver_spec){ .cls = LQR, .variant = 1 }, 0), 256);
+    assert_int_equal(sim_driver_states(&(struct sim_driver_spec){ .cls = OPERATOR, .variant = 0 }, 3), 3);
 }
 
 /* The table of driver classes: one row each, looked up by name; the words
@@ -70,9 +70,13 @@ static void class_table(void **state)
         assert_ptr_equal(sim_driver_class_find(c->name), c);
         assert_non_null(c->ops);
         assert_non_null(c->title);
+        /* One key a class, but for the user's own: one key hands the wheel
+         * to whichever was given. */
         for (size_t j = 0; j < n; j++) {
-            assert_string_not_equal(sim_driver_class_at(j)->name, c->name);
-            assert_false(c->key != 0 && sim_driver_class_at(j)->key == c->key);
+            const struct sim_driver_class *o = sim_driver_class_at(j);
+
+            assert_string_not_equal(o->name, c->name);
+            assert_false(c->key != 0 && o->key == c->key && (c->arg == NULL || o->arg == NULL));
         }
         /* Every shown variant is one it takes; the first is its default. */
         for (int k = 0; k < SIM_DRIVER_SHOWN_MAX && c->shown[k] != 0; k++)
@@ -95,10 +99,18 @@ static void class_table(void **state)
     assert_false(sim_driver_parse("operator:1", &spec));
     assert_false(sim_driver_parse("microscope:1", &spec));
     sim_driver_choices(buf, sizeof buf);
-    assert_string_equal(buf, "operator, micro:1, micro:2, micro:3 or lqr:1 to lqr:8");
-    sim_driver_describe(&(struct sim_driver_spec){ LQR, 3 }, buf, sizeof buf);
+    assert_string_equal(buf, "operator, micro:1, micro:2, micro:3, lqr:1 to lqr:8, lua:FILE or "
+                             "exec:COMMAND");
+    assert_true(sim_driver_parse("lua:pi.lua", &spec));
+    assert_string_equal(spec.cls->name, "lua");
+    assert_string_equal(spec.source, "pi.lua");
+    assert_true(sim_driver_parse("exec:python3 pi.py --gain 2", &spec));
+    assert_string_equal(spec.source, "python3 pi.py --gain 2");
+    assert_false(sim_driver_parse("lua:", &spec));
+    assert_false(sim_driver_parse("lua", &spec));
+    sim_driver_describe(&(struct sim_driver_spec){ .cls = LQR, .variant = 3 }, buf, sizeof buf);
     assert_string_equal(buf, "LQR case 3");
-    sim_driver_describe(&(struct sim_driver_spec){ MICRO, 2 }, buf, sizeof buf);
+    sim_driver_describe(&(struct sim_driver_spec){ .cls = MICRO, .variant = 2 }, buf, sizeof buf);
     assert_string_equal(buf, "micro 2");
     /* Table IV puts each class on a stage by the variant that brings it. */
     assert_int_equal(sim_driver_variant_for(MICRO, 3), 1);
@@ -138,7 +150,7 @@ static void drive(const struct sim_config *base, const struct sim_driver_spec *s
     assert_int_equal(sim_config_power_stage(base, st, &c), SIM_OK);
     s = udds(&c);
     assert_int_equal(sim_create(&c, s, &sim), SIM_OK);
-    assert_int_equal(sim_driver_create(spec, sim, st, &d), SIM_OK);
+    assert_int_equal(sim_driver_create(spec, sim, st, &d, NULL), SIM_OK);
     while (!sim_finished(sim)) {
         struct sim_command cmd;
         double now = sim_time(sim);
@@ -196,7 +208,7 @@ static void micro_types(void **state)
     (void)state;
     fixture_config("testbed.deck", &c);
     for (int type = 1; type <= 3; type++) {
-        struct sim_driver_spec spec = { MICRO, type };
+        struct sim_driver_spec spec = { .cls = MICRO, .variant = type };
         struct drive d;
 
         drive(&c, &spec, SIM_STAGE_DECK, 1.0 / 16.0, &d);
@@ -218,7 +230,7 @@ static void micro_types(void **state)
 static void operator_driver(void **state)
 {
     struct sim_config c;
-    struct sim_driver_spec op = { OPERATOR, 0 }, mc = { MICRO, 2 };
+    struct sim_driver_spec op = { .cls = OPERATOR, .variant = 0 }, mc = { .cls = MICRO, .variant = 2 };
     struct drive a, b;
 
     (void)state;
@@ -241,7 +253,7 @@ static void lqr_in_vehicle(void **state)
     (void)state;
     fixture_config("testbed.deck", &c);
     for (int i = 0; i < 3; i++) {
-        struct sim_driver_spec spec = { LQR, cases[i] };
+        struct sim_driver_spec spec = { .cls = LQR, .variant = cases[i] };
 
         drive(&c, &spec, SIM_STAGE_DECK, 1.0 / 8.0, &d[i]);
     }

@@ -156,7 +156,7 @@ static void hand_over_and_back(void **state)
     t = sim_time(s->sim);
     dis = s->totals.discharge_pct;
     assert_true(v > 20.0);
-    assert_int_equal(session_set_driver(s, &(struct sim_driver_spec){ MICRO, 3 }), SIM_OK);
+    assert_int_equal(session_set_driver(s, &(struct sim_driver_spec){ .cls = MICRO, .variant = 3 }), SIM_OK);
     assert_ptr_equal(s->who.cls, MICRO);
     assert_int_equal(s->states, 256);
     assert_int_equal(sim_get_config(s->sim)->ctl.type, SIM_CTL_CHOPPER);
@@ -168,7 +168,7 @@ static void hand_over_and_back(void **state)
     assert_false(session_brake(s, false));
     run_for(s, 5.0);
     v = sim_speed_kmh(s->sim);
-    assert_int_equal(session_set_driver(s, &(struct sim_driver_spec){ NULL, 0 }), SIM_OK);
+    assert_int_equal(session_set_driver(s, &(struct sim_driver_spec){ .cls = NULL }), SIM_OK);
     assert_null(s->who.cls);
     assert_int_equal(s->states, SIM_STAGE_DECK);
     assert_int_equal(sim_get_config(s->sim)->ctl.type, SIM_CTL_STEP);
@@ -189,7 +189,8 @@ static void hand_over_and_back(void **state)
  * it; the drive ends, judged. */
 static void controllers_drive_the_fuds(void **state)
 {
-    const struct sim_driver_spec drivers[] = { { MICRO, 2 }, { LQR, 8 } };
+    const struct sim_driver_spec drivers[] = { { .cls = MICRO, .variant = 2 },
+                                               { .cls = LQR, .variant = 8 } };
 
     (void)state;
     for (size_t i = 0; i < sizeof drivers / sizeof drivers[0]; i++) {
@@ -213,7 +214,7 @@ static void restart_keeps_driver(void **state)
     struct fixture *f = open_drive("testbed.deck");
 
     (void)state;
-    assert_int_equal(session_set_driver(&f->s, &(struct sim_driver_spec){ LQR, 3 }), SIM_OK);
+    assert_int_equal(session_set_driver(&f->s, &(struct sim_driver_spec){ .cls = LQR, .variant = 3 }), SIM_OK);
     run_for(&f->s, 40.0);
     assert_int_equal(session_restart(&f->s), SIM_OK);
     ENSURE_NEAR(sim_time(f->s.sim), 0.0, 0.0);

@@ -62,6 +62,7 @@ int cmd_drive_exec(int argc, char **argv)
     struct dash_options dash;
     const struct option_group groups[] = {
         { setup_deck_options, setup_take, &opts },
+        { setup_driver_options, setup_take, &opts },
         { setup_run_options, setup_take, &opts },
         { dash_option_defs, dash_take_option, &dash },
         { drive_options, take_ghost, &dash },
@@ -103,12 +104,12 @@ int cmd_drive_exec(int argc, char **argv)
         dt = opts.step_s;
     }
     /* The session fits each driver's power stage itself, on the deck as it is. */
-    dash.driver = opts.driver;
-    memset(&opts.driver, 0, sizeof opts.driver);
+    opts.session_stages = true;
     rc = setup_load(&opts, &setup);
     if (rc != 0)
         return rc;
     setup.dt = dt;
+    dash.driver = setup.driver;
     dash.setup = &setup;
     dash.argc = nkept;
     dash.argv = kept;

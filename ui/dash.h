@@ -80,6 +80,12 @@ struct dash {
     double *ghost_t, *ghost_kmh;
     size_t ghost_n;
     struct dash_history_table history;    /* read when the history view opens */
+    /* Your own controller (--controller lua:FILE or exec:COMMAND), cls NULL
+     * if none, served by the dashboard: what it prints goes to the status
+     * line. */
+    struct sim_driver_spec yours;
+    struct sim_driver_host host;
+    struct program_service service;
     /* Each driver class's variant last handed the wheel (by its place in
      * the core's table), for its key to go on from. */
     int last_variant[DASH_DRIVER_CLASSES];

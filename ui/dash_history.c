@@ -31,8 +31,8 @@ static void drive_label(const struct session *s, char *out, size_t n)
         if (s->events[i].driver == NULL)
             you = true;
     }
-    if (!you && s->driver != NULL)
-        only = sim_driver_name(s->driver);
+    if (!you && session_controlled(s))
+        only = session_driver_name(s);
     snprintf(out, n, "%s", you ? "you" : only != NULL ? only : "mixed");
 }
 
@@ -95,7 +95,7 @@ static int driver_order(const char *who)
     if (strcmp(who, "you") == 0)
         return 0;
     for (i = 0; (c = sim_driver_class_at(i)) != NULL; i++) {
-        struct sim_driver_spec spec = { c, c->shown[0] };
+        struct sim_driver_spec spec = { .cls = c, .variant = c->shown[0] };
         char name[64];
         size_t n;
 

@@ -131,8 +131,21 @@ static bool held(const struct dash *d)
     return d->paused || d->drive.ended || d->overlay != OVERLAY_NONE || d->layout.too_small;
 }
 
+/* A controller of yours failed: the wheel came back to you; say why. */
+static void say_fault(struct dash *d)
+{
+    struct session *s = &d->drive;
+
+    if (s->fault.kind == SIM_FAULT_NONE)
+        return;
+    dash_say(d, "you have the wheel: %s", s->fault.text);
+    d->message_until = d->now + 3.0 * MESSAGE_S;
+    s->fault.kind = SIM_FAULT_NONE;
+}
+
 static void after_steps(struct dash *d)
 {
+    say_fault(d);
     if (d->drive.ended && d->overlay == OVERLAY_NONE) {
         d->overlay = OVERLAY_END;
         dash_keep_drive(d);
@@ -180,6 +193,12 @@ static void hand_over(struct dash *d, const struct sim_driver_spec *who)
     enum sim_status st = session_set_driver(s, who);
     const struct sim_driver_class *c = who->cls;
 
+    if (st == SIM_EDRIVER) {
+        dash_say(d, "cannot hand over: %s", s->fault.text);
+        d->message_until = d->now + 3.0 * MESSAGE_S;
+        s->fault.kind = SIM_FAULT_NONE;
+        return;
+    }
     if (st != SIM_OK) {
         dash_say(d, "cannot hand over: %s",
                  st == SIM_ENOMEM ? "out of memory"
@@ -188,6 +207,9 @@ static void hand_over(struct dash *d, const struct sim_driver_spec *who)
     }
     if (c == NULL)
         dash_say(d, "you have the wheel: the pedal is where the controller left it");
+    else if (c->arg != NULL)
+        dash_say(d, "%s drives, sampling at %g Hz (m takes the wheel back)",
+                 session_driver_name(s), sim_driver_sample_hz(s->driver));
     else if (c->shown[1] != 0)
         dash_say(d, "%s drives, on %d states (%c for the next %s)", session_driver_name(s),
                  s->states, c->key, c->variant_word);
@@ -200,9 +222,18 @@ static void hand_over(struct dash *d, const struct sim_driver_spec *who)
 static void hand_over_key(struct dash *d, size_t index)
 {
     const struct sim_driver_class *c = sim_driver_class_at(index);
-    struct sim_driver_spec who = { c, c->shown[0] };
+    struct sim_driver_spec who = { .cls = c, .variant = c->shown[0] };
     int k = 0;
 
+    /* Your own controller's key is one for every such class. */
+    if (c->arg != NULL) {
+        if (d->yours.cls == NULL)
+            dash_say(d, "no controller of yours: start evsim with --controller lua:FILE or "
+                        "exec:COMMAND");
+        else
+            hand_over(d, &d->yours);
+        return;
+    }
     while (k < SIM_DRIVER_SHOWN_MAX && c->shown[k] != 0 && c->shown[k] != d->last_variant[index])
         k++;
     if (k < SIM_DRIVER_SHOWN_MAX && c->shown[k] != 0)
@@ -487,8 +518,8 @@ static void drive_key(struct dash *d, const struct key_action *a, bool *quit, do
         pedal_key(d, a);
         break;
     case ACT_MANUAL:
-        if (s->driver != NULL)
-            hand_over(d, &(struct sim_driver_spec){ NULL, 0 });
+        if (session_controlled(s))
+            hand_over(d, &(struct sim_driver_spec){ .cls = NULL });
         else
             dash_say(d, "you have the wheel already");
         break;
@@ -727,6 +758,31 @@ static void print_stats(const struct loop_stats *st)
     fputc('\n', stderr);
 }
 
+/* What your controller prints goes to the status line. */
+static void say_yours(void *ctx, const char *line)
+{
+    struct dash *d = ctx;
+
+    dash_say(d, "%s: %s", d->service.name, line);
+}
+
+/* Your controller, served by the dashboard. */
+static void take_yours(struct dash *d, const struct dash_options *o)
+{
+    if (o->driver.cls == NULL || o->driver.cls->arg == NULL)
+        return;
+    d->yours = o->driver;
+    if (o->setup != NULL)
+        d->service = o->setup->service;
+    if (!(d->service.timeout_s > 0.0))
+        d->service.timeout_s = PROGRAM_TIMEOUT_S;
+    d->service.name = o->driver.source;
+    d->service.say = say_yours;
+    d->service.say_ctx = d;
+    program_host(&d->host, &d->service);
+    d->yours.host = &d->host;
+}
+
 int dashboard_run(const struct sim_config *deck, const struct sim_schedule *schedule,
                   double dt, const char *deck_name, const struct dash_options *o)
 {
@@ -743,8 +799,13 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     }
     memset(&d, 0, sizeof d);
     st = session_start(&d.drive, deck, schedule, dt);
+    /* A controller of yours fails into your hands, not out of the drive. */
+    d.drive.forgiving = true;
+    take_yours(&d, o);
     if (st == SIM_OK && o->driver.cls != NULL)
-        st = session_set_driver(&d.drive, &o->driver);
+        st = session_set_driver(&d.drive, d.yours.cls != NULL ? &d.yours : &o->driver);
+    if (st == SIM_EDRIVER)
+        st = SIM_OK;   /* said on the status line once the screen is up */
     if (st != SIM_OK) {
         fprintf(stderr, "evsim: %s: cannot start the drive (%s)\n", deck_name,
                 st == SIM_ENOMEM ? "out of memory" : "a model failed");
@@ -780,10 +841,11 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     journal_begin(&d);
     if (o->play != NULL)
         dash_say(&d, "replaying %s: Left/Right seek 10 s, p pauses, +/- the rate", o->play_file);
-    else if (d.drive.driver == NULL)
+    else if (!session_controlled(&d.drive))
         dash_say(&d, "you drive: Up/k a notch of accelerator, space brakes, ? every key");
     else
         dash_say(&d, "%s drives: m takes the wheel, ? shows every key", session_driver_name(&d.drive));
+    say_fault(&d);
     if (o->ghost != NULL)
         dash_load_ghost(&d, o->ghost);
     if (o->recover != NULL && o->play == NULL)

@@ -2,6 +2,7 @@
  * keys.c - the dashboard's keys (keys.h).
  */
 #include <ctype.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -92,12 +93,18 @@ static void help_line(struct key_help *h, const char *keys, const char *what)
     snprintf(h->what, sizeof h->what, "%s", what);
 }
 
-/* "the microcomputer drives; again for type 1 -> 2 -> 3". */
+/* "the microcomputer drives; again for type 1 -> 2 -> 3"; your own
+ * controller's key, one for every class of the user's own. */
 static void driver_line(struct key_help *h, const struct sim_driver_class *c)
 {
     size_t used;
 
     snprintf(h->keys, sizeof h->keys, "%c", c->key);
+    if (c->arg != NULL) {
+        snprintf(h->what, sizeof h->what,
+                 "your controller drives (--controller lua:FILE, exec:CMD)");
+        return;
+    }
     snprintf(h->what, sizeof h->what, "%s drives", c->title);
     if (c->shown[1] == 0)
         return;
@@ -118,8 +125,13 @@ int keys_help_lines(struct key_help *out)
         help_line(&out[n++], help_before[i][0], help_before[i][1]);
     for (size_t i = 0; sim_driver_class_at(i) != NULL && n < KEYS_HELP_MAX - (int)COUNT(help_after);
          i++) {
-        if (sim_driver_class_at(i)->key != 0)
-            driver_line(&out[n++], sim_driver_class_at(i));
+        const struct sim_driver_class *c = sim_driver_class_at(i);
+        bool listed = false;
+
+        for (size_t j = 0; j < i; j++)
+            listed = listed || sim_driver_class_at(j)->key == c->key;
+        if (c->key != 0 && !listed)
+            driver_line(&out[n++], c);
     }
     for (size_t i = 0; i < COUNT(help_after); i++)
         help_line(&out[n++], help_after[i][0], help_after[i][1]);

@@ -127,7 +127,7 @@ static void driver_column(const struct dash *d, const struct rect *c)
     char v[64];
 
     line(c, 0, "driver", session_driver_name(s));
-    if (s->driver != NULL) {
+    if (session_controlled(s)) {
         snprintf(v, sizeof v, "%s", s->cmd.brake > 0.0 ? "braking" : "the controller's");
         line(c, 1, "pedal", v);
     } else if (s->pedal < 0) {

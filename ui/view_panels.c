@@ -48,16 +48,18 @@ void view_title(const struct dash *d)
     attrset(A_NORMAL);
 }
 
-/* The drivers' keys the status line names: "c micro  l LQR". */
-static void driver_keys(char *out, size_t n)
+/* The drivers' keys the status line names: "c micro  l LQR", and "u yours"
+ * when you brought a controller of your own. */
+static void driver_keys(const struct dash *d, char *out, size_t n)
 {
     const struct sim_driver_class *c;
     size_t used = 0;
 
     out[0] = '\0';
     for (size_t i = 0; (c = sim_driver_class_at(i)) != NULL && used < n; i++) {
-        if (c->key != 0 && c->key_label != NULL)
-            used += (size_t)snprintf(out + used, n - used, "%c %s  ", c->key, c->key_label);
+        if (c->key == 0 || c->key_label == NULL || (c->arg != NULL && d->yours.cls != c))
+            continue;
+        used += (size_t)snprintf(out + used, n - used, "%c %s  ", c->key, c->key_label);
     }
 }
 
@@ -69,7 +71,7 @@ void view_status(const struct dash *d)
 
     move(r->y, 0);
     clrtoeol();
-    driver_keys(keys, sizeof keys);
+    driver_keys(d, keys, sizeof keys);
     if (say)
         widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_VALUE), "%s", d->message);
     else if (d->opts->play != NULL)
@@ -78,7 +80,8 @@ void view_status(const struct dash *d)
     else
         widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_DIM),
                     "%s  %sp pause  +/- rate  s save  ? help  q quit",
-                    d->drive.driver == NULL ? "Up/Down pedal  space brake" : "m take the wheel",
+                    !session_controlled(&d->drive) ? "Up/Down pedal  space brake"
+                                                   : "m take the wheel",
                     keys);
 }
 

@@ -1,0 +1,421 @@
+/*
+ * driver_lua.c - a controller of the user's own in Lua 5.4 (evsim-controller(7)):
+ * the script defines control(s), called at its sample rate, which returns
+ * accel, brake (each 0-1); the power stage meets the accelerator as the
+ * operator's pedal is met.  It runs in a sandbox: the base functions, math,
+ * string, table and utf8, no files, programs or debug library, text chunks
+ * only, a memory cap and an instruction budget for every call.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <lauxlib.h>
+#include <lua.h>
+#include <lualib.h>
+
+#include "driver.h"
+
+#define LUA_MEMORY_CAP (64u << 20)   /* bytes a script may hold */
+#define LUA_HOOK_EVERY 1000          /* VM instructions between counts */
+#define LUA_CALL_BUDGET 10000        /* counts a call of control may take: 10^7 instructions */
+#define LUA_LOAD_BUDGET 100000       /* and the script's body or init: 10^8 */
+#define LUA_SAMPLE_HZ_MIN 0.1
+#define LUA_SAMPLE_HZ_MAX 100.0
+
+struct lua_driver {
+    lua_State *L;
+    struct sim_driver *d;
+    size_t used, cap;                /* bytes held, and the most allowed */
+    long budget;                     /* counts left in the call under way */
+    long budget_given;               /* and how many it had */
+    const char *calling;             /* what runs: "control", "init", "the script" */
+    const struct sim *sim;           /* the sim, while control runs (schedule_at) */
+    const struct sim_driver_host *host;
+};
+
+/* Every allocation of the script's state, held to the cap: Lua turns a
+ * refusal into a "not enough memory" error the script cannot outgrow. */
+static void *lua_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
+{
+    struct lua_driver *ld = ud;
+    size_t old = ptr != NULL ? osize : 0;
+    void *p;
+
+    if (nsize == 0) {
+        free(ptr);
+        ld->used -= old;
+        return NULL;
+    }
+    if (nsize > old && ld->used + (nsize - old) > ld->cap)
+        return NULL;
+    p = realloc(ptr, nsize);
+    if (p != NULL)
+        ld->used = ld->used - old + nsize;
+    return p;
+}
+
+static struct lua_driver *self_of(lua_State *L)
+{
+    return *(struct lua_driver **)lua_getextraspace(L);
+}
+
+/* Every LUA_HOOK_EVERY instructions: a call that has used its budget stops
+ * where it is.  From then on the hook runs at every instruction, so a
+ * script that catches the error with pcall meets it again at its next
+ * instruction, outside the pcall, until it is out. */
+static void count_hook(lua_State *L, lua_Debug *ar)
+{
+    struct lua_driver *ld = self_of(L);
+
+    if (--ld->budget > 0)
+        return;
+    if (ld->budget == 0)
+        lua_sethook(L, count_hook, LUA_MASKCOUNT, 1);
+    lua_getinfo(L, "Sl", ar);
+    lua_pushfstring(L, "%s:%d: %s ran past %d million instructions (a loop that never ends?)",
+                    ar->short_src, ar->currentline, ld->calling,
+                    (int)(ld->budget_given * LUA_HOOK_EVERY / 1000000));
+    lua_error(L);
+}
+
+/* print: each line to the front end (the status line, or stderr), never to
+ * the terminal behind its back. */
+static int sandbox_print(lua_State *L)
+{
+    struct lua_driver *ld = self_of(L);
+    int n = lua_gettop(L);
+    luaL_Buffer b;
+
+    luaL_buffinit(L, &b);
+    for (int i = 1; i <= n; i++) {
+        if (i > 1)
+            luaL_addchar(&b, '\t');
+        luaL_tolstring(L, i, NULL);
+        luaL_addvalue(&b);
+    }
+    luaL_pushresult(&b);
+    if (ld->host != NULL && ld->host->say != NULL)
+        ld->host->say(ld->host->ctx, lua_tostring(L, -1));
+    return 0;
+}
+
+/* load, for text chunks only: a binary chunk could do what no script can. */
+static int sandbox_load(lua_State *L)
+{
+    int n = lua_gettop(L);
+
+    lua_pushvalue(L, lua_upvalueindex(1));
+    lua_pushvalue(L, 1);
+    if (n >= 2)
+        lua_pushvalue(L, 2);
+    else
+        lua_pushnil(L);
+    lua_pushliteral(L, "t");
+    if (n >= 4)
+        lua_pushvalue(L, 4);
+    lua_call(L, n >= 4 ? 4 : 3, LUA_MULTRET);
+    return lua_gettop(L) - n;
+}
+
+/* s.schedule_at(t) (or s:schedule_at(t)): the schedule's speed at time t. */
+static int schedule_at(lua_State *L)
+{
+    struct lua_driver *ld = self_of(L);
+    int arg = lua_istable(L, 1) ? 2 : 1;
+    double t = luaL_checknumber(L, arg);
+
+    lua_pushnumber(L, ld->sim != NULL ? driver_schedule_at(ld->sim, t) : 0.0);
+    return 1;
+}
+
+/* The libraries a controller needs, and nothing that reaches outside (a
+ * lua_CFunction, run protected). */
+static int open_sandbox(lua_State *L)
+{
+    static const luaL_Reg libs[] = {
+        { LUA_GNAME, luaopen_base },         { LUA_MATHLIBNAME, luaopen_math },
+        { LUA_STRLIBNAME, luaopen_string },  { LUA_TABLIBNAME, luaopen_table },
+        { LUA_UTF8LIBNAME, luaopen_utf8 },
+    };
+    static const char *const gone[] = { "dofile", "loadfile", "require" };
+
+    for (size_t i = 0; i < sizeof libs / sizeof libs[0]; i++) {
+        luaL_requiref(L, libs[i].name, libs[i].func, 1);
+        lua_pop(L, 1);
+    }
+    for (size_t i = 0; i < sizeof gone / sizeof gone[0]; i++) {
+        lua_pushnil(L);
+        lua_setglobal(L, gone[i]);
+    }
+    lua_getglobal(L, "load");
+    lua_pushcclosure(L, sandbox_load, 1);
+    lua_setglobal(L, "load");
+    lua_pushcfunction(L, sandbox_print);
+    lua_setglobal(L, "print");
+    /* The same random numbers every run, so that a run repeats. */
+    lua_getglobal(L, "math");
+    lua_getfield(L, -1, "randomseed");
+    lua_pushinteger(L, 1983);
+    lua_call(L, 1, 0);
+    lua_pop(L, 1);
+    /* schedule_at, one closure for every sample's table. */
+    lua_pushcfunction(L, schedule_at);
+    lua_setfield(L, LUA_REGISTRYINDEX, "evsim.schedule_at");
+    return 0;
+}
+
+/* The error a failed call or load left (status): its message, which Lua
+ * gives as "FILE:LINE: ..." for errors in the script's code. */
+static enum sim_status failed(struct lua_driver *ld, int status)
+{
+    const char *msg = lua_tostring(ld->L, -1);
+    enum sim_status st;
+
+    if (status == LUA_ERRMEM)
+        st = driver_fail(ld->d, SIM_FAULT_CONTROLLER,
+                         "%s: %s ran out of the %u MB a script may hold (not enough memory)",
+                         ld->d->spec.source, ld->calling, LUA_MEMORY_CAP >> 20);
+    else if (msg != NULL && strncmp(msg, "attempt to load a binary chunk", 30) == 0)
+        st = driver_fail(ld->d, SIM_FAULT_CONTROLLER,
+                         "%s: a precompiled (binary) chunk; evsim runs Lua source text only",
+                         ld->d->spec.source);
+    else if (msg != NULL)
+        st = driver_fail(ld->d, SIM_FAULT_CONTROLLER, "%s", msg);
+    else
+        st = driver_fail(ld->d, SIM_FAULT_CONTROLLER, "%s: %s raised an error object (a %s value)",
+                         ld->d->spec.source, ld->calling, luaL_typename(ld->L, -1));
+    lua_pop(ld->L, 1);
+    return st;
+}
+
+/* Call the function on the stack with nargs, nres results, within budget. */
+static enum sim_status call(struct lua_driver *ld, const char *what, long budget, int nargs,
+                            int nres)
+{
+    int status;
+
+    ld->calling = what;
+    ld->budget = ld->budget_given = budget;
+    lua_sethook(ld->L, count_hook, LUA_MASKCOUNT, LUA_HOOK_EVERY);
+    status = lua_pcall(ld->L, nargs, nres, 0);
+    return status == LUA_OK ? SIM_OK : failed(ld, status);
+}
+
+/* The vehicle, for init(deck). */
+static void push_deck(lua_State *L, const struct sim_driver *d, const struct sim *s)
+{
+    const struct sim_config *c = sim_get_config(s);
+    struct sim_state st;
+
+    sim_get_state(s, &st);
+    lua_createtable(L, 0, 12);
+    lua_pushnumber(L, sim_test_mass_kg(s));
+    lua_setfield(L, -2, "test_mass_kg");
+    lua_pushnumber(L, c->motor.rated_kw);
+    lua_setfield(L, -2, "rated_kw");
+    lua_pushnumber(L, c->motor.rated_kw * c->motor.max_power_ratio);
+    lua_setfield(L, -2, "max_kw");
+    lua_pushnumber(L, c->motor.max_current_a);
+    lua_setfield(L, -2, "max_armature_a");
+    lua_pushnumber(L, c->vehicle.max_speed_kmh);
+    lua_setfield(L, -2, "max_speed_kmh");
+    lua_pushnumber(L, c->battery.nominal_v);
+    lua_setfield(L, -2, "nominal_v");
+    lua_pushnumber(L, st.motor_v_max);
+    lua_setfield(L, -2, "motor_v_max");
+    lua_pushinteger(L, c->ctl.type == SIM_CTL_STEP ? c->ctl.steps : 0);
+    lua_setfield(L, -2, "steps");
+    lua_createtable(L, c->ctl.type == SIM_CTL_STEP ? c->ctl.steps : 0, 0);
+    for (int i = 0; c->ctl.type == SIM_CTL_STEP && i < c->ctl.steps; i++) {
+        lua_pushnumber(L, c->ctl.fractions[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+    lua_setfield(L, -2, "step_fractions");
+    lua_pushstring(L, sim_schedule_name(sim_get_schedule(s)));
+    lua_setfield(L, -2, "schedule");
+    lua_pushnumber(L, sim_schedule_duration(sim_get_schedule(s)));
+    lua_setfield(L, -2, "schedule_s");
+    lua_pushnumber(L, d->interval_s);
+    lua_setfield(L, -2, "dt");
+}
+
+/* sample_hz, if the script set it. */
+static enum sim_status sample_rate(struct lua_driver *ld)
+{
+    lua_State *L = ld->L;
+    int type = lua_getglobal(L, "sample_hz");
+    double hz = lua_tonumber(L, -1);
+
+    lua_pop(L, 1);
+    if (type == LUA_TNIL)
+        return SIM_OK;
+    if (type != LUA_TNUMBER || !(hz >= LUA_SAMPLE_HZ_MIN && hz <= LUA_SAMPLE_HZ_MAX))
+        return driver_fail(ld->d, SIM_FAULT_CONTROLLER,
+                           "%s: sample_hz must be a number from %g to %g (samples a second)",
+                           ld->d->spec.source, LUA_SAMPLE_HZ_MIN, LUA_SAMPLE_HZ_MAX);
+    ld->d->interval_s = 1.0 / hz;
+    return SIM_OK;
+}
+
+static void lua_driver_free(void *self)
+{
+    struct lua_driver *ld = self;
+
+    if (ld == NULL)
+        return;
+    if (ld->L != NULL)
+        lua_close(ld->L);
+    free(ld);
+}
+
+static enum sim_status lua_create(struct sim_driver *d, struct sim *s)
+{
+    struct lua_driver *ld = calloc(1, sizeof *ld);
+    char chunk[SIM_PATH_MAX + 2];
+    enum sim_status st;
+    lua_State *L;
+
+    if (ld == NULL)
+        return SIM_ENOMEM;
+    ld->d = d;
+    ld->cap = LUA_MEMORY_CAP;
+    ld->host = d->spec.host;
+    if (d->spec.text == NULL || (L = lua_newstate(lua_alloc, ld)) == NULL) {
+        free(ld);
+        return d->spec.text == NULL ? SIM_EDECK : SIM_ENOMEM;
+    }
+    ld->L = L;
+    d->self = ld;
+    *(struct lua_driver **)lua_getextraspace(L) = ld;
+    lua_sethook(L, count_hook, LUA_MASKCOUNT, LUA_HOOK_EVERY);
+    lua_pushcfunction(L, open_sandbox);
+    st = call(ld, "the sandbox", LUA_LOAD_BUDGET, 0, 0);
+    /* Messages name the file as given: "@FILE" makes Lua say "FILE:LINE:". */
+    snprintf(chunk, sizeof chunk, "@%s", d->spec.source);
+    if (st == SIM_OK) {
+        int status = luaL_loadbufferx(L, d->spec.text, d->spec.len, chunk, "t");
+
+        if (status != LUA_OK)
+            st = failed(ld, status);
+        else
+            st = call(ld, "the script", LUA_LOAD_BUDGET, 0, 0);
+    }
+    if (st == SIM_OK && lua_getglobal(L, "control") != LUA_TFUNCTION)
+        st = driver_fail(d, SIM_FAULT_CONTROLLER, "%s: defines no function control(s)",
+                         d->spec.source);
+    lua_settop(L, 0);
+    if (st == SIM_OK)
+        st = sample_rate(ld);
+    if (st == SIM_OK && lua_getglobal(L, "init") == LUA_TFUNCTION) {
+        push_deck(L, d, s);
+        ld->sim = s;
+        st = call(ld, "init", LUA_LOAD_BUDGET, 1, 0);
+        ld->sim = NULL;
+    }
+    lua_settop(L, 0);
+    if (st != SIM_OK) {
+        lua_driver_free(ld);
+        d->self = NULL;
+    }
+    return st;
+}
+
+/* The sample's table: every field of the view, and schedule_at. */
+static void push_state(lua_State *L, const struct sim_driver *d, const struct sim *s,
+                       const struct sim_state *st)
+{
+    double v[DRIVER_VIEW_FIELDS];
+
+    driver_view(d, s, st, v);
+    lua_createtable(L, 0, DRIVER_VIEW_FIELDS + 1);
+    for (int i = 0; i < DRIVER_VIEW_FIELDS; i++) {
+        if (driver_view_fields[i].kind == VIEW_BOOL)
+            lua_pushboolean(L, v[i] != 0.0);
+        else
+            lua_pushnumber(L, v[i]);
+        lua_setfield(L, -2, driver_view_fields[i].name);
+    }
+    lua_getfield(L, LUA_REGISTRYINDEX, "evsim.schedule_at");
+    lua_setfield(L, -2, "schedule_at");
+}
+
+/* One of control's answers: a number (brake may be left out), finite. */
+static bool answer(lua_State *L, int idx, bool optional, double *out)
+{
+    int isnum;
+
+    if (optional && lua_isnoneornil(L, idx)) {
+        *out = 0.0;
+        return true;
+    }
+    *out = lua_tonumberx(L, idx, &isnum);
+    return isnum && isfinite(*out);
+}
+
+static enum sim_status lua_sample(struct sim_driver *d, const struct sim *s,
+                                  const struct sim_state *st, struct driver_ask *ask)
+{
+    struct lua_driver *ld = d->self;
+    lua_State *L = ld->L;
+    enum sim_status status;
+    double accel, brake;
+
+    lua_getglobal(L, "control");
+    push_state(L, d, s, st);
+    ld->sim = s;
+    status = call(ld, "control", LUA_CALL_BUDGET, 1, 2);
+    ld->sim = NULL;
+    if (status != SIM_OK) {
+        size_t used = strlen(d->fault.text);
+
+        snprintf(d->fault.text + used, sizeof d->fault.text - used, " (at t = %.3f s)", st->t_s);
+        return status;
+    }
+    if (!answer(L, -2, false, &accel) || !answer(L, -1, true, &brake)) {
+        char got[2][48];
+        lua_Debug ar;
+
+        for (int i = 0; i < 2; i++) {
+            if (lua_type(L, i - 2) == LUA_TNUMBER)
+                snprintf(got[i], sizeof got[i], "%g", lua_tonumber(L, i - 2));
+            else
+                snprintf(got[i], sizeof got[i], "%s", luaL_typename(L, i - 2));
+        }
+        lua_settop(L, 0);
+        lua_getglobal(L, "control");
+        lua_getinfo(L, ">S", &ar);
+        return driver_fail(d, SIM_FAULT_CONTROLLER,
+                           "%s:%d: control returned %s, %s where it should return accel, brake "
+                           "(numbers from 0 to 1)",
+                           ar.short_src, ar.linedefined, got[0], got[1]);
+    }
+    lua_settop(L, 0);
+    driver_ask_pedal(st, accel, brake, ask);
+    return SIM_OK;
+}
+
+/* "lua pi.lua": the file's name, without its directories. */
+static void lua_describe(const struct sim_driver_spec *spec, char *out, size_t n)
+{
+    const char *src = spec->source != NULL ? spec->source : "?";
+    const char *slash = strrchr(src, '/');
+
+    snprintf(out, n, "lua %s", slash != NULL ? slash + 1 : src);
+}
+
+static const struct sim_driver_ops lua_ops = {
+    driver_states_asked, lua_create, NULL, lua_sample, lua_describe, lua_driver_free,
+};
+
+const struct sim_driver_class driver_lua_class = {
+    .name = "lua",
+    .title = "your Lua controller",
+    .arg = "FILE",
+    .wants_text = true,
+    .key = 'u',
+    .key_label = "yours",
+    .compare = SIM_COMPARE_STAGES | SIM_COMPARE_REGULATORS,
+    .ops = &lua_ops,
+};

@@ -1,0 +1,191 @@
+#!/bin/sh
+# user_controllers.sh - controllers of the user's own, as a control engineer
+# brings one: a Lua script in the process (--controller lua:FILE) and any
+# program over a pipe (--controller exec:COMMAND).  They drive the FUDS
+# sanely, replay bit for bit without being run, fail at their own lines,
+# keep to the sandbox, and are stopped when they run away, hang, quit or
+# answer nonsense; compare gives them rows of their own.
+. "$EVSIM_SRCDIR/tests/tap.sh"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+E="$EVSIM"
+decks="$EVSIM_SRCDIR/decks"
+XDG_DATA_HOME="$tmp/data"
+export XDG_DATA_HOME
+cd "$tmp" || exit 1
+
+num() { sed -n "s/.*\"$1\": \\([-0-9.e]*\\).*/\\1/p"; }
+less() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a < b) }'; }
+# The share of increments within the band's 3.2 km/h of the schedule, % (from a CSV).
+inside() { awk -F, 'NR > 1 { n++; d = $4 < 0 ? -$4 : $4; if (d <= 3.2) k++ } END { printf "%.1f", 100 * k / n }' "$1"; }
+
+# A proportional driver, the simplest a user would write.
+cat >p.lua <<'LUA'
+-- A proportional driver: the pedal in proportion to the error a second ahead.
+function control(s)
+  local want = s.schedule_at(s.t + 1)
+  local e = want - s.speed_kmh
+  if e < -2 then return 0, math.min(1, -e / 10) end
+  return math.max(0, math.min(1, 0.15 * e + want / 100)), 0
+end
+LUA
+cat >p.py <<'PY'
+import json, sys
+for line in sys.stdin:
+    s = json.loads(line)
+    want = s["ahead_kmh"][0]
+    e = want - s["speed_kmh"]
+    if e < -2:
+        print(json.dumps({"accel": 0, "brake": min(1, -e / 10)}), flush=True)
+    else:
+        print(json.dumps({"accel": max(0, min(1, 0.15 * e + want / 100)), "brake": 0}), flush=True)
+PY
+
+# --- They drive the FUDS sanely. ---
+"$E" run --controller lua:p.lua --json --csv lua.csv >lua.json 2>lua.err
+rc=$?
+rms=$(num rms_deviation_kmh <lua.json)
+km=$(num distance_km <lua.json)
+share=$(inside lua.csv)
+[ $rc -eq 0 ] && grep -q '"increments": 10952' lua.json && less "$rms" 5 && less 11.2 "$km" \
+    && less 85 "$share" && [ ! -s lua.err ]
+ok $? "a proportional Lua driver drives the FUDS: rms $rms km/h, $km km, $share % inside the band" \
+    "rc $rc" "$(cat lua.err)" "$(cat lua.json)"
+
+if command -v python3 >/dev/null 2>&1; then
+    "$E" run --controller "exec:python3 p.py" --json --csv py.csv >py.json 2>py.err
+    rc=$?
+    [ $rc -eq 0 ] && cmp -s lua.csv py.csv && [ ! -s py.err ]
+    ok $? "the same law in Python over the pipe drives the same, increment for increment" \
+        "rc $rc" "$(cat py.err)" "$(diff lua.json py.json)"
+else
+    ok 1 "python3 is needed to test exec: controllers (apt-get install python3)"
+fi
+
+# The shipped examples drive the FUDS inside the band most of the time.
+for ex in pi-speed.lua eco-lookahead.lua; do
+    "$E" run --controller "lua:$decks/$ex" --json --csv ex.csv >ex.json 2>ex.err
+    rc=$?
+    share=$(inside ex.csv)
+    v=$(num violations <ex.json)
+    [ $rc -eq 0 ] && less 85 "$share" && [ "$v" -le 2 ] && [ ! -s ex.err ]
+    ok $? "decks/$ex drives the FUDS: $share % inside the band, $v violations" "rc $rc" "$(cat ex.err)"
+done
+lua_kwh=$("$E" run --controller "lua:$decks/pi-speed.lua" --json | num battery_kwh)
+eco_kwh=$("$E" run --controller "lua:$decks/eco-lookahead.lua" --json | num battery_kwh)
+less "$eco_kwh" "$lua_kwh"
+ok $? "the look-ahead eco driver uses less energy than the PI driver ($eco_kwh against $lua_kwh kWh)"
+if command -v python3 >/dev/null 2>&1; then
+    "$E" run --controller "exec:python3 $decks/pi-speed.py" --csv pyex.csv --summary >/dev/null 2>pyex.err
+    "$E" run --controller "lua:$decks/pi-speed.lua" --csv luaex.csv --summary >/dev/null 2>&1
+    cmp -s pyex.csv luaex.csv && [ ! -s pyex.err ]
+    ok $? "decks/pi-speed.py, stdlib Python, drives as decks/pi-speed.lua does" "$(cat pyex.err)"
+fi
+
+# --- A replay plays the recorded commands back, without the controller. ---
+"$E" run --controller lua:p.lua --record p.evrec --csv a.csv --summary >a.txt 2>&1
+mv p.lua p.lua.away
+"$E" replay --batch p.evrec --csv b.csv --summary >b.txt 2>b.err
+rc=$?
+mv p.lua.away p.lua
+[ $rc -eq 0 ] && cmp -s a.csv b.csv && cmp -s a.txt b.txt && [ ! -s b.err ] \
+    && head -1 p.evrec | grep -q '^evsim-recording 2$' && grep -q "^script 7 p.lua$" p.evrec \
+    && grep -q '^0 0.000 driver lua 0 p.lua$' p.evrec && grep -q ' command [0-5] ' p.evrec \
+    && ! grep -q '^option --controller' p.evrec
+ok $? "a recorded Lua run replays bit for bit with its script gone; the script rides along" \
+    "rc $rc" "$(cat b.err)" "$(diff a.txt b.txt | head -5)"
+grep -q 'DRIVEN BY lua p.lua' b.txt
+ok $? "the replay's report names the controller" "$(head -60 b.txt | tail -15)"
+"$E" history --driver lua >h.txt 2>&1
+grep -q 'lua p.lua' h.txt
+ok $? "the history knows the run by the script's name" "$(cat h.txt)"
+
+# A recording never opens a file it names.
+awk '/^step /{print "option --controller"; print "option lua:/etc/passwd"} {print}' p.evrec >bad.evrec
+"$E" replay --batch bad.evrec --summary >bad.txt 2>&1
+rc=$?
+[ $rc -eq 2 ] && grep -q "a recording holds what it asked instead" bad.txt && ! grep -q 'root:' bad.txt
+ok $? "a recording naming a controller file in its options is refused, the file unread" "rc $rc" "$(cat bad.txt)"
+
+# --- Mistakes are reported where they are, exit 2. ---
+lua_bad() {
+    want=$1
+    printf '%b' "$2" >bad.lua
+    "$E" run --controller lua:bad.lua --summary >bad.out 2>bad.err
+    rc=$?
+    [ $rc -eq "${3:-2}" ] && grep -q -- "$want" bad.err && sanitizer_clean bad.err
+    ok $? "lua: $want (exit ${3:-2})" "rc $rc" "$(cat bad.err)"
+}
+lua_bad "bad.lua:3: unexpected symbol near 'end'" 'function control(s)\n  return 1 +\nend\n'
+lua_bad "bad.lua:4: attempt to index a nil value (local 'x') (at t = 5.125 s)" \
+    'function control(s)\n  if s.t > 5 then\n    local x = nil\n    return x.y\n  end\n  return 0.5, 0\nend\n'
+lua_bad "bad.lua:1: control returned string, nil where it should return accel, brake" \
+    'function control(s) return "fast" end\n'
+lua_bad "bad.lua: defines no function control(s)" 'x = 1\n'
+lua_bad "bad.lua: sample_hz must be a number from 0.1 to 100" 'sample_hz = 1000\nfunction control(s) return 0, 0 end\n'
+lua_bad "bad.lua:2: control ran past 10 million instructions" 'function control(s)\n  while true do end\nend\n'
+lua_bad "bad.lua:2: control ran past 10 million instructions" \
+    'function control(s)\n  while true do pcall(function() while true do end end) end\nend\n'
+lua_bad "bad.lua:1: the script ran past 100 million instructions" 'while true do end\n'
+lua_bad "bad.lua: the script ran out of the 64 MB" \
+    'local t = {}\nfor i = 1, 1e9 do t[i] = string.rep("x", 1000) .. i end\nfunction control(s) return 0, 0 end\n'
+lua_bad "bad.lua: a precompiled (binary) chunk" '\033Lua\124\000'
+"$E" run --controller lua:nosuch.lua --summary >bad.out 2>bad.err
+[ $? -eq 2 ] && grep -q "nosuch.lua: cannot read the controller: No such file or directory" bad.err
+ok $? "a missing script is refused before the run" "$(cat bad.err)"
+
+# --- The sandbox. ---
+for esc in 'os.execute("touch pwned")' 'io.open("/etc/passwd")' 'require("os")' 'dofile("/etc/passwd")' \
+    'loadfile("/etc/passwd")' 'load(string.dump(function() return 1 end))()' 'debug.getinfo(1)' \
+    'package.loadlib("libc.so.6", "system")' 'load("\\27Lua")()' 'coroutine.create(print)'; do
+    printf 'local ok, e = pcall(function() return %s end)\nif ok then error("escaped: " .. tostring(e)) end\nfunction control(s) return 0, 0 end\n' "$esc" >esc.lua
+    "$E" run --controller lua:esc.lua --schedule cruise:10 --repeat 1 --summary >esc.out 2>esc.err
+    rc=$?
+    [ $rc -eq 0 ] && [ ! -e pwned ]
+    ok $? "the sandbox keeps out $esc" "rc $rc" "$(cat esc.err)"
+done
+printf 'print("pi =", math.pi, string.format("%%.2f", 1), table.concat({1, 2}), utf8.char(72))\nfunction control(s) return 0, 0 end\n' >lib.lua
+"$E" run --controller lua:lib.lua --schedule cruise:10 --summary >lib.out 2>lib.err
+[ $? -eq 0 ] && grep -q '^lib.lua: pi =	3.14159.*	1.00	12	H$' lib.err
+ok $? "math, string, table and utf8 are there; print goes to stderr, named" "$(cat lib.err)"
+
+# --- Programs that quit, hang or answer nonsense. ---
+if command -v python3 >/dev/null 2>&1; then
+    prog_bad() {
+        want=$1
+        rcw=$2
+        printf '%b' "$3" >bad.py
+        shift 3
+        start=$(date +%s)
+        "$E" run --controller "exec:python3 bad.py" "$@" --summary >bad.out 2>bad.err
+        rc=$?
+        took=$(($(date +%s) - start))
+        [ $rc -eq "$rcw" ] && grep -q -- "$want" bad.err && ! pgrep -f "python3 bad.py" >/dev/null
+        ok $? "exec: $want (exit $rcw, in ${took}s, no child left)" "rc $rc" "$(cat bad.err)"
+    }
+    prog_bad "at t = 0.000 s it answered 'hello', not {\"accel\": A" 2 'import sys\nsys.stdin.readline()\nprint("hello", flush=True)\nimport time\ntime.sleep(30)\n'
+    prog_bad "it answered '{\"accel\": \"full\"}'" 2 'import sys\nsys.stdin.readline()\nprint("{\\"accel\\": \\"full\\"}", flush=True)\n'
+    prog_bad "it exited with status 3; its last words: 'giving up'" 1 'import sys\nsys.stdin.readline()\nsys.stderr.write("giving up\\n")\nsys.exit(3)\n'
+    prog_bad "it did not answer within 0.5 s" 1 'import sys, time\nsys.stdin.readline()\ntime.sleep(60)\n' --controller-timeout 0.5
+    prog_bad "at t = 12.000 s: it exited" 1 'import sys, json\nfor line in sys.stdin:\n    if json.loads(line)["t"] >= 12: sys.exit(0)\n    print("{\\"accel\\": 0.2, \\"brake\\": 0}", flush=True)\n'
+fi
+"$E" run --controller "exec:./no-such-program --x" --summary >bad.out 2>bad.err
+[ $? -eq 2 ] && grep -q "cannot run './no-such-program': No such file or directory" bad.err
+ok $? "a program that is not there is refused at once" "$(cat bad.err)"
+"$E" run --controller "exec:python3 'p.py" --summary >bad.out 2>bad.err
+[ $? -eq 2 ] && grep -q "cannot read the command: a ' is not closed" bad.err
+ok $? "a command is split as a shell splits it, and an open quote is refused" "$(cat bad.err)"
+
+# --- compare: your rows beside the report's. ---
+"$E" compare --controller lua:p.lua --json >cmp.json 2>cmp.err
+rc=$?
+rows4=$(grep -o '"driver": "lua p.lua", "states": [0-9]*' cmp.json | wc -l)
+rows7=$(grep -o '"driver": "lua p.lua", "segment": "[a-z]*"' cmp.json | wc -l)
+[ $rc -eq 0 ] && [ "$rows4" -eq 3 ] && [ "$rows7" -eq 2 ] && grep -q '"driver": "micro", "states": 6' cmp.json
+ok $? "compare --controller lua:FILE adds its rows to Table IV (each stage) and Table VII" \
+    "rc $rc $rows4 $rows7" "$(cat cmp.err)"
+"$E" compare --controller lua:p.lua >cmp.txt 2>&1
+grep -q '^lua p.lua  ' cmp.txt && grep -c 'lua p.lua' cmp.txt | grep -q '^3$'
+ok $? "compare's tables name your controller" "$(cat cmp.txt)"
+bad "--controller adds a controller of your own" compare --controller micro:2
+done_testing
