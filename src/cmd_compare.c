@@ -227,19 +227,12 @@ static int cmd_compare_exec(int argc, char **argv)
         { setup_driver_options, setup_take, &opts },
         { compare_options, take_own, &json },
     };
-    int rc, first;
+    int rc;
 
     memset(&opts, 0, sizeof opts);
-    rc = options_parse("compare", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0],
-                       &first);
+    rc = setup_parse("compare", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
-    for (int i = first; i < argc; i++) {
-        char what[160];
-
-        if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0)
-            return options_usage_error("compare", USAGE, what);
-    }
     if (opts.driver.cls != NULL && opts.driver.cls->arg == NULL)
         return options_usage_error("compare", USAGE, "--controller adds a controller of your own "
                                                      "(lua:FILE or exec:COMMAND); the built-in "

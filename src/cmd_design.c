@@ -60,18 +60,12 @@ static int cmd_design_exec(int argc, char **argv)
         { setup_run_options, setup_take, &opts },
         { design_options, take_own, &own },
     };
-    char what[160];
-    int rc, first;
+    int rc;
 
     memset(&opts, 0, sizeof opts);
-    rc = options_parse("design", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0],
-                       &first);
+    rc = setup_parse("design", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
-    for (int i = first; i < argc; i++) {
-        if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0)
-            return usage_error(what);
-    }
     rc = setup_load(&opts, &setup);
     if (rc != 0)
         return rc;

@@ -85,18 +85,13 @@ static int cmd_run_exec(int argc, char **argv)
         { batch_output_options, batch_take_output, &out },
         { run_options, take_own, &own },
     };
-    char what[160];
-    int rc, first;
+    int rc;
 
     memset(&opts, 0, sizeof opts);
     memset(&oc, 0, sizeof oc);
-    rc = options_parse("run", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &first);
+    rc = setup_parse("run", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
-    for (int i = first; i < argc; i++) {
-        if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0)
-            return usage_error(what);
-    }
     out.record = own.record;
     if (out.json && out.csv != NULL && strcmp(out.csv, "-") == 0)
         return usage_error("--json and --csv - both want the standard output");

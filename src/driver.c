@@ -14,7 +14,12 @@
 
 #include "driver.h"
 
-/* Every driver there is, in the order the front ends list them. */
+/* Every driver there is, in the order the front ends list them: a new one
+ * is its own file (driver_NAME.c, defining driver_NAME_class) and a line in
+ * each of these two lists. */
+extern const struct sim_driver_class driver_operator_class, driver_micro_class,
+    driver_lqr_class, driver_lua_class, driver_exec_class;
+
 static const struct sim_driver_class *const classes[] = {
     &driver_operator_class,
     &driver_micro_class,

@@ -2,7 +2,8 @@
  * driver.h - what every driver shares (report ch. IV-V, SPEC §10): the class's
  * functions, the sampling frame driver.c runs them in, and the power stage
  * that turns what a driver asks into a command.  One driver a file:
- * driver_operator.c, driver_micro.c, driver_lqr.c; the table is driver.c's.
+ * driver_operator.c, driver_micro.c, driver_lqr.c, driver_lua.c,
+ * driver_exec.c; the table is driver.c's.
  */
 #ifndef EVSIM_DRIVER_H
 #define EVSIM_DRIVER_H
@@ -85,12 +86,6 @@ double driver_schedule_at(const struct sim *s, double t);
  * operator's pedal is met: the motor voltage of that share of the most. */
 void driver_ask_pedal(const struct sim_state *st, double accel, double brake,
                       struct driver_ask *ask);
-
-extern const struct sim_driver_class driver_operator_class;
-extern const struct sim_driver_class driver_micro_class;
-extern const struct sim_driver_class driver_lqr_class;
-extern const struct sim_driver_class driver_lua_class;
-extern const struct sim_driver_class driver_exec_class;
 
 /* The power stage's states as no-load motor voltages, [0] off; 0 for a
  * chopper, which has a voltage rather than states. */

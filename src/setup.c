@@ -210,13 +210,16 @@ int setup_take(void *ctx, int id, const char *value)
     return rc;
 }
 
-int setup_take_deck(const char *arg, struct run_options *o, char *why, size_t n)
+int setup_parse(const char *cmd, const char *usage, int argc, char **argv,
+                const struct option_group *groups, size_t n_groups, struct run_options *o)
 {
-    if (o->deck != NULL) {
-        snprintf(why, n, "one deck at a time");
-        return -1;
-    }
-    o->deck = arg;
+    int first, rc = options_parse(cmd, usage, argc, argv, groups, n_groups, &first);
+
+    if (rc != 0)
+        return rc;
+    if (argc - first > 1)
+        return options_usage_error(cmd, usage, "one deck at a time");
+    o->deck = first < argc ? argv[first] : NULL;
     return 0;
 }
 

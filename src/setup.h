@@ -72,8 +72,11 @@ extern const struct option_def setup_run_options[];
  * 0, or EXIT_BAD_INPUT after a message for a bad value. */
 int setup_take(void *ctx, int id, const char *value);
 
-/* The deck, a command's one argument.  0, or -1 with why. */
-int setup_take_deck(const char *arg, struct run_options *o, char *why, size_t n);
+/* A command line of a command that runs a deck: its option groups read,
+ * its one argument the deck.  0, OPTIONS_HELP (the help printed: exit 0),
+ * or an exit status after a message. */
+int setup_parse(const char *cmd, const char *usage, int argc, char **argv,
+                const struct option_group *groups, size_t n_groups, struct run_options *o);
 
 /* Read the deck and the schedule with the overrides applied.  Prints every
  * problem; returns 0, EXIT_BAD_INPUT or 1. */

@@ -67,26 +67,20 @@ int cmd_drive_exec(int argc, char **argv)
         { dash_option_defs, dash_take_option, &dash },
         { drive_options, take_ghost, &dash },
     };
-    char what[160];
     const char *kept[SETUP_MAX_ARGS];
     char orphan[4096];
     struct recording rec;
     struct run_setup rec_setup;
     bool have_orphan;
     double dt = DRIVE_DT;
-    int nkept = 0, rc, first;
+    int nkept = 0, rc;
 
     memset(&opts, 0, sizeof opts);
     memset(&dash, 0, sizeof dash);
     dash.rate = DASH_RATE_ONE;
-    rc = options_parse("drive", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0],
-                       &first);
+    rc = setup_parse("drive", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
-    for (int i = first; i < argc; i++) {
-        if (setup_take_deck(argv[i], &opts, what, sizeof what) != 0)
-            return usage_error(what);
-    }
     /* What the drive runs with, for its recording: who drives is the
      * drive's own (an event in it), not an option. */
     for (int k = 0; k < opts.nargs; k++) {
