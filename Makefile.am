@@ -88,6 +88,7 @@ ui_libevsimui_a_SOURCES = \
 	ui/terminal.c ui/terminal.h \
 	ui/theme.c ui/theme.h \
 	ui/widgets.c ui/widgets.h \
+	ui/plot.c ui/plot.h \
 	ui/view_trace.c ui/view_gauges.c ui/view_panels.c \
 	ui/dash_history.c \
 	ui/cmd_drive.c ui/cmd_replay.c

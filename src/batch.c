@@ -353,8 +353,9 @@ static void history_warning(const char *why, char *err, size_t errlen)
 }
 
 long long batch_keep(const char *kind, const struct run_setup *setup, const char *driver,
-                           int states, const struct sim_totals *t, const struct sim_quality *q,
-                           const char *recording, char *errout, size_t errlen)
+                     const char *shares, int states, const struct sim_totals *t,
+                     const struct sim_quality *q, const char *recording, char *errout,
+                     size_t errlen)
 {
     char err[600], path[PATH_MAX];
     struct history *h = history_open(NULL, err, sizeof err);
@@ -368,6 +369,7 @@ long long batch_keep(const char *kind, const struct run_setup *setup, const char
     history_fill(&run, kind, setup->deck.name, setup->deck.text, setup->deck.len,
                  sim_schedule_name(setup->schedule), driver,
                  states == SIM_STAGE_DECK ? 0 : states, t, q);
+    snprintf(run.shares, sizeof run.shares, "%s", shares);
     /* Where the recording is, from anywhere. */
     snprintf(run.recording, sizeof run.recording, "%s",
              recording[0] != '\0' && realpath(recording, path) != NULL ? path : recording);

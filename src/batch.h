@@ -51,11 +51,13 @@ int batch_run(struct run_setup *setup, const struct batch_output *out,
  * (or NULL) and csv (or NULL); the JSON summary to stdout if json. */
 int batch_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, bool json);
 
-/* Keep a finished run in the history; a warning, not a failure, if it
+/* Keep a finished run in the history (shares: each driver's, "" for one
+ * driver); a warning, not a failure, if it
  * cannot be kept: to stderr, or into err if it is not NULL (the dashboard
  * has the terminal).  The run's id, or 0. */
 long long batch_keep(const char *kind, const struct run_setup *setup, const char *driver,
-                     int states, const struct sim_totals *t, const struct sim_quality *q,
-                     const char *recording, char *err, size_t errlen);
+                     const char *shares, int states, const struct sim_totals *t,
+                     const struct sim_quality *q, const char *recording, char *err,
+                     size_t errlen);
 
 #endif

@@ -19,10 +19,10 @@ static int usage_error(const char *what)
 struct history_args {
     struct history_filter f;
     const char *db;
-    bool json;
+    bool json, wide;
 };
 
-enum { OPT_DECK, OPT_SCHEDULE, OPT_DRIVER, OPT_LIMIT, OPT_JSON, OPT_DB };
+enum { OPT_DECK, OPT_SCHEDULE, OPT_DRIVER, OPT_LIMIT, OPT_JSON, OPT_WIDE, OPT_DB };
 
 static const struct option_def history_options[] = {
     { "deck", "NAME", "runs of decks whose name holds NAME", OPT_DECK, NULL },
@@ -31,6 +31,8 @@ static const struct option_def history_options[] = {
       NULL },
     { "limit", "N", "the newest N runs", OPT_LIMIT, NULL },
     { "json", NULL, "the runs as a JSON array", OPT_JSON, NULL },
+    { "wide", NULL, "every column (kind, whole names, shares, recording), however wide",
+      OPT_WIDE, NULL },
     { "db", "FILE", "another history than evsim's own", OPT_DB, NULL },
     { NULL, NULL, NULL, 0, NULL },
 };
@@ -56,6 +58,9 @@ static int take_arg(void *ctx, int id, const char *value)
     case OPT_JSON:
         a->json = true;
         break;
+    case OPT_WIDE:
+        a->wide = true;
+        break;
     default:
         a->f.limit = (int)strtol(value, &end, 10);
         if (a->f.limit <= 0 || *end != '\0')
@@ -67,21 +72,57 @@ static int take_arg(void *ctx, int id, const char *value)
 
 struct printer {
     bool json;
+    bool wide;                       /* every column, however wide */
     int n;
 };
+
+/* A deck's name without its directories or "(built in)". */
+static const char *short_deck(const char *deck)
+{
+    static char out[SIM_PATH_MAX];
+    const char *slash = strrchr(deck, '/');
+    char *built = NULL;
+
+    snprintf(out, sizeof out, "%s", slash != NULL ? slash + 1 : deck);
+    built = strstr(out, " (built in)");
+    if (built != NULL)
+        *built = '\0';
+    return out;
+}
+
+/* "2026-12-15 10:34:12" as "12-15 10:34". */
+static const char *short_when(const char *at)
+{
+    static char out[16];
+
+    snprintf(out, sizeof out, "%.5s %.5s", strlen(at) >= 19 ? at + 5 : at,
+             strlen(at) >= 19 ? at + 11 : "");
+    return out;
+}
 
 static void print_run(void *ctx, const struct history_run *r)
 {
     struct printer *p = ctx;
 
-    if (!p->json) {
+    if (!p->json && p->wide) {
         if (p->n == 0)
-            printf("%5s  %-19s  %-5s  %-24s  %-9s  %-12s  %8s  %9s  %6s  %5s  %s\n", "id", "when",
-                   "kind", "deck", "schedule", "driver", "km", "range km", "rms", "band",
-                   "recording");
-        printf("%5lld  %-19s  %-5s  %-24.24s  %-9.9s  %-12.12s  %8.3f  %9.1f  %6.2f  %5d  %s\n",
-               r->id, r->at, r->kind, r->deck, r->schedule, r->driver, r->distance_km, r->range_km,
-               r->rms_kmh, r->violations, r->recording);
+            printf("%5s  %-19s  %-5s  %-24s  %-9s  %-16s  %8s  %9s  %6s  %5s  %-24s  %s\n",
+                   "id", "when", "kind", "deck", "schedule", "driver", "km", "range km", "rms",
+                   "band", "shares", "recording");
+        printf("%5lld  %-19s  %-5s  %-24s  %-9s  %-16s  %8.3f  %9.1f  %6.2f  %5d  %-24s  %s\n",
+               r->id, r->at, r->kind, r->deck, r->schedule, r->driver, r->distance_km,
+               r->range_km, r->rms_kmh, r->violations, r->shares, r->recording);
+        p->n++;
+        return;
+    }
+    if (!p->json) {
+        /* Eighty columns; --wide for the rest. */
+        if (p->n == 0)
+            printf("%4s %-11s %-14s %-8s %-12s %7s %6s %5s %4s\n", "id", "when", "deck",
+                   "schedule", "driver", "km", "range", "rms", "band");
+        printf("%4lld %-11s %-14.14s %-8.8s %-12.12s %7.3f %6.1f %5.2f %4d\n", r->id,
+               short_when(r->at), short_deck(r->deck), r->schedule, r->driver, r->distance_km, r->range_km,
+               r->rms_kmh, r->violations);
         p->n++;
         return;
     }
@@ -96,6 +137,7 @@ static void print_run(void *ctx, const struct history_run *r)
         report_json_string(stdout, "deck_hash", r->deck_hash, true);
         report_json_string(stdout, "schedule", r->schedule, true);
         report_json_string(stdout, "driver", r->driver, true);
+        report_json_string(stdout, "shares", r->shares, true);
         printf("\"states\": %d, ", r->states);
         report_json_number(stdout, "time_s", r->time_s, true);
         report_json_number(stdout, "distance_km", r->distance_km, true);
@@ -115,10 +157,10 @@ static void print_run(void *ctx, const struct history_run *r)
 
 static int cmd_history_exec(int argc, char **argv)
 {
-    struct history_args a = { { NULL, NULL, NULL, NULL, 0 }, NULL, false };
+    struct history_args a = { { NULL, NULL, NULL, NULL, 0 }, NULL, false, false };
     const struct option_group groups[] = { { history_options, take_arg, &a } };
     struct history_filter *f = &a.f;
-    struct printer p = { false, 0 };
+    struct printer p = { false, false, 0 };
     struct history *h;
     char err[600];
     int rc, first;
@@ -133,6 +175,7 @@ static int cmd_history_exec(int argc, char **argv)
         return usage_error(what);
     }
     p.json = a.json;
+    p.wide = a.wide;
     h = history_open(a.db, err, sizeof err);
     if (h == NULL) {
         fprintf(stderr, "evsim: %s\n", err);

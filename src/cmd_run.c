@@ -112,7 +112,7 @@ static int cmd_run_exec(int argc, char **argv)
             sim_driver_describe(&setup.driver, who, sizeof who);
         else
             snprintf(who, sizeof who, "schedule");
-        batch_keep("run", &setup, who, setup.states, &oc.tot, &oc.q,
+        batch_keep("run", &setup, who, "", setup.states, &oc.tot, &oc.q,
                    out.record != NULL ? out.record : "", NULL, 0);
     }
     batch_outcome_free(&oc);

@@ -32,33 +32,77 @@ static void json_space(struct json *j)
         j->p++;
 }
 
-/* A string, its text into out (escapes kept as written: the keys that
- * matter have none). */
+/* Four hex digits: their value, or -1. */
+static long json_hex4(const char *p)
+{
+    long v = 0;
+
+    for (int i = 0; i < 4; i++) {
+        int c = p[i];
+
+        v *= 16;
+        if (c >= '0' && c <= '9')
+            v += c - '0';
+        else if (c >= 'a' && c <= 'f')
+            v += c - 'a' + 10;
+        else if (c >= 'A' && c <= 'F')
+            v += c - 'A' + 10;
+        else
+            return -1;
+    }
+    return v;
+}
+
+/* A string, its text into out with its escapes decoded ("\u0065" is an
+ * e), cut to n - 1 bytes; out may be NULL. */
 static bool json_string(struct json *j, char *out, size_t n)
 {
+    static const char plain[] = "\"\\/bfnrt", meant[] = "\"\\/\b\f\n\r\t";
     size_t k = 0;
 
     if (*j->p != '"')
         return false;
     for (j->p++; *j->p != '"'; j->p++) {
+        unsigned char bytes[3];
+        int nb = 1;
+
         if ((unsigned char)*j->p < 0x20)
             return false;
+        bytes[0] = (unsigned char)*j->p;
         if (*j->p == '\\') {
+            const char *e;
+
             j->p++;
             if (*j->p == 'u') {
-                for (int i = 1; i <= 4; i++)
-                    if (strchr("0123456789abcdefABCDEF", j->p[i]) == NULL || j->p[i] == '\0')
-                        return false;
+                long u = json_hex4(j->p + 1);
+
+                if (u <= 0)
+                    return false;   /* \u0000 would end the text early: refused */
                 j->p += 4;
-            } else if (strchr("\"\\/bfnrt", *j->p) == NULL || *j->p == '\0') {
+                /* UTF-8 of the code unit (a surrogate stays as it is). */
+                if (u < 0x80) {
+                    bytes[0] = (unsigned char)u;
+                } else if (u < 0x800) {
+                    bytes[0] = (unsigned char)(0xc0 | (u >> 6));
+                    bytes[1] = (unsigned char)(0x80 | (u & 0x3f));
+                    nb = 2;
+                } else {
+                    bytes[0] = (unsigned char)(0xe0 | (u >> 12));
+                    bytes[1] = (unsigned char)(0x80 | ((u >> 6) & 0x3f));
+                    bytes[2] = (unsigned char)(0x80 | (u & 0x3f));
+                    nb = 3;
+                }
+            } else if (*j->p != '\0' && (e = strchr(plain, *j->p)) != NULL) {
+                bytes[0] = (unsigned char)meant[e - plain];
+            } else {
                 return false;
             }
         }
-        if (k + 1 < n)
-            out[k++] = *j->p;
+        for (int i = 0; i < nb && out != NULL && k + 1 < n; i++)
+            out[k++] = (char)bytes[i];
     }
     j->p++;
-    if (n > 0)
+    if (out != NULL && n > 0)
         out[k] = '\0';
     return true;
 }

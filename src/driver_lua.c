@@ -16,6 +16,7 @@
 #include <lualib.h>
 
 #include "driver.h"
+#include "fault.h"
 
 #define LUA_MEMORY_CAP (64u << 20)   /* bytes a script may hold */
 #define LUA_HOOK_EVERY 1000          /* VM instructions between counts */
@@ -30,6 +31,7 @@ struct lua_driver {
     size_t used, cap;                /* bytes held, and the most allowed */
     long budget;                     /* counts left in the call under way */
     long budget_given;               /* and how many it had */
+    bool refused;                    /* the cap refused memory in the call under way */
     const char *calling;             /* what runs: "control", "init", "the script" */
     const struct sim *sim;           /* the sim, while control runs (schedule_at) */
     const struct sim_driver_host *host;
@@ -48,8 +50,10 @@ static void *lua_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
         ld->used -= old;
         return NULL;
     }
-    if (nsize > old && ld->used + (nsize - old) > ld->cap)
+    if (nsize > old && ld->used + (nsize - old) > ld->cap) {
+        ld->refused = true;
         return NULL;
+    }
     p = realloc(ptr, nsize);
     if (p != NULL)
         ld->used = ld->used - old + nsize;
@@ -119,6 +123,62 @@ static int sandbox_load(lua_State *L)
     return lua_gettop(L) - n;
 }
 
+/* setmetatable, refusing a finalizer: Lua runs __gc with its hooks off, so
+ * a finalizer could loop beyond the instruction budget's reach. */
+static int sandbox_setmetatable(lua_State *L)
+{
+    if (lua_istable(L, 2)) {
+        lua_pushliteral(L, "__gc");
+        if (lua_rawget(L, 2) != LUA_TNIL)
+            return luaL_error(L, "setmetatable: a controller may not have __gc finalizers");
+    }
+    lua_settop(L, 2);
+    lua_pushvalue(L, lua_upvalueindex(1));
+    lua_insert(L, 1);
+    lua_call(L, 2, 1);
+    return 1;
+}
+
+/* math.randomseed(): without a seed, the same one every run. */
+static int sandbox_randomseed(lua_State *L)
+{
+    int n = lua_gettop(L);
+
+    lua_pushvalue(L, lua_upvalueindex(1));
+    if (n == 0)
+        lua_pushinteger(L, 1983);
+    else
+        lua_insert(L, 1);
+    lua_call(L, n == 0 ? 1 : n, LUA_MULTRET);
+    return lua_gettop(L);
+}
+
+/* string.find, plain only: Lua's pattern matcher runs in C, where the
+ * instruction budget cannot stop a pattern that backtracks for hours. */
+static int sandbox_find(lua_State *L)
+{
+    lua_settop(L, 3);
+    lua_pushboolean(L, 1);
+    lua_pushvalue(L, lua_upvalueindex(1));
+    lua_insert(L, 1);
+    lua_call(L, 4, LUA_MULTRET);
+    return lua_gettop(L);
+}
+
+/* Replace a library function with a wrapper that has the original as its
+ * upvalue. */
+static void wrap(lua_State *L, const char *lib, const char *name, lua_CFunction fn)
+{
+    if (lib != NULL)
+        lua_getglobal(L, lib);
+    else
+        lua_pushglobaltable(L);
+    lua_getfield(L, -1, name);
+    lua_pushcclosure(L, fn, 1);
+    lua_setfield(L, -2, name);
+    lua_pop(L, 1);
+}
+
 /* s.schedule_at(t) (or s:schedule_at(t)): the schedule's speed at time t. */
 static int schedule_at(lua_State *L)
 {
@@ -140,6 +200,7 @@ static int open_sandbox(lua_State *L)
         { LUA_UTF8LIBNAME, luaopen_utf8 },
     };
     static const char *const gone[] = { "dofile", "loadfile", "require" };
+    static const char *const patterns[] = { "match", "gmatch", "gsub" };
 
     for (size_t i = 0; i < sizeof libs / sizeof libs[0]; i++) {
         luaL_requiref(L, libs[i].name, libs[i].func, 1);
@@ -149,16 +210,22 @@ static int open_sandbox(lua_State *L)
         lua_pushnil(L);
         lua_setglobal(L, gone[i]);
     }
-    lua_getglobal(L, "load");
-    lua_pushcclosure(L, sandbox_load, 1);
-    lua_setglobal(L, "load");
+    lua_getglobal(L, "string");
+    for (size_t i = 0; i < sizeof patterns / sizeof patterns[0]; i++) {
+        lua_pushnil(L);
+        lua_setfield(L, -2, patterns[i]);
+    }
+    lua_pop(L, 1);
+    wrap(L, NULL, "load", sandbox_load);
+    wrap(L, NULL, "setmetatable", sandbox_setmetatable);
+    wrap(L, "math", "randomseed", sandbox_randomseed);
+    wrap(L, "string", "find", sandbox_find);
     lua_pushcfunction(L, sandbox_print);
     lua_setglobal(L, "print");
     /* The same random numbers every run, so that a run repeats. */
     lua_getglobal(L, "math");
     lua_getfield(L, -1, "randomseed");
-    lua_pushinteger(L, 1983);
-    lua_call(L, 1, 0);
+    lua_call(L, 0, 0);
     lua_pop(L, 1);
     /* schedule_at, one closure for every sample's table. */
     lua_pushcfunction(L, schedule_at);
@@ -166,41 +233,63 @@ static int open_sandbox(lua_State *L)
     return 0;
 }
 
-/* The error a failed call or load left (status): its message, which Lua
- * gives as "FILE:LINE: ..." for errors in the script's code. */
+/* What a failed protected call left (status): its message, which Lua gives
+ * as "FILE:LINE: ..." for errors in the script's code. */
 static enum sim_status failed(struct lua_driver *ld, int status)
 {
     const char *msg = lua_tostring(ld->L, -1);
     enum sim_status st;
 
-    if (status == LUA_ERRMEM)
+    if (status == LUA_ERRMEM || ld->refused)
         st = driver_fail(ld->d, SIM_FAULT_CONTROLLER,
                          "%s: %s ran out of the %u MB a script may hold (not enough memory)",
                          ld->d->spec.source, ld->calling, LUA_MEMORY_CAP >> 20);
-    else if (msg != NULL && strncmp(msg, "attempt to load a binary chunk", 30) == 0)
-        st = driver_fail(ld->d, SIM_FAULT_CONTROLLER,
-                         "%s: a precompiled (binary) chunk; evsim runs Lua source text only",
-                         ld->d->spec.source);
     else if (msg != NULL)
         st = driver_fail(ld->d, SIM_FAULT_CONTROLLER, "%s", msg);
     else
         st = driver_fail(ld->d, SIM_FAULT_CONTROLLER, "%s: %s raised an error object (a %s value)",
                          ld->d->spec.source, ld->calling, luaL_typename(ld->L, -1));
-    lua_pop(ld->L, 1);
+    lua_settop(ld->L, 0);
     return st;
 }
 
-/* Call the function on the stack with nargs, nres results, within budget. */
-static enum sim_status call(struct lua_driver *ld, const char *what, long budget, int nargs,
-                            int nres)
+/* What a protected step works on: every call into the script's state
+ * happens inside one, so that no Lua error (a metamethod, memory) meets C
+ * code unprotected. */
+struct step {
+    struct lua_driver *ld;
+    const struct sim *s;
+    const struct sim_state *st;
+    double accel, brake;
+};
+
+/* Run fn(L) protected, with the budget for `what`. */
+static enum sim_status run_protected(struct lua_driver *ld, lua_CFunction fn, struct step *p,
+                                     const char *what, long budget)
 {
     int status;
 
     ld->calling = what;
     ld->budget = ld->budget_given = budget;
+    ld->refused = false;
+    ld->sim = p->s;
     lua_sethook(ld->L, count_hook, LUA_MASKCOUNT, LUA_HOOK_EVERY);
-    status = lua_pcall(ld->L, nargs, nres, 0);
-    return status == LUA_OK ? SIM_OK : failed(ld, status);
+    lua_settop(ld->L, 0);
+    lua_pushcfunction(ld->L, fn);
+    lua_pushlightuserdata(ld->L, p);
+    status = lua_pcall(ld->L, 1, 0, 0);
+    ld->sim = NULL;
+    if (status != LUA_OK)
+        return failed(ld, status);
+    lua_settop(ld->L, 0);
+    return SIM_OK;
+}
+
+/* Raise "FILE: message" from C, as the script's own errors read. */
+static int script_error(lua_State *L, const struct lua_driver *ld, const char *what)
+{
+    lua_pushfstring(L, "%s: %s", ld->d->spec.source, what);
+    return lua_error(L);
 }
 
 /* The vehicle, for init(deck). */
@@ -241,22 +330,51 @@ static void push_deck(lua_State *L, const struct sim_driver *d, const struct sim
     lua_setfield(L, -2, "dt");
 }
 
-/* sample_hz, if the script set it. */
-static enum sim_status sample_rate(struct lua_driver *ld)
+/* The script starts: the sandbox, its body, its control and sample_hz
+ * checked, init(deck) if it has one. */
+static int start(lua_State *L)
 {
-    lua_State *L = ld->L;
-    int type = lua_getglobal(L, "sample_hz");
-    double hz = lua_tonumber(L, -1);
+    struct step *p = lua_touserdata(L, 1);
+    struct lua_driver *ld = p->ld;
+    const struct sim_driver_spec *spec = &ld->d->spec;
+    char chunk[SIM_PATH_MAX + 2];
+    int type;
 
+    lua_pushcfunction(L, open_sandbox);
+    lua_call(L, 0, 0);
+    /* Messages name the file as given: "@FILE" makes Lua say "FILE:LINE:". */
+    snprintf(chunk, sizeof chunk, "@%s", spec->source);
+    ld->calling = "the script";
+    if (luaL_loadbufferx(L, spec->text, spec->len, chunk, "t") != LUA_OK) {
+        const char *msg = lua_tostring(L, -1);
+
+        if (msg != NULL && strncmp(msg, "attempt to load a binary chunk", 30) == 0)
+            return script_error(L, ld, "a precompiled (binary) chunk; evsim runs Lua source "
+                                       "text only");
+        return lua_error(L);
+    }
+    lua_call(L, 0, 0);
+    if (lua_getglobal(L, "control") != LUA_TFUNCTION)
+        return script_error(L, ld, "defines no function control(s)");
     lua_pop(L, 1);
-    if (type == LUA_TNIL)
-        return SIM_OK;
-    if (type != LUA_TNUMBER || !(hz >= LUA_SAMPLE_HZ_MIN && hz <= LUA_SAMPLE_HZ_MAX))
-        return driver_fail(ld->d, SIM_FAULT_CONTROLLER,
-                           "%s: sample_hz must be a number from %g to %g (samples a second)",
-                           ld->d->spec.source, LUA_SAMPLE_HZ_MIN, LUA_SAMPLE_HZ_MAX);
-    ld->d->interval_s = 1.0 / hz;
-    return SIM_OK;
+    type = lua_getglobal(L, "sample_hz");
+    if (type != LUA_TNIL) {
+        double hz = lua_tonumber(L, -1);
+
+        if (type != LUA_TNUMBER || !(hz >= LUA_SAMPLE_HZ_MIN && hz <= LUA_SAMPLE_HZ_MAX)) {
+            lua_pushfstring(L, "%s: sample_hz must be a number from %f to %f (samples a second)",
+                            spec->source, LUA_SAMPLE_HZ_MIN, LUA_SAMPLE_HZ_MAX);
+            return lua_error(L);
+        }
+        ld->d->interval_s = 1.0 / hz;
+    }
+    lua_pop(L, 1);
+    if (lua_getglobal(L, "init") == LUA_TFUNCTION) {
+        ld->calling = "init";
+        push_deck(L, ld->d, p->s);
+        lua_call(L, 1, 0);
+    }
+    return 0;
 }
 
 static void lua_driver_free(void *self)
@@ -270,10 +388,20 @@ static void lua_driver_free(void *self)
     free(ld);
 }
 
+/* Nothing should reach Lua's panic, every call being protected; if it
+ * does, it is evsim's mistake, not the script's. */
+static int panic(lua_State *L)
+{
+    const char *msg = lua_tostring(L, -1);
+
+    fault_assert(msg != NULL ? msg : "a Lua error outside any protected call", __FILE__,
+                 __LINE__);
+}
+
 static enum sim_status lua_create(struct sim_driver *d, struct sim *s)
 {
     struct lua_driver *ld = calloc(1, sizeof *ld);
-    char chunk[SIM_PATH_MAX + 2];
+    struct step p = { ld, s, NULL, 0.0, 0.0 };
     enum sim_status st;
     lua_State *L;
 
@@ -289,32 +417,8 @@ static enum sim_status lua_create(struct sim_driver *d, struct sim *s)
     ld->L = L;
     d->self = ld;
     *(struct lua_driver **)lua_getextraspace(L) = ld;
-    lua_sethook(L, count_hook, LUA_MASKCOUNT, LUA_HOOK_EVERY);
-    lua_pushcfunction(L, open_sandbox);
-    st = call(ld, "the sandbox", LUA_LOAD_BUDGET, 0, 0);
-    /* Messages name the file as given: "@FILE" makes Lua say "FILE:LINE:". */
-    snprintf(chunk, sizeof chunk, "@%s", d->spec.source);
-    if (st == SIM_OK) {
-        int status = luaL_loadbufferx(L, d->spec.text, d->spec.len, chunk, "t");
-
-        if (status != LUA_OK)
-            st = failed(ld, status);
-        else
-            st = call(ld, "the script", LUA_LOAD_BUDGET, 0, 0);
-    }
-    if (st == SIM_OK && lua_getglobal(L, "control") != LUA_TFUNCTION)
-        st = driver_fail(d, SIM_FAULT_CONTROLLER, "%s: defines no function control(s)",
-                         d->spec.source);
-    lua_settop(L, 0);
-    if (st == SIM_OK)
-        st = sample_rate(ld);
-    if (st == SIM_OK && lua_getglobal(L, "init") == LUA_TFUNCTION) {
-        push_deck(L, d, s);
-        ld->sim = s;
-        st = call(ld, "init", LUA_LOAD_BUDGET, 1, 0);
-        ld->sim = NULL;
-    }
-    lua_settop(L, 0);
+    lua_atpanic(L, panic);
+    st = run_protected(ld, start, &p, "the script", LUA_LOAD_BUDGET);
     if (st != SIM_OK) {
         lua_driver_free(ld);
         d->self = NULL;
@@ -344,55 +448,54 @@ static void push_state(lua_State *L, const struct sim_driver *d, const struct si
 /* One of control's answers: a number (brake may be left out), finite. */
 static bool answer(lua_State *L, int idx, bool optional, double *out)
 {
-    int isnum;
-
     if (optional && lua_isnoneornil(L, idx)) {
         *out = 0.0;
         return true;
     }
-    *out = lua_tonumberx(L, idx, &isnum);
-    return isnum && isfinite(*out);
+    *out = lua_tonumber(L, idx);
+    return lua_type(L, idx) == LUA_TNUMBER && isfinite(*out);
+}
+
+/* A sample: control(s), its two answers checked. */
+static int sample(lua_State *L)
+{
+    struct step *p = lua_touserdata(L, 1);
+    lua_Debug ar;
+    char got[2][48];
+
+    if (lua_getglobal(L, "control") != LUA_TFUNCTION)
+        return script_error(L, p->ld, "control(s) is no longer a function");
+    lua_pushvalue(L, -1);
+    lua_getinfo(L, ">S", &ar);   /* where control is defined, for a bad answer */
+    push_state(L, p->ld->d, p->s, p->st);
+    lua_call(L, 1, 2);
+    if (answer(L, -2, false, &p->accel) && answer(L, -1, true, &p->brake))
+        return 0;
+    for (int i = 0; i < 2; i++) {
+        if (lua_type(L, i - 2) == LUA_TNUMBER)
+            snprintf(got[i], sizeof got[i], "%g", lua_tonumber(L, i - 2));
+        else
+            snprintf(got[i], sizeof got[i], "%s", luaL_typename(L, i - 2));
+    }
+    lua_pushfstring(L, "%s:%d: control returned %s, %s where it should return accel, brake "
+                       "(numbers from 0 to 1)",
+                    ar.short_src, ar.linedefined, got[0], got[1]);
+    return lua_error(L);
 }
 
 static enum sim_status lua_sample(struct sim_driver *d, const struct sim *s,
                                   const struct sim_state *st, struct driver_ask *ask)
 {
-    struct lua_driver *ld = d->self;
-    lua_State *L = ld->L;
-    enum sim_status status;
-    double accel, brake;
+    struct step p = { d->self, s, st, 0.0, 0.0 };
+    enum sim_status status = run_protected(d->self, sample, &p, "control", LUA_CALL_BUDGET);
 
-    lua_getglobal(L, "control");
-    push_state(L, d, s, st);
-    ld->sim = s;
-    status = call(ld, "control", LUA_CALL_BUDGET, 1, 2);
-    ld->sim = NULL;
     if (status != SIM_OK) {
         size_t used = strlen(d->fault.text);
 
         snprintf(d->fault.text + used, sizeof d->fault.text - used, " (at t = %.3f s)", st->t_s);
         return status;
     }
-    if (!answer(L, -2, false, &accel) || !answer(L, -1, true, &brake)) {
-        char got[2][48];
-        lua_Debug ar;
-
-        for (int i = 0; i < 2; i++) {
-            if (lua_type(L, i - 2) == LUA_TNUMBER)
-                snprintf(got[i], sizeof got[i], "%g", lua_tonumber(L, i - 2));
-            else
-                snprintf(got[i], sizeof got[i], "%s", luaL_typename(L, i - 2));
-        }
-        lua_settop(L, 0);
-        lua_getglobal(L, "control");
-        lua_getinfo(L, ">S", &ar);
-        return driver_fail(d, SIM_FAULT_CONTROLLER,
-                           "%s:%d: control returned %s, %s where it should return accel, brake "
-                           "(numbers from 0 to 1)",
-                           ar.short_src, ar.linedefined, got[0], got[1]);
-    }
-    lua_settop(L, 0);
-    driver_ask_pedal(st, accel, brake, ask);
+    driver_ask_pedal(st, p.accel, p.brake, ask);
     return SIM_OK;
 }
 

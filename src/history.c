@@ -3,7 +3,8 @@
  *
  * The schema's version is the database's user_version.  Version 1 kept who
  * drove what and how far; version 2 added the deck's hash, the power stage,
- * the range, the drive quality, the recording and the evsim that ran it.
+ * the range, the drive quality, the recording and the evsim that ran it;
+ * version 3 each driver's share of a drive with hand-overs.
  * Opening a database migrates it forward in one transaction.
  */
 #include <math.h>
@@ -55,6 +56,8 @@ static const char migrate_v2[] =
     /* What version 1 kept gives version 2's range. */
     "UPDATE runs SET range_km = distance_km * 100.0 / discharge_pct WHERE discharge_pct > 0;"
     "CREATE INDEX runs_by_deck ON runs (deck_hash, schedule);";
+
+static const char migrate_v3[] = "ALTER TABLE runs ADD COLUMN shares TEXT NOT NULL DEFAULT '';";
 
 static int sql_fail(struct history *h, const char *what, char *err, size_t errlen)
 {
@@ -132,6 +135,8 @@ static int migrate(struct history *h, char *err, size_t errlen)
     if (v < 1 && exec(h, schema_v1, "cannot create the history", err, errlen) != 0)
         goto rollback;
     if (v < 2 && exec(h, migrate_v2, "cannot migrate the history to schema 2", err, errlen) != 0)
+        goto rollback;
+    if (v < 3 && exec(h, migrate_v3, "cannot migrate the history to schema 3", err, errlen) != 0)
         goto rollback;
     snprintf(sql, sizeof sql, "PRAGMA user_version = %d;", HISTORY_SCHEMA);
     if (exec(h, sql, "cannot set the schema's version", err, errlen) != 0)
@@ -250,9 +255,9 @@ int history_add(struct history *h, const struct history_run *r, long long *id, c
     static const char sql[] =
         "INSERT INTO runs (at, kind, deck, deck_hash, schedule, driver, states, time_s,"
         " distance_km, battery_kwh, discharge_pct, range_km, rms_kmh, violations, violation_s,"
-        " er, dr, eer, ascr, iwr, rmsse_kmh, end_reason, recording, version)"
+        " er, dr, eer, ascr, iwr, rmsse_kmh, end_reason, recording, version, shares)"
         " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17,"
-        " ?18, ?19, ?20, ?21, ?22, ?23, ?24);";
+        " ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25);";
     const double nums[] = { r->time_s, r->distance_km, r->battery_kwh, r->discharge_pct,
                             r->range_km, r->rms_kmh };
     const double quality[] = { r->violation_s, r->er, r->dr, r->eer, r->ascr, r->iwr,
@@ -277,6 +282,7 @@ int history_add(struct history *h, const struct history_run *r, long long *id, c
     sqlite3_bind_text(st, 22, r->end, -1, SQLITE_STATIC);
     sqlite3_bind_text(st, 23, r->recording, -1, SQLITE_STATIC);
     sqlite3_bind_text(st, 24, r->version, -1, SQLITE_STATIC);
+    sqlite3_bind_text(st, 25, r->shares, -1, SQLITE_STATIC);
     rc = sqlite3_step(st);
     sqlite3_finalize(st);
     if (rc != SQLITE_DONE)
@@ -315,7 +321,7 @@ int history_list(struct history *h, const struct history_filter *f, history_fn f
     static const char sql[] =
         "SELECT id, at, kind, deck, deck_hash, schedule, driver, states, time_s, distance_km,"
         " battery_kwh, discharge_pct, range_km, rms_kmh, violations, violation_s, er, dr, eer,"
-        " ascr, iwr, rmsse_kmh, end_reason, recording, version FROM runs"
+        " ascr, iwr, rmsse_kmh, end_reason, recording, version, shares FROM runs"
         " WHERE (?1 = '' OR deck_hash = ?1) AND (?2 = '' OR instr(deck, ?2) > 0)"
         " AND (?3 = '' OR schedule = ?3) AND (?4 = '' OR substr(driver, 1, length(?4)) = ?4)"
         " ORDER BY id DESC LIMIT ?5;";
@@ -355,6 +361,7 @@ int history_list(struct history *h, const struct history_filter *f, history_fn f
         column_text(st, 22, r.end, sizeof r.end);
         column_text(st, 23, r.recording, sizeof r.recording);
         column_text(st, 24, r.version, sizeof r.version);
+        column_text(st, 25, r.shares, sizeof r.shares);
         fn(ctx, &r);
     }
     sqlite3_finalize(st);

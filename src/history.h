@@ -14,7 +14,7 @@
 
 #include "sim.h"
 
-#define HISTORY_SCHEMA 2
+#define HISTORY_SCHEMA 3
 
 struct history;
 
@@ -25,7 +25,10 @@ struct history_run {
     char deck[SIM_PATH_MAX];
     char deck_hash[17];
     char schedule[64];
-    char driver[32];                 /* "you", "operator", "micro 2", "LQR case 3", "schedule" */
+    char driver[64];                 /* "you", "operator", "micro 2", "LQR case 3", "lua pi.lua",
+                                        "schedule"; a drive's is the driver's who drove most of it,
+                                        "you" if you drove (almost) all of it, "you (70 %)" if not */
+    char shares[200];                /* each driver's share of a drive: "you 72 %, micro 3 28 %" */
     int states;                      /* the power stage (0: the deck's) */
     double time_s, distance_km, battery_kwh, discharge_pct;
     double range_km;                 /* distance per discharge, to 100 % */

@@ -31,7 +31,7 @@ int journal_open(struct journal *j, const struct recording *rec, const char **wh
     snprintf(name, sizeof name, "journal/" JOURNAL_PREFIX "%ld" JOURNAL_SUFFIX, (long)getpid());
     if (datadir_path(name, j->path, sizeof j->path, why) != 0)
         return -1;
-    j->f = fopen(j->path, "w");
+    j->f = fopen(j->path, "we");   /* not a controller's program's to inherit */
     if (j->f == NULL) {
         *why = strerror(errno);
         return -1;

@@ -1,8 +1,10 @@
 /*
  * program.c - a controller's program over pipes (program.h).  The child gets
  * a pipe for each of its standard streams and dies with evsim
- * (PR_SET_PDEATHSIG); a write to a program that has gone is an answer
- * ("it exited"), never a SIGPIPE.
+ * (PR_SET_PDEATHSIG), in a session and process group of its own, which is
+ * killed whole when it lingers.  Its input is written without blocking, so a
+ * program that stops reading cannot stop evsim; a write to a program that
+ * has gone is an answer ("it exited"), never a SIGPIPE.
  */
 #define _GNU_SOURCE
 #include <errno.h>
@@ -19,18 +21,21 @@
 
 #include "program.h"
 
-#define PROGRAM_BUF 8192
+#define PROGRAM_BUF 8192             /* the longest line of an answer */
 #define PROGRAM_REAP_STEP_MS 10
+#define PROGRAM_LINGER_S 0.5         /* a program whose input has closed may take this to exit */
 #define LAST_WORDS_MS 100            /* for a program's stderr after it has gone */
+#define ERR_CHUNK_MAX (64 << 10)     /* stderr passed on at one go, at most */
 
 
 struct program {
-    pid_t pid;
+    pid_t pid;                       /* and its process group's id */
     int in, out, err;                /* its stdin (ours to write), stdout and stderr */
     char obuf[PROGRAM_BUF];          /* what it wrote to stdout not yet taken */
     size_t olen;
     char ebuf[PROGRAM_BUF];          /* a line of stderr being written */
     size_t elen;
+    bool overlong;                   /* a line of stdout longer than obuf */
     char last_words[200];            /* its last line on stderr */
     int status;                      /* as waitpid gave it, once reaped */
     bool reaped;
@@ -116,7 +121,7 @@ static double now_s(void)
  * signals as a new program expects them; an exec that fails writes errno to
  * report (which closes on a successful exec). */
 static void child(char **argv, char **envp, const int *in, const int *out, const int *err,
-                  int report)
+                  int report, pid_t parent)
 {
     sigset_t none;
     int e;
@@ -127,7 +132,12 @@ static void child(char **argv, char **envp, const int *in, const int *out, const
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
     signal(SIGHUP, SIG_DFL);
+    /* A session of its own: not the terminal's signals, and a group that
+     * can be killed whole with what it starts. */
+    setsid();
     prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent)
+        _exit(127);   /* evsim went before the death signal was armed */
     if (dup2(in[0], STDIN_FILENO) < 0 || dup2(out[1], STDOUT_FILENO) < 0
         || dup2(err[1], STDERR_FILENO) < 0)
         _exit(127);
@@ -145,7 +155,8 @@ static void close_fd(int *fd)
     *fd = -1;
 }
 
-/* Wait for the child for up to wait_s, then kill it; reap it. */
+/* Wait for the child for up to wait_s, then kill it; reap it.  What it
+ * started goes with it: its process group is killed either way. */
 static void reap(struct program *pr, double wait_s)
 {
     double until = now_s() + wait_s;
@@ -154,12 +165,14 @@ static void reap(struct program *pr, double wait_s)
         return;
     while (waitpid(pr->pid, &pr->status, WNOHANG) == 0) {
         if (now_s() >= until) {
+            kill(-pr->pid, SIGKILL);
             kill(pr->pid, SIGKILL);
             waitpid(pr->pid, &pr->status, 0);
             break;
         }
         poll(NULL, 0, PROGRAM_REAP_STEP_MS);
     }
+    kill(-pr->pid, SIGKILL);
     pr->reaped = true;
 }
 
@@ -185,8 +198,11 @@ static void drain_err(struct program *pr, const struct program_service *sv, int 
 {
     char chunk[1024];
     ssize_t got;
+    size_t taken = 0;
 
-    while (pr->err >= 0) {
+    /* At most ERR_CHUNK_MAX at a go: a program that floods its stderr is
+     * read from again at the next sample, and cannot hold evsim here. */
+    while (pr->err >= 0 && taken < ERR_CHUNK_MAX) {
         struct pollfd p = { pr->err, POLLIN, 0 };
 
         if (poll(&p, 1, wait_ms) <= 0)
@@ -198,6 +214,7 @@ static void drain_err(struct program *pr, const struct program_service *sv, int 
             close_fd(&pr->err);
             break;
         }
+        taken += (size_t)got;
         for (ssize_t i = 0; i < got; i++) {
             if (chunk[i] != '\n' && pr->elen + 1 < sizeof pr->ebuf) {
                 pr->ebuf[pr->elen++] = chunk[i];
@@ -240,6 +257,7 @@ static int program_start(void *ctx, const char *command, void **link, char *why,
     struct program *pr;
     const char *bad;
     ssize_t got;
+    pid_t parent;
     int e;
 
     (void)ctx;
@@ -255,13 +273,14 @@ static int program_start(void *ctx, const char *command, void **link, char *why,
                  strerror(pr == NULL || envp == NULL ? ENOMEM : errno));
         goto fail;
     }
+    parent = getpid();
     pr->pid = fork();
     if (pr->pid < 0) {
         snprintf(why, n, "cannot start it: %s", strerror(errno));
         goto fail;
     }
     if (pr->pid == 0)
-        child(argv, envp, in, out, err, report[1]);
+        child(argv, envp, in, out, err, report[1], parent);
     free(envp);
     envp = NULL;
     close(in[0]);
@@ -271,6 +290,9 @@ static int program_start(void *ctx, const char *command, void **link, char *why,
     pr->in = in[1];
     pr->out = out[0];
     pr->err = err[0];
+    /* Written without blocking: a program that stops reading is waited for
+     * only as long as an answer is. */
+    fcntl(pr->in, F_SETFL, fcntl(pr->in, F_GETFL) | O_NONBLOCK);
     /* The report pipe closes on exec, or brings exec's errno. */
     do
         got = read(report[0], &e, sizeof e);
@@ -299,9 +321,10 @@ fail:
     return -1;
 }
 
-/* One line to it, with SIGPIPE held off: a program that has gone is an
- * EPIPE here.  0, or -1. */
-static int write_line(struct program *pr, const char *line)
+/* One line to it, by `until`, with SIGPIPE held off: a program that has
+ * gone is an EPIPE here.  0; -1 if it has gone; -2 if it did not take the
+ * line in time (its input is full: it does not read). */
+static int write_line(struct program *pr, const char *line, double until)
 {
     size_t len = strlen(line), done = 0;
     sigset_t pipe_set, old;
@@ -316,22 +339,30 @@ static int write_line(struct program *pr, const char *line)
         size_t left = done < len ? len - done : 1;
         ssize_t w = write(pr->in, from, left);
 
-        if (w < 0 && errno == EINTR)
-            continue;
-        if (w < 0)
-            rc = -1;
-        else
+        if (w >= 0) {
             done += (size_t)w;
+        } else if (errno == EAGAIN) {
+            struct pollfd p = { pr->in, POLLOUT, 0 };
+            double wait = until - now_s();
+
+            if (wait <= 0.0)
+                rc = -2;
+            else if (poll(&p, 1, (int)(wait * 1000.0) + 1) < 0 && errno != EINTR)
+                rc = -1;
+        } else if (errno != EINTR) {
+            rc = -1;
+        }
     }
     /* A SIGPIPE the write raised is taken here, not delivered. */
-    if (rc != 0 && errno == EPIPE)
+    if (rc == -1 && errno == EPIPE)
         sigtimedwait(&pipe_set, NULL, &zero);
     sigprocmask(SIG_SETMASK, &old, NULL);
     return rc;
 }
 
 /* Its next line of stdout into reply, waiting until `until`; 1 for a line,
- * 0 at the end of its output, -1 for a timeout. */
+ * 0 at the end of its output, -1 for a timeout, 2 for a line that is no
+ * answer (longer than reply can hold, or with a NUL in it). */
 static int read_line(struct program *pr, const struct program_service *sv, double until,
                      char *reply, size_t n)
 {
@@ -341,17 +372,23 @@ static int read_line(struct program *pr, const struct program_service *sv, doubl
         double left = until - now_s();
         ssize_t got;
 
-        if (nl != NULL || pr->olen == sizeof pr->obuf) {
-            size_t len = nl != NULL ? (size_t)(nl - pr->obuf) : pr->olen;
-            size_t keep = len < n ? len : n - 1;
+        if (nl == NULL && pr->olen == sizeof pr->obuf) {
+            pr->overlong = true;   /* no line at all: the protocol is lost */
+            return 2;
+        }
+        if (nl != NULL) {
+            size_t len = (size_t)(nl - pr->obuf);
 
-            memcpy(reply, pr->obuf, keep);
-            reply[keep] = '\0';
-            if (keep > 0 && reply[keep - 1] == '\r')
-                reply[keep - 1] = '\0';
-            len += nl != NULL;
-            memmove(pr->obuf, pr->obuf + len, pr->olen - len);
-            pr->olen -= len;
+            if (len >= n || memchr(pr->obuf, '\0', len) != NULL) {
+                pr->overlong = len >= n;
+                return 2;          /* too long, or not text */
+            }
+            memcpy(reply, pr->obuf, len);
+            reply[len] = '\0';
+            if (len > 0 && reply[len - 1] == '\r')
+                reply[len - 1] = '\0';
+            memmove(pr->obuf, pr->obuf + len + 1, pr->olen - len - 1);
+            pr->olen -= len + 1;
             return 1;
         }
         if (pr->out < 0)
@@ -381,18 +418,33 @@ static int program_ask(void *ctx, void *link, const char *line, char *reply, siz
     struct program *pr = link;
     int got;
 
+    double until = now_s() + sv->timeout_s;
+    int wrote;
+
     drain_err(pr, sv, 0);
-    got = write_line(pr, line) != 0 ? 0 : read_line(pr, sv, now_s() + sv->timeout_s, reply, n);
+    wrote = write_line(pr, line, until);
+    got = wrote == -1 ? 0 : wrote == -2 ? -1 : read_line(pr, sv, until, reply, n);
     if (got == 1)
         return 0;
+    if (got == 2) {
+        /* What it said is passed back as the answer, for the driver to
+         * quote and refuse. */
+        if (pr->overlong)
+            snprintf(reply, n, "(a line longer than %zu bytes)", n - 1);
+        else
+            snprintf(reply, n, "(a line with a NUL byte in it)");
+        return 0;
+    }
     if (got == 0) {
         /* Gone (or its output closed): reap it, then its last words. */
-        reap(pr, sv->timeout_s);
+        reap(pr, PROGRAM_LINGER_S);
         drain_err(pr, sv, LAST_WORDS_MS);
         how_it_ended(pr, why, why_n);
         return -1;
     }
-    snprintf(why, why_n, "it did not answer within %g s", sv->timeout_s);
+    snprintf(why, why_n, wrote == -2 ? "it did not read its input within %g s"
+                                     : "it did not answer within %g s",
+             sv->timeout_s);
     return -1;
 }
 
@@ -404,7 +456,7 @@ static void program_stop(void *ctx, void *link)
     if (pr == NULL)
         return;
     close_fd(&pr->in);               /* its input ends: a well-made program exits */
-    reap(pr, sv->timeout_s);
+    reap(pr, PROGRAM_LINGER_S);
     drain_err(pr, sv, LAST_WORDS_MS);
     close_fd(&pr->out);
     close_fd(&pr->err);

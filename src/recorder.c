@@ -85,6 +85,22 @@ int recorder_take_events(struct recording *r, const struct session_event *events
     return 0;
 }
 
+int recorder_take_script(struct recording *r, const struct recording *from)
+{
+    if (r->script_text != NULL || from == NULL || from->script_text == NULL)
+        return 0;
+    r->script_text = malloc(from->script_len + 1);
+    if (r->script_text == NULL) {
+        cli_error("out of memory making the recording");
+        return 1;
+    }
+    memcpy(r->script_text, from->script_text, from->script_len + 1);
+    r->script_len = from->script_len;
+    snprintf(r->script_name, sizeof r->script_name, "%s", from->script_name);
+    r->format = 2;
+    return 0;
+}
+
 int recorder_take_session(struct recording *r, const struct session *s)
 {
     if (s->events_failed) {

@@ -23,6 +23,10 @@ int recorder_take_session(struct recording *r, const struct session *s);
  * 0, or 1 (no memory). */
 int recorder_take_events(struct recording *r, const struct session_event *events, size_t n);
 
+/* The script another recording holds (a drive recovered from its journal
+ * carries on with it), if r has none.  0, or 1 (no memory). */
+int recorder_take_script(struct recording *r, const struct recording *from);
+
 /* Save atomically: the old file or the whole new one.  0, or -1 with *why. */
 int recorder_save(const struct recording *r, const char *path, const char **why);
 

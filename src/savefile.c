@@ -1,4 +1,5 @@
 /* savefile.c - atomic replacement of a file: temporary, fsync, rename. */
+#define _GNU_SOURCE
 #include <errno.h>
 #include <sys/stat.h>
 #include <fcntl.h>
@@ -33,7 +34,7 @@ int savefile_open(struct savefile *s, const char *path, const char **why)
     }
     snprintf(s->path, sizeof s->path, "%s", path);
     snprintf(s->tmp, sizeof s->tmp, "%s.tmp-XXXXXX", path);
-    fd = mkstemp(s->tmp);
+    fd = mkostemp(s->tmp, O_CLOEXEC);
     if (fd < 0) {
         *why = strerror(errno);
         return -1;
@@ -90,7 +91,7 @@ int savefile_commit(struct savefile *s, const char **why)
         dir[1] = '\0';
     else
         *slash = '\0';
-    dfd = open(dir, O_RDONLY | O_DIRECTORY);
+    dfd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dfd >= 0) {
         fsync(dfd);
         close(dfd);

@@ -455,9 +455,16 @@ enum sim_status session_apply(struct session *s, const struct session_event *e)
         if (s->who.cls == NULL)
             pedal_to(s, e->a);
         return SIM_OK;
-    case EVENT_COMMAND:
+    case EVENT_COMMAND: {
+        /* Kept again, so that a drive played back and carried on (a
+         * journal recovered) still holds what the controller asked. */
+        struct session_event *kept = log_event(s, EVENT_COMMAND, 0, NULL);
+
+        if (kept != NULL)
+            kept->cmd = e->cmd;
         s->played = e->cmd;
         return SIM_OK;
+    }
     case EVENT_CLUTCH:
         if (s->deck->hybrid.present)
             clutch_to(s, e->a < 0 ? -1 : e->a != 0);
@@ -498,4 +505,83 @@ void session_update_quality(struct session *s)
 {
     if (sim_get_quality(s->sim, &s->quality) == SIM_OK)
         s->quality_t = sim_time(s->sim);
+}
+
+/* The increments each stretch ran: the hand-overs' own, merged where the
+ * same driver took the wheel again at once. */
+int session_stretches(const struct session *s, struct session_stretch *out, int max)
+{
+    int n = 0;
+
+    if (max < 1)
+        return 0;
+    out[n].from_s = 0.0;
+    snprintf(out[n++].who, sizeof out[0].who, "you");
+    for (size_t i = 0; i < s->n_events; i++) {
+        const struct session_event *e = &s->events[i];
+        struct session_stretch *st;
+        struct sim_driver_spec who = { .cls = e->driver, .variant = e->a, .source = e->source };
+
+        if (e->kind != EVENT_DRIVER)
+            continue;
+        /* A hand-over at the same increment replaces the stretch before. */
+        st = n > 0 && (long)lround(out[n - 1].from_s / s->dt) == e->k ? &out[n - 1]
+             : n < max                                                ? &out[n++]
+                                                                      : NULL;
+        if (st == NULL)
+            break;
+        st->from_s = (double)e->k * s->dt;
+        if (who.cls == NULL)
+            snprintf(st->who, sizeof st->who, "you");
+        else
+            sim_driver_describe(&who, st->who, sizeof st->who);
+        if (st > out && strcmp(st[-1].who, st->who) == 0)
+            n--;   /* the same driver again: one stretch */
+    }
+    return n;
+}
+
+int session_shares(const struct session *s, struct session_share *out, int max)
+{
+    struct session_stretch st[64];
+    int ns = session_stretches(s, st, 64), n = 0;
+    double total = (double)s->k * s->dt;
+
+    for (int i = 0; i < ns; i++) {
+        double to = i + 1 < ns ? st[i + 1].from_s : total, len = to - st[i].from_s;
+        int k = 0;
+
+        while (k < n && strcmp(out[k].who, st[i].who) != 0)
+            k++;
+        if (k == n) {
+            if (n == max)
+                continue;
+            snprintf(out[n].who, sizeof out[n].who, "%s", st[i].who);
+            out[n++].share = 0.0;
+        }
+        out[k].share += total > 0.0 ? len / total : (i == 0 ? 1.0 : 0.0);
+    }
+    /* Most first. */
+    for (int i = 1; i < n; i++) {
+        for (int j = i; j > 0 && out[j].share > out[j - 1].share; j--) {
+            struct session_share t = out[j];
+
+            out[j] = out[j - 1];
+            out[j - 1] = t;
+        }
+    }
+    return n;
+}
+
+void session_owner(const struct session *s, char *out, size_t n)
+{
+    struct session_share sh[16];
+    int k = session_shares(s, sh, 16);
+
+    if (k == 0 || (strcmp(sh[0].who, "you") == 0 && sh[0].share >= SESSION_YOURS))
+        snprintf(out, n, "you");
+    else if (strcmp(sh[0].who, "you") == 0)
+        snprintf(out, n, "you (%.0f %%)", 100.0 * sh[0].share);
+    else
+        snprintf(out, n, "%s", sh[0].who);
 }

@@ -103,6 +103,32 @@ const char *session_driver_name(const struct session *s);
 /* Does a controller drive (live, or played back from a recording)? */
 bool session_controlled(const struct session *s);
 
+/* Who drove which stretch of the drive so far: each hand-over's time and
+ * who took the wheel ("you" first), in order; how many (at most max). */
+struct session_stretch {
+    double from_s;
+    char who[64];
+};
+
+int session_stretches(const struct session *s, struct session_stretch *out, int max);
+
+/* Each driver's share of the drive so far, most first: how many (at most
+ * max).  A drive is the driver's who drove most of it; it is yours if you
+ * drove at least SESSION_YOURS of it. */
+#define SESSION_YOURS 0.95
+
+struct session_share {
+    char who[64];
+    double share;                    /* 0-1 of the increments run */
+};
+
+int session_shares(const struct session *s, struct session_share *out, int max);
+
+/* The name the history keeps a drive by: the driver who drove most of it,
+ * "you" only if you drove (almost) all of it, "you (NN %)" if most but not
+ * all of it. */
+void session_owner(const struct session *s, char *out, size_t n);
+
 /* The pedal: move by notches, set the accelerator to a fraction (0-1), or
  * the brake to its next notch.  While a controller drives or a recording
  * plays, this changes nothing and returns false. */

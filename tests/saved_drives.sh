@@ -101,10 +101,10 @@ ok $? "a saved unfinished drive replays to its end, the same each time" "rc $rc1
 rm -f "$saved"
 
 # A whole drive saved at its end carries its result, and the replay meets it.
+# You drive all of it: it is yours, in the history and for the ghost.
 start "$E --paused --schedule j227a-b"
 wait_for 'PAUSED'
-keys k k k k k; for i in 1 2 3 4 5 6 7 8 9 10; do keys '>'; done
-keys c; for i in 1 2 3 4 5 6 7 8 9; do keys +; done; keys p
+keys k k k; i=0; while [ $i -lt 80 ]; do keys '>'; i=$((i + 1)); done
 wait_for 'The schedule is done'
 keys s
 wait_for 'saved to evsim-drive-'
@@ -137,11 +137,15 @@ ok $? "a replay quits without asking (nothing to lose)" "$(screen)"
 # --- The history. ---
 "$E" run --schedule j227a-b --controller micro:2 --summary >/dev/null 2>&1
 "$E" run --schedule j227a-b --controller operator --summary >/dev/null 2>&1
-"$E" history >h.txt 2>h.err
+"$E" history --wide >h.txt 2>h.err
 rc=$?
 [ $rc -eq 0 ] && grep -q 'micro 2' h.txt && grep -q 'LQR case 8' h.txt && grep -q ' schedule ' h.txt \
     && grep -q '^ *[0-9]*  [0-9-]* [0-9:]*  drive ' h.txt && grep -q 'evsim-drive-.*\.evrec' h.txt
-ok $? "evsim history lists every finished run and drive, with the recording saved" "$(cat h.txt h.err)"
+ok $? "evsim history --wide lists every finished run and drive, with the recording saved" "$(cat h.txt h.err)"
+"$E" history >h80.txt 2>&1
+wide=$(awk 'length($0) > 80' h80.txt | wc -l)
+[ "$wide" -eq 0 ] && grep -q 'micro 2' h80.txt && head -1 h80.txt | grep -q 'driver'
+ok $? "evsim history fits 80 columns" "$(cat h80.txt)"
 "$E" history --driver micro --json >hj.txt 2>&1
 head -c 2 hj.txt | grep -q '^\[{' && grep -q '"driver": "micro 2"' hj.txt && ! grep -q '"driver": "operator"' hj.txt \
     && grep -q '"j2951": {"er": ' hj.txt && grep -q '"deck_hash": "[0-9a-f]\{16\}"' hj.txt

@@ -57,7 +57,7 @@ static void a_run(struct history_run *r, const char *driver, double km, double p
 struct count {
     int n;
     double range_km;
-    char driver[32];
+    char driver[64];
 };
 
 static void counter(void *ctx, const struct history_run *r)
@@ -132,7 +132,7 @@ static void migrated(void **state)
     h = history_open(path, err, sizeof err);
     if (h == NULL)
         fail_msg("%s", err);
-    assert_int_equal(history_schema(h), 2);
+    assert_int_equal(history_schema(h), HISTORY_SCHEMA);
     assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
     assert_int_equal(c.n, 1);
     assert_string_equal(c.driver, "you");
@@ -141,7 +141,7 @@ static void migrated(void **state)
     /* Opened again, nothing more to do. */
     h = history_open(path, err, sizeof err);
     assert_non_null(h);
-    assert_int_equal(history_schema(h), 2);
+    assert_int_equal(history_schema(h), HISTORY_SCHEMA);
     history_close(h);
 }
 

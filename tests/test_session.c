@@ -283,6 +283,37 @@ static void band(void **state)
     close_drive(f);
 }
 
+/* A recording that plays a controller of the user's own back keeps its
+ * commands as it applies them: a drive recovered and carried on still
+ * holds what the controller asked. */
+static void played_commands_kept(void **state)
+{
+    struct fixture *f = open_drive("testbed-chopper.deck");
+    const struct session_event script[] = {
+        { .k = 0, .kind = EVENT_DRIVER, .driver = sim_driver_class_find("lua"), .source = "p.lua" },
+        { .k = 0, .kind = EVENT_COMMAND, .cmd = { 0, 20.0, 0.0, -1 } },
+        { .k = 8, .kind = EVENT_COMMAND, .cmd = { 0, 0.0, 0.5, -1 } },
+    };
+
+    (void)state;
+    session_play(&f->s, script, 3);
+    for (int i = 0; i < 12; i++)
+        session_step(&f->s);
+    assert_int_equal(f->s.failed, SIM_OK);
+    assert_true(session_controlled(&f->s));
+    assert_string_equal(session_driver_name(&f->s), "lua p.lua");
+    ENSURE_NEAR(f->s.cmd.brake, 0.5, 0.0);
+    assert_int_equal(f->s.n_events, 3);
+    assert_int_equal(f->s.events[2].kind, EVENT_COMMAND);
+    assert_int_equal(f->s.events[2].k, 8);
+    ENSURE_NEAR(f->s.events[1].cmd.motor_v, 20.0, 0.0);
+    /* Stopping the playback hands the wheel to you: the script itself is
+     * not in the recording to run. */
+    session_play(&f->s, NULL, 0);
+    assert_false(session_controlled(&f->s));
+    close_drive(f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -295,6 +326,7 @@ int main(void)
         cmocka_unit_test(restart_keeps_driver),
         cmocka_unit_test(clutch),
         cmocka_unit_test(band),
+        cmocka_unit_test(played_commands_kept),
     };
 
     ensure_main();

@@ -237,6 +237,7 @@ static void exec_protocol(void **state)
         "{\"accel\": 0.5, \"brake\": 0}",
         " { \"brake\" : 0 , \"note\": [1, {\"x\": null}, \"a\\\"b\"], \"accel\":5e-1 } ",
         "{\"accel\": 0.5}",
+        "{\"acc\\u0065l\": 0.5, \"brake\": 0.0}",
         NULL,
     };
     char ahead[200];
@@ -285,7 +286,7 @@ static void exec_refuses(void **state)
         "hello", "{}", "{\"accel\": \"full\"}", "{\"accel\": 0.5", "{\"accel\": 0.5} x",
         "{\"accel\": 01}", "{\"accel\": .5}", "{\"accel\": NaN}", "{\"accel\": 1e999}",
         "{'accel': 1}", "{\"brake\": 0}", "[0.5, 0]", "", "{\"accel\": 0.5,}",
-        "{\"accel\": 0.5, \"x\": \"\\q\"}",
+        "{\"accel\": 0.5, \"x\": \"\\q\"}", "{\"accel\\u0000x\": 0.5}",
     };
 
     (void)state;

@@ -130,6 +130,10 @@ lua_bad "bad.lua:1: the script ran past 100 million instructions" 'while true do
 lua_bad "bad.lua: the script ran out of the 64 MB" \
     'local t = {}\nfor i = 1, 1e9 do t[i] = string.rep("x", 1000) .. i end\nfunction control(s) return 0, 0 end\n'
 lua_bad "bad.lua: a precompiled (binary) chunk" '\033Lua\124\000'
+lua_bad "bad.lua:1: x" 'setmetatable(_G, {__index = function() error("x") end})\nfunction control(s) return 0, 0 end\n'
+lua_bad "setmetatable: a controller may not have __gc finalizers" \
+    'setmetatable({}, {__gc = function() while true do end end})\ncollectgarbage()\nfunction control(s) return 0, 0 end\n'
+lua_bad "bad.lua:1: control returned string, 0 where it should return accel, brake" 'function control(s) return "0.5", 0 end\n'
 "$E" run --controller lua:nosuch.lua --summary >bad.out 2>bad.err
 [ $? -eq 2 ] && grep -q "nosuch.lua: cannot read the controller: No such file or directory" bad.err
 ok $? "a missing script is refused before the run" "$(cat bad.err)"
@@ -145,6 +149,10 @@ for esc in 'os.execute("touch pwned")' 'io.open("/etc/passwd")' 'require("os")' 
     ok $? "the sandbox keeps out $esc" "rc $rc" "$(cat esc.err)"
 done
 printf 'print("pi =", math.pi, string.format("%%.2f", 1), table.concat({1, 2}), utf8.char(72))\nfunction control(s) return 0, 0 end\n' >lib.lua
+# Lua's pattern matcher runs in C, out of the budget's reach: find is plain, the rest are gone.
+printf 'assert(string.match == nil and string.gmatch == nil and string.gsub == nil)\nassert(("a.b"):find(".") == 2)\nassert(string.find(("a"):rep(40), "a-a-a-a-a-a-a-a-a-a-a-a-b") == nil)\nfunction control(s) return 0, 0 end\n' >pat.lua
+"$E" run --controller lua:pat.lua --schedule cruise:10 --summary >pat.out 2>pat.err
+ok $? "string patterns cannot hang the run: find is plain, match and gsub are not there" "$(cat pat.err)"
 "$E" run --controller lua:lib.lua --schedule cruise:10 --summary >lib.out 2>lib.err
 [ $? -eq 0 ] && grep -q '^lib.lua: pi =	3.14159.*	1.00	12	H$' lib.err
 ok $? "math, string, table and utf8 are there; print goes to stderr, named" "$(cat lib.err)"
@@ -168,7 +176,27 @@ if command -v python3 >/dev/null 2>&1; then
     prog_bad "it exited with status 3; its last words: 'giving up'" 1 'import sys\nsys.stdin.readline()\nsys.stderr.write("giving up\\n")\nsys.exit(3)\n'
     prog_bad "it did not answer within 0.5 s" 1 'import sys, time\nsys.stdin.readline()\ntime.sleep(60)\n' --controller-timeout 0.5
     prog_bad "at t = 12.000 s: it exited" 1 'import sys, json\nfor line in sys.stdin:\n    if json.loads(line)["t"] >= 12: sys.exit(0)\n    print("{\\"accel\\": 0.2, \\"brake\\": 0}", flush=True)\n'
+    prog_bad "it answered '(a line longer than 4095 bytes)'" 2 'import sys\nsys.stdin.readline()\nprint("{\\"accel\\": 0.3}" + " " * 5000 + "x", flush=True)\n'
+    prog_bad "it answered '(a line with a NUL byte in it)'" 2 'import sys\nsys.stdin.readline()\nsys.stdout.write("{\\"accel\\": 0.3}\\0junk\\n"); sys.stdout.flush()\nimport time; time.sleep(5)\n'
 fi
+# A program that floods its stderr, or answers without reading, or leaves a
+# child behind, cannot hold the run; what it started goes with it.
+prog_sh() {
+    want=$1
+    rcw=$2
+    cmd=$3
+    start=$(date +%s)
+    "$E" run --controller "exec:$cmd" --controller-timeout 1 --summary >sh.out 2>sh.err
+    rc=$?
+    took=$(($(date +%s) - start))
+    sleep 0.2
+    [ $rc -eq "$rcw" ] && grep -q -- "$want" sh.err && [ "$took" -le 20 ] \
+        && ! pgrep -f 'sleep 1234' >/dev/null
+    ok $? "exec: $cmd: $want (exit $rcw, in ${took}s, nothing left behind)" "rc $rc" "$(tail -3 sh.err)"
+}
+prog_sh "it did not answer within 1 s" 1 "sh -c 'yes flooding >&2'"
+prog_sh "it did not read its input within 1 s" 1 "sh -c 'while :; do echo {\\\"accel\\\":0.1}; done'"
+prog_sh "it did not answer within 1 s" 1 "sh -c 'sleep 1234 & exit 0'"
 "$E" run --controller "exec:./no-such-program --x" --summary >bad.out 2>bad.err
 [ $? -eq 2 ] && grep -q "cannot run './no-such-program': No such file or directory" bad.err
 ok $? "a program that is not there is refused at once" "$(cat bad.err)"

@@ -62,15 +62,18 @@ void canvas_set(struct canvas *c, int x, int y, enum canvas_layer layer)
         *p = (unsigned char)layer;
 }
 
-/* Bresenham's line, both ends drawn. */
-void canvas_line(struct canvas *c, int x0, int y0, int x1, int y1, enum canvas_layer layer)
+/* Bresenham's line, both ends drawn; with dash > 0 only the pixels in the
+ * dashes. */
+static void line(struct canvas *c, int x0, int y0, int x1, int y1, int dash, int *phase,
+                 enum canvas_layer layer)
 {
     int dx = abs(x1 - x0), dy = -abs(y1 - y0);
     int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
     int err = dx + dy;
 
     for (;;) {
-        canvas_set(c, x0, y0, layer);
+        if (dash <= 0 || (*phase)++ % (2 * dash) < dash)
+            canvas_set(c, x0, y0, layer);
         if (x0 == x1 && y0 == y1)
             return;
         if (2 * err >= dy) {
@@ -84,7 +87,21 @@ void canvas_line(struct canvas *c, int x0, int y0, int x1, int y1, enum canvas_l
     }
 }
 
-wchar_t canvas_cell(const struct canvas *c, int col, int row, enum canvas_layer *layer)
+void canvas_line(struct canvas *c, int x0, int y0, int x1, int y1, enum canvas_layer layer)
+{
+    line(c, x0, y0, x1, y1, 0, NULL, layer);
+}
+
+void canvas_dashed(struct canvas *c, int x0, int y0, int x1, int y1, int dash, int *phase,
+                   enum canvas_layer layer)
+{
+    line(c, x0, y0, x1, y1, dash, phase, layer);
+}
+
+/* The cell's glyph from the pixels of layer `only` (or of every layer, for
+ * LAYER_NONE), and its highest layer. */
+static wchar_t cell(const struct canvas *c, int col, int row, unsigned char only,
+                    enum canvas_layer *layer)
 {
     int pw = canvas_px_per_col(c->mode), ph = canvas_px_per_row(c->mode);
     unsigned bits = 0;
@@ -94,7 +111,7 @@ wchar_t canvas_cell(const struct canvas *c, int col, int row, enum canvas_layer 
         const unsigned char *p = &c->px[(size_t)(row * ph + y) * (size_t)c->width + (size_t)(col * pw)];
 
         for (int x = 0; x < pw; x++) {
-            if (p[x] == LAYER_NONE)
+            if (p[x] == LAYER_NONE || (only != LAYER_NONE && p[x] != only))
                 continue;
             if (p[x] > top)
                 top = p[x];
@@ -108,4 +125,17 @@ wchar_t canvas_cell(const struct canvas *c, int col, int row, enum canvas_layer 
     if (c->mode == CANVAS_ASCII)
         return (wchar_t)ascii_glyph[top];
     return (wchar_t)(BRAILLE_BLANK + bits);
+}
+
+wchar_t canvas_cell(const struct canvas *c, int col, int row, enum canvas_layer *layer)
+{
+    return cell(c, col, row, LAYER_NONE, layer);
+}
+
+wchar_t canvas_cell_top(const struct canvas *c, int col, int row, enum canvas_layer *layer)
+{
+    enum canvas_layer top;
+
+    cell(c, col, row, LAYER_NONE, &top);
+    return cell(c, col, row, (unsigned char)top, layer);
 }

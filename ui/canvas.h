@@ -44,7 +44,16 @@ int canvas_px_per_row(enum canvas_mode mode);
 void canvas_set(struct canvas *c, int x, int y, enum canvas_layer layer);
 void canvas_line(struct canvas *c, int x0, int y0, int x1, int y1, enum canvas_layer layer);
 
+/* A dashed line: pixels in runs of `dash`, with gaps as long, counted along
+ * the line from *phase (carried from one segment to the next). */
+void canvas_dashed(struct canvas *c, int x0, int y0, int x1, int y1, int dash, int *phase,
+                   enum canvas_layer layer);
+
 /* A cell's glyph (L' ' if empty) and the highest layer drawn in it. */
 wchar_t canvas_cell(const struct canvas *c, int col, int row, enum canvas_layer *layer);
+
+/* The same, the glyph of the highest layer's pixels alone: where lines
+ * cross, the one on top is drawn whole and the one beneath gives way. */
+wchar_t canvas_cell_top(const struct canvas *c, int col, int row, enum canvas_layer *layer);
 
 #endif

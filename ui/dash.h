@@ -11,6 +11,7 @@
 #include "app.h"
 #include "canvas.h"
 #include "layout.h"
+#include "plot.h"
 
 struct journal;
 struct recording;
@@ -38,7 +39,7 @@ enum overlay {
 #define DASH_HISTORY_ROWS 12
 
 struct dash_history_best {
-    char driver[32];
+    char driver[64];
     int runs;
     double range_km, rms_kmh;
     int violations;
@@ -62,6 +63,7 @@ struct dash {
     struct layout layout;
     int cols, rows;
     struct canvas canvas;
+    struct plot plot;                /* the trace's, drawn on canvas */
     char message[160];               /* the status line's, until message_until (wall s) */
     double message_until;
     double now;                      /* wall clock, s */
@@ -72,6 +74,7 @@ struct dash {
     const struct run_setup *setup;
     int argc;
     const char *const *argv;
+    const struct recording *script_of;   /* a recovered drive's: its controller's script */
     struct journal *journal;         /* the drive as it goes, or NULL */
     bool lagging;                    /* the simulation could not keep up with the rate */
     bool quit_armed;                 /* too small a screen: q pressed once */

@@ -19,21 +19,18 @@
 #include "theme.h"
 #include "widgets.h"
 
-/* Who drove this drive, for the history: "you" if you drove any of it. */
-static void drive_label(const struct session *s, char *out, size_t n)
+/* Each driver's share of the drive, for the history: "you 72 %, micro 3 28 %";
+ * "" if one drove it all. */
+static void drive_shares(const struct session *s, char *out, size_t n)
 {
-    bool you = s->n_events == 0 || s->events[0].kind != EVENT_DRIVER || s->events[0].k > 0;
-    const char *only = NULL;
+    struct session_share sh[8];
+    int k = session_shares(s, sh, 8);
+    size_t used = 0;
 
-    for (size_t i = 0; i < s->n_events; i++) {
-        if (s->events[i].kind != EVENT_DRIVER)
-            continue;
-        if (s->events[i].driver == NULL)
-            you = true;
-    }
-    if (!you && session_controlled(s))
-        only = session_driver_name(s);
-    snprintf(out, n, "%s", you ? "you" : only != NULL ? only : "mixed");
+    out[0] = '\0';
+    for (int i = 0; k > 1 && i < k && used < n; i++)
+        used += (size_t)snprintf(out + used, n - used, "%s%s %.0f %%", i > 0 ? ", " : "",
+                                 sh[i].who, 100.0 * sh[i].share);
 }
 
 static bool saved_whole(const struct dash *d)
@@ -51,15 +48,16 @@ static void absolute(const char *path, char *out, size_t n)
 
 void dash_keep_drive(struct dash *d)
 {
-    char who[32], rec[4096] = "";
+    char who[64], shares[200], rec[4096] = "";
 
     if (d->opts->play != NULL || d->setup == NULL || d->history_id != 0 || d->drive.failed != SIM_OK)
         return;
-    drive_label(&d->drive, who, sizeof who);
+    session_owner(&d->drive, who, sizeof who);
+    drive_shares(&d->drive, shares, sizeof shares);
     if (saved_whole(d))
         absolute(d->saved_path, rec, sizeof rec);
     d->message[0] = '\0';
-    d->history_id = batch_keep("drive", d->setup, who, 0, &d->drive.totals,
+    d->history_id = batch_keep("drive", d->setup, who, shares, 0, &d->drive.totals,
                                      &d->drive.quality, rec, d->message, sizeof d->message);
     if (d->history_id == 0)
         d->message_until = d->now + 6.0;

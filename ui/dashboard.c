@@ -345,6 +345,7 @@ static bool save_drive(struct dash *d)
         strftime(d->saved_path, sizeof d->saved_path, "evsim-drive-%Y%m%d-%H%M%S.evrec", &tm);
     }
     if (recorder_begin(&rec, RECORDING_DRIVE, d->setup, d->argc, d->argv) != 0
+        || recorder_take_script(&rec, d->script_of) != 0
         || recorder_take_session(&rec, &d->drive) != 0) {
         recording_free(&rec);
         dash_say(d, "cannot save: out of memory");
@@ -391,6 +392,7 @@ static void journal_begin(struct dash *d)
     if (d->journal == NULL || d->opts->play != NULL || d->setup == NULL)
         return;
     if (recorder_begin(&rec, RECORDING_DRIVE, d->setup, d->argc, d->argv) != 0
+        || recorder_take_script(&rec, d->script_of) != 0
         || journal_open(d->journal, &rec, &why) != 0) {
         dash_say(d, "no journal for this drive (a crash would lose it): %s", why);
         d->journal = NULL;
@@ -425,6 +427,7 @@ static void recover(struct dash *d, double *owed)
     session_play(s, NULL, 0);
     session_update_quality(s);
     d->setup = rs;
+    d->script_of = o->recover;
     d->argc = o->recover->argc;
     d->argv = (const char *const *)o->recover->argv;
     d->deck_name = rs->deck.name;
@@ -859,6 +862,7 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     if (o->stats)
         print_stats(&stats);
     canvas_free(&d.canvas);
+    plot_free(&d.plot);
     dash_ghost_free(&d);
     session_stop(&d.drive);
     if (sig != 0)

@@ -7,8 +7,16 @@
 
 static bool use_color;
 
-/* Pair numbers: one per style and per trace layer. */
-enum { PAIR_STYLE = 1, PAIR_LAYER = PAIR_STYLE + STYLE_COUNT };
+/* Pair numbers: one per style, and per trace layer outside and inside the
+ * band's corridor. */
+enum {
+    PAIR_STYLE = 1,
+    PAIR_LAYER = PAIR_STYLE + STYLE_COUNT,
+    PAIR_CORRIDOR = PAIR_LAYER + LAYER_COUNT
+};
+
+/* The corridor's shade: a deep blue that light and dark lines both read on. */
+#define CORRIDOR_256 24
 
 static const struct {
     short fg, bg;
@@ -32,12 +40,15 @@ static const struct {
     short fg;
     attr_t mono, extra;
 } layers[LAYER_COUNT] = {
+    /* Without colour: the band's edges dim dots, the schedule a plain line,
+     * the ghost a dim dashed one, your speed a heavy (bold) line, and
+     * outside the band underlined as well. */
     [LAYER_NONE] = { -1, A_NORMAL, A_NORMAL },
     [LAYER_BAND] = { COLOR_BLUE, A_DIM, A_NORMAL },
     [LAYER_SCHEDULE] = { COLOR_YELLOW, A_NORMAL, A_NORMAL },
     [LAYER_GHOST] = { COLOR_MAGENTA, A_DIM, A_NORMAL },
     [LAYER_ACTUAL] = { COLOR_GREEN, A_BOLD, A_BOLD },
-    [LAYER_ACTUAL_OUT] = { COLOR_RED, A_BOLD | A_UNDERLINE, A_BOLD },
+    [LAYER_ACTUAL_OUT] = { COLOR_RED, A_BOLD | A_UNDERLINE, A_BOLD | A_UNDERLINE },
 };
 
 bool theme_color_wanted(bool no_color_option)
@@ -64,9 +75,29 @@ void theme_init(bool want_color)
     for (int i = 0; i < STYLE_COUNT; i++)
         init_pair((short)(PAIR_STYLE + i), or_default(styles[i].fg, COLOR_WHITE, dflt),
                   or_default(styles[i].bg, COLOR_BLACK, dflt));
-    for (int i = 0; i < LAYER_COUNT; i++)
+    for (int i = 0; i < LAYER_COUNT; i++) {
         init_pair((short)(PAIR_LAYER + i), or_default(layers[i].fg, COLOR_WHITE, dflt),
                   or_default(-1, COLOR_BLACK, dflt));
+        init_pair((short)(PAIR_CORRIDOR + i),
+                  i == LAYER_NONE ? COLOR_WHITE : layers[i].fg,
+                  COLORS >= 256 ? CORRIDOR_256 : COLOR_BLUE);
+    }
+}
+
+bool theme_corridor(void)
+{
+    return use_color;
+}
+
+void theme_layer(enum canvas_layer layer, bool corridor, attr_t *attr, short *pair)
+{
+    if (!use_color) {
+        *attr = layers[layer].mono;
+        *pair = 0;
+        return;
+    }
+    *attr = layers[layer].extra;
+    *pair = (short)((corridor ? PAIR_CORRIDOR : PAIR_LAYER) + (int)layer);
 }
 
 attr_t theme_attr(enum style s)
@@ -76,9 +107,11 @@ attr_t theme_attr(enum style s)
     return COLOR_PAIR(PAIR_STYLE + (int)s) | styles[s].extra;
 }
 
-attr_t theme_layer_attr(enum canvas_layer layer)
+attr_t theme_layer_attr(enum canvas_layer layer, bool corridor)
 {
-    if (!use_color)
-        return layers[layer].mono;
-    return COLOR_PAIR(PAIR_LAYER + (int)layer) | layers[layer].extra;
+    attr_t a;
+    short pair;
+
+    theme_layer(layer, corridor, &a, &pair);
+    return a | (pair != 0 ? COLOR_PAIR(pair) : 0);
 }

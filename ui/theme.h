@@ -29,9 +29,19 @@ enum style {
 
 /* Set the styles up once curses is started; colour if wanted and possible. */
 void theme_init(bool want_color);
-/* The look of a style, and of a trace layer's cells. */
+/* The look of a style. */
 attr_t theme_attr(enum style s);
-attr_t theme_layer_attr(enum canvas_layer layer);
+
+/* The look of a trace cell of a layer, inside the band's corridor or not:
+ * its attributes (without colour) and its colour pair (0: none). */
+void theme_layer(enum canvas_layer layer, bool corridor, attr_t *attr, short *pair);
+
+/* A trace layer's look for text (the legend), colour in the attribute. */
+attr_t theme_layer_attr(enum canvas_layer layer, bool corridor);
+
+/* Is the band drawn as a shaded corridor (a background colour)?  Without
+ * colour its edges are drawn as dim dots instead. */
+bool theme_corridor(void);
 
 /* Should colour be used: not if NO_COLOR is set to anything non-empty. */
 bool theme_color_wanted(bool no_color_option);
