@@ -193,7 +193,8 @@ bench: tests/bench$(EXEEXT)
 .PHONY: bench
 
 SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh \
-	tests/controllers_cli.sh tests/dashboard.sh tests/saved_drives.sh tests/user_controllers.sh
+	tests/controllers_cli.sh tests/dashboard.sh tests/saved_drives.sh tests/user_controllers.sh \
+	tests/readme.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
@@ -208,10 +209,7 @@ AM_TESTS_ENVIRONMENT = \
 	ASAN_OPTIONS=abort_on_error=0:detect_leaks=1; export ASAN_OPTIONS; \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1; export UBSAN_OPTIONS; \
 	LSAN_OPTIONS=suppressions=$(abs_top_srcdir)/tests/lsan.supp; export LSAN_OPTIONS; \
-	XDG_DATA_HOME=$(abs_top_builddir)/tests/data; export XDG_DATA_HOME;
-# The tests' journals and history.
-clean-local:
-	rm -rf tests/data
+	XDG_DATA_HOME=$${TMPDIR:-/tmp}/evsim-check-data; export XDG_DATA_HOME;
 
 EXTRA_DIST = \
 	README.md NEWS.md .ci/run build-aux/tap-driver.sh \

@@ -127,6 +127,7 @@ static int drive_session(struct run_setup *setup, const struct batch_output *o,
     }
     oc->tot = s.totals;
     oc->q = s.quality;
+    session_owner(&s, oc->driver, sizeof oc->driver);
     oc->res.increments = s.k;
     oc->res.trace_hash = s.trace_hash;
     if (play == NULL) {
@@ -267,7 +268,10 @@ int batch_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, b
         report_recap(report, &final, &tot, &q);
     }
     if (json) {
-        report_json_summary(stdout, &final, &tot, &q);
+        struct report_context ctx = { setup->deck.name, sim_schedule_name(setup->schedule),
+                                      "schedule (the design option)" };
+
+        report_json_summary(stdout, &final, &tot, &q, &ctx);
         fputc('\n', stdout);
     }
     return 0;
@@ -313,6 +317,10 @@ int batch_run(struct run_setup *setup, const struct batch_output *out,
             q = oc->q;
         } else {
             rc = drive(setup, out, report, csv, &tot, &q, res);
+            if (setup->driver.cls != NULL)
+                sim_driver_describe(&setup->driver, oc->driver, sizeof oc->driver);
+            else
+                snprintf(oc->driver, sizeof oc->driver, "schedule");
         }
         if (rc == 0) {
             recording_result_of(res->increments, &tot, res->trace_hash, res);
@@ -322,7 +330,10 @@ int batch_run(struct run_setup *setup, const struct batch_output *out,
         if (rc == 0 && report != NULL)
             report_recap(report, &setup->deck.cfg, &tot, &q);
         if (rc == 0 && out->json) {
-            report_json_summary(stdout, &setup->deck.cfg, &tot, &q);
+            struct report_context ctx = { setup->deck.name, sim_schedule_name(setup->schedule),
+                                          oc->driver };
+
+            report_json_summary(stdout, &setup->deck.cfg, &tot, &q, &ctx);
             fputc('\n', stdout);
         }
     }

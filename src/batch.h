@@ -32,6 +32,7 @@ int batch_take_output(void *ctx, int id, const char *value);
  * a controller of the user's own, every command it gave (owned; a
  * recording of the run plays them back). */
 struct batch_outcome {
+    char driver[64];                 /* who drove it: "schedule", "micro 3", a drive's owner */
     struct recording_result res;
     struct sim_totals tot;
     struct sim_quality q;

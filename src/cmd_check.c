@@ -4,8 +4,9 @@
 
 #include "app.h"
 
-static void print_summary(const struct loaded_deck *d)
+static void print_summary(const struct run_setup *setup)
 {
+    const struct loaded_deck *d = &setup->deck;
     const struct sim_config *c = &d->cfg;
     struct sim_summary s;
 
@@ -59,8 +60,12 @@ static void print_summary(const struct loaded_deck *d)
     }
     if (c->schedule.cycle == SIM_CYCLE_CRUISE)
         printf("  schedule      cruise at %.1f km/h", c->schedule.cruise_kmh);
+    else if (setup->from_card)
+        printf("  schedule      the card deck's own, %zu points over %.0f s",
+               sim_schedule_count(setup->schedule), sim_schedule_duration(setup->schedule));
     else if (c->schedule.cycle == SIM_CYCLE_FILE)
-        printf("  schedule      file %s", c->schedule.file);
+        printf("  schedule      file %s, %zu points over %.0f s", c->schedule.file,
+               sim_schedule_count(setup->schedule), sim_schedule_duration(setup->schedule));
     else
         printf("  schedule      %s", sim_cycle_name(c->schedule.cycle));
     printf(", %g s increments, ", c->schedule.time_step_s);
@@ -87,31 +92,38 @@ static int take_none(void *ctx, int id, const char *value)
     return 0;
 }
 
+/* One deck read as `evsim run` reads it (an INI deck, or an original card
+ * deck by its content), its schedule with it; NULL for the built-in one. */
+static int check_one(const char *path)
+{
+    struct run_options o;
+    struct run_setup setup;
+    int rc;
+
+    memset(&o, 0, sizeof o);
+    o.deck = path;
+    rc = setup_load(&o, &setup);
+    if (rc != 0)
+        return rc;
+    print_summary(&setup);
+    setup_free(&setup);
+    return 0;
+}
+
 static int cmd_check_exec(int argc, char **argv)
 {
     const struct option_group groups[] = { { check_options, take_none, NULL } };
-    struct loaded_deck d;
     int rc, status = 0, first;
 
     rc = options_parse("check", USAGE, argc, argv, groups, 1, &first);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
-    if (first == argc) {
-        rc = deckfile_load(NULL, &d);
-        if (rc != 0)
-            return rc;
-        print_summary(&d);
-        deckfile_free(&d);
-        return 0;
-    }
+    if (first == argc)
+        return check_one(NULL);
     for (int i = first; i < argc; i++) {
-        rc = deckfile_load(argv[i], &d);
-        if (rc != 0) {
+        rc = check_one(argv[i]);
+        if (rc != 0)
             status = rc;
-            continue;
-        }
-        print_summary(&d);
-        deckfile_free(&d);
     }
     return status;
 }

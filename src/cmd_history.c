@@ -2,6 +2,7 @@
  * cmd_history.c - `evsim history`: the runs kept, newest first, filtered by
  * deck, schedule and driver; as a table, or --json.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -127,8 +128,10 @@ static void print_run(void *ctx, const struct history_run *r)
         return;
     }
     {
-        const struct sim_quality q = { r->violations, r->violation_s, r->er, r->dr, r->eer,
-                                       r->ascr, r->iwr, r->rmsse_kmh };
+        const struct sim_quality q = { .violations = r->violations,
+                                       .violation_s = r->violation_s, .er = r->er, .dr = r->dr,
+                                       .eer = r->eer, .ascr = r->ascr, .iwr = r->iwr,
+                                       .rmsse_kmh = r->rmsse_kmh, .excused_s = NAN };
 
         printf("%s{\"id\": %lld, ", p->n == 0 ? "" : ", ", r->id);
         report_json_string(stdout, "at", r->at, true);

@@ -95,6 +95,15 @@ static int cmd_run_exec(int argc, char **argv)
     out.record = own.record;
     if (out.json && out.csv != NULL && strcmp(out.csv, "-") == 0)
         return usage_error("--json and --csv - both want the standard output");
+    /* An output that cannot be written is known before the run, not after. */
+    for (int i = 0; i < 2; i++) {
+        const char *path = i == 0 ? out.csv : out.record, *why;
+
+        if (path != NULL && strcmp(path, "-") != 0 && savefile_check(path, &why) != 0) {
+            fprintf(stderr, "%s: cannot write: %s\n", path, why);
+            return EXIT_BAD_INPUT;
+        }
+    }
     rc = setup_load(&opts, &setup);
     if (rc != 0)
         return rc;

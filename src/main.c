@@ -28,18 +28,49 @@ static void internal_error(const char *cond, const char *file, int line)
     fprintf(stderr, "evsim: internal error: %s (%s:%d)\n", cond, file, line);
 }
 
+#define N_COMMANDS (sizeof cmd_table / sizeof cmd_table[0])
+
 static void usage(FILE *f)
 {
-    fprintf(f, "usage: evsim COMMAND [ARGS]\n\n"
+    fprintf(f, "usage: evsim [COMMAND] [ARGS]\n\n"
                "evsim simulates an electric vehicle as the 1983 AFIT program EVSIM did.\n\n"
                "commands:\n");
-    for (size_t i = 0; i < sizeof cmd_table / sizeof cmd_table[0]; i++)
-        fprintf(f, "  %-6s %-18s %s\n", cmd_table[i]->name, cmd_table[i]->usage,
-                cmd_table[i]->summary);
-    fprintf(f, "\nevsim alone opens the dashboard on the reference deck and the FUDS.\n"
+    for (size_t i = 0; i < N_COMMANDS; i++)
+        fprintf(f, "  %-8s %s\n", cmd_table[i]->name, cmd_table[i]->summary);
+    fprintf(f, "\n'evsim help COMMAND' or 'evsim COMMAND --help' lists a command's options.\n"
+               "evsim alone opens the dashboard on the reference deck and the FUDS.\n"
                "Without a DECK, evsim uses its built-in reference deck (%s).\n"
-               "See evsim(1) and evsim-deck(5).\n",
+               "See evsim(1), evsim-deck(5), evsim-recording(5) and evsim-controller(7).\n",
             CLI_REFERENCE_DECK);
+}
+
+static const struct cmd_entry *find_command(const char *name)
+{
+    for (size_t i = 0; i < N_COMMANDS; i++) {
+        if (strcmp(name, cmd_table[i]->name) == 0)
+            return cmd_table[i];
+    }
+    return NULL;
+}
+
+/* evsim help [COMMAND]: the commands, or one command's options. */
+static int help(int argc, char **argv)
+{
+    static char flag[] = "--help";
+    const struct cmd_entry *c;
+    char *args[] = { NULL, flag, NULL };
+
+    if (argc < 3) {
+        usage(stdout);
+        return 0;
+    }
+    c = find_command(argv[2]);
+    if (c == NULL) {
+        cli_error("help: no command '%s'; try 'evsim --help'", argv[2]);
+        return EXIT_BAD_INPUT;
+    }
+    args[0] = argv[2];
+    return c->exec(2, args);
 }
 
 int main(int argc, char **argv)
@@ -62,7 +93,9 @@ int main(int argc, char **argv)
         usage(stdout);
         return 0;
     }
-    if (strcmp(argv[1], "--version") == 0) {
+    if (strcmp(argv[1], "help") == 0)
+        return help(argc, argv);
+    if (strcmp(argv[1], "--version") == 0 || strcmp(argv[1], "-V") == 0) {
         printf("evsim %s\n", PACKAGE_VERSION);
         return 0;
     }
@@ -71,10 +104,8 @@ int main(int argc, char **argv)
         argv[0] = drive_name;
         return cmd_drive_exec(argc, argv);
     }
-    for (size_t i = 0; i < sizeof cmd_table / sizeof cmd_table[0]; i++) {
-        if (strcmp(argv[1], cmd_table[i]->name) == 0)
-            return cmd_table[i]->exec(argc - 1, argv + 1);
-    }
+    if (find_command(argv[1]) != NULL)
+        return find_command(argv[1])->exec(argc - 1, argv + 1);
     cli_error("unknown command '%s'; try 'evsim --help'", argv[1]);
     return EXIT_BAD_INPUT;
 }

@@ -32,9 +32,10 @@ void sim_tolerance_band(const double *t, const double *target_kmh, size_t n, siz
 }
 
 void sim_tolerance(const double *t, const double *driven_kmh, const double *target_kmh,
-                   const unsigned char *full, size_t n, int *violations, double *violation_s)
+                   const unsigned char *full, size_t n, int *violations, double *violation_s,
+                   double *excused_s)
 {
-    double run = 0.0;
+    double run = 0.0, excused = 0.0;
 
     *violations = 0;
     *violation_s = 0.0;
@@ -43,10 +44,14 @@ void sim_tolerance(const double *t, const double *driven_kmh, const double *targ
 
         if (i < n) {
             double lo, hi;
+            bool slow_at_full;
 
             sim_tolerance_band(t, target_kmh, n, i, &lo, &hi);
             /* Running slow at full available power is allowed. */
-            out = driven_kmh[i] > hi || (driven_kmh[i] < lo && !(full != NULL && full[i]));
+            slow_at_full = driven_kmh[i] < lo && full != NULL && full[i];
+            out = driven_kmh[i] > hi || (driven_kmh[i] < lo && !slow_at_full);
+            if (slow_at_full && i > 0)
+                excused += t[i] - t[i - 1];
         }
         if (out) {
             run += i > 0 ? t[i] - t[i - 1] : 0.0;
@@ -58,6 +63,8 @@ void sim_tolerance(const double *t, const double *driven_kmh, const double *targ
         }
         run = 0.0;
     }
+    if (excused_s != NULL)
+        *excused_s = excused;
 }
 
 /* Linear resampling of (t, v) at 10 Hz from t[0], in m/s; n >= 2. */

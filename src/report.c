@@ -2,6 +2,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "build-config.h"
 #include "report.h"
 
 const char *report_end_text(enum sim_end end)
@@ -138,7 +139,11 @@ void report_recap(FILE *f, const struct sim_config *c, const struct sim_totals *
             t->fuel_l);
     fprintf(f, "RMS / MAX SPEED DEVIATION (KM/HR) = %.3f / %.3f\n", t->rms_deviation_kmh,
             t->max_deviation_kmh);
-    fprintf(f, "TOLERANCE BAND VIOLATIONS = %d (%.1f S)\n", q->violations, q->violation_s);
+    if (q->excused_s > 0.0)
+        fprintf(f, "TOLERANCE BAND VIOLATIONS = %d (%.1f S; %.1f S SLOW AT FULL POWER, ALLOWED)\n",
+                q->violations, q->violation_s, q->excused_s);
+    else
+        fprintf(f, "TOLERANCE BAND VIOLATIONS = %d (%.1f S)\n", q->violations, q->violation_s);
     fprintf(f, "SAE J2951: ER %.2f %%, DR %.2f %%, EER %.2f %%, ASCR %.2f %%, IWR %.2f %%, "
                "RMSSE %.3f KM/HR\n",
             q->er, q->dr, q->eer, q->ascr, q->iwr, q->rmsse_kmh);
@@ -197,6 +202,7 @@ void report_json_quality(FILE *f, const struct sim_quality *q)
 {
     fprintf(f, "\"violations\": %d, ", q->violations);
     report_json_number(f, "violation_s", q->violation_s, true);
+    report_json_number(f, "excused_s", q->excused_s, true);
     fprintf(f, "\"j2951\": {");
     report_json_number(f, "er", q->er, true);
     report_json_number(f, "dr", q->dr, true);
@@ -209,7 +215,7 @@ void report_json_quality(FILE *f, const struct sim_quality *q)
 
 
 void report_json_summary(FILE *f, const struct sim_config *c, const struct sim_totals *t,
-                         const struct sim_quality *q)
+                         const struct sim_quality *q, const struct report_context *ctx)
 {
     fputc('{', f);
     report_json_number(f, "time_s", t->time_s, true);
@@ -231,16 +237,33 @@ void report_json_summary(FILE *f, const struct sim_config *c, const struct sim_t
         report_json_number(f, "range_km", t->distance_km, true);
     else
         fprintf(f, "\"range_km\": null, ");
+    /* The endurance the report quotes (over the FUDS, its urban endurance):
+     * the time driven per discharge, to 100 %, as the recap prints it. */
+    if (t->discharge_pct > 0.0 && !(t->end == SIM_END_BATTERY && c->schedule.repeat == 0))
+        report_json_number(f, "endurance_min", t->time_s / 60.0 * 100.0 / t->discharge_pct, true);
+    else
+        fprintf(f, "\"endurance_min\": null, ");
     report_json_number(f, "end_speed_kmh", t->end_speed_kmh, true);
     report_json_number(f, "final_motor_kw", c->motor.rated_kw, true);
     report_json_number(f, "final_battery_kg", c->battery.mass_kg, true);
     report_json_quality(f, q);
     fprintf(f, ", ");
-    fprintf(f, "\"passes\": %d, \"increments\": %ld, \"end\": \"%s\", \"compat\": \"%s\"}",
+    fprintf(f, "\"passes\": %d, \"increments\": %ld, \"end\": \"%s\", \"compat\": \"%s\"",
             t->passes, t->increments,
             t->end == SIM_END_BATTERY    ? "battery"
             : t->end == SIM_END_SCHEDULE ? "schedule"
             : t->end == SIM_END_NO_DRAIN ? "no-drain"
                                          : "pass-limit",
             sim_compat_name(c->program.compat));
+    /* What the figures are of, so that a file of them stands alone. */
+    if (ctx != NULL) {
+        fprintf(f, ", \"context\": {");
+        report_json_string(f, "deck", ctx->deck, true);
+        report_json_string(f, "schedule", ctx->schedule, true);
+        report_json_string(f, "controller", ctx->controller, true);
+        report_json_string(f, "compat", sim_compat_name(c->program.compat), true);
+        report_json_string(f, "evsim", PACKAGE_VERSION, false);
+        fputc('}', f);
+    }
+    fputc('}', f);
 }

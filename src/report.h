@@ -33,10 +33,17 @@ void report_json_number(FILE *f, const char *key, double v, bool comma);
 void report_json_string(FILE *f, const char *key, const char *s, bool comma);
 void report_json_quality(FILE *f, const struct sim_quality *q);
 
+/* What a run's figures are of: its deck's name, its schedule's, who drove
+ * ("schedule" for the backward-facing run). */
+struct report_context {
+    const char *deck, *schedule, *controller;
+};
+
 /* The summary as one JSON object (without a newline); final_cfg is the
- * vehicle as run (after a design), or cfg. */
+ * vehicle as run (after a design), or cfg; with ctx, a "context" object
+ * saying what it is of (and the evsim that made it). */
 void report_json_summary(FILE *f, const struct sim_config *final_cfg, const struct sim_totals *t,
-                         const struct sim_quality *q);
+                         const struct sim_quality *q, const struct report_context *ctx);
 
 /* A run's end in words. */
 const char *report_end_text(enum sim_end end);

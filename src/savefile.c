@@ -108,3 +108,18 @@ void savefile_abort(struct savefile *s)
     if (s->tmp[0] != '\0')
         unlink(s->tmp);
 }
+
+int savefile_check(const char *path, const char **why)
+{
+    struct savefile s;
+    struct stat st;
+
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+        *why = "is a directory";
+        return -1;
+    }
+    if (savefile_open(&s, path, why) != 0)
+        return -1;
+    savefile_abort(&s);
+    return 0;
+}

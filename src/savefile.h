@@ -22,6 +22,10 @@ int savefile_commit(struct savefile *s, const char **why);
 /* Give up: the temporary goes, the old file stays. */
 void savefile_abort(struct savefile *s);
 
+/* Could path be saved to now (a run's output checked before the run)?  0,
+ * or -1 with *why ("Permission denied", "is a directory"). */
+int savefile_check(const char *path, const char **why);
+
 /* For the crash tests: a function called at each stage of a save, where a
  * test can kill the process to see that the old file or the new one stays. */
 enum {

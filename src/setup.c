@@ -3,6 +3,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
 
 #include "deckfile.h"
 #include "options.h"
@@ -223,32 +225,53 @@ int setup_parse(const char *cmd, const char *usage, int argc, char **argv,
     return 0;
 }
 
+/* The schedules evsim carries, by the names the command line takes. */
+static const struct {
+    const char *name;
+    enum sim_cycle cycle;
+} schedule_names[] = {
+    { "udds", SIM_CYCLE_UDDS },       { "fuds", SIM_CYCLE_UDDS },
+    { "hwfet", SIM_CYCLE_HWFET },     { "us06", SIM_CYCLE_US06 },
+    { "j227a-b", SIM_CYCLE_J227A_B }, { "j227a-c", SIM_CYCLE_J227A_C },
+    { "j227a-d", SIM_CYCLE_J227A_D },
+};
+
+#define SCHEDULE_FORMS "udds (or fuds), hwfet, us06, j227a-b, j227a-c, j227a-d, cruise:KMH " \
+                       "(above 0, up to 300), or a file of seconds and speeds"
+
 bool setup_schedule_name(const char *arg, struct sim_schedule_ref *ref)
 {
-    static const struct {
-        const char *name;
-        enum sim_cycle cycle;
-    } names[] = {
-        { "udds", SIM_CYCLE_UDDS },       { "fuds", SIM_CYCLE_UDDS },
-        { "hwfet", SIM_CYCLE_HWFET },     { "us06", SIM_CYCLE_US06 },
-        { "j227a-b", SIM_CYCLE_J227A_B }, { "j227a-c", SIM_CYCLE_J227A_C },
-        { "j227a-d", SIM_CYCLE_J227A_D },
-    };
     double kmh;
 
-    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
-        if (strcmp(arg, names[i].name) == 0) {
-            ref->cycle = names[i].cycle;
+    /* Names in any case: UDDS, FUDS, Cruise:88. */
+    for (size_t i = 0; i < sizeof schedule_names / sizeof schedule_names[0]; i++) {
+        if (strcasecmp(arg, schedule_names[i].name) == 0) {
+            ref->cycle = schedule_names[i].cycle;
             return true;
         }
     }
-    if (strncmp(arg, "cruise:", 7) == 0 && cli_number(arg + 7, &kmh) && kmh > 0.0
+    if (strncasecmp(arg, "cruise:", 7) == 0 && cli_number(arg + 7, &kmh) && kmh > 0.0
         && kmh <= 300.0) {
         ref->cycle = SIM_CYCLE_CRUISE;
         ref->cruise_kmh = kmh;
         return true;
     }
     return false;
+}
+
+/* A --schedule that is no name and no file: what it could have been. */
+static bool schedule_misnamed(const char *arg)
+{
+    struct stat st;
+
+    if (strncasecmp(arg, "cruise:", 7) == 0) {
+        cli_error("--schedule %s: expected cruise:KMH, a speed above 0 and up to 300 km/h", arg);
+        return true;
+    }
+    if (stat(arg, &st) == 0 || strchr(arg, '/') != NULL || strchr(arg, '.') != NULL)
+        return false;   /* a file, or a path that names one: its own message */
+    cli_error("--schedule %s: no such schedule or file; expected " SCHEDULE_FORMS, arg);
+    return true;
 }
 
 /* A schedule file: relative paths from the deck's directory when the deck
@@ -465,6 +488,9 @@ int setup_load(const struct run_options *o, struct run_setup *out)
         if (setup_schedule_name(o->schedule, &ref)) {
             cfg->schedule.cycle = ref.cycle;
             cfg->schedule.cruise_kmh = ref.cruise_kmh;
+        } else if (schedule_misnamed(o->schedule)) {
+            setup_free(out);
+            return EXIT_BAD_INPUT;
         } else {
             cfg->schedule.cycle = SIM_CYCLE_FILE;
             snprintf(cfg->schedule.file, sizeof cfg->schedule.file, "%s", o->schedule);

@@ -612,6 +612,7 @@ struct sim_quality {
     double violation_s;              /* their total time */
     double er, dr, eer, ascr, iwr;   /* SAE J2951 ratings, % */
     double rmsse_kmh;                /* SAE J2951 RMS speed error */
+    double excused_s;                /* time below the band at full power, which is allowed */
 };
 
 /* Keep the trace that drive quality is judged on, from the start: call it
@@ -633,9 +634,11 @@ enum sim_status sim_j2951(const double *t, const double *driven_kmh, const doubl
 /* The tolerance band (SPEC §14) over a trace of n samples at times t (the
  * sample standing for the dt before it): 3.2 km/h above the highest and below
  * the lowest target within 1 s; count and seconds of excursions of 2 s or
- * more, running slow at full power (full[i] nonzero) not counting. */
+ * more, running slow at full power (full[i] nonzero) not counting; the time
+ * it excused so to *excused_s (may be NULL). */
 void sim_tolerance(const double *t, const double *driven_kmh, const double *target_kmh,
-                   const unsigned char *full, size_t n, int *violations, double *violation_s);
+                   const unsigned char *full, size_t n, int *violations, double *violation_s,
+                   double *excused_s);
 
 /* The band at sample i of a trace: the lower and upper limits, km/h. */
 void sim_tolerance_band(const double *t, const double *target_kmh, size_t n, size_t i,

@@ -303,6 +303,12 @@ wait_for 'armature' && s=$(screen) && ! echo "$s" | has_braille && ! echo "$s" |
 ok $? "in a plain C locale the dashboard is clean ASCII" "$(screen)"
 unset DASH_LANG
 
+# --- A terminal that cannot draw it. ---
+start 100x30 "TERM=dumb $E"
+wait_for 'EXIT=' && grep -q "cannot draw here: the terminal type 'dumb' cannot move the cursor" "$tmp/screen" \
+    && grep -q 'EXIT=2' "$tmp/screen"
+ok $? "TERM=dumb is refused with the reason, exit 2" "$(screen)"
+
 # --- Not on a terminal. ---
 "$E" </dev/null >"$tmp/out" 2>"$tmp/err"
 rc=$?

@@ -48,14 +48,19 @@ ok $? "every CSV row has the header's $cols fields"
 cmp -s "$tmp/json" "$tmp/json2" && cmp -s "$tmp/csv" "$tmp/csv2"
 ok $? "the same deck run twice gives bit-identical output"
 
+# The figures alike; the context says which deck and schedule they are of.
+figures() { sed 's/, "context": {[^}]*}//' "$1"; }
 "$EVSIM" run "$decks/testbed.card" --json >"$tmp/card" 2>&1 \
     && "$EVSIM" run --card "$decks/testbed.card" --json >"$tmp/card2" 2>&1
-cmp -s "$tmp/card" "$tmp/json" && cmp -s "$tmp/card2" "$tmp/json"
+[ "$(figures "$tmp/card")" = "$(figures "$tmp/json")" ] && [ "$(figures "$tmp/card2")" = "$(figures "$tmp/json")" ] \
+    && grep -q '"context": {"deck": "[^"]*testbed.card", "schedule": "card deck", "controller": "schedule", "compat": "default", "evsim": "' "$tmp/card" \
+    && grep -q '"context": {"deck": "testbed.deck (built in)", "schedule": "udds"' "$tmp/json" \
+    && grep -q '"endurance_min": 171.9' "$tmp/json"
 ok $? "the card deck, by content and by --card, gives the INI deck's results" "$(cat "$tmp/card")"
 
 "$EVSIM" run "$decks/testbed.card" --compat 1983 --json >"$tmp/c83" 2>&1 \
     && "$EVSIM" run --compat 1983 --json >"$tmp/i83" 2>&1
-cmp -s "$tmp/c83" "$tmp/i83" && grep -q '"compat": "1983"' "$tmp/c83" && grep -q '"cost_basis": "motor"' "$tmp/c83"
+[ "$(figures "$tmp/c83")" = "$(figures "$tmp/i83")" ] && grep -q '"compat": "1983"' "$tmp/c83" && grep -q '"cost_basis": "motor"' "$tmp/c83"
 ok $? "in 1983 mode too, and the cost is charged to the motor's output" "$(cat "$tmp/c83")"
 
 echo "old contents" >"$tmp/trace.csv"

@@ -2,6 +2,11 @@
 # ok CONDITION-STATUS NAME [DIAGNOSTIC...]: one test line; plan at the end with done_testing.
 tap_n=0
 tap_failed=0
+# Each test's history and journals in a directory of its own, outside the
+# tree and the user's; done_testing removes it.
+tap_data=$(mktemp -d "${TMPDIR:-/tmp}/evsim-test.XXXXXX")
+XDG_DATA_HOME=$tap_data
+export XDG_DATA_HOME
 
 ok() {
     status=$1
@@ -21,6 +26,7 @@ ok() {
 
 done_testing() {
     echo "1..$tap_n"
+    rm -rf "$tap_data"
     [ "$tap_failed" -eq 0 ]
 }
 

@@ -144,10 +144,10 @@ static void excursions(void **state)
         full[i] = 0;
     }
     vd[4] = 54.0;
-    sim_tolerance(times, vd, vt, full, N, &n, &sec);
+    sim_tolerance(times, vd, vt, full, N, &n, &sec, NULL);
     assert_int_equal(n, 0);
     vd[5] = vd[6] = 54.0;
-    sim_tolerance(times, vd, vt, full, N, &n, &sec);
+    sim_tolerance(times, vd, vt, full, N, &n, &sec, NULL);
     assert_int_equal(n, 1);
     ENSURE_NEAR(sec, 3.0, 1e-12);
     for (int i = 4; i < 7; i++)
@@ -156,15 +156,20 @@ static void excursions(void **state)
         vd[i] = 40.0;
         full[i] = 1;
     }
-    sim_tolerance(times, vd, vt, full, N, &n, &sec);
-    assert_int_equal(n, 0);
+    {
+        double excused;
+
+        sim_tolerance(times, vd, vt, full, N, &n, &sec, &excused);
+        assert_int_equal(n, 0);
+        ENSURE_NEAR(excused, 5.0, 1e-12);   /* five samples slow at full power, excused */
+    }
     memset(full, 0, sizeof full);
-    sim_tolerance(times, vd, vt, full, N, &n, &sec);
+    sim_tolerance(times, vd, vt, full, N, &n, &sec, NULL);
     assert_int_equal(n, 1);
     ENSURE_NEAR(sec, 5.0, 1e-12);
     /* An excursion running to the end of the trace counts too. */
     vd[18] = vd[19] = vd[20] = 70.0;
-    sim_tolerance(times, vd, vt, full, N, &n, &sec);
+    sim_tolerance(times, vd, vt, full, N, &n, &sec, NULL);
     assert_int_equal(n, 2);
     ENSURE_NEAR(sec, 8.0, 1e-12);
 }

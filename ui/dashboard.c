@@ -800,6 +800,12 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
                         "(evsim --help lists the commands)\n");
         return 2;
     }
+    if (term_cannot_draw() != NULL) {
+        fprintf(stderr, "evsim: the dashboard cannot draw here: %s; run it in a terminal that "
+                        "can (TERM=xterm-256color, say), or use 'evsim run'\n",
+                term_cannot_draw());
+        return 2;
+    }
     memset(&d, 0, sizeof d);
     st = session_start(&d.drive, deck, schedule, dt);
     /* A controller of yours fails into your hands, not out of the drive. */
@@ -836,7 +842,7 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     d.unicode = !o->ascii && locale_is_utf8();
     if (!term_open()) {
         session_stop(&d.drive);
-        return 1;
+        return 2;
     }
     theme_init(theme_color_wanted(o->no_color));
     d.now = wall_now();

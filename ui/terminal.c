@@ -33,6 +33,34 @@ bool term_is_tty(void)
     return isatty(STDIN_FILENO) && isatty(STDOUT_FILENO);
 }
 
+const char *term_cannot_draw(void)
+{
+    static char why[200];
+    const char *term = getenv("TERM");
+    TERMINAL *saved = cur_term, *probe;
+    int err = 0;
+    char *cup;
+
+    if (term == NULL || term[0] == '\0')
+        return "TERM is not set";
+    if (setupterm(NULL, STDOUT_FILENO, &err) != OK || err <= 0) {
+        snprintf(why, sizeof why, "the terminal type '%s' is not one this system describes", term);
+        set_curterm(saved);
+        return why;
+    }
+    probe = cur_term;
+    cup = tigetstr("cup");
+    if (cup == NULL || cup == (char *)-1) {
+        snprintf(why, sizeof why, "the terminal type '%s' cannot move the cursor", term);
+        del_curterm(probe);
+        set_curterm(saved);
+        return why;
+    }
+    del_curterm(probe);
+    set_curterm(saved);
+    return NULL;
+}
+
 static void on_stop(int sig)
 {
     stop_signal = sig;

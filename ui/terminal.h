@@ -13,6 +13,10 @@
 /* Are stdin and stdout a terminal? */
 bool term_is_tty(void);
 
+/* Why the dashboard cannot draw on this terminal (TERM unset, unknown, or
+ * without cursor addressing, as TERM=dumb), or NULL if it can. */
+const char *term_cannot_draw(void);
+
 /* Start curses; false (after a message naming the problem) if the terminal
  * cannot be used. */
 bool term_open(void);
