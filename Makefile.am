@@ -89,8 +89,8 @@ ui_libevsimui_a_SOURCES = \
 	ui/theme.c ui/theme.h \
 	ui/widgets.c ui/widgets.h \
 	ui/plot.c ui/plot.h \
-	ui/view_trace.c ui/view_gauges.c ui/view_panels.c \
-	ui/dash_history.c \
+	ui/view_trace.c ui/view_gauges.c ui/view_panels.c ui/view_overview.c \
+	ui/dash_history.c ui/dash_replay.c \
 	ui/cmd_drive.c ui/cmd_replay.c
 
 # --- The command line: main and the batch commands. ---
@@ -193,7 +193,7 @@ bench: tests/bench$(EXEEXT)
 .PHONY: bench
 
 SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh \
-	tests/controllers_cli.sh tests/dashboard.sh tests/saved_drives.sh tests/user_controllers.sh \
+	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh tests/saved_drives.sh tests/user_controllers.sh \
 	tests/readme.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh

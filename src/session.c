@@ -125,6 +125,23 @@ static enum sim_status begin(struct session *s)
     return hist_push(s, 0.0, 0.0);
 }
 
+/* A recording's events due before the next increment, applied; false if
+ * one failed (the drive ends). */
+static bool apply_due(struct session *s)
+{
+    while (s->script != NULL && s->script_next < s->script_n
+           && s->script[s->script_next].k <= s->k) {
+        enum sim_status st = session_apply(s, &s->script[s->script_next++]);
+
+        if (st != SIM_OK) {
+            s->failed = st;
+            s->ended = true;
+            return false;
+        }
+    }
+    return true;
+}
+
 enum sim_status session_start(struct session *s, const struct sim_config *deck,
                               const struct sim_schedule *schedule, double dt)
 {
@@ -152,9 +169,12 @@ enum sim_status session_restart(struct session *s)
 
     if (st != SIM_OK)
         return st;
-    /* A recording starts again as it began; a drive with its driver. */
+    /* A recording starts again as it began, who drives it at once at the
+     * wheel; a drive with its driver. */
     s->script_next = 0;
-    if (who.cls == NULL || s->script != NULL)
+    if (s->script != NULL)
+        return apply_due(s) ? SIM_OK : s->failed;
+    if (who.cls == NULL)
         return st;
     return session_set_driver(s, &who);
 }
@@ -166,6 +186,9 @@ void session_play(struct session *s, const struct session_event *events, size_t 
     s->script_next = 0;
     if (events == NULL && s->who.cls != NULL && s->driver == NULL)
         session_set_driver(s, &(struct sim_driver_spec){ .cls = NULL });
+    /* Who drives from the start shows at once, not one increment late. */
+    if (events != NULL && s->k == 0)
+        apply_due(s);
 }
 
 int session_pedal_notches(const struct session *s)
@@ -241,17 +264,8 @@ void session_step(struct session *s)
     struct sim_command cmd;
     enum sim_status st;
 
-    if (s->ended)
+    if (s->ended || !apply_due(s))
         return;
-    while (s->script != NULL && s->script_next < s->script_n
-           && s->script[s->script_next].k <= s->k) {
-        st = session_apply(s, &s->script[s->script_next++]);
-        if (st != SIM_OK) {
-            s->failed = st;
-            s->ended = true;
-            return;
-        }
-    }
     if (s->driver != NULL && !controller_command(s, &cmd))
         return;
     if (s->driver == NULL && s->who.cls != NULL)
@@ -410,6 +424,22 @@ bool session_pedal_set(struct session *s, double fraction)
     if (s->who.cls != NULL || s->script != NULL)
         return false;
     pedal_to(s, (int)lround(fmax(0.0, fmin(fraction, 1.0)) * top));
+    return true;
+}
+
+bool session_pedal_digit(struct session *s, int digit)
+{
+    const struct sim_config *c = sim_get_config(s->sim);
+    int top = session_pedal_notches(s);
+
+    if (s->who.cls != NULL || s->script != NULL)
+        return false;
+    if (c->ctl.type == SIM_CTL_STEP && top <= 9)
+        pedal_to(s, digit < top ? digit : top);
+    else if (c->ctl.type == SIM_CTL_STEP)
+        pedal_to(s, (int)lround(digit / 9.0 * top));
+    else
+        pedal_to(s, (int)lround(digit / 10.0 * top));
     return true;
 }
 

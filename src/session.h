@@ -139,6 +139,11 @@ bool session_brake(struct session *s, bool full);
 /* The accelerator's notches on the stage in use (its steps, or 20). */
 int session_pedal_notches(const struct session *s);
 
+/* A digit key: on a stage of up to nine steps, step `digit` (0 off; past
+ * the top, the top); on a chopper, digit tenths of its most.  False (and
+ * nothing done) while a controller drives or a recording plays. */
+bool session_pedal_digit(struct session *s, int digit);
+
 /* A running hash of increment records (FNV-1a over the numbers that
  * matter), so that two runs can be told apart without keeping either. */
 #define SESSION_HASH_START 14695981039346656037ULL

@@ -129,7 +129,7 @@ awk -v a="$sp" -v b="$sc" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 6) }
 ok $? "the LQR follows the schedule ($sp km/h against $sc)" "$(screen)"
 before=$(gauge speed)
 keys m
-wait_for 'driver: you' && wait_for "stage +deck's steps"
+wait_for 'driver: you' && wait_for 'stage +deck, 5 steps'
 keys .
 wait_for 't 100.2 s'
 after=$(gauge speed)
@@ -218,7 +218,7 @@ ok $? "and q leaves the shell's terminal sane" "$(screen)"
 
 # --- The end of the run. ---
 start 100x30 "$E --schedule j227a-b --rate max"
-wait_for 'The schedule is done' && grep -q 'SAE J2951' "$tmp/screen" && grep -q 'r  drive again' "$tmp/screen"
+wait_for 'The schedule is done' && grep -q 'J2951 ER DR EER' "$tmp/screen" && grep -q 'r  drive again' "$tmp/screen"
 ok $? "at the fastest rate a schedule runs to its end-of-run panel" "$(screen)"
 keys r
 wait_for 'Start again\?  s saves this drive first' && keys y && wait_for 'a new drive'

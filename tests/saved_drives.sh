@@ -178,6 +178,11 @@ wait_for 'DONE'
 start "$E --schedule j227a-b --paused --ghost $saved"
 wait_for 'racing evsim-drive-' && ! grep -q 'no longer drives' "$tmp/screen"
 ok $? "--ghost FILE races a recording" "$(screen)"
+keys '>' '>' '>' '>' '>' '>' '>' '>' '>' '>'
+wait_for 't 10.0 s' && grep -q '┄┄ ghost' "$tmp/screen"
+tm capture-pane -e -p -t t >"$tmp/attrs"
+LC_ALL=C grep -q "$(printf '\033')\\[35m\($(printf '\033')\\[[0-9;]*m\)*$(printf '\342')[$(printf '\240-\243')]" "$tmp/attrs"
+ok $? "the ghost is a line of its own: dashed in the legend, magenta on the trace" "$(cat -v "$tmp/attrs" | head -20)"
 keys q
 wait_for 'DONE'
 # A recording whose drive went otherwise (as one made by another evsim may):
@@ -201,7 +206,7 @@ wait_for 'DONE'
 ls "$DATA"/evsim/journal/drive-*.journal >/dev/null 2>&1
 ok $? "a drive killed with -9 leaves its journal" "$(ls -R "$DATA" 2>&1)"
 start "XDG_DATA_HOME=$DATA $E"
-wait_for 'a drive was cut short' && grep -q 'stopped at 12.0 s' "$tmp/screen"
+wait_for 'a drive was cut short' && grep -q 'over FUDS, stopped at 12.0 s' "$tmp/screen"
 ok $? "the next start offers to recover it" "$(screen)"
 keys r
 wait_for 'recovered at 12.0 s' && wait_for 'PAUSED' && wait_for 'pedal .* 3 of 5'

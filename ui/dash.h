@@ -29,17 +29,20 @@ enum overlay {
     OVERLAY_CONFIRM_RESTART,
     OVERLAY_RECOVER,                 /* an interrupted drive's journal: recover it? */
     OVERLAY_HISTORY,                 /* your drives beside the controllers', Table IV's shape */
-    OVERLAY_END                      /* the drive is over: totals, restart or quit */
+    OVERLAY_END,                     /* the drive is over: totals, restart or quit */
+    OVERLAY_GOTO                     /* a replay: the time to go to, typed */
 };
 
 /* Driver classes the dashboard keeps a variant for. */
 #define DASH_DRIVER_CLASSES 16
 
 /* The history view: each driver's best over this deck and schedule. */
-#define DASH_HISTORY_ROWS 12
+#define DASH_HISTORY_ROWS 11
 
 struct dash_history_best {
     char driver[64];
+    char kind[8];                    /* "drive" (the dashboard's), "run" (a batch run's), or
+                                        "now" (run as the view opened: none kept yet) */
     int runs;
     double range_km, rms_kmh;
     int violations;
@@ -49,6 +52,7 @@ struct dash_history_table {
     struct dash_history_best rows[DASH_HISTORY_ROWS];
     int n;
     double base_km;                  /* the range changes are against: yours, or the operator's */
+    const char *base;                /* whose it is: "yours", "the operator's" or NULL */
     char err[600];                   /* why there is none to show, or "" */
 };
 
@@ -59,11 +63,21 @@ struct dash {
     int rate;                        /* index into the rates */
     bool paused;
     enum overlay overlay;
+    int help_top;                    /* the help's first line shown, when it scrolls */
+    char goto_text[16];              /* the time typed to go to */
+    bool help_more;                  /* the help is taller than the screen */
     bool unicode;                    /* the locale can show Braille and block cells */
     struct layout layout;
     int cols, rows;
     struct canvas canvas;
     struct plot plot;                /* the trace's, drawn on canvas */
+    struct canvas whole_canvas;      /* the whole drive's picture */
+    struct plot whole_plot;
+    bool whole;                      /* a replay shows the whole drive (w) */
+    struct session recorded;         /* a replay's whole drive, once w asks for it */
+    bool recorded_ready;
+    unsigned char *judged;           /* each sample of the drive outside its band? */
+    size_t judged_n, judged_cap;
     char message[160];               /* the status line's, until message_until (wall s) */
     double message_until;
     double now;                      /* wall clock, s */
@@ -116,16 +130,28 @@ const char *dash_rate_label(int rate, bool unicode);
 /* Put a message on the status line for a few seconds. */
 void dash_say(struct dash *d, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
+/* The schedule's name as the dashboard shows it ("FUDS" for udds). */
+const char *dash_schedule_label(const char *name);
+
 /* The views: each draws its part of the layout on stdscr. */
 void view_title(const struct dash *d);
 void view_trace(struct dash *d);
 void view_gauges(const struct dash *d);
 void view_annunciators(const struct dash *d);
 void view_status(const struct dash *d);
-void view_help(const struct dash *d);
+void view_help(struct dash *d);
 void view_confirm(const struct dash *d, const char *question);
-void view_end(const struct dash *d);
+void view_overview(struct dash *d, const char *title);
+const char *dash_end_reason(const struct session *s);
 void view_recover(const struct dash *d);
+void view_goto(const struct dash *d);
+
+/* A replay (dash_replay.c): its length, s (its result's time, or the
+ * schedule's passes); its whole recorded drive, played to the end once
+ * asked (NULL if not a replay, or out of memory); and that freed. */
+double dash_replay_length(const struct dash *d);
+const struct session *dash_replay_whole(struct dash *d);
+void dash_replay_free(struct dash *d);
 void view_too_small(const struct dash *d);
 
 /* The dashboard's options from the command line. */

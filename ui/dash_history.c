@@ -115,8 +115,9 @@ static void gather_run(void *ctx, const struct history_run *r)
 
     if (strcmp(r->schedule, g->schedule) != 0 || strcmp(r->end, "schedule") != 0)
         return;
+    /* A driver's drives and its batch runs are rows of their own. */
     for (int i = 0; i < t->n; i++)
-        if (strcmp(t->rows[i].driver, r->driver) == 0)
+        if (strcmp(t->rows[i].driver, r->driver) == 0 && strcmp(t->rows[i].kind, r->kind) == 0)
             b = &t->rows[i];
     if (b == NULL) {
         if (t->n == DASH_HISTORY_ROWS)
@@ -124,6 +125,7 @@ static void gather_run(void *ctx, const struct history_run *r)
         b = &t->rows[t->n++];
         memset(b, 0, sizeof *b);
         snprintf(b->driver, sizeof b->driver, "%s", r->driver);
+        snprintf(b->kind, sizeof b->kind, "%s", r->kind);
     }
     b->runs++;
     if (r->range_km > b->range_km) {
@@ -148,6 +150,95 @@ static void deck_hash(const struct dash *d, char out[17])
                       d->setup != NULL ? d->setup->deck.len : 0, out);
 }
 
+/* The longest schedule the view runs the controllers over as it opens. */
+#define RUN_NOW_MAX_S 3600.0
+
+/* Has the table a row of this driver's? */
+static bool has_row(const struct dash_history_table *t, const char *driver)
+{
+    for (int i = 0; i < t->n; i++)
+        if (strcmp(t->rows[i].driver, driver) == 0)
+            return true;
+    return false;
+}
+
+/* One driver over the drive's deck and schedule, as `evsim run` would
+ * drive it: its row, or false if it could not finish. */
+static bool run_now(const struct dash *d, const struct sim_driver_spec *spec,
+                    struct dash_history_best *b)
+{
+    const struct sim_config *deck = d->drive.deck;
+    const struct sim_schedule *sc = d->drive.schedule;
+    int states = sim_driver_states(spec, SIM_STAGE_DECK);
+    struct sim_config cfg;
+    struct sim_driver *drv = NULL;
+    struct sim_command cmd;
+    struct sim_record r;
+    struct sim_totals tot;
+    struct sim_quality q;
+    struct sim *s = NULL;
+    bool ok = false;
+
+    if (sim_config_power_stage(deck, states, &cfg) != SIM_OK || sim_create(&cfg, sc, &s) != SIM_OK)
+        return false;
+    sim_judge(s);
+    if (sim_driver_create(spec, s, states, &drv, NULL) == SIM_OK) {
+        while (!sim_finished(s) && sim_driver_command(drv, s, &cmd) == SIM_OK
+               && sim_step(s, 1.0 / SIM_SAMPLE_HZ, &cmd, &r) == SIM_OK)
+            ;
+        sim_get_totals(s, &tot);
+        ok = tot.end == SIM_END_SCHEDULE && tot.discharge_pct > 0.0
+             && sim_get_quality(s, &q) == SIM_OK;
+        if (ok) {
+            memset(b, 0, sizeof *b);
+            sim_driver_describe(spec, b->driver, sizeof b->driver);
+            snprintf(b->kind, sizeof b->kind, "now");
+            b->runs = 1;
+            b->range_km = tot.distance_km * 100.0 / tot.discharge_pct;
+            b->rms_kmh = tot.rms_deviation_kmh;
+            b->violations = q.violations;
+        }
+    }
+    sim_driver_free(drv);
+    sim_free(s);
+    return ok;
+}
+
+/* The report's drivers the history has no run of yet are run now, on this
+ * deck and schedule (a tenth of a second for the FUDS), so that a fresh
+ * install's view has them beside yours. */
+static void run_missing(const struct dash *d, struct dash_history_table *t)
+{
+    const struct sim_driver_class *c;
+    int passes = d->drive.deck->schedule.repeat;
+
+    if (passes < 1 || sim_schedule_duration(d->drive.schedule) * passes > RUN_NOW_MAX_S)
+        return;
+    for (size_t i = 0; (c = sim_driver_class_at(i)) != NULL && t->n < DASH_HISTORY_ROWS; i++) {
+        for (int k = 0; k < SIM_DRIVER_SHOWN_MAX && c->arg == NULL && t->n < DASH_HISTORY_ROWS;
+             k++) {
+            struct sim_driver_spec spec = { .cls = c, .variant = c->shown[k] };
+            char name[64];
+
+            if (k > 0 && c->shown[k] == 0)
+                break;
+            sim_driver_describe(&spec, name, sizeof name);
+            if (!has_row(t, name) && run_now(d, &spec, &t->rows[t->n]))
+                t->n++;
+        }
+    }
+}
+
+/* The row the changes are measured against: the best of DRIVER's drives. */
+static void base_row(struct dash_history_table *t, const char *driver, const char *name)
+{
+    for (int i = 0; i < t->n; i++)
+        if (strcmp(t->rows[i].driver, driver) == 0 && t->rows[i].range_km > t->base_km) {
+            t->base_km = t->rows[i].range_km;
+            t->base = name;
+        }
+}
+
 void dash_open_history(struct dash *d)
 {
     struct dash_history_table *t = &d->history;
@@ -166,17 +257,20 @@ void dash_open_history(struct dash *d)
     if (history_list(h, &f, gather_run, &g, t->err, sizeof t->err) != 0)
         t->n = 0;
     history_close(h);
+    if (t->err[0] == '\0')
+        run_missing(d, t);
     qsort(t->rows, (size_t)t->n, sizeof t->rows[0], by_driver);
-    /* The report's Table IV measures range against its operator: here, you. */
-    for (int i = 0; i < t->n && t->base_km == 0.0; i++)
-        if (strcmp(t->rows[i].driver, "you") == 0 || strcmp(t->rows[i].driver, "operator") == 0)
-            t->base_km = t->rows[i].range_km;
+    /* The report's Table IV measures range against its operator: here,
+     * you where you have driven the schedule, else the simulated operator. */
+    base_row(t, "you", "yours");
+    if (t->base == NULL)
+        base_row(t, "operator", "the operator's");
 }
 
 void view_history(const struct dash *d)
 {
     const struct dash_history_table *t = &d->history;
-    struct rect in = widget_box_centred(DASH_HISTORY_ROWS + 8, 76,
+    struct rect in = widget_box_centred(DASH_HISTORY_ROWS + 7, 76,
                                         "history: this deck and schedule", d->unicode);
     attr_t l = theme_attr(STYLE_LABEL), v = theme_attr(STYLE_VALUE);
 
@@ -184,24 +278,33 @@ void view_history(const struct dash *d)
         widget_text(in.y, in.x, in.w, A_NORMAL, "%s", t->err);
         return;
     }
-    widget_text(in.y, in.x, in.w, l, "%-14s %5s %10s %9s %10s %6s", "driver", "runs", "range km",
+    widget_text(in.y, in.x, in.w, l, "%-24s %4s %9s %8s %8s %5s", "driver", "runs", "range km",
                 "change %", "rms km/h", "band");
     for (int i = 0; i < t->n; i++) {
         const struct dash_history_best *b = &t->rows[i];
+        char label[96];
 
-        widget_text(in.y + 1 + i, in.x, in.w, v, "%-14s %5d %10.1f %9s %10.2f %6d", b->driver,
-                    b->runs, b->range_km, "", b->rms_kmh, b->violations);
+        /* Your drives as they are, the batch runs and those run now marked. */
+        snprintf(label, sizeof label, "%s%s", b->driver,
+                 strcmp(b->kind, "run") == 0   ? " (run)"
+                 : strcmp(b->kind, "now") == 0 ? " (now)"
+                                               : "");
+        widget_text(in.y + 1 + i, in.x, in.w, v, "%-24.24s %4d %9.1f %8s %8.2f %5d", label, b->runs,
+                    b->range_km, "", b->rms_kmh, b->violations);
         if (t->base_km > 0.0)
-            widget_text(in.y + 1 + i, in.x + 32, 9, v, "%+9.1f",
+            widget_text(in.y + 1 + i, in.x + 40, 8, v, "%+8.1f",
                         (b->range_km - t->base_km) / t->base_km * 100.0);
     }
     if (t->n == 0)
         widget_text(in.y + 1, in.x, in.w, A_NORMAL, "%s",
                     "nothing yet: finish a drive, or 'evsim run --controller micro:2'");
-    widget_text(in.y + in.h - 2, in.x, in.w, theme_attr(STYLE_DIM), "%s",
-                "The best range each driver got over whole schedules (distance per discharge);");
+    widget_text(in.y + in.h - 3, in.x, in.w, theme_attr(STYLE_DIM),
+                "The best range (distance per discharge) over whole schedules; change");
+    widget_text(in.y + in.h - 2, in.x, in.w, theme_attr(STYLE_DIM),
+                "against %s.  Unmarked: drives in the dashboard; (run): evsim",
+                t->base != NULL ? t->base : "nobody yet");
     widget_text(in.y + in.h - 1, in.x, in.w, theme_attr(STYLE_DIM), "%s",
-                "change against yours (or the operator's).  Any key closes.");
+                "run's; (now): run as this opened, not kept.  Any key closes.");
 }
 
 void dash_ghost_free(struct dash *d)

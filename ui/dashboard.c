@@ -12,6 +12,7 @@
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
 #include <time.h>
@@ -265,7 +266,15 @@ static void restart(struct dash *d, double *owed)
         journal_failed(d, why);
     *owed = 0.0;
     d->overlay = OVERLAY_NONE;
-    dash_say(d, "a new drive");
+    if (d->opts->play != NULL) {
+        dash_say(d, "from the start");
+        return;
+    }
+    /* A new drive is yours, at the wall clock's pace. */
+    session_set_driver(&d->drive, &(struct sim_driver_spec){ .cls = NULL });
+    d->rate = DASH_RATE_ONE;
+    dash_say(d, "a new drive: you drive, at %s (c, l, o or u hands it over)",
+             dash_rate_label(d->rate, d->unicode));
 }
 
 static void step_paused(struct dash *d, int increments)
@@ -302,7 +311,7 @@ static void pedal_key(struct dash *d, const struct key_action *a)
         break;
     }
     case ACT_PEDAL_SET:
-        done = session_pedal_set(s, a->arg / 9.0);
+        done = session_pedal_digit(s, a->arg);
         break;
     case ACT_BRAKE:
     case ACT_BRAKE_FULL:
@@ -449,12 +458,17 @@ static void drive_key(struct dash *d, const struct key_action *a, bool *quit, do
 {
     struct session *s = &d->drive;
 
+    if (d->opts->play != NULL && a->act == ACT_PEDAL_BIG) {
+        seek(d, fmax(0.0, sim_time(s->sim) - 60.0 * a->arg), owed);
+        return;
+    }
     if (d->opts->play != NULL) {
         switch (a->act) {
-        case ACT_PEDAL: case ACT_PEDAL_BIG: case ACT_PEDAL_SET: case ACT_BRAKE:
-        case ACT_BRAKE_FULL: case ACT_MANUAL: case ACT_HAND_OVER: case ACT_CLUTCH:
+        case ACT_PEDAL: case ACT_PEDAL_SET: case ACT_BRAKE: case ACT_BRAKE_FULL:
+        case ACT_MANUAL: case ACT_HAND_OVER: case ACT_CLUTCH:
         case ACT_CLUTCH_AUTO:
-            dash_say(d, "a replay: the recording drives (Left/Right seek, r plays it again)");
+            dash_say(d, "a replay: the recording drives (Left/Right, PgUp/PgDn, Home/End, t seek; "
+                        "r plays it again)");
             return;
         default:
             break;
@@ -483,13 +497,26 @@ static void drive_key(struct dash *d, const struct key_action *a, bool *quit, do
         break;
     case ACT_SEEK:
     case ACT_SEEK_START:
+    case ACT_SEEK_END:
+    case ACT_GOTO:
+    case ACT_WHOLE:
         if (d->opts->play == NULL)
-            dash_say(d, "seeking is for replays (evsim replay FILE)");
-        else
-            seek(d, a->act == ACT_SEEK_START ? 0.0 : fmax(0.0, sim_time(s->sim) + a->arg), owed);
+            dash_say(d, "%s is for replays (evsim replay FILE)",
+                     a->act == ACT_WHOLE ? "the whole drive's picture, while it runs," : "seeking");
+        else if (a->act == ACT_WHOLE)
+            d->whole = !d->whole;
+        else if (a->act == ACT_GOTO) {
+            d->goto_text[0] = '\0';
+            d->overlay = OVERLAY_GOTO;
+        } else
+            seek(d, a->act == ACT_SEEK_START ? 0.0
+                    : a->act == ACT_SEEK_END  ? dash_replay_length(d)
+                                              : fmax(0.0, sim_time(s->sim) + a->arg),
+                 owed);
         break;
     case ACT_HELP:
         d->overlay = OVERLAY_HELP;
+        d->help_top = 0;
         break;
     case ACT_PAUSE:
         d->paused = !d->paused;
@@ -557,8 +584,18 @@ static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
         clearok(curscr, TRUE);
         return;
     }
-    /* Any key at all closes the help or the history, or answers the
+    /* Any key at all closes the help or the history (but the help's
+     * scrolling keys, where it is taller than the screen), or answers the
      * question of recovery. */
+    if (d->overlay == OVERLAY_HELP && !d->layout.too_small && d->help_more
+        && (ch == KEY_DOWN || ch == KEY_UP || ch == KEY_NPAGE || ch == KEY_PPAGE || ch == 'j'
+            || ch == 'k')) {
+        int step = ch == KEY_NPAGE || ch == KEY_PPAGE ? 8 : 1;
+
+        d->help_top += ch == KEY_DOWN || ch == KEY_NPAGE || ch == 'j' ? step : -step;
+        d->help_top = d->help_top < 0 ? 0 : d->help_top;
+        return;
+    }
     if ((d->overlay == OVERLAY_HELP || d->overlay == OVERLAY_HISTORY) && !d->layout.too_small) {
         d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
         return;
@@ -571,6 +608,40 @@ static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
             discard_orphan(d);
         else
             dash_say(d, "the cut-short drive is kept: evsim offers it again next time");
+        return;
+    }
+    /* A time typed to go to: digits and a point, Backspace, Enter goes;
+     * any other key goes back. */
+    if (d->overlay == OVERLAY_GOTO && !d->layout.too_small) {
+        size_t n = strlen(d->goto_text);
+        double t;
+
+        if (((ch >= '0' && ch <= '9') || ch == '.') && n + 1 < sizeof d->goto_text) {
+            d->goto_text[n] = (char)ch;
+            d->goto_text[n + 1] = '\0';
+        } else if ((ch == KEY_BACKSPACE || ch == 127 || ch == 8) && n > 0) {
+            d->goto_text[n - 1] = '\0';
+        } else if (ch == '\r' || ch == '\n' || ch == KEY_ENTER) {
+            d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
+            if (cli_number(d->goto_text, &t) && t >= 0.0)
+                seek(d, t, owed);
+            else
+                dash_say(d, "go to: '%s' is not a time in seconds", d->goto_text);
+        } else {
+            d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
+        }
+        return;
+    }
+    /* A question: its answers, and any other key goes back. */
+    if ((d->overlay == OVERLAY_CONFIRM_QUIT || d->overlay == OVERLAY_CONFIRM_RESTART)
+        && !d->layout.too_small) {
+        bool yes = a.act == ACT_YES || (a.act == ACT_SAVE && save_drive(d));
+
+        if (d->overlay == OVERLAY_CONFIRM_QUIT)
+            *quit = yes;
+        d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
+        if (yes && !*quit)
+            restart(d, owed);
         return;
     }
     if (a.act == ACT_NONE)
@@ -588,15 +659,9 @@ static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
     case OVERLAY_HISTORY:
         return;
     case OVERLAY_CONFIRM_QUIT:
-        d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
-        *quit = a.act == ACT_YES || (a.act == ACT_SAVE && save_drive(d));
-        return;
     case OVERLAY_CONFIRM_RESTART:
-        d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
-        if (a.act == ACT_YES || (a.act == ACT_SAVE && save_drive(d)))
-            restart(d, owed);
-        return;
     case OVERLAY_RECOVER:
+    case OVERLAY_GOTO:
         return;
     case OVERLAY_END:
         if (a.act == ACT_RESTART && unsaved(d))
@@ -609,7 +674,8 @@ static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
             *quit = true;
         else if (a.act == ACT_SAVE)
             save_drive(d);
-        else if (a.act == ACT_SEEK || a.act == ACT_SEEK_START || a.act == ACT_HISTORY
+        else if (a.act == ACT_SEEK || a.act == ACT_SEEK_START || a.act == ACT_SEEK_END
+                 || a.act == ACT_GOTO || a.act == ACT_PEDAL_BIG || a.act == ACT_HISTORY
                  || a.act == ACT_HELP)
             drive_key(d, &a, quit, owed);
         return;
@@ -636,9 +702,15 @@ static void draw(struct dash *d)
         return;
     }
     view_title(d);
+    /* The trace (the trace's axis is found there), or the whole drive in one
+     * picture: at the end, and in a replay whenever asked. */
     view_trace(d);
-    view_gauges(d);
-    view_annunciators(d);
+    if (d->whole || d->drive.ended) {
+        view_overview(d, d->drive.ended ? dash_end_reason(&d->drive) : "The recording");
+    } else {
+        view_gauges(d);
+        view_annunciators(d);
+    }
     view_status(d);
     switch (d->overlay) {
     case OVERLAY_HELP:
@@ -658,9 +730,10 @@ static void draw(struct dash *d)
     case OVERLAY_HISTORY:
         view_history(d);
         break;
-    case OVERLAY_END:
-        view_end(d);
+    case OVERLAY_GOTO:
+        view_goto(d);
         break;
+    case OVERLAY_END:
     case OVERLAY_NONE:
         break;
     }
@@ -869,6 +942,10 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
         print_stats(&stats);
     canvas_free(&d.canvas);
     plot_free(&d.plot);
+    canvas_free(&d.whole_canvas);
+    plot_free(&d.whole_plot);
+    free(d.judged);
+    dash_replay_free(&d);
     dash_ghost_free(&d);
     session_stop(&d.drive);
     if (sig != 0)

@@ -42,6 +42,9 @@ struct key_action keys_decode(int ch)
     case KEY_RIGHT: a.act = ACT_SEEK; a.arg = 10; break;
     case KEY_LEFT: a.act = ACT_SEEK; a.arg = -10; break;
     case KEY_HOME: a.act = ACT_SEEK_START; break;
+    case KEY_END: a.act = ACT_SEEK_END; break;
+    case 't': case 'T': a.act = ACT_GOTO; break;
+    case 'w': case 'W': a.act = ACT_WHOLE; break;
     case 'y': case 'Y': a.act = ACT_YES; break;
     case 'n': case 'N': case 27: a.act = ACT_NO; break;
     case KEY_RESIZE: a.act = ACT_RESIZE; break;
@@ -66,7 +69,7 @@ struct key_action keys_decode(int ch)
 static const char *const help_before[][2] = {
     { "Up k / Down j", "accelerator a notch on / off; past off, Down brakes" },
     { "PgUp / PgDn", "accelerator a quarter on / off" },
-    { "0-9", "accelerator straight to 0 (off) .. 9 (full)" },
+    { "0-9", "accelerator to that step, 0 off (a chopper: tenths)" },
     { "space b / B", "brake a notch firmer (25 % each) / full brake" },
     { "e / E", "hybrid clutch in/out by hand / automatic again" },
     { "m", "you drive (take the wheel back)" },
@@ -77,7 +80,9 @@ static const char *const help_after[][2] = {
     { "+ / -", "faster / slower: 1/4x .. 64x, then flat out" },
     { "r", "restart the drive" },
     { "s", "save the drive (a recording evsim replay plays back)" },
-    { "Left / Right", "a replay: seek 10 s back / ahead; Home: to the start" },
+    { "Left / Right", "a replay: seek 10 s back / ahead; PgUp / PgDn a minute" },
+    { "Home / End", "a replay: to the start / the end; t to a time you type" },
+    { "w", "a replay: the whole drive in one picture, and back" },
     { "h", "history: your drives beside the controllers' (Table IV)" },
     { "g", "race a ghost: your best saved drive; again to drop it" },
     { "Ctrl-L", "redraw the screen" },

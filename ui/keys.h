@@ -30,6 +30,9 @@ enum action {
     ACT_GHOST,
     ACT_SEEK,                        /* a replay: arg seconds, + ahead, - back */
     ACT_SEEK_START,
+    ACT_SEEK_END,
+    ACT_GOTO,                        /* a replay: to a time typed in */
+    ACT_WHOLE,                       /* a replay: the whole drive in one picture, or the trace */
     ACT_YES,
     ACT_NO,
     ACT_RESIZE

@@ -82,8 +82,10 @@ static void motor_column(const struct dash *d, const struct rect *c)
                                                                            : "by hand: out");
         line(c, 5, "clutch", v);
     }
-    if (s->states == SIM_STAGE_DECK)
-        snprintf(v, sizeof v, "deck's %s", cfg->ctl.type == SIM_CTL_STEP ? "steps" : "chopper");
+    if (s->states == SIM_STAGE_DECK && cfg->ctl.type == SIM_CTL_STEP)
+        snprintf(v, sizeof v, "deck, %d steps", cfg->ctl.steps);
+    else if (s->states == SIM_STAGE_DECK)
+        snprintf(v, sizeof v, "deck, chopper");
     else
         snprintf(v, sizeof v, "%d states", s->states);
     line(c, 6, "stage", v);

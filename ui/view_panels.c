@@ -23,6 +23,13 @@ static int columns(const char *s)
     return n;
 }
 
+/* The report calls the EPA's urban schedule (UDDS) the FUDS; so does the
+ * dashboard, wherever it names it. */
+const char *dash_schedule_label(const char *name)
+{
+    return strcmp(name, "udds") == 0 ? "FUDS" : name;
+}
+
 void view_title(const struct dash *d)
 {
     const struct session *s = &d->drive;
@@ -41,7 +48,7 @@ void view_title(const struct dash *d)
     /* The deck's name gives way to who drives, the rate and the time. */
     widget_text(r->y, 1, r->w - rc - 2, theme_attr(STYLE_TITLE), "evsim  %s%s  %s",
                 d->opts->play != NULL ? "replay of " : "", d->deck_name,
-                strcmp(d->schedule_name, "udds") == 0 ? "FUDS" : d->schedule_name);
+                dash_schedule_label(d->schedule_name));
     attrset(theme_attr(STYLE_TITLE));
     if (rc < r->w)
         mvaddstr(r->y, r->w - rc, right);
@@ -63,6 +70,54 @@ static void driver_keys(const struct dash *d, char *out, size_t n)
     }
 }
 
+/* The seeking keys, said as fully as the room allows. */
+static const char *const seek_keys[] = {
+    "Left/Right 10 s  PgUp/PgDn 1 min  Home/End  t go to  w whole  p pause  ? help  q quit",
+    "Left/Right 10 s  PgUp/PgDn 1 min  Home/End  t time  w whole  ? help",
+    "</> PgUp/Dn Home/End t time w whole ? help",
+};
+
+static const char *fitting(int room, const char *const *say, size_t n)
+{
+    for (size_t i = 0; i + 1 < n; i++)
+        if (strlen(say[i]) <= (size_t)room)
+            return say[i];
+    return say[n - 1];
+}
+
+/* A replay's status line: where it is, as a bar, and its keys. */
+static void replay_status(const struct dash *d, const struct rect *r)
+{
+    double len = dash_replay_length(d), now = sim_time(d->drive.sim);
+    int bar = r->w >= 140 ? 24 : 12;
+    char where[48];
+
+    widget_bar(r->y, 1, bar, len > 0.0 ? now / len : 0.0, theme_attr(STYLE_BAR), d->unicode);
+    snprintf(where, sizeof where, "%.0f/%.0f s", now, len);
+    widget_text(r->y, bar + 2, 14, theme_attr(STYLE_VALUE), "%s", where);
+    widget_text(r->y, bar + 16, r->w - bar - 17, theme_attr(STYLE_DIM), "%s",
+                fitting(r->w - bar - 17, seek_keys, sizeof seek_keys / sizeof seek_keys[0]));
+}
+
+void view_goto(const struct dash *d)
+{
+    struct rect in = widget_box_centred(5, 48, "go to", d->unicode);
+
+    widget_text(in.y, in.x, in.w, theme_attr(STYLE_VALUE), "time, s: %s%s", d->goto_text,
+                d->unicode ? "\u2581" : "_");
+    widget_text(in.y + 2, in.x, in.w, theme_attr(STYLE_DIM), "%s",
+                "Enter goes there; any other key goes back");
+}
+
+/* The keys that work once the drive is over, under its whole picture. */
+static const char *end_keys(const struct dash *d)
+{
+    if (d->opts->play != NULL)
+        return "r  play it again     Left, PgUp, Home  seek back     h  history     ? help     "
+               "q  quit";
+    return "r  drive again     s  save the drive     h  history     ? help     q  quit";
+}
+
 void view_status(const struct dash *d)
 {
     const struct rect *r = &d->layout.status;
@@ -74,9 +129,10 @@ void view_status(const struct dash *d)
     driver_keys(d, keys, sizeof keys);
     if (say)
         widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_VALUE), "%s", d->message);
+    else if (d->drive.ended)
+        widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_LABEL), "%s", end_keys(d));
     else if (d->opts->play != NULL)
-        widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_DIM), "%s",
-                    "Left/Right seek 10 s  Home start  p pause  +/- rate  r again  ? help  q quit");
+        replay_status(d, r);
     else
         widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_DIM),
                     "%s  %sp pause  +/- rate  s save  ? help  q quit",
@@ -85,25 +141,43 @@ void view_status(const struct dash *d)
                     keys);
 }
 
-void view_help(const struct dash *d)
+/* The help: every key, and how the pedal feels.  Taller than the screen
+ * (80 x 24), it scrolls with Up and Down; any other key closes it. */
+void view_help(struct dash *d)
 {
+    static const char *const pedal[] = {
+        "The pedal stays where you leave it, as a hand throttle does: a terminal",
+        "cannot tell when a key is let go.  Down past off brakes harder, Up eases",
+        "the brake; PgUp or a digit lifts the foot off it.",
+    };
     struct key_help keys_help[KEYS_HELP_MAX];
-    int n = keys_help_lines(keys_help), h, w = 78;
+    int n = keys_help_lines(keys_help), lines = n + 1 + 3, w = 78, rows, h, top;
     struct rect in;
 
-    h = n + 7;
+    /* What fits: the screen less the title and the status line. */
+    rows = d->rows - 2 - 2 - 1; /* the box's frame, and its footer */
+    d->help_more = lines > rows;
+    if (!d->help_more)
+        d->help_top = 0;
+    else if (d->help_top > lines - rows)
+        d->help_top = lines - rows;
+    top = d->help_top;
+    h = (d->help_more ? rows : lines) + 2 + 1;
     in = widget_box_centred(h, w, "keys", d->unicode);
-    for (int i = 0; i < n && i < in.h; i++) {
-        widget_text(in.y + i, in.x, 16, theme_attr(STYLE_VALUE), "%s", keys_help[i].keys);
-        widget_text(in.y + i, in.x + 16, in.w - 16, A_NORMAL, "%s", keys_help[i].what);
+    for (int i = 0; i < in.h - 1; i++) {
+        int k = top + i;
+
+        if (k < n) {
+            widget_text(in.y + i, in.x, 16, theme_attr(STYLE_VALUE), "%s", keys_help[k].keys);
+            widget_text(in.y + i, in.x + 16, in.w - 16, A_NORMAL, "%s", keys_help[k].what);
+        } else if (k > n && k - n - 1 < 3) {
+            widget_text(in.y + i, in.x, in.w, theme_attr(STYLE_DIM), "%s", pedal[k - n - 1]);
+        }
     }
-    /* A terminal reports no key releases: how the pedal feels. */
-    widget_text(in.y + n + 1, in.x, in.w, theme_attr(STYLE_DIM), "%s",
-                "The pedal stays where you leave it, as a hand throttle does: a terminal");
-    widget_text(in.y + n + 2, in.x, in.w, theme_attr(STYLE_DIM), "%s",
-                "cannot tell when a key is let go.  Down past off brakes harder, Up eases");
-    widget_text(in.y + n + 3, in.x, in.w, theme_attr(STYLE_DIM), "%s",
-                "the brake; PgUp or a digit lifts the foot off it.  Any key closes this.");
+    widget_text(in.y + in.h - 1, in.x, in.w, theme_attr(STYLE_LABEL), "%s",
+                !d->help_more         ? "Any key closes this."
+                : top + rows >= lines ? "Up scrolls back; any other key closes this."
+                                      : "Down for more, Up back; any other key closes this.");
 }
 
 void view_confirm(const struct dash *d, const char *question)
@@ -114,7 +188,7 @@ void view_confirm(const struct dash *d, const char *question)
     widget_text(in.y + 1, in.x, in.w, theme_attr(STYLE_VALUE), "%s", question);
 }
 
-static const char *end_reason(const struct session *s)
+const char *dash_end_reason(const struct session *s)
 {
     if (s->failed != SIM_OK)
         return "Stopped: the simulation failed";
@@ -130,56 +204,13 @@ static const char *end_reason(const struct session *s)
     }
 }
 
-void view_end(const struct dash *d)
-{
-    const struct session *s = &d->drive;
-    const struct sim_totals *t = &s->totals;
-    const struct sim_quality *q = &s->quality;
-    struct rect in = widget_box_centred(14, 76, end_reason(s), d->unicode);
-    int y = in.y, lw = 24;
-    attr_t l = theme_attr(STYLE_LABEL), v = theme_attr(STYLE_VALUE);
-
-    widget_text(y, in.x, lw, l, "driven by");
-    widget_text(y++, in.x + lw, in.w - lw, v, "%s", session_driver_name(s));
-    widget_text(y, in.x, lw, l, "time, distance");
-    widget_text(y++, in.x + lw, in.w - lw, v, "%.1f s, %.3f km", t->time_s, t->distance_km);
-    widget_text(y, in.x, lw, l, "battery energy");
-    widget_text(y++, in.x + lw, in.w - lw, v, "%.3f kWh (motor %.3f, engine %.3f)", t->battery_kwh,
-                t->motor_kwh, t->engine_kwh);
-    widget_text(y, in.x, lw, l, "discharge");
-    widget_text(y++, in.x + lw, in.w - lw, v, "%.1f %%", t->discharge_pct);
-    widget_text(y, in.x, lw, l, "cost");
-    widget_text(y++, in.x + lw, in.w - lw, v, "$%.4f/km electric, $%.4f/km fuel (%.3f L)",
-                t->electric_cost_per_km, t->fuel_cost_per_km, t->fuel_l);
-    widget_text(y, in.x, lw, l, "speed deviation");
-    widget_text(y++, in.x + lw, in.w - lw, v, "rms %.2f, max %.2f km/h", t->rms_deviation_kmh,
-                t->max_deviation_kmh);
-    widget_text(y, in.x, lw, l, "tolerance band");
-    widget_text(y++, in.x + lw, in.w - lw, v, "%d violations, %.1f s", q->violations, q->violation_s);
-    widget_text(y, in.x, lw, l, "SAE J2951 ER, DR, EER");
-    if (isfinite(q->eer))
-        widget_text(y++, in.x + lw, in.w - lw, v, "%+.2f %%, %+.2f %%, %+.2f %%", q->er, q->dr,
-                    q->eer);
-    else   /* no cycle energy driven: no energy economy rating */
-        widget_text(y++, in.x + lw, in.w - lw, v, "%+.2f %%, %+.2f %%, none", q->er, q->dr);
-    widget_text(y, in.x, lw, l, "ASCR, IWR, RMSSE");
-    widget_text(y++, in.x + lw, in.w - lw, v, "%+.2f %%, %+.2f %%, %.2f km/h", q->ascr, q->iwr,
-                q->rmsse_kmh);
-    if (s->failed != SIM_OK)
-        widget_text(y++, in.x, in.w, theme_attr(STYLE_BAR_ALARM), "%s", sim_cause(s->sim));
-    y++;
-    widget_text(in.y + in.h - 1, in.x, in.w, theme_attr(STYLE_VALUE), "%s",
-                d->opts->play != NULL ? "r  play it again     h  history     q  quit"
-                                      : "r  drive again     s  save the drive     h  history     q  quit");
-}
-
 void view_recover(const struct dash *d)
 {
     const struct dash_options *o = d->opts;
     struct rect in = widget_box_centred(8, 72, "a drive was cut short", d->unicode);
 
-    widget_text(in.y, in.x, in.w, A_NORMAL, "%s over %s, stopped at %.1f s.",
-                o->recover->deck_name, sim_schedule_name(o->recover_setup->schedule),
+    widget_text(in.y, in.x, in.w, A_NORMAL, "%s over %s, stopped at %.1f s.", o->recover->deck_name,
+                dash_schedule_label(sim_schedule_name(o->recover_setup->schedule)),
                 (double)o->recover_k * o->recover->dt);
     widget_text(in.y + 1, in.x, in.w, theme_attr(STYLE_DIM), "%s", o->recover_path);
     widget_text(in.y + 3, in.x, in.w, theme_attr(STYLE_VALUE), "%s",
@@ -188,12 +219,12 @@ void view_recover(const struct dash *d)
 
 void view_too_small(const struct dash *d)
 {
-    char msg[96];
+    char msg[120];
     int rows = d->rows, cols = d->cols, len;
     const char *by = d->unicode ? "\u00d7" : "x";
 
-    len = snprintf(msg, sizeof msg, "terminal too small (have %d%s%d, need %d%s%d)", cols, by, rows,
-                   LAYOUT_MIN_COLS, by, LAYOUT_MIN_ROWS);
+    len = snprintf(msg, sizeof msg, "terminal too small (have %d%s%d, need %d%s%d): paused", cols,
+                   by, rows, LAYOUT_MIN_COLS, by, LAYOUT_MIN_ROWS);
     if (d->unicode)
         len -= 2;   /* each x is two bytes but one column */
     erase();

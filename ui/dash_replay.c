@@ -1,0 +1,47 @@
+/*
+ * dash_replay.c - a replay's recording as a whole: how long it runs, and
+ * the whole drive it holds, run once to its end for the picture w shows (a
+ * replay's own drive has only got as far as it has played).
+ */
+#include <stdlib.h>
+
+#include "dash.h"
+
+double dash_replay_length(const struct dash *d)
+{
+    const struct session *s = &d->drive;
+    int passes = s->deck->schedule.repeat;
+
+    if (d->opts->play != NULL && d->opts->play->has_result)
+        return d->opts->play->result.time_s;
+    return sim_schedule_duration(s->schedule) * (passes > 0 ? passes : 1);
+}
+
+/* The recording is played as the replay plays it, to its end: the same
+ * increments, so its samples up to any time are the replay's own. */
+const struct session *dash_replay_whole(struct dash *d)
+{
+    const struct session *s = &d->drive;
+
+    if (d->opts->play == NULL)
+        return NULL;
+    if (d->recorded_ready)
+        return &d->recorded;
+    if (session_start(&d->recorded, s->deck, s->schedule, s->dt) != SIM_OK) {
+        session_stop(&d->recorded);
+        return NULL;
+    }
+    session_play(&d->recorded, d->opts->play->events, d->opts->play->n_events);
+    while (!d->recorded.ended)
+        session_step(&d->recorded);
+    session_update_quality(&d->recorded);
+    d->recorded_ready = true;
+    return &d->recorded;
+}
+
+void dash_replay_free(struct dash *d)
+{
+    if (d->recorded_ready)
+        session_stop(&d->recorded);
+    d->recorded_ready = false;
+}

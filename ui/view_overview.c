@@ -1,0 +1,193 @@
+/*
+ * view_overview.c - the whole drive in one picture: the cycle compressed to
+ * the screen, its band's corridor, your speed over it (red where it left the
+ * band), who drove which stretch beneath, and the summary beside it (or
+ * under it on a narrow terminal).  The end of a drive shows it; a replay
+ * shows it whenever w is pressed.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dash.h"
+#include "plot.h"
+#include "theme.h"
+#include "widgets.h"
+
+#define SIDE_MIN_COLS 110            /* wide enough for the summary beside the picture */
+#define SIDE_COLS 42
+#define SUMMARY_ROWS 9
+
+/* Is each sample of the drive outside its band?  Judged once each, as the
+ * drive grows (a restart starts again). */
+static const unsigned char *judged(struct dash *d, const struct session *s)
+{
+    if (d->judged_n > s->hist_n)
+        d->judged_n = 0;
+    if (d->judged_cap < s->hist_n) {
+        size_t cap = s->hist_n + 4096;
+        unsigned char *p = realloc(d->judged, cap);
+
+        if (p == NULL)
+            return NULL;
+        d->judged = p;
+        d->judged_cap = cap;
+    }
+    for (; d->judged_n < s->hist_n; d->judged_n++) {
+        double lo, hi, v = s->hist_kmh[d->judged_n];
+
+        session_band(s, s->hist_t[d->judged_n], &lo, &hi);
+        d->judged[d->judged_n] = v > hi + 1e-9 || v < lo - 1e-9;
+    }
+    return d->judged;
+}
+
+/* The time the picture spans: the whole cycle (every pass), or as far as
+ * the drive went if that is further (until empty). */
+static double span_s(const struct session *s)
+{
+    int passes = s->deck->schedule.repeat;
+    double whole = sim_schedule_duration(s->schedule) * (passes > 0 ? passes : 1);
+
+    return fmax(whole, sim_time(s->sim));
+}
+
+/* Who drove which stretch, a row under the time axis: each stretch its
+ * driver's name, in turn plain and bold. */
+static void draw_stretches(const struct session *s, const struct plot *p, int y)
+{
+    struct session_stretch st[32];
+    int n = session_stretches(s, st, 32);
+    double end = sim_time(s->sim);
+
+    move(y, p->r.x);
+    for (int i = 0; i < p->r.w; i++)
+        addch(' ');
+    attrset(theme_attr(STYLE_LABEL));
+    mvaddstr(y, p->r.x, "who");
+    for (int i = 0; i < n; i++) {
+        int from = (int)floor(st[i].from_s / p->s_per_col);
+        int to = (int)floor((i + 1 < n ? st[i + 1].from_s : end) / p->s_per_col);
+        int x = p->r.x + PLOT_LABEL_COLS + from, w = to - from;
+        attr_t a = theme_attr(i % 2 == 0 ? STYLE_VALUE : STYLE_BAR);
+
+        if (w < 1)
+            w = 1;
+        if (from >= p->cols)
+            break;
+        if (from + w > p->cols)
+            w = p->cols - from;
+        attrset(a | A_REVERSE);
+        for (int k = 0; k < w; k++)
+            mvaddch(y, x + k, ' ');
+        /* A name only where it fits whole: "yo" beside "micro 3" misleads. */
+        if ((size_t)w > strlen(st[i].who))
+            widget_text(y, x, w, a | A_REVERSE, "%s", st[i].who);
+    }
+    attrset(A_NORMAL);
+}
+
+/* The summary, a line a figure: label and value, short enough for half of
+ * an 80-column screen. */
+static int summary_lines(const struct session *s, char lines[SUMMARY_ROWS][2][96])
+{
+    const struct sim_totals *t = &s->totals;
+    const struct sim_quality *q = &s->quality;
+    struct session_share sh[4];
+    int n = 0, k = session_shares(s, sh, 4);
+    size_t used = 0;
+
+    snprintf(lines[n][0], sizeof lines[0][0], "driven by");
+    lines[n][1][0] = '\0';
+    for (int i = 0; i < k && used < sizeof lines[0][1]; i++)
+        used += (size_t)snprintf(lines[n][1] + used, sizeof lines[0][1] - used, "%s%s %.0f %%",
+                                 i > 0 ? ", " : "", sh[i].who, 100.0 * sh[i].share);
+    n++;
+    snprintf(lines[n][0], sizeof lines[0][0], "time");
+    snprintf(lines[n++][1], sizeof lines[0][1], "%.1f s, %.3f km", t->time_s, t->distance_km);
+    snprintf(lines[n][0], sizeof lines[0][0], "battery");
+    snprintf(lines[n++][1], sizeof lines[0][1], "%.3f kWh, %.1f %%", t->battery_kwh,
+             t->discharge_pct);
+    snprintf(lines[n][0], sizeof lines[0][0], "motor, engine");
+    snprintf(lines[n++][1], sizeof lines[0][1], "%.3f, %.3f kWh", t->motor_kwh, t->engine_kwh);
+    snprintf(lines[n][0], sizeof lines[0][0], "cost, fuel");
+    snprintf(lines[n++][1], sizeof lines[0][1], "$%.4f, $%.4f /km", t->electric_cost_per_km,
+             t->fuel_cost_per_km);
+    snprintf(lines[n][0], sizeof lines[0][0], "off schedule");
+    snprintf(lines[n++][1], sizeof lines[0][1], "rms %.2f, max %.1f km/h", t->rms_deviation_kmh,
+             t->max_deviation_kmh);
+    snprintf(lines[n][0], sizeof lines[0][0], "band");
+    if (q->excused_s > 0.0)
+        snprintf(lines[n++][1], sizeof lines[0][1], "%d out %.0f s; %.0f s excused", q->violations,
+                 q->violation_s, q->excused_s);
+    else
+        snprintf(lines[n++][1], sizeof lines[0][1], "%d out, %.1f s", q->violations,
+                 q->violation_s);
+    snprintf(lines[n][0], sizeof lines[0][0], "J2951 ER DR EER");
+    if (isfinite(q->eer))
+        snprintf(lines[n++][1], sizeof lines[0][1], "%+.1f %+.1f %+.1f %%", q->er, q->dr, q->eer);
+    else
+        snprintf(lines[n++][1], sizeof lines[0][1], "%+.1f %+.1f - %%", q->er, q->dr);
+    snprintf(lines[n][0], sizeof lines[0][0], "ASCR IWR RMSSE");
+    snprintf(lines[n++][1], sizeof lines[0][1], "%+.1f %+.1f %% %.2f", q->ascr, q->iwr,
+             q->rmsse_kmh);
+    return n;
+}
+
+void view_overview(struct dash *d, const char *title)
+{
+    /* A replay's picture is of its whole recording, now marked on it. */
+    const struct session *whole = dash_replay_whole(d);
+    const struct session *s = whole != NULL ? whole : &d->drive;
+    int top = 1, bottom = d->rows - 1, side = d->cols >= SIDE_MIN_COLS;
+    int pw = side ? d->cols - SIDE_COLS - 1 : d->cols;
+    int sum_rows = side ? 0 : (SUMMARY_ROWS + 1) / 2;
+    /* The title, the plot (legend, rows, axis), who drove, the summary. */
+    struct rect r = { 0, top + 1, pw, bottom - top - 1 - 1 - sum_rows - 1 };
+    char lines[SUMMARY_ROWS][2][96];
+    const unsigned char *out = judged(d, s);
+    double span = span_s(s), per_col;
+    int present = -1;
+    int n;
+
+    for (int y = top; y < bottom; y++) {
+        move(y, 0);
+        clrtoeol();
+    }
+    per_col = span / (r.w - PLOT_LABEL_COLS - 1);
+    if (whole != NULL && !d->drive.ended)
+        present = (int)(sim_time(d->drive.sim) / per_col);
+    if (present >= 0)
+        widget_text(top, 1, d->cols - 2, theme_attr(STYLE_VALUE),
+                    "%s: the whole drive, the replay at %.1f s %s", title, sim_time(d->drive.sim),
+                    d->unicode ? "\u25b2" : "^");
+    else
+        widget_text(top, 1, d->cols - 2, theme_attr(STYLE_VALUE), "%s: the whole drive", title);
+    if (r.h < 5 || !plot_begin(&d->whole_plot, &d->whole_canvas, &r, d->unicode, 0.0, per_col,
+                               d->top_kmh, present))
+        return;
+    plot_schedule(&d->whole_plot, s, true);
+    plot_series(&d->whole_plot, s->hist_t, s->hist_kmh, out, out != NULL ? s->hist_n : 0,
+                LAYER_ACTUAL, PLOT_HEAVY);
+    plot_draw(&d->whole_plot, d->unicode, false);
+    draw_stretches(s, &d->whole_plot, r.y + r.h);
+    n = summary_lines(s, lines);
+    for (int i = 0; i < n; i++) {
+        int x, y, lw = 16;
+
+        if (side) {
+            x = pw + 1;
+            y = top + 2 + i;
+        } else {
+            x = (i / sum_rows) * (d->cols / 2) + 1;
+            y = r.y + r.h + 1 + i % sum_rows;
+        }
+        widget_text(y, x, lw, theme_attr(STYLE_LABEL), "%s", lines[i][0]);
+        widget_text(y, x + lw, (side ? SIDE_COLS : d->cols / 2) - lw - 1, theme_attr(STYLE_VALUE),
+                    "%s", lines[i][1]);
+    }
+    if (s->failed != SIM_OK)
+        widget_text(bottom - 1, 1, d->cols - 2, theme_attr(STYLE_BAR_ALARM), "%s",
+                    sim_cause(s->sim));
+}
