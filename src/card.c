@@ -79,6 +79,34 @@ static void begin(struct card *c, int n, const char *what)
     c->cur = NULL;   /* each READ starts on a new line */
 }
 
+/* The r of an r*value token (tok, its star at star): FORTRAN's unsigned
+ * nonzero integer constant, and no more values than the READ has left, so
+ * that a count the deck cannot hold is refused on its own line at once. */
+static bool repeat_count(struct card *c, const char *tok, const char *star, int left, int *reps)
+{
+    long r = 0;
+
+    for (const char *p = tok; p < star; p++) {
+        if (*p < '0' || *p > '9') {
+            r = 0;
+            break;
+        }
+        if (r <= left)   /* past what is left it is refused: no need to count on */
+            r = r * 10 + (*p - '0');
+    }
+    if (r < 1) {
+        card_error(c, "'%s' is not a repeat count r*value (r a whole number from 1)", tok);
+        return false;
+    }
+    if (r > left) {
+        card_error(c, "'%s' repeats a value %.*s times, but the READ has %d value%s left", tok,
+                   (int)(star - tok), tok, left, left == 1 ? "" : "s");
+        return false;
+    }
+    *reps = (int)r;
+    return true;
+}
+
 /* A list-directed READ of count values (SPEC §13, "*"): blanks and commas
  * separate them, r*v repeats v r times, and the values may run on over
  * lines.  Blank lines are passed over, as FORTRAN does. */
@@ -90,7 +118,8 @@ static bool read_list(struct card *c, double *out, int count)
     while (got < count) {
         char tok[64], *end;
         size_t n;
-        double v, reps = 1.0;
+        double v;
+        int reps = 1;
         const char *star;
 
         if (c->cur == NULL || *c->cur == '\0') {
@@ -116,11 +145,8 @@ static bool read_list(struct card *c, double *out, int count)
         c->cur += n;
         star = strchr(tok, '*');
         if (star != NULL) {
-            reps = strtod(tok, &end);
-            if (end != star || reps < 1.0 || reps != floor(reps)) {
-                card_error(c, "'%s' is not a repeat count r*value", tok);
+            if (!repeat_count(c, tok, star, count - got, &reps))
                 return false;
-            }
             memmove(tok, star + 1, strlen(star + 1) + 1);
         }
         /* FORTRAN's D exponent reads as E. */
@@ -133,10 +159,8 @@ static bool read_list(struct card *c, double *out, int count)
             card_error(c, "value %d is '%s', not a number", got + 1, tok);
             return false;
         }
-        for (int r = 0; r < (int)reps; r++) {
-            if (got < count)
-                out[got++] = v;
-        }
+        for (int r = 0; r < reps; r++)
+            out[got++] = v;
     }
     return true;
 }

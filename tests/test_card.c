@@ -172,6 +172,33 @@ static void small_card_reads(void **state)
     sim_schedule_free(s);
 }
 
+/* r*v is v r times, as FORTRAN's list-directed READ has it: 2*0.38 is the
+ * drag coefficient and the frontal area both. */
+static void repeat_counts_read(void **state)
+{
+    const char *text = "2*0.38, 270, 380\n25 0.08 0.90\n0.29 0.009 4.5 0 110\n20 2\n"
+                       "0.5 1.5\n"
+                       "  800  810  820  830  840  850  860  870  880  890\n"
+                       " 90.0 90.0 90.0 90.0 90.0 90.0 90.0 90.0 90.0 90.0\n"
+                       "  850  850  850  850  850  850  850  850  850  850\n"
+                       "  850  850  850  850  850  850  850  850  850  850\n"
+                       "0 6.338E-3 .03 20 10 1.5 300 3000 1\n3000\n"
+                       " 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0\n"
+                       " 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0\n"
+                       " 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0\n"
+                       "2\n.048\n96 464\n0\n1 3\n10.020.030.099.9\n1\n0\n";
+    struct sim_config c;
+    struct sim_schedule *s;
+    struct sim_diags d;
+
+    (void)state;
+    if (parse(text, &c, &s, &d) != SIM_OK)
+        fail_msg("%s", first(&d));
+    ENSURE_NEAR(c.vehicle.drag_coefficient, 0.38, 0.0);
+    ENSURE_NEAR(c.vehicle.frontal_area_m2, 0.38, 0.0);
+    sim_schedule_free(s);
+}
+
 /* Bad cards name the line and the READ. */
 static void bad_cards(void **state)
 {
@@ -179,6 +206,24 @@ static void bad_cards(void **state)
         const char *text, *message;
     } cases[] = {
         { "0.42 1.8 270\n", "c.card:1: READ 1 (CD FA PM FM): the deck ends after 3 of its 4 values" },
+        /* Repeat counts: whole numbers, and no more than the READ has left,
+         * refused on their own line however large (no spin, no overflow). */
+        { "2000000000*.42\n27 .05 .35\n",
+          "c.card:1: READ 1 (CD FA PM FM): '2000000000*.42' repeats a value 2000000000 times, but "
+          "the READ has 4 values left" },
+        { "99999999999999999999999999*.42\n",
+          "c.card:1: READ 1 (CD FA PM FM): '99999999999999999999999999*.42' repeats a value "
+          "99999999999999999999999999 times, but the READ has 4 values left" },
+        { ".42 4*1.8\n", "c.card:1: READ 1 (CD FA PM FM): '4*1.8' repeats a value 4 times, but the "
+                         "READ has 3 values left" },
+        { "1e51*.42\n", "c.card:1: READ 1 (CD FA PM FM): '1e51*.42' is not a repeat count r*value "
+                        "(r a whole number from 1)" },
+        { "0*.42 1 2 3 4\n", "c.card:1: READ 1 (CD FA PM FM): '0*.42' is not a repeat count "
+                             "r*value (r a whole number from 1)" },
+        { "*.42 1 2 3\n", "c.card:1: READ 1 (CD FA PM FM): '*.42' is not a repeat count r*value "
+                          "(r a whole number from 1)" },
+        { "-2*.42 1 2\n", "c.card:1: READ 1 (CD FA PM FM): '-2*.42' is not a repeat count r*value "
+                          "(r a whole number from 1)" },
         { "0.42 1.8 x 325\n", "c.card:1: READ 1 (CD FA PM FM): value 3 is 'x', not a number" },
         { "0.42 1.8 270 325\n27 .05 .35\n.343 .0105 4.13 4.5 112\n",
           "c.card:3: READ 3 (RR CR AR IS VMAX): IS is 4.5; expected a whole number from 0 to 8" },
@@ -286,6 +331,7 @@ int main(void)
         cmocka_unit_test(card_equals_ini),
         cmocka_unit_test(columns_not_lists),
         cmocka_unit_test(small_card_reads),
+        cmocka_unit_test(repeat_counts_read),
         cmocka_unit_test(bad_cards),
         cmocka_unit_test(validation_names_read),
         cmocka_unit_test(schedule_end),
