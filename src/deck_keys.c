@@ -185,8 +185,8 @@ const struct deck_key deck_keys[] = {
       WHEN_FILE, true, "schedule file (time s, speed), relative to the deck" },
     CHOICE("schedule", "speed_unit", schedule.unit, speed_units, WHEN_FILE, false,
            "speed unit of the schedule file"),
-    NUM("schedule", "time_step_s", schedule.time_step_s, 0.001, false, 10, false, "s",
-        WHEN_ALWAYS, false, "simulation increment T"),
+    NUM("schedule", "time_step_s", schedule.time_step_s, SIM_STEP_MIN_S, false, SIM_STEP_MAX_S,
+        false, "s", WHEN_ALWAYS, false, "simulation increment T"),
     { "schedule", "repeat", DECK_REPEAT, OFF(schedule.repeat), 0, 1, 100000, false, false, 0, 0,
       "", NULL, WHEN_ALWAYS, false, "passes of the schedule" },
 

@@ -8,8 +8,6 @@
 #include "diag.h"
 #include "schedule.h"
 
-#define SCHED_MAX_KMH 400.0
-#define SCHED_MAX_POINTS 2000000
 
 /* J227a's coast has no speed of its own (no tractive power); points drawn
  * for it use this nominal deceleration, for display only (km/h per s). */
@@ -67,10 +65,11 @@ enum sim_status sim_schedule_from_points(const double *t_s, const double *v_kmh,
 {
     struct sim_schedule *s;
 
-    if (n < 2 || t_s[0] != 0.0)
+    if (n < 2 || n > SIM_SCHEDULE_MAX_POINTS || t_s[0] != 0.0)
         return SIM_EDECK;
     for (size_t i = 0; i < n; i++) {
         if (!isfinite(t_s[i]) || !isfinite(v_kmh[i]) || v_kmh[i] < 0.0
+            || v_kmh[i] > SIM_SCHEDULE_MAX_KMH || t_s[i] > SIM_SCHEDULE_MAX_S
             || (i > 0 && t_s[i] <= t_s[i - 1]))
             return SIM_EDECK;
     }
@@ -313,6 +312,27 @@ static bool has_letter(const char *s)
     return false;
 }
 
+/* Room for more points: twice as many, up to the most a schedule holds.
+ * False (the arrays as they were) if memory is short. */
+static bool grow_points(double **t, double **v, size_t *cap)
+{
+    size_t ncap = *cap == 0 ? 1024 : 2 * *cap;
+    double *nt, *nv;
+
+    if (ncap > SIM_SCHEDULE_MAX_POINTS)
+        ncap = SIM_SCHEDULE_MAX_POINTS;
+    nt = realloc(*t, ncap * sizeof *nt);
+    if (nt == NULL)
+        return false;
+    *t = nt;
+    nv = realloc(*v, ncap * sizeof *nv);
+    if (nv == NULL)
+        return false;
+    *v = nv;
+    *cap = ncap;
+    return true;
+}
+
 enum sim_status sim_schedule_parse(const char *text, size_t len, enum sim_speed_unit unit,
                                    enum sim_compat compat, struct sim_schedule **out,
                                    struct sim_diags *diags)
@@ -397,23 +417,19 @@ enum sim_status sim_schedule_parse(const char *text, size_t len, enum sim_speed_
             diag_add(diags, line, "", "", "speed %g is negative", b);
             break;
         }
-        if (n == cap) {
-            size_t ncap = cap == 0 ? 1024 : 2 * cap;
-            double *nt, *nv;
-
-            if (ncap > SCHED_MAX_POINTS) {
-                diag_add(diags, line, "", "", "more than %d points", SCHED_MAX_POINTS);
-                break;
-            }
-            nt = realloc(t, ncap * sizeof *t);
-            if (nt == NULL)
-                break;
-            t = nt;
-            nv = realloc(v, ncap * sizeof *v);
-            if (nv == NULL)
-                break;
-            v = nv;
-            cap = ncap;
+        if (a > SIM_SCHEDULE_MAX_S) {
+            diag_add(diags, line, "", "", "time %g s is past the longest schedule, %g s", a,
+                     SIM_SCHEDULE_MAX_S);
+            break;
+        }
+        if (n == SIM_SCHEDULE_MAX_POINTS) {
+            diag_add(diags, line, "", "", "more than %d points", SIM_SCHEDULE_MAX_POINTS);
+            break;
+        }
+        if (n == cap && !grow_points(&t, &v, &cap)) {
+            st = SIM_ENOMEM;
+            diag_add(diags, line, "", "", "out of memory at %zu points", n);
+            break;
         }
         t[n] = a;
         v[n] = b;
@@ -439,9 +455,9 @@ enum sim_status sim_schedule_parse(const char *text, size_t len, enum sim_speed_
 
         for (size_t i = 0; i < n; i++) {
             v[i] *= k;
-            if (v[i] > SCHED_MAX_KMH && diags->count == 0)
+            if (v[i] > SIM_SCHEDULE_MAX_KMH && diags->count == 0)
                 diag_add(diags, 0, "", "", "speed %g km/h at %g s is above %g km/h", v[i], t[i],
-                         SCHED_MAX_KMH);
+                         SIM_SCHEDULE_MAX_KMH);
         }
     }
     if (diags->count == 0)

@@ -136,6 +136,11 @@ struct sim_hybrid {
     double fuel_l_per_kwh;           /* brake-specific fuel consumption, litre/kWh */
 };
 
+/* The increments a run may go by (a deck's time_step_s, --step, a
+ * recording's step), s. */
+#define SIM_STEP_MIN_S 0.001
+#define SIM_STEP_MAX_S 10.0
+
 /* The driving schedule a deck asks for; resolved into speeds by the engine. */
 struct sim_schedule_ref {
     enum sim_cycle cycle;
@@ -268,7 +273,15 @@ enum sim_status sim_schedule_parse(const char *text, size_t len, enum sim_speed_
 enum sim_status sim_schedule_make(const struct sim_schedule_ref *ref, enum sim_compat compat,
                                   struct sim_schedule **out, struct sim_diags *diags);
 
-/* A schedule from n points (t strictly increasing from 0, speeds km/h >= 0). */
+/* What a schedule may hold, however it is made (a file, a recording): its
+ * points, and its length (past it costs and ranges are noise: 11.6 days). */
+#define SIM_SCHEDULE_MAX_POINTS 2000000
+#define SIM_SCHEDULE_MAX_S 1.0e6
+#define SIM_SCHEDULE_MAX_KMH 400.0
+
+/* A schedule from n points (t strictly increasing from 0 to at most
+ * SIM_SCHEDULE_MAX_S, speeds km/h from 0 to SIM_SCHEDULE_MAX_KMH, at most
+ * SIM_SCHEDULE_MAX_POINTS of them). */
 enum sim_status sim_schedule_from_points(const double *t_s, const double *v_kmh, size_t n,
                                          const char *name, struct sim_schedule **out);
 

@@ -1,6 +1,8 @@
 /* test_schedule.c - driving schedules: the EPA tables, SAE J227a, cruise, user files (SPEC §9). */
 #include "ensure.h"
 
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -165,6 +167,11 @@ static void bad_files(void **state)
         { "s,kmh\n0,0\n", SIM_UNIT_UNSTATED,
           "f.csv:2: a schedule needs at least two points, has 1" },
         { "s,kmh\n0,0\n5\n", SIM_UNIT_UNSTATED, "f.csv:3: expected a speed after the time 5" },
+        /* Past the longest schedule, costs per km would be noise (4e302 $/km). */
+        { "s,kmh\n0,0\n1e308,5\n", SIM_UNIT_UNSTATED,
+          "f.csv:3: time 1e+308 s is past the longest schedule, 1e+06 s" },
+        { "s,kmh\n0,0\n1000000.5,5\n", SIM_UNIT_UNSTATED,
+          "f.csv:3: time 1e+06 s is past the longest schedule, 1e+06 s" },
     };
 
     (void)state;
@@ -180,6 +187,64 @@ static void bad_files(void **state)
     }
 }
 
+/* n points at a quarter second each ("s,kmh" header), in a buffer of ours. */
+static char *many_points(size_t n, size_t *len)
+{
+    char *text = malloc(n * 24 + 16), *p = text;
+
+    assert_non_null(text);
+    p += sprintf(p, "s,kmh\n");
+    for (size_t i = 0; i < n; i++)
+        p += sprintf(p, "%.2f %d\n", 0.25 * (double)i, (int)(i % 50));
+    *len = (size_t)(p - text);
+    return text;
+}
+
+/* The limit is the stated one, whatever the arrays' growth: 2,000,000
+ * points read (not 1,048,576), one more is refused on its line. */
+static void point_limit(void **state)
+{
+    struct sim_schedule *s = NULL;
+    struct sim_diags d = { .file = "big.csv" };
+    size_t len;
+    char *text = many_points(SIM_SCHEDULE_MAX_POINTS + 1, &len);
+    char msg[600];
+    const char *last = text + len - 1;
+
+    (void)state;
+    while (last > text && last[-1] != '\n')
+        last--;
+    /* All but the last line: exactly the most a schedule holds. */
+    assert_int_equal(sim_schedule_parse(text, (size_t)(last - text), SIM_UNIT_UNSTATED,
+                                        SIM_COMPAT_DEFAULT, &s, &d),
+                     SIM_OK);
+    assert_int_equal(sim_schedule_count(s), SIM_SCHEDULE_MAX_POINTS);
+    sim_schedule_free(s);
+    s = NULL;
+    assert_int_equal(sim_schedule_parse(text, len, SIM_UNIT_UNSTATED, SIM_COMPAT_DEFAULT, &s, &d),
+                     SIM_EDECK);
+    assert_null(s);
+    sim_diag_format(&d, 0, msg, sizeof msg);
+    assert_string_equal(msg, "big.csv:2000002: more than 2000000 points");
+    free(text);
+}
+
+/* Points given directly (a recording's) are held to the same limits. */
+static void points_limits(void **state)
+{
+    double t[3] = { 0.0, 10.0, 2e6 }, v[3] = { 0.0, 10.0, 0.0 };
+    struct sim_schedule *s = NULL;
+
+    (void)state;
+    assert_int_equal(sim_schedule_from_points(t, v, 3, "r", &s), SIM_EDECK);
+    t[2] = 20.0;
+    v[1] = 1e9;
+    assert_int_equal(sim_schedule_from_points(t, v, 3, "r", &s), SIM_EDECK);
+    v[1] = 10.0;
+    assert_int_equal(sim_schedule_from_points(t, v, 3, "r", &s), SIM_OK);
+    sim_schedule_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -191,6 +256,8 @@ int main(void)
         cmocka_unit_test(repeats),
         cmocka_unit_test(user_files),
         cmocka_unit_test(bad_files),
+        cmocka_unit_test(point_limit),
+        cmocka_unit_test(points_limits),
     };
 
     gsl_set_error_handler_off();
