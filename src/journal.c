@@ -36,8 +36,8 @@ int journal_open(struct journal *j, const struct recording *rec, const char **wh
         *why = strerror(errno);
         return -1;
     }
-    if (recording_write_head(j->f, rec, "evsim-journal") != 0 || fputs("journal\n", j->f) < 0
-        || fflush(j->f) != 0 || fdatasync(fileno(j->f)) != 0) {
+    if (recording_write_head(j->f, rec, "evsim-journal", RECORDING_FORMAT) != 0
+        || fputs("journal\n", j->f) < 0 || fflush(j->f) != 0 || fdatasync(fileno(j->f)) != 0) {
         *why = strerror(errno);
         fclose(j->f);
         unlink(j->path);
@@ -56,7 +56,7 @@ int journal_note(struct journal *j, const struct session *s, double now, bool sy
     if (j->f == NULL)
         return 0;
     for (; j->written < s->n_events; j->written++) {
-        bad |= recording_write_event(j->f, &s->events[j->written], s->dt);
+        bad |= recording_write_event(j->f, &s->events[j->written], s->dt, RECORDING_FORMAT);
         wrote = true;
     }
     if (s->k != j->at && (sync || wrote || now - j->synced >= JOURNAL_SYNC_S)) {

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "build-config.h"
 #include "cli.h"
 #include "deckfile.h"
 #include "recorder.h"
@@ -151,6 +152,7 @@ int recorder_load(const char *path, struct recording *r)
 
 int recorder_setup(const struct recording *r, struct run_setup *out)
 {
+    const char *file = r->file[0] != '\0' ? r->file : r->deck_name;
     struct run_options o;
     struct sim_schedule *sc = NULL;
     const struct option_group groups[] = {
@@ -168,25 +170,34 @@ int recorder_setup(const struct recording *r, struct run_setup *out)
     rc = options_parse(what, NULL, r->argc + 1, argv, groups, sizeof groups / sizeof groups[0],
                        &first);
     if (rc == 0 && first < r->argc + 1) {
-        cli_error("%s: the recording's option '%s' is not one this evsim knows", r->deck_name,
+        cli_error("%s: the recording's option '%s' is not one this evsim knows", file,
                   argv[first]);
         rc = EXIT_BAD_INPUT;
     }
-    if (rc != 0)
+    if (rc != 0) {
+        cli_error("%s: its options (above) are refused by this evsim (%s; the recording was made "
+                  "by evsim %s)",
+                  file, PACKAGE_VERSION, r->version);
         return rc == OPTIONS_HELP ? EXIT_BAD_INPUT : rc;
+    }
     /* A recording plays from what it holds: never a file or program it names. */
     if (o.driver.cls != NULL && o.driver.cls->arg != NULL) {
         cli_error("%s: the recording's options name a controller of the user's own "
                   "(--controller %s:%s); a recording holds what it asked instead",
-                  r->deck_name, o.driver.cls->name, o.driver.source);
+                  file, o.driver.cls->name, o.driver.source);
         return EXIT_BAD_INPUT;
     }
     if (r->points > 0
         && sim_schedule_from_points(r->point_t, r->point_kmh, r->points, r->schedule_name, &sc)
                != SIM_OK) {
-        cli_error("%s: the recording's schedule is not a schedule", r->deck_name);
+        cli_error("%s: the recording's schedule is not one (times from 0 rising to at most %g s, "
+                  "speeds from 0 to %g km/h, at most %d points)",
+                  file, SIM_SCHEDULE_MAX_S, SIM_SCHEDULE_MAX_KMH, SIM_SCHEDULE_MAX_POINTS);
         return EXIT_BAD_INPUT;
     }
+    o.recording = file;
+    o.recording_version = r->version;
+    o.deck_line = r->deck_line;
     o.deck = r->deck_name;
     o.deck_text = r->deck_text;
     o.deck_len = r->deck_len;

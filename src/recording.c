@@ -19,8 +19,12 @@
  *   end
  *
  * Numbers are written with 17 significant digits, so they read back to the
- * same doubles.  Lines starting with # are comments.
+ * same doubles.  Lines starting with # are comments.  A name, an option or a
+ * source holding a backslash or a control character (a newline would end
+ * its line) is written escaped, \\ \n \r \t or \xHH, in format 3; formats 1
+ * and 2 read them as they stand.
  */
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -34,8 +38,34 @@
  * nobody: the names are the table's (sim_driver_class_find), never positions. */
 #define RECORDING_YOU "you"
 
+/* Would s break its line, or read back otherwise, written as it stands? */
+static bool needs_escape(const char *s)
+{
+    for (; s != NULL && *s != '\0'; s++)
+        if (*s == '\\' || (unsigned char)*s < 0x20 || *s == 0x7f)
+            return true;
+    return false;
+}
+
+/* Does any string of r need format 3's escapes? */
+static bool any_escaped(const struct recording *r)
+{
+    if (needs_escape(r->deck_name) || (r->points > 0 && needs_escape(r->schedule_name))
+        || (r->script_text != NULL && needs_escape(r->script_name)))
+        return true;
+    for (int i = 0; i < r->argc; i++)
+        if (needs_escape(r->argv[i]))
+            return true;
+    for (size_t i = 0; i < r->n_events; i++)
+        if (needs_escape(r->events[i].source))
+            return true;
+    return false;
+}
+
 int recording_format_of(const struct recording *r)
 {
+    if (r->format >= 3 || any_escaped(r))
+        return 3;
     if (r->format >= 2 || r->script_text != NULL)
         return 2;
     for (size_t i = 0; i < r->n_events; i++) {
@@ -45,13 +75,40 @@ int recording_format_of(const struct recording *r)
     return 1;
 }
 
+/* s on its line: escaped in format 3, as it stands before. */
+static void put_string(FILE *f, const char *s, int format)
+{
+    if (format < 3) {
+        fputs(s, f);
+        return;
+    }
+    for (; *s != '\0'; s++) {
+        unsigned char c = (unsigned char)*s;
+
+        if (c == '\\')
+            fputs("\\\\", f);
+        else if (c == '\n')
+            fputs("\\n", f);
+        else if (c == '\r')
+            fputs("\\r", f);
+        else if (c == '\t')
+            fputs("\\t", f);
+        else if (c < 0x20 || c == 0x7f)
+            fprintf(f, "\\x%02x", c);
+        else
+            fputc(c, f);
+    }
+}
+
 int recording_write(FILE *f, const struct recording *r)
 {
-    if (recording_write_head(f, r, "evsim-recording") != 0)
+    int format = recording_format_of(r);
+
+    if (recording_write_head(f, r, "evsim-recording", format) != 0)
         return -1;
     fprintf(f, "events %zu\n", r->n_events);
     for (size_t i = 0; i < r->n_events; i++)
-        recording_write_event(f, &r->events[i], r->dt);
+        recording_write_event(f, &r->events[i], r->dt, format);
     if (r->has_result)
         fprintf(f, "result %ld %.17g %.17g %.17g %.17g %016llx\n", r->result.increments,
                 r->result.time_s, r->result.distance_km, r->result.battery_kwh,
@@ -125,6 +182,74 @@ static const char *value_of(const char *line, const char *key)
     return line[n] == ' ' ? line + n + 1 : line + n;
 }
 
+/* The lines the rest of the file has: what any count in it can be. */
+static size_t lines_left(const struct reader *rd)
+{
+    size_t n = 0;
+
+    for (const char *p = rd->p; p < rd->end; p++) {
+        p = memchr(p, '\n', (size_t)(rd->end - p));
+        if (p == NULL)
+            return n + 1;
+        n++;
+    }
+    return n;
+}
+
+/* A count of what follows, one a line: within the format's limit, and no
+ * more than the file's lines left, before anything is allocated for it. */
+static int check_count(struct reader *rd, const char *what, size_t n, size_t max)
+{
+    size_t left;
+
+    if (n > max)
+        return fail(rd, "%s: %zu is more than a recording holds (%zu at most)", what, n, max);
+    left = lines_left(rd);
+    if (n > left)
+        return fail(rd, "%s: %zu, but the file has only %zu lines after this one (is it cut "
+                        "short?)",
+                    what, n, left);
+    return 0;
+}
+
+/* A string as the file has it (s, the rest of its line) into out: format
+ * 3's escapes undone, earlier formats' strings as they stand.  False for an
+ * escape that is not one, or one that would end the string (\x00). */
+static bool take_string(const struct reader *rd, const struct recording *r, const char *s,
+                        char *out, size_t size)
+{
+    size_t n = 0;
+
+    if (r->format < 3) {
+        snprintf(out, size, "%s", s);
+        return true;
+    }
+    (void)rd;
+    for (; *s != '\0' && n + 1 < size; s++) {
+        unsigned int c = (unsigned char)*s;
+
+        if (c == '\\') {
+            s++;
+            if (*s == '\\')
+                c = '\\';
+            else if (*s == 'n')
+                c = '\n';
+            else if (*s == 'r')
+                c = '\r';
+            else if (*s == 't')
+                c = '\t';
+            else if (*s == 'x' && isxdigit((unsigned char)s[1]) && isxdigit((unsigned char)s[2])
+                     && sscanf(s + 1, "%2x", &c) == 1 && c != 0)
+                s += 2;
+            else
+                return false;
+        }
+        out[n++] = (char)c;
+    }
+    out[n] = '\0';
+    return true;
+}
+
 static bool to_double(const char *s, double *out)
 {
     char *end;
@@ -164,8 +289,11 @@ static int read_lines(struct reader *rd, const char *what, size_t lines, char **
                       size_t *out_len)
 {
     size_t cap = 4096, len = 0;
-    char *text = malloc(cap);
+    char *text;
 
+    if (check_count(rd, what, lines, RECORDING_MAX_LINES) != 0)
+        return -1;
+    text = malloc(cap);
     if (text == NULL)
         return fail(rd, "out of memory");
     for (size_t i = 0; i < lines; i++) {
@@ -203,6 +331,8 @@ static int read_lines(struct reader *rd, const char *what, size_t lines, char **
 
 static int read_schedule(struct reader *rd, struct recording *r, size_t n)
 {
+    if (check_count(rd, "schedule", n, SIM_SCHEDULE_MAX_POINTS) != 0)
+        return -1;
     r->point_t = malloc((n ? n : 1) * sizeof *r->point_t);
     r->point_kmh = malloc((n ? n : 1) * sizeof *r->point_kmh);
     if (r->point_t == NULL || r->point_kmh == NULL)
@@ -295,7 +425,12 @@ static int read_event(struct reader *rd, struct recording *r, struct session_eve
         e->driver = sim_driver_class_find(who);
         /* A controller of the user's own names its file or command. */
         if (*source == ' ' && source[1] != '\0' && r->format >= 2) {
-            e->source = keep_string(r, source + 1);
+            char text[sizeof rd->buf];
+
+            if (!take_string(rd, r, source + 1, text, sizeof text))
+                return fail(rd, "driver: its source has an escape that is not one (\\\\, \\n, "
+                                "\\r, \\t or \\xHH)");
+            e->source = keep_string(r, text);
             if (e->source == NULL)
                 return fail(rd, "out of memory");
         }
@@ -317,6 +452,8 @@ static int read_event(struct reader *rd, struct recording *r, struct session_eve
 
 static int read_events(struct reader *rd, struct recording *r, size_t n)
 {
+    if (check_count(rd, "events", n, RECORDING_MAX_EVENTS) != 0)
+        return -1;
     r->events = calloc(n ? n : 1, sizeof *r->events);
     if (r->events == NULL)
         return fail(rd, "out of memory");
@@ -352,6 +489,7 @@ static int read_result(struct reader *rd, struct recording *r, const char *v)
  * schedule; leaves the next line in rd->buf. */
 static int parse_head(struct reader *rd, struct recording *r, const char *magic)
 {
+    char option[sizeof rd->buf];
     const char *v;
     size_t n;
 
@@ -374,7 +512,8 @@ static int parse_head(struct reader *rd, struct recording *r, const char *magic)
     r->kind = strcmp(v, "run") == 0 ? RECORDING_RUN : RECORDING_DRIVE;
     if (expect_key(rd, "deck-name", &v) != 0)
         return -1;
-    snprintf(r->deck_name, sizeof r->deck_name, "%s", v);
+    if (!take_string(rd, r, v, r->deck_name, sizeof r->deck_name))
+        return fail(rd, "deck-name: an escape that is not one (\\\\, \\n, \\r, \\t or \\xHH)");
     for (;;) {
         if (!next_line(rd))
             return fail(rd, "the file ends before 'step' (is it cut short?)");
@@ -382,18 +521,22 @@ static int parse_head(struct reader *rd, struct recording *r, const char *magic)
             break;
         if (r->argc == RECORDING_MAX_OPTIONS)
             return fail(rd, "more than %d options", RECORDING_MAX_OPTIONS);
-        r->argv[r->argc] = strdup(v);
+        if (!take_string(rd, r, v, option, sizeof option))
+            return fail(rd, "option: an escape that is not one (\\\\, \\n, \\r, \\t or \\xHH)");
+        r->argv[r->argc] = strdup(option);
         if (r->argv[r->argc] == NULL)
             return fail(rd, "out of memory");
         r->argc++;
     }
-    if ((v = value_of(rd->buf, "step")) == NULL || !to_double(v, &r->dt) || r->dt <= 0.0
-        || r->dt > 10.0)
-        return fail(rd, "expected 'step SECONDS' (0 to 10)");
+    /* The increments --step allows: a finer one would run a replay for ever. */
+    if ((v = value_of(rd->buf, "step")) == NULL || !to_double(v, &r->dt)
+        || r->dt < SIM_STEP_MIN_S || r->dt > SIM_STEP_MAX_S)
+        return fail(rd, "expected 'step SECONDS' (%g to %g)", SIM_STEP_MIN_S, SIM_STEP_MAX_S);
     if (expect_key(rd, "deck", &v) != 0)
         return -1;
     if (!to_count(v, &n))
         return fail(rd, "deck: expected its number of lines");
+    r->deck_line = rd->line;
     if (read_lines(rd, "deck", n, &r->deck_text, &r->deck_len) != 0)
         return -1;
     if (!next_line(rd))
@@ -405,7 +548,9 @@ static int parse_head(struct reader *rd, struct recording *r, const char *magic)
         snprintf(count, sizeof count, "%.*s", sp != NULL ? (int)(sp - v) : (int)strlen(v), v);
         if (!to_count(count, &n) || n < 2)
             return fail(rd, "schedule: expected its number of points (at least 2) and its name");
-        snprintf(r->schedule_name, sizeof r->schedule_name, "%s", sp != NULL ? sp + 1 : "recorded");
+        if (!take_string(rd, r, sp != NULL ? sp + 1 : "recorded", r->schedule_name,
+                         sizeof r->schedule_name))
+            return fail(rd, "schedule: its name has an escape that is not one");
         if (read_schedule(rd, r, n) != 0)
             return -1;
         if (!next_line(rd))
@@ -418,7 +563,9 @@ static int parse_head(struct reader *rd, struct recording *r, const char *magic)
         snprintf(count, sizeof count, "%.*s", sp != NULL ? (int)(sp - v) : (int)strlen(v), v);
         if (!to_count(count, &n))
             return fail(rd, "script: expected its number of lines and its name");
-        snprintf(r->script_name, sizeof r->script_name, "%s", sp != NULL ? sp + 1 : "script");
+        if (!take_string(rd, r, sp != NULL ? sp + 1 : "script", r->script_name,
+                         sizeof r->script_name))
+            return fail(rd, "script: its name has an escape that is not one");
         if (read_lines(rd, "script", n, &r->script_text, &r->script_len) != 0)
             return -1;
         if (!next_line(rd))
@@ -463,6 +610,7 @@ static int read_with(int (*parser)(struct reader *, struct recording *, long *),
     struct reader rd = { text, text + len, file, 0, err, errlen, { 0 } };
 
     memset(out, 0, sizeof *out);
+    snprintf(out->file, sizeof out->file, "%s", file);
     if (memchr(text, '\0', len) != NULL) {
         rd.line = 1;
         return fail(&rd, "not a text file");
@@ -562,33 +710,43 @@ static void write_lines(FILE *f, const char *text, size_t len)
     }
 }
 
-int recording_write_head(FILE *f, const struct recording *r, const char *magic)
+int recording_write_head(FILE *f, const struct recording *r, const char *magic, int format)
 {
     size_t lines = count_lines(r->deck_text, r->deck_len);
-    fprintf(f, "%s %d\n", magic, recording_format_of(r));
+
+    fprintf(f, "%s %d\n", magic, format);
     fprintf(f, "# A drive saved by evsim %s; 'evsim replay FILE' plays it back.\n", PACKAGE_VERSION);
     fprintf(f, "# See evsim-recording(5).\n");
     fprintf(f, "version %s\n", PACKAGE_VERSION);
     fprintf(f, "kind %s\n", r->kind == RECORDING_RUN ? "run" : "drive");
-    fprintf(f, "deck-name %s\n", r->deck_name);
-    for (int i = 0; i < r->argc; i++)
-        fprintf(f, "option %s\n", r->argv[i]);
+    fputs("deck-name ", f);
+    put_string(f, r->deck_name, format);
+    fputc('\n', f);
+    for (int i = 0; i < r->argc; i++) {
+        fputs("option ", f);
+        put_string(f, r->argv[i], format);
+        fputc('\n', f);
+    }
     fprintf(f, "step %.17g\n", r->dt);
     fprintf(f, "deck %zu\n", lines);
     write_lines(f, r->deck_text, r->deck_len);
     if (r->points > 0) {
-        fprintf(f, "schedule %zu %s\n", r->points, r->schedule_name);
+        fprintf(f, "schedule %zu ", r->points);
+        put_string(f, r->schedule_name, format);
+        fputc('\n', f);
         for (size_t i = 0; i < r->points; i++)
             fprintf(f, "%.17g %.17g\n", r->point_t[i], r->point_kmh[i]);
     }
     if (r->script_text != NULL) {
-        fprintf(f, "script %zu %s\n", count_lines(r->script_text, r->script_len), r->script_name);
+        fprintf(f, "script %zu ", count_lines(r->script_text, r->script_len));
+        put_string(f, r->script_name, format);
+        fputc('\n', f);
         write_lines(f, r->script_text, r->script_len);
     }
     return ferror(f) ? -1 : 0;
 }
 
-int recording_write_event(FILE *f, const struct session_event *e, double dt)
+int recording_write_event(FILE *f, const struct session_event *e, double dt, int format)
 {
     /* The increment is what a replay goes by; the time is for reading. */
     double t = (double)e->k * dt;
@@ -603,8 +761,11 @@ int recording_write_event(FILE *f, const struct session_event *e, double dt)
         w = fprintf(f, "%ld %.3f clutch %d\n", e->k, t, e->a);
         break;
     case EVENT_DRIVER:
-        w = fprintf(f, "%ld %.3f driver %s %d%s%s\n", e->k, t, who, e->a,
-                    e->source != NULL ? " " : "", e->source != NULL ? e->source : "");
+        w = fprintf(f, "%ld %.3f driver %s %d%s", e->k, t, who, e->a, e->source != NULL ? " " : "");
+        if (e->source != NULL)
+            put_string(f, e->source, format);
+        if (fputc('\n', f) == EOF)
+            w = -1;
         break;
     case EVENT_COMMAND:
         w = fprintf(f, "%ld %.3f command %d %.17g %.17g %d\n", e->k, t, e->cmd.step,

@@ -15,11 +15,16 @@
 #include "session.h"
 #include "sim.h"
 
-/* Format 1, or 2 for a recording that holds a controller of the user's own
- * (its script, and the commands it gave); a recording is written in the
- * lowest format that holds it. */
-#define RECORDING_FORMAT 2
+/* Format 1; 2 for a recording that holds a controller of the user's own
+ * (its script, and the commands it gave); 3 for one with a string that must
+ * be escaped to stay on its line.  A recording is written in the lowest
+ * format that holds it, a journal in the latest (this evsim reads it back). */
+#define RECORDING_FORMAT 3
 #define RECORDING_MAX_OPTIONS 32
+/* The format's limits, checked before anything is allocated: every count
+ * also against the lines the rest of the file has. */
+#define RECORDING_MAX_EVENTS (1L << 24)
+#define RECORDING_MAX_LINES (1L << 22)   /* a deck's or a script's */
 
 enum recording_kind {
     RECORDING_DRIVE,                 /* a dashboard drive: the session's events */
@@ -34,6 +39,8 @@ struct recording_result {
 
 struct recording {
     int format;
+    char file[SIM_PATH_MAX];         /* read from (its messages name it), or "" */
+    int deck_line;                   /* the file's line before the deck's first */
     char version[32];                /* of the evsim that recorded it */
     enum recording_kind kind;
     char deck_name[SIM_PATH_MAX];
@@ -76,8 +83,8 @@ void recording_free(struct recording *r);
 /* A journal (recording.c's top comment): the head of a recording, then the
  * events appended one line each as they come, "at K" as the drive goes on
  * and "restart" when it begins again.  The parts, for the journal's writer: */
-int recording_write_head(FILE *f, const struct recording *r, const char *magic);
-int recording_write_event(FILE *f, const struct session_event *e, double dt);
+int recording_write_head(FILE *f, const struct recording *r, const char *magic, int format);
+int recording_write_event(FILE *f, const struct session_event *e, double dt, int format);
 
 /* Read a journal back: its head and events into out, how far the drive had
  * got (increments) to *at_k.  0, or -1 with the problem in err. */

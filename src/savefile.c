@@ -1,10 +1,18 @@
-/* savefile.c - atomic replacement of a file: temporary, fsync, rename. */
+/* savefile.c - atomic replacement of a file: an unnamed temporary in its
+ * directory (O_TMPFILE), written and synced, then given a name and renamed
+ * over the file.  A save killed before it is named leaves nothing behind;
+ * one killed in the instant between naming and renaming leaves a temporary
+ * named for its process, which the next save in that place removes.  Where
+ * the filesystem has no O_TMPFILE, the temporary is named from the start. */
 #define _GNU_SOURCE
+#include <dirent.h>
 #include <errno.h>
-#include <sys/stat.h>
 #include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "savefile.h"
@@ -22,76 +30,158 @@ static void stage(int n)
         stage_hook(n);
 }
 
+/* The directory path is in ("." for a bare name), and the name itself. */
+static void split_path(const char *path, char *dir, size_t size, const char **base)
+{
+    const char *slash = strrchr(path, '/');
+
+    if (slash == NULL) {
+        snprintf(dir, size, ".");
+        *base = path;
+    } else if (slash == path) {
+        snprintf(dir, size, "/");
+        *base = slash + 1;
+    } else {
+        snprintf(dir, size, "%.*s", (int)(slash - path), path);
+        *base = slash + 1;
+    }
+}
+
+/* Temporaries of saves to path whose process is gone: "NAME.tmp-PID-X". */
+static void remove_stale(const char *dir, const char *base)
+{
+    size_t n = strlen(base);
+    DIR *d = opendir(dir);
+    struct dirent *e;
+
+    if (d == NULL)
+        return;
+    while ((e = readdir(d)) != NULL) {
+        char *end, full[4096 + 256];
+        long pid;
+
+        if (strncmp(e->d_name, base, n) != 0 || strncmp(e->d_name + n, ".tmp-", 5) != 0)
+            continue;
+        pid = strtol(e->d_name + n + 5, &end, 10);
+        if (end == e->d_name + n + 5 || *end != '-' || pid <= 0 || pid == (long)getpid())
+            continue;
+        if (kill((pid_t)pid, 0) == 0 || errno != ESRCH)
+            continue;   /* a live save's, or not ours to judge */
+        snprintf(full, sizeof full, "%s/%s", dir, e->d_name);
+        unlink(full);
+    }
+    closedir(d);
+}
+
+/* A name for the temporary beside path, for this process: "PATH.tmp-PID-N". */
+static void temp_name(struct savefile *s, unsigned n)
+{
+    snprintf(s->tmp, sizeof s->tmp, "%s.tmp-%ld-%u", s->path, (long)getpid(), n);
+}
+
+/* The named temporary, where there is no O_TMPFILE: a fresh name, mode by
+ * the umask.  The fd, or -1. */
+static int open_named(struct savefile *s)
+{
+    for (unsigned n = 0; n < 100; n++) {
+        int fd;
+
+        temp_name(s, n);
+        fd = open(s->tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0 || errno != EEXIST)
+            return fd;
+    }
+    return -1;
+}
+
 int savefile_open(struct savefile *s, const char *path, const char **why)
 {
+    const char *base;
     int fd;
-    mode_t mask;
 
     memset(s, 0, sizeof *s);
-    if (strlen(path) + 16 > sizeof s->tmp) {
+    if (strlen(path) >= sizeof s->path) {
         *why = "path too long";
         return -1;
     }
     snprintf(s->path, sizeof s->path, "%s", path);
-    snprintf(s->tmp, sizeof s->tmp, "%s.tmp-XXXXXX", path);
-    fd = mkostemp(s->tmp, O_CLOEXEC);
+    split_path(path, s->dir, sizeof s->dir, &base);
+    remove_stale(s->dir, base);
+    /* The mode is the umask's, as for any file the user makes. */
+    fd = open(s->dir, O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+    if (fd < 0 && (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL)) {
+        fd = open_named(s);
+    } else if (fd >= 0) {
+        s->unnamed = 1;
+    }
     if (fd < 0) {
         *why = strerror(errno);
+        s->tmp[0] = '\0';
         return -1;
     }
-    /* mkstemp's 0600 would outlive the rename: the file gets the umask's
-     * mode.  Should that fail, 0600 is the safe side to err on. */
-    mask = umask(0);
-    umask(mask);
-    if (fchmod(fd, 0666 & ~mask) != 0)
-        errno = 0;
     s->f = fdopen(fd, "w");
     if (s->f == NULL) {
         *why = strerror(errno);
         close(fd);
-        unlink(s->tmp);
+        savefile_abort(s);
         return -1;
     }
     stage(SAVEFILE_STAGE_OPENED);
     return 0;
 }
 
+/* The unnamed temporary given its name beside path.  0, or -1. */
+static int name_it(struct savefile *s)
+{
+    char proc[64];
+
+    snprintf(proc, sizeof proc, "/proc/self/fd/%d", fileno(s->f));
+    for (unsigned n = 0; n < 100; n++) {
+        temp_name(s, n);
+        if (linkat(fileno(s->f), "", AT_FDCWD, s->tmp, AT_EMPTY_PATH) == 0
+            || linkat(AT_FDCWD, proc, AT_FDCWD, s->tmp, AT_SYMLINK_FOLLOW) == 0)
+            return 0;
+        if (errno != EEXIST)
+            break;
+    }
+    s->tmp[0] = '\0';
+    return -1;
+}
+
 int savefile_commit(struct savefile *s, const char **why)
 {
-    char dir[4096];
-    char *slash;
     int dfd;
 
     stage(SAVEFILE_STAGE_WRITTEN);
+    errno = 0;
     if (fflush(s->f) != 0 || ferror(s->f) || fsync(fileno(s->f)) != 0) {
         *why = strerror(errno != 0 ? errno : EIO);
         savefile_abort(s);
         return -1;
     }
+    stage(SAVEFILE_STAGE_SYNCED);
+    if (s->unnamed && name_it(s) != 0) {
+        *why = strerror(errno);
+        savefile_abort(s);
+        return -1;
+    }
+    stage(SAVEFILE_STAGE_NAMED);
     if (fclose(s->f) != 0) {
         s->f = NULL;
         *why = strerror(errno);
-        unlink(s->tmp);
+        savefile_abort(s);
         return -1;
     }
     s->f = NULL;
-    stage(SAVEFILE_STAGE_SYNCED);
     if (rename(s->tmp, s->path) != 0) {
         *why = strerror(errno);
-        unlink(s->tmp);
+        savefile_abort(s);
         return -1;
     }
+    s->tmp[0] = '\0';
     stage(SAVEFILE_STAGE_RENAMED);
     /* The rename itself reaches the disk with the directory. */
-    snprintf(dir, sizeof dir, "%s", s->path);
-    slash = strrchr(dir, '/');
-    if (slash == NULL)
-        snprintf(dir, sizeof dir, ".");
-    else if (slash == dir)
-        dir[1] = '\0';
-    else
-        *slash = '\0';
-    dfd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    dfd = open(s->dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dfd >= 0) {
         fsync(dfd);
         close(dfd);
@@ -107,6 +197,7 @@ void savefile_abort(struct savefile *s)
     }
     if (s->tmp[0] != '\0')
         unlink(s->tmp);
+    s->tmp[0] = '\0';
 }
 
 int savefile_check(const char *path, const char **why)

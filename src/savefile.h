@@ -1,6 +1,8 @@
 /*
  * savefile.h - writing a file so that it is always either the old one or the
  * whole new one: write a temporary beside it, flush it to disk, rename it.
+ * No temporary outlives the process that made it (the next save in that
+ * place removes one a kill left).
  */
 #ifndef EVSIM_SAVEFILE_H
 #define EVSIM_SAVEFILE_H
@@ -10,7 +12,9 @@
 struct savefile {
     FILE *f;                 /* write here */
     char path[4096];
-    char tmp[4096];
+    char dir[4096];          /* the directory it is in */
+    char tmp[4096 + 64];     /* the temporary's name, "" while it has none */
+    int unnamed;             /* an O_TMPFILE, named only as it is committed */
 };
 
 /* Begin writing path.  0, or -1 with *why set. */
@@ -31,7 +35,8 @@ int savefile_check(const char *path, const char **why);
 enum {
     SAVEFILE_STAGE_OPENED = 1,       /* the temporary is open */
     SAVEFILE_STAGE_WRITTEN,          /* all written, not yet flushed */
-    SAVEFILE_STAGE_SYNCED,           /* on disk, not yet renamed */
+    SAVEFILE_STAGE_SYNCED,           /* on disk, not yet named */
+    SAVEFILE_STAGE_NAMED,            /* named beside the file, not yet renamed over it */
     SAVEFILE_STAGE_RENAMED           /* in place, the directory not yet synced */
 };
 void savefile_set_stage_hook(void (*hook)(int stage));

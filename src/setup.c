@@ -6,6 +6,7 @@
 #include <strings.h>
 #include <sys/stat.h>
 
+#include "build-config.h"
 #include "deckfile.h"
 #include "options.h"
 #include "setup.h"
@@ -168,8 +169,9 @@ static int take_one(struct run_options *o, int id, const char *val)
         o->controller_timeout_s = d;
         return 0;
     case OPT_STEP:
-        if (!cli_number(val, &d) || d < 0.001 || d > 10.0) {
-            cli_error("--step %s: expected an increment from 0.001 to 10 seconds", val);
+        if (!cli_number(val, &d) || d < SIM_STEP_MIN_S || d > SIM_STEP_MAX_S) {
+            cli_error("--step %s: expected an increment from %g to %g seconds", val,
+                      SIM_STEP_MIN_S, SIM_STEP_MAX_S);
             return EXIT_BAD_INPUT;
         }
         o->step_s = d;
@@ -332,6 +334,49 @@ static int load_card(const struct run_options *o, struct run_setup *out)
     return 0;
 }
 
+/* A recording's deck's problems, where they are in the recording (its
+ * line, and the deck's own line and name after it), then what was refused. */
+static void print_text_diags(const struct run_options *o, struct sim_diags *diags)
+{
+    char line[SIM_PATH_MAX + 400];
+
+    if (o->recording == NULL) {
+        deckfile_print_diags(diags);
+        return;
+    }
+    for (int i = 0; i < diags->count; i++) {
+        struct sim_diags one = *diags;
+        int deck_line = diags->d[i].line;
+
+        snprintf(one.file, sizeof one.file, "%s", o->recording);
+        if (deck_line > 0)
+            one.d[i].line = o->deck_line + deck_line;
+        sim_diag_format(&one, i, line, sizeof line);
+        if (deck_line > 0)
+            fprintf(stderr, "%s (line %d of its deck, %s)\n", line, deck_line, diags->file);
+        else
+            fprintf(stderr, "%s (its deck, %s)\n", line, diags->file);
+    }
+    if (diags->dropped > 0)
+        fprintf(stderr, "%s: and %d more problems\n", o->recording, diags->dropped);
+    fprintf(stderr, "%s: the deck it holds does not load in this evsim (%s; the recording was made "
+                    "by evsim %s)\n",
+            o->recording, PACKAGE_VERSION,
+            o->recording_version != NULL ? o->recording_version : "unknown");
+}
+
+/* A replay opens nothing a recording names: a schedule file it names is
+ * refused (a recording holds the schedule it was driven over). */
+static bool refuse_named_file(const struct run_options *o, const char *whose, const char *path)
+{
+    if (o->recording == NULL)
+        return false;
+    cli_error("%s: the recording's %s a schedule file, '%s', and the recording holds no "
+              "schedule; a recording plays only from what it holds, and opens no file it names",
+              o->recording, whose, path);
+    return true;
+}
+
 /* A deck given as text (a recording's), INI or card by its content. */
 static int load_text(const struct run_options *o, struct run_setup *out)
 {
@@ -354,11 +399,11 @@ static int load_text(const struct run_options *o, struct run_setup *out)
         out->from_card = true;
         if (sim_card_parse(out->deck.text, out->deck.len, compat, cfg, &out->schedule, &diags)
             != SIM_OK) {
-            deckfile_print_diags(&diags);
+            print_text_diags(o, &diags);
             return EXIT_BAD_INPUT;
         }
     } else if (sim_deck_parse(out->deck.text, out->deck.len, cfg, &diags) != SIM_OK) {
-        deckfile_print_diags(&diags);
+        print_text_diags(o, &diags);
         return EXIT_BAD_INPUT;
     }
     return 0;
@@ -491,6 +536,9 @@ int setup_load(const struct run_options *o, struct run_setup *out)
         } else if (schedule_misnamed(o->schedule)) {
             setup_free(out);
             return EXIT_BAD_INPUT;
+        } else if (refuse_named_file(o, "options name", o->schedule)) {
+            setup_free(out);
+            return EXIT_BAD_INPUT;
         } else {
             cfg->schedule.cycle = SIM_CYCLE_FILE;
             snprintf(cfg->schedule.file, sizeof cfg->schedule.file, "%s", o->schedule);
@@ -503,6 +551,11 @@ int setup_load(const struct run_options *o, struct run_setup *out)
         }
     }
     if (out->schedule == NULL) {
+        if (cfg->schedule.cycle == SIM_CYCLE_FILE
+            && refuse_named_file(o, "deck names", cfg->schedule.file)) {
+            setup_free(out);
+            return EXIT_BAD_INPUT;
+        }
         if (cfg->schedule.cycle == SIM_CYCLE_FILE) {
             rc = load_schedule_file(cfg->schedule.file, out->deck.dir, cfg->schedule.unit,
                                     cfg->program.compat, &out->schedule);

@@ -43,6 +43,12 @@ struct run_options {
     const char *deck_text;       /* with deck as its name */
     size_t deck_len;
     const struct sim_schedule *schedule_given;
+    /* The recording they are from (its path, for messages, and the evsim
+     * that made it), or NULL: a replay opens no file and no program that a
+     * recording names. */
+    const char *recording;
+    const char *recording_version;
+    int deck_line;               /* the recording's line before the deck's first */
 };
 
 /* A configuration ready to run. */

@@ -5,10 +5,12 @@
  * are cut short or corrupt are refused with the line that is wrong. */
 #include "ensure.h"
 
+#include <dirent.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -32,6 +34,20 @@ static char *slurp(const char *path)
     fread(buf, 1, (1 << 16) - 1, f);
     fclose(f);
     return buf;
+}
+
+/* The entries of a directory but . and .. */
+static int entries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    int n = 0;
+
+    assert_non_null(d);
+    while ((e = readdir(d)) != NULL)
+        n += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+    closedir(d);
+    return n;
 }
 
 /* The child's save of text, killed at stage (0: halfway through writing). */
@@ -93,6 +109,23 @@ static void interrupted_saves(void **state)
         else
             assert_string_equal(got, new_text);
         free(got);
+        /* Nothing else is left but in the instant between naming the
+         * temporary and renaming it; the next save there removes that. */
+        assert_int_equal(entries(dir), stage == SAVEFILE_STAGE_NAMED ? 2 : 1);
+    }
+    {
+        struct savefile sf;
+        const char *why;
+        struct stat st;
+        mode_t mask = umask(022);
+
+        assert_int_equal(savefile_open(&sf, path, &why), 0);
+        fputs(old_text, sf.f);
+        assert_int_equal(savefile_commit(&sf, &why), 0);
+        umask(mask);
+        assert_int_equal(entries(dir), 1);
+        assert_int_equal(stat(path, &st), 0);
+        assert_int_equal(st.st_mode & 0777, 0644);
     }
     /* What a killed save leaves is its temporary, never the file itself. */
     {
@@ -161,6 +194,40 @@ static void reads_back(void **state)
     recording_free(&r);
 }
 
+/* Names that would break their lines (a newline in a deck's file name, a
+ * backslash) are written escaped, in format 3, and read back as they were;
+ * a recording without them stays in the format older evsims read. */
+static void names_escaped(void **state)
+{
+    struct recording r, r2;
+    char err[600], *buf;
+    size_t len;
+    FILE *f;
+
+    (void)state;
+    assert_int_equal(recording_parse(good, strlen(good), "g", &r, err, sizeof err), 0);
+    assert_int_equal(recording_format_of(&r), 1);
+    snprintf(r.deck_name, sizeof r.deck_name, "odd\nname\\x\r.deck");
+    free(r.argv[1]);
+    r.argv[1] = strdup("sched\tule\x01\n");
+    assert_non_null(r.argv[1]);
+    assert_int_equal(recording_format_of(&r), 3);
+    f = open_memstream(&buf, &len);
+    assert_int_equal(recording_write(f, &r), 0);
+    fclose(f);
+    assert_non_null(strstr(buf, "evsim-recording 3\n"));
+    assert_non_null(strstr(buf, "\ndeck-name odd\\nname\\\\x\\r.deck\n"));
+    assert_non_null(strstr(buf, "\noption sched\\tule\\x01\\n\n"));
+    if (recording_parse(buf, len, "w", &r2, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    assert_string_equal(r2.deck_name, r.deck_name);
+    assert_string_equal(r2.argv[1], r.argv[1]);
+    assert_int_equal(r2.n_events, 3);
+    recording_free(&r2);
+    free(buf);
+    recording_free(&r);
+}
+
 /* Each way a recording goes wrong, with the line and what was expected. */
 static void refuses_bad(void **state)
 {
@@ -180,7 +247,30 @@ static void refuses_bad(void **state)
         { "result 576 72 0.5 0.1 1.25 00000000000000ff", "result 576 72 x 0.1 1.25 ff",
           "g:15: result: expected" },
         { "end\n", "", "g:15: the file ends before 'end' (is it cut short?)" },
-        { "deck 2", "deck 40", "the deck ends after" },
+        { "deck 2", "deck 40", "g:8: deck: 40, but the file has only 8 lines after this one" },
+        /* Every count against the format's limits and the file's lines,
+         * before anything is allocated; the step within --step's range. */
+        { "step 0.125", "step 1e-9", "g:7: expected 'step SECONDS' (0.001 to 10)" },
+        { "step 0.125", "step 11", "g:7: expected 'step SECONDS' (0.001 to 10)" },
+        { "events 3", "events 2147483648",
+          "g:11: events: 2147483648 is more than a recording holds (16777216 at most)" },
+        { "events 3", "events 99999999999999999999", "g:11: expected 'events N'" },
+        { "events 3", "events 2147483647",
+          "g:11: events: 2147483647 is more than a recording holds (16777216 at most)" },
+        { "events 3", "events 16777216",
+          "g:11: events: 16777216, but the file has only 5 lines after this one" },
+        { "deck 2", "deck 2147483647", "g:8: deck: 2147483647 is more than a recording holds" },
+        { "events 3", "schedule 2147483647 x\nevents 3",
+          "g:11: schedule: 2147483647 is more than a recording holds (2000000 at most)" },
+        { "events 3", "schedule 1000000 x\nevents 3",
+          "g:11: schedule: 1000000, but the file has only 6 lines after this one" },
+        /* Format 3's escapes: only the four and \xHH, never a NUL. */
+        { "evsim-recording 1\nversion 0.1.0\nkind drive\ndeck-name t.deck",
+          "evsim-recording 3\nversion 0.1.0\nkind drive\ndeck-name t\\q.deck",
+          "g:4: deck-name: an escape that is not one" },
+        { "evsim-recording 1\nversion 0.1.0\nkind drive\ndeck-name t.deck",
+          "evsim-recording 3\nversion 0.1.0\nkind drive\ndeck-name t\\x00.deck",
+          "g:4: deck-name: an escape that is not one" },
     };
     char text[2048], err[600];
 
@@ -240,6 +330,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(interrupted_saves),
         cmocka_unit_test(reads_back),
+        cmocka_unit_test(names_escaped),
         cmocka_unit_test(refuses_bad),
         cmocka_unit_test(journal_reads),
     };

@@ -92,10 +92,9 @@ static int cmd_replay_exec(int argc, char **argv)
     rc = recorder_load(file, &rec);
     if (rc != 0)
         return rc;
+    /* Its refusals say what was refused, and where. */
     rc = recorder_setup(&rec, &setup);
     if (rc != 0) {
-        fprintf(stderr, "%s: the recording's deck does not load in this evsim (%s; it was made by "
-                        "evsim %s)\n", file, PACKAGE_VERSION, rec.version);
         recording_free(&rec);
         return rc;
     }
