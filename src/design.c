@@ -50,6 +50,17 @@ static enum sim_status test_mass(const struct sim_config *c, double *vm)
     return SIM_OK;
 }
 
+/* Has the run ended with its pack empty? */
+static bool ran_out(const struct sim *s)
+{
+    struct sim_totals t;
+
+    if (!sim_finished(s))
+        return false;
+    sim_get_totals(s, &t);
+    return t.end == SIM_END_BATTERY;
+}
+
 /* One run; stops at the first increment past a limit. */
 static enum sim_status run_once(const struct sim_config *c, const struct sim_schedule *schedule,
                                 double dt, struct sim_design_step *step, struct sim_totals *tot)
@@ -65,8 +76,10 @@ static enum sim_status run_once(const struct sim_config *c, const struct sim_sch
         st = sim_step(s, dt, NULL, &r);
         if (st != SIM_OK)
             break;
-        /* The listing checks the discharge first, then the deviation. */
-        if (r.discharge_pct > c->program.max_discharge_pct) {
+        /* The listing checks the discharge first, then the deviation; a
+         * pack that ran out (the run ends at exactly 100 %) is too small
+         * whatever the limit. */
+        if (r.discharge_pct > c->program.max_discharge_pct || ran_out(s)) {
             step->reason = SIM_DESIGN_BATTERY;
         } else if (r.deviation_kmh < -c->program.max_deviation_kmh) {
             step->reason = SIM_DESIGN_MOTOR;

@@ -529,17 +529,56 @@ static double battery_current(const struct sim *s, const struct pt_trial *t)
     return t->ctl.motor.i_a;
 }
 
+/* The discharge (Eq 51-52) a share f of the increment would leave, less 1. */
+struct pack_end {
+    double ah, t, i_mod, dt, temp_c;
+};
+
+static double past_empty(double f, void *params)
+{
+    const struct pack_end *p = params;
+
+    return battery_discharge_fraction(p->ah + p->i_mod * f * p->dt / 3600.0, p->t + f * p->dt,
+                                      p->i_mod, p->temp_c)
+           - 1.0;
+}
+
+/* The share of the increment the pack lasts at the module current i_mod:
+ * 1, or where the discharge would pass 100 % the share f at which it
+ * reaches it, so that the run's last increment ends where the pack does
+ * and nothing is counted for charge the pack did not have.  The 1983
+ * listing runs its last increment whole. */
+static double pack_share(struct sim *s, double i_mod, double dt)
+{
+    struct pack_end p = { s->ah, s->t, i_mod, dt, s->m.cfg.env.temperature_c };
+    struct solve_tol tol = { 1e-12, 0.0, NULL };
+    double f;
+
+    if (s->m.listing || past_empty(1.0, &p) <= 0.0)
+        return 1.0;
+    if (past_empty(0.0, &p) >= 0.0)
+        return 0.0;   /* empty at this load from its start */
+    if (solve_bracketed(s->m.solver, past_empty, &p, 0.0, 1.0, &tol, &f) != 0)
+        return 1.0;
+    return f;
+}
+
 /* Energies, discharge and the record of the accepted trial. */
 static void account(struct sim *s, const struct pt_increment *inc, const struct pt_trial *t,
                     double sched_kmh, enum sim_phase phase, struct sim_record *r)
 {
     struct model *m = &s->m;
     const struct sim_config *c = &m->cfg;
-    double dt = inc->dt_s, h = dt / 3.6e6;   /* W * s to kWh */
-    double i_b = battery_current(s, t), i_mod, dev;
+    double i_b = battery_current(s, t), dev;
+    double i_mod = battery_module_current_a(i_b, m->battery_mass_kg, c->battery.nominal_v);
+    double share = pack_share(s, i_mod, inc->dt_s);
+    double dt = share * inc->dt_s, h = dt / 3.6e6;   /* W * s to kWh */
+    /* The speed where the increment ends: its end, or as far as the pack went. */
+    double v1_kmh = share < 1.0 ? s->v * 3.6 + share * (t->v1_kmh - s->v * 3.6) : t->v1_kmh;
+    double vbar_ms = share < 1.0 ? 0.5 * (s->v + v1_kmh / 3.6) : t->vbar_ms;
 
     memset(r, 0, sizeof *r);
-    s->tot.distance_km += t->vbar_ms * dt / 1000.0;
+    s->tot.distance_km += vbar_ms * dt / 1000.0;
     s->tot.regen_kwh += t->regen_w * h;
     if (t->drawn) {
         const struct motor_point *mp = &t->ctl.motor;
@@ -561,18 +600,18 @@ static void account(struct sim *s, const struct pt_increment *inc, const struct 
             s->tot.controller_loss_kwh += (1.5 + 0.03 * mp->v) * i_m * h;
         }
     }
-    /* Eq 51-53: the discharge with load history, in module terms. */
-    i_mod = battery_module_current_a(i_b, m->battery_mass_kg, c->battery.nominal_v);
+    /* Eq 51-53: the discharge with load history, in module terms; where the
+     * pack ran out within the increment, exactly empty. */
     s->ah += i_mod * dt / 3600.0;
     s->t += dt;
-    s->df = battery_discharge_fraction(s->ah, s->t, i_mod, c->env.temperature_c);
-    s->v = t->v1_kmh / 3.6;
+    s->df = share < 1.0 ? 1.0 : battery_discharge_fraction(s->ah, s->t, i_mod, c->env.temperature_c);
+    s->v = v1_kmh / 3.6;
     if (t->gear >= 0)
         s->gear = t->gear;
 
     if (phase == SIM_PHASE_COAST && s->following)
-        sched_kmh = t->v1_kmh;   /* following, a coast has no speed of its own */
-    dev = t->v1_kmh - sched_kmh;
+        sched_kmh = v1_kmh;   /* following, a coast has no speed of its own */
+    dev = v1_kmh - sched_kmh;
     s->sum_dev2_dt += dev * dev * dt;
     if (fabs(dev) > s->tot.max_deviation_kmh)
         s->tot.max_deviation_kmh = fabs(dev);
@@ -582,7 +621,7 @@ static void account(struct sim *s, const struct pt_increment *inc, const struct 
 
     r->t_s = s->t;
     r->sched_kmh = sched_kmh;
-    r->speed_kmh = t->v1_kmh;
+    r->speed_kmh = v1_kmh;
     r->deviation_kmh = dev;
     r->f_roll_n = t->rl.rolling_n;
     r->f_air_n = t->rl.drag_n;
@@ -595,7 +634,7 @@ static void account(struct sim *s, const struct pt_increment *inc, const struct 
     r->motor_rpm = t->vbar_ms > 0.0 || t->gear < 0 ? t->rpm : 0.0;
     /* The listing engages the engine at the terminal speed (MSH = MS HR). */
     r->engine_engaged = c->hybrid.present && (m->listing && inc->cmd == NULL
-                                                  ? t->v1_kmh >= c->hybrid.engage_kmh
+                                                  ? v1_kmh >= c->hybrid.engage_kmh
                                                   : inc->engaged);
     r->engine_rpm = r->engine_engaged ? hybrid_engine_rpm(t->rpm, c->hybrid.speed_ratio) : 0.0;
     r->step = t->drawn && c->ctl.type == SIM_CTL_STEP ? t->ctl.step + 1 : 0;

@@ -208,7 +208,7 @@ static void discharge_monotone(void **state)
     assert_true(m.ah_ok);
     assert_true(m.pct_ok);
     assert_int_equal(t.end, SIM_END_BATTERY);
-    assert_true(t.discharge_pct >= 100.0);
+    ENSURE_NEAR(t.discharge_pct, 100.0, 1e-9);
     sim_schedule_free(s);
 
     fixture_config("testbed.deck", &c);
@@ -218,6 +218,64 @@ static void discharge_monotone(void **state)
     assert_true(m.ah_ok);
     assert_false(m.pct_ok);   /* the recovery of Eq 51-52 while idling */
     sim_schedule_free(s);
+}
+
+struct last_record {
+    struct sim_record r;
+    long n;
+    double max_pct;
+};
+
+static void keep_last(void *ctx, const struct sim_record *r)
+{
+    struct last_record *l = ctx;
+
+    l->r = *r;
+    l->n++;
+    if (r->discharge_pct > l->max_pct)
+        l->max_pct = r->discharge_pct;
+}
+
+/* Driven until empty, the last increment ends where the pack does: the
+ * discharge is 100 %, never past it, and that increment is cut short (its
+ * time, distance and energy only for the charge the pack had), for the
+ * reference car over the FUDS and for a 1.1 kg pack that empties in its
+ * first seconds.  The 1983 listing ran its last increment whole. */
+static void ends_where_the_pack_does(void **state)
+{
+    static const double mass_kg[2] = { 350.0, 1.1 };
+
+    (void)state;
+    for (int i = 0; i < 2; i++) {
+        struct sim_config c;
+        struct sim_schedule *s;
+        struct sim_totals t;
+        struct last_record l = { .n = 0 };
+
+        fixture_config("testbed.deck", &c);
+        c.battery.mass_kg = mass_kg[i];
+        c.schedule.repeat = 0;
+        s = schedule_of(&c);
+        run(&c, s, 1.0, NULL, keep_last, &l, &t);
+        assert_int_equal(t.end, SIM_END_BATTERY);
+        ENSURE_NEAR(t.discharge_pct, 100.0, 0.0);
+        ENSURE_NEAR(l.max_pct, 100.0, 0.0);
+        /* The last of n 1 s increments is cut short: to nothing, where the
+         * pack is empty at its load from the start (Eq 51-52 judge the
+         * charge drawn against the current now). */
+        assert_true(t.time_s < (double)l.n - 1e-9);
+        assert_true(t.time_s >= (double)l.n - 1.0 - 1e-9);
+        assert_true(t.distance_km > 0.0);
+        ENSURE_NEAR(l.r.t_s, t.time_s, 1e-12);
+
+        c.program.compat = SIM_COMPAT_1983;
+        sim_schedule_free(s);
+        s = schedule_of(&c);
+        run(&c, s, 1.0, NULL, NULL, NULL, &t);
+        assert_int_equal(t.end, SIM_END_BATTERY);
+        assert_true(t.discharge_pct > 100.0);
+        sim_schedule_free(s);
+    }
 }
 
 /* A schedule that never moves uses nothing, and repeated until empty it
@@ -636,6 +694,7 @@ int main(void)
         cmocka_unit_test(fuds_met_judged),
         cmocka_unit_test(energy_balance),
         cmocka_unit_test(discharge_monotone),
+        cmocka_unit_test(ends_where_the_pack_does),
         cmocka_unit_test(all_zero_schedule),
         cmocka_unit_test(time_step),
         cmocka_unit_test(listing_stepping),
