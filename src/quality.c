@@ -31,40 +31,149 @@ void sim_tolerance_band(const double *t, const double *target_kmh, size_t n, siz
     *lower = fmax(lo - SIM_TOLERANCE_KMH, 0.0);
 }
 
+/* The samples in the band's window about sample i: t[i] - 1 s to t[i] + 1 s
+ * (times do not decrease, so the window is a run of samples). */
+static bool before_window(const double *t, size_t k, size_t i)
+{
+    return t[k] < t[i] - TOLERANCE_WINDOW_S - 1e-9;
+}
+
+static bool in_window_ahead(const double *t, size_t k, size_t i)
+{
+    return t[k] <= t[i] + TOLERANCE_WINDOW_S + 1e-9;
+}
+
+/* The most samples any window holds: what a queue over it needs. */
+static size_t widest_window(const double *t, size_t n)
+{
+    size_t most = 1, lo = 0, hi = 0;
+
+    for (size_t i = 0; i < n; i++) {
+        while (before_window(t, lo, i))
+            lo++;
+        while (hi < n && in_window_ahead(t, hi, i))
+            hi++;
+        if (hi - lo > most)
+            most = hi - lo;
+    }
+    return most;
+}
+
+/* A monotone queue of sample indices in a ring: the window's highest (or,
+ * lowest) target at its head, each sample in and out once. */
+struct extreme {
+    size_t *ring, cap, head, len;
+    int sign;                        /* +1 the highest, -1 the lowest */
+};
+
+static void extreme_push(struct extreme *q, const double *v, size_t k)
+{
+    /* Samples the new one outdoes can never be the extreme again. */
+    while (q->len > 0 && q->sign * v[q->ring[(q->head + q->len - 1) % q->cap]] <= q->sign * v[k])
+        q->len--;
+    q->ring[(q->head + q->len) % q->cap] = k;
+    q->len++;
+}
+
+static void extreme_drop_before(struct extreme *q, const double *t, size_t i)
+{
+    while (q->len > 0 && before_window(t, q->ring[q->head], i)) {
+        q->head = (q->head + 1) % q->cap;
+        q->len--;
+    }
+}
+
+/* The band's edges at every sample in turn, to each(): the cost grows with
+ * the samples, not with the samples times those a window holds (2,000 at a
+ * 1 ms step).  False if memory is short. */
+static bool each_band(const double *t, const double *target, size_t n,
+                      void (*each)(void *ctx, size_t i, double lo, double hi), void *ctx)
+{
+    size_t cap = widest_window(t, n) + 1, ahead = 0;
+    struct extreme hi = { malloc(cap * sizeof(size_t)), cap, 0, 0, +1 };
+    struct extreme lo = { malloc(cap * sizeof(size_t)), cap, 0, 0, -1 };
+
+    if (hi.ring == NULL || lo.ring == NULL) {
+        free(hi.ring);
+        free(lo.ring);
+        return false;
+    }
+    for (size_t i = 0; i < n; i++) {
+        /* Out with the samples behind the window first: the queues then
+         * never hold more than a window. */
+        extreme_drop_before(&hi, t, i);
+        extreme_drop_before(&lo, t, i);
+        for (; ahead < n && in_window_ahead(t, ahead, i); ahead++) {
+            extreme_push(&hi, target, ahead);
+            extreme_push(&lo, target, ahead);
+        }
+        each(ctx, i, fmax(target[lo.ring[lo.head]] - SIM_TOLERANCE_KMH, 0.0),
+             target[hi.ring[hi.head]] + SIM_TOLERANCE_KMH);
+    }
+    free(hi.ring);
+    free(lo.ring);
+    return true;
+}
+
+/* The excursions out of the band, judged a sample at a time. */
+struct judge {
+    const double *t, *driven;
+    const unsigned char *full;
+    double run, excused;
+    int violations;
+    double violation_s;
+};
+
+/* The end of a run of samples out of the band: an excursion if it lasted. */
+static void judge_back_in(struct judge *j)
+{
+    if (j->run >= TOLERANCE_SHORT_S - 1e-9) {
+        j->violations++;
+        j->violation_s += j->run;
+    }
+    j->run = 0.0;
+}
+
+static void judge_sample(void *ctx, size_t i, double lo, double hi)
+{
+    struct judge *j = ctx;
+    const double *t = j->t;
+    /* Running slow at full available power is allowed. */
+    bool slow_at_full = j->driven[i] < lo && j->full != NULL && j->full[i];
+    bool out = j->driven[i] > hi || (j->driven[i] < lo && !slow_at_full);
+
+    if (slow_at_full && i > 0)
+        j->excused += t[i] - t[i - 1];
+    if (out)
+        j->run += i > 0 ? t[i] - t[i - 1] : 0.0;
+    else
+        judge_back_in(j);
+}
+
+/* The same, each sample's band found on its own: where memory is short. */
+static void each_band_slowly(const double *t, const double *target, size_t n, struct judge *j)
+{
+    for (size_t i = 0; i < n; i++) {
+        double lo, hi;
+
+        sim_tolerance_band(t, target, n, i, &lo, &hi);
+        judge_sample(j, i, lo, hi);
+    }
+}
+
 void sim_tolerance(const double *t, const double *driven_kmh, const double *target_kmh,
                    const unsigned char *full, size_t n, int *violations, double *violation_s,
                    double *excused_s)
 {
-    double run = 0.0, excused = 0.0;
+    struct judge j = { t, driven_kmh, full, 0.0, 0.0, 0, 0.0 };
 
-    *violations = 0;
-    *violation_s = 0.0;
-    for (size_t i = 0; i <= n; i++) {
-        bool out = false;
-
-        if (i < n) {
-            double lo, hi;
-            bool slow_at_full;
-
-            sim_tolerance_band(t, target_kmh, n, i, &lo, &hi);
-            /* Running slow at full available power is allowed. */
-            slow_at_full = driven_kmh[i] < lo && full != NULL && full[i];
-            out = driven_kmh[i] > hi || (driven_kmh[i] < lo && !slow_at_full);
-            if (slow_at_full && i > 0)
-                excused += t[i] - t[i - 1];
-        }
-        if (out) {
-            run += i > 0 ? t[i] - t[i - 1] : 0.0;
-            continue;
-        }
-        if (run >= TOLERANCE_SHORT_S - 1e-9) {
-            (*violations)++;
-            *violation_s += run;
-        }
-        run = 0.0;
-    }
+    if (n > 0 && !each_band(t, target_kmh, n, judge_sample, &j))
+        each_band_slowly(t, target_kmh, n, &j);
+    judge_back_in(&j);
+    *violations = j.violations;
+    *violation_s = j.violation_s;
     if (excused_s != NULL)
-        *excused_s = excused;
+        *excused_s = j.excused;
 }
 
 /* Linear resampling of (t, v) at 10 Hz from t[0], in m/s; n >= 2. */

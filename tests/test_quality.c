@@ -1,6 +1,9 @@
 /* test_quality.c - drive quality (SPEC §14): the tolerance band and SAE J2951 on short synthetic traces. */
 #include "ensure.h"
 
+#include <math.h>
+#include <stdbool.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "sim.h"
@@ -174,6 +177,74 @@ static void excursions(void **state)
     ENSURE_NEAR(sec, 8.0, 1e-12);
 }
 
+/* The band found sample by sample, as SPEC §14 words it: the reference the
+ * trace-wide scan must agree with exactly. */
+static void tolerance_by_hand(const double *t, const double *vd, const double *vt,
+                              const unsigned char *full, size_t n, int *count, double *sec,
+                              double *excused)
+{
+    double run = 0.0;
+
+    *count = 0;
+    *sec = 0.0;
+    *excused = 0.0;
+    for (size_t i = 0; i <= n; i++) {
+        bool out = false;
+
+        if (i < n) {
+            double lo, hi;
+            bool slow_full;
+
+            sim_tolerance_band(t, vt, n, i, &lo, &hi);
+            slow_full = vd[i] < lo && full[i];
+            out = vd[i] > hi || (vd[i] < lo && !slow_full);
+            if (slow_full && i > 0)
+                *excused += t[i] - t[i - 1];
+        }
+        if (out) {
+            run += i > 0 ? t[i] - t[i - 1] : 0.0;
+            continue;
+        }
+        if (run >= 2.0 - 1e-9) {
+            (*count)++;
+            *sec += run;
+        }
+        run = 0.0;
+    }
+}
+
+/* Random traces at steps from 1 ms to 2 s (some times repeated, as a last
+ * increment cut to nothing leaves them): the scan over the whole trace,
+ * whose cost grows with the samples alone, counts exactly what the
+ * sample-by-sample band does.  Seeded, so a failure reproduces. */
+static void band_scan_agrees(void **state)
+{
+    enum { MAX = 6000 };
+    static double t[MAX], vd[MAX], vt[MAX];
+    static unsigned char full[MAX];
+    unsigned int seed = 20261215;
+
+    (void)state;
+    for (int trial = 0; trial < 60; trial++) {
+        double step = trial % 3 == 0 ? 0.001 : trial % 3 == 1 ? 0.125 : 2.0;
+        size_t n = 50 + (size_t)(rand_r(&seed) % (MAX - 50));
+        int c1, c2;
+        double s1, s2, e1, e2;
+
+        for (size_t i = 0; i < n; i++) {
+            t[i] = i == 0 ? 0.0 : t[i - 1] + (rand_r(&seed) % 50 == 0 ? 0.0 : step);
+            vt[i] = 40.0 + 30.0 * sin(t[i] / 7.0) + (rand_r(&seed) % 7);
+            vd[i] = vt[i] + (double)(rand_r(&seed) % 90) / 10.0 - 4.5;
+            full[i] = rand_r(&seed) % 4 == 0;
+        }
+        sim_tolerance(t, vd, vt, full, n, &c1, &s1, &e1);
+        tolerance_by_hand(t, vd, vt, full, n, &c2, &s2, &e2);
+        assert_int_equal(c1, c2);
+        ENSURE_NEAR(s1, s2, 0.0);
+        ENSURE_NEAR(e1, e2, 0.0);
+    }
+}
+
 /* Disturbances: grade by constant, profile and hill; gusts. */
 static void disturbances(void **state)
 {
@@ -215,6 +286,7 @@ int main(void)
         cmocka_unit_test(creep_is_rest),
         cmocka_unit_test(band),
         cmocka_unit_test(excursions),
+        cmocka_unit_test(band_scan_agrees),
         cmocka_unit_test(disturbances),
     };
 
