@@ -10,6 +10,7 @@
 
 #include "batch.h"
 #include "history.h"
+#include "recorder.h"
 #include "report.h"
 #include "savefile.h"
 #include "session.h"
@@ -81,7 +82,7 @@ static int drive_session(struct run_setup *setup, const struct batch_output *o,
         return 1;
     }
     if (play != NULL) {
-        session_play(&s, play->events, play->n_events);
+        recorder_play(&s, play);
     } else if ((st = session_set_driver(&s, &setup->driver)) != SIM_OK) {
         int rc = st == SIM_EDRIVER ? driver_failed(&s.fault) : 1;
 

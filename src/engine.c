@@ -604,7 +604,8 @@ static void account(struct sim *s, const struct pt_increment *inc, const struct 
      * pack ran out within the increment, exactly empty. */
     s->ah += i_mod * dt / 3600.0;
     s->t += dt;
-    s->df = share < 1.0 ? 1.0 : battery_discharge_fraction(s->ah, s->t, i_mod, c->env.temperature_c);
+    s->df = share < 1.0 ? 1.0
+                        : battery_discharge_fraction(s->ah, s->t, i_mod, c->env.temperature_c);
     s->v = v1_kmh / 3.6;
     if (t->gear >= 0)
         s->gear = t->gear;

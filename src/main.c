@@ -2,6 +2,7 @@
 #include <locale.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <gsl/gsl_errno.h>
 
@@ -38,7 +39,8 @@ static void usage(FILE *f)
     for (size_t i = 0; i < N_COMMANDS; i++)
         fprintf(f, "  %-8s %s\n", cmd_table[i]->name, cmd_table[i]->summary);
     fprintf(f, "\n'evsim help COMMAND' or 'evsim COMMAND --help' lists a command's options.\n"
-               "evsim alone opens the dashboard on the reference deck and the FUDS.\n"
+               "evsim alone opens the dashboard on the reference deck and the FUDS;\n"
+               "'evsim DECK' on that deck.\n"
                "Without a DECK, evsim uses its built-in reference deck (%s).\n"
                "See evsim(1), evsim-deck(5), evsim-recording(5) and evsim-controller(7).\n",
             CLI_REFERENCE_DECK);
@@ -106,6 +108,12 @@ int main(int argc, char **argv)
     }
     if (find_command(argv[1]) != NULL)
         return find_command(argv[1])->exec(argc - 1, argv + 1);
-    cli_error("unknown command '%s'; try 'evsim --help'", argv[1]);
+    /* A deck alone is the dashboard's too: evsim decks/testbed-chopper.deck. */
+    if (access(argv[1], R_OK) == 0) {
+        argv[0] = drive_name;
+        return cmd_drive_exec(argc, argv);
+    }
+    cli_error("unknown command '%s'; try 'evsim --help' (a deck to drive: 'evsim drive DECK')",
+              argv[1]);
     return EXIT_BAD_INPUT;
 }

@@ -111,9 +111,21 @@ int recorder_take_session(struct recording *r, const struct session *s)
     if (recorder_take_events(r, s->events, s->n_events) != 0)
         return 1;
     r->has_result = false;
-    if (s->ended && s->failed == SIM_OK)
+    r->stopped = false;
+    /* A drive saved before its end says where it stopped: a replay ends
+     * there, not driving on with its last pedal. */
+    if (s->failed == SIM_OK && (s->ended || s->k > 0)) {
         recording_set_result(r, s->k, &s->totals, s->trace_hash);
+        r->stopped = !s->ended || s->stopped;
+    }
     return 0;
+}
+
+void recorder_play(struct session *s, const struct recording *r)
+{
+    session_play(s, r->events, r->n_events);
+    if (r->stopped && r->has_result)
+        s->script_stop = r->result.increments;
 }
 
 int recorder_save(const struct recording *r, const char *path, const char **why)

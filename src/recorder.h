@@ -19,6 +19,10 @@ int recorder_begin(struct recording *r, enum recording_kind kind, const struct r
 /* The drive's events and, if it has ended, its result.  0, or 1 (no memory). */
 int recorder_take_session(struct recording *r, const struct session *s);
 
+/* Play r back in s: its events, and where a drive saved before its end
+ * stops. */
+void recorder_play(struct session *s, const struct recording *r);
+
 /* A copy of a run's events (a controller of the user's own's commands).
  * 0, or 1 (no memory). */
 int recorder_take_events(struct recording *r, const struct session_event *events, size_t n);

@@ -15,6 +15,8 @@
  *                                "K T driver WHO VARIANT [SOURCE]",
  *                                "K T command STEP MOTOR_V BRAKE CLUTCH" (format 2):
  *                                K increments run before it, T the simulation time)
+ *   stopped                     (format 3, optional: saved before its end, the result
+ *                                where it stopped)
  *   result K TIME KM KWH PCT HASH
  *   end
  *
@@ -64,7 +66,7 @@ static bool any_escaped(const struct recording *r)
 
 int recording_format_of(const struct recording *r)
 {
-    if (r->format >= 3 || any_escaped(r))
+    if (r->format >= 3 || r->stopped || any_escaped(r))
         return 3;
     if (r->format >= 2 || r->script_text != NULL)
         return 2;
@@ -109,6 +111,8 @@ int recording_write(FILE *f, const struct recording *r)
     fprintf(f, "events %zu\n", r->n_events);
     for (size_t i = 0; i < r->n_events; i++)
         recording_write_event(f, &r->events[i], r->dt, format);
+    if (r->stopped && r->has_result)
+        fprintf(f, "stopped\n");
     if (r->has_result)
         fprintf(f, "result %ld %.17g %.17g %.17g %.17g %016llx\n", r->result.increments,
                 r->result.time_s, r->result.distance_km, r->result.battery_kwh,
@@ -588,6 +592,11 @@ static int parse(struct reader *rd, struct recording *r, long *unused)
         return -1;
     if (!next_line(rd))
         return fail(rd, "the file ends before 'end' (is it cut short?)");
+    if (r->format >= 3 && value_of(rd->buf, "stopped") != NULL) {
+        r->stopped = true;
+        if (!next_line(rd) || value_of(rd->buf, "result") == NULL)
+            return fail(rd, "stopped: expected 'result' after it, where the drive stopped");
+    }
     if ((v = value_of(rd->buf, "result")) != NULL) {
         if (read_result(rd, r, v) != 0)
             return -1;

@@ -64,6 +64,8 @@ struct recording {
     size_t n_strings;
     bool has_result;
     struct recording_result result;
+    bool stopped;                    /* format 3: saved before its end, stopping where its
+                                        result says (without: played to its end) */
 };
 
 /* The format r must be written in: 2 if it holds a controller of the

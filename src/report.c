@@ -144,9 +144,15 @@ void report_recap(FILE *f, const struct sim_config *c, const struct sim_totals *
                 q->violations, q->violation_s, q->excused_s);
     else
         fprintf(f, "TOLERANCE BAND VIOLATIONS = %d (%.1f S)\n", q->violations, q->violation_s);
-    fprintf(f, "SAE J2951: ER %.2f %%, DR %.2f %%, EER %.2f %%, ASCR %.2f %%, IWR %.2f %%, "
-               "RMSSE %.3f KM/HR\n",
-            q->er, q->dr, q->eer, q->ascr, q->iwr, q->rmsse_kmh);
+    /* No cycle energy driven (the car stood still): no energy economy rating. */
+    if (isfinite(q->eer))
+        fprintf(f, "SAE J2951: ER %.2f %%, DR %.2f %%, EER %.2f %%, ASCR %.2f %%, IWR %.2f %%, "
+                   "RMSSE %.3f KM/HR\n",
+                q->er, q->dr, q->eer, q->ascr, q->iwr, q->rmsse_kmh);
+    else
+        fprintf(f, "SAE J2951: ER %.2f %%, DR %.2f %%, EER NONE, ASCR %.2f %%, IWR %.2f %%, "
+                   "RMSSE %.3f KM/HR\n",
+                q->er, q->dr, q->ascr, q->iwr, q->rmsse_kmh);
     if (t->end == SIM_END_BATTERY && c->schedule.repeat == 0)
         fprintf(f, "RANGE TO 100%% DISCHARGE (KM) = %.2f, ENDING AT %.1f KM/HR\n", t->distance_km,
                 t->end_speed_kmh);

@@ -114,6 +114,7 @@ static enum sim_status begin(struct session *s)
     s->quality_t = 0.0;
     s->stepped = false;
     s->ended = false;
+    s->stopped = false;
     s->failed = SIM_OK;
     s->hist_n = 0;
     s->k = 0;
@@ -184,6 +185,7 @@ void session_play(struct session *s, const struct session_event *events, size_t 
     s->script = events;
     s->script_n = events != NULL ? n : 0;
     s->script_next = 0;
+    s->script_stop = 0;
     if (events == NULL && s->who.cls != NULL && s->driver == NULL)
         session_set_driver(s, &(struct sim_driver_spec){ .cls = NULL });
     /* Who drives from the start shows at once, not one increment late. */
@@ -290,6 +292,9 @@ void session_step(struct session *s)
         s->ended = true;
     } else if (sim_finished(s->sim)) {
         s->ended = true;
+    } else if (s->script != NULL && s->script_stop > 0 && s->k >= s->script_stop) {
+        s->ended = true;   /* the recording was saved here, before its end */
+        s->stopped = true;
     }
     if (s->ended)
         session_update_quality(s);
@@ -397,6 +402,13 @@ bool session_controlled(const struct session *s)
     return s->who.cls != NULL;
 }
 
+/* Is the pedal yours to move: you drive, nothing plays back, the drive
+ * goes on (a pedal moved after its end would be an event past it)? */
+static bool at_the_pedal(const struct session *s)
+{
+    return s->who.cls == NULL && s->script == NULL && !s->ended;
+}
+
 /* The pedal to a notch, logged if it moved. */
 static void pedal_to(struct session *s, int notch)
 {
@@ -410,7 +422,7 @@ bool session_pedal_move(struct session *s, int notches)
 {
     int top = session_pedal_notches(s), p;
 
-    if (s->who.cls != NULL || s->script != NULL)
+    if (!at_the_pedal(s))
         return false;
     p = s->pedal + notches;
     pedal_to(s, p > top ? top : p < -PEDAL_BRAKE_NOTCHES ? -PEDAL_BRAKE_NOTCHES : p);
@@ -421,7 +433,7 @@ bool session_pedal_set(struct session *s, double fraction)
 {
     int top = session_pedal_notches(s);
 
-    if (s->who.cls != NULL || s->script != NULL)
+    if (!at_the_pedal(s))
         return false;
     pedal_to(s, (int)lround(fmax(0.0, fmin(fraction, 1.0)) * top));
     return true;
@@ -432,7 +444,7 @@ bool session_pedal_digit(struct session *s, int digit)
     const struct sim_config *c = sim_get_config(s->sim);
     int top = session_pedal_notches(s);
 
-    if (s->who.cls != NULL || s->script != NULL)
+    if (!at_the_pedal(s))
         return false;
     if (c->ctl.type == SIM_CTL_STEP && top <= 9)
         pedal_to(s, digit < top ? digit : top);
@@ -445,7 +457,7 @@ bool session_pedal_digit(struct session *s, int digit)
 
 bool session_brake(struct session *s, bool full)
 {
-    if (s->who.cls != NULL || s->script != NULL)
+    if (!at_the_pedal(s))
         return false;
     if (full)
         pedal_to(s, -PEDAL_BRAKE_NOTCHES);
@@ -464,7 +476,7 @@ static void clutch_to(struct session *s, int clutch)
 
 bool session_clutch_toggle(struct session *s)
 {
-    if (!s->deck->hybrid.present || s->script != NULL)
+    if (!s->deck->hybrid.present || s->script != NULL || s->ended)
         return false;
     clutch_to(s, s->clutch < 0 ? !s->last.engine_engaged : !s->clutch);
     return true;
@@ -472,7 +484,7 @@ bool session_clutch_toggle(struct session *s)
 
 bool session_clutch_auto(struct session *s)
 {
-    if (!s->deck->hybrid.present || s->script != NULL)
+    if (!s->deck->hybrid.present || s->script != NULL || s->ended)
         return false;
     clutch_to(s, -1);
     return true;

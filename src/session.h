@@ -75,6 +75,9 @@ struct session {
      * it came before; the pedal is then the recording's, not yours. */
     const struct session_event *script;
     size_t script_n, script_next;
+    long script_stop;                /* a recording of a drive saved before its end: the
+                                        increments it holds, where it ends; 0 if none */
+    bool stopped;                    /* it ended so: where the recording stops */
 };
 
 /* A new drive of deck over schedule at increments of dt, you at the pedal.
@@ -131,7 +134,8 @@ void session_owner(const struct session *s, char *out, size_t n);
 
 /* The pedal: move by notches, set the accelerator to a fraction (0-1), or
  * the brake to its next notch.  While a controller drives or a recording
- * plays, this changes nothing and returns false. */
+ * plays, or once the drive has ended, this changes nothing and returns
+ * false. */
 bool session_pedal_move(struct session *s, int notches);
 bool session_pedal_set(struct session *s, double fraction);
 bool session_brake(struct session *s, bool full);

@@ -52,7 +52,7 @@ ok $? "evsim alone opens the dashboard on the reference deck: trace, gauges, bat
 wait_for 't [1-9][0-9.]* s'
 ok $? "at 1x the drive runs with the wall clock" "$(screen)"
 keys q
-wait_for 'Quit\?  s saves the drive first' && keys y && wait_for 'MODES' && grep -q 'EXIT=0' "$tmp/screen" \
+wait_for 'Quit\?  s saves first, y quits without saving, any other key goes back' && keys y && wait_for 'MODES' && grep -q 'EXIT=0' "$tmp/screen" \
     && grep -q 'icanon echo MODES' "$tmp/screen"
 ok $? "q asks before losing a drive, y quits, and the terminal is sane afterwards" "$(screen)"
 
@@ -218,10 +218,10 @@ ok $? "and q leaves the shell's terminal sane" "$(screen)"
 
 # --- The end of the run. ---
 start 100x30 "$E --schedule j227a-b --rate max"
-wait_for 'The schedule is done' && grep -q 'J2951 ER DR EER' "$tmp/screen" && grep -q 'r  drive again' "$tmp/screen"
+wait_for 'The schedule is done' && grep -Eq 'J2951 %  +ER [-+][0-9.]+ DR' "$tmp/screen" && grep -q 'r  drive again' "$tmp/screen"
 ok $? "at the fastest rate a schedule runs to its end-of-run panel" "$(screen)"
 keys r
-wait_for 'Start again\?  s saves this drive first' && keys y && wait_for 'a new drive'
+wait_for 'Start again\?  s saves first, y starts over, any other key goes back' && keys y && wait_for 'a new drive'
 ok $? "r from the end panel drives again, asking first to save the drive" "$(screen)"
 
 # --- Your own controller: named on the title and the gauges, handed over

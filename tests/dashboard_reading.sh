@@ -77,6 +77,15 @@ for size in 120x40 80x24; do
     ok $? "$size: no cell is both" "$(shown)"
 done
 
+# With 8 colours there is no shade red reads well on: the band is its
+# edges, in blue, and nothing has a background.
+start 100x30 "TERM=screen $E --paused"
+in_and_out
+runs
+run_has "$(sgr 34)" && ! run_has "$(sgr '(4[0-7]|48;5;[0-9]+)')" && run_has "$(sgr 31)" "$(sgr 4)"
+ok $? "8 colours: the band is blue edges, no corridor; outside the band still red, underlined" \
+    "$(shown)"
+
 # Without colour every line still reads: the band dim dots, your speed
 # bold, outside the band underlined too, and no colour at all.
 start 100x30 "NO_COLOR=1 $E --paused"
@@ -144,7 +153,7 @@ wait_for 't 0.0 s' && keys 9 '>' '>' c c c
 wait_for 'driver: micro 3' && keys p + + + + + + + + + +
 wait_for 'The schedule is done: the whole drive' && grep -Eq 'driven by +micro 3 9[0-9] %, you [0-9] %' "$tmp/screen" \
     && grep -q '^who  *micro 3' "$tmp/screen" && grep -q 'r  drive again     s  save the drive' "$tmp/screen" \
-    && grep -q 'J2951 ER DR EER' "$tmp/screen"
+    && grep -Eq 'J2951 %  +ER [-+][0-9.]+ DR' "$tmp/screen"
 ok $? "at the end the whole drive in one picture: who drove it, and the keys that work" "$(screen)"
 runs
 run_has "$(sgr 33)" && run_has "$(sgr 32)"
@@ -158,6 +167,33 @@ wait_for 'Start again\?' && keys y
 wait_for 'a new drive: you drive, at 1' && wait_for 'driver: you +1×'
 ok $? "r after a hand-over: a new drive, you at the wheel at 1x" "$(screen)"
 keys q y
+unset DATA
+
+# --- Drive, save, drive again: each drive its own file and history row; a
+# drive saved before its end replays to where it stopped. ---
+DATA="$tmp/again"
+start 100x30 "$E --paused --schedule j227a-b"
+wait_for 't 0.0 s' && keys 9 '>' '>' '>' '>' '>' '>'
+wait_for 't 6.0 s' && keys s && wait_for 'saved to evsim-drive-'
+first=$(sed -n 's/.*saved to \(evsim-drive-[0-9-]*\.evrec\).*/\1/p' "$tmp/screen" | head -1)
+sleep 1.1   # the next drive's file is named by the second
+keys r
+wait_for 'a new drive: you drive' && keys 9 + + + + + + + + + +
+wait_for 'The schedule is done' && keys PPage && keys s && wait_for 'saved to evsim-drive-'
+second=$(sed -n 's/.*saved to \(evsim-drive-[0-9-]*\.evrec\).*/\1/p' "$tmp/screen" | head -1)
+keys q
+wait_for 'EXIT=0' && grep -q "the drive is saved in $second" "$tmp/screen"
+ok $? "q after s quits at once, and says where the drive is (no pedal after the end to lose)" \
+    "$(screen)"
+[ -n "$first" ] && [ -n "$second" ] && [ "$first" != "$second" ] \
+    && "$E" replay --batch "$tmp/$first" --json >"$tmp/j1" 2>&1 \
+    && grep -q '"time_s": 6,' "$tmp/j1" && grep -q '^stopped$' "$tmp/$first" \
+    && "$E" replay --batch "$tmp/$second" --json >"$tmp/j2" 2>&1 && grep -q '"time_s": 72,' "$tmp/j2"
+ok $? "after r the second drive is saved to a file of its own; the first, saved at 6 s, replays to 6 s" \
+    "$first $second" "$(cat "$tmp/j1" "$tmp/j2")"
+XDG_DATA_HOME=$DATA "$E" history --wide >"$tmp/h" 2>&1
+[ "$(grep -c ' drive ' "$tmp/h")" -eq 1 ] && grep -q " drive .*$second" "$tmp/h"
+ok $? "the drive after r is kept in the history, with its own recording" "$(cat "$tmp/h")"
 unset DATA
 
 # --- A small terminal says the drive is paused. ---
@@ -175,7 +211,7 @@ start 100x30 "$E replay --paused $saved"
 wait_for 't 0.0 s' && grep -q 'driver: micro 2' "$tmp/screen"
 ok $? "a replay names its driver from t = 0" "$(screen)"
 keys End
-wait_for 't 72.0 s' && wait_for 'r  play it again'
+wait_for 't 72.0 s' && wait_for 'r  play again'
 ok $? "End goes to the end, its picture and keys" "$(screen)"
 keys PPage
 wait_for 't 12.0 s'

@@ -95,9 +95,12 @@ ok $? "s at the question saves the drive, every command in it, and quits" "$(scr
 rc1=$?
 "$E" replay --batch "$saved" --csv d2.csv --summary >d2.txt 2>d2.err
 rc2=$?
-[ $rc1 -eq 0 ] && [ $rc2 -eq 0 ] && cmp -s d1.csv d2.csv && grep -q 'not finished' d1.err \
-    && grep -q 'DISTANCE' d1.txt
-ok $? "a saved unfinished drive replays to its end, the same each time" "rc $rc1 $rc2" "$(cat d1.err)"
+last=$(grep '^result ' "$saved" | cut -d' ' -f3)
+[ $rc1 -eq 0 ] && [ $rc2 -eq 0 ] && cmp -s d1.csv d2.csv && ! grep -q 'no longer reproduces' d1.err \
+    && grep -q 'DISTANCE' d1.txt && grep -q '^stopped$' "$saved" \
+    && awk -F, -v t="$last" 'END { exit !($1 + 0 == t + 0) }' d1.csv
+ok $? "a saved unfinished drive replays to where it stopped ($last s), the same each time" \
+    "rc $rc1 $rc2" "$(cat d1.err)" "$(tail -2 d1.csv)"
 rm -f "$saved"
 
 # A whole drive saved at its end carries its result, and the replay meets it.

@@ -127,8 +127,10 @@ static void gather_run(void *ctx, const struct history_run *r)
         snprintf(b->driver, sizeof b->driver, "%s", r->driver);
         snprintf(b->kind, sizeof b->kind, "%s", r->kind);
     }
+    /* The best run's figures, the first's until one goes further (a drive
+     * that went nowhere still shows how it drove). */
     b->runs++;
-    if (r->range_km > b->range_km) {
+    if (b->runs == 1 || r->range_km > b->range_km) {
         b->range_km = r->range_km;
         b->rms_kmh = r->rms_kmh;
         b->violations = r->violations;
@@ -355,12 +357,13 @@ static bool play_ghost(struct dash *d, const char *path, const char *name)
         return false;
     }
     if (strcmp(sim_schedule_name(setup.schedule), d->schedule_name) != 0) {
-        dash_say(d, "the ghost drove %s, not %s", sim_schedule_name(setup.schedule),
-                 d->schedule_name);
+        dash_say(d, "the ghost drove %s, not %s",
+                 dash_schedule_label(sim_schedule_name(setup.schedule)),
+                 dash_schedule_label(d->schedule_name));
     } else if (session_start(&s, &setup.deck.cfg, setup.schedule, setup.dt) == SIM_OK) {
         struct recording_result got;
 
-        session_play(&s, rec.events, rec.n_events);
+        recorder_play(&s, &rec);
         while (!s.ended)
             session_step(&s);
         if (s.failed != SIM_OK) {

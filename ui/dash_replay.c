@@ -31,7 +31,7 @@ const struct session *dash_replay_whole(struct dash *d)
         session_stop(&d->recorded);
         return NULL;
     }
-    session_play(&d->recorded, d->opts->play->events, d->opts->play->n_events);
+    recorder_play(&d->recorded, d->opts->play);
     while (!d->recorded.ended)
         session_step(&d->recorded);
     session_update_quality(&d->recorded);

@@ -256,8 +256,12 @@ static void journal_failed(struct dash *d, const char *why)
 
 static void restart(struct dash *d, double *owed)
 {
+    char saved[sizeof d->saved_path + 16] = "";
     const char *why;
 
+    /* The drive just saved is named before the new one's message. */
+    if (d->saved_path[0] != '\0' && d->saved_events == (long)d->drive.n_events + d->drive.ended)
+        snprintf(saved, sizeof saved, "saved to %s; ", d->saved_path);
     if (session_restart(&d->drive) != SIM_OK) {
         dash_say(d, "cannot restart: out of memory");
         return;
@@ -270,10 +274,16 @@ static void restart(struct dash *d, double *owed)
         dash_say(d, "from the start");
         return;
     }
-    /* A new drive is yours, at the wall clock's pace. */
+    /* A new drive: its own recording and its own row in the history, not
+     * the last one's. */
+    d->saved_path[0] = '\0';
+    d->saved_events = -1;
+    d->history_id = 0;
+    /* It is yours, at the wall clock's pace, running. */
     session_set_driver(&d->drive, &(struct sim_driver_spec){ .cls = NULL });
     d->rate = DASH_RATE_ONE;
-    dash_say(d, "a new drive: you drive, at %s (c, l, o or u hands it over)",
+    d->paused = false;
+    dash_say(d, "%sa new drive: you drive, at %s (? lists who can take the wheel)", saved,
              dash_rate_label(d->rate, d->unicode));
 }
 
@@ -300,11 +310,12 @@ static void pedal_key(struct dash *d, const struct key_action *a)
         done = session_pedal_move(s, a->arg);
         break;
     case ACT_PEDAL_BIG: {
-        /* A quarter of the accelerator, off the brake first; never onto it. */
+        /* A quarter of the accelerator (rounded up to whole steps), off the
+         * brake first; never onto it. */
         int from = s->pedal, to;
 
         if (a->arg > 0)
-            to = (from > 0 ? from : 0) + quarter;
+            to = from < 0 ? 0 : from + quarter;
         else
             to = from > quarter ? from - quarter : from > 0 ? 0 : from;
         done = session_pedal_move(s, to - from);
@@ -372,10 +383,13 @@ static bool save_drive(struct dash *d)
     return true;
 }
 
-/* A replay: to t seconds (from the start if that is behind), at once. */
+/* A replay: to t seconds (from the start if that is behind), at once.
+ * Back from its end it waits there, paused, to be looked at (at the
+ * fastest rate it would be at the end again at once). */
 static void seek(struct dash *d, double t, double *owed)
 {
     struct session *s = &d->drive;
+    bool was_over = s->ended;
 
     if (t < sim_time(s->sim) - 1e-9) {
         if (session_restart(s) != SIM_OK) {
@@ -389,6 +403,11 @@ static void seek(struct dash *d, double t, double *owed)
     *owed = 0.0;
     d->overlay = OVERLAY_NONE;
     after_steps(d);
+    if (was_over && !s->ended) {
+        d->paused = true;
+        dash_say(d, "at %.1f s, paused: p plays on", sim_time(s->sim));
+        return;
+    }
     dash_say(d, "at %.1f s", sim_time(s->sim));
 }
 
@@ -467,8 +486,8 @@ static void drive_key(struct dash *d, const struct key_action *a, bool *quit, do
         case ACT_PEDAL: case ACT_PEDAL_SET: case ACT_BRAKE: case ACT_BRAKE_FULL:
         case ACT_MANUAL: case ACT_HAND_OVER: case ACT_CLUTCH:
         case ACT_CLUTCH_AUTO:
-            dash_say(d, "a replay: the recording drives (Left/Right, PgUp/PgDn, Home/End, t seek; "
-                        "r plays it again)");
+            dash_say(d, "a replay: the recording drives; Left/Right, PgUp/PgDn, Home/End and t "
+                        "seek");
             return;
         default:
             break;
@@ -676,7 +695,7 @@ static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
             save_drive(d);
         else if (a.act == ACT_SEEK || a.act == ACT_SEEK_START || a.act == ACT_SEEK_END
                  || a.act == ACT_GOTO || a.act == ACT_PEDAL_BIG || a.act == ACT_HISTORY
-                 || a.act == ACT_HELP)
+                 || a.act == ACT_HELP || a.act == ACT_PAUSE || a.act == ACT_WHOLE)
             drive_key(d, &a, quit, owed);
         return;
     case OVERLAY_NONE:
@@ -701,6 +720,8 @@ static void draw(struct dash *d)
         refresh();
         return;
     }
+    /* A q pressed on the small screen is not owed to a later one. */
+    d->quit_armed = false;
     view_title(d);
     /* The trace (the trace's axis is found there), or the whole drive in one
      * picture: at the end, and in a replay whenever asked. */
@@ -717,12 +738,10 @@ static void draw(struct dash *d)
         view_help(d);
         break;
     case OVERLAY_CONFIRM_QUIT:
-        view_confirm(d, "Quit?  s saves the drive first, y quits without saving, any other key "
-                        "goes back");
+        view_confirm(d, "Quit?  s saves first, y quits without saving, any other key goes back");
         break;
     case OVERLAY_CONFIRM_RESTART:
-        view_confirm(d, "Start again?  s saves this drive first, y starts without saving, any "
-                        "other key goes back");
+        view_confirm(d, "Start again?  s saves first, y starts over, any other key goes back");
         break;
     case OVERLAY_RECOVER:
         view_recover(d);
@@ -907,7 +926,7 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     d.argv = o->argv;
     d.journal = &journal;
     if (o->play != NULL)
-        session_play(&d.drive, o->play->events, o->play->n_events);
+        recorder_play(&d.drive, o->play);
     d.deck_name = deck_name;
     d.schedule_name = sim_schedule_name(schedule);
     d.rate = o->rate;
@@ -922,7 +941,7 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     memset(&journal, 0, sizeof journal);
     journal_begin(&d);
     if (o->play != NULL)
-        dash_say(&d, "replaying %s: Left/Right seek 10 s, p pauses, +/- the rate", o->play_file);
+        dash_say(&d, "replaying %s", o->play_file);
     else if (!session_controlled(&d.drive))
         dash_say(&d, "you drive: Up/k a notch of accelerator, space brakes, ? every key");
     else
@@ -934,6 +953,12 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
         d.overlay = OVERLAY_RECOVER;
     sig = loop(&d, &stats);
     term_close();
+    /* The screen that said where the drive was saved is gone: say it again. */
+    if (d.saved_path[0] != '\0')
+        printf("evsim: the drive %s in %s ('evsim replay %s' plays it back)\n",
+               d.saved_events == (long)d.drive.n_events + d.drive.ended ? "is saved"
+                                                                        : "as it was last saved is",
+               d.saved_path, d.saved_path);
     /* Quit as asked, the journal has served; ended by a signal (a closed
      * terminal, a kill), it stays to be recovered next time. */
     if (d.journal != NULL)

@@ -68,7 +68,7 @@ struct key_action keys_decode(int ch)
 /* The help's lines before the drivers' keys, and after. */
 static const char *const help_before[][2] = {
     { "Up k / Down j", "accelerator a notch on / off; past off, Down brakes" },
-    { "PgUp / PgDn", "accelerator a quarter on / off" },
+    { "PgUp / PgDn", "accelerator a quarter on / off; off the brake first" },
     { "0-9", "accelerator to that step, 0 off (a chopper: tenths)" },
     { "space b / B", "brake a notch firmer (25 % each) / full brake" },
     { "e / E", "hybrid clutch in/out by hand / automatic again" },

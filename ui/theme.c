@@ -84,9 +84,12 @@ void theme_init(bool want_color)
     }
 }
 
+/* A shaded corridor needs a shade that red and green both read on: with
+ * only 8 colours (blue the nearest) red on it is hard to read, and the band
+ * is drawn as its edges instead. */
 bool theme_corridor(void)
 {
-    return use_color;
+    return use_color && COLORS >= 256;
 }
 
 void theme_layer(enum canvas_layer layer, bool corridor, attr_t *attr, short *pair)

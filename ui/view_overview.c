@@ -17,7 +17,9 @@
 
 #define SIDE_MIN_COLS 110            /* wide enough for the summary beside the picture */
 #define SIDE_COLS 42
-#define SUMMARY_ROWS 9
+#define SUMMARY_ROWS 10
+#define SUMMARY_LABEL 13             /* a label and its gap */
+#define SUMMARY_VALUE 26
 
 /* Is each sample of the drive outside its band?  Judged once each, as the
  * drive grows (a restart starts again). */
@@ -88,50 +90,70 @@ static void draw_stretches(const struct session *s, const struct plot *p, int y)
     attrset(A_NORMAL);
 }
 
-/* The summary, a line a figure: label and value, short enough for half of
- * an 80-column screen. */
+/* Each driver's share, most first, as many as fit in width and how many
+ * more there were. */
+static void shares_line(const struct session *s, char *out, size_t size, size_t width)
+{
+    struct session_share sh[8];
+    int k = session_shares(s, sh, 8);
+    size_t used = 0;
+
+    out[0] = '\0';
+    for (int i = 0; i < k; i++) {
+        char one[96], more[24];
+        int n = snprintf(one, sizeof one, "%s%s %.0f %%", i > 0 ? ", " : "", sh[i].who,
+                         100.0 * sh[i].share);
+
+        snprintf(more, sizeof more, ", +%d more", k - i - 1);
+        if (used + (size_t)n + (i + 1 < k ? strlen(more) : 0) > width && i > 0) {
+            snprintf(out + used, size - used, ", +%d more", k - i);
+            return;
+        }
+        used += (size_t)snprintf(out + used, size - used, "%s", one);
+    }
+}
+
+/* The summary, a line a figure, label and value, each short enough for
+ * half of an 80-column screen (SUMMARY_LABEL + SUMMARY_VALUE). */
 static int summary_lines(const struct session *s, char lines[SUMMARY_ROWS][2][96])
 {
     const struct sim_totals *t = &s->totals;
     const struct sim_quality *q = &s->quality;
-    struct session_share sh[4];
-    int n = 0, k = session_shares(s, sh, 4);
-    size_t used = 0;
+    int n = 0;
 
     snprintf(lines[n][0], sizeof lines[0][0], "driven by");
-    lines[n][1][0] = '\0';
-    for (int i = 0; i < k && used < sizeof lines[0][1]; i++)
-        used += (size_t)snprintf(lines[n][1] + used, sizeof lines[0][1] - used, "%s%s %.0f %%",
-                                 i > 0 ? ", " : "", sh[i].who, 100.0 * sh[i].share);
-    n++;
+    shares_line(s, lines[n++][1], sizeof lines[0][1], SUMMARY_VALUE);
     snprintf(lines[n][0], sizeof lines[0][0], "time");
     snprintf(lines[n++][1], sizeof lines[0][1], "%.1f s, %.3f km", t->time_s, t->distance_km);
     snprintf(lines[n][0], sizeof lines[0][0], "battery");
-    snprintf(lines[n++][1], sizeof lines[0][1], "%.3f kWh, %.1f %%", t->battery_kwh,
+    snprintf(lines[n++][1], sizeof lines[0][1], "%.3f kWh, %.1f %% used", t->battery_kwh,
              t->discharge_pct);
-    snprintf(lines[n][0], sizeof lines[0][0], "motor, engine");
-    snprintf(lines[n++][1], sizeof lines[0][1], "%.3f, %.3f kWh", t->motor_kwh, t->engine_kwh);
-    snprintf(lines[n][0], sizeof lines[0][0], "cost, fuel");
-    snprintf(lines[n++][1], sizeof lines[0][1], "$%.4f, $%.4f /km", t->electric_cost_per_km,
+    snprintf(lines[n][0], sizeof lines[0][0], "motor/engine");
+    snprintf(lines[n++][1], sizeof lines[0][1], "%.3f / %.3f kWh", t->motor_kwh, t->engine_kwh);
+    snprintf(lines[n][0], sizeof lines[0][0], "cost");
+    snprintf(lines[n++][1], sizeof lines[0][1], "$%.4f/km, fuel $%.4f", t->electric_cost_per_km,
              t->fuel_cost_per_km);
-    snprintf(lines[n][0], sizeof lines[0][0], "off schedule");
-    snprintf(lines[n++][1], sizeof lines[0][1], "rms %.2f, max %.1f km/h", t->rms_deviation_kmh,
+    snprintf(lines[n][0], sizeof lines[0][0], "off by, km/h");
+    snprintf(lines[n++][1], sizeof lines[0][1], "rms %.2f, max %.1f", t->rms_deviation_kmh,
              t->max_deviation_kmh);
+    /* The band as everywhere else: violations, their seconds. */
     snprintf(lines[n][0], sizeof lines[0][0], "band");
     if (q->excused_s > 0.0)
-        snprintf(lines[n++][1], sizeof lines[0][1], "%d out %.0f s; %.0f s excused", q->violations,
-                 q->violation_s, q->excused_s);
+        snprintf(lines[n++][1], sizeof lines[0][1], "%d out, %.1f s (%.0f excused)",
+                 q->violations, q->violation_s, q->excused_s);
     else
         snprintf(lines[n++][1], sizeof lines[0][1], "%d out, %.1f s", q->violations,
                  q->violation_s);
-    snprintf(lines[n][0], sizeof lines[0][0], "J2951 ER DR EER");
+    snprintf(lines[n][0], sizeof lines[0][0], "J2951 %%");
     if (isfinite(q->eer))
-        snprintf(lines[n++][1], sizeof lines[0][1], "%+.1f %+.1f %+.1f %%", q->er, q->dr, q->eer);
+        snprintf(lines[n++][1], sizeof lines[0][1], "ER %+.1f DR %+.1f EER %+.1f", q->er, q->dr,
+                 q->eer);
     else
-        snprintf(lines[n++][1], sizeof lines[0][1], "%+.1f %+.1f - %%", q->er, q->dr);
-    snprintf(lines[n][0], sizeof lines[0][0], "ASCR IWR RMSSE");
-    snprintf(lines[n++][1], sizeof lines[0][1], "%+.1f %+.1f %% %.2f", q->ascr, q->iwr,
-             q->rmsse_kmh);
+        snprintf(lines[n++][1], sizeof lines[0][1], "ER %+.1f DR %+.1f EER none", q->er, q->dr);
+    snprintf(lines[n][0], sizeof lines[0][0], "J2951");
+    snprintf(lines[n++][1], sizeof lines[0][1], "ASCR %+.1f %%, IWR %+.1f %%", q->ascr, q->iwr);
+    snprintf(lines[n][0], sizeof lines[0][0], "RMSSE");
+    snprintf(lines[n++][1], sizeof lines[0][1], "%.2f km/h (J2951's)", q->rmsse_kmh);
     return n;
 }
 
@@ -174,7 +196,7 @@ void view_overview(struct dash *d, const char *title)
     draw_stretches(s, &d->whole_plot, r.y + r.h);
     n = summary_lines(s, lines);
     for (int i = 0; i < n; i++) {
-        int x, y, lw = 16;
+        int x, y, lw = SUMMARY_LABEL;
 
         if (side) {
             x = pw + 1;

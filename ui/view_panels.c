@@ -30,6 +30,30 @@ const char *dash_schedule_label(const char *name)
     return strcmp(name, "udds") == 0 ? "FUDS" : name;
 }
 
+/* The title's left part, said as fully as room columns allow. */
+static const char *title_left(const struct dash *d, int room)
+{
+    static char text[SIM_PATH_MAX + 128];
+    const char *deck = d->deck_name, *schedule = dash_schedule_label(d->schedule_name);
+    const char *replay = d->opts->play != NULL ? "replay of " : "";
+    size_t deck_len = strlen(deck);
+    const char *built_in = " (built in)";
+    size_t bl = strlen(built_in);
+    int trim = deck_len > bl && strcmp(deck + deck_len - bl, built_in) == 0 ? (int)bl : 0;
+
+    snprintf(text, sizeof text, "evsim  %s%s  %s", replay, deck, schedule);
+    if (columns(text) <= room)
+        return text;
+    snprintf(text, sizeof text, "evsim  %s%.*s  %s", replay, (int)deck_len - trim, deck, schedule);
+    if (columns(text) <= room)
+        return text;
+    snprintf(text, sizeof text, "evsim  %.*s  %s", (int)deck_len - trim, deck, schedule);
+    if (columns(text) <= room)
+        return text;
+    snprintf(text, sizeof text, "evsim  %s", schedule);
+    return text;
+}
+
 void view_title(const struct dash *d)
 {
     const struct session *s = &d->drive;
@@ -45,10 +69,10 @@ void view_title(const struct dash *d)
     move(r->y, 0);
     for (int x = 0; x < r->w; x++)
         addch(' ');
-    /* The deck's name gives way to who drives, the rate and the time. */
-    widget_text(r->y, 1, r->w - rc - 2, theme_attr(STYLE_TITLE), "evsim  %s%s  %s",
-                d->opts->play != NULL ? "replay of " : "", d->deck_name,
-                dash_schedule_label(d->schedule_name));
+    /* The deck's name gives way to who drives, the rate and the time, and
+     * to the schedule's: its "(built in)", then its "replay of", then itself. */
+    widget_text(r->y, 1, r->w - rc - 2, theme_attr(STYLE_TITLE), "%s",
+                title_left(d, r->w - rc - 2));
     attrset(theme_attr(STYLE_TITLE));
     if (rc < r->w)
         mvaddstr(r->y, r->w - rc, right);
@@ -74,7 +98,8 @@ static void driver_keys(const struct dash *d, char *out, size_t n)
 static const char *const seek_keys[] = {
     "Left/Right 10 s  PgUp/PgDn 1 min  Home/End  t go to  w whole  p pause  ? help  q quit",
     "Left/Right 10 s  PgUp/PgDn 1 min  Home/End  t time  w whole  ? help",
-    "</> PgUp/Dn Home/End t time w whole ? help",
+    "Left/Right PgUp/PgDn Home/End t w  p ? q",
+    "seek: Left/Right PgUp/PgDn Home/End t",
 };
 
 static const char *fitting(int room, const char *const *say, size_t n)
@@ -109,12 +134,27 @@ void view_goto(const struct dash *d)
                 "Enter goes there; any other key goes back");
 }
 
+/* The keys of a drive, as fully as the status line has room for. */
+static void drive_hints(const struct dash *d, const struct rect *r, const char *keys)
+{
+    const char *pedal = !session_controlled(&d->drive) ? "Up/Down pedal  space brake"
+                                                        : "m take the wheel";
+    char say[4][200];
+    const char *const forms[4] = { say[0], say[1], say[2], say[3] };
+
+    snprintf(say[0], sizeof say[0], "%s  %sp pause  +/- rate  s save  ? help  q quit", pedal,
+             keys);
+    snprintf(say[1], sizeof say[1], "%s  %sp pause  s save  ? help  q quit", pedal, keys);
+    snprintf(say[2], sizeof say[2], "%s  p pause  s save  ? every key  q quit", pedal);
+    snprintf(say[3], sizeof say[3], "? every key  q quit");
+    widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_DIM), "%s", fitting(r->w - 2, forms, 4));
+}
+
 /* The keys that work once the drive is over, under its whole picture. */
 static const char *end_keys(const struct dash *d)
 {
     if (d->opts->play != NULL)
-        return "r  play it again     Left, PgUp, Home  seek back     h  history     ? help     "
-               "q  quit";
+        return "r  play again   Left, PgUp, Home, t  seek back   h  history   ? help   q  quit";
     return "r  drive again     s  save the drive     h  history     ? help     q  quit";
 }
 
@@ -134,11 +174,7 @@ void view_status(const struct dash *d)
     else if (d->opts->play != NULL)
         replay_status(d, r);
     else
-        widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_DIM),
-                    "%s  %sp pause  +/- rate  s save  ? help  q quit",
-                    !session_controlled(&d->drive) ? "Up/Down pedal  space brake"
-                                                   : "m take the wheel",
-                    keys);
+        drive_hints(d, r, keys);
 }
 
 /* The help: every key, and how the pedal feels.  Taller than the screen
@@ -192,6 +228,8 @@ const char *dash_end_reason(const struct session *s)
 {
     if (s->failed != SIM_OK)
         return "Stopped: the simulation failed";
+    if (s->stopped)
+        return "The recording stops here, where the drive was saved";
     switch (s->totals.end) {
     case SIM_END_BATTERY:
         return "The battery is exhausted";
@@ -231,6 +269,11 @@ void view_too_small(const struct dash *d)
     attrset(A_BOLD);
     mvaddnstr(rows / 2 - 1 > 0 ? rows / 2 - 1 : 0, len < cols ? (cols - len) / 2 : 0, msg, cols);
     attrset(A_NORMAL);
-    mvaddnstr(rows / 2 + 1 < rows ? rows / 2 + 1 : rows - 1, cols > 44 ? (cols - 44) / 2 : 0,
-              d->quit_armed ? "q again quits without saving the drive" : "q quits", cols);
+    {
+        const char *q = d->quit_armed ? "q again quits without saving the drive" : "q quits";
+        int ql = (int)strlen(q);
+
+        mvaddnstr(rows / 2 + 1 < rows ? rows / 2 + 1 : rows - 1, ql < cols ? (cols - ql) / 2 : 0, q,
+                  cols);
+    }
 }
