@@ -194,7 +194,7 @@ bench: tests/bench$(EXEEXT)
 
 SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh \
 	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh tests/saved_drives.sh tests/user_controllers.sh \
-	tests/readme.sh tests/hostile_inputs.sh
+	tests/readme.sh tests/hostile_inputs.sh tests/dashboard_signals.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
@@ -216,5 +216,5 @@ EXTRA_DIST = \
 	tools/embed.sh tools/refmap.py tools/make-bad-decks.py tools/reference-table.sh \
 	tools/dashboard-budget.sh \
 	docs \
-	tests/tap.sh tests/tmux.sh tests/lsan.supp tests/bad-decks \
+	tests/tap.sh tests/tmux.sh tests/lsan.supp tests/bad-decks tests/lost_terminal.py \
 	$(SCRIPT_TESTS)

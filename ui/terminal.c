@@ -22,7 +22,9 @@ static char reset_seq[256];
 static size_t reset_len;
 static SCREEN *screen;
 
-static const int stop_signals[] = { SIGINT, SIGTERM, SIGHUP };
+/* A SIGPIPE from outside stops the drive as a SIGTERM does (the pipes to a
+ * controller of the user's own take theirs without it, program.c). */
+static const int stop_signals[] = { SIGINT, SIGTERM, SIGHUP, SIGPIPE };
 static const int crash_signals[] = { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGQUIT };
 /* A stack of its own for the crash handler, so that even a stack overflow
  * puts the terminal back. */
