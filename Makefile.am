@@ -182,6 +182,74 @@ tests_test_ui_SOURCES = tests/test_ui.c tests/ensure.h
 tests_test_ui_CPPFLAGS = $(TEST_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS)
 tests_test_ui_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_TEST_LIBS)
 
+# The fuzz harnesses of the readers (tests/fuzz/fuzz.h): in every build,
+# tests/fuzz_regress runs them over the inputs that once failed and their
+# seeds; with ./configure CC=clang --enable-fuzzing they are libFuzzer
+# targets too, and `make fuzz-smoke` runs each for FUZZ_SECONDS (30), failing
+# on any finding (kept in tests/fuzz/findings/ to be made regress inputs).
+FUZZ_HARNESSES = tests/fuzz/fuzz.h tests/fuzz/fuzz_common.c tests/fuzz/fuzz_deck.c \
+	tests/fuzz/fuzz_card.c tests/fuzz/fuzz_schedule.c tests/fuzz/fuzz_recording.c
+MODEL_TESTS += tests/fuzz_regress
+tests_fuzz_regress_SOURCES = tests/fuzz_regress.c $(FUZZ_HARNESSES)
+tests_fuzz_regress_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_fuzz_regress_LDADD = $(APP_LIBS)
+FUZZ_SECONDS = 30
+if FUZZING
+FUZZ_TARGETS = tests/fuzz/fuzz_deck tests/fuzz/fuzz_card tests/fuzz/fuzz_schedule \
+	tests/fuzz/fuzz_recording
+noinst_PROGRAMS = $(FUZZ_TARGETS)
+FUZZ_CPP_FLAGS = $(TEST_CPPFLAGS) -DEVSIM_LIBFUZZER
+FUZZ_LINK_FLAGS = $(AM_LDFLAGS) -fsanitize=fuzzer
+tests_fuzz_fuzz_deck_SOURCES = tests/fuzz/fuzz_deck.c tests/fuzz/fuzz_common.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_deck_CPPFLAGS = $(FUZZ_CPP_FLAGS)
+tests_fuzz_fuzz_deck_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_deck_LDADD = $(CORE_LIBS)
+tests_fuzz_fuzz_card_SOURCES = tests/fuzz/fuzz_card.c tests/fuzz/fuzz_common.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_card_CPPFLAGS = $(FUZZ_CPP_FLAGS)
+tests_fuzz_fuzz_card_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_card_LDADD = $(CORE_LIBS)
+tests_fuzz_fuzz_schedule_SOURCES = tests/fuzz/fuzz_schedule.c tests/fuzz/fuzz_common.c \
+	tests/fuzz/fuzz.h
+tests_fuzz_fuzz_schedule_CPPFLAGS = $(FUZZ_CPP_FLAGS)
+tests_fuzz_fuzz_schedule_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_schedule_LDADD = $(CORE_LIBS)
+tests_fuzz_fuzz_recording_SOURCES = tests/fuzz/fuzz_recording.c tests/fuzz/fuzz_common.c \
+	tests/fuzz/fuzz.h
+tests_fuzz_fuzz_recording_CPPFLAGS = $(FUZZ_CPP_FLAGS)
+tests_fuzz_fuzz_recording_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_recording_LDADD = $(APP_LIBS)
+# Each harness from its seeds (decks/, tests/fuzz/seeds/, its regress
+# inputs) into a corpus of its own; a crash, leak, timeout or memory past
+# the limit is a finding, and the target fails.
+fuzz-smoke: $(FUZZ_TARGETS)
+	@set -e; rm -rf tests/fuzz/corpus; $(MKDIR_P) tests/fuzz/findings; \
+	for h in deck card schedule recording; do \
+	  $(MKDIR_P) tests/fuzz/corpus/$$h; \
+	  case $$h in \
+	    deck) cp $(top_srcdir)/decks/*.deck tests/fuzz/corpus/$$h/ ;; \
+	    card) cp $(top_srcdir)/decks/*.card tests/fuzz/corpus/$$h/ ;; \
+	    schedule) cp $(top_srcdir)/decks/*.csv tests/fuzz/corpus/$$h/ ;; \
+	  esac; \
+	  for d in seeds regress; do \
+	    if ls $(top_srcdir)/tests/fuzz/$$d/$$h/* >/dev/null 2>&1; then \
+	      cp $(top_srcdir)/tests/fuzz/$$d/$$h/* tests/fuzz/corpus/$$h/; fi; \
+	  done; \
+	  echo "fuzz-smoke: $$h for $(FUZZ_SECONDS) s"; \
+	  ./tests/fuzz/fuzz_$$h -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -max_len=65536 -print_final_stats=1 -artifact_prefix=tests/fuzz/findings/$$h- \
+	    tests/fuzz/corpus/$$h 2>tests/fuzz/fuzz-$$h.log \
+	    || { tail -n 40 tests/fuzz/fuzz-$$h.log; echo "fuzz-smoke: $$h found something:" \
+	         tests/fuzz/findings/$$h-*; exit 1; }; \
+	  grep -E '^stat::number_of_executed_units|^stat::peak_rss_mb' tests/fuzz/fuzz-$$h.log; \
+	done
+else
+fuzz-smoke:
+	@echo "fuzz-smoke: configure with CC=clang --enable-fuzzing first" >&2; exit 1
+endif
+.PHONY: fuzz-smoke
+clean-local:
+	rm -rf tests/fuzz/corpus tests/fuzz/findings tests/fuzz/fuzz-*.log
+
 # The benchmark: `make bench` builds and runs it; its figures are printed, not asserted.
 EXTRA_PROGRAMS = tests/bench
 tests_bench_SOURCES = tests/bench.c
@@ -217,4 +285,5 @@ EXTRA_DIST = \
 	tools/dashboard-budget.sh \
 	docs \
 	tests/tap.sh tests/tmux.sh tests/lsan.supp tests/bad-decks tests/lost_terminal.py \
+	tests/fuzz/seeds tests/fuzz/regress \
 	$(SCRIPT_TESTS)

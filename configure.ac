@@ -56,13 +56,15 @@ AS_IF([test "x$enable_werror" = xyes],
 AC_SUBST([EVSIM_WARN_CFLAGS])
 
 # Is this --enable-sanitizers?  AddressSanitizer and UndefinedBehaviorSanitizer,
-# stopping at the first report so that a test fails on it.
+# stopping at the first report so that a test fails on it; a double converted
+# to an integer it does not fit is undefined too, which GCC's "undefined"
+# leaves out (float-cast-overflow).
 AC_ARG_ENABLE([sanitizers],
   [AS_HELP_STRING([--enable-sanitizers], [build with ASan and UBSan])],
   [], [enable_sanitizers=no])
 EVSIM_SAN_CFLAGS=""
 AS_IF([test "x$enable_sanitizers" = xyes], [
-  EVSIM_SAN_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g"
+  EVSIM_SAN_CFLAGS="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer -g"
   evsim_save_CFLAGS=$CFLAGS
   evsim_save_LDFLAGS=$LDFLAGS
   CFLAGS="$CFLAGS $EVSIM_SAN_CFLAGS"
@@ -74,6 +76,30 @@ AS_IF([test "x$enable_sanitizers" = xyes], [
   LDFLAGS=$evsim_save_LDFLAGS
 ])
 AM_CONDITIONAL([SANITIZERS], [test "x$enable_sanitizers" = xyes])
+
+# Is this --enable-fuzzing?  libFuzzer targets of the readers (tests/fuzz/),
+# everything built with its coverage and the sanitizers: clang only.
+AC_ARG_ENABLE([fuzzing],
+  [AS_HELP_STRING([--enable-fuzzing], [build the libFuzzer harnesses (CC=clang); make fuzz-smoke runs them])],
+  [], [enable_fuzzing=no])
+AS_IF([test "x$enable_fuzzing" = xyes], [
+  EVSIM_SAN_CFLAGS="-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer -g"
+  evsim_save_CFLAGS=$CFLAGS
+  evsim_save_LDFLAGS=$LDFLAGS
+  CFLAGS="$CFLAGS -fsanitize=fuzzer"
+  LDFLAGS="$LDFLAGS -fsanitize=fuzzer"
+  AC_MSG_CHECKING([whether $CC builds libFuzzer targets])
+  AC_LINK_IFELSE([AC_LANG_SOURCE([[
+#include <stddef.h>
+#include <stdint.h>
+int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n);
+int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }
+]])], [AC_MSG_RESULT([yes])],
+    [AC_MSG_RESULT([no]); AC_MSG_ERROR([--enable-fuzzing: $CC has no libFuzzer; configure CC=clang --enable-fuzzing])])
+  CFLAGS=$evsim_save_CFLAGS
+  LDFLAGS=$evsim_save_LDFLAGS
+])
+AM_CONDITIONAL([FUZZING], [test "x$enable_fuzzing" = xyes])
 AC_SUBST([EVSIM_SAN_CFLAGS])
 
 # Is tmux here?  The dashboard tests drive the real binary in it, as a user would.

@@ -1,0 +1,68 @@
+/* fuzz_recording.c - a recording or a journal (evsim-recording(5)): read,
+ * and if it reads, set up as a replay is (no file or program it names is
+ * opened) and played back for a few hundred increments. */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "app.h"
+#include "fuzz.h"
+
+#define FUZZ_PLAYED 400              /* increments of the playback */
+
+static void play(const struct recording *r)
+{
+    struct run_setup setup;
+    struct session s;
+
+    if (recorder_setup(r, &setup) != 0)
+        return;
+    if (session_start(&s, &setup.deck.cfg, setup.schedule, setup.dt) == SIM_OK) {
+        recorder_play(&s, r);
+        for (int i = 0; i < FUZZ_PLAYED && !s.ended; i++)
+            session_step(&s);
+    }
+    session_stop(&s);
+    setup_free(&setup);
+}
+
+int fuzz_recording(const uint8_t *data, size_t size)
+{
+    char *text = fuzz_text(data, size);
+    struct recording r;
+    char err[600];
+    long at_k;
+
+    if (text == NULL)
+        return 0;
+    if (recording_parse(text, size, "fuzz.evrec", &r, err, sizeof err) == 0) {
+        play(&r);
+        recording_free(&r);
+    }
+    if (recording_parse_journal(text, size, "fuzz.journal", &r, &at_k, err, sizeof err) == 0) {
+        play(&r);
+        recording_free(&r);
+    }
+    free(text);
+    return 0;
+}
+
+#ifdef EVSIM_LIBFUZZER
+int LLVMFuzzerInitialize(int *argc, char ***argv);
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerInitialize(int *argc, char ***argv)
+{
+    (void)argc;
+    (void)argv;
+    fuzz_init();
+    /* A replay's refusals go to stderr; the fuzzer has no use for them. */
+    if (freopen("/dev/null", "w", stderr) == NULL)
+        return 0;
+    return 0;
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    return fuzz_recording(data, size);
+}
+#endif
