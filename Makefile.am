@@ -262,6 +262,7 @@ bench: tests/bench$(EXEEXT)
 
 SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh \
 	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh tests/saved_drives.sh tests/user_controllers.sh \
+	tests/history_faults.sh \
 	tests/readme.sh tests/hostile_inputs.sh tests/dashboard_signals.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh

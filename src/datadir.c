@@ -9,19 +9,49 @@
 
 #include "datadir.h"
 
+/* What is wrong with a directory on the way, naming it; *why points here. */
+static char problem[4200];
+
+/* dir, a directory above a name evsim keeps, exists as a directory or is
+ * made.  mkdir's EEXIST alone would take a file of that name for the
+ * directory, and the history or journal would then fail with a message
+ * about the file inside it. */
+static int directory(const char *dir, const char **why)
+{
+    struct stat st;
+
+    if (stat(dir, &st) == 0) {
+        if (S_ISDIR(st.st_mode))
+            return 0;
+        snprintf(problem, sizeof problem,
+                 "%s is %s, not a directory: evsim keeps its history and journals in a "
+                 "directory of that name",
+                 dir, S_ISREG(st.st_mode) ? "a file" : "something else");
+        *why = problem;
+        return -1;
+    }
+    /* Another evsim may make it between the look and the mkdir. */
+    if (errno != ENOENT || (mkdir(dir, 0700) != 0 && errno != EEXIST)) {
+        snprintf(problem, sizeof problem, "cannot make %s: %s", dir, strerror(errno));
+        *why = problem;
+        return -1;
+    }
+    return 0;
+}
+
 /* mkdir -p of every directory above the last '/' of path. */
 static int make_parents(char *path, const char **why)
 {
     for (char *p = path + 1; *p != '\0'; p++) {
+        int rc;
+
         if (*p != '/')
             continue;
         *p = '\0';
-        if (mkdir(path, 0700) != 0 && errno != EEXIST) {
-            *why = strerror(errno);
-            *p = '/';
-            return -1;
-        }
+        rc = directory(path, why);
         *p = '/';
+        if (rc != 0)
+            return -1;
     }
     return 0;
 }

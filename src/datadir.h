@@ -8,7 +8,8 @@
 #include <stddef.h>
 
 /* The path of name inside evsim's data directory (sub-directories made as
- * needed, not name itself).  0, or -1 with *why. */
+ * needed, not name itself).  0, or -1 with *why, which names the directory
+ * at fault (valid until the next call). */
 int datadir_path(const char *name, char *out, size_t n, const char **why);
 
 #endif
