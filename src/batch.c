@@ -370,7 +370,7 @@ long long batch_keep(const char *kind, const struct run_setup *setup, const char
                      size_t errlen)
 {
     char err[600], path[PATH_MAX];
-    struct history *h = history_open(NULL, err, sizeof err);
+    struct history *h = history_open(NULL, HISTORY_WRITE, err, sizeof err);
     struct history_run run;
     long long id = 0;
 

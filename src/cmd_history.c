@@ -179,7 +179,7 @@ static int cmd_history_exec(int argc, char **argv)
     }
     p.json = a.json;
     p.wide = a.wide;
-    h = history_open(a.db, err, sizeof err);
+    h = history_open(a.db, HISTORY_READ, err, sizeof err);
     if (h == NULL) {
         fprintf(stderr, "evsim: %s\n", err);
         return 1;

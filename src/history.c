@@ -5,14 +5,20 @@
  * drove what and how far; version 2 added the deck's hash, the power stage,
  * the range, the drive quality, the recording and the evsim that ran it;
  * version 3 each driver's share of a drive with hand-overs.
- * Opening a database migrates it forward in one transaction.
+ * Opening a database whose schema is behind migrates it forward in one
+ * transaction; a reader of one that is current takes no lock and writes
+ * nothing.
  */
+#include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <sqlite3.h>
 
@@ -21,10 +27,12 @@
 #include "history.h"
 
 #define BUSY_WAIT_MS 10000           /* another evsim writing: wait this long */
+#define READ_WAIT_MS 250             /* a reader: through another's checkpoint or recovery */
 #define WAL_RETRY_MS 5               /* between asks for the WAL journal */
 
 struct history {
     sqlite3 *db;
+    bool read_only;                  /* this evsim may not write it */
     char path[4096];
 };
 
@@ -61,7 +69,12 @@ static const char migrate_v3[] = "ALTER TABLE runs ADD COLUMN shares TEXT NOT NU
 
 static int sql_fail(struct history *h, const char *what, char *err, size_t errlen)
 {
-    snprintf(err, errlen, "%s: %s: %s", h->path, what, sqlite3_errmsg(h->db));
+    /* What access() did not see (a file opened read-only by another's
+     * hand, say) is still said as the user would put it. */
+    if (h->db != NULL && sqlite3_errcode(h->db) == SQLITE_READONLY)
+        snprintf(err, errlen, "%s is read-only: %s: %s", h->path, what, sqlite3_errmsg(h->db));
+    else
+        snprintf(err, errlen, "%s: %s: %s", h->path, what, sqlite3_errmsg(h->db));
     return -1;
 }
 
@@ -69,6 +82,57 @@ static int exec(struct history *h, const char *sql, const char *what, char *err,
 {
     if (sqlite3_exec(h->db, sql, NULL, NULL, NULL) != SQLITE_OK)
         return sql_fail(h, what, err, errlen);
+    return 0;
+}
+
+/* The directory the history is in. */
+static void dir_of(const char *path, char *out, size_t n)
+{
+    const char *slash = strrchr(path, '/');
+
+    if (slash == NULL)
+        snprintf(out, n, ".");
+    else if (slash == path)
+        snprintf(out, n, "/");
+    else
+        snprintf(out, n, "%.*s", (int)(slash - path), path);
+}
+
+/* Why the history cannot be written (access's errno e, for the file or its
+ * directory), as the user would put it. */
+static int not_writable(struct history *h, int e, const char *dir, char *err, size_t errlen)
+{
+    h->read_only = e == EROFS || e == EACCES || e == EPERM;
+    if (!h->read_only)
+        snprintf(err, errlen, "%s cannot be written: %s: %s", h->path, dir != NULL ? dir : h->path,
+                 strerror(e));
+    else if (e == EROFS)
+        snprintf(err, errlen, "%s is read-only (on a read-only file system)", h->path);
+    else if (dir == NULL)
+        snprintf(err, errlen, "%s is read-only (you may not write it)", h->path);
+    else
+        snprintf(err, errlen,
+                 "%s is read-only (you may not write its directory %s, where SQLite keeps its "
+                 "write-ahead log)",
+                 h->path, dir);
+    return -1;
+}
+
+/* The file, if it is there yet, and its directory, where SQLite makes the
+ * write-ahead log beside it, must both be writable.  SQLite itself opens a
+ * write-protected file read-only without a word and fails later with
+ * "unable to open database file" or "attempt to write a readonly
+ * database"; access() says so at once, and knows a read-only file system
+ * for root too. */
+static int check_writable(struct history *h, char *err, size_t errlen)
+{
+    char dir[4096];
+
+    if (access(h->path, W_OK) != 0 && errno != ENOENT)
+        return not_writable(h, errno, NULL, err, errlen);
+    dir_of(h->path, dir, sizeof dir);
+    if (access(dir, W_OK) != 0)
+        return not_writable(h, errno, dir, err, errlen);
     return 0;
 }
 
@@ -96,7 +160,7 @@ static int set_wal(struct history *h, char *err, size_t errlen)
             return 0;
         if ((rc != SQLITE_BUSY && rc != SQLITE_LOCKED && rc != SQLITE_ROW)
             || waited >= BUSY_WAIT_MS)
-            return sql_fail(h, "not an SQLite database, or unreadable", err, errlen);
+            return sql_fail(h, "cannot keep its journal in WAL mode", err, errlen);
         sqlite3_sleep(WAL_RETRY_MS);
     }
 }
@@ -114,6 +178,22 @@ int history_schema(struct history *h)
     return v;
 }
 
+/* The schema's version, 0 to HISTORY_SCHEMA; -1 with err if it cannot be
+ * read or is newer than this evsim knows. */
+static int schema_of(struct history *h, char *err, size_t errlen)
+{
+    int v = history_schema(h);
+
+    if (v < 0)
+        return sql_fail(h, "cannot read the schema's version", err, errlen);
+    if (v > HISTORY_SCHEMA) {
+        snprintf(err, errlen, "%s: schema %d is newer than this evsim knows (%d)", h->path, v,
+                 HISTORY_SCHEMA);
+        return -1;
+    }
+    return v;
+}
+
 /* Bring the schema to HISTORY_SCHEMA, all or nothing. */
 static int migrate(struct history *h, char *err, size_t errlen)
 {
@@ -122,16 +202,10 @@ static int migrate(struct history *h, char *err, size_t errlen)
 
     if (exec(h, "BEGIN IMMEDIATE;", "cannot begin", err, errlen) != 0)
         return -1;
-    v = history_schema(h);
-    if (v < 0) {
-        sql_fail(h, "cannot read the schema's version", err, errlen);
+    /* Another evsim may have migrated it since it was looked at. */
+    v = schema_of(h, err, errlen);
+    if (v < 0)
         goto rollback;
-    }
-    if (v > HISTORY_SCHEMA) {
-        snprintf(err, errlen, "%s: schema %d is newer than this evsim knows (%d)", h->path, v,
-                 HISTORY_SCHEMA);
-        goto rollback;
-    }
     if (v < 1 && exec(h, schema_v1, "cannot create the history", err, errlen) != 0)
         goto rollback;
     if (v < 2 && exec(h, migrate_v2, "cannot migrate the history to schema 2", err, errlen) != 0)
@@ -147,7 +221,120 @@ rollback:
     return -1;
 }
 
-struct history *history_open(const char *path, char *err, size_t errlen)
+static int connect(struct history *h, const char *name, int flags, int wait_ms, char *err,
+                   size_t errlen)
+{
+    sqlite3_close(h->db);
+    h->db = NULL;
+    if (sqlite3_open_v2(name, &h->db, flags, NULL) != SQLITE_OK)
+        return sql_fail(h, "cannot open", err, errlen);
+    sqlite3_busy_timeout(h->db, wait_ms);
+    return 0;
+}
+
+/* A writer's connection: the history made if it is new, its journal in WAL
+ * mode (readers and a writer at once, and a crash mid-write loses nothing
+ * kept), its schema migrated if it is behind - and only then is the write
+ * lock taken. */
+static int open_writer(struct history *h, char *err, size_t errlen)
+{
+    int v;
+
+    if (check_writable(h, err, errlen) != 0
+        || connect(h, h->path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, BUSY_WAIT_MS, err,
+                   errlen) != 0
+        || set_wal(h, err, errlen) != 0)
+        return -1;
+    v = schema_of(h, err, errlen);
+    if (v < 0)
+        return -1;
+    return v < HISTORY_SCHEMA ? migrate(h, err, errlen) : 0;
+}
+
+/* Does the write-ahead log beside the history hold anything? */
+static bool has_log(const struct history *h)
+{
+    char wal[4200];
+    struct stat st;
+
+    snprintf(wal, sizeof wal, "%s-wal", h->path);
+    return stat(wal, &st) == 0 && st.st_size > 0;
+}
+
+/* The history as a file URI with immutable=1: every byte but the
+ * unreserved ones and '/' as %XX, so that no '?' or '#' in the path is
+ * read as the URI's. */
+static void immutable_uri(const char *path, char *out, size_t n)
+{
+    size_t used = (size_t)snprintf(out, n, "file:");
+
+    for (const unsigned char *p = (const unsigned char *)path; *p != '\0' && used + 4 < n; p++) {
+        if (isalnum(*p) || strchr("/-._~", *p) != NULL)
+            out[used++] = (char)*p;
+        else
+            used += (size_t)snprintf(out + used, n - used, "%%%02X", *p);
+    }
+    snprintf(out + used, n - used, "?immutable=1");
+}
+
+/* A reader of a WAL database needs its -shm index, which SQLite cannot make
+ * in a directory the user may not write: "unable to open database file".
+ * With no write-ahead log beside it either, everything kept is in the file
+ * itself and no evsim is writing it (it could not make its log), so the
+ * file is read as it stands. */
+static int open_unchanging(struct history *h, char *err, size_t errlen)
+{
+    char uri[3 * sizeof h->path + 32];
+
+    immutable_uri(h->path, uri, sizeof uri);
+    return connect(h, uri, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, READ_WAIT_MS, err, errlen);
+}
+
+/* A history that is not there yet, for a reader: made, as a writer would;
+ * where it cannot be made, one with nothing kept, in memory. */
+static int open_first(struct history *h, char *err, size_t errlen)
+{
+    if (open_writer(h, err, errlen) == 0)
+        return 0;
+    if (!h->read_only)
+        return -1;
+    if (connect(h, ":memory:", SQLITE_OPEN_READWRITE, READ_WAIT_MS, err, errlen) != 0)
+        return -1;
+    return migrate(h, err, errlen);
+}
+
+/* A reader's connection: read-only, so that it takes no lock and never
+ * waits for a writer (WAL lets readers and a writer go at once), and
+ * changes nothing - unless the schema is behind, when it is migrated once,
+ * as a writer would. */
+static int open_reader(struct history *h, char *err, size_t errlen)
+{
+    char why[600];
+    int v;
+
+    if (access(h->path, F_OK) != 0 && errno == ENOENT)
+        return open_first(h, err, errlen);
+    if (connect(h, h->path, SQLITE_OPEN_READONLY, READ_WAIT_MS, err, errlen) != 0)
+        return -1;
+    if (history_schema(h) < 0 && sqlite3_errcode(h->db) == SQLITE_CANTOPEN && !has_log(h)
+        && open_unchanging(h, err, errlen) != 0)
+        return -1;
+    v = schema_of(h, err, errlen);
+    if (v < 0 || v == HISTORY_SCHEMA)
+        return v < 0 ? -1 : 0;
+    if (open_writer(h, why, sizeof why) == 0)
+        return 0;
+    if (h->read_only)
+        snprintf(err, errlen, "%s; its schema %d must be brought up to %d before this evsim can "
+                              "read it, by an evsim that can write it",
+                 why, v, HISTORY_SCHEMA);
+    else
+        snprintf(err, errlen, "%s", why);
+    return -1;
+}
+
+struct history *history_open(const char *path, enum history_mode mode, char *err,
+                             size_t errlen)
 {
     struct history *h = calloc(1, sizeof *h);
     const char *why;
@@ -163,15 +350,7 @@ struct history *history_open(const char *path, char *err, size_t errlen)
         free(h);
         return NULL;
     }
-    if (sqlite3_open_v2(h->path, &h->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, NULL)
-        != SQLITE_OK) {
-        sql_fail(h, "cannot open", err, errlen);
-        history_close(h);
-        return NULL;
-    }
-    sqlite3_busy_timeout(h->db, BUSY_WAIT_MS);
-    /* Readers and a writer at once, and a crash mid-write loses nothing kept. */
-    if (set_wal(h, err, errlen) != 0 || migrate(h, err, errlen) != 0) {
+    if ((mode == HISTORY_READ ? open_reader(h, err, errlen) : open_writer(h, err, errlen)) != 0) {
         history_close(h);
         return NULL;
     }

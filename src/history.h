@@ -3,8 +3,9 @@
  * ($XDG_DATA_HOME/evsim/history.sqlite, made on first use): when, the deck
  * (name and a hash of its text), the schedule, who drove, the totals, the
  * drive quality and the recording, if one was saved.  The schema carries its
- * version and is migrated forward on open; two evsim processes may use it at
- * once (write-ahead log, waits for a busy database).
+ * version and is migrated forward on open; several evsim processes may use
+ * it at once (write-ahead log: readers never wait for a writer, a writer
+ * waits for another).
  */
 #ifndef EVSIM_HISTORY_H
 #define EVSIM_HISTORY_H
@@ -41,9 +42,16 @@ struct history_run {
     char version[32];
 };
 
-/* Open (creating or migrating) the database at path, or the default one if
- * path is NULL.  NULL with the problem in err. */
-struct history *history_open(const char *path, char *err, size_t errlen);
+enum history_mode {
+    HISTORY_READ,                    /* to list runs: waits for no writer, writes nothing */
+    HISTORY_WRITE                    /* to keep runs */
+};
+
+/* Open the database at path, or the default one if path is NULL: made if
+ * it is not there yet, migrated if its schema is behind.  NULL with the
+ * problem in err ("... is read-only" for a writer that may not write it). */
+struct history *history_open(const char *path, enum history_mode mode, char *err,
+                             size_t errlen);
 void history_close(struct history *h);
 
 /* The schema version a database at path has now (0: none yet). */

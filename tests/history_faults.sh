@@ -1,10 +1,64 @@
 #!/bin/sh
 # history_faults.sh - the history as a user meets it when something is wrong
-# with it: where its directory should be there is a file.  A run that cannot
-# be kept still succeeds, and says why it was not kept.
+# with it: where its directory should be there is a file; the user may read
+# it but not write it; another evsim holds it.  A run that cannot be kept
+# still succeeds, and says why it was not kept.
 . "$EVSIM_SRCDIR/tests/tap.sh"
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+holder=""
+trap '[ -z "$holder" ] || kill "$holder" 2>/dev/null; rm -rf "$tmp"' EXIT
+
+# The runs `evsim history` lists for the data directory $1.
+runs() {
+    XDG_DATA_HOME=$1 "$EVSIM" history 2>&1 | grep -c '^ *[0-9][0-9]* '
+}
+
+# as_read_only TARGET CMD...: CMD with TARGET, a file or a directory, that
+# may be read but not written.  Root writes whatever the permissions say, so
+# for root TARGET is a read-only bind mount of itself, in a mount namespace
+# of the command's own that goes with it; for anyone else it is chmod a-w
+# for the command's time.
+as_read_only() {
+    target=$1
+    shift
+    if [ "$(id -u)" -eq 0 ]; then
+        unshare -m sh -c 'mount --bind "$0" "$0" && mount -o remount,bind,ro "$0" && exec "$@"' \
+            "$target" "$@"
+        return
+    fi
+    chmod a-w "$target"
+    "$@"
+    ro_rc=$?
+    chmod u+w "$target"
+    return $ro_rc
+}
+
+# hold DB: a process holding DB's write lock, as another evsim keeping a
+# run does, until it is killed; its pid in $holder once it holds the lock.
+hold() {
+    python3 -c 'import sqlite3, sys, time
+c = sqlite3.connect(sys.argv[1], isolation_level=None)
+c.execute("BEGIN IMMEDIATE")
+print("held", flush=True)
+time.sleep(120)' "$1" >"$tmp/held" 2>&1 &
+    holder=$!
+    for i in $(seq 100); do
+        grep -q held "$tmp/held" && return 0
+        sleep 0.1
+    done
+    return 1
+}
+
+release() {
+    kill "$holder"
+    wait "$holder" 2>/dev/null
+    holder=""
+}
+
+# Milliseconds since the epoch.
+ms() {
+    echo $(($(date +%s%N) / 1000000))
+}
 
 # --- evsim's data directory is a file. ---
 mkdir -p "$tmp/filed" && echo "not a directory" >"$tmp/filed/evsim"
@@ -21,5 +75,37 @@ rc=$?
     && grep -q "$tmp/filed/evsim is a file, not a directory: evsim keeps its history" "$tmp/err"
 ok $? "... and evsim history says what it expected there, leaving the file be" "rc $rc" \
     "$(cat "$tmp/err")"
+
+# --- A history the user may read but not write. ---
+ro="$tmp/ro"
+XDG_DATA_HOME="$ro" "$EVSIM" run --json >/dev/null 2>&1
+for target in "$ro/evsim" "$ro/evsim/history.sqlite"; do
+    what=$([ -d "$target" ] && echo "its directory" || echo "the file")
+    as_read_only "$target" env XDG_DATA_HOME="$ro" "$EVSIM" history >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    [ "$rc" -eq 0 ] && [ "$(grep -c '^ *1 .* udds .* schedule ' "$tmp/out")" -eq 1 ] && [ ! -s "$tmp/err" ]
+    ok $? "$what read-only: evsim history lists the runs kept" "rc $rc" "$(cat "$tmp/out" "$tmp/err")"
+    as_read_only "$target" env XDG_DATA_HOME="$ro" "$EVSIM" run --json >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    [ "$rc" -eq 0 ] && grep -q '"distance_km"' "$tmp/out" \
+        && grep -q "^evsim: the run is not kept in the history: $ro/evsim/history.sqlite is read-only" \
+            "$tmp/err" && [ "$(runs "$ro")" -eq 1 ]
+    ok $? "$what read-only: the run succeeds and says plainly why it is not kept" "rc $rc" \
+        "$(cat "$tmp/err")"
+done
+
+# --- Another evsim holds the history. ---
+busy="$tmp/busy"
+XDG_DATA_HOME="$busy" "$EVSIM" run --json >/dev/null 2>&1
+hold "$busy/evsim/history.sqlite"
+ok $? "a process holds the history's write lock" "$(cat "$tmp/held")"
+t0=$(ms)
+XDG_DATA_HOME="$busy" "$EVSIM" history >"$tmp/out" 2>"$tmp/err"
+rc=$?
+took=$(($(ms) - t0))
+[ "$rc" -eq 0 ] && [ "$(grep -c '^ *1 .* udds ' "$tmp/out")" -eq 1 ] && [ "$took" -lt 2000 ]
+ok $? "evsim history lists the runs at once while another evsim writes (${took} ms)" "rc $rc" \
+    "$(cat "$tmp/out" "$tmp/err")"
+release
 
 done_testing

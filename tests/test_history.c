@@ -1,12 +1,15 @@
 /* test_history.c - the history database: created on first use at the
  * current schema, migrated from schema 1 with what it kept, refused when
- * newer or not a database, and shared by processes writing at once. */
+ * newer or not a database, shared by processes writing at once, and read
+ * without waiting for a writer or writing anything. */
 #include "ensure.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <sqlite3.h>
@@ -82,7 +85,7 @@ static void created(void **state)
 
     (void)state;
     path_of("new.sqlite", path, sizeof path);
-    h = history_open(path, err, sizeof err);
+    h = history_open(path, HISTORY_WRITE, err, sizeof err);
     assert_non_null(h);
     assert_int_equal(history_schema(h), HISTORY_SCHEMA);
     a_run(&r, "micro 2", 11.6, 12.5);
@@ -129,7 +132,8 @@ static void migrated(void **state)
                                   NULL, NULL, NULL),
                      SQLITE_OK);
     sqlite3_close(db);
-    h = history_open(path, err, sizeof err);
+    /* A reader migrates it too: it could not read schema 1's table. */
+    h = history_open(path, HISTORY_READ, err, sizeof err);
     if (h == NULL)
         fail_msg("%s", err);
     assert_int_equal(history_schema(h), HISTORY_SCHEMA);
@@ -139,7 +143,7 @@ static void migrated(void **state)
     ENSURE_NEAR(c.range_km, 80.0, 1e-9);
     history_close(h);
     /* Opened again, nothing more to do. */
-    h = history_open(path, err, sizeof err);
+    h = history_open(path, HISTORY_WRITE, err, sizeof err);
     assert_non_null(h);
     assert_int_equal(history_schema(h), HISTORY_SCHEMA);
     history_close(h);
@@ -156,8 +160,10 @@ static void refused(void **state)
     assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
     assert_int_equal(sqlite3_exec(db, "PRAGMA user_version = 99;", NULL, NULL, NULL), SQLITE_OK);
     sqlite3_close(db);
-    assert_null(history_open(path, err, sizeof err));
-    assert_non_null(strstr(err, "schema 99 is newer"));
+    for (int mode = HISTORY_READ; mode <= HISTORY_WRITE; mode++) {
+        assert_null(history_open(path, mode, err, sizeof err));
+        assert_non_null(strstr(err, "schema 99 is newer"));
+    }
     path_of("junk.sqlite", path, sizeof path);
     f = fopen(path, "w");
     assert_non_null(f);
@@ -165,8 +171,11 @@ static void refused(void **state)
     for (int i = 0; i < 200; i++)
         fputs("junk junk junk junk junk junk junk junk\n", f);
     fclose(f);
-    assert_null(history_open(path, err, sizeof err));
-    assert_non_null(strstr(err, path));
+    for (int mode = HISTORY_READ; mode <= HISTORY_WRITE; mode++) {
+        assert_null(history_open(path, mode, err, sizeof err));
+        assert_non_null(strstr(err, path));
+        assert_non_null(strstr(err, "file is not a database"));
+    }
 }
 
 /* Processes opening a new history at once and keeping runs: every run kept,
@@ -195,7 +204,7 @@ static void shared(void **state)
             close(gate[1]);
             if (read(gate[0], &byte, 1) != 0)
                 _exit(4);
-            mine = history_open(path, err, sizeof err);
+            mine = history_open(path, HISTORY_WRITE, err, sizeof err);
 
             if (mine == NULL) {
                 fprintf(stderr, "# child %d: %s\n", k, err);
@@ -220,11 +229,136 @@ static void shared(void **state)
         assert_true(WIFEXITED(status));
         assert_int_equal(WEXITSTATUS(status), 0);
     }
-    h = history_open(path, err, sizeof err);
+    h = history_open(path, HISTORY_READ, err, sizeof err);
     assert_non_null(h);
     assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
     assert_int_equal(c.n, 120);
     history_close(h);
+}
+
+/* Another evsim in the middle of keeping a run: a process holding the
+ * history's write lock, a row written and not committed, until the pipe
+ * *release is closed.  Its pid. */
+static pid_t hold_lock(const char *path, int *release)
+{
+    int ready[2], go[2];
+    pid_t pid;
+    char byte;
+
+    assert_int_equal(pipe(ready), 0);
+    assert_int_equal(pipe(go), 0);
+    pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        sqlite3 *db;
+
+        close(ready[0]);
+        close(go[1]);
+        if (sqlite3_open(path, &db) != SQLITE_OK
+            || sqlite3_exec(db, "BEGIN IMMEDIATE; INSERT INTO runs (at, deck, schedule, driver)"
+                                " VALUES ('now', 'held.deck', 'udds', 'held');",
+                            NULL, NULL, NULL) != SQLITE_OK)
+            _exit(2);
+        if (write(ready[1], "x", 1) != 1 || read(go[0], &byte, 1) != 0)
+            _exit(3);
+        sqlite3_close(db);
+        _exit(0);
+    }
+    close(ready[1]);
+    close(go[0]);
+    assert_int_equal(read(ready[0], &byte, 1), 1);
+    close(ready[0]);
+    *release = go[1];
+    return pid;
+}
+
+static void release_lock(pid_t pid, int release)
+{
+    int status;
+
+    close(release);
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), 0);
+}
+
+static double now_s(void)
+{
+    struct timespec t;
+
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* A history with one run kept, at path. */
+static void one_run(const char *path)
+{
+    char err[600];
+    struct history *h = history_open(path, HISTORY_WRITE, err, sizeof err);
+    struct history_run r;
+
+    if (h == NULL)
+        fail_msg("%s", err);
+    a_run(&r, "operator", 10.0, 12.0);
+    assert_int_equal(history_add(h, &r, NULL, err, sizeof err), 0);
+    history_close(h);
+}
+
+/* A reader while another evsim holds the write lock: the runs committed
+ * before, at once - not after the writer's busy wait. */
+static void reader_waits_for_no_writer(void **state)
+{
+    char path[128], err[600];
+    struct history *h;
+    struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
+    struct count c = { 0, 0.0, "" };
+    int release;
+    pid_t pid;
+    double t0, took;
+
+    (void)state;
+    path_of("held.sqlite", path, sizeof path);
+    one_run(path);
+    pid = hold_lock(path, &release);
+    t0 = now_s();
+    h = history_open(path, HISTORY_READ, err, sizeof err);
+    if (h == NULL)
+        fail_msg("%s", err);
+    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    history_close(h);
+    took = now_s() - t0;
+    release_lock(pid, release);
+    assert_int_equal(c.n, 1);
+    assert_string_equal(c.driver, "operator");
+    if (took > 0.2)
+        fail_msg("the reader took %.3f s with a writer holding the history", took);
+}
+
+/* A reader of a history at the current schema leaves the file as it was:
+ * no migration, no checkpoint on close. */
+static void reader_writes_nothing(void **state)
+{
+    char path[128], err[600];
+    struct history *h;
+    struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
+    struct count c = { 0, 0.0, "" };
+    struct stat before, after;
+
+    (void)state;
+    path_of("quiet.sqlite", path, sizeof path);
+    one_run(path);
+    assert_int_equal(stat(path, &before), 0);
+    usleep(20000);                   /* past the file system's clock's tick */
+    h = history_open(path, HISTORY_READ, err, sizeof err);
+    if (h == NULL)
+        fail_msg("%s", err);
+    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    history_close(h);
+    assert_int_equal(stat(path, &after), 0);
+    assert_int_equal(c.n, 1);
+    assert_true(after.st_size == before.st_size);
+    assert_true(after.st_mtim.tv_sec == before.st_mtim.tv_sec
+                && after.st_mtim.tv_nsec == before.st_mtim.tv_nsec);
 }
 
 int main(void)
@@ -234,6 +368,8 @@ int main(void)
         cmocka_unit_test(migrated),
         cmocka_unit_test(refused),
         cmocka_unit_test(shared),
+        cmocka_unit_test(reader_waits_for_no_writer),
+        cmocka_unit_test(reader_writes_nothing),
     };
 
     ensure_main();

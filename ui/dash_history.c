@@ -70,7 +70,7 @@ void dash_note_saved(struct dash *d)
 
     if (d->history_id == 0)
         return;
-    h = history_open(NULL, err, sizeof err);
+    h = history_open(NULL, HISTORY_WRITE, err, sizeof err);
     absolute(d->saved_path, rec, sizeof rec);
     if (h == NULL || history_set_recording(h, d->history_id, rec, err, sizeof err) != 0)
         dash_say(d, "the history does not know the recording: %s", err);
@@ -251,7 +251,7 @@ void dash_open_history(struct dash *d)
 
     memset(t, 0, sizeof *t);
     d->overlay = OVERLAY_HISTORY;
-    h = history_open(NULL, t->err, sizeof t->err);
+    h = history_open(NULL, HISTORY_READ, t->err, sizeof t->err);
     if (h == NULL)
         return;
     deck_hash(d, hash);
@@ -426,7 +426,7 @@ bool dash_ghost_best(struct dash *d)
     struct history_filter f = { NULL, NULL, NULL, "you", 500 };
     struct pick p;
     char err[600], hash[17];
-    struct history *h = history_open(NULL, err, sizeof err);
+    struct history *h = history_open(NULL, HISTORY_READ, err, sizeof err);
 
     memset(&p, 0, sizeof p);
     p.schedule = d->schedule_name;
