@@ -73,6 +73,7 @@ src_libevsimapp_a_SOURCES = \
 	src/journal.c src/journal.h \
 	src/datadir.c src/datadir.h \
 	src/history.c src/history.h \
+	src/pending.c src/pending.h \
 	src/program.c src/program.h \
 	src/batch.c src/batch.h
 APP_LIBS = src/libevsimapp.a $(SQLITE3_LIBS) $(CORE_LIBS)

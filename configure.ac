@@ -28,7 +28,7 @@ PKG_CHECK_MODULES([LUA], [lua5.4], [],
   [PKG_CHECK_MODULES([LUA], [lua-5.4], [], [PKG_CHECK_MODULES([LUA], [lua54])])])
 # SQLite for the history of drives: a well-kept store that takes two
 # processes writing at once, which a file of our own would not.
-PKG_CHECK_MODULES([SQLITE3], [sqlite3])
+PKG_CHECK_MODULES([SQLITE3], [sqlite3 >= 3.24])
 AC_SEARCH_LIBS([sqrt], [m])
 
 # Which warnings does this compiler take?  The code builds cleanly with all of them.

@@ -356,12 +356,14 @@ void batch_outcome_free(struct batch_outcome *oc)
     oc->n_events = 0;
 }
 
-static void history_warning(const char *why, char *err, size_t errlen)
+/* What keeping the run came to, for the user: to stderr, or into err if
+ * it is not NULL. */
+static void history_say(const char *what, const char *why, char *err, size_t errlen)
 {
     if (err != NULL)
-        snprintf(err, errlen, "the run is not kept in the history: %s", why);
+        snprintf(err, errlen, "%s%s", what, why);
     else
-        fprintf(stderr, "evsim: the run is not kept in the history: %s\n", why);
+        fprintf(stderr, "evsim: %s%s\n", what, why);
 }
 
 long long batch_keep(const char *kind, const struct run_setup *setup, const char *driver,
@@ -369,15 +371,11 @@ long long batch_keep(const char *kind, const struct run_setup *setup, const char
                      const struct sim_quality *q, const char *recording, char *errout,
                      size_t errlen)
 {
-    char err[600], path[PATH_MAX];
-    struct history *h = history_open(NULL, HISTORY_WRITE, err, sizeof err);
+    char err[1200], path[PATH_MAX];
     struct history_run run;
     long long id = 0;
+    int rc;
 
-    if (h == NULL) {
-        history_warning(err, errout, errlen);
-        return 0;
-    }
     history_fill(&run, kind, setup->deck.name, setup->deck.text, setup->deck.len,
                  sim_schedule_name(setup->schedule), driver,
                  states == SIM_STAGE_DECK ? 0 : states, t, q);
@@ -385,10 +383,13 @@ long long batch_keep(const char *kind, const struct run_setup *setup, const char
     /* Where the recording is, from anywhere. */
     snprintf(run.recording, sizeof run.recording, "%s",
              recording[0] != '\0' && realpath(recording, path) != NULL ? path : recording);
-    if (history_add(h, &run, &id, err, sizeof err) != 0) {
-        history_warning(err, errout, errlen);
-        id = 0;
+    rc = history_keep(NULL, &run, &id, err, sizeof err);
+    if (rc < 0) {
+        history_say("the run is not kept in the history: ", err, errout, errlen);
+        return 0;
     }
-    history_close(h);
-    return id;
+    /* Pending, where it waits; kept, what folding in earlier ones met. */
+    if (err[0] != '\0')
+        history_say("", err, errout, errlen);
+    return rc == HISTORY_PENDING ? BATCH_PENDING : id;
 }

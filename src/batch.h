@@ -53,9 +53,11 @@ int batch_run(struct run_setup *setup, const struct batch_output *out,
 int batch_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, bool json);
 
 /* Keep a finished run in the history (shares: each driver's, "" for one
- * driver); a warning, not a failure, if it
- * cannot be kept: to stderr, or into err if it is not NULL (the dashboard
- * has the terminal).  The run's id, or 0. */
+ * driver); a warning, not a failure, if it cannot be kept or must wait for
+ * another evsim to let go of the history: to stderr, or into err if it is
+ * not NULL (the dashboard has the terminal).  The run's id, BATCH_PENDING
+ * if it waits to be kept, or 0 if it is not kept. */
+#define BATCH_PENDING (-1LL)
 long long batch_keep(const char *kind, const struct run_setup *setup, const char *driver,
                      const char *shares, int states, const struct sim_totals *t,
                      const struct sim_quality *q, const char *recording, char *err,

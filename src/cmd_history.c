@@ -158,6 +158,21 @@ static void print_run(void *ctx, const struct history_run *r)
     p->n++;
 }
 
+/* Runs that waited while another evsim held the history are not in it yet:
+ * a reader does not write, so they are said, to stderr (the standard
+ * output may be JSON). */
+static void say_pending(struct history *h)
+{
+    char err[600];
+    int n = history_pending(h, err, sizeof err);
+
+    if (n < 0)
+        fprintf(stderr, "evsim: %s\n", err);
+    else if (n > 0)
+        fprintf(stderr, "evsim: %d more run%s pending, kept when an evsim next keeps a run\n", n,
+                n == 1 ? " is" : "s are");
+}
+
 static int cmd_history_exec(int argc, char **argv)
 {
     struct history_args a = { { NULL, NULL, NULL, NULL, 0 }, NULL, false, false };
@@ -191,6 +206,8 @@ static int cmd_history_exec(int argc, char **argv)
         printf("]\n");
     else if (rc == 0 && p.n == 0)
         printf("no runs kept%s\n", f->deck || f->schedule || f->driver ? " that match" : " yet");
+    if (rc == 0)
+        say_pending(h);
     history_close(h);
     if (rc != 0) {
         fprintf(stderr, "evsim: %s\n", err);

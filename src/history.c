@@ -4,12 +4,16 @@
  * The schema's version is the database's user_version.  Version 1 kept who
  * drove what and how far; version 2 added the deck's hash, the power stage,
  * the range, the drive quality, the recording and the evsim that ran it;
- * version 3 each driver's share of a drive with hand-overs.
+ * version 3 each driver's share of a drive with hand-overs; version 4 the
+ * pending file a run waited in (pending.h), so that it is kept once.
  * Opening a database whose schema is behind migrates it forward in one
  * transaction; a reader of one that is current takes no lock and writes
  * nothing.
+ *
+ * A writer waits a moment for another (BUSY_WAIT_MS), never seconds: a run
+ * that finds the history held longer waits in a pending file instead, and
+ * the next evsim to open the history to write folds it in.
  */
-#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdbool.h>
@@ -25,15 +29,19 @@
 #include "build-config.h"
 #include "datadir.h"
 #include "history.h"
+#include "pending.h"
 
-#define BUSY_WAIT_MS 10000           /* another evsim writing: wait this long */
+#define BUSY_WAIT_MS 250             /* another evsim writing: wait this long, then pend */
 #define READ_WAIT_MS 250             /* a reader: through another's checkpoint or recovery */
 #define WAL_RETRY_MS 5               /* between asks for the WAL journal */
 
 struct history {
     sqlite3 *db;
     bool read_only;                  /* this evsim may not write it */
+    bool held;                       /* another held it past BUSY_WAIT_MS: runs go pending */
     char path[4096];
+    struct pending_place pending;
+    char note[1000];                 /* what folding the pending runs in left to say, or "" */
 };
 
 static const char schema_v1[] =
@@ -67,12 +75,27 @@ static const char migrate_v2[] =
 
 static const char migrate_v3[] = "ALTER TABLE runs ADD COLUMN shares TEXT NOT NULL DEFAULT '';";
 
+/* The name of the pending file a run was folded in from (NULL for one kept
+ * at once), one row a name. */
+static const char migrate_v4[] =
+    "ALTER TABLE runs ADD COLUMN pending TEXT;"
+    "CREATE UNIQUE INDEX runs_by_pending ON runs (pending);";
+
+/* Was that another evsim holding the history past the busy wait? */
+static bool busy(int rc)
+{
+    return (rc & 0xff) == SQLITE_BUSY || (rc & 0xff) == SQLITE_LOCKED;
+}
+
 static int sql_fail(struct history *h, const char *what, char *err, size_t errlen)
 {
     /* What access() did not see (a file opened read-only by another's
      * hand, say) is still said as the user would put it. */
     if (h->db != NULL && sqlite3_errcode(h->db) == SQLITE_READONLY)
         snprintf(err, errlen, "%s is read-only: %s: %s", h->path, what, sqlite3_errmsg(h->db));
+    else if (h->db != NULL && busy(sqlite3_errcode(h->db)))
+        snprintf(err, errlen, "%s is busy (another evsim is writing it): %s: %s", h->path, what,
+                 sqlite3_errmsg(h->db));
     else
         snprintf(err, errlen, "%s: %s: %s", h->path, what, sqlite3_errmsg(h->db));
     return -1;
@@ -80,9 +103,12 @@ static int sql_fail(struct history *h, const char *what, char *err, size_t errle
 
 static int exec(struct history *h, const char *sql, const char *what, char *err, size_t errlen)
 {
-    if (sqlite3_exec(h->db, sql, NULL, NULL, NULL) != SQLITE_OK)
-        return sql_fail(h, what, err, errlen);
-    return 0;
+    int rc = sqlite3_exec(h->db, sql, NULL, NULL, NULL);
+
+    if (rc == SQLITE_OK)
+        return 0;
+    h->held = busy(rc);
+    return sql_fail(h, what, err, errlen);
 }
 
 /* The directory the history is in. */
@@ -159,8 +185,10 @@ static int set_wal(struct history *h, char *err, size_t errlen)
         if (wal)
             return 0;
         if ((rc != SQLITE_BUSY && rc != SQLITE_LOCKED && rc != SQLITE_ROW)
-            || waited >= BUSY_WAIT_MS)
+            || waited >= BUSY_WAIT_MS) {
+            h->held = busy(rc);
             return sql_fail(h, "cannot keep its journal in WAL mode", err, errlen);
+        }
         sqlite3_sleep(WAL_RETRY_MS);
     }
 }
@@ -212,6 +240,8 @@ static int migrate(struct history *h, char *err, size_t errlen)
         goto rollback;
     if (v < 3 && exec(h, migrate_v3, "cannot migrate the history to schema 3", err, errlen) != 0)
         goto rollback;
+    if (v < 4 && exec(h, migrate_v4, "cannot migrate the history to schema 4", err, errlen) != 0)
+        goto rollback;
     snprintf(sql, sizeof sql, "PRAGMA user_version = %d;", HISTORY_SCHEMA);
     if (exec(h, sql, "cannot set the schema's version", err, errlen) != 0)
         goto rollback;
@@ -232,6 +262,114 @@ static int connect(struct history *h, const char *name, int flags, int wait_ms, 
     return 0;
 }
 
+static void note(struct history *h, const char *what)
+{
+    size_t used = strlen(h->note);
+
+    snprintf(h->note + used, sizeof h->note - used, "%s%s", used > 0 ? "; " : "", what);
+}
+
+/* A run into the table; pending, the name of the file it waited in, or
+ * NULL.  SQLite's status: SQLITE_DONE if it is in. */
+static int insert_run(struct history *h, const struct history_run *r, const char *pending)
+{
+    static const char sql[] =
+        "INSERT INTO runs (at, kind, deck, deck_hash, schedule, driver, states, time_s,"
+        " distance_km, battery_kwh, discharge_pct, range_km, rms_kmh, violations, violation_s,"
+        " er, dr, eer, ascr, iwr, rmsse_kmh, end_reason, recording, version, shares, pending)"
+        " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17,"
+        " ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26) ON CONFLICT (pending) DO NOTHING;";
+    const double nums[] = { r->time_s, r->distance_km, r->battery_kwh, r->discharge_pct,
+                            r->range_km, r->rms_kmh };
+    const double quality[] = { r->violation_s, r->er, r->dr, r->eer, r->ascr, r->iwr,
+                               r->rmsse_kmh };
+    sqlite3_stmt *st;
+    int rc = sqlite3_prepare_v2(h->db, sql, -1, &st, NULL);
+
+    if (rc != SQLITE_OK)
+        return rc;
+    sqlite3_bind_text(st, 1, r->at, -1, SQLITE_STATIC);
+    sqlite3_bind_text(st, 2, r->kind, -1, SQLITE_STATIC);
+    sqlite3_bind_text(st, 3, r->deck, -1, SQLITE_STATIC);
+    sqlite3_bind_text(st, 4, r->deck_hash, -1, SQLITE_STATIC);
+    sqlite3_bind_text(st, 5, r->schedule, -1, SQLITE_STATIC);
+    sqlite3_bind_text(st, 6, r->driver, -1, SQLITE_STATIC);
+    sqlite3_bind_int(st, 7, r->states);
+    for (int i = 0; i < 6; i++)
+        sqlite3_bind_double(st, 8 + i, nums[i]);
+    sqlite3_bind_int(st, 14, r->violations);
+    for (int i = 0; i < 7; i++)
+        sqlite3_bind_double(st, 15 + i, quality[i]);
+    sqlite3_bind_text(st, 22, r->end, -1, SQLITE_STATIC);
+    sqlite3_bind_text(st, 23, r->recording, -1, SQLITE_STATIC);
+    sqlite3_bind_text(st, 24, r->version, -1, SQLITE_STATIC);
+    sqlite3_bind_text(st, 25, r->shares, -1, SQLITE_STATIC);
+    if (pending != NULL)
+        sqlite3_bind_text(st, 26, pending, -1, SQLITE_STATIC);
+    rc = sqlite3_step(st);
+    sqlite3_finalize(st);
+    return rc;
+}
+
+/* The runs of names, each into the history in the transaction begun. */
+static int fold_each(struct history *h, char **names, int n, char *err, size_t errlen)
+{
+    char why[600], path[4600];
+    struct history_run run;
+
+    for (int i = 0; i < n; i++) {
+        pending_path(&h->pending, names[i], path, sizeof path);
+        /* One file that is not a run (no evsim writes one) keeps no other
+         * waiting; it stays for the user to look at. */
+        if (pending_read(path, &run, why, sizeof why) != 0) {
+            note(h, why);
+            names[i][0] = '\0';     /* not to be removed */
+            continue;
+        }
+        if (insert_run(h, &run, names[i]) != SQLITE_DONE)
+            return sql_fail(h, "cannot fold in the pending runs", err, errlen);
+    }
+    return 0;
+}
+
+/* The runs that waited while another evsim held the history, folded in
+ * oldest first, in one transaction.  Their files go once it is committed; a
+ * file folded in already (by an evsim stopped before it removed it, or by
+ * another folding at the same time) is kept once, by its name.  Held again:
+ * they wait for the next evsim. */
+static int fold_pending(struct history *h, char *err, size_t errlen)
+{
+    char **names, why[600], path[4600];
+    int n = pending_list(&h->pending, &names, why, sizeof why);
+
+    if (n < 0)
+        note(h, why);
+    if (n <= 0)
+        return 0;
+    if (exec(h, "BEGIN IMMEDIATE;", "cannot begin", err, errlen) != 0) {
+        pending_free(names, n);
+        return h->held ? 0 : -1;
+    }
+    if (fold_each(h, names, n, err, errlen) != 0
+        || exec(h, "COMMIT;", "cannot commit the pending runs", err, errlen) != 0) {
+        sqlite3_exec(h->db, "ROLLBACK;", NULL, NULL, NULL);
+        pending_free(names, n);
+        return -1;
+    }
+    for (int i = 0; i < n; i++) {
+        pending_path(&h->pending, names[i], path, sizeof path);
+        /* Another evsim folding them at the same time may have been first. */
+        if (names[i][0] != '\0' && unlink(path) != 0 && errno != ENOENT) {
+            char say[sizeof path + 100];
+
+            snprintf(say, sizeof say, "cannot remove %s, kept: %s", path, strerror(errno));
+            note(h, say);
+        }
+    }
+    pending_free(names, n);
+    return 0;
+}
+
 /* A writer's connection: the history made if it is new, its journal in WAL
  * mode (readers and a writer at once, and a crash mid-write loses nothing
  * kept), its schema migrated if it is behind - and only then is the write
@@ -246,9 +384,9 @@ static int open_writer(struct history *h, char *err, size_t errlen)
         || set_wal(h, err, errlen) != 0)
         return -1;
     v = schema_of(h, err, errlen);
-    if (v < 0)
+    if (v < 0 || (v < HISTORY_SCHEMA && migrate(h, err, errlen) != 0))
         return -1;
-    return v < HISTORY_SCHEMA ? migrate(h, err, errlen) : 0;
+    return fold_pending(h, err, errlen);
 }
 
 /* Does the write-ahead log beside the history hold anything? */
@@ -266,13 +404,15 @@ static bool has_log(const struct history *h)
  * read as the URI's. */
 static void immutable_uri(const char *path, char *out, size_t n)
 {
+    static const char plain[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                "abcdefghijklmnopqrstuvwxyz0123456789/-._~";
     size_t used = (size_t)snprintf(out, n, "file:");
 
-    for (const unsigned char *p = (const unsigned char *)path; *p != '\0' && used + 4 < n; p++) {
-        if (isalnum(*p) || strchr("/-._~", *p) != NULL)
-            out[used++] = (char)*p;
+    for (const char *p = path; *p != '\0' && used + 4 < n; p++) {
+        if (strchr(plain, *p) != NULL)
+            out[used++] = *p;
         else
-            used += (size_t)snprintf(out + used, n - used, "%%%02X", *p);
+            used += (size_t)snprintf(out + used, n - used, "%%%02X", (unsigned char)*p);
     }
     snprintf(out + used, n - used, "?immutable=1");
 }
@@ -333,8 +473,8 @@ static int open_reader(struct history *h, char *err, size_t errlen)
     return -1;
 }
 
-struct history *history_open(const char *path, enum history_mode mode, char *err,
-                             size_t errlen)
+/* A history at path, or evsim's own, not yet open. */
+static struct history *history_new(const char *path, char *err, size_t errlen)
 {
     struct history *h = calloc(1, sizeof *h);
     const char *why;
@@ -350,11 +490,58 @@ struct history *history_open(const char *path, enum history_mode mode, char *err
         free(h);
         return NULL;
     }
+    pending_place_of(&h->pending, h->path);
+    return h;
+}
+
+struct history *history_open(const char *path, enum history_mode mode, char *err,
+                             size_t errlen)
+{
+    struct history *h = history_new(path, err, errlen);
+
+    if (h == NULL)
+        return NULL;
     if ((mode == HISTORY_READ ? open_reader(h, err, errlen) : open_writer(h, err, errlen)) != 0) {
         history_close(h);
         return NULL;
     }
     return h;
+}
+
+int history_keep(const char *path, const struct history_run *run, long long *id, char *err,
+                 size_t errlen)
+{
+    struct history *h = history_new(path, err, errlen);
+    int rc;
+
+    if (id != NULL)
+        *id = 0;
+    if (h == NULL)
+        return -1;
+    /* Held while it was opened, it is still a place for the run to wait. */
+    if (open_writer(h, err, errlen) != 0 && !h->held)
+        rc = -1;
+    else
+        rc = history_add(h, run, id, err, errlen);
+    if (rc == 0)
+        snprintf(err, errlen, "%s", h->note);
+    history_close(h);
+    return rc;
+}
+
+const char *history_note(const struct history *h)
+{
+    return h->note;
+}
+
+int history_pending(struct history *h, char *err, size_t errlen)
+{
+    char **names;
+    int n = pending_list(&h->pending, &names, err, errlen);
+
+    if (n > 0)
+        pending_free(names, n);
+    return n;
 }
 
 void history_close(struct history *h)
@@ -428,47 +615,43 @@ void history_fill(struct history_run *run, const char *kind, const char *deck,
     snprintf(run->version, sizeof run->version, "%s", PACKAGE_VERSION);
 }
 
+/* The run into a pending file, for the next evsim that can write the
+ * history to keep. */
+static int pend(struct history *h, const struct history_run *r, char *err, size_t errlen)
+{
+    char path[4600], why[600];
+
+    if (pending_write(&h->pending, r, path, sizeof path, why, sizeof why) != 0) {
+        snprintf(err, errlen, "%s is busy (another evsim is writing it), and the run cannot wait "
+                              "for it: %s",
+                 h->path, why);
+        return -1;
+    }
+    snprintf(err, errlen, "%s is busy (another evsim is writing it): the run is pending in %s, "
+                          "to be kept by the next evsim that writes the history",
+             h->path, path);
+    return HISTORY_PENDING;
+}
+
 int history_add(struct history *h, const struct history_run *r, long long *id, char *err,
                 size_t errlen)
 {
-    static const char sql[] =
-        "INSERT INTO runs (at, kind, deck, deck_hash, schedule, driver, states, time_s,"
-        " distance_km, battery_kwh, discharge_pct, range_km, rms_kmh, violations, violation_s,"
-        " er, dr, eer, ascr, iwr, rmsse_kmh, end_reason, recording, version, shares)"
-        " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17,"
-        " ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25);";
-    const double nums[] = { r->time_s, r->distance_km, r->battery_kwh, r->discharge_pct,
-                            r->range_km, r->rms_kmh };
-    const double quality[] = { r->violation_s, r->er, r->dr, r->eer, r->ascr, r->iwr,
-                               r->rmsse_kmh };
-    sqlite3_stmt *st;
     int rc;
 
-    if (sqlite3_prepare_v2(h->db, sql, -1, &st, NULL) != SQLITE_OK)
-        return sql_fail(h, "cannot keep the run", err, errlen);
-    sqlite3_bind_text(st, 1, r->at, -1, SQLITE_STATIC);
-    sqlite3_bind_text(st, 2, r->kind, -1, SQLITE_STATIC);
-    sqlite3_bind_text(st, 3, r->deck, -1, SQLITE_STATIC);
-    sqlite3_bind_text(st, 4, r->deck_hash, -1, SQLITE_STATIC);
-    sqlite3_bind_text(st, 5, r->schedule, -1, SQLITE_STATIC);
-    sqlite3_bind_text(st, 6, r->driver, -1, SQLITE_STATIC);
-    sqlite3_bind_int(st, 7, r->states);
-    for (int i = 0; i < 6; i++)
-        sqlite3_bind_double(st, 8 + i, nums[i]);
-    sqlite3_bind_int(st, 14, r->violations);
-    for (int i = 0; i < 7; i++)
-        sqlite3_bind_double(st, 15 + i, quality[i]);
-    sqlite3_bind_text(st, 22, r->end, -1, SQLITE_STATIC);
-    sqlite3_bind_text(st, 23, r->recording, -1, SQLITE_STATIC);
-    sqlite3_bind_text(st, 24, r->version, -1, SQLITE_STATIC);
-    sqlite3_bind_text(st, 25, r->shares, -1, SQLITE_STATIC);
-    rc = sqlite3_step(st);
-    sqlite3_finalize(st);
-    if (rc != SQLITE_DONE)
-        return sql_fail(h, "cannot keep the run", err, errlen);
     if (id != NULL)
-        *id = sqlite3_last_insert_rowid(h->db);
-    return 0;
+        *id = 0;
+    if (!h->held) {
+        rc = insert_run(h, r, NULL);
+        if (rc == SQLITE_DONE) {
+            if (id != NULL)
+                *id = sqlite3_last_insert_rowid(h->db);
+            return 0;
+        }
+        if (!busy(rc))
+            return sql_fail(h, "cannot keep the run", err, errlen);
+        h->held = true;
+    }
+    return pend(h, r, err, errlen);
 }
 
 int history_set_recording(struct history *h, long long id, const char *path, char *err,

@@ -15,7 +15,8 @@
 
 #include "sim.h"
 
-#define HISTORY_SCHEMA 3
+#define HISTORY_SCHEMA 4
+#define HISTORY_PENDING 1            /* a run waits in pending/ for the history to be free */
 
 struct history;
 
@@ -48,8 +49,9 @@ enum history_mode {
 };
 
 /* Open the database at path, or the default one if path is NULL: made if
- * it is not there yet, migrated if its schema is behind.  NULL with the
- * problem in err ("... is read-only" for a writer that may not write it). */
+ * it is not there yet, migrated if its schema is behind; to write, with the
+ * runs pending folded in.  NULL with the problem in err ("... is read-only"
+ * for a writer that may not write it). */
 struct history *history_open(const char *path, enum history_mode mode, char *err,
                              size_t errlen);
 void history_close(struct history *h);
@@ -57,9 +59,25 @@ void history_close(struct history *h);
 /* The schema version a database at path has now (0: none yet). */
 int history_schema(struct history *h);
 
-/* Keep a finished run; its id to *id.  0, or -1 with the problem in err. */
+/* Keep a finished run in the history at path (NULL: evsim's own).  0, its
+ * id to *id, and in err what folding in the runs pending before it left to
+ * say, or "".  HISTORY_PENDING if another evsim held the history past a
+ * moment's wait: the run waits in a file of its own under pending/ beside
+ * it, for the next evsim that opens the history to write to fold in, and
+ * err says where.  Or -1 with why it is not kept in err. */
+int history_keep(const char *path, const struct history_run *run, long long *id, char *err,
+                 size_t errlen);
+
+/* Keep a finished run in a history opened to write, as history_keep does. */
 int history_add(struct history *h, const struct history_run *run, long long *id, char *err,
                 size_t errlen);
+
+/* What opening a history to write left to say (a pending file that is not
+ * a run, say), or "". */
+const char *history_note(const struct history *h);
+
+/* How many runs wait in pending/ for the history; -1 with err. */
+int history_pending(struct history *h, char *err, size_t errlen);
 
 /* A saved recording for a run kept before it was saved. */
 int history_set_recording(struct history *h, long long id, const char *path, char *err,

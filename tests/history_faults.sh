@@ -2,7 +2,8 @@
 # history_faults.sh - the history as a user meets it when something is wrong
 # with it: where its directory should be there is a file; the user may read
 # it but not write it; another evsim holds it.  A run that cannot be kept
-# still succeeds, and says why it was not kept.
+# still succeeds, and says why it was not kept; a run that finds it held
+# is pending, and kept by the next.
 . "$EVSIM_SRCDIR/tests/tap.sh"
 tmp=$(mktemp -d)
 holder=""
@@ -96,7 +97,9 @@ done
 
 # --- Another evsim holds the history. ---
 busy="$tmp/busy"
+t0=$(ms)
 XDG_DATA_HOME="$busy" "$EVSIM" run --json >/dev/null 2>&1
+free=$(($(ms) - t0))
 hold "$busy/evsim/history.sqlite"
 ok $? "a process holds the history's write lock" "$(cat "$tmp/held")"
 t0=$(ms)
@@ -106,6 +109,32 @@ took=$(($(ms) - t0))
 [ "$rc" -eq 0 ] && [ "$(grep -c '^ *1 .* udds ' "$tmp/out")" -eq 1 ] && [ "$took" -lt 2000 ]
 ok $? "evsim history lists the runs at once while another evsim writes (${took} ms)" "rc $rc" \
     "$(cat "$tmp/out" "$tmp/err")"
+
+t0=$(ms)
+XDG_DATA_HOME="$busy" "$EVSIM" run --json >"$tmp/out" 2>"$tmp/err"
+rc=$?
+took=$(($(ms) - t0))
+pending=$(ls "$busy/evsim/pending" 2>/dev/null | grep -c '^history\.sqlite-.*\.run$')
+[ "$rc" -eq 0 ] && grep -q '"distance_km"' "$tmp/out" && [ "$pending" -eq 1 ] \
+    && grep -q "^evsim: $busy/evsim/history.sqlite is busy (another evsim is writing it): the run is pending in $busy/evsim/pending/history.sqlite-" \
+        "$tmp/err"
+ok $? "a run while another evsim writes succeeds, and says it is pending" \
+    "rc $rc, $pending pending" \
+    "$(cat "$tmp/err")"
+[ $((took - free)) -lt 1500 ]
+ok $? "... without waiting for the other (${took} ms, ${free} ms with the history free)"
+XDG_DATA_HOME="$busy" "$EVSIM" history >"$tmp/out" 2>"$tmp/err"
+[ "$(grep -c '^ *[0-9][0-9]* ' "$tmp/out")" -eq 1 ] \
+    && grep -q "^evsim: 1 more run is pending, kept when an evsim next keeps a run" "$tmp/err"
+ok $? "evsim history says a run is pending" "$(cat "$tmp/out" "$tmp/err")"
 release
+
+XDG_DATA_HOME="$busy" "$EVSIM" run --json >/dev/null 2>"$tmp/err"
+rc=$?
+pending=$(ls "$busy/evsim/pending" | grep -c '\.run$')
+[ "$rc" -eq 0 ] && [ ! -s "$tmp/err" ] && [ "$(runs "$busy")" -eq 3 ] && [ "$pending" -eq 0 ]
+ok $? "the next run, the history free, keeps the pending run and its own" \
+    "rc $rc, $pending pending" \
+    "$(cat "$tmp/err")" "$(XDG_DATA_HOME="$busy" "$EVSIM" history --wide 2>&1)"
 
 done_testing

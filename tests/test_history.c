@@ -1,9 +1,11 @@
 /* test_history.c - the history database: created on first use at the
  * current schema, migrated from schema 1 with what it kept, refused when
- * newer or not a database, shared by processes writing at once, and read
- * without waiting for a writer or writing anything. */
+ * newer or not a database, shared by processes writing at once, read
+ * without waiting for a writer or writing anything, and a run kept while
+ * another holds the history pending until it is free. */
 #include "ensure.h"
 
+#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -179,7 +181,8 @@ static void refused(void **state)
 }
 
 /* Processes opening a new history at once and keeping runs: every run kept,
- * none lost, no "database is locked". */
+ * none lost, no "database is locked" - those that found it held past the
+ * busy wait pending, and folded in by the next to open it to write. */
 static void shared(void **state)
 {
     char path[128], err[600];
@@ -197,26 +200,18 @@ static void shared(void **state)
         kids[k] = fork();
         assert_true(kids[k] >= 0);
         if (kids[k] == 0) {
-            struct history *mine;
             struct history_run r;
             char byte;
 
             close(gate[1]);
             if (read(gate[0], &byte, 1) != 0)
                 _exit(4);
-            mine = history_open(path, HISTORY_WRITE, err, sizeof err);
-
-            if (mine == NULL) {
-                fprintf(stderr, "# child %d: %s\n", k, err);
-                _exit(2);
-            }
             a_run(&r, k == 0 ? "you" : "operator", 10.0, 12.0);
             for (int i = 0; i < 20; i++)
-                if (history_add(mine, &r, NULL, err, sizeof err) != 0) {
+                if (history_keep(path, &r, NULL, err, sizeof err) < 0) {
                     fprintf(stderr, "# child %d: %s\n", k, err);
                     _exit(3);
                 }
-            history_close(mine);
             _exit(0);
         }
     }
@@ -229,10 +224,12 @@ static void shared(void **state)
         assert_true(WIFEXITED(status));
         assert_int_equal(WEXITSTATUS(status), 0);
     }
-    h = history_open(path, HISTORY_READ, err, sizeof err);
-    assert_non_null(h);
+    h = history_open(path, HISTORY_WRITE, err, sizeof err);
+    if (h == NULL)
+        fail_msg("%s", err);
     assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
     assert_int_equal(c.n, 120);
+    assert_int_equal(history_pending(h, err, sizeof err), 0);
     history_close(h);
 }
 
@@ -361,6 +358,141 @@ static void reader_writes_nothing(void **state)
                 && after.st_mtim.tv_nsec == before.st_mtim.tv_nsec);
 }
 
+/* The newest run a listing gives. */
+static void newest(void *ctx, const struct history_run *r)
+{
+    struct history_run *first = ctx;
+
+    if (first->id == 0)
+        *first = *r;
+}
+
+/* The pending files of the history named name: how many, the last to out. */
+static int pending_files(const char *name, char *out, size_t n)
+{
+    char pdir[128], prefix[64];
+    DIR *d;
+    struct dirent *e;
+    int k = 0;
+
+    snprintf(pdir, sizeof pdir, "%s/pending", dir);
+    snprintf(prefix, sizeof prefix, "%s-", name);
+    d = opendir(pdir);
+    if (d == NULL)
+        return 0;
+    while ((e = readdir(d)) != NULL)
+        if (strncmp(e->d_name, prefix, strlen(prefix)) == 0) {
+            snprintf(out, n, "%s/%s", pdir, e->d_name);
+            k++;
+        }
+    closedir(d);
+    return k;
+}
+
+static void copy_file(const char *from, const char *to)
+{
+    char cmd[1000];
+
+    snprintf(cmd, sizeof cmd, "cp '%s' '%s'", from, to);
+    assert_int_equal(system(cmd), 0);
+}
+
+/* A run kept while another evsim holds the history: at once, pending in a
+ * file of its own, every field as it was; folded in by the next evsim that
+ * opens the history to write, and kept once even if its file comes back
+ * (an evsim stopped between committing it and removing it). */
+static void held_run_pending(void **state)
+{
+    char path[128], err[1200], file[400], copy[400];
+    struct history *h;
+    struct history_run r, got;
+    struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
+    struct count c = { 0, 0.0, "" };
+    long long id = 7;
+    int release, rc;
+    pid_t pid;
+    double t0, took;
+
+    (void)state;
+    path_of("busy.sqlite", path, sizeof path);
+    one_run(path);
+    a_run(&r, "micro 2", 11.6, 12.5);
+    snprintf(r.shares, sizeof r.shares, "you 50 %%, micro 2 50 %%\nand a \\ too");
+    snprintf(r.recording, sizeof r.recording, "/a dir/with spaces.evrec");
+    r.eer = (double)NAN;
+    pid = hold_lock(path, &release);
+    t0 = now_s();
+    rc = history_keep(path, &r, &id, err, sizeof err);
+    took = now_s() - t0;
+    assert_int_equal(pending_files("busy.sqlite", file, sizeof file), rc == HISTORY_PENDING);
+    release_lock(pid, release);
+    if (rc != HISTORY_PENDING)
+        fail_msg("kept as %d: %s", rc, err);
+    assert_true(id == 0);
+    assert_non_null(strstr(err, "is busy"));
+    assert_non_null(strstr(err, file));
+    if (took > 1.0)
+        fail_msg("the run waited %.3f s for the history", took);
+    path_of("kept-once.run", copy, sizeof copy);
+    copy_file(file, copy);
+
+    h = history_open(path, HISTORY_WRITE, err, sizeof err);
+    if (h == NULL)
+        fail_msg("%s", err);
+    memset(&got, 0, sizeof got);
+    assert_int_equal(history_list(h, &f, newest, &got, err, sizeof err), 0);
+    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    history_close(h);
+    assert_int_equal(c.n, 2);
+    assert_int_equal(pending_files("busy.sqlite", file, sizeof file), 0);
+    assert_string_equal(got.driver, "micro 2");
+    assert_string_equal(got.shares, r.shares);
+    assert_string_equal(got.recording, r.recording);
+    assert_string_equal(got.at, r.at);
+    assert_true(got.distance_km == r.distance_km && got.range_km == r.range_km);
+    assert_true(isnan(got.eer) && got.er == r.er);
+    assert_int_equal(got.violations, 2);
+    assert_int_equal(got.states, 6);
+
+    /* Its file again: nothing more is kept, and it goes. */
+    copy_file(copy, file);
+    assert_int_equal(pending_files("busy.sqlite", file, sizeof file), 1);
+    h = history_open(path, HISTORY_WRITE, err, sizeof err);
+    assert_non_null(h);
+    c.n = 0;
+    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    history_close(h);
+    assert_int_equal(c.n, 2);
+    assert_int_equal(pending_files("busy.sqlite", file, sizeof file), 0);
+}
+
+/* A pending file that is not a run keeps no other run from being kept; it
+ * is said, and left for the user to look at. */
+static void odd_pending_file(void **state)
+{
+    char path[128], err[1200], odd[200];
+    struct history_run r;
+    long long id = 0;
+    FILE *f;
+
+    (void)state;
+    path_of("odd.sqlite", path, sizeof path);
+    one_run(path);
+    snprintf(odd, sizeof odd, "%s/pending", dir);
+    mkdir(odd, 0700);
+    snprintf(odd, sizeof odd, "%s/pending/odd.sqlite-by-hand.run", dir);
+    f = fopen(odd, "w");
+    assert_non_null(f);
+    fputs("evsim pending run 1\ndriver you\nspeed fast\n", f);
+    fclose(f);
+    a_run(&r, "you", 10.0, 12.0);
+    assert_int_equal(history_keep(path, &r, &id, err, sizeof err), 0);
+    assert_true(id == 2);
+    assert_non_null(strstr(err, "odd.sqlite-by-hand.run:3: not a pending run: not a field of a"
+                                " run"));
+    assert_int_equal(access(odd, F_OK), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -370,6 +502,8 @@ int main(void)
         cmocka_unit_test(shared),
         cmocka_unit_test(reader_waits_for_no_writer),
         cmocka_unit_test(reader_writes_nothing),
+        cmocka_unit_test(held_run_pending),
+        cmocka_unit_test(odd_pending_file),
     };
 
     ensure_main();

@@ -92,7 +92,7 @@ struct dash {
     struct journal *journal;         /* the drive as it goes, or NULL */
     bool lagging;                    /* the simulation could not keep up with the rate */
     bool quit_armed;                 /* too small a screen: q pressed once */
-    long long history_id;            /* the finished drive in the history, or 0 */
+    long long history_id;            /* the finished drive in the history, BATCH_PENDING, or 0 */
     /* A ghost: another drive's speed to race, or none (ghost_n 0). */
     double *ghost_t, *ghost_kmh;
     size_t ghost_n;

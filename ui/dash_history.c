@@ -59,7 +59,7 @@ void dash_keep_drive(struct dash *d)
     d->message[0] = '\0';
     d->history_id = batch_keep("drive", d->setup, who, shares, 0, &d->drive.totals,
                                      &d->drive.quality, rec, d->message, sizeof d->message);
-    if (d->history_id == 0)
+    if (d->message[0] != '\0')
         d->message_until = d->now + 6.0;
 }
 
@@ -70,10 +70,17 @@ void dash_note_saved(struct dash *d)
 
     if (d->history_id == 0)
         return;
+    /* A drive still pending has no row yet to note it in. */
+    if (d->history_id == BATCH_PENDING) {
+        dash_say(d, "the history does not know the recording: the drive is pending");
+        return;
+    }
     h = history_open(NULL, HISTORY_WRITE, err, sizeof err);
     absolute(d->saved_path, rec, sizeof rec);
     if (h == NULL || history_set_recording(h, d->history_id, rec, err, sizeof err) != 0)
         dash_say(d, "the history does not know the recording: %s", err);
+    else if (history_note(h)[0] != '\0')
+        dash_say(d, "%s", history_note(h));
     history_close(h);
 }
 
