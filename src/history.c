@@ -44,6 +44,8 @@ struct history {
     char note[1000];                 /* what folding the pending runs in left to say, or "" */
 };
 
+static void (*open_hook)(struct sqlite3 *db);
+
 static const char schema_v1[] =
     "CREATE TABLE runs ("
     " id INTEGER PRIMARY KEY,"
@@ -81,6 +83,11 @@ static const char migrate_v4[] =
     "ALTER TABLE runs ADD COLUMN pending TEXT;"
     "CREATE UNIQUE INDEX runs_by_pending ON runs (pending);";
 
+void history_set_open_hook(void (*hook)(struct sqlite3 *db))
+{
+    open_hook = hook;
+}
+
 /* Was that another evsim holding the history past the busy wait? */
 static bool busy(int rc)
 {
@@ -93,6 +100,9 @@ static int sql_fail(struct history *h, const char *what, char *err, size_t errle
      * hand, say) is still said as the user would put it. */
     if (h->db != NULL && sqlite3_errcode(h->db) == SQLITE_READONLY)
         snprintf(err, errlen, "%s is read-only: %s: %s", h->path, what, sqlite3_errmsg(h->db));
+    /* A full disk fails the write-ahead log's index as "disk I/O error". */
+    else if (h->db != NULL && sqlite3_system_errno(h->db) == ENOSPC)
+        snprintf(err, errlen, "%s: %s: the disk is full", h->path, what);
     else if (h->db != NULL && busy(sqlite3_errcode(h->db)))
         snprintf(err, errlen, "%s is busy (another evsim is writing it): %s: %s", h->path, what,
                  sqlite3_errmsg(h->db));
@@ -259,6 +269,8 @@ static int connect(struct history *h, const char *name, int flags, int wait_ms, 
     if (sqlite3_open_v2(name, &h->db, flags, NULL) != SQLITE_OK)
         return sql_fail(h, "cannot open", err, errlen);
     sqlite3_busy_timeout(h->db, wait_ms);
+    if (open_hook != NULL)
+        open_hook(h->db);
     return 0;
 }
 
@@ -389,6 +401,16 @@ static int open_writer(struct history *h, char *err, size_t errlen)
     return fold_pending(h, err, errlen);
 }
 
+/* Did the first read fail for want of the write-ahead log's index, which
+ * SQLite could not make? */
+static bool no_index(const struct history *h)
+{
+    int rc = sqlite3_errcode(h->db);
+
+    return rc == SQLITE_CANTOPEN
+           || ((rc == SQLITE_IOERR || rc == SQLITE_FULL) && sqlite3_system_errno(h->db) == ENOSPC);
+}
+
 /* Does the write-ahead log beside the history hold anything? */
 static bool has_log(const struct history *h)
 {
@@ -418,10 +440,10 @@ static void immutable_uri(const char *path, char *out, size_t n)
 }
 
 /* A reader of a WAL database needs its -shm index, which SQLite cannot make
- * in a directory the user may not write: "unable to open database file".
- * With no write-ahead log beside it either, everything kept is in the file
- * itself and no evsim is writing it (it could not make its log), so the
- * file is read as it stands. */
+ * in a directory the user may not write ("unable to open database file")
+ * or on a full disk ("disk I/O error").  With no write-ahead log beside it
+ * either, everything kept is in the file itself and no evsim is writing it
+ * (it could not make its log), so the file is read as it stands. */
 static int open_unchanging(struct history *h, char *err, size_t errlen)
 {
     char uri[3 * sizeof h->path + 32];
@@ -456,8 +478,7 @@ static int open_reader(struct history *h, char *err, size_t errlen)
         return open_first(h, err, errlen);
     if (connect(h, h->path, SQLITE_OPEN_READONLY, READ_WAIT_MS, err, errlen) != 0)
         return -1;
-    if (history_schema(h) < 0 && sqlite3_errcode(h->db) == SQLITE_CANTOPEN && !has_log(h)
-        && open_unchanging(h, err, errlen) != 0)
+    if (history_schema(h) < 0 && no_index(h) && !has_log(h) && open_unchanging(h, err, errlen) != 0)
         return -1;
     v = schema_of(h, err, errlen);
     if (v < 0 || v == HISTORY_SCHEMA)

@@ -107,4 +107,9 @@ void history_fill(struct history_run *run, const char *kind, const char *deck,
 /* The hash that names a deck's text (FNV-1a, 16 hex digits). */
 void history_deck_hash(const char *text, size_t len, char out[17]);
 
+/* For the tests: a function given each connection to the database as it is
+ * opened, where a test can set a limit SQLite will meet (max_page_count). */
+struct sqlite3;
+void history_set_open_hook(void (*hook)(struct sqlite3 *db));
+
 #endif

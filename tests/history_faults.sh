@@ -1,7 +1,7 @@
 #!/bin/sh
 # history_faults.sh - the history as a user meets it when something is wrong
 # with it: where its directory should be there is a file; the user may read
-# it but not write it; another evsim holds it.  A run that cannot be kept
+# it but not write it; another evsim holds it; the disk is full.  A run that cannot be kept
 # still succeeds, and says why it was not kept; a run that finds it held
 # is pending, and kept by the next.
 . "$EVSIM_SRCDIR/tests/tap.sh"
@@ -136,5 +136,31 @@ pending=$(ls "$busy/evsim/pending" | grep -c '\.run$')
 ok $? "the next run, the history free, keeps the pending run and its own" \
     "rc $rc, $pending pending" \
     "$(cat "$tmp/err")" "$(XDG_DATA_HOME="$busy" "$EVSIM" history --wide 2>&1)"
+
+# --- The disk is full. ---
+# A small file system of the test's own (tmpfs, in a mount namespace that
+# goes with it; a user namespace too for anyone but root), a run kept on it,
+# then filled up.
+full="$tmp/full"
+mkdir "$full"
+ns=-m
+[ "$(id -u)" -eq 0 ] || ns=-rm
+unshare $ns sh -c '
+    mount -t tmpfs -o size=512k evsim-test "$0" || exit
+    XDG_DATA_HOME="$0" "$EVSIM" run --json >/dev/null 2>&1
+    dd if=/dev/zero of="$0/filler" bs=4k 2>/dev/null
+    XDG_DATA_HOME="$0" "$EVSIM" run --json >"$1/full.out" 2>"$1/full.err"
+    echo $? >"$1/full.rc"
+    XDG_DATA_HOME="$0" "$EVSIM" history >"$1/fullh.out" 2>"$1/fullh.err"
+    echo $? >"$1/fullh.rc"' "$full" "$tmp" 2>"$tmp/ns.err"
+[ "$(cat "$tmp/full.rc" 2>/dev/null)" = 0 ] && grep -q '"distance_km"' "$tmp/full.out" \
+    && grep -q "^evsim: the run is not kept in the history: $full/evsim/history.sqlite: .*: the disk is full" \
+        "$tmp/full.err"
+ok $? "a full disk: the run succeeds and says it is not kept because the disk is full" \
+    "$(cat "$tmp/ns.err" "$tmp/full.rc" "$tmp/full.err" 2>&1)"
+[ "$(cat "$tmp/fullh.rc" 2>/dev/null)" = 0 ] \
+    && [ "$(grep -c '^ *1 .* udds ' "$tmp/fullh.out")" -eq 1 ]
+ok $? "... and evsim history still lists the run kept before" \
+    "$(cat "$tmp/fullh.rc" "$tmp/fullh.out" "$tmp/fullh.err" 2>&1)"
 
 done_testing

@@ -1,8 +1,9 @@
 /* test_history.c - the history database: created on first use at the
  * current schema, migrated from schema 1 with what it kept, refused when
  * newer or not a database, shared by processes writing at once, read
- * without waiting for a writer or writing anything, and a run kept while
- * another holds the history pending until it is free. */
+ * without waiting for a writer or writing anything, a run kept while
+ * another holds the history pending until it is free, and a full database
+ * said as such. */
 #include "ensure.h"
 
 #include <dirent.h>
@@ -493,6 +494,45 @@ static void odd_pending_file(void **state)
     assert_int_equal(access(odd, F_OK), 0);
 }
 
+/* The database as full as it is now: SQLite's page limit at its size. */
+static void no_more_pages(struct sqlite3 *db)
+{
+    assert_int_equal(sqlite3_exec(db, "PRAGMA max_page_count = 1;", NULL, NULL, NULL), SQLITE_OK);
+}
+
+/* A full database (SQLITE_FULL): the run is not kept, not pending, and err
+ * says why. */
+static void full(void **state)
+{
+    char path[128], err[1200], file[400];
+    struct history *h;
+    struct history_run r;
+    struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
+    struct count c = { 0, 0.0, "" };
+    long long id = 7;
+    int rc;
+
+    (void)state;
+    path_of("full.sqlite", path, sizeof path);
+    one_run(path);
+    a_run(&r, "you", 10.0, 12.0);
+    /* More than the free room in the table's page: it needs another. */
+    memset(r.recording, 'x', sizeof r.recording - 1);
+    history_set_open_hook(no_more_pages);
+    rc = history_keep(path, &r, &id, err, sizeof err);
+    history_set_open_hook(NULL);
+    assert_int_equal(rc, -1);
+    assert_true(id == 0);
+    assert_non_null(strstr(err, path));
+    assert_non_null(strstr(err, "cannot keep the run: database or disk is full"));
+    assert_int_equal(pending_files("full.sqlite", file, sizeof file), 0);
+    h = history_open(path, HISTORY_READ, err, sizeof err);
+    assert_non_null(h);
+    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    history_close(h);
+    assert_int_equal(c.n, 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -504,6 +544,7 @@ int main(void)
         cmocka_unit_test(reader_writes_nothing),
         cmocka_unit_test(held_run_pending),
         cmocka_unit_test(odd_pending_file),
+        cmocka_unit_test(full),
     };
 
     ensure_main();
