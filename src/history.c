@@ -402,13 +402,16 @@ static int open_writer(struct history *h, char *err, size_t errlen)
 }
 
 /* Did the first read fail for want of the write-ahead log's index, which
- * SQLite could not make? */
+ * SQLite could not make?  In a directory the user may not write it says
+ * SQLITE_READONLY_DIRECTORY (CANTOPEN on a read-only file system). */
 static bool no_index(const struct history *h)
 {
-    int rc = sqlite3_errcode(h->db);
+    int rc = sqlite3_extended_errcode(h->db);
 
-    return rc == SQLITE_CANTOPEN
-           || ((rc == SQLITE_IOERR || rc == SQLITE_FULL) && sqlite3_system_errno(h->db) == ENOSPC);
+    return (rc & 0xff) == SQLITE_CANTOPEN || rc == SQLITE_READONLY_DIRECTORY
+           || rc == SQLITE_READONLY_CANTINIT
+           || (((rc & 0xff) == SQLITE_IOERR || (rc & 0xff) == SQLITE_FULL)
+               && sqlite3_system_errno(h->db) == ENOSPC);
 }
 
 /* Does the write-ahead log beside the history hold anything? */
@@ -440,8 +443,9 @@ static void immutable_uri(const char *path, char *out, size_t n)
 }
 
 /* A reader of a WAL database needs its -shm index, which SQLite cannot make
- * in a directory the user may not write ("unable to open database file")
- * or on a full disk ("disk I/O error").  With no write-ahead log beside it
+ * in a directory the user may not write ("attempt to write a readonly
+ * database", or "unable to open database file" on a read-only file
+ * system) or on a full disk ("disk I/O error").  With no write-ahead log beside it
  * either, everything kept is in the file itself and no evsim is writing it
  * (it could not make its log), so the file is read as it stands. */
 static int open_unchanging(struct history *h, char *err, size_t errlen)

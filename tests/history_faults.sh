@@ -1,37 +1,58 @@
 #!/bin/sh
 # history_faults.sh - the history as a user meets it when something is wrong
 # with it: where its directory should be there is a file; the user may read
-# it but not write it; another evsim holds it; the disk is full.  A run that cannot be kept
-# still succeeds, and says why it was not kept; a run that finds it held
-# is pending, and kept by the next.
+# it but not write it; another evsim holds it; the disk is full.  A run that
+# cannot be kept still succeeds, and says why it was not kept; a run that
+# finds it held is pending, and kept by the next.
 . "$EVSIM_SRCDIR/tests/tap.sh"
 tmp=$(mktemp -d)
 holder=""
-trap '[ -z "$holder" ] || kill "$holder" 2>/dev/null; rm -rf "$tmp"' EXIT
+# A place a user other than root may use too (see as_user).
+user=$(mktemp -d "${TMPDIR:-/tmp}/evsim-user.XXXXXX")
+trap '[ -z "$holder" ] || kill "$holder" 2>/dev/null; chmod -R u+w "$user"; rm -rf "$tmp" "$user"' \
+    EXIT
 
 # The runs `evsim history` lists for the data directory $1.
 runs() {
     XDG_DATA_HOME=$1 "$EVSIM" history 2>&1 | grep -c '^ *[0-9][0-9]* '
 }
 
-# as_read_only TARGET CMD...: CMD with TARGET, a file or a directory, that
-# may be read but not written.  Root writes whatever the permissions say, so
-# for root TARGET is a read-only bind mount of itself, in a mount namespace
-# of the command's own that goes with it; for anyone else it is chmod a-w
-# for the command's time.
-as_read_only() {
+# as_user CMD...: CMD as a user whom file permissions bind.  Root writes
+# whatever they say, so root runs it as nobody, who owns $user and its copy
+# of evsim (the build tree may be closed to nobody).
+chmod 755 "$user"
+cp "$EVSIM" "$user/evsim"
+[ "$(id -u)" -ne 0 ] || chown -R 65534:65534 "$user"
+as_user() {
+    if [ "$(id -u)" -eq 0 ]; then
+        setpriv --reuid=65534 --regid=65534 --clear-groups "$@"
+    else
+        "$@"
+    fi
+}
+
+# by_permission TARGET CMD...: CMD as that user, with TARGET (a file or a
+# directory) chmod a-w for its time.
+by_permission() {
     target=$1
     shift
-    if [ "$(id -u)" -eq 0 ]; then
-        unshare -m sh -c 'mount --bind "$0" "$0" && mount -o remount,bind,ro "$0" && exec "$@"' \
-            "$target" "$@"
-        return
-    fi
     chmod a-w "$target"
-    "$@"
+    as_user "$@"
     ro_rc=$?
     chmod u+w "$target"
     return $ro_rc
+}
+
+# on_read_only_fs TARGET CMD...: CMD with TARGET a read-only bind mount of
+# itself, in a mount namespace of the command's own that goes with it (and
+# a user namespace too, for anyone but root).
+on_read_only_fs() {
+    target=$1
+    shift
+    ns=-m
+    [ "$(id -u)" -eq 0 ] || ns=-rm
+    unshare $ns sh -c 'mount --bind "$0" "$0" && mount -o remount,bind,ro "$0" && exec "$@"' \
+        "$target" "$@"
 }
 
 # hold DB: a process holding DB's write lock, as another evsim keeping a
@@ -78,21 +99,25 @@ ok $? "... and evsim history says what it expected there, leaving the file be" "
     "$(cat "$tmp/err")"
 
 # --- A history the user may read but not write. ---
-ro="$tmp/ro"
-XDG_DATA_HOME="$ro" "$EVSIM" run --json >/dev/null 2>&1
-for target in "$ro/evsim" "$ro/evsim/history.sqlite"; do
-    what=$([ -d "$target" ] && echo "its directory" || echo "the file")
-    as_read_only "$target" env XDG_DATA_HOME="$ro" "$EVSIM" history >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    [ "$rc" -eq 0 ] && [ "$(grep -c '^ *1 .* udds .* schedule ' "$tmp/out")" -eq 1 ] && [ ! -s "$tmp/err" ]
-    ok $? "$what read-only: evsim history lists the runs kept" "rc $rc" "$(cat "$tmp/out" "$tmp/err")"
-    as_read_only "$target" env XDG_DATA_HOME="$ro" "$EVSIM" run --json >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    [ "$rc" -eq 0 ] && grep -q '"distance_km"' "$tmp/out" \
-        && grep -q "^evsim: the run is not kept in the history: $ro/evsim/history.sqlite is read-only" \
-            "$tmp/err" && [ "$(runs "$ro")" -eq 1 ]
-    ok $? "$what read-only: the run succeeds and says plainly why it is not kept" "rc $rc" \
-        "$(cat "$tmp/err")"
+for way in by_permission on_read_only_fs; do
+    data="$user/$way"
+    as_user env XDG_DATA_HOME="$data" "$user/evsim" run --json >/dev/null 2>&1
+    for target in "$data/evsim" "$data/evsim/history.sqlite"; do
+        what="$([ -d "$target" ] && echo "its directory" || echo "the file") read-only ($way)"
+        $way "$target" env XDG_DATA_HOME="$data" "$user/evsim" history >"$tmp/out" 2>"$tmp/err"
+        rc=$?
+        [ "$rc" -eq 0 ] && [ "$(grep -c '^ *1 .* udds .* schedule ' "$tmp/out")" -eq 1 ] \
+            && [ ! -s "$tmp/err" ]
+        ok $? "$what: evsim history lists the runs kept" "rc $rc" "$(cat "$tmp/out" "$tmp/err")"
+        $way "$target" env XDG_DATA_HOME="$data" "$user/evsim" run --json >"$tmp/out" 2>"$tmp/err"
+        rc=$?
+        kept=$(as_user env XDG_DATA_HOME="$data" "$user/evsim" history | grep -c '^ *[0-9]')
+        [ "$rc" -eq 0 ] && grep -q '"distance_km"' "$tmp/out" && [ "$kept" -eq 1 ] \
+            && grep -q "^evsim: the run is not kept in the history: $data/evsim/history.sqlite is read-only" \
+                "$tmp/err"
+        ok $? "$what: the run succeeds and says plainly why it is not kept" "rc $rc" \
+            "$(cat "$tmp/err")"
+    done
 done
 
 # --- Another evsim holds the history. ---
