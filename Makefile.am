@@ -116,7 +116,7 @@ MODEL_TESTS = \
 	tests/test_deck tests/test_schedule tests/test_engine tests/test_card \
 	tests/test_lqr tests/test_quality tests/test_driver \
 	tests/test_session tests/test_ui tests/test_savefile tests/test_history \
-	tests/test_user_controller
+	tests/test_user_controller tests/test_property
 check_PROGRAMS = $(MODEL_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
 TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
@@ -179,6 +179,9 @@ tests_test_user_controller_SOURCES = tests/test_user_controller.c tests/ensure.h
 	tests/fixtures.c tests/fixtures.h
 tests_test_user_controller_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_user_controller_LDADD = $(APP_TEST_LIBS)
+tests_test_property_SOURCES = tests/test_property.c tests/ensure.h
+tests_test_property_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_property_LDADD = $(TEST_LIBS)
 tests_test_ui_SOURCES = tests/test_ui.c tests/ensure.h
 tests_test_ui_CPPFLAGS = $(TEST_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS)
 tests_test_ui_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_TEST_LIBS)
@@ -237,7 +240,8 @@ fuzz-smoke: $(FUZZ_TARGETS)
 	  done; \
 	  echo "fuzz-smoke: $$h for $(FUZZ_SECONDS) s"; \
 	  ./tests/fuzz/fuzz_$$h -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
-	    -max_len=65536 -print_final_stats=1 -artifact_prefix=tests/fuzz/findings/$$h- \
+	    -max_len=65536 -print_final_stats=1 -close_fd_mask=2 \
+	    -artifact_prefix=tests/fuzz/findings/$$h- \
 	    tests/fuzz/corpus/$$h 2>tests/fuzz/fuzz-$$h.log \
 	    || { tail -n 40 tests/fuzz/fuzz-$$h.log; echo "fuzz-smoke: $$h found something:" \
 	         tests/fuzz/findings/$$h-*; exit 1; }; \
@@ -262,9 +266,9 @@ bench: tests/bench$(EXEEXT)
 .PHONY: bench
 
 SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh \
-	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh tests/saved_drives.sh tests/user_controllers.sh \
-	tests/history_faults.sh \
-	tests/readme.sh tests/hostile_inputs.sh tests/dashboard_signals.sh
+	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh \
+	tests/dashboard_signals.sh tests/saved_drives.sh tests/user_controllers.sh \
+	tests/history_faults.sh tests/hostile_inputs.sh tests/readme.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

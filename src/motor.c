@@ -66,7 +66,7 @@ double motor_voltage_for_current(const struct motor_model *m, double rpm, double
     if (m->type == SIM_MOTOR_SERIES)
         return i_a * (m->r_f + m->r_a + c);
     if (c >= m->r_f)
-        return INFINITY;
+        return HUGE_VAL;   /* a double, where INFINITY is a float */
     return i_a * m->r_a / (1.0 - c / m->r_f);
 }
 

@@ -55,9 +55,6 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     (void)argc;
     (void)argv;
     fuzz_init();
-    /* A replay's refusals go to stderr; the fuzzer has no use for them. */
-    if (freopen("/dev/null", "w", stderr) == NULL)
-        return 0;
     return 0;
 }
 
