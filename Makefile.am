@@ -265,6 +265,19 @@ bench: tests/bench$(EXEEXT)
 	./tests/bench$(EXEEXT)
 .PHONY: bench
 
+# The soak: `make soak` drives SOAK_HOURS (24) simulated hours with hand-overs
+# and prints the resident memory each hour; it fails if the memory grows.
+# tools/valgrind.sh runs batch commands and a scripted dashboard session
+# under valgrind's memcheck.
+EXTRA_PROGRAMS += tests/soak
+tests_soak_SOURCES = tests/soak.c
+tests_soak_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_soak_LDADD = $(APP_LIBS)
+CLEANFILES += tests/soak
+soak: tests/soak$(EXEEXT)
+	./tests/soak$(EXEEXT)
+.PHONY: soak
+
 SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh \
 	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh \
 	tests/dashboard_signals.sh tests/saved_drives.sh tests/user_controllers.sh \
@@ -288,7 +301,7 @@ AM_TESTS_ENVIRONMENT = \
 EXTRA_DIST = \
 	README.md NEWS.md .ci/run build-aux/tap-driver.sh \
 	tools/embed.sh tools/refmap.py tools/make-bad-decks.py tools/reference-table.sh \
-	tools/dashboard-budget.sh \
+	tools/dashboard-budget.sh tools/valgrind.sh \
 	docs \
 	tests/tap.sh tests/tmux.sh tests/lsan.supp tests/bad-decks tests/lost_terminal.py \
 	tests/fuzz/seeds tests/fuzz/regress \
