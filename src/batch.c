@@ -141,6 +141,25 @@ static int drive_session(struct run_setup *setup, const struct batch_output *o,
     return 0;
 }
 
+/* Where a run's records go: the report's table, the CSV, the result. */
+struct run_out {
+    const struct batch_output *o;
+    FILE *report, *csv;
+    struct recording_result *res;
+};
+
+static void each_record(void *ctx, const struct sim_record *r)
+{
+    struct run_out *out = ctx;
+
+    out->res->increments++;
+    out->res->trace_hash = session_hash_record(out->res->trace_hash, r);
+    if (out->report != NULL && out->o->table)
+        report_table_row(out->report, r);
+    if (out->csv != NULL)
+        report_csv_row(out->csv, r);
+}
+
 /* The run itself: every increment to the report and the CSV; a driver, if
  * one was asked for, decides each command. */
 static int drive(struct run_setup *setup, const struct batch_output *o, FILE *report, FILE *csv,
@@ -148,8 +167,7 @@ static int drive(struct run_setup *setup, const struct batch_output *o, FILE *re
 {
     struct sim *s;
     struct sim_driver *drv = NULL;
-    struct sim_record r;
-    struct sim_command cmd;
+    struct run_out out = { o, report, csv, res };
     enum sim_status st = sim_create(&setup->deck.cfg, setup->schedule, &s);
 
     if (st != SIM_OK) {
@@ -176,27 +194,15 @@ static int drive(struct run_setup *setup, const struct batch_output *o, FILE *re
         report_csv_header(csv);
     res->increments = 0;
     res->trace_hash = SESSION_HASH_START;
-    while (!sim_finished(s)) {
-        if (drv != NULL && sim_driver_command(drv, s, &cmd) != SIM_OK) {
-            int rc = driver_failed(sim_driver_fault(drv));
+    st = sim_drive(s, drv, setup->dt, each_record, &out);
+    if (st != SIM_OK) {
+        int rc = st == SIM_EDRIVER ? driver_failed(sim_driver_fault(drv)) : 1;
 
-            sim_driver_free(drv);
-            sim_free(s);
-            return rc;
-        }
-        st = sim_step(s, setup->dt, drv != NULL ? &cmd : NULL, &r);
-        res->increments++;
-        res->trace_hash = session_hash_record(res->trace_hash, &r);
-        if (st != SIM_OK) {
+        if (st != SIM_EDRIVER)
             cli_error("%s: %s", setup->deck.name, sim_cause(s));
-            sim_driver_free(drv);
-            sim_free(s);
-            return 1;
-        }
-        if (report != NULL && o->table)
-            report_table_row(report, &r);
-        if (csv != NULL)
-            report_csv_row(csv, &r);
+        sim_driver_free(drv);
+        sim_free(s);
+        return rc;
     }
     sim_get_totals(s, tot);
     if (sim_get_quality(s, q) != SIM_OK) {

@@ -68,6 +68,20 @@ static int driver_failed(const struct sim_driver_fault *f)
     return f->kind == SIM_FAULT_CONTROLLER ? EXIT_BAD_INPUT : 1;
 }
 
+/* The deviation's sums for its standard deviation: each increment's, by its
+ * length. */
+struct deviation {
+    double dt, sum, sum2;
+};
+
+static void add_deviation(void *ctx, const struct sim_record *r)
+{
+    struct deviation *d = ctx;
+
+    d->sum += r->deviation_kmh * d->dt;
+    d->sum2 += r->deviation_kmh * r->deviation_kmh * d->dt;
+}
+
 /* One run of cfg over sched with a driver (or following the schedule). */
 static int run_one(const struct sim_config *base, const struct sim_schedule *sched, int states,
                    const struct sim_driver_spec *spec, struct outcome *out)
@@ -75,12 +89,11 @@ static int run_one(const struct sim_config *base, const struct sim_schedule *sch
     struct sim_config cfg;
     struct sim *s;
     struct sim_driver *drv = NULL;
-    struct sim_record r;
-    struct sim_command cmd;
     struct sim_totals t;
     struct sim_driver_fault fault;
     enum sim_status st;
-    double sum = 0.0, sum2 = 0.0, dt;
+    struct deviation dev = { 0.0, 0.0, 0.0 };
+    double sum, sum2;
 
     if (sim_config_power_stage(base, spec != NULL ? sim_driver_states(spec, states) : states,
                                &cfg) != SIM_OK
@@ -101,24 +114,19 @@ static int run_one(const struct sim_config *base, const struct sim_schedule *sch
         return 1;
     }
     /* Drivers sample at 8 Hz; the schedule-follower takes the report's 1 s. */
-    dt = spec != NULL ? 1.0 / SIM_SAMPLE_HZ : cfg.schedule.time_step_s;
-    while (!sim_finished(s)) {
-        if (drv != NULL && sim_driver_command(drv, s, &cmd) != SIM_OK) {
-            int rc = driver_failed(sim_driver_fault(drv));
+    dev.dt = spec != NULL ? 1.0 / SIM_SAMPLE_HZ : cfg.schedule.time_step_s;
+    st = sim_drive(s, drv, dev.dt, add_deviation, &dev);
+    if (st != SIM_OK) {
+        int rc = st == SIM_EDRIVER ? driver_failed(sim_driver_fault(drv)) : 1;
 
-            sim_driver_free(drv);
-            sim_free(s);
-            return rc;
-        }
-        if (sim_step(s, dt, drv != NULL ? &cmd : NULL, &r) != SIM_OK) {
+        if (st != SIM_EDRIVER)
             cli_error("compare: %s", sim_cause(s));
-            sim_driver_free(drv);
-            sim_free(s);
-            return 1;
-        }
-        sum += r.deviation_kmh * dt;
-        sum2 += r.deviation_kmh * r.deviation_kmh * dt;
+        sim_driver_free(drv);
+        sim_free(s);
+        return rc;
     }
+    sum = dev.sum;
+    sum2 = dev.sum2;
     sim_get_totals(s, &t);
     out->distance_km = t.distance_km;
     out->range_km = t.discharge_pct > 0.0 ? t.distance_km * 100.0 / t.discharge_pct : (double)NAN;

@@ -308,6 +308,25 @@ static void hold(struct sim_driver *d, const struct sim_config *c, const struct 
     d->held = next;
 }
 
+enum sim_status sim_drive(struct sim *s, struct sim_driver *d, double dt, sim_record_fn each,
+                          void *ctx)
+{
+    struct sim_command cmd;
+    struct sim_record r;
+    enum sim_status st;
+
+    while (!sim_finished(s)) {
+        if (d != NULL && sim_driver_command(d, s, &cmd) != SIM_OK)
+            return SIM_EDRIVER;
+        st = sim_step(s, dt, d != NULL ? &cmd : NULL, &r);
+        if (st != SIM_OK)
+            return st;
+        if (each != NULL)
+            each(ctx, &r);
+    }
+    return SIM_OK;
+}
+
 enum sim_status sim_driver_command(struct sim_driver *d, const struct sim *s,
                                    struct sim_command *cmd)
 {

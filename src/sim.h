@@ -608,6 +608,14 @@ void sim_driver_free(struct sim_driver *d);
 enum sim_status sim_driver_command(struct sim_driver *d, const struct sim *s,
                                    struct sim_command *cmd);
 
+/* Run s to its end at increments of dt, each commanded by d (NULL: the
+ * schedule followed, backward-facing), each record to each (NULL for none).
+ * SIM_OK; SIM_EDRIVER when the driver failed (sim_driver_fault says how);
+ * or an increment's failure (sim_cause says what). */
+typedef void (*sim_record_fn)(void *ctx, const struct sim_record *r);
+enum sim_status sim_drive(struct sim *s, struct sim_driver *d, double dt, sim_record_fn each,
+                          void *ctx);
+
 /* Its name for showing, as sim_driver_describe gives it; why it failed. */
 const char *sim_driver_name(const struct sim_driver *d);
 const struct sim_driver_fault *sim_driver_fault(const struct sim_driver *d);

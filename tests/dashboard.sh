@@ -7,23 +7,8 @@
 tmp=$(mktemp -d)
 . "$EVSIM_SRCDIR/tests/tmux.sh"
 
-if ! command -v tmux >/dev/null 2>&1; then
-    ok 1 "tmux is needed to test the dashboard (apt-get install tmux)"
-    done_testing
-    exit
-fi
+need_tmux
 
-# start COLSxROWS COMMAND...: a fresh session running COMMAND in a shell,
-# which then reports the exit status and the terminal's modes.
-start() {
-    size=$1
-    shift
-    new_server
-    # The shell ignores SIGINT so that it outlives a Ctrl-C to report on it.
-    # Each drive has a data directory of its own (journals), unless DATA says.
-    tm new-session -d -s t -x "${size%x*}" -y "${size#*x}" \
-        "trap '' INT; unset LC_ALL; LANG=${DASH_LANG:-C.UTF-8}; export LANG; XDG_DATA_HOME=${DATA:-$tmp/data$tmux_runs}; export XDG_DATA_HOME; cd $tmp; $*; echo EXIT=\$?; stty -a | tr ' ;' '\\n\\n' | grep -E '^-?(icanon|echo)\$' | tr '\\n' ' '; echo MODES; sleep 600"
-}
 # Does the screen (on stdin) hold Braille cells (U+2800-28FF)?
 has_braille() { LC_ALL=C grep -q "$(printf '\342')[$(printf '\240-\243')]"; }
 # Or block elements (U+2580-259F) or the present-moment triangle (U+25B2)?

@@ -8,21 +8,7 @@
 tmp=$(mktemp -d)
 . "$EVSIM_SRCDIR/tests/tmux.sh"
 
-if ! command -v tmux >/dev/null 2>&1; then
-    ok 1 "tmux is needed to test the dashboard (apt-get install tmux)"
-    done_testing
-    exit
-fi
-
-# start COLSxROWS COMMAND...: a fresh session running COMMAND, its data in
-# $DATA if set (a history to share), else a directory of its own.
-start() {
-    size=$1
-    shift
-    new_server
-    tm new-session -d -s t -x "${size%x*}" -y "${size#*x}" \
-        "unset LC_ALL; LANG=C.UTF-8; export LANG; XDG_DATA_HOME=${DATA:-$tmp/data$tmux_runs}; export XDG_DATA_HOME; cd $tmp; $*; echo EXIT=\$?; sleep 600"
-}
+need_tmux
 
 E="$EVSIM"
 esc=$(printf '\033')

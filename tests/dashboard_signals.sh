@@ -8,23 +8,9 @@
 tmp=$(mktemp -d)
 . "$EVSIM_SRCDIR/tests/tmux.sh"
 
-if ! command -v tmux >/dev/null 2>&1; then
-    ok 1 "tmux is needed to test the dashboard (apt-get install tmux)"
-    done_testing
-    exit
-fi
+need_tmux
 
 E="$EVSIM"
-
-# start DATA COMMAND...: a fresh session; the shell ignores SIGINT so that
-# it outlives a Ctrl-C to report on it.
-start() {
-    data=$1
-    shift
-    new_server
-    tm new-session -d -s t -x 100 -y 30 \
-        "trap '' INT; unset LC_ALL; LANG=C.UTF-8; export LANG; XDG_DATA_HOME=$data; export XDG_DATA_HOME; cd $tmp; $*; echo EXIT=\$?; stty -a | tr ' ;' '\\n\\n' | grep -E '^-?(icanon|echo)\$' | tr '\\n' ' '; echo MODES; sleep 600"
-}
 
 # A drive under way: paused, five seconds driven at full pedal.
 drive_a_little() {
@@ -38,7 +24,7 @@ for pair in INT:2 TERM:15 HUP:1 PIPE:13 QUIT:3 SEGV:11 ABRT:6 BUS:7 FPE:8; do
     sig=${pair%:*}
     n=${pair#*:}
     data="$tmp/data-$sig"
-    start "$data" "$E --paused"
+    DATA=$data start 100x30 "$E --paused"
     drive_a_little
     kill -"$sig" "$(dash_pid)"
     wait_for 'MODES' && grep -q "EXIT=$((128 + n))" "$tmp/screen" \
@@ -48,7 +34,7 @@ for pair in INT:2 TERM:15 HUP:1 PIPE:13 QUIT:3 SEGV:11 ABRT:6 BUS:7 FPE:8; do
 done
 
 # The next start offers the drive back, whatever stopped it.
-start "$tmp/data-SEGV" "$E"
+DATA=$tmp/data-SEGV start 100x30 "$E"
 wait_for 'a drive was cut short' && grep -q 'stopped at 5.0 s' "$tmp/screen"
 ok $? "after a crash the next start offers the drive back" "$(screen)"
 keys d q

@@ -137,21 +137,35 @@ static void columns_not_lists(void **state)
                                    "not an F5.1 number");
 }
 
+/* A small card deck from READ 2 on: the CVT, the shunt motor, the chopper,
+ * a three-speed schedule in km/h. */
+static const char small_after_read1[] =
+    "25 0.08 0.90\n0.29 0.009 4.5 0 110\n20 2\n"
+    "0.5 1.5\n"
+    "  800  810  820  830  840  850  860  870  880  890\n"
+    " 90.0 90.0 90.0 90.0 90.0 90.0 90.0 90.0 90.0 90.0\n"
+    "  850  850  850  850  850  850  850  850  850  850\n"
+    "  850  850  850  850  850  850  850  850  850  850\n"
+    "0 6.338E-3 .03 20 10 1.5 300 3000 1\n3000\n"
+    " 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0\n"
+    " 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0\n"
+    " 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0\n"
+    "2\n.048\n96 464\n0\n1 3\n10.020.030.099.9\n1\n0\n";
+
+/* The small deck with READ 1 (CD FA PM FM) as given. */
+static const char *small_with(const char *read1)
+{
+    static char text[2048];
+
+    snprintf(text, sizeof text, "%s\n%s", read1, small_after_read1);
+    return text;
+}
+
 /* A well-formed small card: implied decimals, the CVT, the schedule with its
- * inserted 0, km/h. */
+ * inserted 0, km/h; and a repeat count in its READ 1. */
 static void small_card_reads(void **state)
 {
-    const char *text = "0.38, 1.85, 270, 380\n25 0.08 0.90\n0.29 0.009 4.5 0 110\n20 2\n"
-                       "0.5 1.5\n"
-                       "  800  810  820  830  840  850  860  870  880  890\n"
-                       " 90.0 90.0 90.0 90.0 90.0 90.0 90.0 90.0 90.0 90.0\n"
-                       "  850  850  850  850  850  850  850  850  850  850\n"
-                       "  850  850  850  850  850  850  850  850  850  850\n"
-                       "0 6.338E-3 .03 20 10 1.5 300 3000 1\n3000\n"
-                       " 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0\n"
-                       " 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0\n"
-                       " 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0\n"
-                       "2\n.048\n96 464\n0\n1 3\n10.020.030.099.9\n1\n0\n";
+    const char *text = small_with("0.38, 1.85, 270, 380");
     struct sim_config c;
     struct sim_schedule *s;
     struct sim_diags d;
@@ -170,29 +184,9 @@ static void small_card_reads(void **state)
     ENSURE_NEAR(sim_schedule_point_kmh(s, 0), 0.0, 0.0);
     ENSURE_NEAR(sim_schedule_point_kmh(s, 3), 30.0, 1e-12);
     sim_schedule_free(s);
-}
-
-/* r*v is v r times, as FORTRAN's list-directed READ has it: 2*0.38 is the
- * drag coefficient and the frontal area both. */
-static void repeat_counts_read(void **state)
-{
-    const char *text = "2*0.38, 270, 380\n25 0.08 0.90\n0.29 0.009 4.5 0 110\n20 2\n"
-                       "0.5 1.5\n"
-                       "  800  810  820  830  840  850  860  870  880  890\n"
-                       " 90.0 90.0 90.0 90.0 90.0 90.0 90.0 90.0 90.0 90.0\n"
-                       "  850  850  850  850  850  850  850  850  850  850\n"
-                       "  850  850  850  850  850  850  850  850  850  850\n"
-                       "0 6.338E-3 .03 20 10 1.5 300 3000 1\n3000\n"
-                       " 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0\n"
-                       " 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0\n"
-                       " 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0 85.0\n"
-                       "2\n.048\n96 464\n0\n1 3\n10.020.030.099.9\n1\n0\n";
-    struct sim_config c;
-    struct sim_schedule *s;
-    struct sim_diags d;
-
-    (void)state;
-    if (parse(text, &c, &s, &d) != SIM_OK)
+    /* r*v is v r times, as FORTRAN's list-directed READ has it: 2*0.38 is
+     * the drag coefficient and the frontal area both. */
+    if (parse(small_with("2*0.38, 270, 380"), &c, &s, &d) != SIM_OK)
         fail_msg("%s", first(&d));
     ENSURE_NEAR(c.vehicle.drag_coefficient, 0.38, 0.0);
     ENSURE_NEAR(c.vehicle.frontal_area_m2, 0.38, 0.0);
@@ -331,7 +325,6 @@ int main(void)
         cmocka_unit_test(card_equals_ini),
         cmocka_unit_test(columns_not_lists),
         cmocka_unit_test(small_card_reads),
-        cmocka_unit_test(repeat_counts_read),
         cmocka_unit_test(bad_cards),
         cmocka_unit_test(validation_names_read),
         cmocka_unit_test(schedule_end),

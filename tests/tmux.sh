@@ -7,6 +7,8 @@
 #   wait_for RE   until the screen matches (grep -E), 20 s at most; the
 #                 screen it matched is in $tmp/screen
 #   dash_pid      the process the pane's shell runs
+#   need_tmux     a failing test and the end, where there is no tmux
+#   start SIZE CMD  a fresh session running CMD, reporting its end
 #
 # The script's own greps read UTF-8 (each drive gets its own LANG), and the
 # journals and history of its drives stay in $tmp/data, not in the user's.
@@ -38,3 +40,24 @@ wait_for() {
     return 1
 }
 dash_pid() { pgrep -P "$(tm display-message -p -t t '#{pane_pid}')" | head -1; }
+
+# need_tmux: without tmux, one failing test that says so, and the end.
+need_tmux() {
+    command -v tmux >/dev/null 2>&1 && return 0
+    ok 1 "tmux is needed to test the dashboard (apt-get install tmux)"
+    done_testing
+    exit
+}
+
+# start COLSxROWS COMMAND...: a fresh session running COMMAND in a shell,
+# which then reports the exit status and the terminal's modes.  The shell
+# ignores SIGINT so that it outlives a Ctrl-C to report on it.  Each drive
+# has a data directory of its own (journals, history) unless DATA names one;
+# LANG is C.UTF-8 unless DASH_LANG says otherwise.
+start() {
+    size=$1
+    shift
+    new_server
+    tm new-session -d -s t -x "${size%x*}" -y "${size#*x}" \
+        "trap '' INT; unset LC_ALL; LANG=${DASH_LANG:-C.UTF-8}; export LANG; XDG_DATA_HOME=${DATA:-$tmp/data$tmux_runs}; export XDG_DATA_HOME; cd $tmp; $*; echo EXIT=\$?; stty -a | tr ' ;' '\\n\\n' | grep -E '^-?(icanon|echo)\$' | tr '\\n' ' '; echo MODES; sleep 600"
+}

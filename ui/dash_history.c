@@ -181,8 +181,6 @@ static bool run_now(const struct dash *d, const struct sim_driver_spec *spec,
     int states = sim_driver_states(spec, SIM_STAGE_DECK);
     struct sim_config cfg;
     struct sim_driver *drv = NULL;
-    struct sim_command cmd;
-    struct sim_record r;
     struct sim_totals tot;
     struct sim_quality q;
     struct sim *s = NULL;
@@ -192,11 +190,9 @@ static bool run_now(const struct dash *d, const struct sim_driver_spec *spec,
         return false;
     sim_judge(s);
     if (sim_driver_create(spec, s, states, &drv, NULL) == SIM_OK) {
-        while (!sim_finished(s) && sim_driver_command(drv, s, &cmd) == SIM_OK
-               && sim_step(s, 1.0 / SIM_SAMPLE_HZ, &cmd, &r) == SIM_OK)
-            ;
+        ok = sim_drive(s, drv, 1.0 / SIM_SAMPLE_HZ, NULL, NULL) == SIM_OK;
         sim_get_totals(s, &tot);
-        ok = tot.end == SIM_END_SCHEDULE && tot.discharge_pct > 0.0
+        ok = ok && tot.end == SIM_END_SCHEDULE && tot.discharge_pct > 0.0
              && sim_get_quality(s, &q) == SIM_OK;
         if (ok) {
             memset(b, 0, sizeof *b);

@@ -32,4 +32,25 @@ struct sim_config;
 struct sim_schedule;
 void fuzz_drive(const struct sim_config *cfg, const struct sim_schedule *schedule);
 
+/* The libFuzzer entry points of a harness, one line in its file; without
+ * libFuzzer nothing (tests/fuzz_regress calls the harness itself). */
+#ifdef EVSIM_LIBFUZZER
+#define FUZZ_TARGET(harness)                                                                   \
+    int LLVMFuzzerInitialize(int *argc, char ***argv);                                         \
+    int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);                              \
+    int LLVMFuzzerInitialize(int *argc, char ***argv)                                          \
+    {                                                                                          \
+        (void)argc;                                                                            \
+        (void)argv;                                                                            \
+        fuzz_init();                                                                           \
+        return 0;                                                                              \
+    }                                                                                          \
+    int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)                               \
+    {                                                                                          \
+        return harness(data, size);                                                            \
+    }
+#else
+#define FUZZ_TARGET(harness)
+#endif
+
 #endif

@@ -46,20 +46,4 @@ int fuzz_recording(const uint8_t *data, size_t size)
     return 0;
 }
 
-#ifdef EVSIM_LIBFUZZER
-int LLVMFuzzerInitialize(int *argc, char ***argv);
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
-
-int LLVMFuzzerInitialize(int *argc, char ***argv)
-{
-    (void)argc;
-    (void)argv;
-    fuzz_init();
-    return 0;
-}
-
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
-{
-    return fuzz_recording(data, size);
-}
-#endif
+FUZZ_TARGET(fuzz_recording)

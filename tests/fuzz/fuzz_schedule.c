@@ -26,20 +26,4 @@ int fuzz_schedule(const uint8_t *data, size_t size)
     return 0;
 }
 
-#ifdef EVSIM_LIBFUZZER
-int LLVMFuzzerInitialize(int *argc, char ***argv);
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
-
-int LLVMFuzzerInitialize(int *argc, char ***argv)
-{
-    (void)argc;
-    (void)argv;
-    fuzz_init();
-    return 0;
-}
-
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
-{
-    return fuzz_schedule(data, size);
-}
-#endif
+FUZZ_TARGET(fuzz_schedule)
