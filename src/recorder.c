@@ -1,6 +1,7 @@
 /*
  * recorder.c - recordings for the front ends (recorder.h).
  */
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -134,8 +135,11 @@ int recorder_save(const struct recording *r, const char *path, const char **why)
 
     if (savefile_open(&sf, path, why) != 0)
         return -1;
+    /* The write's own reason (a full disk: "No space left on device"), as
+     * the commit gives it for the last of the buffer. */
+    errno = 0;
     if (recording_write(sf.f, r) != 0) {
-        *why = "a write failed";
+        *why = errno != 0 ? strerror(errno) : "a write failed";
         savefile_abort(&sf);
         return -1;
     }
