@@ -79,7 +79,7 @@ static void begin(struct card *c, int n, const char *what)
     c->cur = NULL;   /* each READ starts on a new line */
 }
 
-/* The r of an r*value token (tok, its star at star): FORTRAN's unsigned
+/* SPEC §13: the r of an r*value token (tok, its star at star): FORTRAN's unsigned
  * nonzero integer constant, and no more values than the READ has left, so
  * that a count the deck cannot hold is refused on its own line at once. */
 static bool repeat_count(struct card *c, const char *tok, const char *star, int left, int *reps)

@@ -81,13 +81,9 @@ struct printer {
 static const char *short_deck(const char *deck)
 {
     static char out[SIM_PATH_MAX];
-    const char *slash = strrchr(deck, '/');
-    char *built = NULL;
+    const char *slash = strrchr(deck, '/'), *base = slash != NULL ? slash + 1 : deck;
 
-    snprintf(out, sizeof out, "%s", slash != NULL ? slash + 1 : deck);
-    built = strstr(out, " (built in)");
-    if (built != NULL)
-        *built = '\0';
+    snprintf(out, sizeof out, "%.*s", (int)deckfile_bare_len(base), base);
     return out;
 }
 

@@ -82,7 +82,7 @@ int deckfile_load(const char *path, struct loaded_deck *out)
             cli_error("the built-in reference deck is missing from this build");
             return 1;
         }
-        snprintf(out->name, sizeof out->name, "%s (built in)", CLI_REFERENCE_DECK);
+        snprintf(out->name, sizeof out->name, "%s" DECKFILE_BUILT_IN, CLI_REFERENCE_DECK);
         out->text = malloc(b->len + 1);
         if (out->text == NULL) {
             cli_error("out of memory");
@@ -119,4 +119,11 @@ void deckfile_free(struct loaded_deck *d)
 {
     free(d->text);
     d->text = NULL;
+}
+
+size_t deckfile_bare_len(const char *name)
+{
+    size_t n = strlen(name), b = strlen(DECKFILE_BUILT_IN);
+
+    return n > b && strcmp(name + n - b, DECKFILE_BUILT_IN) == 0 ? n - b : n;
 }

@@ -32,4 +32,9 @@ void deckfile_print_diags(const struct sim_diags *diags);
  * directory" or "is a directory". */
 char *deckfile_read(const char *path, size_t max, size_t *len, const char **why);
 
+/* How the built-in deck's name says so, and a name's length without it
+ * (for where room is short). */
+#define DECKFILE_BUILT_IN " (built in)"
+size_t deckfile_bare_len(const char *name);
+
 #endif

@@ -543,40 +543,59 @@ static double past_empty(double f, void *params)
            - 1.0;
 }
 
-/* The share of the increment the pack lasts at the module current i_mod:
- * 1, or where the discharge would pass 100 % the share f at which it
- * reaches it, so that the run's last increment ends where the pack does
- * and nothing is counted for charge the pack did not have.  The 1983
- * listing runs its last increment whole. */
-static double pack_share(struct sim *s, double i_mod, double dt)
+/* Eq 51-53: the share of the increment the pack lasts at the module
+ * current i_mod, into *share, and the discharge it leaves, into *df: the
+ * whole increment's, or where the discharge would pass 100 % the share at
+ * which it reaches it (and 100 %), so that the run's last increment ends
+ * where the pack does and nothing is counted for charge the pack did not
+ * have.  The 1983 listing runs its last increment whole.  SIM_ENUMERIC
+ * (s->cause says) if the share cannot be solved for. */
+static enum sim_status pack_share(struct sim *s, double i_mod, double dt, double *share,
+                                  double *df)
 {
     struct pack_end p = { s->ah, s->t, i_mod, dt, s->m.cfg.env.temperature_c };
     struct solve_tol tol = { 1e-12, 0.0, NULL };
-    double f;
+    int st;
 
-    if (s->m.listing || past_empty(1.0, &p) <= 0.0)
-        return 1.0;
-    if (past_empty(0.0, &p) >= 0.0)
-        return 0.0;   /* empty at this load from its start */
-    if (solve_bracketed(s->m.solver, past_empty, &p, 0.0, 1.0, &tol, &f) != 0)
-        return 1.0;
-    return f;
+    *share = 1.0;
+    *df = battery_discharge_fraction(s->ah + i_mod * dt / 3600.0, s->t + dt, i_mod, p.temp_c);
+    if (s->m.listing || *df <= 1.0)
+        return SIM_OK;
+    *df = 1.0;
+    if (past_empty(0.0, &p) >= 0.0) {
+        *share = 0.0;   /* empty at this load from its start */
+        return SIM_OK;
+    }
+    st = solve_bracketed(s->m.solver, past_empty, &p, 0.0, 1.0, &tol, share);
+    if (st != 0) {
+        snprintf(s->cause, sizeof s->cause,
+                 "where the pack empties within the increment at t = %.3f s could not be solved "
+                 "(%s)",
+                 s->t + dt, gsl_strerror(st));
+        return SIM_ENUMERIC;
+    }
+    return SIM_OK;
 }
 
-/* Energies, discharge and the record of the accepted trial. */
-static void account(struct sim *s, const struct pt_increment *inc, const struct pt_trial *t,
-                    double sched_kmh, enum sim_phase phase, struct sim_record *r)
+/* Energies, discharge and the record of the accepted trial.  SIM_OK, or
+ * SIM_ENUMERIC with nothing counted. */
+static enum sim_status account(struct sim *s, const struct pt_increment *inc,
+                               const struct pt_trial *t, double sched_kmh, enum sim_phase phase,
+                               struct sim_record *r)
 {
     struct model *m = &s->m;
     const struct sim_config *c = &m->cfg;
-    double i_b = battery_current(s, t), dev;
+    double i_b = battery_current(s, t), dev, share, df, dt, h, v1_kmh, vbar_ms;
     double i_mod = battery_module_current_a(i_b, m->battery_mass_kg, c->battery.nominal_v);
-    double share = pack_share(s, i_mod, inc->dt_s);
-    double dt = share * inc->dt_s, h = dt / 3.6e6;   /* W * s to kWh */
-    /* The speed where the increment ends: its end, or as far as the pack went. */
-    double v1_kmh = share < 1.0 ? s->v * 3.6 + share * (t->v1_kmh - s->v * 3.6) : t->v1_kmh;
-    double vbar_ms = share < 1.0 ? 0.5 * (s->v + v1_kmh / 3.6) : t->vbar_ms;
+    enum sim_status st = pack_share(s, i_mod, inc->dt_s, &share, &df);
 
+    if (st != SIM_OK)
+        return st;
+    dt = share * inc->dt_s;
+    h = dt / 3.6e6;   /* W * s to kWh */
+    /* The speed where the increment ends: its end, or as far as the pack went. */
+    v1_kmh = share < 1.0 ? s->v * 3.6 + share * (t->v1_kmh - s->v * 3.6) : t->v1_kmh;
+    vbar_ms = share < 1.0 ? 0.5 * (s->v + v1_kmh / 3.6) : t->vbar_ms;
     memset(r, 0, sizeof *r);
     s->tot.distance_km += vbar_ms * dt / 1000.0;
     s->tot.regen_kwh += t->regen_w * h;
@@ -604,8 +623,7 @@ static void account(struct sim *s, const struct pt_increment *inc, const struct 
      * pack ran out within the increment, exactly empty. */
     s->ah += i_mod * dt / 3600.0;
     s->t += dt;
-    s->df = share < 1.0 ? 1.0
-                        : battery_discharge_fraction(s->ah, s->t, i_mod, c->env.temperature_c);
+    s->df = df;
     s->v = v1_kmh / 3.6;
     if (t->gear >= 0)
         s->gear = t->gear;
@@ -655,6 +673,7 @@ static void account(struct sim *s, const struct pt_increment *inc, const struct 
     keep_trace(s, r, r->current_limited || r->voltage_limited
                          || (c->ctl.type == SIM_CTL_STEP && t->drawn
                              && t->ctl.step == m->steps.steps - 1));
+    return SIM_OK;
 }
 
 /* After an increment: the end of a pass, of the run, or of the battery. */
@@ -698,6 +717,7 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
     struct roadload_way way;
     size_t seg;
     enum sim_phase phase;
+    enum sim_status st;
 
     SIM_ASSERT(!s->in_step);
     SIM_ASSERT(dt > 0.0 && isfinite(dt));
@@ -763,10 +783,11 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
         s->in_step = false;
         return SIM_ENUMERIC;
     }
-    account(s, &inc, &mt.trial, sched_kmh, phase, out);
-    advance(s);
+    st = account(s, &inc, &mt.trial, sched_kmh, phase, out);
+    if (st == SIM_OK)
+        advance(s);
     s->in_step = false;
-    return SIM_OK;
+    return st;
 }
 
 enum sim_status sim_probe_accel(struct sim *s, double v_kmh, const struct sim_command *cmd,

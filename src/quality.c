@@ -11,7 +11,6 @@
 #define J2951_DT (1.0 / J2951_HZ)
 #define J2951_STOP_MS 0.03          /* speeds at or below this are rest */
 #define J2951_MASS_FACTOR 1.015     /* effective mass over test mass */
-#define TOLERANCE_WINDOW_S 1.0      /* the band looks this far either side */
 #define TOLERANCE_SHORT_S 2.0       /* excursions shorter than this are tolerated */
 
 void sim_tolerance_band(const double *t, const double *target_kmh, size_t n, size_t i,
@@ -19,11 +18,11 @@ void sim_tolerance_band(const double *t, const double *target_kmh, size_t n, siz
 {
     double hi = target_kmh[i], lo = target_kmh[i];
 
-    for (size_t k = i; k-- > 0 && t[k] >= t[i] - TOLERANCE_WINDOW_S - 1e-9;) {
+    for (size_t k = i; k-- > 0 && t[k] >= t[i] - SIM_TOLERANCE_WINDOW_S - 1e-9;) {
         hi = fmax(hi, target_kmh[k]);
         lo = fmin(lo, target_kmh[k]);
     }
-    for (size_t k = i + 1; k < n && t[k] <= t[i] + TOLERANCE_WINDOW_S + 1e-9; k++) {
+    for (size_t k = i + 1; k < n && t[k] <= t[i] + SIM_TOLERANCE_WINDOW_S + 1e-9; k++) {
         hi = fmax(hi, target_kmh[k]);
         lo = fmin(lo, target_kmh[k]);
     }
@@ -35,12 +34,12 @@ void sim_tolerance_band(const double *t, const double *target_kmh, size_t n, siz
  * (times do not decrease, so the window is a run of samples). */
 static bool before_window(const double *t, size_t k, size_t i)
 {
-    return t[k] < t[i] - TOLERANCE_WINDOW_S - 1e-9;
+    return t[k] < t[i] - SIM_TOLERANCE_WINDOW_S - 1e-9;
 }
 
 static bool in_window_ahead(const double *t, size_t k, size_t i)
 {
-    return t[k] <= t[i] + TOLERANCE_WINDOW_S + 1e-9;
+    return t[k] <= t[i] + SIM_TOLERANCE_WINDOW_S + 1e-9;
 }
 
 /* The most samples any window holds: what a queue over it needs. */
@@ -83,7 +82,8 @@ static void extreme_drop_before(struct extreme *q, const double *t, size_t i)
     }
 }
 
-/* The band's edges at every sample in turn, to each(): the cost grows with
+/* SPEC §14: the band's edges at every sample in turn, to each(): 3.2 km/h
+ * outside the highest and lowest target within 1 s.  The cost grows with
  * the samples, not with the samples times those a window holds (2,000 at a
  * 1 ms step).  False if memory is short. */
 static bool each_band(const double *t, const double *target, size_t n,
@@ -115,7 +115,8 @@ static bool each_band(const double *t, const double *target, size_t n,
     return true;
 }
 
-/* The excursions out of the band, judged a sample at a time. */
+/* SPEC §14: the excursions out of the band, judged a sample at a time (2 s
+ * or more is a violation; slow at full available power is allowed). */
 struct judge {
     const double *t, *driven;
     const unsigned char *full;
@@ -161,6 +162,7 @@ static void each_band_slowly(const double *t, const double *target, size_t n, st
     }
 }
 
+/* SPEC §14 (40 CFR 86.115): the whole trace judged. */
 void sim_tolerance(const double *t, const double *driven_kmh, const double *target_kmh,
                    const unsigned char *full, size_t n, int *violations, double *violation_s,
                    double *excused_s)

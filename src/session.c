@@ -11,7 +11,6 @@
 
 #include "session.h"
 
-#define BAND_WINDOW_S 1.0            /* the band looks 1 s either side (sim_tolerance_band) */
 #define BAND_SAMPLES 8               /* schedule samples each side: the drive's 8 Hz */
 
 #define HIST_FIRST 16384              /* samples: a FUDS at 1/8 s, with room */
@@ -39,6 +38,25 @@ static enum sim_status hist_push(struct session *s, double t, double kmh)
     return SIM_OK;
 }
 
+/* The hand-over about to be logged, indexed; and no command since it. */
+static bool note_handover(struct session *s)
+{
+    if (s->n_handovers == s->handovers_cap) {
+        size_t cap = s->handovers_cap ? 2 * s->handovers_cap : 16;
+        size_t *h = realloc(s->handovers, cap * sizeof *h);
+
+        if (h == NULL) {
+            s->events_failed = true;
+            return false;
+        }
+        s->handovers = h;
+        s->handovers_cap = cap;
+    }
+    s->handovers[s->n_handovers++] = s->n_events;
+    s->last_command = -1;
+    return true;
+}
+
 static struct session_event *log_event(struct session *s, enum session_event_kind kind, int a,
                                        const struct sim_driver_class *driver)
 {
@@ -57,6 +75,8 @@ static struct session_event *log_event(struct session *s, enum session_event_kin
         s->events = e;
         s->events_cap = cap;
     }
+    if (kind == EVENT_DRIVER && !note_handover(s))
+        return NULL;
     e = &s->events[s->n_events++];
     memset(e, 0, sizeof *e);
     e->k = s->k;
@@ -120,6 +140,8 @@ static enum sim_status begin(struct session *s)
     s->k = 0;
     s->n_events = 0;
     s->events_failed = false;
+    s->n_handovers = 0;
+    s->last_command = -1;
     s->trace_hash = SESSION_HASH_START;
     sim_get_totals(s->sim, &s->totals);
     /* At rest at t = 0, judged from the start; the history has room. */
@@ -160,7 +182,16 @@ void session_stop(struct session *s)
     free(s->hist_t);
     free(s->hist_kmh);
     free(s->events);
+    free(s->handovers);
     memset(s, 0, sizeof *s);
+}
+
+enum sim_status session_new_drive(struct session *s)
+{
+    s->script = NULL;
+    s->script_n = s->script_next = 0;
+    s->script_stop = 0;
+    return begin(s);
 }
 
 enum sim_status session_restart(struct session *s)
@@ -180,6 +211,20 @@ enum sim_status session_restart(struct session *s)
     return session_set_driver(s, &who);
 }
 
+/* You take the wheel back; if even the deck's own stage cannot be had
+ * again, the drive cannot go on.  False then. */
+static bool take_the_wheel(struct session *s)
+{
+    enum sim_status st = session_set_driver(s, &(struct sim_driver_spec){ .cls = NULL });
+
+    if (st != SIM_OK) {
+        s->failed = st;
+        s->ended = true;
+        return false;
+    }
+    return true;
+}
+
 void session_play(struct session *s, const struct session_event *events, size_t n)
 {
     s->script = events;
@@ -187,7 +232,7 @@ void session_play(struct session *s, const struct session_event *events, size_t 
     s->script_next = 0;
     s->script_stop = 0;
     if (events == NULL && s->who.cls != NULL && s->driver == NULL)
-        session_set_driver(s, &(struct sim_driver_spec){ .cls = NULL });
+        take_the_wheel(s);
     /* Who drives from the start shows at once, not one increment late. */
     if (events != NULL && s->k == 0)
         apply_due(s);
@@ -223,22 +268,17 @@ static void pedal_command(const struct session *s, struct sim_command *cmd)
  * asks is kept whenever it changes. */
 static void log_command(struct session *s, const struct sim_command *cmd)
 {
-    const struct session_event *last = NULL;
+    const struct sim_command *last = s->last_command >= 0 ? &s->events[s->last_command].cmd : NULL;
     struct session_event *e;
 
-    for (size_t i = s->n_events; i-- > 0;) {
-        if (s->events[i].kind == EVENT_COMMAND) {
-            last = &s->events[i];
-            break;
-        }
-        if (s->events[i].kind == EVENT_DRIVER)
-            break;
-    }
-    if (last != NULL && memcmp(&last->cmd, cmd, sizeof *cmd) == 0)
+    if (last != NULL && last->step == cmd->step && last->motor_v == cmd->motor_v
+        && last->brake == cmd->brake && last->clutch == cmd->clutch)
         return;
     e = log_event(s, EVENT_COMMAND, 0, NULL);
-    if (e != NULL)
+    if (e != NULL) {
         e->cmd = *cmd;
+        s->last_command = (long)(e - s->events);
+    }
 }
 
 /* The controller's command into *cmd.  A controller that fails hands the
@@ -257,8 +297,7 @@ static bool controller_command(struct session *s, struct sim_command *cmd)
         s->ended = true;
         return false;
     }
-    session_set_driver(s, &(struct sim_driver_spec){ .cls = NULL });
-    return true;
+    return take_the_wheel(s);
 }
 
 void session_step(struct session *s)
@@ -366,10 +405,6 @@ enum sim_status session_set_driver(struct session *s, const struct sim_driver_sp
      * asked; the built-in ones drive again, as they drove. */
     if (st == SIM_OK && (who->cls->arg == NULL || s->script == NULL)) {
         st = sim_driver_create(who, s->sim, states, &d, &s->fault);
-        if (st == SIM_EDRIVER && s->forgiving) {
-            sim_set_power_stage(s->sim, s->states);
-            return st;
-        }
     }
     if (st != SIM_OK) {
         /* Leave the wheel where it was, on its own stage; if even that
@@ -537,7 +572,7 @@ void session_band(const struct session *s, double t, double *lower, double *uppe
     double ts[N], kmh[N];
 
     for (int k = 0; k < N; k++) {
-        ts[k] = t + (k - BAND_SAMPLES) / (double)BAND_SAMPLES * BAND_WINDOW_S;
+        ts[k] = t + (k - BAND_SAMPLES) / (double)BAND_SAMPLES * SIM_TOLERANCE_WINDOW_S;
         kmh[k] = session_schedule_kmh(s, ts[k]);
     }
     sim_tolerance_band(ts, kmh, N, BAND_SAMPLES, lower, upper);
@@ -559,13 +594,11 @@ int session_stretches(const struct session *s, struct session_stretch *out, int 
         return 0;
     out[n].from_s = 0.0;
     snprintf(out[n++].who, sizeof out[0].who, "you");
-    for (size_t i = 0; i < s->n_events; i++) {
-        const struct session_event *e = &s->events[i];
+    for (size_t i = 0; i < s->n_handovers; i++) {
+        const struct session_event *e = &s->events[s->handovers[i]];
         struct session_stretch *st;
         struct sim_driver_spec who = { .cls = e->driver, .variant = e->a, .source = e->source };
 
-        if (e->kind != EVENT_DRIVER)
-            continue;
         /* A hand-over at the same increment replaces the stretch before. */
         st = n > 0 && (long)lround(out[n - 1].from_s / s->dt) == e->k ? &out[n - 1]
              : n < max                                                ? &out[n++]
@@ -613,6 +646,31 @@ int session_shares(const struct session *s, struct session_share *out, int max)
         }
     }
     return n;
+}
+
+int session_shares_text(const struct session *s, char *out, size_t n, size_t width)
+{
+    struct session_share sh[8];
+    int k = session_shares(s, sh, 8);
+    size_t used = 0;
+
+    out[0] = '\0';
+    for (int i = 0; i < k; i++) {
+        char one[96];
+        size_t len = (size_t)snprintf(one, sizeof one, "%s%s %.0f %%", i > 0 ? ", " : "",
+                                      sh[i].who, 100.0 * sh[i].share);
+        /* Room for this one, and for the "+N more" after it if others follow. */
+        size_t more = i + 1 < k ? (size_t)snprintf(NULL, 0, ", +%d more", k - i - 1) : 0;
+
+        if (i > 0 && used + len + more > width) {
+            snprintf(out + used, n - used, ", +%d more", k - i);
+            break;
+        }
+        used += (size_t)snprintf(out + used, n - used, "%s", one);
+        if (used >= n)
+            break;
+    }
+    return k;
 }
 
 void session_owner(const struct session *s, char *out, size_t n)

@@ -70,6 +70,12 @@ struct session {
     struct session_event *events;
     size_t n_events, events_cap;
     bool events_failed;              /* out of memory logging them: no recording */
+    /* Where in events the hand-overs are (who drove which stretch, without
+     * reading every pedal and command), and the controller's command logged
+     * since the last of them, or -1. */
+    size_t *handovers;
+    size_t n_handovers, handovers_cap;
+    long last_command;
     unsigned long long trace_hash;   /* of every increment's record, to check a replay */
     /* A recording played back: its events, each applied before the increment
      * it came before; the pedal is then the recording's, not yours. */
@@ -86,8 +92,13 @@ enum sim_status session_start(struct session *s, const struct sim_config *deck,
                               const struct sim_schedule *schedule, double dt);
 void session_stop(struct session *s);
 
-/* The same drive from the start, with the same driver. */
+/* The same drive from the start, with the same driver (a recording: as it
+ * was recorded). */
 enum sim_status session_restart(struct session *s);
+
+/* A new drive from the start, you at the wheel on the deck's own stage:
+ * no controller is made again only to be put away. */
+enum sim_status session_new_drive(struct session *s);
 
 /* One increment under the current driver; ends the drive at the schedule's
  * end or an empty battery.  A failure ends it too (s->failed). */
@@ -126,6 +137,11 @@ struct session_share {
 };
 
 int session_shares(const struct session *s, struct session_share *out, int max);
+
+/* The shares as text into out[0..n), most first, as many as fit in width
+ * columns and how many more there were: "you 72 %, micro 3 28 %",
+ * "operator 92 %, +3 more".  How many drivers there were. */
+int session_shares_text(const struct session *s, char *out, size_t n, size_t width);
 
 /* The name the history keeps a drive by: the driver who drove most of it,
  * "you" only if you drove (almost) all of it, "you (NN %)" if most but not

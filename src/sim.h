@@ -666,6 +666,7 @@ void sim_tolerance_band(const double *t, const double *target_kmh, size_t n, siz
                         double *lower, double *upper);
 
 #define SIM_TOLERANCE_KMH 3.2            /* 2 mph */
+#define SIM_TOLERANCE_WINDOW_S 1.0       /* s, the band looks either side */
 
 /* ---- The optimal set-point regulator (report ch. V, Eq 60-68). ---- */
 

@@ -8,7 +8,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "deckfile.h"
 #include "fuzz/fuzz.h"
+
+#define FUZZ_INPUT_MAX (64u << 20)   /* as big as a recording may be */
 
 static const struct harness {
     const char *name;
@@ -22,25 +25,6 @@ static const struct harness {
 };
 
 static int tests_run;
-
-static unsigned char *slurp(const char *path, size_t *size)
-{
-    FILE *f = fopen(path, "rb");
-    unsigned char *buf = NULL;
-    long n;
-
-    if (f == NULL)
-        return NULL;
-    if (fseek(f, 0, SEEK_END) == 0 && (n = ftell(f)) >= 0 && fseek(f, 0, SEEK_SET) == 0
-        && (buf = malloc((size_t)n + 1)) != NULL && fread(buf, 1, (size_t)n, f) == (size_t)n) {
-        *size = (size_t)n;
-    } else {
-        free(buf);
-        buf = NULL;
-    }
-    fclose(f);
-    return buf;
-}
 
 /* Does name end with ending (NULL: any file but the directory's own)? */
 static int ends_with(const char *name, const char *ending)
@@ -63,21 +47,21 @@ static int run_dir(const struct harness *h, const char *dir, const char *ending)
     if (d == NULL)
         return 0;
     while ((e = readdir(d)) != NULL) {
-        char path[4096];
-        unsigned char *data;
+        char path[4096], *data;
+        const char *why;
         size_t size = 0;
 
         if (!ends_with(e->d_name, ending))
             continue;
         snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-        data = slurp(path, &size);
+        data = deckfile_read(path, FUZZ_INPUT_MAX, &size, &why);
         if (data == NULL) {
-            printf("not ok %d - %s: %s cannot be read\n", ++tests_run, h->name, path);
+            printf("not ok %d - %s: %s cannot be read: %s\n", ++tests_run, h->name, path, why);
             bad = 1;
             continue;
         }
         fflush(stdout);
-        h->run(data, size);
+        h->run((const uint8_t *)data, size);
         printf("ok %d - %s: %s\n", ++tests_run, h->name, path);
         free(data);
     }

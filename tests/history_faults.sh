@@ -163,21 +163,16 @@ ok $? "the next run, the history free, keeps the pending run and its own" \
     "$(cat "$tmp/err")" "$(XDG_DATA_HOME="$busy" "$EVSIM" history --wide 2>&1)"
 
 # --- The disk is full. ---
-# A small file system of the test's own (tmpfs, in a mount namespace that
-# goes with it; a user namespace too for anyone but root), a run kept on it,
-# then filled up.
+# A small file system of the test's own, a run kept on it, then filled up.
 full="$tmp/full"
 mkdir "$full"
-ns=-m
-[ "$(id -u)" -eq 0 ] || ns=-rm
-unshare $ns sh -c '
-    mount -t tmpfs -o size=512k evsim-test "$0" || exit
+on_small_fs "$full" 512k '
     XDG_DATA_HOME="$0" "$EVSIM" run --json >/dev/null 2>&1
     dd if=/dev/zero of="$0/filler" bs=4k 2>/dev/null
     XDG_DATA_HOME="$0" "$EVSIM" run --json >"$1/full.out" 2>"$1/full.err"
     echo $? >"$1/full.rc"
     XDG_DATA_HOME="$0" "$EVSIM" history >"$1/fullh.out" 2>"$1/fullh.err"
-    echo $? >"$1/fullh.rc"' "$full" "$tmp" 2>"$tmp/ns.err"
+    echo $? >"$1/fullh.rc"' "$tmp" 2>"$tmp/ns.err"
 [ "$(cat "$tmp/full.rc" 2>/dev/null)" = 0 ] && grep -q '"distance_km"' "$tmp/full.out" \
     && grep -q "^evsim: the run is not kept in the history: $full/evsim/history.sqlite: .*: the disk is full" \
         "$tmp/full.err"

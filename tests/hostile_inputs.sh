@@ -106,18 +106,14 @@ awk "BEGIN { exit !($pct == 100) }" && grep -q '"end": "battery"' "$tmp/json"
 ok $? "a 1.1 kg pack ends at 100 %, not past it (got $pct)" "$(cat "$tmp/json")"
 
 # --- A full disk: a recording says so, and leaves nothing behind. ---
-# A small file system of the test's own (tmpfs in a mount namespace of its
-# own; a user namespace too for anyone but root), filled up.
+# A small file system of the test's own, filled up.
 full="$tmp/full"
 mkdir "$full"
-ns=-m
-[ "$(id -u)" -eq 0 ] || ns=-rm
-unshare $ns sh -c '
-    mount -t tmpfs -o size=64k evsim-test "$0" || exit
+on_small_fs "$full" 64k '
     dd if=/dev/zero of="$0/filler" bs=4k 2>/dev/null
     "$1" run --record "$0/r.evrec" --summary --no-history >/dev/null 2>"$2/full.err"
     echo $? >"$2/full.rc"
-    ls "$0" >"$2/full.ls"' "$full" "$E" "$tmp" 2>"$tmp/ns.err"
+    ls "$0" >"$2/full.ls"' "$E" "$tmp" 2>"$tmp/ns.err"
 [ "$(cat "$tmp/full.rc" 2>/dev/null)" = 1 ] \
     && grep -q "r.evrec: cannot save the recording: No space left on device" "$tmp/full.err" \
     && [ "$(cat "$tmp/full.ls")" = filler ]

@@ -67,24 +67,19 @@ int main(void)
 {
     const char *hours_env = getenv("SOAK_HOURS");
     double hours = hours_env != NULL ? atof(hours_env) : 24.0, driven = 0.0, next_hour = 3600.0;
-    const struct sim_builtin *b = sim_builtin_find("testbed.deck");
-    struct sim_diags d = { .file = "testbed.deck" };
-    struct sim_config cfg;
-    struct sim_schedule *sched = NULL;
+    struct run_options o = { .repeat_given = true, .repeat = 0, .states = SIM_STAGE_DECK };
+    struct run_setup setup;
     struct session s;
     long first_peak = -1, last_peak = -1, peak = 0, rss, drives = 1, hand_overs = 0;
     int turn = 0;
     clock_t cpu0 = clock();
 
     gsl_set_error_handler_off();
-    sim_config_default(&cfg);
-    if (b == NULL || sim_deck_parse(b->text, b->len, &cfg, &d) != SIM_OK
-        || sim_schedule_make(&cfg.schedule, cfg.program.compat, &sched, &d) != SIM_OK) {
-        fprintf(stderr, "soak: cannot load the reference deck\n");
+    /* The reference deck over the FUDS until the pack is empty, as
+     * `evsim --repeat until-empty` sets it up. */
+    if (setup_load(&o, &setup) != 0)
         return 1;
-    }
-    cfg.schedule.repeat = 0;         /* the FUDS until the pack is empty */
-    if (session_start(&s, &cfg, sched, 1.0 / SIM_SAMPLE_HZ) != SIM_OK) {
+    if (session_start(&s, &setup.deck.cfg, setup.schedule, 1.0 / SIM_SAMPLE_HZ) != SIM_OK) {
         fprintf(stderr, "soak: cannot start a drive\n");
         return 1;
     }
@@ -132,6 +127,6 @@ int main(void)
            drives, hand_overs, (double)(clock() - cpu0) / CLOCKS_PER_SEC, SETTLED_DRIVE,
            first_peak, last_peak);
     session_stop(&s);
-    sim_schedule_free(sched);
+    setup_free(&setup);
     return first_peak > 0 && last_peak > first_peak + first_peak / 20;
 }

@@ -45,3 +45,17 @@ bad() {
     [ "$rc" -eq 2 ] && grep -q -- "$want" "$tmp/bad" && sanitizer_clean "$tmp/bad"
     ok $? "evsim $* fails with status 2: $want" "status $rc" "$(cat "$tmp/bad")"
 }
+
+# on_small_fs DIR SIZE SCRIPT [ARG...]: sh -c SCRIPT with DIR a file system
+# of its own of SIZE (tmpfs), $0 in the script and ARGs after it, in a mount
+# namespace that goes with it (a user namespace too for anyone but root).
+on_small_fs() {
+    small_dir=$1
+    small_size=$2
+    small_script=$3
+    shift 3
+    small_ns=-m
+    [ "$(id -u)" -eq 0 ] || small_ns=-rm
+    unshare $small_ns sh -c "mount -t tmpfs -o size=$small_size evsim-test \"\$0\" || exit
+$small_script" "$small_dir" "$@"
+}

@@ -21,7 +21,6 @@
 #include "sim.h"
 
 #define DECKS 300                    /* random decks a run of the test */
-#define MAX_INCREMENTS 2000          /* the short schedule's, with room */
 
 static uint64_t rng;
 static long runs, increments;        /* driven, for the summary */
@@ -99,6 +98,9 @@ static void random_deck(const char *name, char *out, size_t size)
 }
 
 struct watch {
+    const struct sim *s;
+    bool listing;                    /* the 1983 mode's arithmetic */
+    bool ok;
     double last_ah;
     char why[200];
 };
@@ -156,6 +158,19 @@ static const char *keep_deck(uint64_t seed, const char *text)
     return path;
 }
 
+/* Each record against the invariants, until one breaks. */
+static void watch_record(void *ctx, const struct sim_record *r)
+{
+    struct watch *w = ctx;
+    struct sim_totals t;
+
+    if (!w->ok)
+        return;
+    sim_get_totals(w->s, &t);
+    w->ok = record_holds(w, r, w->listing, w->listing && t.end == SIM_END_BATTERY);
+    increments++;
+}
+
 /* The deck cfg driven by spec (cls NULL: following the schedule) over a
  * short schedule; fails the test with the seed if an invariant breaks.  A
  * driver that cannot be made for the deck (a stage it cannot fit) is no
@@ -169,11 +184,10 @@ static void drive(const struct sim_config *deck, const struct sim_driver_spec *s
     struct sim_schedule *sched = NULL;
     struct sim_driver *drv = NULL;
     struct sim *s = NULL;
-    struct watch w = { 0.0, "" };
-    struct sim_record r;
+    struct watch w = { .ok = true };
     struct sim_totals t;
-    struct sim_command cmd;
-    bool ok = true;
+    enum sim_status st;
+    bool ok;
 
     if (sim_config_power_stage(deck, states, &cfg) != SIM_OK)
         return;
@@ -190,20 +204,14 @@ static void drive(const struct sim_config *deck, const struct sim_driver_spec *s
         sim_schedule_free(sched);
         return;
     }
-    for (int i = 0; i < MAX_INCREMENTS && !sim_finished(s) && ok; i++) {
-        enum sim_status st;
-
-        if (drv != NULL && sim_driver_command(drv, s, &cmd) != SIM_OK)
-            break;
-        st = sim_step(s, drv != NULL ? 1.0 / SIM_SAMPLE_HZ : 1.0, drv != NULL ? &cmd : NULL, &r);
-        if (st == SIM_ENUMERIC)
-            break;   /* said as a failure of the run, with its cause: not a wrong number */
+    w.s = s;
+    w.listing = cfg.program.compat == SIM_COMPAT_1983;
+    st = sim_drive(s, drv, drv != NULL ? 1.0 / SIM_SAMPLE_HZ : 1.0, watch_record, &w);
+    /* A driver that fails, or a power balance that cannot be solved, is said
+     * as a failure of the run, with its cause: not a wrong number. */
+    if (st != SIM_EDRIVER && st != SIM_ENUMERIC)
         assert_int_equal(st, SIM_OK);
-        sim_get_totals(s, &t);
-        ok = record_holds(&w, &r, cfg.program.compat == SIM_COMPAT_1983,
-                          cfg.program.compat == SIM_COMPAT_1983 && t.end == SIM_END_BATTERY);
-        increments++;
-    }
+    ok = w.ok;
     sim_get_totals(s, &t);
     runs++;
     if (ok && cfg.program.compat == SIM_COMPAT_DEFAULT && t.battery_chemical_kwh > 1e-9) {

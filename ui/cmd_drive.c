@@ -3,6 +3,7 @@
  * deck): the dashboard, where you drive the schedule live or watch one of
  * the controllers drive it.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -52,6 +53,9 @@ static bool find_orphan(char *path, size_t n, struct recording *rec, struct run_
     snprintf(bad, sizeof bad, "%s.bad", path);
     if (rename(path, bad) == 0)
         fprintf(stderr, "evsim: the cut-short drive cannot be recovered; set aside as %s\n", bad);
+    else
+        fprintf(stderr, "evsim: the cut-short drive %s cannot be recovered, nor set aside: %s\n",
+                path, strerror(errno));
     return false;
 }
 

@@ -56,6 +56,15 @@ struct dash_history_table {
     char err[600];                   /* why there is none to show, or "" */
 };
 
+/* What the whole drive's picture was drawn of: the session, as far as its
+ * samples went, in which rectangle, in Braille or not. */
+struct dash_picture {
+    const struct session *s;
+    size_t hist_n;
+    struct rect r;
+    bool unicode;
+};
+
 struct dash {
     struct session drive;
     const char *deck_name;
@@ -73,9 +82,11 @@ struct dash {
     struct plot plot;                /* the trace's, drawn on canvas */
     struct canvas whole_canvas;      /* the whole drive's picture */
     struct plot whole_plot;
+    struct dash_picture picture;     /* what it was drawn of (s NULL: nothing yet) */
     bool whole;                      /* a replay shows the whole drive (w) */
-    struct session recorded;         /* a replay's whole drive, once w asks for it */
-    bool recorded_ready;
+    struct session recorded;         /* a replay's whole drive once w asks for it (sim NULL
+                                        until then) */
+    bool recorded_failed;            /* it could not be played (said once) */
     unsigned char *judged;           /* each sample of the drive outside its band? */
     size_t judged_n, judged_cap;
     char message[160];               /* the status line's, until message_until (wall s) */
@@ -97,6 +108,14 @@ struct dash {
     double *ghost_t, *ghost_kmh;
     size_t ghost_n;
     struct dash_history_table history;    /* read when the history view opens */
+    /* The report's drivers run on this deck and schedule for that view, once
+     * each while the dashboard is open (a recovery brings another deck). */
+    struct dash_ran {
+        char name[64];
+        bool ok;                     /* it finished the schedule: row is its */
+        struct dash_history_best row;
+    } ran[DASH_HISTORY_ROWS];
+    int n_ran;
     /* Your own controller (--controller lua:FILE or exec:COMMAND), cls NULL
      * if none, served by the dashboard: what it prints goes to the status
      * line. */
@@ -116,6 +135,8 @@ struct dash {
  * draw it; load a ghost from a recording or your best drive.  Messages go
  * to the status line. */
 void dash_keep_drive(struct dash *d);
+/* Is the drive saved as it is now (every event in its recording)? */
+bool dash_saved_whole(const struct dash *d);
 void dash_note_saved(struct dash *d);
 void dash_open_history(struct dash *d);
 void view_history(const struct dash *d);
@@ -136,23 +157,33 @@ const char *dash_schedule_label(const char *name);
 /* The views: each draws its part of the layout on stdscr. */
 void view_title(const struct dash *d);
 void view_trace(struct dash *d);
+/* The speed axis's top, found once for each schedule the dashboard drives. */
+double dash_top_kmh(struct dash *d);
 void view_gauges(const struct dash *d);
 void view_annunciators(const struct dash *d);
 void view_status(const struct dash *d);
 void view_help(struct dash *d);
 void view_confirm(const struct dash *d, const char *question);
 void view_overview(struct dash *d, const char *title);
-const char *dash_end_reason(const struct session *s);
 void view_recover(const struct dash *d);
 void view_goto(const struct dash *d);
+void view_too_small(const struct dash *d);
+
+/* A new drive in d->drive (restarted, recovered): what the whole drive's
+ * picture knew of the last one is forgotten. */
+void dash_forget_drive(struct dash *d);
+
+/* Why the drive ended, as the whole drive's picture is titled: "The
+ * schedule is done", "The battery is exhausted", ... */
+const char *dash_end_reason(const struct session *s);
 
 /* A replay (dash_replay.c): its length, s (its result's time, or the
- * schedule's passes); its whole recorded drive, played to the end once
- * asked (NULL if not a replay, or out of memory); and that freed. */
+ * schedule's passes); its whole recorded drive (the replay itself at its
+ * end, else played to the end once asked; NULL if not a replay, or out of
+ * memory, said once); and that freed. */
 double dash_replay_length(const struct dash *d);
 const struct session *dash_replay_whole(struct dash *d);
 void dash_replay_free(struct dash *d);
-void view_too_small(const struct dash *d);
 
 /* The dashboard's options from the command line. */
 struct dash_options {

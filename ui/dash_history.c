@@ -19,21 +19,7 @@
 #include "theme.h"
 #include "widgets.h"
 
-/* Each driver's share of the drive, for the history: "you 72 %, micro 3 28 %";
- * "" if one drove it all. */
-static void drive_shares(const struct session *s, char *out, size_t n)
-{
-    struct session_share sh[8];
-    int k = session_shares(s, sh, 8);
-    size_t used = 0;
-
-    out[0] = '\0';
-    for (int i = 0; k > 1 && i < k && used < n; i++)
-        used += (size_t)snprintf(out + used, n - used, "%s%s %.0f %%", i > 0 ? ", " : "",
-                                 sh[i].who, 100.0 * sh[i].share);
-}
-
-static bool saved_whole(const struct dash *d)
+bool dash_saved_whole(const struct dash *d)
 {
     return d->saved_path[0] != '\0'
            && d->saved_events == (long)d->drive.n_events + (d->drive.ended ? 1 : 0);
@@ -53,8 +39,10 @@ void dash_keep_drive(struct dash *d)
     if (d->opts->play != NULL || d->setup == NULL || d->history_id != 0 || d->drive.failed != SIM_OK)
         return;
     session_owner(&d->drive, who, sizeof who);
-    drive_shares(&d->drive, shares, sizeof shares);
-    if (saved_whole(d))
+    /* Each driver's share for the history, "" if one drove it all. */
+    if (session_shares_text(&d->drive, shares, sizeof shares, sizeof shares - 1) < 2)
+        shares[0] = '\0';
+    if (dash_saved_whole(d))
         absolute(d->saved_path, rec, sizeof rec);
     d->message[0] = '\0';
     d->history_id = batch_keep("drive", d->setup, who, shares, 0, &d->drive.totals,
@@ -212,7 +200,25 @@ static bool run_now(const struct dash *d, const struct sim_driver_spec *spec,
 /* The report's drivers the history has no run of yet are run now, on this
  * deck and schedule (a tenth of a second for the FUDS), so that a fresh
  * install's view has them beside yours. */
-static void run_missing(const struct dash *d, struct dash_history_table *t)
+/* The driver's run now, as an earlier opening of the view made it or
+ * made now; NULL if it could not finish. */
+static const struct dash_history_best *ran_now(struct dash *d, const struct sim_driver_spec *spec,
+                                               const char *name)
+{
+    struct dash_ran *r;
+
+    for (int i = 0; i < d->n_ran; i++)
+        if (strcmp(d->ran[i].name, name) == 0)
+            return d->ran[i].ok ? &d->ran[i].row : NULL;
+    if (d->n_ran == DASH_HISTORY_ROWS)
+        return NULL;
+    r = &d->ran[d->n_ran++];
+    snprintf(r->name, sizeof r->name, "%s", name);
+    r->ok = run_now(d, spec, &r->row);
+    return r->ok ? &r->row : NULL;
+}
+
+static void run_missing(struct dash *d, struct dash_history_table *t)
 {
     const struct sim_driver_class *c;
     int passes = d->drive.deck->schedule.repeat;
@@ -223,13 +229,14 @@ static void run_missing(const struct dash *d, struct dash_history_table *t)
         for (int k = 0; k < SIM_DRIVER_SHOWN_MAX && c->arg == NULL && t->n < DASH_HISTORY_ROWS;
              k++) {
             struct sim_driver_spec spec = { .cls = c, .variant = c->shown[k] };
+            const struct dash_history_best *row;
             char name[64];
 
             if (k > 0 && c->shown[k] == 0)
                 break;
             sim_driver_describe(&spec, name, sizeof name);
-            if (!has_row(t, name) && run_now(d, &spec, &t->rows[t->n]))
-                t->n++;
+            if (!has_row(t, name) && (row = ran_now(d, &spec, name)) != NULL)
+                t->rows[t->n++] = *row;
         }
     }
 }

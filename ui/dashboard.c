@@ -260,12 +260,15 @@ static void restart(struct dash *d, double *owed)
     const char *why;
 
     /* The drive just saved is named before the new one's message. */
-    if (d->saved_path[0] != '\0' && d->saved_events == (long)d->drive.n_events + d->drive.ended)
+    if (d->saved_path[0] != '\0' && dash_saved_whole(d))
         snprintf(saved, sizeof saved, "saved to %s; ", d->saved_path);
-    if (session_restart(&d->drive) != SIM_OK) {
+    /* A replay plays again as recorded; a drive starts anew, yours. */
+    if ((d->opts->play != NULL ? session_restart(&d->drive) : session_new_drive(&d->drive))
+        != SIM_OK) {
         dash_say(d, "cannot restart: out of memory");
         return;
     }
+    dash_forget_drive(d);
     if (d->journal != NULL && journal_restart(d->journal, &why) != 0)
         journal_failed(d, why);
     *owed = 0.0;
@@ -279,8 +282,7 @@ static void restart(struct dash *d, double *owed)
     d->saved_path[0] = '\0';
     d->saved_events = -1;
     d->history_id = 0;
-    /* It is yours, at the wall clock's pace, running. */
-    session_set_driver(&d->drive, &(struct sim_driver_spec){ .cls = NULL });
+    /* At the wall clock's pace, running. */
     d->rate = DASH_RATE_ONE;
     d->paused = false;
     dash_say(d, "%sa new drive: you drive, at %s (? lists who can take the wheel)", saved,
@@ -338,8 +340,7 @@ static void pedal_key(struct dash *d, const struct key_action *a)
 /* Would quitting or starting again lose a drive? */
 static bool unsaved(const struct dash *d)
 {
-    return d->opts->play == NULL && d->drive.stepped
-           && (long)d->drive.n_events + (d->drive.ended ? 1 : 0) != d->saved_events;
+    return d->opts->play == NULL && d->drive.stepped && !dash_saved_whole(d);
 }
 
 /* s: the drive as a recording, in the current directory unless saved
@@ -415,7 +416,7 @@ static void seek(struct dash *d, double t, double *owed)
 static void journal_begin(struct dash *d)
 {
     struct recording rec;
-    const char *why;
+    const char *why = "out of memory";   /* the recorder's failures; the journal says its own */
 
     if (d->journal == NULL || d->opts->play != NULL || d->setup == NULL)
         return;
@@ -445,10 +446,14 @@ static void recover(struct dash *d, double *owed)
     struct session *s = &d->drive;
 
     session_stop(s);
+    dash_forget_drive(d);
+    d->n_ran = 0;   /* its deck and schedule may be others */
     if (session_start(s, &rs->deck.cfg, rs->schedule, rs->dt) != SIM_OK) {
         dash_say(d, "cannot recover the drive: its vehicle does not build");
         return;
     }
+    /* As the drive it takes over: a controller that fails hands back. */
+    s->forgiving = true;
     session_play(s, o->recover->events, o->recover->n_events);
     while (!s->ended && s->k < o->recover_k)
         session_step(s);
@@ -573,7 +578,9 @@ static void drive_key(struct dash *d, const struct key_action *a, bool *quit, do
             dash_say(d, "you have the wheel already");
         break;
     case ACT_HAND_OVER:
-        hand_over_key(d, (size_t)a->arg);
+        /* The classes the dashboard keeps a variant for. */
+        if ((size_t)a->arg < DASH_DRIVER_CLASSES)
+            hand_over_key(d, (size_t)a->arg);
         break;
     case ACT_CLUTCH:
         if (!session_clutch_toggle(s))
@@ -591,6 +598,12 @@ static void drive_key(struct dash *d, const struct key_action *a, bool *quit, do
     default:
         break;
     }
+}
+
+/* A box or a question closes: back to the drive, or to its end. */
+static void close_overlay(struct dash *d)
+{
+    d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
 }
 
 static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
@@ -616,7 +629,7 @@ static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
         return;
     }
     if ((d->overlay == OVERLAY_HELP || d->overlay == OVERLAY_HISTORY) && !d->layout.too_small) {
-        d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
+        close_overlay(d);
         return;
     }
     if (d->overlay == OVERLAY_RECOVER && !d->layout.too_small) {
@@ -641,13 +654,13 @@ static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
         } else if ((ch == KEY_BACKSPACE || ch == 127 || ch == 8) && n > 0) {
             d->goto_text[n - 1] = '\0';
         } else if (ch == '\r' || ch == '\n' || ch == KEY_ENTER) {
-            d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
+            close_overlay(d);
             if (cli_number(d->goto_text, &t) && t >= 0.0)
                 seek(d, t, owed);
             else
                 dash_say(d, "go to: '%s' is not a time in seconds", d->goto_text);
         } else {
-            d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
+            close_overlay(d);
         }
         return;
     }
@@ -658,7 +671,7 @@ static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
 
         if (d->overlay == OVERLAY_CONFIRM_QUIT)
             *quit = yes;
-        d->overlay = d->drive.ended ? OVERLAY_END : OVERLAY_NONE;
+        close_overlay(d);
         if (yes && !*quit)
             restart(d, owed);
         return;
@@ -723,12 +736,12 @@ static void draw(struct dash *d)
     /* A q pressed on the small screen is not owed to a later one. */
     d->quit_armed = false;
     view_title(d);
-    /* The trace (the trace's axis is found there), or the whole drive in one
-     * picture: at the end, and in a replay whenever asked. */
-    view_trace(d);
+    /* The trace, or the whole drive in one picture: at the end, and in a
+     * replay whenever asked. */
     if (d->whole || d->drive.ended) {
         view_overview(d, d->drive.ended ? dash_end_reason(&d->drive) : "The recording");
     } else {
+        view_trace(d);
         view_gauges(d);
         view_annunciators(d);
     }
@@ -885,6 +898,7 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     enum sim_status st;
     struct loop_stats stats = { 0.0, 0, 0.0, 0.0 };
     struct journal journal;
+    const char *cannot;
     int sig;
 
     if (!term_is_tty()) {
@@ -892,10 +906,10 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
                         "(evsim --help lists the commands)\n");
         return 2;
     }
-    if (term_cannot_draw() != NULL) {
+    if ((cannot = term_cannot_draw()) != NULL) {
         fprintf(stderr, "evsim: the dashboard cannot draw here: %s; run it in a terminal that "
                         "can (TERM=xterm-256color, say), or use 'evsim run'\n",
-                term_cannot_draw());
+                cannot);
         return 2;
     }
     memset(&d, 0, sizeof d);
@@ -915,12 +929,13 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     }
     d.opts = o;
     d.saved_events = -1;
-    for (size_t i = 0; i < DASH_DRIVER_CLASSES && sim_driver_class_at(i) != NULL; i++)
-        d.last_variant[i] = sim_driver_class_at(i)->shown[0];
-    if (o->driver.cls != NULL)
-        for (size_t i = 0; i < DASH_DRIVER_CLASSES && sim_driver_class_at(i) != NULL; i++)
-            if (sim_driver_class_at(i) == o->driver.cls)
-                d.last_variant[i] = o->driver.variant;
+    /* Each class's key goes on from its first variant, or from the one the
+     * command line gave. */
+    for (size_t i = 0; i < DASH_DRIVER_CLASSES && sim_driver_class_at(i) != NULL; i++) {
+        const struct sim_driver_class *c = sim_driver_class_at(i);
+
+        d.last_variant[i] = c == o->driver.cls ? o->driver.variant : c->shown[0];
+    }
     d.setup = o->setup;
     d.argc = o->argc;
     d.argv = o->argv;
@@ -956,8 +971,7 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     /* The screen that said where the drive was saved is gone: say it again. */
     if (d.saved_path[0] != '\0')
         printf("evsim: the drive %s in %s ('evsim replay %s' plays it back)\n",
-               d.saved_events == (long)d.drive.n_events + d.drive.ended ? "is saved"
-                                                                        : "as it was last saved is",
+               dash_saved_whole(&d) ? "is saved" : "as it was last saved is",
                d.saved_path, d.saved_path);
     /* Quit as asked, the journal has served; ended by a signal (a closed
      * terminal, a kill), it stays to be recovered next time. */

@@ -9,11 +9,11 @@
 
 #include "plot.h"
 #include "theme.h"
+#include "widgets.h"
 
 #define SPEED_TICK_KMH 20.0
 #define GHOST_DASH_PX 2              /* the ghost's dashes and gaps, pixels along it */
 #define SPAN_STEP_S 0.25             /* a compressed column's schedule, sampled this often */
-#define BAND_WINDOW_S 1.0            /* the band looks 1 s either side (SPEC §14) */
 
 static bool band_room(struct plot *p, int w)
 {
@@ -120,7 +120,8 @@ static void span_band(const struct session *s, double from, double to, double *s
 
     *smin = INFINITY;
     *smax = -INFINITY;
-    for (double t = from - BAND_WINDOW_S; t <= to + BAND_WINDOW_S + 1e-9; t += SPAN_STEP_S) {
+    for (double t = from - SIM_TOLERANCE_WINDOW_S; t <= to + SIM_TOLERANCE_WINDOW_S + 1e-9;
+         t += SPAN_STEP_S) {
         double v = session_schedule_kmh(s, fmax(t, 0.0));
 
         bmin = fmin(bmin, v);
@@ -285,9 +286,7 @@ static void draw_axes(const struct plot *p, bool unicode)
         mvaddstr(base + row, x0 + PLOT_LABEL_COLS - 1, unicode ? "\u2524" : "+");
     }
     /* Seconds along the bottom, and the present moment. */
-    move(bottom, x0);
-    for (int x = 0; x < p->r.w; x++)
-        addch(' ');
+    widget_blank(bottom, x0, p->r.w);
     mvaddstr(bottom, x0 + PLOT_LABEL_COLS - 1, unicode ? "\u2514" : "+");
     for (double t = ceil(fmax(p->t0, 0.0) / tick) * tick;; t += tick) {
         int col = (int)floor((t - p->t0) / p->s_per_col);
@@ -321,9 +320,7 @@ static void draw_legend(const struct plot *p, bool unicode, bool ghost)
     };
     int x = p->r.x + p->r.w, y = p->r.y;
 
-    move(y, p->r.x);
-    for (int i = 0; i < p->r.w; i++)
-        addch(' ');
+    widget_blank(y, p->r.x, p->r.w);
     attrset(theme_attr(STYLE_LABEL));
     mvaddstr(y, p->r.x, "km/h");
     for (int i = (int)(sizeof keys / sizeof keys[0]) - 1; i >= (ghost ? 0 : 1); i--) {

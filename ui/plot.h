@@ -35,15 +35,16 @@ struct plot {
 };
 
 /* How a speed series is drawn: your speed heavy (two pixels deep in
- * Braille) and red where a flag says it left the band; a ghost dashed; the
- * schedule plain. */
-enum plot_style { PLOT_HEAVY, PLOT_DASHED, PLOT_PLAIN };
+ * Braille) and red where a flag says it left the band; a ghost dashed.  (The
+ * schedule is plot_schedule's, a plain line.) */
+enum plot_style { PLOT_HEAVY, PLOT_DASHED };
 
 /* A plot in r (a legend row, then at least 3 rows, then the axis row) of
  * the time from t0 at s_per_col seconds a column, the speeds to top_kmh,
  * drawn on canvas.  False if r is too small or memory is short. */
 bool plot_begin(struct plot *p, struct canvas *canvas, const struct rect *r, bool unicode,
                 double t0, double s_per_col, double top_kmh, int present);
+/* The plot's own arrays freed (its canvas is the caller's). */
 void plot_free(struct plot *p);
 
 /* The band and the schedule of the session across the plot.  span: each

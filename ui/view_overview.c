@@ -45,6 +45,25 @@ static const unsigned char *judged(struct dash *d, const struct session *s)
     return d->judged;
 }
 
+void dash_forget_drive(struct dash *d)
+{
+    d->judged_n = 0;
+    d->picture.s = NULL;
+}
+
+/* Is the picture on whole_canvas that of s as it is now, in r?  If not,
+ * it is noted as being drawn now. */
+static bool picture_current(struct dash *d, const struct session *s, const struct rect *r)
+{
+    struct dash_picture now = { s, s->hist_n, *r, d->unicode };
+
+    if (d->picture.s == now.s && d->picture.hist_n == now.hist_n
+        && memcmp(&d->picture.r, &now.r, sizeof now.r) == 0 && d->picture.unicode == now.unicode)
+        return true;
+    d->picture = now;
+    return false;
+}
+
 /* The time the picture spans: the whole cycle (every pass), or as far as
  * the drive went if that is further (until empty). */
 static double span_s(const struct session *s)
@@ -63,9 +82,7 @@ static void draw_stretches(const struct session *s, const struct plot *p, int y)
     int n = session_stretches(s, st, 32);
     double end = sim_time(s->sim);
 
-    move(y, p->r.x);
-    for (int i = 0; i < p->r.w; i++)
-        addch(' ');
+    widget_blank(y, p->r.x, p->r.w);
     attrset(theme_attr(STYLE_LABEL));
     mvaddstr(y, p->r.x, "who");
     for (int i = 0; i < n; i++) {
@@ -90,29 +107,6 @@ static void draw_stretches(const struct session *s, const struct plot *p, int y)
     attrset(A_NORMAL);
 }
 
-/* Each driver's share, most first, as many as fit in width and how many
- * more there were. */
-static void shares_line(const struct session *s, char *out, size_t size, size_t width)
-{
-    struct session_share sh[8];
-    int k = session_shares(s, sh, 8);
-    size_t used = 0;
-
-    out[0] = '\0';
-    for (int i = 0; i < k; i++) {
-        char one[96], more[24];
-        int n = snprintf(one, sizeof one, "%s%s %.0f %%", i > 0 ? ", " : "", sh[i].who,
-                         100.0 * sh[i].share);
-
-        snprintf(more, sizeof more, ", +%d more", k - i - 1);
-        if (used + (size_t)n + (i + 1 < k ? strlen(more) : 0) > width && i > 0) {
-            snprintf(out + used, size - used, ", +%d more", k - i);
-            return;
-        }
-        used += (size_t)snprintf(out + used, size - used, "%s", one);
-    }
-}
-
 /* The summary, a line a figure, label and value, each short enough for
  * half of an 80-column screen (SUMMARY_LABEL + SUMMARY_VALUE). */
 static int summary_lines(const struct session *s, char lines[SUMMARY_ROWS][2][96])
@@ -122,7 +116,7 @@ static int summary_lines(const struct session *s, char lines[SUMMARY_ROWS][2][96
     int n = 0;
 
     snprintf(lines[n][0], sizeof lines[0][0], "driven by");
-    shares_line(s, lines[n++][1], sizeof lines[0][1], SUMMARY_VALUE);
+    session_shares_text(s, lines[n++][1], sizeof lines[0][1], SUMMARY_VALUE);
     snprintf(lines[n][0], sizeof lines[0][0], "time");
     snprintf(lines[n++][1], sizeof lines[0][1], "%.1f s, %.3f km", t->time_s, t->distance_km);
     snprintf(lines[n][0], sizeof lines[0][0], "battery");
@@ -186,12 +180,19 @@ void view_overview(struct dash *d, const char *title)
                     d->unicode ? "\u25b2" : "^");
     else
         widget_text(top, 1, d->cols - 2, theme_attr(STYLE_VALUE), "%s: the whole drive", title);
-    if (r.h < 5 || !plot_begin(&d->whole_plot, &d->whole_canvas, &r, d->unicode, 0.0, per_col,
-                               d->top_kmh, present))
+    if (r.h < 5)
         return;
-    plot_schedule(&d->whole_plot, s, true);
-    plot_series(&d->whole_plot, s->hist_t, s->hist_kmh, out, out != NULL ? s->hist_n : 0,
-                LAYER_ACTUAL, PLOT_HEAVY);
+    /* The picture is drawn again only when the drive or the screen changed;
+     * each frame puts it on the screen, the replay's place moved. */
+    if (!picture_current(d, s, &r)) {
+        if (!plot_begin(&d->whole_plot, &d->whole_canvas, &r, d->unicode, 0.0, per_col,
+                        dash_top_kmh(d), present))
+            return;
+        plot_schedule(&d->whole_plot, s, true);
+        plot_series(&d->whole_plot, s->hist_t, s->hist_kmh, out, out != NULL ? s->hist_n : 0,
+                    LAYER_ACTUAL, PLOT_HEAVY);
+    }
+    d->whole_plot.present = present;
     plot_draw(&d->whole_plot, d->unicode, false);
     draw_stretches(s, &d->whole_plot, r.y + r.h);
     n = summary_lines(s, lines);

@@ -1,7 +1,8 @@
 /*
- * view_panels.c - the title and status rows, and what is laid over the
- * dashboard: the help, a question, the end-of-run panel, and the screen a
- * terminal too small for the dashboard gets instead.
+ * view_panels.c - the title and status rows (a replay's with its place, the
+ * end's with the keys that work there), and what is laid over the
+ * dashboard: the help, a question, a time to go to, a drive to recover, and
+ * the screen a terminal too small for the dashboard gets instead.
  */
 #include <math.h>
 #include <stdio.h>
@@ -36,18 +37,15 @@ static const char *title_left(const struct dash *d, int room)
     static char text[SIM_PATH_MAX + 128];
     const char *deck = d->deck_name, *schedule = dash_schedule_label(d->schedule_name);
     const char *replay = d->opts->play != NULL ? "replay of " : "";
-    size_t deck_len = strlen(deck);
-    const char *built_in = " (built in)";
-    size_t bl = strlen(built_in);
-    int trim = deck_len > bl && strcmp(deck + deck_len - bl, built_in) == 0 ? (int)bl : 0;
+    int bare = (int)deckfile_bare_len(deck);
 
     snprintf(text, sizeof text, "evsim  %s%s  %s", replay, deck, schedule);
     if (columns(text) <= room)
         return text;
-    snprintf(text, sizeof text, "evsim  %s%.*s  %s", replay, (int)deck_len - trim, deck, schedule);
+    snprintf(text, sizeof text, "evsim  %s%.*s  %s", replay, bare, deck, schedule);
     if (columns(text) <= room)
         return text;
-    snprintf(text, sizeof text, "evsim  %.*s  %s", (int)deck_len - trim, deck, schedule);
+    snprintf(text, sizeof text, "evsim  %.*s  %s", bare, deck, schedule);
     if (columns(text) <= room)
         return text;
     snprintf(text, sizeof text, "evsim  %s", schedule);
@@ -66,9 +64,7 @@ void view_title(const struct dash *d)
              d->lagging && !d->paused ? " LAGGING" : "", sim_time(s->sim));
     rc = columns(right);
     attrset(theme_attr(STYLE_TITLE));
-    move(r->y, 0);
-    for (int x = 0; x < r->w; x++)
-        addch(' ');
+    widget_blank(r->y, 0, r->w);
     /* The deck's name gives way to who drives, the rate and the time, and
      * to the schedule's: its "(built in)", then its "replay of", then itself. */
     widget_text(r->y, 1, r->w - rc - 2, theme_attr(STYLE_TITLE), "%s",
@@ -255,25 +251,26 @@ void view_recover(const struct dash *d)
                 "r  recovers it      d  discards it      any other key: later");
 }
 
+/* text centred on row y of a screen cols wide (cut at its edge). */
+static void centred(int y, const char *text, int cols)
+{
+    int len = columns(text);
+
+    mvaddnstr(y, len < cols ? (cols - len) / 2 : 0, text, cols);
+}
+
 void view_too_small(const struct dash *d)
 {
     char msg[120];
-    int rows = d->rows, cols = d->cols, len;
+    int rows = d->rows, cols = d->cols;
     const char *by = d->unicode ? "\u00d7" : "x";
 
-    len = snprintf(msg, sizeof msg, "terminal too small (have %d%s%d, need %d%s%d): paused", cols,
-                   by, rows, LAYOUT_MIN_COLS, by, LAYOUT_MIN_ROWS);
-    if (d->unicode)
-        len -= 2;   /* each x is two bytes but one column */
+    snprintf(msg, sizeof msg, "terminal too small (have %d%s%d, need %d%s%d): paused", cols, by,
+             rows, LAYOUT_MIN_COLS, by, LAYOUT_MIN_ROWS);
     erase();
     attrset(A_BOLD);
-    mvaddnstr(rows / 2 - 1 > 0 ? rows / 2 - 1 : 0, len < cols ? (cols - len) / 2 : 0, msg, cols);
+    centred(rows / 2 - 1 > 0 ? rows / 2 - 1 : 0, msg, cols);
     attrset(A_NORMAL);
-    {
-        const char *q = d->quit_armed ? "q again quits without saving the drive" : "q quits";
-        int ql = (int)strlen(q);
-
-        mvaddnstr(rows / 2 + 1 < rows ? rows / 2 + 1 : rows - 1, ql < cols ? (cols - ql) / 2 : 0, q,
-                  cols);
-    }
+    centred(rows / 2 + 1 < rows ? rows / 2 + 1 : rows - 1,
+            d->quit_armed ? "q again quits without saving the drive" : "q quits", cols);
 }

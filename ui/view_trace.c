@@ -14,8 +14,7 @@
 #define PRESENT_AT 0.7               /* of the plot's width */
 #define MIN_AHEAD_S 22.0             /* at least this much schedule ahead */
 
-/* The speed axis, found once for each schedule the dashboard drives. */
-static double speed_top(struct dash *d)
+double dash_top_kmh(struct dash *d)
 {
     if (d->top_for != d->drive.schedule) {
         d->top_for = d->drive.schedule;
@@ -35,7 +34,7 @@ void view_trace(struct dash *d)
         present = cols - (int)ceil(MIN_AHEAD_S / SECONDS_PER_COL);
     if (!plot_begin(&d->plot, &d->canvas, r, d->unicode,
                     sim_time(s->sim) - present * SECONDS_PER_COL, SECONDS_PER_COL,
-                    speed_top(d), present))
+                    dash_top_kmh(d), present))
         return;
     plot_schedule(&d->plot, s, false);
     plot_series(&d->plot, d->ghost_t, d->ghost_kmh, NULL, d->ghost_n, LAYER_GHOST, PLOT_DASHED);

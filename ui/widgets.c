@@ -49,15 +49,19 @@ void widget_bar(int y, int x, int width, double fraction, attr_t fill, bool unic
     attrset(A_NORMAL);
 }
 
+void widget_blank(int y, int x, int width)
+{
+    move(y, x);
+    for (int i = 0; i < width; i++)
+        addch(' ');
+}
+
 struct rect widget_box(int y, int x, int h, int w, const char *title, bool unicode)
 {
     struct rect in = { x + 2, y + 1, w - 4, h - 2 };
 
-    for (int row = y; row < y + h; row++) {
-        move(row, x);
-        for (int col = 0; col < w; col++)
-            addch(' ');
-    }
+    for (int row = y; row < y + h; row++)
+        widget_blank(row, x, w);
     if (unicode) {
         cchar_t cc[6];
         const wchar_t parts[6] = { L'\u250c', L'\u2510', L'\u2514', L'\u2518', L'\u2500', L'\u2502' };

@@ -16,6 +16,9 @@
 void widget_text(int y, int x, int width, attr_t attr, const char *fmt, ...)
     __attribute__((format(printf, 5, 6)));
 
+/* width blank cells from (y, x), in the attributes set. */
+void widget_blank(int y, int x, int width);
+
 /* A bar of width cells filled to fraction (0-1). */
 void widget_bar(int y, int x, int width, double fraction, attr_t fill, bool unicode);
 
