@@ -231,6 +231,17 @@ double sim_driver_sample_hz(const struct sim_driver *d)
     return 1.0 / d->interval_s;
 }
 
+double sim_schedule_at(const struct sim *s, double t_s)
+{
+    const struct sim_schedule *sc = sim_get_schedule(s);
+    int passes = sim_get_config(s)->schedule.repeat;
+
+    /* Pass after pass the schedule starts again; after the last, rest. */
+    if (passes > 0 && t_s > sim_schedule_duration(sc) * passes)
+        return 0.0;
+    return sim_schedule_speed_kmh(sc, fmax(t_s, 0.0));
+}
+
 int driver_stage_voltages(const struct sim_config *c, const struct sim_state *st, double *v)
 {
     if (c->ctl.type != SIM_CTL_STEP)

@@ -78,10 +78,6 @@ extern const struct driver_view_field driver_view_fields[DRIVER_VIEW_FIELDS];
 void driver_view(const struct sim_driver *d, const struct sim *s, const struct sim_state *st,
                  double *values);
 
-/* The scheduled speed at drive time t (km/h), pass after pass, at rest
- * after the last; what schedule_at(t) and ahead_kmh give. */
-double driver_schedule_at(const struct sim *s, double t);
-
 /* A power stage's state for an accelerator of 0-1 and a brake of 0-1, as the
  * operator's pedal is met: the motor voltage of that share of the most. */
 void driver_ask_pedal(const struct sim_state *st, double accel, double brake,

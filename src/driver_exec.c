@@ -264,7 +264,7 @@ static void write_request(const struct sim_driver *d, const struct sim *s,
     }
     for (int k = 1; k <= DRIVER_AHEAD_S && used < n; k++)
         used += (size_t)snprintf(out + used, n - used, "%s%.17g", k == 1 ? ", \"ahead_kmh\": [" : ", ",
-                                 driver_schedule_at(s, st->t_s + k));
+                                 sim_schedule_at(s, st->t_s + k));
     if (used < n)
         snprintf(out + used, n - used, "]}");
 }

@@ -186,7 +186,7 @@ static int schedule_at(lua_State *L)
     int arg = lua_istable(L, 1) ? 2 : 1;
     double t = luaL_checknumber(L, arg);
 
-    lua_pushnumber(L, ld->sim != NULL ? driver_schedule_at(ld->sim, t) : 0.0);
+    lua_pushnumber(L, ld->sim != NULL ? sim_schedule_at(ld->sim, t) : 0.0);
     return 1;
 }
 

@@ -1,10 +1,8 @@
 /*
  * driver_view.c - what a controller of the user's own sees (driver.h): the
- * vehicle's state at a sample as named fields, the schedule ahead, and the
- * pedal its answer works.  Lua scripts and programs share it.
+ * vehicle's state at a sample as named fields, and the pedal its answer
+ * works.  Lua scripts and programs share it.
  */
-#include <math.h>
-
 #include "driver.h"
 
 const struct driver_view_field driver_view_fields[DRIVER_VIEW_FIELDS] = {
@@ -28,16 +26,6 @@ const struct driver_view_field driver_view_fields[DRIVER_VIEW_FIELDS] = {
     { "brake_g", VIEW_NUMBER, "the deceleration a full brake gives, g" },
 };
 
-double driver_schedule_at(const struct sim *s, double t)
-{
-    const struct sim_schedule *sc = sim_get_schedule(s);
-    int passes = sim_get_config(s)->schedule.repeat;
-
-    if (passes > 0 && t > sim_schedule_duration(sc) * passes)
-        return 0.0;
-    return sim_schedule_speed_kmh(sc, fmax(t, 0.0));
-}
-
 void driver_view(const struct sim_driver *d, const struct sim *s, const struct sim_state *st,
                  double *v)
 {
@@ -47,7 +35,7 @@ void driver_view(const struct sim_driver *d, const struct sim *s, const struct s
     v[k++] = st->t_s;
     v[k++] = d->interval_s;
     v[k++] = st->speed_kmh;
-    v[k++] = driver_schedule_at(s, st->t_s);
+    v[k++] = sim_schedule_at(s, st->t_s);
     v[k++] = d->accel_kmh_s;
     v[k++] = sim_grade_pct(&c->env, st->distance_km);
     v[k++] = st->motor_rpm;

@@ -420,6 +420,11 @@ const char *sim_cause(const struct sim *s);
 const struct sim_config *sim_get_config(const struct sim *s);
 double sim_test_mass_kg(const struct sim *s);
 
+/* The schedule's speed (km/h) at the run's time t_s, pass after pass as the
+ * run drives them, at rest once its passes are done (before the start, the
+ * start's). */
+double sim_schedule_at(const struct sim *s, double t_s);
+
 /* ---- The design option (SPEC §8). ---- */
 
 /* Why a design iteration stopped. */
