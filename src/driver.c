@@ -183,7 +183,6 @@ enum sim_status sim_driver_create(const struct sim_driver_spec *spec, struct sim
     d = calloc(1, sizeof *d);
     if (d == NULL)
         return SIM_ENOMEM;
-    d->cls = c;
     d->spec = *spec;
     d->states = states;
     d->held.clutch = -1;
@@ -207,7 +206,7 @@ void sim_driver_free(struct sim_driver *d)
 {
     if (d == NULL)
         return;
-    d->cls->ops->free(d->self);
+    d->spec.cls->ops->free(d->self);
     free(d);
 }
 
@@ -219,11 +218,6 @@ const char *sim_driver_name(const struct sim_driver *d)
 const struct sim_driver_fault *sim_driver_fault(const struct sim_driver *d)
 {
     return &d->fault;
-}
-
-const struct sim_driver_spec *sim_driver_spec(const struct sim_driver *d)
-{
-    return &d->spec;
 }
 
 double sim_driver_sample_hz(const struct sim_driver *d)
@@ -350,12 +344,12 @@ enum sim_status sim_driver_command(struct sim_driver *d, const struct sim *s,
         d->seen_t = st.t_s;
         d->seen_kmh = st.speed_kmh;
     }
-    if (d->cls->ops->watch != NULL)
-        d->cls->ops->watch(d->self, &st);
+    if (d->spec.cls->ops->watch != NULL)
+        d->spec.cls->ops->watch(d->self, &st);
     if (st.t_s + 1e-9 >= d->next_sample_t) {
         struct driver_ask ask = { 0.0, -1, 0.0 };
 
-        status = d->cls->ops->sample(d, s, &st, &ask);
+        status = d->spec.cls->ops->sample(d, s, &st, &ask);
         if (status == SIM_OK)
             hold(d, sim_get_config(s), &st, &ask);
         while (d->next_sample_t <= st.t_s + 1e-9)

@@ -27,8 +27,7 @@ struct driver_ask {
 /* The frame each driver runs in: the sampling clock, the command held
  * between samples and the contactors' dwell. */
 struct sim_driver {
-    const struct sim_driver_class *cls;
-    struct sim_driver_spec spec;
+    struct sim_driver_spec spec;     /* spec.cls its class */
     void *self;                      /* the class's own state */
     int states;                      /* 3, 6, 256 or SIM_STAGE_DECK */
     double interval_s;               /* between samples, s: the class sets it */

@@ -200,7 +200,7 @@ enum sim_status {
     SIM_ENUMERIC,                    /* a GSL call failed; the message says which */
     SIM_EFINISHED,                   /* the run has already ended */
     SIM_ENOCONVERGE,                 /* the design option found no vehicle */
-    SIM_EDRIVER                      /* a driver failed; sim_driver_cause() says how */
+    SIM_EDRIVER                      /* a driver failed; sim_driver_fault() says how */
 };
 
 /* A programming error in the core (a step re-entered, an argument no
@@ -625,8 +625,7 @@ enum sim_status sim_drive(struct sim *s, struct sim_driver *d, double dt, sim_re
 const char *sim_driver_name(const struct sim_driver *d);
 const struct sim_driver_fault *sim_driver_fault(const struct sim_driver *d);
 
-/* The spec it was made from; how often it samples, Hz. */
-const struct sim_driver_spec *sim_driver_spec(const struct sim_driver *d);
+/* How often it samples, Hz. */
 double sim_driver_sample_hz(const struct sim_driver *d);
 
 #define SIM_SAMPLE_HZ 8.0
