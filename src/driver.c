@@ -84,11 +84,14 @@ bool sim_driver_parse(const char *word, struct sim_driver_spec *out)
             if (colon == NULL || colon[1] == '\0')
                 return false;
             out->source = colon + 1;
-        } else if (c->variant_max == 0 ? colon != NULL
-                                : colon == NULL
-                                      || !whole_in(colon + 1, c->variant_min, c->variant_max,
-                                                   &out->variant))
+        } else if (c->variant_max == 0) {
+            /* A class without variants: its name alone. */
+            if (colon != NULL)
+                return false;
+        } else if (colon == NULL
+                   || !whole_in(colon + 1, c->variant_min, c->variant_max, &out->variant)) {
             return false;
+        }
         out->cls = c;
         return true;
     }
