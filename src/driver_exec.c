@@ -329,7 +329,11 @@ static void exec_describe(const struct sim_driver_spec *spec, char *out, size_t 
 }
 
 static const struct sim_driver_ops exec_ops = {
-    driver_states_asked, exec_create, NULL, exec_sample, exec_describe, exec_free,
+    .states = driver_states_asked,
+    .create = exec_create,
+    .sample = exec_sample,
+    .describe = exec_describe,
+    .free = exec_free,
 };
 
 const struct sim_driver_class driver_exec_class = {

@@ -59,7 +59,11 @@ static void lqr_describe(const struct sim_driver_spec *spec, char *out, size_t n
 }
 
 static const struct sim_driver_ops lqr_ops = {
-    lqr_states, lqr_create, NULL, lqr_sample, lqr_describe, free,
+    .states = lqr_states,
+    .create = lqr_create,
+    .sample = lqr_sample,
+    .describe = lqr_describe,
+    .free = free,
 };
 
 const struct sim_driver_class driver_lqr_class = {

@@ -509,7 +509,11 @@ static void lua_describe(const struct sim_driver_spec *spec, char *out, size_t n
 }
 
 static const struct sim_driver_ops lua_ops = {
-    driver_states_asked, lua_create, NULL, lua_sample, lua_describe, lua_driver_free,
+    .states = driver_states_asked,
+    .create = lua_create,
+    .sample = lua_sample,
+    .describe = lua_describe,
+    .free = lua_driver_free,
 };
 
 const struct sim_driver_class driver_lua_class = {

@@ -211,7 +211,11 @@ static void micro_describe(const struct sim_driver_spec *spec, char *out, size_t
 }
 
 static const struct sim_driver_ops micro_ops = {
-    micro_states, micro_create, NULL, micro_sample, micro_describe, free,
+    .states = micro_states,
+    .create = micro_create,
+    .sample = micro_sample,
+    .describe = micro_describe,
+    .free = free,
 };
 
 const struct sim_driver_class driver_micro_class = {

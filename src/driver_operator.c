@@ -112,7 +112,12 @@ static void operator_describe(const struct sim_driver_spec *spec, char *out, siz
 }
 
 static const struct sim_driver_ops operator_ops = {
-    driver_states_asked, operator_create, operator_watch, operator_sample, operator_describe, free,
+    .states = driver_states_asked,
+    .create = operator_create,
+    .watch = operator_watch,
+    .sample = operator_sample,
+    .describe = operator_describe,
+    .free = free,
 };
 
 const struct sim_driver_class driver_operator_class = {
