@@ -69,7 +69,6 @@ struct driver_view_field {
 };
 
 #define DRIVER_VIEW_FIELDS 18
-#define DRIVER_AHEAD_S 10            /* the program's ahead_kmh: the schedule 1 s .. 10 s on */
 
 extern const struct driver_view_field driver_view_fields[DRIVER_VIEW_FIELDS];
 
@@ -90,6 +89,7 @@ int driver_stage_voltages(const struct sim_config *c, const struct sim_state *st
  * nothing asked of the motor. */
 double driver_brake_for(bool motor_asked, double speed_kmh, double set_kmh);
 
+/* v, or lo or hi if it lies beyond one of them. */
 double driver_clamp(double v, double lo, double hi);
 
 /* A class's own power stage: the one asked for (the deck's by default). */

@@ -14,6 +14,7 @@
 
 #define EXEC_LINE_MAX 4096
 #define EXEC_JSON_DEPTH 32
+#define EXEC_AHEAD_S 10              /* the program's ahead_kmh: the schedule 1 s .. 10 s on */
 
 struct exec_driver {
     const struct sim_driver_host *host;
@@ -262,7 +263,7 @@ static void write_request(const struct sim_driver *d, const struct sim *s,
             used += (size_t)snprintf(out + used, n - used, "%s\"%s\": %.17g", sep,
                                      driver_view_fields[i].name, v[i]);
     }
-    for (int k = 1; k <= DRIVER_AHEAD_S && used < n; k++)
+    for (int k = 1; k <= EXEC_AHEAD_S && used < n; k++)
         used += (size_t)snprintf(out + used, n - used, "%s%.17g", k == 1 ? ", \"ahead_kmh\": [" : ", ",
                                  sim_schedule_at(s, st->t_s + k));
     if (used < n)
