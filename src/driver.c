@@ -196,8 +196,10 @@ enum sim_status sim_driver_create(const struct sim_driver_spec *spec, struct sim
     c->ops->describe(spec, d->name, sizeof d->name);
     st = c->ops->create(d, s);
     if (st != SIM_OK) {
+        /* What the class had built of itself goes with the frame. */
         if (fault != NULL)
             *fault = d->fault;
+        c->ops->free(d->self);
         free(d);
         return st;
     }

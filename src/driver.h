@@ -44,7 +44,8 @@ struct sim_driver_ops {
     /* The power stage it works, asked for `requested` (sim_driver_states). */
     int (*states)(int variant, int requested);
     /* Fill d->self and d->interval_s for the vehicle of s as it is now;
-     * SIM_EDRIVER with d->fault filled if it cannot start. */
+     * SIM_EDRIVER with d->fault filled if it cannot start.  On a failure
+     * the frame frees d->self as far as it was made. */
     enum sim_status (*create)(struct sim_driver *d, struct sim *s);
     /* Every increment, before any sample (NULL: nothing to watch). */
     void (*watch)(void *self, const struct sim_state *st);
@@ -54,6 +55,7 @@ struct sim_driver_ops {
                               const struct sim_state *st, struct driver_ask *ask);
     /* The name for showing. */
     void (*describe)(const struct sim_driver_spec *spec, char *out, size_t n);
+    /* Its state freed: NULL, or as far as create made it. */
     void (*free)(void *self);
 };
 

@@ -19,6 +19,7 @@
 struct exec_driver {
     const struct sim_driver_host *host;
     void *link;                      /* the host's handle on the program */
+    bool started;                    /* the host started it: it is to be stopped */
 };
 
 /* ---- The reply: one JSON object (RFC 8259), read strictly. ---- */
@@ -284,12 +285,11 @@ static enum sim_status exec_create(struct sim_driver *d, struct sim *s)
     x = calloc(1, sizeof *x);
     if (x == NULL)
         return SIM_ENOMEM;
-    x->host = d->spec.host;
-    if (x->host->start(x->host->ctx, d->spec.source, &x->link, why, sizeof why) != 0) {
-        free(x);
-        return driver_fail(d, SIM_FAULT_CONTROLLER, "%s: %s", d->spec.source, why);
-    }
     d->self = x;
+    x->host = d->spec.host;
+    if (x->host->start(x->host->ctx, d->spec.source, &x->link, why, sizeof why) != 0)
+        return driver_fail(d, SIM_FAULT_CONTROLLER, "%s: %s", d->spec.source, why);
+    x->started = true;
     return SIM_OK;
 }
 
@@ -319,7 +319,8 @@ static void exec_free(void *self)
 
     if (x == NULL)
         return;
-    x->host->stop(x->host->ctx, x->link);
+    if (x->started)
+        x->host->stop(x->host->ctx, x->link);
     free(x);
 }
 

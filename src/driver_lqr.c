@@ -22,11 +22,9 @@ static enum sim_status lqr_create(struct sim_driver *d, struct sim *s)
     (void)s;
     if (g == NULL)
         return SIM_ENOMEM;
-    if (sim_lqr_case(d->spec.variant, g) != SIM_OK) {
-        free(g);
-        return SIM_ENUMERIC;
-    }
     d->self = g;
+    if (sim_lqr_case(d->spec.variant, g) != SIM_OK)
+        return SIM_ENUMERIC;
     return SIM_OK;
 }
 

@@ -95,18 +95,13 @@ static int micro_states(int variant, int requested)
 static enum sim_status micro_create(struct sim_driver *d, struct sim *s)
 {
     struct micro *m = calloc(1, sizeof *m);
-    enum sim_status st;
 
     if (m == NULL)
         return SIM_ENOMEM;
+    d->self = m;
     m->v_set = sim_speed_kmh(s);
     m->v_set_t = sim_time(s);
-    if ((st = table_build(m, s)) != SIM_OK) {
-        free(m);
-        return st;
-    }
-    d->self = m;
-    return SIM_OK;
+    return table_build(m, s);
 }
 
 /* The set point the microcomputer follows: the schedule's speed a sample
