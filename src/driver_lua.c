@@ -34,7 +34,6 @@ struct lua_driver {
     bool refused;                    /* the cap refused memory in the call under way */
     const char *calling;             /* what runs: "control", "init", "the script" */
     const struct sim *sim;           /* the sim, while control runs (schedule_at) */
-    const struct sim_driver_host *host;
 };
 
 /* Every allocation of the script's state, held to the cap: Lua turns a
@@ -88,7 +87,7 @@ static void count_hook(lua_State *L, lua_Debug *ar)
  * the terminal behind its back. */
 static int sandbox_print(lua_State *L)
 {
-    struct lua_driver *ld = self_of(L);
+    const struct sim_driver_host *host = self_of(L)->d->spec.host;
     int n = lua_gettop(L);
     luaL_Buffer b;
 
@@ -100,8 +99,8 @@ static int sandbox_print(lua_State *L)
         luaL_addvalue(&b);
     }
     luaL_pushresult(&b);
-    if (ld->host != NULL && ld->host->say != NULL)
-        ld->host->say(ld->host->ctx, lua_tostring(L, -1));
+    if (host != NULL && host->say != NULL)
+        host->say(host->ctx, lua_tostring(L, -1));
     return 0;
 }
 
@@ -400,30 +399,24 @@ static int panic(lua_State *L)
 
 static enum sim_status lua_create(struct sim_driver *d, struct sim *s)
 {
-    struct lua_driver *ld = calloc(1, sizeof *ld);
-    struct step p = { ld, s, NULL, 0.0, 0.0 };
-    enum sim_status st;
-    lua_State *L;
+    struct lua_driver *ld;
+    struct step p;
 
+    if (d->spec.text == NULL)
+        return SIM_EDECK;   /* the front end read no script */
+    ld = calloc(1, sizeof *ld);
     if (ld == NULL)
         return SIM_ENOMEM;
+    d->self = ld;
     ld->d = d;
     ld->cap = LUA_MEMORY_CAP;
-    ld->host = d->spec.host;
-    if (d->spec.text == NULL || (L = lua_newstate(lua_alloc, ld)) == NULL) {
-        free(ld);
-        return d->spec.text == NULL ? SIM_EDECK : SIM_ENOMEM;
-    }
-    ld->L = L;
-    d->self = ld;
-    *(struct lua_driver **)lua_getextraspace(L) = ld;
-    lua_atpanic(L, panic);
-    st = run_protected(ld, start, &p, "the script", LUA_LOAD_BUDGET);
-    if (st != SIM_OK) {
-        lua_driver_free(ld);
-        d->self = NULL;
-    }
-    return st;
+    ld->L = lua_newstate(lua_alloc, ld);
+    if (ld->L == NULL)
+        return SIM_ENOMEM;
+    *(struct lua_driver **)lua_getextraspace(ld->L) = ld;
+    lua_atpanic(ld->L, panic);
+    p = (struct step){ .ld = ld, .s = s };
+    return run_protected(ld, start, &p, "the script", LUA_LOAD_BUDGET);
 }
 
 /* The sample's table: every field of the view, and schedule_at. */
