@@ -39,12 +39,9 @@ int batch_take_output(void *ctx, int id, const char *value)
     return 0;
 }
 
-/* A driver that failed: its message; exit 2 for a fault of its own making
- * (a script that does not load or run, an answer that is not one), 1 for
- * one that went silent (its program exited or did not answer). */
-static int driver_failed(const struct sim_driver_fault *f)
+int batch_driver_failed(const char *prefix, const struct sim_driver_fault *f)
 {
-    cli_error("%s", f->text);
+    cli_error("%s%s", prefix, f->text);
     return f->kind == SIM_FAULT_CONTROLLER ? EXIT_BAD_INPUT : 1;
 }
 
@@ -66,13 +63,37 @@ static void driven_by(const struct session *s, const struct recording *play, cha
     }
 }
 
+/* Where a run's records go: the report's table, the CSV, the result. */
+struct run_out {
+    const struct batch_output *o;
+    FILE *report, *csv;
+    struct recording_result *res;
+};
+
+/* The headers of the report's table and of the CSV, where they go. */
+static void put_header(const struct run_out *out)
+{
+    if (out->report != NULL && out->o->table)
+        report_table_header(out->report);
+    if (out->csv != NULL)
+        report_csv_header(out->csv);
+}
+
+/* One increment's record: a row of the report's table and of the CSV. */
+static void put_record(const struct run_out *out, const struct sim_record *r)
+{
+    if (out->report != NULL && out->o->table)
+        report_table_row(out->report, r);
+    if (out->csv != NULL)
+        report_csv_row(out->csv, r);
+}
+
 /* A run through a session: a dashboard drive or a controller of the user's
  * own played back, its recorded commands each at the increment it came; or
  * a controller of the user's own driving, what it asks kept for a
  * recording (into oc). */
-static int drive_session(struct run_setup *setup, const struct batch_output *o,
-                         const struct recording *play, FILE *report, FILE *csv,
-                         struct batch_outcome *oc)
+static int drive_session(struct run_setup *setup, const struct recording *play,
+                         const struct run_out *out, struct batch_outcome *oc)
 {
     struct session s;
     enum sim_status st = session_start(&s, &setup->deck.cfg, setup->schedule, setup->dt);
@@ -84,7 +105,7 @@ static int drive_session(struct run_setup *setup, const struct batch_output *o,
     if (play != NULL) {
         recorder_play(&s, play);
     } else if ((st = session_set_driver(&s, &setup->driver)) != SIM_OK) {
-        int rc = st == SIM_EDRIVER ? driver_failed(&s.fault) : 1;
+        int rc = st == SIM_EDRIVER ? batch_driver_failed("", &s.fault) : 1;
 
         if (st != SIM_EDRIVER)
             cli_error("%s: cannot create the controller (%s)", setup->deck.name,
@@ -94,25 +115,22 @@ static int drive_session(struct run_setup *setup, const struct batch_output *o,
     }
     /* A run by a controller of the user's own names it, played back or not
      * (its sample rate is its own affair). */
-    if (report != NULL && (play == NULL || play->kind == RECORDING_RUN)) {
+    if (out->report != NULL && (play == NULL || play->kind == RECORDING_RUN)) {
         char name[300];
 
         driven_by(&s, play, name, sizeof name);
         if (name[0] != '\0')
-            fprintf(report, "DRIVEN BY %s ON %d STATES, A CONTROLLER OF YOUR OWN\n\n", name,
-                    setup->states == SIM_STAGE_DECK ? 0 : setup->states);
+            fprintf(out->report, "DRIVEN BY %s ON %d STATES, A CONTROLLER OF YOUR OWN\n\n",
+                    name, setup->states == SIM_STAGE_DECK ? 0 : setup->states);
     }
-    if (report != NULL && o->table)
-        report_table_header(report);
-    if (csv != NULL)
-        report_csv_header(csv);
+    put_header(out);
     while (!s.ended) {
         session_step(&s);
         if (s.failed != SIM_OK) {
             int rc = 1;
 
             if (s.failed == SIM_EDRIVER)
-                rc = driver_failed(&s.fault);
+                rc = batch_driver_failed("", &s.fault);
             else if (s.failed == SIM_EDECK)
                 cli_error("%s: a driver in the recording (before increment %ld) cannot drive",
                           setup->deck.name, s.k + 1);
@@ -121,32 +139,24 @@ static int drive_session(struct run_setup *setup, const struct batch_output *o,
             session_stop(&s);
             return rc;
         }
-        if (report != NULL && o->table)
-            report_table_row(report, &s.last);
-        if (csv != NULL)
-            report_csv_row(csv, &s.last);
+        put_record(out, &s.last);
     }
     oc->tot = s.totals;
     oc->q = s.quality;
     session_owner(&s, oc->driver, sizeof oc->driver);
-    oc->res.increments = s.k;
-    oc->res.trace_hash = s.trace_hash;
+    out->res->increments = s.k;
+    out->res->trace_hash = s.trace_hash;
     if (play == NULL) {
-        /* The session's events are the recording's: it keeps them. */
+        /* The session's events are the recording's: it keeps them, and
+         * whether they are all there. */
         oc->events = s.events;
         oc->n_events = s.n_events;
+        oc->events_failed = s.events_failed;
         s.events = NULL;
     }
     session_stop(&s);
     return 0;
 }
-
-/* Where a run's records go: the report's table, the CSV, the result. */
-struct run_out {
-    const struct batch_output *o;
-    FILE *report, *csv;
-    struct recording_result *res;
-};
 
 static void each_record(void *ctx, const struct sim_record *r)
 {
@@ -154,20 +164,16 @@ static void each_record(void *ctx, const struct sim_record *r)
 
     out->res->increments++;
     out->res->trace_hash = session_hash_record(out->res->trace_hash, r);
-    if (out->report != NULL && out->o->table)
-        report_table_row(out->report, r);
-    if (out->csv != NULL)
-        report_csv_row(out->csv, r);
+    put_record(out, r);
 }
 
 /* The run itself: every increment to the report and the CSV; a driver, if
  * one was asked for, decides each command. */
-static int drive(struct run_setup *setup, const struct batch_output *o, FILE *report, FILE *csv,
-                 struct sim_totals *tot, struct sim_quality *q, struct recording_result *res)
+static int drive(struct run_setup *setup, struct run_out *out, struct sim_totals *tot,
+                 struct sim_quality *q)
 {
     struct sim *s;
     struct sim_driver *drv = NULL;
-    struct run_out out = { o, report, csv, res };
     enum sim_status st = sim_create(&setup->deck.cfg, setup->schedule, &s);
 
     if (st != SIM_OK) {
@@ -184,19 +190,16 @@ static int drive(struct run_setup *setup, const struct batch_output *o, FILE *re
         sim_free(s);
         return 1;
     }
-    if (report != NULL && drv != NULL)
-        fprintf(report, "DRIVEN BY %s ON %d STATES, SAMPLED AT %.0f HZ\n\n",
+    if (out->report != NULL && drv != NULL)
+        fprintf(out->report, "DRIVEN BY %s ON %d STATES, SAMPLED AT %.0f HZ\n\n",
                 sim_driver_name(drv), setup->states == SIM_STAGE_DECK ? 0 : setup->states,
                 SIM_SAMPLE_HZ);
-    if (report != NULL && o->table)
-        report_table_header(report);
-    if (csv != NULL)
-        report_csv_header(csv);
-    res->increments = 0;
-    res->trace_hash = SESSION_HASH_START;
-    st = sim_drive(s, drv, setup->dt, each_record, &out);
+    put_header(out);
+    out->res->increments = 0;
+    out->res->trace_hash = SESSION_HASH_START;
+    st = sim_drive(s, drv, setup->dt, each_record, out);
     if (st != SIM_OK) {
-        int rc = st == SIM_EDRIVER ? driver_failed(sim_driver_fault(drv)) : 1;
+        int rc = st == SIM_EDRIVER ? batch_driver_failed("", sim_driver_fault(drv)) : 1;
 
         if (st != SIM_EDRIVER)
             cli_error("%s: %s", setup->deck.name, sim_cause(s));
@@ -245,8 +248,9 @@ int batch_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, b
     struct sim_config final;
     struct sim_totals tot;
     struct sim_quality q;
-    struct batch_output o = { NULL, json, table, NULL };
+    struct batch_output o = { .json = json, .table = table };
     struct recording_result res;
+    struct run_out out = { .o = &o, .report = report, .csv = csv, .res = &res };
     enum sim_status st;
     int rc;
 
@@ -264,7 +268,7 @@ int batch_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, b
         return 1;
     }
     setup->deck.cfg = final;
-    rc = drive(setup, &o, report, csv, &tot, &q, &res);
+    rc = drive(setup, &out, &tot, &q);
     if (rc != 0)
         return rc;
     if (report != NULL) {
@@ -285,11 +289,9 @@ int batch_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, b
 }
 
 int batch_run(struct run_setup *setup, const struct batch_output *out,
-                   const struct recording *play, struct batch_outcome *oc)
+              const struct recording *play, struct batch_outcome *oc)
 {
     struct savefile save;
-    struct sim_totals tot;
-    struct sim_quality q;
     struct recording_result *res = &oc->res;
     FILE *report = stdout, *csv = NULL;
     const char *why;
@@ -317,30 +319,26 @@ int batch_run(struct run_setup *setup, const struct batch_output *out,
          * which keeps what it asks. */
         bool played = play != NULL && (play->kind == RECORDING_DRIVE || play->n_events > 0);
         bool yours = play == NULL && setup->driver.cls != NULL && setup->driver.cls->arg != NULL;
+        struct run_out ro = { .o = out, .report = report, .csv = csv, .res = res };
 
         if (played || yours) {
-            rc = drive_session(setup, out, play, report, csv, oc);
-            tot = oc->tot;
-            q = oc->q;
+            rc = drive_session(setup, play, &ro, oc);
         } else {
-            rc = drive(setup, out, report, csv, &tot, &q, res);
+            rc = drive(setup, &ro, &oc->tot, &oc->q);
             if (setup->driver.cls != NULL)
                 sim_driver_describe(&setup->driver, oc->driver, sizeof oc->driver);
             else
                 snprintf(oc->driver, sizeof oc->driver, "schedule");
         }
-        if (rc == 0) {
-            recording_result_of(res->increments, &tot, res->trace_hash, res);
-            oc->tot = tot;
-            oc->q = q;
-        }
+        if (rc == 0)
+            recording_result_of(res->increments, &oc->tot, res->trace_hash, res);
         if (rc == 0 && report != NULL)
-            report_recap(report, &setup->deck.cfg, &tot, &q);
+            report_recap(report, &setup->deck.cfg, &oc->tot, &oc->q);
         if (rc == 0 && out->json) {
             struct report_context ctx = { setup->deck.name, sim_schedule_name(setup->schedule),
                                           oc->driver };
 
-            report_json_summary(stdout, &setup->deck.cfg, &tot, &q, &ctx);
+            report_json_summary(stdout, &setup->deck.cfg, &oc->tot, &oc->q, &ctx);
             fputc('\n', stdout);
         }
     }

@@ -20,7 +20,6 @@ struct batch_output {
     const char *csv;          /* --csv FILE or "-" */
     bool json;                /* --json */
     bool table;               /* the table of increments in the report */
-    const char *record;       /* --record FILE */
 };
 
 /* The output options: --json, --summary, --csv FILE|-; an option_group's
@@ -38,9 +37,17 @@ struct batch_outcome {
     struct sim_quality q;
     struct session_event *events;
     size_t n_events;
+    bool events_failed;              /* out of memory keeping them: not all there, no recording */
 };
 
+/* Free the outcome's commands (its events); the rest is its own. */
 void batch_outcome_free(struct batch_outcome *oc);
+
+/* A driver that failed: its message, after prefix ("" or "compare: "); the
+ * exit status, EXIT_BAD_INPUT for a fault of its own making (a script that
+ * does not load or run, an answer that is not one), 1 for one that went
+ * silent (its program exited or did not answer). */
+int batch_driver_failed(const char *prefix, const struct sim_driver_fault *f);
 
 /* A run's whole output (the report, or the JSON summary; the CSV trace):
  * as `evsim run` makes it, or playing a recording back.  What it came to

@@ -60,14 +60,6 @@ static const char *cell(double v, int decimals, bool sign)
     return b;
 }
 
-/* A driver that failed: its message; exit 2 for a fault of its own making,
- * 1 for one that went silent. */
-static int driver_failed(const struct sim_driver_fault *f)
-{
-    cli_error("compare: %s", f->text);
-    return f->kind == SIM_FAULT_CONTROLLER ? EXIT_BAD_INPUT : 1;
-}
-
 /* The deviation's sums for its standard deviation: each increment's, by its
  * length. */
 struct deviation {
@@ -104,7 +96,7 @@ static int run_one(const struct sim_config *base, const struct sim_schedule *sch
                             != SIM_OK) {
         if (st == SIM_EDRIVER) {
             sim_free(s);
-            return driver_failed(&fault);
+            return batch_driver_failed("compare: ", &fault);
         }
         cli_error("compare: a driver cannot take the wheel (%s)",
                   st == SIM_ENOMEM              ? "out of memory"
@@ -117,7 +109,7 @@ static int run_one(const struct sim_config *base, const struct sim_schedule *sch
     dev.dt = spec != NULL ? 1.0 / SIM_SAMPLE_HZ : cfg.schedule.time_step_s;
     st = sim_drive(s, drv, dev.dt, add_deviation, &dev);
     if (st != SIM_OK) {
-        int rc = st == SIM_EDRIVER ? driver_failed(sim_driver_fault(drv)) : 1;
+        int rc = st == SIM_EDRIVER ? batch_driver_failed("compare: ", sim_driver_fault(drv)) : 1;
 
         if (st != SIM_EDRIVER)
             cli_error("compare: %s", sim_cause(s));

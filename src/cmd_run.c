@@ -37,15 +37,20 @@ static int take_own(void *ctx, int id, const char *value)
     return 0;
 }
 
-/* --record FILE: the run as a recording, saved whole or not at all. */
+/* --record FILE: the run as a recording, saved whole or not at all; a
+ * controller of the user's own's commands are moved into it from oc. */
 static int save_run(const struct run_setup *setup, const char *path, int argc,
-                    const char *const *argv, const struct batch_outcome *oc)
+                    const char *const *argv, struct batch_outcome *oc)
 {
     const char *kept[SETUP_MAX_ARGS];
     struct recording rec;
     const char *why;
     int n = 0;
 
+    if (oc->events_failed) {
+        cli_error("out of memory: the drive's commands were not all kept");
+        return 1;
+    }
     /* A controller of the user's own is played back from what it asked,
      * which the recording holds; it is not named among the options. */
     for (int i = 0; i < argc; i++) {
@@ -56,10 +61,10 @@ static int save_run(const struct run_setup *setup, const char *path, int argc,
     }
     if (recorder_begin(&rec, RECORDING_RUN, setup, n, kept) != 0)
         return 1;
-    if (oc->events != NULL && recorder_take_events(&rec, oc->events, oc->n_events) != 0) {
-        recording_free(&rec);
-        return 1;
-    }
+    rec.events = oc->events;
+    rec.n_events = oc->n_events;
+    oc->events = NULL;
+    oc->n_events = 0;
     rec.has_result = true;
     rec.result = oc->res;
     if (recorder_save(&rec, path, &why) != 0) {
@@ -74,7 +79,7 @@ static int save_run(const struct run_setup *setup, const char *path, int argc,
 static int cmd_run_exec(int argc, char **argv)
 {
     struct run_options opts;
-    struct batch_output out = { NULL, false, true, NULL };
+    struct batch_output out = { .table = true };
     struct run_own own = { NULL, true };
     struct run_setup setup;
     struct batch_outcome oc;
@@ -92,12 +97,11 @@ static int cmd_run_exec(int argc, char **argv)
     rc = setup_parse("run", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
-    out.record = own.record;
     if (out.json && out.csv != NULL && strcmp(out.csv, "-") == 0)
         return usage_error("--json and --csv - both want the standard output");
     /* An output that cannot be written is known before the run, not after. */
     for (int i = 0; i < 2; i++) {
-        const char *path = i == 0 ? out.csv : out.record, *why;
+        const char *path = i == 0 ? out.csv : own.record, *why;
 
         if (path != NULL && strcmp(path, "-") != 0 && savefile_check(path, &why) != 0) {
             fprintf(stderr, "%s: cannot write: %s\n", path, why);
@@ -107,13 +111,13 @@ static int cmd_run_exec(int argc, char **argv)
     rc = setup_load(&opts, &setup);
     if (rc != 0)
         return rc;
-    if (out.record != NULL && setup.deck.cfg.program.option == SIM_PROGRAM_DESIGN) {
+    if (own.record != NULL && setup.deck.cfg.program.option == SIM_PROGRAM_DESIGN) {
         setup_free(&setup);
         return usage_error("--record keeps a run, not the design option's iterations");
     }
     rc = batch_run(&setup, &out, NULL, &oc);
-    if (rc == 0 && out.record != NULL)
-        rc = save_run(&setup, out.record, opts.nargs, opts.args, &oc);
+    if (rc == 0 && own.record != NULL)
+        rc = save_run(&setup, own.record, opts.nargs, opts.args, &oc);
     if (rc == 0 && own.keep && setup.deck.cfg.program.option != SIM_PROGRAM_DESIGN) {
         char who[32];
 
@@ -122,7 +126,7 @@ static int cmd_run_exec(int argc, char **argv)
         else
             snprintf(who, sizeof who, "schedule");
         batch_keep("run", &setup, who, "", setup.states, &oc.tot, &oc.q,
-                   out.record != NULL ? out.record : "", NULL, 0);
+                   own.record != NULL ? own.record : "", NULL, 0);
     }
     batch_outcome_free(&oc);
     setup_free(&setup);

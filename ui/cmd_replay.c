@@ -58,7 +58,7 @@ static int check_result(const char *file, const struct recording *rec,
 
 static int cmd_replay_exec(int argc, char **argv)
 {
-    struct batch_output out = { NULL, false, true, NULL };
+    struct batch_output out = { .table = true };
     struct dash_options dash;
     struct recording rec;
     struct run_setup setup;
