@@ -395,6 +395,13 @@ static int open_writer(struct history *h, char *err, size_t errlen)
                    errlen) != 0
         || set_wal(h, err, errlen) != 0)
         return -1;
+    /* Under WAL, NORMAL syncs at checkpoints, not at each commit: a run kept
+     * just before a power cut may be lost, the history is never corrupted
+     * (SQLite's documentation of synchronous), and a run is not kept waiting
+     * on the disk.  A crash of evsim itself loses nothing. */
+    if (exec(h, "PRAGMA synchronous = NORMAL;", "cannot set its synchronous mode", err, errlen)
+        != 0)
+        return -1;
     v = schema_of(h, err, errlen);
     if (v < 0 || (v < HISTORY_SCHEMA && migrate(h, err, errlen) != 0))
         return -1;
