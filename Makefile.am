@@ -66,6 +66,7 @@ src_libevsimapp_a_SOURCES = \
 	src/deckfile.c src/deckfile.h \
 	src/setup.c src/setup.h \
 	src/report.c src/report.h \
+	src/fixed.c src/fixed.h \
 	src/savefile.c src/savefile.h \
 	src/session.c src/session.h \
 	src/recording.c src/recording.h \
@@ -116,7 +117,7 @@ MODEL_TESTS = \
 	tests/test_deck tests/test_schedule tests/test_engine tests/test_card \
 	tests/test_lqr tests/test_quality tests/test_driver \
 	tests/test_session tests/test_ui tests/test_savefile tests/test_history \
-	tests/test_user_controller tests/test_property
+	tests/test_user_controller tests/test_property tests/test_fixed
 check_PROGRAMS = $(MODEL_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
 TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
@@ -169,6 +170,9 @@ tests_test_driver_LDADD = $(TEST_LIBS)
 tests_test_session_SOURCES = tests/test_session.c tests/ensure.h tests/fixtures.c tests/fixtures.h
 tests_test_session_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_session_LDADD = $(APP_TEST_LIBS)
+tests_test_fixed_SOURCES = tests/test_fixed.c tests/ensure.h
+tests_test_fixed_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_fixed_LDADD = $(APP_TEST_LIBS)
 tests_test_savefile_SOURCES = tests/test_savefile.c tests/ensure.h
 tests_test_savefile_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_savefile_LDADD = $(APP_TEST_LIBS)

@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "build-config.h"
+#include "fixed.h"
 #include "report.h"
 
 const char *report_end_text(enum sim_end end)
@@ -115,11 +116,32 @@ void report_table_header(FILE *f)
 
 void report_table_row(FILE *f, const struct sim_record *r)
 {
-    fprintf(f, "%8.2f %8.1f %8.1f %9.2f %7.0f %7.0f %8.0f %7.2f %7.2f %4d %6.0f %6.0f %4d %6.1f "
-               "%6.0f %8.3f\n",
-            r->t_s, r->sched_kmh, r->speed_kmh, r->deviation_kmh, r->f_roll_n, r->f_air_n,
-            r->f_accel_n, r->motor_kw, r->engine_kw, r->gear, r->motor_rpm, r->engine_rpm, r->step,
-            r->motor_v, r->armature_a, r->discharge_pct);
+    /* The columns as "%8.2f %8.1f %8.1f %9.2f %7.0f %7.0f %8.0f %7.2f %7.2f
+     * %4d %6.0f %6.0f %4d %6.1f %6.0f %8.3f": a run's table is most of its
+     * printout, and printf's exact decimal conversion most of that. */
+    const struct {
+        double v;
+        int w, d;
+    } col[] = {
+        { r->t_s, 8, 2 },         { r->sched_kmh, 8, 1 },  { r->speed_kmh, 8, 1 },
+        { r->deviation_kmh, 9, 2 }, { r->f_roll_n, 7, 0 }, { r->f_air_n, 7, 0 },
+        { r->f_accel_n, 8, 0 },   { r->motor_kw, 7, 2 },   { r->engine_kw, 7, 2 },
+        { r->gear, 4, 0 },        { r->motor_rpm, 6, 0 },  { r->engine_rpm, 6, 0 },
+        { r->step, 4, 0 },        { r->motor_v, 6, 1 },    { r->armature_a, 6, 0 },
+        { r->discharge_pct, 8, 3 },
+    };
+    char line[1024];
+    size_t n = 0;
+
+    /* Any value a record can hold fits: 9 characters at most each but for
+     * an absurd one, which comes out whole if there is room and cut if not. */
+    for (size_t i = 0; i < sizeof col / sizeof col[0] && n + 2 < sizeof line; i++) {
+        if (i > 0)
+            line[n++] = ' ';
+        n += (size_t)fixed_put(line + n, sizeof line - n - 1, col[i].v, col[i].w, col[i].d);
+    }
+    line[n++] = '\n';
+    fwrite(line, 1, n, f);
 }
 
 void report_recap(FILE *f, const struct sim_config *c, const struct sim_totals *t,

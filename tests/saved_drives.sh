@@ -167,8 +167,10 @@ ok $? "a corrupt database: runs go on with a warning, history says what is wrong
 start "$E --schedule j227a-b --paused"
 wait_for 'PAUSED'
 keys h
-wait_for 'history: this deck and schedule' && grep -q 'you ' "$tmp/screen" && grep -q 'micro 2' "$tmp/screen" \
-    && grep -q 'operator' "$tmp/screen" && grep -q 'change %' "$tmp/screen"
+# The view is drawn top to bottom: its last line first, then what is above it
+# (a capture can catch a screen half drawn).
+wait_for 'Any key closes' && wait_for 'history: this deck and schedule' && grep -q 'you ' "$tmp/screen" \
+    && grep -q 'micro 2' "$tmp/screen" && grep -q 'operator' "$tmp/screen" && grep -q 'change %' "$tmp/screen"
 ok $? "h shows your drives beside the controllers' runs, in Table IV's shape" "$(screen)"
 keys x g
 wait_for 'racing your best' && wait_for 'ghost'
