@@ -118,7 +118,10 @@ MODEL_TESTS = \
 	tests/test_lqr tests/test_quality tests/test_driver \
 	tests/test_session tests/test_ui tests/test_savefile tests/test_history \
 	tests/test_user_controller tests/test_property tests/test_fixed
-check_PROGRAMS = $(MODEL_TESTS)
+# tests/lqr_segment_ref: an independent simulation that controllers_cli.sh
+# holds `evsim lqr --segment` against (a helper, not a test of its own).
+check_PROGRAMS = $(MODEL_TESTS) tests/lqr_segment_ref
+tests_lqr_segment_ref_SOURCES = tests/lqr_segment_ref.c
 TEST_CPPFLAGS = $(AM_CPPFLAGS) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
 TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
 APP_TEST_LIBS = $(APP_LIBS) $(CMOCKA_LIBS)
@@ -296,6 +299,7 @@ SH_LOG_COMPILER = $(SHELL)
 AM_TESTS_ENVIRONMENT = \
 	CMOCKA_MESSAGE_OUTPUT=TAP; export CMOCKA_MESSAGE_OUTPUT; \
 	EVSIM=$(abs_top_builddir)/evsim; export EVSIM; \
+	EVSIM_LQR_REF=$(abs_top_builddir)/tests/lqr_segment_ref; export EVSIM_LQR_REF; \
 	EVSIM_SRCDIR=$(abs_top_srcdir); export EVSIM_SRCDIR; \
 	ASAN_OPTIONS=abort_on_error=0:detect_leaks=1; export ASAN_OPTIONS; \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1; export UBSAN_OPTIONS; \

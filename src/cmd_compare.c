@@ -4,7 +4,9 @@
  * the schedule-follower on power stages of 3, 6 and 256 states over the FUDS,
  * with the range each gives (and its change against the operator on 3
  * states) and the spread of its speed about the schedule.  Table VII's shape:
- * LQR cases 1, 3 and 8 on a five-minute urban segment and on a cruise.
+ * LQR cases 1, 3 and 8 on a five-minute urban segment and on a cruise, in the
+ * full vehicle and, as the report computed it, on the reduced-order plant of
+ * Eq 60 alone (sim_lqr_table7), beside the report's figures.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -154,6 +156,102 @@ static struct sim_schedule *segment(const struct sim_schedule *s, double seconds
 
 static const int states_of[3] = { 3, 6, 256 };
 
+/* The report's Table VII RMS speed schedule variation, km/h (urban, cruise).
+ * Its other column, headed energy, is of a measure the report does not name:
+ * it is quoted in the footnote and set beside nothing. */
+static const struct {
+    int case_no;
+    double rms_kmh[2], energy[2];
+} report_t7[] = {
+    { 1, { 3.84, 2.64 }, { 0.91, 1.20 } },
+    { 3, { 1.17, 0.96 }, { 4.35, 3.76 } },
+    { 8, { 1.90, 1.28 }, { 1.06, 1.76 } },
+};
+
+static double report_rms(int case_no, int segment)
+{
+    for (size_t i = 0; i < sizeof report_t7 / sizeof report_t7[0]; i++) {
+        if (report_t7[i].case_no == case_no)
+            return report_t7[i].rms_kmh[segment];
+    }
+    return (double)NAN;
+}
+
+/* Table VII on the reduced plant for the built-in regulator rows (a
+ * controller of one's own has no reduced-plant law). */
+struct reduced {
+    int case_no[MAX_ROWS];
+    struct sim_lqr_figures f[MAX_ROWS][2];
+    int n;
+};
+
+static int reduced_rows(const struct rows *rows, struct reduced *out)
+{
+    out->n = 0;
+    for (int c = 0; c < rows->n7; c++) {
+        struct sim_lqr g;
+        int k = out->n;
+
+        if (rows->t7[c].cls->arg != NULL)
+            continue;
+        out->case_no[k] = rows->t7[c].variant;
+        if (sim_lqr_case(out->case_no[k], &g) != SIM_OK
+            || sim_lqr_table7(&g, SIM_LQR_URBAN, &out->f[k][0]) != SIM_OK
+            || sim_lqr_table7(&g, SIM_LQR_CRUISE, &out->f[k][1]) != SIM_OK) {
+            cli_error("compare: LQR case %d on the reduced plant could not be integrated",
+                      out->case_no[k]);
+            return 1;
+        }
+        out->n++;
+    }
+    return 0;
+}
+
+static void print_reduced_json(const struct reduced *r)
+{
+    printf(", \"table7_reduced\": [");
+    for (int k = 0; k < r->n; k++) {
+        for (int g = 0; g < 2; g++) {
+            const struct sim_lqr_figures *f = &r->f[k][g];
+
+            printf("{\"driver\": \"lqr\", \"case\": %d, \"segment\": \"%s\", "
+                   "\"plant\": \"reduced\", ",
+                   r->case_no[k], g == 0 ? "urban" : "cruise");
+            report_json_number(stdout, "rms_kmh", f->rms_kmh, true);
+            report_json_number(stdout, "effort_v2s", f->effort_v2s, true);
+            report_json_number(stdout, "abs_u_vs", f->abs_u_vs, true);
+            report_json_number(stdout, "peak_control_v", f->peak_control_v, true);
+            report_json_number(stdout, "report_rms_kmh", report_rms(r->case_no[k], g), false);
+            printf("}%s", k == r->n - 1 && g == 1 ? "" : ", ");
+        }
+    }
+    printf("]");
+}
+
+static void print_reduced_text(const struct reduced *r, int w)
+{
+    printf("\nthe same cases on the reduced-order plant of Eq 60 alone, as the report "
+           "computed Table VII\n(`evsim lqr --segment`: from rest, u unclamped, the cruise "
+           "a set-point step to 88 km/h)\n\n");
+    printf("%-*s %36s %36s\n", w, "", "urban, first 5 minutes", "cruise at 88 km/h, 5 min");
+    printf("%-*s", w, "case");
+    for (int g = 0; g < 2; g++)
+        printf(" %8s %7s %10s %9s", "rms km/h", "report", "effort", "|u| dt");
+    printf("\n");
+    for (int k = 0; k < r->n; k++) {
+        printf("%-*d", w, r->case_no[k]);
+        for (int g = 0; g < 2; g++)
+            printf(" %8.2f %7s %10.1f %9.1f", r->f[k][g].rms_kmh,
+                   cell(report_rms(r->case_no[k], g), 2, false), r->f[k][g].effort_v2s,
+                   r->f[k][g].abs_u_vs);
+        printf("\n");
+    }
+    printf("\nrms: of speed less set point, km/h; report: Table VII's RMS column; effort: "
+           "the integral\nof (u - V_cs)^2, V^2 s; |u| dt: V s.  The report's other column, "
+           "headed energy (urban\n0.91 / 4.35 / 1.06, cruise 1.20 / 3.76 / 1.76 for cases "
+           "1 / 3 / 8), is of a measure it does\nnot name: no figure here is that.\n");
+}
+
 /* The rows from the core's table of drivers, and the user's controller
  * (cls NULL if none) after the built-in ones. */
 static void find_rows(struct rows *r, const struct sim_driver_spec *yours)
@@ -217,6 +315,7 @@ static int cmd_compare_exec(int argc, char **argv)
     struct run_setup setup;
     struct outcome t4[MAX_ROWS][3], t7[MAX_ROWS][2];
     struct rows rows;
+    struct reduced reduced;
     struct sim_schedule *urban = NULL, *cruise = NULL, *udds = NULL;
     struct sim_schedule_ref ref;
     struct sim_diags diags = { .file = "compare" };
@@ -285,6 +384,9 @@ static int cmd_compare_exec(int argc, char **argv)
         if (rc != 0)
             goto done;
     }
+    rc = reduced_rows(&rows, &reduced);
+    if (rc != 0)
+        goto done;
     if (json) {
         printf("{\"table4\": [");
         for (int f = 0; f < rows.n4; f++) {
@@ -322,7 +424,9 @@ static int cmd_compare_exec(int argc, char **argv)
                 printf("}%s", c == rows.n7 - 1 && g == 1 ? "" : ", ");
             }
         }
-        printf("]}\n");
+        printf("]");
+        print_reduced_json(&reduced);
+        printf("}\n");
     } else {
         /* The rows' names, in a column as wide as the longest. */
         int w = 10;
@@ -365,7 +469,7 @@ static int cmd_compare_exec(int argc, char **argv)
             printf("the hybrid engine rides along but is not engaged: the stages are compared "
                    "on the electric drive\n");
         printf("\n");
-        printf("the LQR cases, as the report's Table VII compares them (256 states)\n\n");
+        printf("the LQR cases in the full vehicle, Table VII's shape (256 states)\n\n");
         printf("%-*s %24s %24s\n", w, "", "urban, first 5 minutes", "cruise at 88 km/h, 5 min");
         printf("%-*s %12s %11s %12s %11s\n", w, "case", "energy kWh", "rms km/h", "energy kWh",
                "rms km/h");
@@ -379,6 +483,7 @@ static int cmd_compare_exec(int argc, char **argv)
             printf("%-*s %12.4f %11.2f %12.4f %11.2f\n", w, label, t7[c][0].battery_kwh,
                    t7[c][0].rms_kmh, t7[c][1].battery_kwh, t7[c][1].rms_kmh);
         }
+        print_reduced_text(&reduced, w);
     }
     rc = 0;
 done:

@@ -1,11 +1,14 @@
-/* cmd_lqr.c - `evsim lqr`: the report's optimal regulators (Table V, VI) and their responses (Fig 23, 24). */
+/* cmd_lqr.c - `evsim lqr`: the report's optimal regulators (Table V, VI), their responses
+ * (Fig 23, 24) and Table VII's figures, all on the reduced-order plant. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "app.h"
 
-#define USAGE "[--case N | --q11 X --q22 Y --r Z] [--json] [--step | --hill] [OPTIONS]"
+#define USAGE \
+    "[--case N | --q11 X --q22 Y --r Z] [--json] [--step | --hill | --segment urban|cruise] " \
+    "[OPTIONS]"
 
 static int usage_error(const char *what)
 {
@@ -14,12 +17,20 @@ static int usage_error(const char *what)
 
 /* What the options ask for. */
 struct lqr_args {
-    int case_no, test;
+    int case_no, test, segment;
     double q11, q22, r, dt, duration;
     bool json;
 };
 
-enum { OPT_CASE, OPT_Q11, OPT_Q22, OPT_R, OPT_DT, OPT_DURATION, OPT_JSON, OPT_STEP, OPT_HILL };
+enum {
+    OPT_CASE, OPT_Q11, OPT_Q22, OPT_R, OPT_DT, OPT_DURATION, OPT_JSON, OPT_STEP, OPT_HILL,
+    OPT_SEGMENT
+};
+
+/* Table VII's two segments (report ch. V). */
+enum { SEGMENT_NONE = -1, SEGMENT_URBAN, SEGMENT_CRUISE };
+
+static const char *const segment_names[] = { "urban", "cruise" };
 
 static const struct option_def lqr_options[] = {
     { "case", "N", "Table V's case 1-7, or 8 (the operator as a gain)", OPT_CASE, NULL },
@@ -31,6 +42,10 @@ static const struct option_def lqr_options[] = {
       OPT_STEP, NULL },
     { "hill", NULL, "its response at 40 km/h to a 3 % hill from 2 to 12 s (Fig 24)", OPT_HILL,
       NULL },
+    { "segment", "NAME",
+      "Table VII's figures for the reduced plant from rest: urban (the FUDS's first 300 s) "
+      "or cruise (88 km/h for 300 s)",
+      OPT_SEGMENT, NULL },
     { "dt", "SECONDS", "the response's sampling, 0.0001 to 10 s (0.05)", OPT_DT, NULL },
     { "duration", "SECONDS", "the response's length, up to 3600 s (20)", OPT_DURATION, NULL },
     { NULL, NULL, NULL, 0, NULL },
@@ -47,6 +62,18 @@ static int take_arg(void *ctx, int id, const char *value)
         else
             a->test = id == OPT_STEP ? SIM_LQR_STEP : SIM_LQR_HILL;
         return 0;
+    }
+    if (id == OPT_SEGMENT) {
+        char what[96];
+
+        for (int i = 0; i < 2; i++) {
+            if (strcmp(value, segment_names[i]) == 0) {
+                a->segment = i;
+                return 0;
+            }
+        }
+        snprintf(what, sizeof what, "--segment takes urban or cruise, not '%.40s'", value);
+        return usage_error(what);
     }
     if (!cli_number(value, &v)) {
         const struct option_def *d = lqr_options;
@@ -139,9 +166,57 @@ static void print_sample(void *ctx, const struct sim_lqr_sample *s)
            s->disturbance);
 }
 
+/* Table VII's figures for one regulator on the reduced plant (sim_lqr_table7:
+ * u unclamped, Eq 60 being linear; why, in docs/controllers.md). */
+static int print_segment(const struct sim_lqr *g, int segment, bool json)
+{
+    struct sim_lqr_figures f;
+
+    if (sim_lqr_table7(g, segment == SEGMENT_URBAN ? SIM_LQR_URBAN : SIM_LQR_CRUISE, &f)
+        != SIM_OK) {
+        cli_error("lqr: the %s segment could not be integrated", segment_names[segment]);
+        return 1;
+    }
+    if (json) {
+        if (g->case_no > 0)
+            printf("{\"case\": %d, ", g->case_no);
+        else
+            printf("{\"case\": null, \"q11\": %.10g, \"q22\": %.10g, \"r\": %.10g, ", g->q11,
+                   g->q22, g->r);
+        printf("\"segment\": \"%s\", \"plant\": \"reduced\", \"seconds\": %g, ",
+               segment_names[segment], f.seconds);
+        report_json_number(stdout, "rms_kmh", f.rms_kmh, true);
+        report_json_number(stdout, "effort_v2s", f.effort_v2s, true);
+        report_json_number(stdout, "abs_u_vs", f.abs_u_vs, true);
+        report_json_number(stdout, "peak_control_v", f.peak_control_v, true);
+        report_json_number(stdout, "peak_motor_v", f.peak_motor_v, false);
+        printf("}\n");
+        return 0;
+    }
+    printf("# Table VII on the reduced-order plant (Eq 60-64), from rest, u unclamped: ");
+    if (g->case_no > 0)
+        printf("case %d, ", g->case_no);
+    else
+        printf("q11 %g q22 %g r %g, ", g->q11, g->q22, g->r);
+    if (segment == SEGMENT_URBAN)
+        printf("urban (the FUDS's first %g s)\n", f.seconds);
+    else
+        printf("cruise (%g km/h for %g s)\n", SIM_LQR_CRUISE_KMH, f.seconds);
+    printf("rms_kmh         %.4f   RMS of speed - set point\n", f.rms_kmh);
+    printf("effort_v2s      %.4f   integral of (u - V_cs)^2 dt, V_cs = v_as / 7.56\n",
+           f.effort_v2s);
+    printf("abs_u_vs        %.4f   integral of |u| dt\n", f.abs_u_vs);
+    printf("peak_control_v  %.4f   largest |u|\n", f.peak_control_v);
+    printf("peak_motor_v    %.4f   largest |x1|\n", f.peak_motor_v);
+    return 0;
+}
+
 static int cmd_lqr_exec(int argc, char **argv)
 {
-    struct lqr_args a = { 0, -1, NAN, NAN, NAN, 0.05, 20.0, false };
+    struct lqr_args a = {
+        .case_no = 0, .test = -1, .segment = SEGMENT_NONE, .q11 = NAN, .q22 = NAN, .r = NAN,
+        .dt = 0.05, .duration = 20.0, .json = false,
+    };
     const struct option_group groups[] = { { lqr_options, take_arg, &a } };
     struct sim_lqr g;
     enum sim_status st;
@@ -173,8 +248,8 @@ static int cmd_lqr_exec(int argc, char **argv)
             cli_error("lqr: case %d could not be solved", a.case_no);
             return 1;
         }
-    } else if (a.test >= 0) {
-        return usage_error("--step and --hill need a --case or weights");
+    } else if (a.test >= 0 || a.segment != SEGMENT_NONE) {
+        return usage_error("--step, --hill and --segment need a --case or weights");
     } else {
         /* All eight cases: Table VI's shape. */
         if (a.json)
@@ -194,6 +269,11 @@ static int cmd_lqr_exec(int argc, char **argv)
             }
         }
         return 0;
+    }
+    if (a.segment != SEGMENT_NONE) {
+        if (a.test >= 0)
+            return usage_error("give one of --step, --hill and --segment");
+        return print_segment(&g, a.segment, a.json);
     }
     if (a.test >= 0) {
         printf("# %s response of the reduced-order plant (Eq 60-64), ",

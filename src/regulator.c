@@ -1,12 +1,15 @@
 /*
  * regulator.c - the report's LQR cases (Table V, VI) and the reduced-order
  * plant's responses under them (Fig 23, 24; Eq 60-68), the latter integrated
- * with GSL's ODE driver.
+ * with GSL's ODE driver; and Table VII's figures for that plant over a
+ * schedule, integrated exactly with the matrix exponential.
  */
 #include <math.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_matrix.h>
 #include <gsl/gsl_odeiv2.h>
 
 #include "lqr.h"
@@ -155,5 +158,150 @@ enum sim_status sim_lqr_response(const struct sim_lqr *g, enum sim_lqr_test test
         }
     }
     gsl_odeiv2_driver_free(drv);
+    return st;
+}
+
+/*
+ * Table VII on the reduced-order plant.  Eq 64 with the set point of Eq 67-68
+ * moving with the schedule: u = -K'(x - x_s(t)) + V_cs(t), x_s = [v_as / 1.26,
+ * v_as], V_cs = v_as / 7.56 (the plant's exact ratios, as reference_gain()
+ * takes them), i.e. u = -K' x + K3* v_as(t) / 7.56.  The law is the static
+ * regulator of Eq 65-66 fed the schedule's speed now: nothing anticipates
+ * the set point's climb, so the car lags a ramp by the loop's time constant.
+ * u is not clamped: Eq 60 is linear, the Riccati law of Eq 66 is the
+ * unconstrained optimum for it, and Fig 23's responses are of that plant.
+ *
+ * The set point is linear between the schedule's points, so with z = [x1, x2,
+ * v_as, dv_as/dt] the closed loop is z' = M z between points, and
+ * z(t + h) = e^(Mh) z(t) exactly (a first-order hold on the set point).  The
+ * three integrals are Simpson's rule over the exact states at steps of at
+ * most 1 / steps_per_s within each stretch between points.
+ */
+#define SEG_N 4
+
+struct segment_sums {
+    const struct sim_lqr *g;
+    double sq_err, sq_effort, abs_u, peak_u, peak_x1;
+};
+
+/* The integrands at z: (x2 - v_as)^2, (u - V_cs)^2, |u|. */
+static void segment_point(struct segment_sums *s, const double *z, double w)
+{
+    double u = -s->g->kx1 * z[0] - s->g->kx2 * z[1] + s->g->k3 * z[2] / PLANT_DC_KMH_PER_V;
+    double du = u - z[2] / PLANT_DC_KMH_PER_V;
+
+    s->sq_err += w * (z[1] - z[2]) * (z[1] - z[2]);
+    s->sq_effort += w * du * du;
+    s->abs_u += w * fabs(u);
+    s->peak_u = fmax(s->peak_u, fabs(u));
+    s->peak_x1 = fmax(s->peak_x1, fabs(z[0]));
+}
+
+static void apply(const gsl_matrix *e, double *z)
+{
+    double y[SEG_N];
+
+    for (size_t i = 0; i < SEG_N; i++) {
+        y[i] = 0.0;
+        for (size_t j = 0; j < SEG_N; j++)
+            y[i] += gsl_matrix_get(e, i, j) * z[j];
+    }
+    memcpy(z, y, sizeof y);
+}
+
+/* e = e^(M h) for the closed loop under g. */
+static int closed_loop_exp(const struct sim_lqr *g, double h, gsl_matrix *m, gsl_matrix *e)
+{
+    gsl_matrix_set_zero(m);
+    gsl_matrix_set(m, 0, 0, (-10.0 - 60.0 * g->kx1) * h);
+    gsl_matrix_set(m, 0, 1, -60.0 * g->kx2 * h);
+    gsl_matrix_set(m, 0, 2, 60.0 * g->k3 / PLANT_DC_KMH_PER_V * h);
+    gsl_matrix_set(m, 1, 0, 0.63 * h);
+    gsl_matrix_set(m, 1, 1, -0.5 * h);
+    gsl_matrix_set(m, 2, 3, h);
+    return gsl_linalg_exponential_ss(m, e, GSL_PREC_DOUBLE);
+}
+
+enum sim_status sim_lqr_segment(const struct sim_lqr *g, const struct sim_schedule *sched,
+                                double t_end, double steps_per_s, struct sim_lqr_figures *out)
+{
+    struct segment_sums sums = { .g = g };
+    gsl_matrix *m = gsl_matrix_alloc(SEG_N, SEG_N), *e = gsl_matrix_alloc(SEG_N, SEG_N);
+    size_t n = sim_schedule_count(sched);
+    double z[SEG_N] = { 0.0, 0.0, 0.0, 0.0 }, cached_h = -1.0;
+    enum sim_status st = SIM_OK;
+
+    memset(out, 0, sizeof *out);
+    if (m == NULL || e == NULL) {
+        st = SIM_ENOMEM;
+        goto done;
+    }
+    if (!(t_end > 0.0) || !(t_end <= sim_schedule_duration(sched)) || !(steps_per_s >= 1.0)
+        || t_end * steps_per_s > 1e8 || n < 2) {
+        st = SIM_EDECK;
+        goto done;
+    }
+    for (size_t i = 0; i + 1 < n && sim_schedule_time(sched, i) < t_end; i++) {
+        double t0 = sim_schedule_time(sched, i), t1 = sim_schedule_time(sched, i + 1);
+        double v0 = sim_schedule_point_kmh(sched, i), v1 = sim_schedule_point_kmh(sched, i + 1);
+        double span = fmin(t1, t_end) - t0, h;
+        long steps = (long)ceil(span * steps_per_s - 1e-9);
+
+        if (steps < 1)
+            steps = 1;
+        h = span / (double)steps;
+        /* The set point at the stretch's start is the point itself (from
+         * rest: x = 0 at t = 0, whatever the first point says). */
+        z[2] = v0;
+        z[3] = (v1 - v0) / (t1 - t0);
+        if (h != cached_h) {
+            if (closed_loop_exp(g, 0.5 * h, m, e) != GSL_SUCCESS) {
+                st = SIM_ENUMERIC;
+                goto done;
+            }
+            cached_h = h;
+        }
+        for (long k = 0; k < steps; k++) {
+            segment_point(&sums, z, h / 6.0);
+            apply(e, z);
+            segment_point(&sums, z, 4.0 * h / 6.0);
+            apply(e, z);
+            segment_point(&sums, z, h / 6.0);
+        }
+    }
+    out->seconds = t_end;
+    out->rms_kmh = sqrt(sums.sq_err / t_end);
+    out->effort_v2s = sums.sq_effort;
+    out->abs_u_vs = sums.abs_u;
+    out->peak_control_v = sums.peak_u;
+    out->peak_motor_v = sums.peak_x1;
+    if (!isfinite(out->rms_kmh + out->effort_v2s + out->abs_u_vs))
+        st = SIM_ENUMERIC;
+done:
+    gsl_matrix_free(m);
+    gsl_matrix_free(e);
+    return st;
+}
+
+enum sim_status sim_lqr_table7(const struct sim_lqr *g, enum sim_lqr_segment_kind which,
+                               struct sim_lqr_figures *out)
+{
+    struct sim_schedule_ref ref = {
+        .cycle = which == SIM_LQR_URBAN ? SIM_CYCLE_UDDS : SIM_CYCLE_CRUISE,
+        .cruise_kmh = SIM_LQR_CRUISE_KMH,
+        .cruise_s = SIM_LQR_SEGMENT_S,
+        .cruise_ramp_kmh_s = 0.0,
+        .time_step_s = 1.0,
+        .repeat = 1,
+    };
+    struct sim_diags diags = { .file = "Table VII" };
+    struct sim_schedule *sched = NULL;
+    enum sim_status st;
+
+    memset(out, 0, sizeof *out);
+    st = sim_schedule_make(&ref, SIM_COMPAT_DEFAULT, &sched, &diags);
+    if (st == SIM_OK)
+        st = sim_lqr_segment(g, sched, SIM_LQR_SEGMENT_S, SIM_LQR_SEGMENT_STEPS_PER_S, out);
+    sim_schedule_free(sched);
     return st;
 }

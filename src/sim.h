@@ -712,6 +712,36 @@ typedef void (*sim_lqr_fn)(void *ctx, const struct sim_lqr_sample *sample);
 enum sim_status sim_lqr_response(const struct sim_lqr *g, enum sim_lqr_test test, double dt,
                                  double t_end, sim_lqr_fn fn, void *ctx);
 
+/* Table VII on the reduced-order plant: Eq 60 under Eq 64 from rest (x = 0),
+ * the set point the schedule's speed (linear between its points) over its
+ * first t_end seconds, u unclamped (Eq 60 is linear).  Integrated exactly
+ * between points (the matrix exponential); the integrals by Simpson's rule
+ * on steps of at most 1 / steps_per_s (SIM_LQR_SEGMENT_STEPS_PER_S
+ * converges them far inside 0.1 %). */
+struct sim_lqr_figures {
+    double seconds;                  /* the segment's length */
+    double rms_kmh;                  /* RMS of x2 - v_as over it */
+    double effort_v2s;               /* integral of (u - V_cs)^2 dt, V_cs = v_as / 7.56 (Eq 68) */
+    double abs_u_vs;                 /* integral of |u| dt */
+    double peak_control_v;           /* largest |u| */
+    double peak_motor_v;             /* largest |x1| */
+};
+
+#define SIM_LQR_SEGMENT_STEPS_PER_S 1000.0
+#define SIM_LQR_SEGMENT_S 300.0          /* Table VII's five minutes */
+#define SIM_LQR_CRUISE_KMH 88.0
+
+enum sim_status sim_lqr_segment(const struct sim_lqr *g, const struct sim_schedule *sched,
+                                double t_end, double steps_per_s, struct sim_lqr_figures *out);
+
+/* Table VII's segments: urban, the FUDS's first SIM_LQR_SEGMENT_S seconds;
+ * cruise, the set point held at SIM_LQR_CRUISE_KMH for as long (a step at
+ * t = 0, the car at rest). */
+enum sim_lqr_segment_kind { SIM_LQR_URBAN, SIM_LQR_CRUISE };
+
+enum sim_status sim_lqr_table7(const struct sim_lqr *g, enum sim_lqr_segment_kind which,
+                               struct sim_lqr_figures *out);
+
 /* ---- Original 1983 card decks (SPEC §13). ---- */
 
 /* Does text look like a card deck (numbers only) rather than an INI deck? */

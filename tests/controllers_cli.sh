@@ -2,7 +2,8 @@
 # controllers_cli.sh - `evsim lqr`, `evsim compare` and `evsim run --controller`
 # as a user meets them: Table VI's gains in text and JSON, the reduced plant's
 # responses, Table IV's and VII's shapes and the findings the model bears out,
-# drive quality in the run's JSON, and bad arguments with exit status 2.
+# drive quality in the run's JSON, Table VII on the reduced plant against an
+# independent simulation, and bad arguments with exit status 2.
 . "$EVSIM_SRCDIR/tests/tap.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -45,13 +46,15 @@ ok $? "lqr --hill sags under the 3 % hill (case 1: $low km/h)" "$(cat "$tmp/h")"
 "$EVSIM" compare --json >"$tmp/cmp" 2>&1
 rc=$?
 rows4=$(grep -o '"driver": "[a-z]*", "states": [0-9]*' "$tmp/cmp" | wc -l)
-rows7=$(grep -o '"driver": "lqr", "case": [138], "segment": "[a-z]*"' "$tmp/cmp" | wc -l)
+# The full vehicle's Table VII, before the reduced plant's.
+sed 's/, "table7_reduced".*//' "$tmp/cmp" >"$tmp/cmp7"
+rows7=$(grep -o '"driver": "lqr", "case": [138], "segment": "[a-z]*"' "$tmp/cmp7" | wc -l)
 [ "$rc" -eq 0 ] && [ "$rows4" -eq 9 ] && [ "$rows7" -eq 6 ] && grep -q '^{"table4": \[' "$tmp/cmp"
 ok $? "compare --json has Table IV's nine cells and Table VII's six" "$(cat "$tmp/cmp")"
 
 # One field of a table-4 cell, or of a table-7 cell.
 cell4() { grep -o "{\"driver\": \"$1\", \"states\": $2,[^}]*}" "$tmp/cmp" | num "$3"; }
-cell7() { grep -o "{\"driver\": \"lqr\", \"case\": $1, \"segment\": \"$2\",[^}]*}" "$tmp/cmp" | num "$3"; }
+cell7() { grep -o "{\"driver\": \"lqr\", \"case\": $1, \"segment\": \"$2\",[^}]*}" "$tmp/cmp7" | num "$3"; }
 less() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a < b) }'; }
 
 for st in 3 6 256; do
@@ -105,6 +108,51 @@ hill=$("$EVSIM" run --hill 2:2:4 --json | num battery_kwh)
 less "$level" "$hill"
 ok $? "a 4 % hill costs energy ($level against $hill kWh)"
 
+# Table VII on the reduced plant: each figure of `lqr --segment` within 0.5 %
+# of an independent simulation (tests/lqr_segment_ref.c: its own Riccati
+# solution, FUDS reading, RK4 and quadrature), and the report's ordering.
+"$EVSIM_LQR_REF" "$EVSIM_SRCDIR/decks/udds.csv" >"$tmp/ref" 2>&1
+ok $? "the independent simulation of the reduced plant runs" "$(cat "$tmp/ref")"
+for seg in urban cruise; do
+    for c in 1 3 8; do
+        "$EVSIM" lqr --case $c --segment $seg --json >"$tmp/seg" 2>&1
+        rc=$?
+        set -- $(awk -v c=$c -v s=$seg '$1 == c && $2 == s { print $3, $4, $5 }' "$tmp/ref")
+        rms=$(num rms_kmh <"$tmp/seg")
+        eff=$(num effort_v2s <"$tmp/seg")
+        absu=$(num abs_u_vs <"$tmp/seg")
+        [ "$rc" -eq 0 ] && [ $# -eq 3 ] && grep -q "^{\"case\": $c, \"segment\": \"$seg\", \"plant\": \"reduced\", \"seconds\": 300," "$tmp/seg" \
+            && awk -v a="$rms" -v b="$1" -v c="$eff" -v d="$2" -v e="$absu" -v f="$3" '
+                function near(x, y) { return x != "" && y > 0 && x / y > 0.995 && x / y < 1.005 }
+                BEGIN { exit !(near(a, b) && near(c, d) && near(e, f)) }'
+        ok $? "lqr --case $c --segment $seg: rms $rms, effort $eff, |u| $absu (independent: $*)" \
+            "$(cat "$tmp/seg")"
+        eval "rms_${c}_$seg=\$rms"
+    done
+    less "$(eval echo \$rms_3_$seg)" "$(eval echo \$rms_8_$seg)" \
+        && less "$(eval echo \$rms_8_$seg)" "$(eval echo \$rms_1_$seg)"
+    ok $? "on the $seg segment case 3 tracks best, case 8 next, case 1 worst (Table VII's order)"
+done
+"$EVSIM" lqr --case 8 --segment cruise >"$tmp/segt" 2>&1
+grep -q '^# Table VII on the reduced-order plant (Eq 60-64), from rest, u unclamped: case 8, cruise (88 km/h for 300 s)$' "$tmp/segt" \
+    && grep -q '^rms_kmh  *2\.09[0-9]* ' "$tmp/segt" && grep -q '^effort_v2s  *[0-9.]* ' "$tmp/segt" \
+    && grep -q '^abs_u_vs  *[0-9.]* ' "$tmp/segt"
+ok $? "lqr --segment prints its figures as text, named" "$(cat "$tmp/segt")"
+"$EVSIM" lqr --q11 1 --q22 100 --r 1 --segment urban --json >"$tmp/segw" 2>&1
+[ "$(num rms_kmh <"$tmp/segw")" = "$rms_3_urban" ] && grep -q '^{"case": null, "q11": 1, "q22": 100, "r": 1, "segment": "urban"' "$tmp/segw"
+ok $? "lqr --segment takes weights of one's own (case 3's give case 3's figures)" "$(cat "$tmp/segw")"
+red() { grep -o "{\"driver\": \"lqr\", \"case\": $1, \"segment\": \"$2\", \"plant\": \"reduced\",[^}]*}" "$tmp/cmp" | num "$3"; }
+[ "$(red 3 urban rms_kmh)" = "$rms_3_urban" ] && [ "$(red 1 cruise rms_kmh)" = "$rms_1_cruise" ] \
+    && [ "$(red 8 urban report_rms_kmh)" = "1.9" ] && [ "$(red 3 cruise report_rms_kmh)" = "0.96" ] \
+    && [ "$(grep -o '"plant": "reduced"' "$tmp/cmp" | wc -l)" -eq 6 ]
+ok $? "compare --json gives the reduced plant's Table VII beside the report's figures" "$(cat "$tmp/cmp")"
+grep -q "^the LQR cases in the full vehicle" "$tmp/ct" && grep -q "^the same cases on the reduced-order plant" "$tmp/ct" \
+    && grep -q "is of a measure it does$" "$tmp/ct"
+ok $? "compare labels the full vehicle's Table VII and the reduced plant's" "$(cat "$tmp/ct")"
+
+bad "--segment takes urban or cruise, not 'hill'" lqr --case 1 --segment hill
+bad "--step, --hill and --segment need a --case or weights" lqr --segment urban
+bad "give one of --step, --hill and --segment" lqr --case 1 --segment urban --step
 bad "--case takes 1 to 8" lqr --case 9
 bad "weights of one's own need all" lqr --q11 1
 bad "the weights need q11 >= 0" lqr --q11 1 --q22 1 --r 0

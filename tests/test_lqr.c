@@ -1,6 +1,8 @@
 /* test_lqr.c - the LQR set-point regulator (report ch. V, Eq 60-68, Tables V-VI). */
 #include "ensure.h"
 
+#include <string.h>
+
 #include <gsl/gsl_errno.h>
 
 #include "lqr.h"
@@ -201,6 +203,142 @@ static void hill_response(void **state)
     assert_true(sag[1] < 0.5 && sag[2] < 0.5);
 }
 
+static struct sim_schedule *table7_schedule(enum sim_cycle cycle)
+{
+    struct sim_schedule_ref ref = {
+        .cycle = cycle, .cruise_kmh = 88.0, .cruise_s = 300.0, .time_step_s = 1.0, .repeat = 1,
+    };
+    struct sim_diags d = { .file = "test" };
+    struct sim_schedule *s = NULL;
+
+    assert_int_equal(sim_schedule_make(&ref, SIM_COMPAT_DEFAULT, &s, &d), SIM_OK);
+    return s;
+}
+
+/* Table VII on the reduced plant: the states are exact between the
+ * schedule's points (the matrix exponential), the integrals Simpson's rule
+ * on the steps; the figures at the default steps agree with four times as
+ * many to 1e-6, and a tenth as many are within 0.1 % of the RMS (the cruise
+ * step at t = 0 wakes the -60 s^-1 pole, which ten steps a second miss). */
+static void table7_converges(void **state)
+{
+    const int cases[3] = { 1, 3, 8 };
+    struct sim_schedule *seg[2] = { table7_schedule(SIM_CYCLE_UDDS),
+                                    table7_schedule(SIM_CYCLE_CRUISE) };
+
+    (void)state;
+    for (int c = 0; c < 3; c++) {
+        struct sim_lqr g;
+
+        assert_int_equal(sim_lqr_case(cases[c], &g), SIM_OK);
+        for (int k = 0; k < 2; k++) {
+            struct sim_lqr_figures fine, dflt, coarse, named;
+
+            assert_int_equal(sim_lqr_segment(&g, seg[k], 300.0, 4.0 * SIM_LQR_SEGMENT_STEPS_PER_S,
+                                             &fine),
+                             SIM_OK);
+            assert_int_equal(
+                sim_lqr_segment(&g, seg[k], 300.0, SIM_LQR_SEGMENT_STEPS_PER_S, &dflt), SIM_OK);
+            assert_int_equal(sim_lqr_segment(&g, seg[k], 300.0, 100.0, &coarse), SIM_OK);
+            ENSURE_REL(dflt.rms_kmh, fine.rms_kmh, 1e-6);
+            ENSURE_REL(dflt.effort_v2s, fine.effort_v2s, 1e-6);
+            ENSURE_REL(dflt.abs_u_vs, fine.abs_u_vs, 1e-6);
+            ENSURE_REL(coarse.rms_kmh, fine.rms_kmh, 1e-3);
+            /* sim_lqr_table7 is this with the defaults. */
+            assert_int_equal(sim_lqr_table7(&g, k == 0 ? SIM_LQR_URBAN : SIM_LQR_CRUISE, &named),
+                             SIM_OK);
+            ENSURE_NEAR(named.rms_kmh, dflt.rms_kmh, 0.0);
+            ENSURE_NEAR(named.effort_v2s, dflt.effort_v2s, 0.0);
+            ENSURE_NEAR(named.seconds, 300.0, 0.0);
+        }
+    }
+    sim_schedule_free(seg[0]);
+    sim_schedule_free(seg[1]);
+}
+
+/* X of A'X + XA = -W for 2x2 A and symmetric W, by Cramer's rule on its
+ * three scalar equations (unknowns X11, X12, X22). */
+static void lyapunov2(const double *a, const double *w, double *x11, double *x12, double *x22)
+{
+    double m[3][3] = { { 2.0 * a[0], 2.0 * a[2], 0.0 },
+                       { a[1], a[0] + a[3], a[2] },
+                       { 0.0, 2.0 * a[1], 2.0 * a[3] } };
+    double r[3] = { -w[0], -w[1], -w[3] }, det, sol[3];
+
+    det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+          - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+          + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    for (int j = 0; j < 3; j++) {
+        double t[3][3];
+
+        memcpy(t, m, sizeof t);
+        for (int i = 0; i < 3; i++)
+            t[i][j] = r[i];
+        sol[j] = (t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1])
+                  - t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0])
+                  + t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0]))
+                 / det;
+    }
+    *x11 = sol[0];
+    *x12 = sol[1];
+    *x22 = sol[2];
+}
+
+/* The cruise in closed form: with the set point held, d = x - x_s obeys
+ * d' = (A - b K') d from d(0) = -x_s = -[88 / 1.26, 88], and x2 - v_as = d2,
+ * u - V_cs = -K'd (Eq 64).  So each integral to infinity is d0' X d0 with X
+ * from a Lyapunov equation; after 300 s the slowest pole (-0.80 s^-1) has
+ * left nothing. */
+static void table7_cruise_exact(void **state)
+{
+    const int cases[3] = { 1, 3, 8 };
+    struct sim_schedule *cruise = table7_schedule(SIM_CYCLE_CRUISE);
+
+    (void)state;
+    for (int c = 0; c < 3; c++) {
+        struct sim_lqr g;
+        struct sim_lqr_figures f;
+        double a[4], w_err[4] = { 0, 0, 0, 1 }, w_u[4], d0[2] = { -88.0 / 1.26, -88.0 };
+        double x11, x12, x22, sq_err, sq_u;
+
+        assert_int_equal(sim_lqr_case(cases[c], &g), SIM_OK);
+        a[0] = -10.0 - 60.0 * g.kx1;
+        a[1] = -60.0 * g.kx2;
+        a[2] = 0.63;
+        a[3] = -0.5;
+        w_u[0] = g.kx1 * g.kx1;
+        w_u[1] = w_u[2] = g.kx1 * g.kx2;
+        w_u[3] = g.kx2 * g.kx2;
+        lyapunov2(a, w_err, &x11, &x12, &x22);
+        sq_err = x11 * d0[0] * d0[0] + 2.0 * x12 * d0[0] * d0[1] + x22 * d0[1] * d0[1];
+        lyapunov2(a, w_u, &x11, &x12, &x22);
+        sq_u = x11 * d0[0] * d0[0] + 2.0 * x12 * d0[0] * d0[1] + x22 * d0[1] * d0[1];
+        assert_int_equal(sim_lqr_segment(&g, cruise, 300.0, SIM_LQR_SEGMENT_STEPS_PER_S, &f),
+                         SIM_OK);
+        ENSURE_REL(f.rms_kmh, sqrt(sq_err / 300.0), 1e-7);
+        ENSURE_REL(f.effort_v2s, sq_u, 1e-6);
+        /* The step asks K3* 88 / 7.56 at once, u unclamped. */
+        ENSURE_REL(f.peak_control_v, g.k3 * 88.0 / 7.56, 1e-12);
+    }
+    sim_schedule_free(cruise);
+}
+
+/* Beyond the schedule, no steps, no segment: refused. */
+static void table7_bad_arguments(void **state)
+{
+    struct sim_schedule *cruise = table7_schedule(SIM_CYCLE_CRUISE);
+    struct sim_lqr g;
+    struct sim_lqr_figures f;
+
+    (void)state;
+    assert_int_equal(sim_lqr_case(1, &g), SIM_OK);
+    assert_int_equal(sim_lqr_segment(&g, cruise, 301.0, 100.0, &f), SIM_EDECK);
+    assert_int_equal(sim_lqr_segment(&g, cruise, 0.0, 100.0, &f), SIM_EDECK);
+    assert_int_equal(sim_lqr_segment(&g, cruise, 300.0, 0.0, &f), SIM_EDECK);
+    assert_int_equal(sim_lqr_segment(&g, cruise, 300.0, NAN, &f), SIM_EDECK);
+    sim_schedule_free(cruise);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -210,6 +348,9 @@ int main(void)
         cmocka_unit_test(bad_weights),
         cmocka_unit_test(step_response),
         cmocka_unit_test(hill_response),
+        cmocka_unit_test(table7_converges),
+        cmocka_unit_test(table7_cruise_exact),
+        cmocka_unit_test(table7_bad_arguments),
     };
 
     gsl_set_error_handler_off();
