@@ -24,12 +24,62 @@ PKG_CHECK_MODULES([INIH], [inih])
 PKG_CHECK_MODULES([CMOCKA], [cmocka])
 # Lua 5.4 for controllers of the user's own: a small, well-kept language made
 # to be embedded and sandboxed, which control engineers already script in.
-PKG_CHECK_MODULES([LUA], [lua5.4], [],
-  [PKG_CHECK_MODULES([LUA], [lua-5.4], [], [PKG_CHECK_MODULES([LUA], [lua54])])])
+PKG_CHECK_MODULES([LUA], [lua5.4], [evsim_lua_pkg=lua5.4],
+  [PKG_CHECK_MODULES([LUA], [lua-5.4], [evsim_lua_pkg=lua-5.4],
+    [PKG_CHECK_MODULES([LUA], [lua54], [evsim_lua_pkg=lua54])])])
 # SQLite for the history of drives: a well-kept store that takes two
 # processes writing at once, which a file of our own would not.
 PKG_CHECK_MODULES([SQLITE3], [sqlite3 >= 3.24])
 AC_SEARCH_LIBS([sqrt], [m])
+
+# Are the field's libraries linked in whole?  A run of evsim is a few
+# milliseconds, and the dynamic loader's share of that (eight libraries, their
+# relocations and symbol binding) is most of its start: linked statically,
+# the C library alone is left to load.  The default takes their archives where
+# they are installed and says when they are not; --disable-static-libs links
+# them as shared libraries, as a distribution's package would.
+AC_ARG_ENABLE([static-libs],
+  [AS_HELP_STRING([--disable-static-libs],
+    [link ncursesw, GSL, inih, Lua and SQLite as shared libraries])],
+  [], [enable_static_libs=auto])
+AS_IF([test "x$enable_static_libs" != xno], [
+  evsim_static_ok=yes
+  # VAR_LIBS becomes the module's archives, then the C library's own parts
+  # (libm, libdl, libpthread) and zlib as shared libraries.
+  m4_foreach_w([evsim_mod], [NCURSESW:ncursesw GSL:gsl INIH:inih LUA:lua SQLITE3:sqlite3], [
+    evsim_var=m4_substr(evsim_mod, 0, m4_index(evsim_mod, [:]))
+    evsim_pkg=m4_substr(evsim_mod, m4_incr(m4_index(evsim_mod, [:])))
+    AS_IF([test "x$evsim_pkg" = xlua], [evsim_pkg=$evsim_lua_pkg])
+    evsim_own="" evsim_sys=""
+    for evsim_l in `$PKG_CONFIG --static --libs $evsim_pkg`; do
+      AS_CASE([$evsim_l],
+        [-lm|-ldl|-lpthread|-lrt|-lc|-lz|-L*|-Wl,*], [evsim_sys="$evsim_sys $evsim_l"],
+        [evsim_own="$evsim_own $evsim_l"])
+    done
+    eval "evsim_static_$evsim_var=\"-Wl,-Bstatic $evsim_own -Wl,-Bdynamic $evsim_sys\""
+  ])
+  evsim_save_LIBS=$LIBS
+  LIBS="$evsim_static_NCURSESW $evsim_static_SQLITE3 $evsim_static_GSL $evsim_static_INIH $evsim_static_LUA $LIBS"
+  AC_MSG_CHECKING([whether the libraries link statically])
+  AC_LINK_IFELSE([AC_LANG_PROGRAM([[
+      char gsl_sf_bessel_J0(void); char sqlite3_open_v2(void); char initscr(void);
+      char ini_parse_string(void); char luaL_newstate(void);]],
+    [[return gsl_sf_bessel_J0() + sqlite3_open_v2() + initscr() + ini_parse_string()
+      + luaL_newstate();]])],
+    [AC_MSG_RESULT([yes])], [AC_MSG_RESULT([no]); evsim_static_ok=no])
+  LIBS=$evsim_save_LIBS
+  AS_IF([test "x$evsim_static_ok" = xyes], [
+    NCURSESW_LIBS=$evsim_static_NCURSESW
+    GSL_LIBS=$evsim_static_GSL
+    INIH_LIBS=$evsim_static_INIH
+    LUA_LIBS=$evsim_static_LUA
+    SQLITE3_LIBS=$evsim_static_SQLITE3
+  ], [test "x$enable_static_libs" = xyes], [
+    AC_MSG_ERROR([--enable-static-libs: the libraries' archives (.a) cannot be linked])
+  ], [
+    AC_MSG_WARN([linking the libraries as shared libraries: their archives are not all installed])
+  ])
+])
 
 # Which warnings does this compiler take?  The code builds cleanly with all of them.
 EVSIM_WARN_CFLAGS=""
