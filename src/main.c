@@ -77,10 +77,11 @@ static int help(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-    /* Numbers are read and printed with a '.' whatever the user's locale;
-     * only the character set follows it (for the dashboard). */
-    setlocale(LC_ALL, "");
-    setlocale(LC_NUMERIC, "C");
+    /* Only the character set follows the user's locale (for the dashboard's
+     * box drawing and braille); numbers are read and printed with a '.', and
+     * the other categories are left at "C", which also spares a run the
+     * dozen locale files it would otherwise open. */
+    setlocale(LC_CTYPE, "");
     /* GSL's default handler aborts; every GSL status is checked instead. */
     gsl_set_error_handler_off();
     sim_set_assert_hook(internal_error);
