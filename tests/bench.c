@@ -4,6 +4,8 @@
  * facing, no output) over many runs, the same for the chopper deck, a range
  * run (88 km/h until empty), a design run, a dashboard-rate drive (1/8 s
  * increments, forward-facing), and the peak resident memory.
+ * `tests/bench --json [RUNS]` prints the headline figures as one JSON
+ * object (medians, microseconds) after the table.
  */
 #include <stdbool.h>
 #include <stdio.h>
@@ -73,20 +75,104 @@ static double run_once(const struct sim_config *cfg, const struct sim_schedule *
     return now_s() - t0;
 }
 
-/* Median (and spread) of n timed runs after a warm-up. */
-static void report(const char *what, const struct sim_config *cfg,
-                   const struct sim_schedule *sched, double dt, const struct sim_command *cmd,
-                   bool judged, int n)
+/* The median of n times (sorted in place), and its line in the table. */
+static double show(const char *what, double *t, int n)
 {
-    double *t = malloc((size_t)n * sizeof *t);
+    qsort(t, (size_t)n, sizeof *t, cmp_double);
+    printf("%-46s median %9.1f us   p10 %9.1f   p90 %9.1f   (%d runs)\n", what, t[n / 2] * 1e6,
+           t[n / 10] * 1e6, t[n * 9 / 10] * 1e6, n);
+    return t[n / 2] * 1e6;
+}
+
+/* Median (and spread) of n timed runs after a warm-up, microseconds. */
+static double report(const char *what, const struct sim_config *cfg,
+                     const struct sim_schedule *sched, double dt, const struct sim_command *cmd,
+                     bool judged, int n)
+{
+    double *t = malloc((size_t)n * sizeof *t), med;
 
     run_once(cfg, sched, dt, cmd, judged);
     for (int i = 0; i < n; i++)
         t[i] = run_once(cfg, sched, dt, cmd, judged);
-    qsort(t, (size_t)n, sizeof *t, cmp_double);
-    printf("%-46s median %9.1f us   p10 %9.1f   p90 %9.1f   (%d runs)\n", what, t[n / 2] * 1e6,
-           t[n / 10] * 1e6, t[n * 9 / 10] * 1e6, n);
+    med = show(what, t, n);
     free(t);
+    return med;
+}
+
+/* A run by a driver of the report's at 1/8 s: the time of the drive alone,
+ * its table (the microcomputer's) built before the clock starts. */
+static double driven_once(const struct sim_config *cfg, const struct sim_schedule *sched,
+                          const char *who)
+{
+    struct sim_driver_spec spec;
+    struct sim_config staged;
+    struct sim *s;
+    struct sim_driver *d;
+    int states;
+    double t0;
+
+    if (!sim_driver_parse(who, &spec))
+        exit(1);
+    states = sim_driver_states(&spec, SIM_STAGE_DECK);
+    if (sim_config_power_stage(cfg, states, &staged) != SIM_OK
+        || sim_create(&staged, sched, &s) != SIM_OK
+        || sim_driver_create(&spec, s, states, &d, NULL) != SIM_OK) {
+        fprintf(stderr, "bench: cannot set %s up\n", who);
+        exit(1);
+    }
+    t0 = now_s();
+    if (sim_drive(s, d, 0.125, NULL, NULL) != SIM_OK) {
+        fprintf(stderr, "bench: %s\n", sim_cause(s));
+        exit(1);
+    }
+    t0 = now_s() - t0;
+    sim_driver_free(d);
+    sim_free(s);
+    return t0;
+}
+
+/* The scoring of a judged FUDS alone: its run first, untimed. */
+static double judged_once(const struct sim_config *cfg, const struct sim_schedule *sched)
+{
+    struct sim *s;
+    struct sim_quality q;
+    double t0;
+
+    if (sim_create(cfg, sched, &s) != SIM_OK)
+        exit(1);
+    sim_judge(s);
+    if (sim_drive(s, NULL, 1.0, NULL, NULL) != SIM_OK)
+        exit(1);
+    t0 = now_s();
+    if (sim_get_quality(s, &q) != SIM_OK)
+        exit(1);
+    t0 = now_s() - t0;
+    sim_free(s);
+    return t0;
+}
+
+/* n of them after a warm-up, as report() does. */
+static double report_each(const char *what, double (*once)(const struct sim_config *,
+                                                           const struct sim_schedule *,
+                                                           const char *),
+                          const struct sim_config *cfg, const struct sim_schedule *sched,
+                          const char *who, int n)
+{
+    double *t = malloc((size_t)n * sizeof *t), med;
+
+    once(cfg, sched, who);
+    for (int i = 0; i < n; i++)
+        t[i] = once(cfg, sched, who);
+    med = show(what, t, n);
+    free(t);
+    return med;
+}
+
+static double judged_of(const struct sim_config *cfg, const struct sim_schedule *sched,
+                        const char *who)
+{
+    (void)who;
+    return judged_once(cfg, sched);
 }
 
 int main(int argc, char **argv)
@@ -95,7 +181,9 @@ int main(int argc, char **argv)
     struct sim_schedule *udds, *udds_c, *cruise_s;
     struct sim_command pedal = { 3, 0.0, 0.0, -1 };
     struct rusage ru;
-    int n = argc > 1 ? atoi(argv[1]) : 400;
+    bool json = argc > 1 && strcmp(argv[1], "--json") == 0;
+    int n = argc > 1 + json ? atoi(argv[1 + json]) : 400;
+    double backward, forward, quality, c1983;
 
     gsl_set_error_handler_off();
     load("testbed.deck", &ref, &udds);
@@ -111,19 +199,26 @@ int main(int argc, char **argv)
             return 1;
     }
     printf("evsim benchmark (%s)\n", n == 400 ? "default run counts" : "custom run counts");
-    report("FUDS, testbed.deck (backward, 1 s)", &ref, udds, 1.0, NULL, false, n);
+    if (n < 1) {
+        fprintf(stderr, "usage: bench [--json] [RUNS]\n");
+        return 2;
+    }
+    backward = report("FUDS, testbed.deck (backward, 1 s)", &ref, udds, 1.0, NULL, false, n);
     report("FUDS, testbed.deck, judged (backward, 1 s)", &ref, udds, 1.0, NULL, true, n);
+    quality = report_each("  drive-quality scoring of it alone", judged_of, &ref, udds, NULL, n);
     report("FUDS, testbed-chopper.deck (backward, 1 s)", &chop, udds_c, 1.0, NULL, false, n);
     {
         struct sim_config c83 = ref;
 
         c83.program.compat = SIM_COMPAT_1983;
-        report("FUDS, testbed.deck, 1983 mode (backward, 1 s)", &c83, udds, 1.0, NULL, false,
-               n / 4 + 1);
+        c1983 = report("FUDS, testbed.deck, 1983 mode (backward, 1 s)", &c83, udds, 1.0, NULL,
+                       false, n / 4 + 1);
     }
     report("FUDS, testbed.deck (backward, 1/8 s)", &ref, udds, 0.125, NULL, false, n / 8 + 1);
     report("FUDS, testbed.deck (forward, step 3, 1/8 s)", &ref, udds, 0.125, &pedal, false,
            n / 8 + 1);
+    forward = report_each("FUDS, testbed.deck, micro 3 (forward, 1/8 s)", driven_once, &ref,
+                          udds, "micro:3", n / 8 + 1);
     report("range at 88 km/h until empty (backward, 1 s)", &cruise, cruise_s, 1.0, NULL, false,
            n / 40 + 1);
     {
@@ -148,6 +243,10 @@ int main(int argc, char **argv)
     }
     getrusage(RUSAGE_SELF, &ru);
     printf("%-46s %9ld kB\n", "peak resident memory", ru.ru_maxrss);
+    if (json)
+        printf("{\"fuds_backward_us\": %.1f, \"fuds_forward_us\": %.1f, \"quality_us\": %.1f, "
+               "\"compat1983_us\": %.1f, \"peak_rss_kb\": %ld}\n",
+               backward, forward, quality, c1983, ru.ru_maxrss);
     sim_schedule_free(udds);
     sim_schedule_free(udds_c);
     sim_schedule_free(cruise_s);
