@@ -244,9 +244,13 @@ static char *deck_reader(char *str, int num, void *stream)
 /* Split a value into numbers' tokens at white space and commas. */
 static int tokenize(char *value, char **tokens, int most)
 {
+    char *save = NULL;
     int n = 0;
 
-    for (char *t = strtok(value, " \t,"); t != NULL; t = strtok(NULL, " \t,")) {
+    /* strtok_r: strtok's place is the process's, and a sweep's threads
+     * read values at once (sim_deck_set). */
+    for (char *t = strtok_r(value, " \t,", &save); t != NULL;
+         t = strtok_r(NULL, " \t,", &save)) {
         if (n < most)
             tokens[n] = t;
         n++;
@@ -508,12 +512,34 @@ static void continue_key(struct deck_state *st, char *value)
              value);
 }
 
+/* A key that section (an index into deck_sections) does not have: the
+ * nearest it has, or the section it belongs in. */
+static void unknown_key(struct deck_state *st, int section, const char *key)
+{
+    const char *sec = deck_sections[section].name;
+    const char *near = nearest_key(sec, key);
+
+    if (near != NULL) {
+        diag_add(st->diags, st->line, sec, key, "unknown key; did you mean '%s'?", near);
+        st->suggested[deck_key_find(sec, near) - deck_keys] = true;
+        return;
+    }
+    for (size_t i = 0; i < deck_key_count; i++) {
+        if (strcasecmp(deck_keys[i].name, key) == 0) {
+            diag_add(st->diags, st->line, sec, key,
+                     "unknown key in this section; it belongs in [%s]", deck_keys[i].section);
+            return;
+        }
+    }
+    diag_add(st->diags, st->line, sec, key, "unknown key; evsim-deck(5) lists the keys of [%s]",
+             sec);
+}
+
 static int deck_handler(void *user, const char *section, const char *name, const char *value)
 {
     struct deck_state *st = user;
     char sec[64], key[64], val[INI_MAX_LINE];
     const struct deck_key *k;
-    const char *near;
     int idx;
 
     snprintf(sec, sizeof sec, "%s", section);
@@ -541,24 +567,7 @@ static int deck_handler(void *user, const char *section, const char *name, const
         return 1;
     k = deck_key_find(sec, key);
     if (k == NULL) {
-        near = nearest_key(deck_sections[st->section].name, key);
-        if (near != NULL) {
-            diag_add(st->diags, st->line, deck_sections[st->section].name, key,
-                     "unknown key; did you mean '%s'?", near);
-            st->suggested[deck_key_find(deck_sections[st->section].name, near) - deck_keys] = true;
-            return 1;
-        }
-        for (size_t i = 0; i < deck_key_count; i++) {
-            if (strcasecmp(deck_keys[i].name, key) == 0) {
-                diag_add(st->diags, st->line, deck_sections[st->section].name, key,
-                         "unknown key in this section; it belongs in [%s]",
-                         deck_keys[i].section);
-                return 1;
-            }
-        }
-        diag_add(st->diags, st->line, deck_sections[st->section].name, key,
-                 "unknown key; evsim-deck(5) lists the keys of [%s]",
-                 deck_sections[st->section].name);
+        unknown_key(st, st->section, key);
         return 1;
     }
     idx = (int)(k - deck_keys);
@@ -684,15 +693,15 @@ static void check_presence(struct deck_state *st, int end_line)
 }
 
 /* List and table sizes that must agree with each other. */
+static const char *const pairs[][4] = {
+    /* section, table or list, section, axis list */
+    { "motor", "efficiency_pct", "motor", "efficiency_speeds_rpm" },
+    { "transmission", "efficiency_pct", "transmission", "speed_ratios" },
+    { "controller", "source_resistances_ohm", "controller", "voltage_fractions" },
+};
+
 static void check_counts(struct deck_state *st, int end_line)
 {
-    static const char *const pairs[][4] = {
-        /* section, table or list, section, axis list */
-        { "motor", "efficiency_pct", "motor", "efficiency_speeds_rpm" },
-        { "transmission", "efficiency_pct", "transmission", "speed_ratios" },
-        { "controller", "source_resistances_ohm", "controller", "voltage_fractions" },
-    };
-
     for (size_t i = 0; i < sizeof pairs / sizeof pairs[0]; i++) {
         const struct deck_key *a = deck_key_find(pairs[i][0], pairs[i][1]);
         const struct deck_key *b = deck_key_find(pairs[i][2], pairs[i][3]);
@@ -780,5 +789,114 @@ enum sim_status sim_deck_parse(const char *text, size_t len, struct sim_config *
         config_check(cfg, report_at_key, &ctx);
     }
     diag_sort(diags);
+    return diags->count > 0 || diags->dropped > 0 ? SIM_EDECK : SIM_OK;
+}
+
+/* The other half of a table and its axis (or two lists of one count), or NULL. */
+static const struct deck_key *paired_key(const struct deck_key *k)
+{
+    for (size_t i = 0; i < sizeof pairs / sizeof pairs[0]; i++) {
+        const struct deck_key *a = deck_key_find(pairs[i][0], pairs[i][1]);
+        const struct deck_key *b = deck_key_find(pairs[i][2], pairs[i][3]);
+
+        if (k == a)
+            return b;
+        if (k == b)
+            return a;
+    }
+    return NULL;
+}
+
+/* A table given whole: its values row after row, read a row at a time as
+ * the deck's continuation lines are. */
+static void set_table(struct deck_state *st, const struct deck_key *k, char *value, int rows)
+{
+    char *tokens[SIM_MOTOR_MAX_ROWS * SIM_MOTOR_COLS + 1];
+    char row[INI_MAX_LINE];
+    int most = (int)(sizeof tokens / sizeof tokens[0]);
+    int n = tokenize(value, tokens, most);
+
+    if (n > most - 1 || n % k->cols != 0 || n / k->cols != rows) {
+        diag_key(st, k, "%d values; expected %d rows of %d (%s), row after row", n, rows, k->cols,
+                 k->what);
+        return;
+    }
+    for (int r = 0; r < rows; r++) {
+        size_t used = 0;
+
+        row[0] = '\0';
+        for (int j = 0; j < k->cols; j++)
+            used += (size_t)snprintf(row + used, sizeof row - used, "%s ",
+                                     tokens[r * k->cols + j]);
+        read_table_row(st, k, row);
+    }
+}
+
+enum sim_status sim_deck_set(struct sim_config *cfg, const char *section, const char *key,
+                             const char *value, struct sim_diags *diags)
+{
+    struct deck_state st;
+    const struct deck_key *k, *pair;
+    char val[INI_MAX_LINE], cond[160];
+    int sec = deck_section_find(section), before = 0;
+
+    diags->count = 0;
+    diags->dropped = 0;
+    memset(&st, 0, sizeof st);
+    st.cfg = cfg;
+    st.diags = diags;
+    st.section = sec;
+    st.last_key = -1;
+    if (sec < 0) {
+        const char *near = nearest_section(section);
+
+        if (near != NULL)
+            diag_add(diags, 0, section, "", "unknown section; did you mean [%s]?", near);
+        else
+            diag_add(diags, 0, section, "",
+                     "unknown section; a deck has [vehicle], [environment], [transmission], "
+                     "[motor], [controller], [battery], [hybrid], [schedule] and [program]");
+        return SIM_EDECK;
+    }
+    k = deck_key_find(section, key);
+    if (k == NULL) {
+        unknown_key(&st, sec, key);
+        return SIM_EDECK;
+    }
+    if (!config_when_holds(cfg, k->when)) {
+        config_when_text(cfg, k->when, cond, sizeof cond);
+        diag_add(diags, 0, k->section, k->name, "only read when %s", cond);
+        return SIM_EDECK;
+    }
+    if (strlen(value) >= sizeof val) {
+        diag_key(&st, k, "value of %zu characters, more than %zu", strlen(value),
+                 sizeof val - 1);
+        return SIM_EDECK;
+    }
+    snprintf(val, sizeof val, "%s", value);
+    strip_comment(val);
+    /* A map keeps its rows and their axis its values: one of the pair alone
+     * cannot change how many there are. */
+    pair = paired_key(k);
+    if (pair != NULL)
+        before = *(int *)((char *)cfg + (pair->kind == DECK_LIST ? pair->count_offset
+                                                                  : k->count_offset));
+    if (k->kind == DECK_TABLE) {
+        set_table(&st, k, val, before);
+    } else {
+        if (k->kind == DECK_LIST)
+            *(int *)((char *)cfg + k->count_offset) = 0;
+        read_value(&st, k, val);
+    }
+    if (diags->count == 0 && k->kind == DECK_LIST) {
+        int n = *(int *)((char *)cfg + k->count_offset);
+
+        if (n == 0)
+            diag_key(&st, k, "no values; expected %s", k->what);
+        else if (pair != NULL && n != before)
+            diag_key(&st, k, "%d %s for the %d of %s; give as many (a deck, edited, can change "
+                             "both)",
+                     n, n == 1 ? "value" : "values", before, pair->name);
+    }
     return diags->count > 0 || diags->dropped > 0 ? SIM_EDECK : SIM_OK;
 }

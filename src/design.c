@@ -24,17 +24,26 @@ static void set_battery(struct sim_config *c, double mass_kg)
     c->battery.mass_kg = mass_kg;
 }
 
-/* Eq 38-39 for 1 kW more, and the battery by the square root of the power
- * ratio, as the listing does. */
-static void add_motor(struct sim_config *c)
+/* Eq 38-39: a motor of the same voltage and speed rated rated_kw; the
+ * power ratio R. */
+static double set_motor(struct sim_config *c, double rated_kw)
 {
-    double r = (c->motor.rated_kw + DESIGN_MOTOR_STEP_KW) / c->motor.rated_kw;
+    double r = rated_kw / c->motor.rated_kw;
 
-    c->motor.rated_kw += DESIGN_MOTOR_STEP_KW;
+    c->motor.rated_kw = rated_kw;
     c->motor.k_star /= r;
     c->motor.armature_ohm /= r;
     c->motor.field_ohm /= r;
     c->motor.max_current_a *= r;
+    return r;
+}
+
+/* Eq 38-39 for 1 kW more, and the battery by the square root of the power
+ * ratio, as the listing does. */
+static void add_motor(struct sim_config *c)
+{
+    double r = set_motor(c, c->motor.rated_kw + DESIGN_MOTOR_STEP_KW);
+
     set_battery(c, c->battery.mass_kg * sqrt(r));
 }
 
@@ -144,4 +153,28 @@ enum sim_status sim_design(const struct sim_config *cfg, const struct sim_schedu
     }
     *final = c;
     return SIM_ENOCONVERGE;
+}
+
+enum sim_status sim_config_resize(const struct sim_config *cfg, double motor_kw,
+                                  double battery_kg, struct sim_config *out)
+{
+    struct sim_config c = *cfg;
+    enum sim_status st;
+    double vm, vm_new;
+
+    st = test_mass(&c, &vm);
+    if (st != SIM_OK)
+        return st;
+    if (motor_kw > 0.0)
+        set_motor(&c, motor_kw);
+    if (battery_kg > 0.0)
+        set_battery(&c, battery_kg);
+    /* Eq 18 with the new masses; Eq 21 widens the car with them, as an
+     * iteration of the design option does. */
+    st = test_mass(&c, &vm_new);
+    if (st != SIM_OK)
+        return st;
+    c.vehicle.frontal_area_m2 = mass_frontal_area_m2(c.vehicle.frontal_area_m2, vm_new, vm);
+    *out = c;
+    return SIM_OK;
 }

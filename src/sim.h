@@ -224,6 +224,16 @@ void sim_config_reference(struct sim_config *cfg);
 enum sim_status sim_deck_parse(const char *text, size_t len, struct sim_config *cfg,
                                struct sim_diags *diags);
 
+/* Set one key of *cfg as a deck's line "key = value" in its [section]
+ * would, with the deck's checks and messages (line 0 in the diags): after
+ * a deck is read, the command line's --set.  A list or a table is given
+ * whole (a table row after row), and keeps the count of its pair (a map's
+ * rows and their axis).  The relations between keys are left to
+ * sim_config_validate() after the last.  SIM_OK, or SIM_EDECK with the
+ * problem in *diags. */
+enum sim_status sim_deck_set(struct sim_config *cfg, const char *section, const char *key,
+                             const char *value, struct sim_diags *diags);
+
 /* Check a configuration that did not come from a deck (line 0 in the diags). */
 enum sim_status sim_config_validate(const struct sim_config *cfg, struct sim_diags *diags);
 
@@ -459,6 +469,16 @@ typedef void (*sim_design_fn)(void *ctx, const struct sim_design_step *step);
 enum sim_status sim_design(const struct sim_config *cfg, const struct sim_schedule *schedule,
                            double dt, sim_design_fn fn, void *ctx, struct sim_config *final,
                            struct sim_totals *totals);
+
+/* The vehicle of cfg with another motor or battery, as the design option
+ * changes them: the motor rated motor_kw by Eq 38-39 (k*, R_a, R_f divided
+ * and the current limit multiplied by the power ratio), the pack of
+ * battery_kg with its source resistances by Eq 58, and the frontal area by
+ * Eq 21 from the test masses (Eq 18) before and after.  A size of 0 keeps
+ * the deck's; the two are independent (the design option's sqrt(R) growth
+ * of the pack with the motor is its own).  SIM_OK, or model_build's status. */
+enum sim_status sim_config_resize(const struct sim_config *cfg, double motor_kw,
+                                  double battery_kg, struct sim_config *out);
 
 /* ---- Who decides the command (report ch. IV-V, SPEC §10). ---- */
 
