@@ -167,26 +167,35 @@ static void each_record(void *ctx, const struct sim_record *r)
     put_record(out, r);
 }
 
+/* A driver that failed, into why: batch_driver_failed's message and status. */
+static int driver_failed(const struct sim_driver_fault *f, char *why, size_t n)
+{
+    snprintf(why, n, "%s", f->text);
+    return f->kind == SIM_FAULT_CONTROLLER ? EXIT_BAD_INPUT : 1;
+}
+
 /* The run itself: every increment to the report and the CSV; a driver, if
- * one was asked for, decides each command. */
+ * one was asked for, decides each command.  On failure what went wrong to
+ * why (for after "evsim: "), and the exit status. */
 static int drive(struct run_setup *setup, struct run_out *out, struct sim_totals *tot,
-                 struct sim_quality *q)
+                 struct sim_quality *q, char *why, size_t whylen)
 {
     struct sim *s;
     struct sim_driver *drv = NULL;
     enum sim_status st = sim_create(&setup->deck.cfg, setup->schedule, &s);
 
     if (st != SIM_OK) {
-        cli_error("%s: cannot build the vehicle's models (%s)", setup->deck.name,
-                  st == SIM_ENOMEM ? "out of memory" : "a map is not a table");
+        snprintf(why, whylen, "%s: cannot build the vehicle's models (%s)", setup->deck.name,
+                 st == SIM_ENOMEM ? "out of memory" : "a map is not a table");
         return 1;
     }
     sim_judge(s);
     if (setup->driver.cls != NULL
         && (st = sim_driver_create(&setup->driver, s, setup->states, &drv, NULL)) != SIM_OK) {
-        cli_error("%s: cannot create the controller (%s)", setup->deck.name,
-                  st == SIM_ENOMEM ? "out of memory" : st == SIM_ENUMERIC ? sim_cause(s)
-                                                                            : "no such controller");
+        snprintf(why, whylen, "%s: cannot create the controller (%s)", setup->deck.name,
+                 st == SIM_ENOMEM    ? "out of memory"
+                 : st == SIM_ENUMERIC ? sim_cause(s)
+                                      : "no such controller");
         sim_free(s);
         return 1;
     }
@@ -195,21 +204,26 @@ static int drive(struct run_setup *setup, struct run_out *out, struct sim_totals
                 sim_driver_name(drv), setup->states == SIM_STAGE_DECK ? 0 : setup->states,
                 SIM_SAMPLE_HZ);
     put_header(out);
-    out->res->increments = 0;
-    out->res->trace_hash = SESSION_HASH_START;
-    st = sim_drive(s, drv, setup->dt, each_record, out);
+    /* A run for its figures alone (res NULL) hands its records to no one. */
+    if (out->res != NULL) {
+        out->res->increments = 0;
+        out->res->trace_hash = SESSION_HASH_START;
+    }
+    st = sim_drive(s, drv, setup->dt, out->res != NULL ? each_record : NULL, out);
     if (st != SIM_OK) {
-        int rc = st == SIM_EDRIVER ? batch_driver_failed("", sim_driver_fault(drv)) : 1;
+        int rc = 1;
 
-        if (st != SIM_EDRIVER)
-            cli_error("%s: %s", setup->deck.name, sim_cause(s));
+        if (st == SIM_EDRIVER)
+            rc = driver_failed(sim_driver_fault(drv), why, whylen);
+        else
+            snprintf(why, whylen, "%s: %s", setup->deck.name, sim_cause(s));
         sim_driver_free(drv);
         sim_free(s);
         return rc;
     }
     sim_get_totals(s, tot);
     if (sim_get_quality(s, q) != SIM_OK) {
-        cli_error("%s: out of memory judging the drive's quality", setup->deck.name);
+        snprintf(why, whylen, "%s: out of memory judging the drive's quality", setup->deck.name);
         sim_driver_free(drv);
         sim_free(s);
         return 1;
@@ -217,6 +231,15 @@ static int drive(struct run_setup *setup, struct run_out *out, struct sim_totals
     sim_driver_free(drv);
     sim_free(s);
     return 0;
+}
+
+int batch_evaluate(struct run_setup *setup, struct sim_totals *tot, struct sim_quality *q,
+                   char *why, size_t whylen)
+{
+    struct batch_output o = { .table = false };
+    struct run_out out = { .o = &o };
+
+    return drive(setup, &out, tot, q, why, whylen);
 }
 
 /* The design option: each iteration's reason, as the listing prints it. */
@@ -252,6 +275,7 @@ int batch_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, b
     struct recording_result res;
     struct run_out out = { .o = &o, .report = report, .csv = csv, .res = &res };
     enum sim_status st;
+    char why[SIM_PATH_MAX + 300];
     int rc;
 
     st = sim_design(&setup->deck.cfg, setup->schedule, setup->dt, print_iteration, report, &final,
@@ -268,9 +292,11 @@ int batch_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, b
         return 1;
     }
     setup->deck.cfg = final;
-    rc = drive(setup, &out, &tot, &q);
-    if (rc != 0)
+    rc = drive(setup, &out, &tot, &q, why, sizeof why);
+    if (rc != 0) {
+        cli_error("%s", why);
         return rc;
+    }
     if (report != NULL) {
         fprintf(report, "\nFINAL VEHICLE PARAMETERS ARE:\n");
         fprintf(report, "    MOTOR POWER = %.1f KW   BATTERY MASS = %.0f KG\n",
@@ -324,7 +350,11 @@ int batch_run(struct run_setup *setup, const struct batch_output *out,
         if (played || yours) {
             rc = drive_session(setup, play, &ro, oc);
         } else {
-            rc = drive(setup, &ro, &oc->tot, &oc->q);
+            char failed[SIM_PATH_MAX + 300];
+
+            rc = drive(setup, &ro, &oc->tot, &oc->q, failed, sizeof failed);
+            if (rc != 0)
+                cli_error("%s", failed);
             if (setup->driver.cls != NULL)
                 sim_driver_describe(&setup->driver, oc->driver, sizeof oc->driver);
             else

@@ -55,6 +55,14 @@ int batch_driver_failed(const char *prefix, const struct sim_driver_fault *f);
 int batch_run(struct run_setup *setup, const struct batch_output *out,
               const struct recording *play, struct batch_outcome *oc);
 
+/* One run of setup as batch_run makes it (the schedule or a built-in
+ * driver), for its figures alone: nothing printed, nothing kept.  0, or
+ * an exit status with the message (for after "evsim: ") in why.  Safe in
+ * threads of their own, each with its own setup (the deck's text and the
+ * schedule may be shared: they are read, not written). */
+int batch_evaluate(struct run_setup *setup, struct sim_totals *tot, struct sim_quality *q,
+                   char *why, size_t whylen);
+
 /* The design option's iterations and the final vehicle's run, to report
  * (or NULL) and csv (or NULL); the JSON summary to stdout if json. */
 int batch_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, bool json);

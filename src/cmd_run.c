@@ -87,6 +87,7 @@ static int cmd_run_exec(int argc, char **argv)
         { setup_deck_options, setup_take, &opts },
         { setup_driver_options, setup_take, &opts },
         { setup_run_options, setup_take, &opts },
+        { setup_size_options, setup_take, &opts },
         { batch_output_options, batch_take_output, &out },
         { run_options, take_own, &own },
     };

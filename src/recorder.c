@@ -175,6 +175,7 @@ int recorder_setup(const struct recording *r, struct run_setup *out)
         { setup_deck_options, setup_take, &o },
         { setup_driver_options, setup_take, &o },
         { setup_run_options, setup_take, &o },
+        { setup_size_options, setup_take, &o },
     };
     char *argv[RECORDING_MAX_OPTIONS + 1];
     char what[] = "the recording's options";

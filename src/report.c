@@ -226,63 +226,111 @@ void report_json_string(FILE *f, const char *key, const char *s, bool comma)
     fprintf(f, "\"%s", comma ? ", " : "");
 }
 
-void report_json_quality(FILE *f, const struct sim_quality *q)
+/* The drive quality's figures (the J2951 ones as "j2951.KEY"). */
+static int quality_figures(const struct sim_quality *q, struct report_figure *out)
 {
-    fprintf(f, "\"violations\": %d, ", q->violations);
-    report_json_number(f, "violation_s", q->violation_s, true);
-    report_json_number(f, "excused_s", q->excused_s, true);
-    fprintf(f, "\"j2951\": {");
-    report_json_number(f, "er", q->er, true);
-    report_json_number(f, "dr", q->dr, true);
-    report_json_number(f, "eer", q->eer, true);
-    report_json_number(f, "ascr", q->ascr, true);
-    report_json_number(f, "iwr", q->iwr, true);
-    report_json_number(f, "rmsse_kmh", q->rmsse_kmh, false);
-    fprintf(f, "}");
+    const struct report_figure f[] = {
+        { "violations", q->violations, NULL },
+        { "violation_s", q->violation_s, NULL },
+        { "excused_s", q->excused_s, NULL },
+        { "j2951.er", q->er, NULL },
+        { "j2951.dr", q->dr, NULL },
+        { "j2951.eer", q->eer, NULL },
+        { "j2951.ascr", q->ascr, NULL },
+        { "j2951.iwr", q->iwr, NULL },
+        { "j2951.rmsse_kmh", q->rmsse_kmh, NULL },
+    };
+
+    memcpy(out, f, sizeof f);
+    return (int)(sizeof f / sizeof f[0]);
 }
 
+/* Figures as JSON members, those of a group ("j2951.er") in an object of
+ * their own; ", " between. */
+static void put_figures(FILE *f, const struct report_figure *fig, int n)
+{
+    for (int i = 0; i < n; i++) {
+        const char *dot = strchr(fig[i].key, '.');
+        const char *key = dot != NULL ? dot + 1 : fig[i].key;
+        size_t glen = dot != NULL ? (size_t)(dot - fig[i].key) : 0;
+        bool opens = dot != NULL && (i == 0 || strncmp(fig[i - 1].key, fig[i].key, glen + 1) != 0);
+        bool closes = dot != NULL
+                      && (i == n - 1 || strncmp(fig[i + 1].key, fig[i].key, glen + 1) != 0);
+
+        if (i > 0)
+            fputs(", ", f);
+        if (opens)
+            fprintf(f, "\"%.*s\": {", (int)glen, fig[i].key);
+        if (fig[i].word != NULL)
+            fprintf(f, "\"%s\": \"%s\"", key, fig[i].word);
+        else
+            report_json_number(f, key, fig[i].v, false);
+        if (closes)
+            fputc('}', f);
+    }
+}
+
+void report_json_quality(FILE *f, const struct sim_quality *q)
+{
+    struct report_figure fig[REPORT_MAX_FIGURES];
+
+    put_figures(f, fig, quality_figures(q, fig));
+}
+
+int report_summary_figures(const struct sim_config *c, const struct sim_totals *t,
+                           const struct sim_quality *q, struct report_figure *out)
+{
+    /* The range and the endurance the report quotes (over the FUDS, its
+     * urban endurance): to 100 %, driven or per discharge, as the recap
+     * prints them. */
+    bool emptied = t->end == SIM_END_BATTERY && c->schedule.repeat == 0;
+    const struct report_figure f[] = {
+        { "time_s", t->time_s, NULL },
+        { "distance_km", t->distance_km, NULL },
+        { "motor_kwh", t->motor_kwh, NULL },
+        { "motor_input_kwh", t->motor_input_kwh, NULL },
+        { "engine_kwh", t->engine_kwh, NULL },
+        { "regen_kwh", t->regen_kwh, NULL },
+        { "battery_kwh", t->battery_kwh, NULL },
+        { "discharge_pct", t->discharge_pct, NULL },
+        { "fuel_l", t->fuel_l, NULL },
+        { "electric_cost_per_km", t->electric_cost_per_km, NULL },
+        { "fuel_cost_per_km", t->fuel_cost_per_km, NULL },
+        { "cost_basis", 0.0, t->cost_from_motor ? "motor" : "battery" },
+        { "rms_deviation_kmh", t->rms_deviation_kmh, NULL },
+        { "max_deviation_kmh", t->max_deviation_kmh, NULL },
+        { "max_behind_kmh", t->max_behind_kmh, NULL },
+        { "range_km", emptied ? t->distance_km : (double)NAN, NULL },
+        { "endurance_min",
+          t->discharge_pct > 0.0 && !emptied ? t->time_s / 60.0 * 100.0 / t->discharge_pct
+                                             : (double)NAN,
+          NULL },
+        { "end_speed_kmh", t->end_speed_kmh, NULL },
+        { "final_motor_kw", c->motor.rated_kw, NULL },
+        { "final_battery_kg", c->battery.mass_kg, NULL },
+    };
+    int n = (int)(sizeof f / sizeof f[0]);
+
+    memcpy(out, f, sizeof f);
+    n += quality_figures(q, out + n);
+    out[n++] = (struct report_figure){ "passes", t->passes, NULL };
+    out[n++] = (struct report_figure){ "increments", (double)t->increments, NULL };
+    out[n++] = (struct report_figure){ "end", 0.0,
+                                       t->end == SIM_END_BATTERY    ? "battery"
+                                       : t->end == SIM_END_SCHEDULE ? "schedule"
+                                       : t->end == SIM_END_NO_DRAIN ? "no-drain"
+                                                                    : "pass-limit" };
+    out[n++] = (struct report_figure){ "compat", 0.0, sim_compat_name(c->program.compat) };
+    return n;
+}
 
 void report_json_summary(FILE *f, const struct sim_config *c, const struct sim_totals *t,
                          const struct sim_quality *q, const struct report_context *ctx)
 {
+    struct report_figure fig[REPORT_MAX_FIGURES];
+
     fputc('{', f);
-    report_json_number(f, "time_s", t->time_s, true);
-    report_json_number(f, "distance_km", t->distance_km, true);
-    report_json_number(f, "motor_kwh", t->motor_kwh, true);
-    report_json_number(f, "motor_input_kwh", t->motor_input_kwh, true);
-    report_json_number(f, "engine_kwh", t->engine_kwh, true);
-    report_json_number(f, "regen_kwh", t->regen_kwh, true);
-    report_json_number(f, "battery_kwh", t->battery_kwh, true);
-    report_json_number(f, "discharge_pct", t->discharge_pct, true);
-    report_json_number(f, "fuel_l", t->fuel_l, true);
-    report_json_number(f, "electric_cost_per_km", t->electric_cost_per_km, true);
-    report_json_number(f, "fuel_cost_per_km", t->fuel_cost_per_km, true);
-    fprintf(f, "\"cost_basis\": \"%s\", ", t->cost_from_motor ? "motor" : "battery");
-    report_json_number(f, "rms_deviation_kmh", t->rms_deviation_kmh, true);
-    report_json_number(f, "max_deviation_kmh", t->max_deviation_kmh, true);
-    report_json_number(f, "max_behind_kmh", t->max_behind_kmh, true);
-    if (t->end == SIM_END_BATTERY && c->schedule.repeat == 0)
-        report_json_number(f, "range_km", t->distance_km, true);
-    else
-        fprintf(f, "\"range_km\": null, ");
-    /* The endurance the report quotes (over the FUDS, its urban endurance):
-     * the time driven per discharge, to 100 %, as the recap prints it. */
-    if (t->discharge_pct > 0.0 && !(t->end == SIM_END_BATTERY && c->schedule.repeat == 0))
-        report_json_number(f, "endurance_min", t->time_s / 60.0 * 100.0 / t->discharge_pct, true);
-    else
-        fprintf(f, "\"endurance_min\": null, ");
-    report_json_number(f, "end_speed_kmh", t->end_speed_kmh, true);
-    report_json_number(f, "final_motor_kw", c->motor.rated_kw, true);
-    report_json_number(f, "final_battery_kg", c->battery.mass_kg, true);
-    report_json_quality(f, q);
-    fprintf(f, ", ");
-    fprintf(f, "\"passes\": %d, \"increments\": %ld, \"end\": \"%s\", \"compat\": \"%s\"",
-            t->passes, t->increments,
-            t->end == SIM_END_BATTERY    ? "battery"
-            : t->end == SIM_END_SCHEDULE ? "schedule"
-            : t->end == SIM_END_NO_DRAIN ? "no-drain"
-                                         : "pass-limit",
-            sim_compat_name(c->program.compat));
+    put_figures(f, fig, report_summary_figures(c, t, q, fig));
     /* What the figures are of, so that a file of them stands alone. */
     if (ctx != NULL) {
         fprintf(f, ", \"context\": {");

@@ -33,6 +33,21 @@ void report_json_number(FILE *f, const char *key, double v, bool comma);
 void report_json_string(FILE *f, const char *key, const char *s, bool comma);
 void report_json_quality(FILE *f, const struct sim_quality *q);
 
+/* One figure of a run's summary as `run --json` names it ("j2951.er" for
+ * the "er" of its "j2951" object), a number (NaN: null) or a word. */
+struct report_figure {
+    const char *key;
+    double v;
+    const char *word;                /* or NULL for a number */
+};
+
+#define REPORT_MAX_FIGURES 40
+
+/* The summary's figures, in the order `run --json` prints them, into out
+ * (REPORT_MAX_FIGURES); how many.  final_cfg as report_json_summary's. */
+int report_summary_figures(const struct sim_config *final_cfg, const struct sim_totals *t,
+                           const struct sim_quality *q, struct report_figure *out);
+
 /* What a run's figures are of: its deck's name, its schedule's, who drove
  * ("schedule" for the backward-facing run). */
 struct report_context {

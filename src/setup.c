@@ -31,7 +31,7 @@ static int parse_tuple(const char *val, double *out, int most)
 /* The ids of the run options. */
 enum {
     OPT_CARD, OPT_COMPAT, OPT_SCHEDULE, OPT_REPEAT, OPT_STEP, OPT_CONTROLLER, OPT_STATES,
-    OPT_TIMEOUT, OPT_GRADE, OPT_WIND, OPT_GUST, OPT_HILL
+    OPT_TIMEOUT, OPT_GRADE, OPT_WIND, OPT_GUST, OPT_HILL, OPT_SET, OPT_MOTOR_KW, OPT_BATTERY_KG
 };
 
 #define CONTROLLER_MAX_BYTES (1u << 20)   /* a script is a page or two; refuse a disk image */
@@ -63,8 +63,70 @@ const struct option_def setup_run_options[] = {
     { "gust", "KMH:PERIOD", "gusts of up to KMH every PERIOD seconds", OPT_GUST, NULL },
     { "hill", "START:LENGTH:PCT", "one hill: where it starts and how long, km, and its grade",
       OPT_HILL, NULL },
+    { "set", "SECTION.KEY=VALUE", "a deck key's value instead of the deck's (repeatable)",
+      OPT_SET, NULL },
     { NULL, NULL, NULL, 0, NULL },
 };
+
+const struct option_def setup_size_options[] = {
+    { "motor-kw", "KW", "the motor rated KW, rescaled by Eq 38-39 as the design option does",
+      OPT_MOTOR_KW, NULL },
+    { "battery-kg", "KG", "a pack of KG, its resistances by Eq 58 as the design option does",
+      OPT_BATTERY_KG, NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
+bool setup_split_key(const char *arg, char *sec, size_t nsec, char *key, size_t nkey,
+                     const char **value)
+{
+    const char *dot = strchr(arg, '.'), *eq = strchr(arg, '=');
+
+    if (dot == NULL || eq == NULL || dot > eq || dot == arg || eq == dot + 1
+        || (size_t)(dot - arg) >= nsec || (size_t)(eq - dot - 1) >= nkey)
+        return false;
+    snprintf(sec, nsec, "%.*s", (int)(dot - arg), arg);
+    snprintf(key, nkey, "%.*s", (int)(eq - dot - 1), dot + 1);
+    *value = eq + 1;
+    return true;
+}
+
+/* The diags of a --set (file: the option as given), each after "evsim: ". */
+static void print_set_diags(const char *opt, struct sim_diags *diags)
+{
+    char line[SIM_PATH_MAX + 400];
+
+    snprintf(diags->file, sizeof diags->file, "%s", opt);
+    for (int i = 0; i < diags->count; i++) {
+        sim_diag_format(diags, i, line, sizeof line);
+        cli_error("%s", line);
+    }
+}
+
+int setup_set_key(struct sim_config *cfg, const char *opt, const char *sec, const char *key,
+                  const char *value)
+{
+    struct sim_diags diags;
+
+    if (sim_deck_set(cfg, sec, key, value, &diags) == SIM_OK)
+        return 0;
+    print_set_diags(opt, &diags);
+    return EXIT_BAD_INPUT;
+}
+
+/* --motor-kw or --battery-kg: a number the deck's key would take. */
+static int take_size(const char *opt, const char *sec, const char *key, const char *val,
+                     double *out)
+{
+    struct sim_config scratch;
+    char name[160];
+
+    snprintf(name, sizeof name, "--%s %s", opt, val);
+    sim_config_default(&scratch);
+    if (setup_set_key(&scratch, name, sec, key, val) != 0)
+        return EXIT_BAD_INPUT;
+    *out = strcmp(sec, "motor") == 0 ? scratch.motor.rated_kw : scratch.battery.mass_kg;
+    return 0;
+}
 
 /* The disturbance options: --grade PCT, --wind KMH, --gust KMH:PERIOD_S,
  * --hill START_KM:LENGTH_KM:PCT. */
@@ -168,6 +230,27 @@ static int take_one(struct run_options *o, int id, const char *val)
         }
         o->controller_timeout_s = d;
         return 0;
+    case OPT_SET: {
+        char sec[64], key[64];
+        const char *v;
+
+        if (!setup_split_key(val, sec, sizeof sec, key, sizeof key, &v)) {
+            cli_error("--set %s: expected SECTION.KEY=VALUE, a deck key and its value "
+                      "(motor.rated_power_kw=20; evsim-deck(5) lists them)",
+                      val);
+            return EXIT_BAD_INPUT;
+        }
+        if (o->nsets >= SETUP_MAX_SETS) {
+            cli_error("--set %s: at most %d --set options", val, SETUP_MAX_SETS);
+            return EXIT_BAD_INPUT;
+        }
+        o->sets[o->nsets++] = val;
+        return 0;
+    }
+    case OPT_MOTOR_KW:
+        return take_size("motor-kw", "motor", "rated_power_kw", val, &o->motor_kw);
+    case OPT_BATTERY_KG:
+        return take_size("battery-kg", "battery", "mass_kg", val, &o->battery_kg);
     case OPT_STEP:
         if (!cli_number(val, &d) || d < SIM_STEP_MIN_S || d > SIM_STEP_MAX_S) {
             cli_error("--step %s: expected an increment from %g to %g seconds", val,
@@ -191,6 +274,9 @@ static const char *option_name(int id)
         if (d->id == id)
             return d->name;
     for (const struct option_def *d = setup_driver_options; d->name != NULL; d++)
+        if (d->id == id)
+            return d->name;
+    for (const struct option_def *d = setup_size_options; d->name != NULL; d++)
         if (d->id == id)
             return d->name;
     return "";
@@ -454,25 +540,36 @@ static int load_controller(const struct run_options *o, struct run_setup *out)
     return 0;
 }
 
-int setup_load(const struct run_options *o, struct run_setup *out)
+/* The --set keys, in order, on the deck as read; then the relations
+ * between keys, as a deck's are checked. */
+static int apply_sets(const struct run_options *o, struct sim_config *cfg)
 {
-    struct sim_config *cfg;
-    struct sim_schedule_ref ref;
     struct sim_diags diags;
-    int rc;
+    char opt[SIM_PATH_MAX];
 
-    memset(out, 0, sizeof *out);
-    if (o->deck_text != NULL)
-        rc = load_text(o, out);
-    else if (o->deck != NULL && (o->card || looks_like_card(o->deck)))
-        rc = load_card(o, out);
-    else
-        rc = deckfile_load(o->deck, &out->deck);
-    if (rc != 0) {
-        setup_free(out);
-        return rc;
+    for (int i = 0; i < o->nsets; i++) {
+        char sec[64], key[64];
+        const char *v;
+
+        snprintf(opt, sizeof opt, "--set %s", o->sets[i]);
+        setup_split_key(o->sets[i], sec, sizeof sec, key, sizeof key, &v);
+        if (setup_set_key(cfg, opt, sec, key, v) != 0)
+            return EXIT_BAD_INPUT;
     }
-    cfg = &out->deck.cfg;
+    if (o->nsets > 0 && sim_config_validate(cfg, &diags) != SIM_OK) {
+        if (o->nsets == 1)
+            snprintf(opt, sizeof opt, "--set %s", o->sets[0]);
+        else
+            snprintf(opt, sizeof opt, "the deck with its --set keys");
+        print_set_diags(opt, &diags);
+        return EXIT_BAD_INPUT;
+    }
+    return 0;
+}
+
+int setup_shape(const struct run_options *o, struct sim_config *cfg, int *states, double *dt,
+                char *why, size_t whylen)
+{
     if (o->compat_given)
         cfg->program.compat = o->compat;
     if (o->repeat_given)
@@ -490,33 +587,71 @@ int setup_load(const struct run_options *o, struct run_setup *out)
         cfg->env.hill_length_km = o->hill_length_km;
         cfg->env.hill_grade_pct = o->hill_pct;
     }
+    /* The sizes after --compat: the test mass that widens the car (Eq 21)
+     * is the listing's in 1983 mode. */
+    if ((o->motor_kw > 0.0 || o->battery_kg > 0.0)
+        && sim_config_resize(cfg, o->motor_kw, o->battery_kg, cfg) != SIM_OK) {
+        snprintf(why, whylen, "cannot build the vehicle's models to resize it");
+        return EXIT_BAD_INPUT;
+    }
+    *states = o->driver.cls != NULL && !o->session_stages ? sim_driver_states(&o->driver,
+                                                                              o->states)
+                                                          : o->states;
+    if (*states != SIM_STAGE_DECK) {
+        struct sim_config staged;
+
+        if (sim_config_power_stage(cfg, *states, &staged) != SIM_OK) {
+            snprintf(why, whylen, "no power stage of %d states", *states);
+            return EXIT_BAD_INPUT;
+        }
+        *cfg = staged;
+    }
     /* A controller works its power stage, and samples at 8 Hz: the run's
      * increment is 1/8 s unless asked otherwise. */
+    if (o->step_s > 0.0)
+        cfg->schedule.time_step_s = o->step_s;
+    else if (o->driver.cls != NULL && !o->session_stages
+             && cfg->schedule.time_step_s > 1.0 / SIM_SAMPLE_HZ)
+        cfg->schedule.time_step_s = 1.0 / SIM_SAMPLE_HZ;
+    *dt = cfg->schedule.time_step_s;
+    return 0;
+}
+
+int setup_load(const struct run_options *o, struct run_setup *out)
+{
+    struct sim_config *cfg;
+    struct sim_schedule_ref ref;
+    struct sim_diags diags;
+    char why[200];
+    int rc;
+
+    memset(out, 0, sizeof *out);
+    if (o->deck_text != NULL)
+        rc = load_text(o, out);
+    else if (o->deck != NULL && (o->card || looks_like_card(o->deck)))
+        rc = load_card(o, out);
+    else
+        rc = deckfile_load(o->deck, &out->deck);
+    if (rc == 0)
+        rc = apply_sets(o, &out->deck.cfg);
+    if (rc != 0) {
+        setup_free(out);
+        return rc;
+    }
+    cfg = &out->deck.cfg;
+    out->read = *cfg;
     out->driver = o->driver;
     if (o->driver.cls != NULL && o->driver.cls->arg != NULL
         && (rc = load_controller(o, out)) != 0) {
         setup_free(out);
         return rc;
     }
-    out->states = o->driver.cls != NULL && !o->session_stages
-                      ? sim_driver_states(&o->driver, o->states)
-                      : o->states;
-    if (out->states != SIM_STAGE_DECK) {
-        struct sim_config staged;
-
-        if (sim_config_power_stage(cfg, out->states, &staged) != SIM_OK) {
-            cli_error("no power stage of %d states", out->states);
-            setup_free(out);
-            return EXIT_BAD_INPUT;
-        }
-        *cfg = staged;
+    rc = setup_shape(o, cfg, &out->states, &out->dt, why, sizeof why);
+    if (rc != 0) {
+        cli_error("%s", why);
+        setup_free(out);
+        return rc;
     }
-    if (o->step_s > 0.0)
-        cfg->schedule.time_step_s = o->step_s;
-    else if (o->driver.cls != NULL && !o->session_stages
-             && cfg->schedule.time_step_s > 1.0 / SIM_SAMPLE_HZ)
-        cfg->schedule.time_step_s = 1.0 / SIM_SAMPLE_HZ;
-    out->dt = cfg->schedule.time_step_s;
     if (o->schedule_given != NULL) {
         sim_schedule_free(out->schedule);
         out->schedule = sim_schedule_clone(o->schedule_given);

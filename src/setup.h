@@ -7,6 +7,7 @@
 #define EVSIM_SETUP_H
 
 #include <stdbool.h>
+#include <stddef.h>
 
 #include "cli.h"
 #include "deckfile.h"
@@ -14,6 +15,7 @@
 #include "program.h"
 
 #define SETUP_MAX_ARGS 32
+#define SETUP_MAX_SETS 16
 
 /* The command-line overrides every run takes. */
 struct run_options {
@@ -34,6 +36,10 @@ struct run_options {
     bool grade_given, wind_given, gust_given, hill_given;
     double grade_pct, wind_kmh, gust_kmh, gust_period_s;
     double hill_start_km, hill_length_km, hill_pct;
+    /* --set SECTION.KEY=VALUE, in order; --motor-kw and --battery-kg (0: the deck's). */
+    const char *sets[SETUP_MAX_SETS];
+    int nsets;
+    double motor_kw, battery_kg;
     /* The options as given, for a recording of the run (--card left out),
      * each by its whole name. */
     const char *args[SETUP_MAX_ARGS];
@@ -54,6 +60,7 @@ struct run_options {
 /* A configuration ready to run. */
 struct run_setup {
     struct loaded_deck deck;     /* deck.cfg: with the overrides and the power stage applied */
+    struct sim_config read;      /* the deck as read, with its --set keys and nothing else */
     struct sim_schedule *schedule;
     double dt;                   /* the increment to run at */
     bool from_card;
@@ -73,6 +80,8 @@ struct run_setup {
 extern const struct option_def setup_deck_options[];
 extern const struct option_def setup_driver_options[];
 extern const struct option_def setup_run_options[];
+/* --motor-kw and --battery-kg: the vehicle resized as the design option does. */
+extern const struct option_def setup_size_options[];
 
 /* Take one of them (an option_group's function; ctx is a run_options):
  * 0, or EXIT_BAD_INPUT after a message for a bad value. */
@@ -88,6 +97,26 @@ int setup_parse(const char *cmd, const char *usage, int argc, char **argv,
  * problem; returns 0, EXIT_BAD_INPUT or 1. */
 int setup_load(const struct run_options *o, struct run_setup *out);
 void setup_free(struct run_setup *s);
+
+/* What setup_load does to the deck as read (cfg, setup->read) with the
+ * rest of the options: --compat, --repeat and the disturbances, the sizes,
+ * the power stage and the increment; the stage to *states and the
+ * increment to *dt.  A sweep makes each of its designs so, in threads: it
+ * prints nothing.  0, or EXIT_BAD_INPUT with the problem in why. */
+int setup_shape(const struct run_options *o, struct sim_config *cfg, int *states, double *dt,
+                char *why, size_t whylen);
+
+/* "SECTION.KEY=VALUE" (--set) or "SECTION.KEY=A:B:STEP" (--vary): the
+ * section and the key into sec and key, *value after the '='.  False if it
+ * is not of that form or a name is too long. */
+bool setup_split_key(const char *arg, char *sec, size_t nsec, char *key, size_t nkey,
+                     const char **value);
+
+/* Set a key of cfg (setup_split_key's parts) as --set does; on a bad one
+ * its message, after "evsim: " and opt ("--set motor.type=shunt"), to
+ * stderr.  0 or EXIT_BAD_INPUT. */
+int setup_set_key(struct sim_config *cfg, const char *opt, const char *sec, const char *key,
+                  const char *value);
 
 /* A schedule named on the command line: udds, fuds, hwfet, us06, j227a-b/c/d,
  * cruise:KMH; anything else is a file.  Fills ref; false for a file. */

@@ -125,7 +125,7 @@ bad "one deck at a time" run a.deck b.deck
 bad "both want the standard output" run --json --csv -
 bad "cannot read deck: No such file or directory" run "$tmp/nosuch.deck"
 bad "unknown command 'fly'" fly
-bad "ambiguous option '--s': it could be --schedule, --step, --states, --summary" run --s 1
+bad "ambiguous option '--s': it could be --schedule, --step, --states, --set, --summary" run --s 1
 bad "run: --csv needs FILE|-" run --csv
 bad "--rate takes 1/4" drive --rate 3
 bad "'extra': lqr takes no deck" lqr extra
