@@ -76,7 +76,9 @@ src_libevsimapp_a_SOURCES = \
 	src/history.c src/history.h \
 	src/pending.c src/pending.h \
 	src/program.c src/program.h \
-	src/batch.c src/batch.h
+	src/batch.c src/batch.h \
+	src/sweep.c src/sweep.h \
+	src/heatmap.c src/heatmap.h
 APP_LIBS = src/libevsimapp.a $(SQLITE3_LIBS) $(CORE_LIBS)
 
 # --- The dashboard: curses lives here and only here; src/ never includes ui/. ---
@@ -100,7 +102,7 @@ bin_PROGRAMS = evsim
 evsim_SOURCES = \
 	src/main.c \
 	src/cmd_check.c src/cmd_run.c src/cmd_design.c src/cmd_lqr.c src/cmd_compare.c \
-	src/cmd_history.c
+	src/cmd_history.c src/cmd_sweep.c
 evsim_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_LIBS)
 
 # --- What is installed besides the binary. ---
@@ -108,6 +110,8 @@ dist_man_MANS = man/evsim.1 man/evsim-deck.5 man/evsim-recording.5 man/evsim-con
 decksdir = $(pkgdatadir)/decks
 # Controllers of the user's own to start from (evsim-controller(7)).
 EXAMPLES = decks/pi-speed.lua decks/eco-lookahead.lua decks/pi-speed.py
+# gnuplot's heat map of a sweep's CSV (docs/sweep.md).
+EXAMPLES += decks/sweep-map.gp
 dist_decks_DATA = $(EMBEDDED) $(EXAMPLES)
 
 # --- Tests: cmocka programs and shell scripts, all speaking TAP. ---
@@ -288,7 +292,7 @@ soak: tests/soak$(EXEEXT)
 SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh \
 	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh \
 	tests/dashboard_signals.sh tests/saved_drives.sh tests/user_controllers.sh \
-	tests/history_faults.sh tests/hostile_inputs.sh tests/readme.sh
+	tests/history_faults.sh tests/hostile_inputs.sh tests/readme.sh tests/sweep.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

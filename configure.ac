@@ -31,6 +31,9 @@ PKG_CHECK_MODULES([LUA], [lua5.4], [evsim_lua_pkg=lua5.4],
 # processes writing at once, which a file of our own would not.
 PKG_CHECK_MODULES([SQLITE3], [sqlite3 >= 3.24])
 AC_SEARCH_LIBS([sqrt], [m])
+# Threads for `evsim sweep`, which runs its designs across the cores: in
+# the C library of newer systems, in libpthread of older ones.
+AC_SEARCH_LIBS([pthread_create], [pthread])
 
 # Are the field's libraries linked in whole?  A run of evsim is a few
 # milliseconds, and the dynamic loader's share of that (eight libraries, their

@@ -31,6 +31,7 @@ extern const struct cmd_entry cmd_compare_entry;
 extern const struct cmd_entry cmd_drive_entry;
 extern const struct cmd_entry cmd_replay_entry;
 extern const struct cmd_entry cmd_history_entry;
+extern const struct cmd_entry cmd_sweep_entry;
 
 /* The dashboard on argv's deck and options (argv[0] is the command name). */
 int cmd_drive_exec(int argc, char **argv);

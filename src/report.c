@@ -207,7 +207,7 @@ void report_csv_row(FILE *f, const struct sim_record *r)
 void report_json_number(FILE *f, const char *key, double v, bool comma)
 {
     if (isfinite(v))
-        fprintf(f, "\"%s\": %.10g%s", key, v, comma ? ", " : "");
+        fprintf(f, "\"%s\": " REPORT_NUMBER_FORMAT "%s", key, v, comma ? ", " : "");
     else
         fprintf(f, "\"%s\": null%s", key, comma ? ", " : "");
 }
@@ -245,9 +245,7 @@ static int quality_figures(const struct sim_quality *q, struct report_figure *ou
     return (int)(sizeof f / sizeof f[0]);
 }
 
-/* Figures as JSON members, those of a group ("j2951.er") in an object of
- * their own; ", " between. */
-static void put_figures(FILE *f, const struct report_figure *fig, int n)
+void report_json_figures(FILE *f, const struct report_figure *fig, int n)
 {
     for (int i = 0; i < n; i++) {
         const char *dot = strchr(fig[i].key, '.');
@@ -274,7 +272,7 @@ void report_json_quality(FILE *f, const struct sim_quality *q)
 {
     struct report_figure fig[REPORT_MAX_FIGURES];
 
-    put_figures(f, fig, quality_figures(q, fig));
+    report_json_figures(f, fig, quality_figures(q, fig));
 }
 
 int report_summary_figures(const struct sim_config *c, const struct sim_totals *t,
@@ -330,7 +328,7 @@ void report_json_summary(FILE *f, const struct sim_config *c, const struct sim_t
     struct report_figure fig[REPORT_MAX_FIGURES];
 
     fputc('{', f);
-    put_figures(f, fig, report_summary_figures(c, t, q, fig));
+    report_json_figures(f, fig, report_summary_figures(c, t, q, fig));
     /* What the figures are of, so that a file of them stands alone. */
     if (ctx != NULL) {
         fprintf(f, ", \"context\": {");

@@ -48,6 +48,13 @@ struct report_figure {
 int report_summary_figures(const struct sim_config *final_cfg, const struct sim_totals *t,
                            const struct sim_quality *q, struct report_figure *out);
 
+/* Figures as JSON members, those of a group ("j2951.er") in an object of
+ * their own, ", " between; numbers as report_json_number prints them. */
+void report_json_figures(FILE *f, const struct report_figure *fig, int n);
+
+/* How a summary's numbers are printed, in JSON and a sweep's CSV. */
+#define REPORT_NUMBER_FORMAT "%.10g"
+
 /* What a run's figures are of: its deck's name, its schedule's, who drove
  * ("schedule" for the backward-facing run). */
 struct report_context {

@@ -1,0 +1,632 @@
+/*
+ * cmd_sweep.c - `evsim sweep [DECK]`: every design on a grid of motor
+ * ratings, pack masses and any deck keys, each run as `evsim run` runs it,
+ * one row each (CSV or JSON lines), threads across the cores, a shard of
+ * the grid for a cluster, and the carpet as a heat map.
+ */
+#include <malloc.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/ioctl.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "app.h"
+#include "heatmap.h"
+#include "sweep.h"
+
+#define USAGE "[DECK] --motor-kw A:B:STEP --battery-kg A:B:STEP [OPTIONS]"
+#define MAX_VARY (SWEEP_MAX_AXES - 2)
+#define MAX_MAPS 16
+#define MAX_JOBS 256
+
+static int usage_error(const char *what)
+{
+    return options_usage_error("sweep", USAGE, what);
+}
+
+/* sweep's own options. */
+struct sweep_own {
+    const char *motor, *battery;         /* A:B:STEP, or NULL: the deck's */
+    const char *vary[MAX_VARY];
+    int nvary;
+    const char *csv;
+    bool json, keep;
+    int jobs;                            /* 0: every online CPU */
+    int shard_k, shard_n;
+    const char *plot;
+};
+
+enum { OPT_MOTOR, OPT_BATTERY, OPT_VARY, OPT_CSV, OPT_JSON, OPT_JOBS, OPT_SHARD, OPT_PLOT,
+       OPT_NO_HISTORY };
+
+static const struct option_def sweep_options[] = {
+    { "motor-kw", "A:B:STEP", "motor ratings from A to B kW, each rescaled by Eq 38-39",
+      OPT_MOTOR, NULL },
+    { "battery-kg", "A:B:STEP", "pack masses from A to B kg, resistances by Eq 58", OPT_BATTERY,
+      NULL },
+    { "vary", "SECTION.KEY=A:B:STEP", "a deck key's values as another axis (up to 4)", OPT_VARY,
+      NULL },
+    { "csv", "FILE|-", "the rows as CSV to a file or the standard output (the default: -)",
+      OPT_CSV, NULL },
+    { "json", NULL, "the rows as JSON lines, one object a design, to the standard output",
+      OPT_JSON, NULL },
+    { "jobs", "N", "threads to run designs in (every online CPU)", OPT_JOBS, NULL },
+    { "shard", "K/N", "only the K-th of N interleaved parts of the grid (K from 1)", OPT_SHARD,
+      NULL },
+    { "plot", "KEY", "a heat map of a figure (range_km, endurance_min, ...) over motor x battery",
+      OPT_PLOT, NULL },
+    { "no-history", NULL, "do not keep the sweep in the history", OPT_NO_HISTORY, NULL },
+    { NULL, NULL, NULL, 0, NULL },
+};
+
+/* A whole number from lo to hi, all of s. */
+static bool whole(const char *s, long lo, long hi, long *out)
+{
+    double v;
+
+    if (!cli_number(s, &v) || v != floor(v) || v < (double)lo || v > (double)hi)
+        return false;
+    *out = (long)v;
+    return true;
+}
+
+static int take_own(void *ctx, int id, const char *value)
+{
+    struct sweep_own *own = ctx;
+    long k, n;
+
+    switch (id) {
+    case OPT_MOTOR:
+        own->motor = value;
+        return 0;
+    case OPT_BATTERY:
+        own->battery = value;
+        return 0;
+    case OPT_VARY:
+        if (own->nvary >= MAX_VARY) {
+            cli_error("--vary %s: at most %d --vary keys", value, MAX_VARY);
+            return EXIT_BAD_INPUT;
+        }
+        own->vary[own->nvary++] = value;
+        return 0;
+    case OPT_CSV:
+        own->csv = value;
+        return 0;
+    case OPT_JSON:
+        own->json = true;
+        return 0;
+    case OPT_JOBS:
+        if (!whole(value, 1, MAX_JOBS, &n)) {
+            cli_error("--jobs %s: expected a number of threads from 1 to %d", value, MAX_JOBS);
+            return EXIT_BAD_INPUT;
+        }
+        own->jobs = (int)n;
+        return 0;
+    case OPT_SHARD: {
+        char kbuf[32];
+        const char *slash = strchr(value, '/');
+
+        if (slash == NULL || (size_t)(slash - value) >= sizeof kbuf)
+            goto bad_shard;
+        snprintf(kbuf, sizeof kbuf, "%.*s", (int)(slash - value), value);
+        if (!whole(slash + 1, 1, 1000000, &n) || !whole(kbuf, -1000000000, 1000000000, &k))
+            goto bad_shard;
+        if (k < 1 || k > n) {
+            cli_error("--shard %s: shard %ld is not one of the %ld; expected K from 1 to %ld",
+                      value, k, n, n);
+            return EXIT_BAD_INPUT;
+        }
+        own->shard_k = (int)k;
+        own->shard_n = (int)n;
+        return 0;
+    bad_shard:
+        cli_error("--shard %s: expected K/N, the K-th of N parts (whole numbers, 1 <= K <= N, "
+                  "N at most 1000000)",
+                  value);
+        return EXIT_BAD_INPUT;
+    }
+    case OPT_PLOT:
+        own->plot = value;
+        return 0;
+    default:
+        own->keep = false;
+        return 0;
+    }
+}
+
+/* The summary's figures' names, as every row has them (from a run that
+ * came to nothing: only the names are wanted). */
+static int figure_names(const struct sim_config *cfg, struct report_figure *fig)
+{
+    struct sim_totals t;
+    struct sim_quality q;
+
+    memset(&t, 0, sizeof t);
+    memset(&q, 0, sizeof q);
+    return report_summary_figures(cfg, &t, &q, fig);
+}
+
+/* A size axis: given (checked at both ends as the deck's key would be),
+ * or the deck's one value. */
+static int size_axis(const char *opt, const char *column, const char *text,
+                     const struct sim_config *read, const char *sec, const char *key, double deck,
+                     struct sweep_axis *ax)
+{
+    char name[200], why[200], v[40];
+    struct sim_config scratch = *read;
+
+    memset(ax, 0, sizeof *ax);
+    snprintf(ax->name, sizeof ax->name, "%s", column);
+    if (text == NULL) {
+        ax->a = ax->b = deck;
+        ax->step = 1.0;
+        ax->decimals = -1;
+        ax->n = 1;
+        return 0;
+    }
+    snprintf(name, sizeof name, "--%s %s", opt, text);
+    if (!sweep_axis_parse(text, ax, why, sizeof why)) {
+        cli_error("%s: %s", name, why);
+        return EXIT_BAD_INPUT;
+    }
+    for (int end = 0; end < 2; end++) {
+        sweep_number_text(sweep_axis_value(ax, end == 0 ? 0 : ax->n - 1), v, sizeof v);
+        if (setup_set_key(&scratch, name, sec, key, v) != 0)
+            return EXIT_BAD_INPUT;
+    }
+    return 0;
+}
+
+/* A --vary axis: a key the deck has, every value of it checked now as
+ * --set checks it (a design with a bad value is the command line's
+ * mistake, not a design that failed). */
+static int vary_axis(const char *arg, const struct sim_config *read, struct sweep_axis *ax)
+{
+    char name[300], why[200], v[40];
+    const char *text;
+
+    memset(ax, 0, sizeof *ax);
+    snprintf(name, sizeof name, "--vary %s", arg);
+    if (!setup_split_key(arg, ax->sec, sizeof ax->sec, ax->key, sizeof ax->key, &text)) {
+        cli_error("%s: expected SECTION.KEY=A:B:STEP, a deck key and its values "
+                  "(vehicle.drag_coefficient=0.3:0.45:0.05)",
+                  name);
+        return EXIT_BAD_INPUT;
+    }
+    {
+        char full[sizeof ax->name];
+
+        snprintf(full, sizeof full, "%s.%s", ax->sec, ax->key);
+        memcpy(ax->name, full, sizeof full);
+    }
+    /* The schedule is made once for every design. */
+    if (strcasecmp(ax->sec, "schedule") == 0 && strcasecmp(ax->key, "time_step_s") != 0
+        && strcasecmp(ax->key, "repeat") != 0) {
+        cli_error("%s: every design runs over the one schedule; of [schedule] a sweep varies "
+                  "time_step_s and repeat (--schedule or --set chooses the schedule)",
+                  name);
+        return EXIT_BAD_INPUT;
+    }
+    if (!sweep_axis_parse(text, ax, why, sizeof why)) {
+        cli_error("%s: %s", name, why);
+        return EXIT_BAD_INPUT;
+    }
+    for (long long i = 0; i < ax->n; i++) {
+        struct sim_config scratch = *read;
+
+        sweep_number_text(sweep_axis_value(ax, i), v, sizeof v);
+        if (setup_set_key(&scratch, name, ax->sec, ax->key, v) != 0)
+            return EXIT_BAD_INPUT;
+    }
+    return 0;
+}
+
+/* Where the rows go, the map's figures, and how far the sweep has come. */
+struct emit {
+    const struct sweep *sw;
+    FILE *out;                           /* CSV or JSON lines; NULL for none */
+    bool json;
+    int plot;                            /* the figure's index in a row, or -1 */
+    double *z;                           /* [map][motor][battery] */
+    long long done, count;
+    struct timespec start, last;
+    bool progress, shown;
+    int failed;
+};
+
+static double since(const struct timespec *a, const struct timespec *b)
+{
+    return (double)(b->tv_sec - a->tv_sec) + (double)(b->tv_nsec - a->tv_nsec) / 1e9;
+}
+
+/* A CSV field (RFC 4180): quoted if it holds a comma, a quote or a line end. */
+static void csv_text(FILE *f, const char *s)
+{
+    if (strpbrk(s, ",\"\r\n") == NULL) {
+        fputs(s, f);
+        return;
+    }
+    fputc('"', f);
+    for (; *s != '\0'; s++) {
+        if (*s == '"')
+            fputc('"', f);
+        fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
+static void put_csv_header(FILE *f, const struct sweep *sw, const struct report_figure *fig,
+                           int nfig)
+{
+    for (int a = 0; a < sw->naxes; a++)
+        fprintf(f, "%s,", sw->axes[a].name);
+    fputs("status,why", f);
+    for (int i = 0; i < nfig; i++)
+        fprintf(f, ",%s", fig[i].key);
+    fputs("\r\n", f);
+}
+
+static void put_row(const struct emit *e, const struct sweep_row *row)
+{
+    char v[40];
+
+    if (e->json) {
+        fputc('{', e->out);
+        for (int a = 0; a < e->sw->naxes; a++) {
+            sweep_number_text(row->values[a], v, sizeof v);
+            fprintf(e->out, "\"%s\": %s, ", e->sw->axes[a].name, v);
+        }
+        if (row->rc == 0) {
+            fputs("\"status\": \"ok\", ", e->out);
+            report_json_figures(e->out, row->fig, row->nfig);
+        } else {
+            fputs("\"status\": \"failed\", ", e->out);
+            report_json_string(e->out, "why", row->why, false);
+        }
+        fputs("}\n", e->out);
+        return;
+    }
+    for (int a = 0; a < e->sw->naxes; a++) {
+        sweep_number_text(row->values[a], v, sizeof v);
+        fprintf(e->out, "%s,", v);
+    }
+    fputs(row->rc == 0 ? "ok," : "failed,", e->out);
+    csv_text(e->out, row->why);
+    for (int i = 0; i < row->nfig; i++) {
+        fputc(',', e->out);
+        if (row->fig[i].word != NULL)
+            fputs(row->fig[i].word, e->out);
+        else if (isfinite(row->fig[i].v))
+            fprintf(e->out, REPORT_NUMBER_FORMAT, row->fig[i].v);
+    }
+    fputs("\r\n", e->out);
+}
+
+static void each_row(void *ctx, const struct sweep_row *row)
+{
+    struct emit *e = ctx;
+    struct timespec now;
+
+    if (e->out != NULL)
+        put_row(e, row);
+    if (row->rc != 0)
+        e->failed++;
+    if (e->z != NULL && row->rc == 0) {
+        const struct sweep *sw = e->sw;
+        long long nm = sw->axes[0].n, nb = sw->axes[1].n;
+        long long map = row->index % (sw->total / (nm * nb));
+        long long ib = row->index / (sw->total / (nm * nb)) % nb;
+        long long im = row->index / (sw->total / nm);
+
+        e->z[(map * nm + im) * nb + ib] = row->fig[e->plot].v;
+    }
+    e->done++;
+    if (!e->progress)
+        return;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    /* Only a sweep that takes a while says how far it has come. */
+    if (since(&e->start, &now) < 1.0 || (e->shown && since(&e->last, &now) < 0.25))
+        return;
+    e->last = now;
+    e->shown = true;
+    fprintf(stderr, "\r\033[Kevsim: sweep: %lld of %lld designs, %.0f s, about %.0f s to go",
+            e->done, e->count, since(&e->start, &now),
+            since(&e->start, &now) * (double)(e->count - e->done) / (double)e->done);
+}
+
+/* The maps: one for each combination of the --vary keys' values. */
+static void print_maps(const struct sweep *sw, const struct emit *e, const char *key,
+                       const char *deck)
+{
+    long long nm = sw->axes[0].n, nb = sw->axes[1].n, maps = sw->total / (nm * nb);
+    double *x = malloc((size_t)nm * sizeof *x), *y = malloc((size_t)nb * sizeof *y);
+    struct winsize ws;
+    bool tty = isatty(STDOUT_FILENO);
+    const char *nc = getenv("NO_COLOR"), *term = getenv("TERM");
+    struct heatmap h = {
+        .x_name = "motor_kw (rated motor power, kW)",
+        .y_name = "battery_kg",
+        .nx = (int)nm,
+        .ny = (int)nb,
+        .color = tty && (nc == NULL || nc[0] == '\0') && term != NULL
+                 && strcmp(term, "dumb") != 0,
+        .width = 80,
+        .height = 40,
+    };
+    char title[600];
+
+    if (x == NULL || y == NULL) {
+        cli_error("out of memory for the heat map");
+        free(x);
+        free(y);
+        return;
+    }
+    if (tty && ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col >= 20) {
+        h.width = ws.ws_col;
+        h.height = ws.ws_row > 30 ? ws.ws_row - 18 : 12;
+    }
+    for (long long i = 0; i < nm; i++)
+        x[i] = sweep_axis_value(&sw->axes[0], i);
+    for (long long i = 0; i < nb; i++)
+        y[i] = sweep_axis_value(&sw->axes[1], i);
+    h.x = x;
+    h.y = y;
+    for (long long m = 0; m < maps; m++) {
+        int used = snprintf(title, sizeof title, "%s over motor_kw x battery_kg: %s", key, deck);
+        long long rest = m;
+
+        for (int a = sw->naxes - 1; a >= 2 && used < (int)sizeof title; a--) {
+            char v[40];
+
+            sweep_number_text(sweep_axis_value(&sw->axes[a], rest % sw->axes[a].n), v,
+                              sizeof v);
+            used += snprintf(title + used, sizeof title - (size_t)used, ", %s = %s",
+                             sw->axes[a].name, v);
+            rest /= sw->axes[a].n;
+        }
+        h.title = title;
+        h.z = e->z + m * nm * nb;
+        if (m > 0)
+            fputc('\n', stdout);
+        heatmap_print(stdout, &h);
+    }
+    free(x);
+    free(y);
+}
+
+/* A figure --plot can draw: a number of the summary. */
+static int plot_index(const char *key, const struct report_figure *fig, int nfig)
+{
+    for (int i = 0; i < nfig; i++) {
+        if (fig[i].word == NULL && strcmp(fig[i].key, key) == 0)
+            return i;
+    }
+    return -1;
+}
+
+/* The history's one row for the sweep: what it ran over, in its shares. */
+static void keep(const struct run_setup *setup, const struct sweep *sw, const struct sweep_own *own)
+{
+    struct sim_totals t;
+    struct sim_quality q;
+    char who[64], grid[200];
+    int used;
+
+    memset(&t, 0, sizeof t);
+    memset(&q, 0, sizeof q);
+    if (setup->driver.cls != NULL)
+        sim_driver_describe(&setup->driver, who, sizeof who);
+    else
+        snprintf(who, sizeof who, "schedule");
+    used = snprintf(grid, sizeof grid, "%lld designs: motor_kw %s, battery_kg %s",
+                    sweep_shard_count(sw), own->motor != NULL ? own->motor : "the deck's",
+                    own->battery != NULL ? own->battery : "the deck's");
+    for (int i = 0; i < own->nvary && used < (int)sizeof grid; i++)
+        used += snprintf(grid + used, sizeof grid - (size_t)used, ", %s", own->vary[i]);
+    if (sw->shard_n > 1 && used < (int)sizeof grid)
+        snprintf(grid + used, sizeof grid - (size_t)used, ", shard %d/%d", sw->shard_k,
+                 sw->shard_n);
+    batch_keep("sweep", setup, who, grid, setup->states, &t, &q, "", NULL, 0);
+}
+
+/* The grid from the options: the sizes first, then the --vary keys, the
+ * last varying fastest. */
+static int make_grid(struct sweep *sw, const struct sweep_own *own, const struct run_setup *s)
+{
+    int rc = size_axis("motor-kw", "motor_kw", own->motor, &s->read, "motor", "rated_power_kw",
+                       s->read.motor.rated_kw, &sw->axes[0]);
+
+    if (rc == 0)
+        rc = size_axis("battery-kg", "battery_kg", own->battery, &s->read, "battery", "mass_kg",
+                       s->read.battery.mass_kg, &sw->axes[1]);
+    if (rc != 0)
+        return rc;
+    sw->motor_axis = 0;
+    sw->battery_axis = 1;
+    sw->naxes = 2;
+    for (int i = 0; i < own->nvary; i++) {
+        rc = vary_axis(own->vary[i], &s->read, &sw->axes[sw->naxes]);
+        if (rc != 0)
+            return rc;
+        for (int a = 2; a < sw->naxes; a++) {
+            if (strcasecmp(sw->axes[a].name, sw->axes[sw->naxes].name) == 0) {
+                cli_error("--vary %s: the key is varied twice", own->vary[i]);
+                return EXIT_BAD_INPUT;
+            }
+        }
+        sw->naxes++;
+    }
+    sw->total = 1;
+    for (int a = 0; a < sw->naxes; a++) {
+        if ((double)sw->total * (double)sw->axes[a].n > (double)SWEEP_MAX_DESIGNS) {
+            double all = 1.0;
+
+            for (int b = 0; b < sw->naxes; b++)
+                all *= (double)sw->axes[b].n;
+            cli_error("sweep: a grid of %.0f designs is more than %lld (10^7); take a coarser "
+                      "STEP or a smaller range",
+                      all, SWEEP_MAX_DESIGNS);
+            return EXIT_BAD_INPUT;
+        }
+        sw->total *= sw->axes[a].n;
+    }
+    return 0;
+}
+
+/* Everything checked, the grid made: run it and print. */
+static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run_setup *setup)
+{
+    struct report_figure names[REPORT_MAX_FIGURES];
+    int nfig = figure_names(&setup->deck.cfg, names);
+    struct emit e = { .sw = sw, .plot = -1, .count = sweep_shard_count(sw),
+                      .json = own->json };
+    struct savefile save;
+    const char *why;
+    int rc;
+
+    if (own->plot != NULL) {
+        long long maps = sw->total / (sw->axes[0].n * sw->axes[1].n);
+
+        e.plot = plot_index(own->plot, names, nfig);
+        if (e.plot < 0) {
+            char keys[1200] = "";
+
+            for (int i = 0, used = 0; i < nfig; i++) {
+                if (names[i].word == NULL)
+                    used += snprintf(keys + used, sizeof keys - (size_t)used, "%s%s",
+                                     used > 0 ? ", " : "", names[i].key);
+            }
+            cli_error("--plot %s: expected a figure of the summary: %s", own->plot, keys);
+            return EXIT_BAD_INPUT;
+        }
+        if (maps > MAX_MAPS) {
+            cli_error("--plot %s: a map for each of %lld combinations of the --vary keys' "
+                      "values; at most %d",
+                      own->plot, maps, MAX_MAPS);
+            return EXIT_BAD_INPUT;
+        }
+        e.z = malloc((size_t)sw->total * sizeof *e.z);
+        if (e.z == NULL) {
+            cli_error("out of memory for the heat map");
+            return 1;
+        }
+        for (long long i = 0; i < sw->total; i++)
+            e.z[i] = NAN;
+    }
+    /* The rows go to the standard output unless a file or the map takes it. */
+    if (own->json || (own->csv != NULL && strcmp(own->csv, "-") == 0)
+        || (own->csv == NULL && own->plot == NULL)) {
+        e.out = stdout;
+    } else if (own->csv != NULL) {
+        if (savefile_open(&save, own->csv, &why) != 0) {
+            fprintf(stderr, "%s: cannot write: %s\n", own->csv, why);
+            free(e.z);
+            return EXIT_BAD_INPUT;
+        }
+        e.out = save.f;
+    }
+    if (e.out != NULL && !e.json)
+        put_csv_header(e.out, sw, names, nfig);
+    /* Each design's run allocates its traces afresh, blocks above glibc's
+     * mmap threshold: mapped, faulted in page by page and unmapped again,
+     * design after design, a third of a sweep's time went to the kernel.
+     * Kept in the heap, the next design reuses them (2.4 s for 3.8 s). */
+#if defined(M_MMAP_THRESHOLD) && defined(M_TRIM_THRESHOLD)
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
+    e.progress = isatty(STDERR_FILENO);
+    clock_gettime(CLOCK_MONOTONIC, &e.start);
+    rc = sweep_run(sw, each_row, &e);
+    if (e.shown)
+        fputs("\r\033[K", stderr);
+    if (e.out != NULL && e.out != stdout) {
+        if (rc != 0) {
+            savefile_abort(&save);
+        } else if (savefile_commit(&save, &why) != 0) {
+            fprintf(stderr, "%s: cannot write: %s\n", own->csv, why);
+            rc = 1;
+        }
+    }
+    if (rc == 0 && e.z != NULL)
+        print_maps(sw, &e, own->plot, setup->deck.name);
+    if (rc == 0 && e.failed > 0)
+        cli_error("sweep: %d of %lld designs did not run; their rows say why", e.failed,
+                  e.count);
+    free(e.z);
+    return rc;
+}
+
+static int cmd_sweep_exec(int argc, char **argv)
+{
+    struct run_options opts;
+    struct sweep_own own = { .keep = true, .shard_k = 1, .shard_n = 1 };
+    struct run_setup setup;
+    struct sweep sw;
+    const struct option_group groups[] = {
+        { setup_deck_options, setup_take, &opts },
+        { setup_driver_options, setup_take, &opts },
+        { setup_run_options, setup_take, &opts },
+        { sweep_options, take_own, &own },
+    };
+    int rc;
+
+    memset(&opts, 0, sizeof opts);
+    memset(&sw, 0, sizeof sw);
+    rc = setup_parse("sweep", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
+    if (rc != 0)
+        return rc == OPTIONS_HELP ? 0 : rc;
+    if (own.json && own.csv != NULL && strcmp(own.csv, "-") == 0)
+        return usage_error("--json and --csv - both want the standard output");
+    if (own.plot != NULL && (own.json || (own.csv != NULL && strcmp(own.csv, "-") == 0)))
+        return usage_error("--plot draws on the standard output: send the rows to --csv FILE");
+    if (opts.driver.cls != NULL && opts.driver.cls->arg != NULL)
+        return usage_error("a sweep runs the built-in drivers; a controller of your own drives "
+                           "one run at a time (evsim run --controller)");
+    if (own.csv != NULL && strcmp(own.csv, "-") != 0) {
+        const char *why;
+
+        if (savefile_check(own.csv, &why) != 0) {
+            fprintf(stderr, "%s: cannot write: %s\n", own.csv, why);
+            return EXIT_BAD_INPUT;
+        }
+    }
+    rc = setup_load(&opts, &setup);
+    if (rc != 0)
+        return rc;
+    if (setup.read.program.option == SIM_PROGRAM_DESIGN) {
+        setup_free(&setup);
+        return usage_error("the deck's [program] option = design searches for one vehicle; a "
+                           "sweep runs each design as it is (--set program.option=evaluate)");
+    }
+    rc = make_grid(&sw, &own, &setup);
+    if (rc == 0) {
+        long online = sysconf(_SC_NPROCESSORS_ONLN);
+
+        sw.o = &opts;
+        sw.base = &setup;
+        sw.shard_k = own.shard_k;
+        sw.shard_n = own.shard_n;
+        sw.jobs = own.jobs > 0 ? own.jobs : online > 0 ? (int)(online < MAX_JOBS ? online
+                                                                                 : MAX_JOBS)
+                                                       : 1;
+        rc = sweep_print(&sw, &own, &setup);
+    }
+    if (rc == 0 && own.keep)
+        keep(&setup, &sw, &own);
+    setup_free(&setup);
+    if (fflush(stdout) != 0) {
+        cli_error("cannot write the standard output");
+        return 1;
+    }
+    return rc;
+}
+
+const struct cmd_entry cmd_sweep_entry = {
+    "sweep", USAGE, "run every design on a grid of motor, battery and deck keys",
+    cmd_sweep_exec,
+};

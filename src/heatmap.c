@@ -1,0 +1,121 @@
+/* heatmap.c - a figure over two axes as characters and ANSI colours (heatmap.h). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "heatmap.h"
+
+#define LEVELS 10
+#define MAX_CELLS 512
+
+/* From low to high; a blank is a cell with no figure. */
+static const char ramp[LEVELS + 1] = ".:-=+*#%@$";
+/* xterm-256 colours from blue through green and yellow to red. */
+static const int colour[LEVELS] = { 21, 33, 45, 49, 46, 118, 190, 220, 208, 196 };
+
+/* The grid index shown in cell i of n over an axis of count values: even
+ * steps, the first and last values kept. */
+static int sample(int i, int n, int count)
+{
+    return n <= 1 ? 0 : (int)lround((double)i * (count - 1) / (n - 1));
+}
+
+static int level(double v, double lo, double hi)
+{
+    int k = hi > lo ? (int)floor((v - lo) / (hi - lo) * LEVELS) : LEVELS / 2;
+
+    return k < 0 ? 0 : k >= LEVELS ? LEVELS - 1 : k;
+}
+
+static void cell(FILE *f, int k, bool color)
+{
+    if (k < 0)
+        fputc(' ', f);
+    else if (color)
+        fprintf(f, "\033[30;48;5;%dm%c\033[0m", colour[k], ramp[k]);
+    else
+        fputc(ramp[k], f);
+}
+
+void heatmap_print(FILE *f, const struct heatmap *h)
+{
+    char label[32], ylab[MAX_CELLS][16];
+    double lo = INFINITY, hi = -INFINITY;
+    int lw = (int)strlen(h->y_name), cols, rows, cw;
+
+    for (int i = 0; i < h->nx * h->ny; i++) {
+        if (isfinite(h->z[i])) {
+            lo = fmin(lo, h->z[i]);
+            hi = fmax(hi, h->z[i]);
+        }
+    }
+    fprintf(f, "%s\n", h->title);
+    if (!(lo <= hi)) {
+        fprintf(f, "(no design has this figure)\n");
+        return;
+    }
+    rows = h->ny < h->height ? h->ny : h->height;
+    rows = rows > MAX_CELLS ? MAX_CELLS : rows < 1 ? 1 : rows;
+    for (int r = 0; r < rows; r++) {
+        snprintf(ylab[r], sizeof ylab[r], "%.6g", h->y[sample(r, rows, h->ny)]);
+        if ((int)strlen(ylab[r]) > lw)
+            lw = (int)strlen(ylab[r]);
+    }
+    cols = h->width - lw - 3;
+    cols = h->nx < cols ? h->nx : cols;
+    cols = cols > MAX_CELLS ? MAX_CELLS : cols < 1 ? 1 : cols;
+    /* A few columns are drawn wider, so that each has room for its value. */
+    cw = (h->width - lw - 3) / cols;
+    cw = cw > 6 ? 6 : cw < 1 ? 1 : cw;
+    /* The rows from the highest value down, as a graph's y axis runs;
+     * every row labelled when there are few, every fifth when many. */
+    fprintf(f, "%*s\n", lw, h->y_name);
+    for (int r = rows - 1; r >= 0; r--) {
+        int iy = sample(r, rows, h->ny);
+        bool named = rows <= 12 || r % 5 == 0 || r == rows - 1;
+
+        fprintf(f, "%*s |", lw, named ? ylab[r] : "");
+        for (int c = 0; c < cols; c++) {
+            double v = h->z[sample(c, cols, h->nx) * h->ny + iy];
+
+            for (int k = 0; k < cw; k++)
+                cell(f, isfinite(v) ? level(v, lo, hi) : -1, h->color);
+        }
+        fputc('\n', f);
+    }
+    /* A value under each column where it fits with room to spare, the last
+     * column's always, and a tick above each value. */
+    {
+        char line[MAX_CELLS * 6 + 64], ticks[MAX_CELLS * 6 + 64];
+        int used = 0, end = cols * cw, last_at = (cols - 1) * cw;
+
+        memset(line, ' ', sizeof line);
+        memset(ticks, '-', sizeof ticks);
+        for (int c = 0; c < cols; c++) {
+            int n = snprintf(label, sizeof label, "%.6g", h->x[sample(c, cols, h->nx)]);
+            int at = c * cw;
+
+            if (c < cols - 1 && (at < used || at + n + 3 > last_at))
+                continue;
+            memcpy(line + at, label, (size_t)n);
+            ticks[at] = '+';
+            used = at + n + 3;
+        }
+        line[used > 3 ? used - 3 : 0] = '\0';
+        ticks[end] = '\0';
+        fprintf(f, "%*s +%s\n", lw, "", ticks);
+        fprintf(f, "%*s  %s\n", lw, "", line);
+    }
+    fprintf(f, "%*s  %s\n", lw, "", h->x_name);
+    /* The legend: each step, what it stands for. */
+    fprintf(f, "\nscale (%d steps of %.6g):\n", LEVELS, (hi - lo) / LEVELS);
+    for (int k = 0; k < LEVELS; k++) {
+        fputs("  ", f);
+        cell(f, k, h->color);
+        fprintf(f, " %.6g to %.6g\n", lo + (hi - lo) * k / LEVELS,
+                lo + (hi - lo) * (k + 1) / LEVELS);
+    }
+    fputs("  ", f);
+    cell(f, -1, false);
+    fputs(" no figure\n", f);
+}
