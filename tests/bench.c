@@ -5,7 +5,8 @@
  * run (88 km/h until empty), a design run, a dashboard-rate drive (1/8 s
  * increments, forward-facing), and the peak resident memory.
  * `tests/bench --json [RUNS]` prints the headline figures as one JSON
- * object (medians, microseconds) after the table.
+ * object (medians, microseconds) after the table.  The sweep's rate is of
+ * the whole `evsim sweep` process (./evsim, or $EVSIM), on every core.
  */
 #include <stdbool.h>
 #include <stdio.h>
@@ -175,6 +176,30 @@ static double judged_of(const struct sim_config *cfg, const struct sim_schedule 
     return judged_once(cfg, sched);
 }
 
+/* Designs a second of a whole `evsim sweep` of 21 x 11 designs over the
+ * FUDS on every core, the best of three; 0 if it cannot be run. */
+static double sweep_rate(void)
+{
+    const char *evsim = getenv("EVSIM") != NULL ? getenv("EVSIM") : "./evsim";
+    char cmd[600];
+    double best = 0.0;
+
+    snprintf(cmd, sizeof cmd,
+             "%s sweep --motor-kw 4:14:0.5 --battery-kg 200:700:50 --csv /dev/null --no-history",
+             evsim);
+    for (int i = 0; i < 3; i++) {
+        double t0 = now_s();
+
+        if (system(cmd) != 0)
+            return 0.0;
+        t0 = now_s() - t0;
+        best = 231.0 / t0 > best ? 231.0 / t0 : best;
+    }
+    printf("%-46s best of 3 %8.0f designs/s (231 designs)\n", "evsim sweep, whole process",
+           best);
+    return best;
+}
+
 int main(int argc, char **argv)
 {
     struct sim_config ref, chop, cruise;
@@ -183,7 +208,7 @@ int main(int argc, char **argv)
     struct rusage ru;
     bool json = argc > 1 && strcmp(argv[1], "--json") == 0;
     int n = argc > 1 + json ? atoi(argv[1 + json]) : 400;
-    double backward, forward, quality, c1983;
+    double backward, forward, quality, c1983, sweep;
 
     gsl_set_error_handler_off();
     load("testbed.deck", &ref, &udds);
@@ -241,12 +266,13 @@ int main(int argc, char **argv)
                "design, electric testbed to 88 km/h range", best * 1e3, final.motor.rated_kw,
                final.battery.mass_kg);
     }
+    sweep = sweep_rate();
     getrusage(RUSAGE_SELF, &ru);
     printf("%-46s %9ld kB\n", "peak resident memory", ru.ru_maxrss);
     if (json)
         printf("{\"fuds_backward_us\": %.1f, \"fuds_forward_us\": %.1f, \"quality_us\": %.1f, "
-               "\"compat1983_us\": %.1f, \"peak_rss_kb\": %ld}\n",
-               backward, forward, quality, c1983, ru.ru_maxrss);
+               "\"compat1983_us\": %.1f, \"sweep_designs_per_s\": %.0f, \"peak_rss_kb\": %ld}\n",
+               backward, forward, quality, c1983, sweep, ru.ru_maxrss);
     sim_schedule_free(udds);
     sim_schedule_free(udds_c);
     sim_schedule_free(cruise_s);
