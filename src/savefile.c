@@ -9,6 +9,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -94,6 +95,32 @@ static int open_named(struct savefile *s)
     return -1;
 }
 
+/* Is path something other than a file or a directory: a device, a pipe, a
+ * socket?  Renaming a file over it would put a file where it was (over
+ * /dev/null, as root), so it is written to instead. */
+static bool is_special(const char *path)
+{
+    struct stat st;
+
+    return stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+}
+
+/* A device or a pipe, opened to write as it is. */
+static int open_direct(struct savefile *s, const char **why)
+{
+    int fd = open(s->path, O_WRONLY | O_CLOEXEC);
+
+    if (fd < 0 || (s->f = fdopen(fd, "w")) == NULL) {
+        *why = strerror(errno);
+        if (fd >= 0)
+            close(fd);
+        return -1;
+    }
+    s->direct = 1;
+    stage(SAVEFILE_STAGE_OPENED);
+    return 0;
+}
+
 int savefile_open(struct savefile *s, const char *path, const char **why)
 {
     const char *base;
@@ -105,6 +132,8 @@ int savefile_open(struct savefile *s, const char *path, const char **why)
         return -1;
     }
     snprintf(s->path, sizeof s->path, "%s", path);
+    if (is_special(path))
+        return open_direct(s, why);
     split_path(path, s->dir, sizeof s->dir, &base);
     remove_stale(s->dir, base);
     /* The mode is the umask's, as for any file the user makes. */
@@ -154,6 +183,18 @@ int savefile_commit(struct savefile *s, const char **why)
 
     stage(SAVEFILE_STAGE_WRITTEN);
     errno = 0;
+    if (s->direct) {
+        /* Nothing to sync or rename: what was written has gone where it goes. */
+        int bad = fflush(s->f) != 0 || ferror(s->f);
+
+        bad |= fclose(s->f) != 0;
+        s->f = NULL;
+        if (bad) {
+            *why = strerror(errno != 0 ? errno : EIO);
+            return -1;
+        }
+        return 0;
+    }
     if (fflush(s->f) != 0 || ferror(s->f) || fsync(fileno(s->f)) != 0) {
         *why = strerror(errno != 0 ? errno : EIO);
         savefile_abort(s);
@@ -208,6 +249,14 @@ int savefile_check(const char *path, const char **why)
     if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
         *why = "is a directory";
         return -1;
+    }
+    /* Opening a pipe to write waits for its reader: ask instead. */
+    if (is_special(path)) {
+        if (access(path, W_OK) != 0) {
+            *why = strerror(errno);
+            return -1;
+        }
+        return 0;
     }
     if (savefile_open(&s, path, why) != 0)
         return -1;

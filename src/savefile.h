@@ -2,7 +2,8 @@
  * savefile.h - writing a file so that it is always either the old one or the
  * whole new one: write a temporary beside it, flush it to disk, rename it.
  * No temporary outlives the process that made it (the next save in that
- * place removes one a kill left).
+ * place removes one a kill left).  A path that names a device or a pipe
+ * (/dev/null, /dev/stdout, a FIFO) is written to as it is, never replaced.
  */
 #ifndef EVSIM_SAVEFILE_H
 #define EVSIM_SAVEFILE_H
@@ -15,6 +16,7 @@ struct savefile {
     char dir[4096];          /* the directory it is in */
     char tmp[4096 + 64];     /* the temporary's name, "" while it has none */
     int unnamed;             /* an O_TMPFILE, named only as it is committed */
+    int direct;              /* path is a device or a pipe: written as it is, not replaced */
 };
 
 /* Begin writing path.  0, or -1 with *why set. */

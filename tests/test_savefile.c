@@ -6,6 +6,7 @@
 #include "ensure.h"
 
 #include <dirent.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -325,6 +326,37 @@ static void journal_reads(void **state)
     recording_free(&r);
 }
 
+/* A path that is a pipe (or a device: /dev/null, /dev/stdout) is written to
+ * as it is: the save's text comes out of the pipe, and the pipe is still a
+ * pipe after it, not a file renamed over it.  Checking it first does not wait
+ * for a reader. */
+static void into_a_pipe(void **state)
+{
+    char dir[] = "/tmp/evsim-pipe-XXXXXX", path[64], got[64] = { 0 };
+    struct savefile sf;
+    struct stat st;
+    const char *why = NULL;
+    int reader;
+
+    (void)state;
+    assert_non_null(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/p", dir);
+    assert_int_equal(mkfifo(path, 0600), 0);
+    assert_int_equal(savefile_check(path, &why), 0);
+    reader = open(path, O_RDONLY | O_NONBLOCK);
+    assert_true(reader >= 0);
+    assert_int_equal(savefile_open(&sf, path, &why), 0);
+    fputs("time_s,speed_kmh\n", sf.f);
+    assert_int_equal(savefile_commit(&sf, &why), 0);
+    assert_int_equal(read(reader, got, sizeof got - 1), 17);
+    assert_string_equal(got, "time_s,speed_kmh\n");
+    assert_int_equal(stat(path, &st), 0);
+    assert_true(S_ISFIFO(st.st_mode));
+    close(reader);
+    unlink(path);
+    rmdir(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -333,6 +365,7 @@ int main(void)
         cmocka_unit_test(names_escaped),
         cmocka_unit_test(refuses_bad),
         cmocka_unit_test(journal_reads),
+        cmocka_unit_test(into_a_pipe),
     };
 
     ensure_main();
