@@ -1,6 +1,6 @@
 # configure.ac - evsim, the 1983 EVSIM electric-vehicle simulation with a live dashboard.
 AC_PREREQ([2.69])
-AC_INIT([evsim], [0.3.0], [], [evsim])
+AC_INIT([evsim], [0.4.0], [], [evsim])
 AC_CONFIG_SRCDIR([src/sim.h])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_HEADERS([build-config.h])

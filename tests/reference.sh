@@ -24,10 +24,15 @@ for col in 6 7; do
 done
 within "urban (FUDS) cost, \$/km" 7
 within "urban endurance from one FUDS, min" 6
+within "urban endurance from one FUDS, min" 7
 
 # The two figures outside 10 % are as docs/reference-results.md says: slower
-# than the report's 13 s but under 20 s, and the battery's basis dearer.
+# than the report's 13 s but under 20 s (whole seconds, and interpolated at
+# 0.1-s increments, no later than the whole second), and the battery's basis
+# dearer.
 accel=$(printf '%s\n' "$table" | grep -F "| 0-50 km/h, s |" | awk -F'|' '{ print $4 + 0 }')
-[ "$accel" -gt 13 ] && [ "$accel" -lt 20 ]
-ok $? "0-50 km/h in $accel s: slower than the report's 13 s, as explained"
+fine=$(printf '%s\n' "$table" | grep -F "the moment it passes 50 km/h" | awk -F'|' '{ print $4 + 0 }')
+[ "$accel" -gt 13 ] && [ "$accel" -lt 20 ] \
+    && awk -v f="$fine" -v a="$accel" 'BEGIN { exit !(f > 13 && f <= a + 1) }'
+ok $? "0-50 km/h in $accel s ($fine s interpolated): slower than the report's 13 s, as explained"
 done_testing

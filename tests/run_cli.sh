@@ -55,7 +55,7 @@ figures() { sed 's/, "context": {[^}]*}//' "$1"; }
 [ "$(figures "$tmp/card")" = "$(figures "$tmp/json")" ] && [ "$(figures "$tmp/card2")" = "$(figures "$tmp/json")" ] \
     && grep -q '"context": {"deck": "[^"]*testbed.card", "schedule": "card deck", "controller": "schedule", "compat": "default", "evsim": "' "$tmp/card" \
     && grep -q '"context": {"deck": "testbed.deck (built in)", "schedule": "udds"' "$tmp/json" \
-    && grep -q '"endurance_min": 171.9' "$tmp/json"
+    && grep -q '"endurance_min": 167.4' "$tmp/json"
 ok $? "the card deck, by content and by --card, gives the INI deck's results" "$(cat "$tmp/card")"
 
 "$EVSIM" run "$decks/testbed.card" --compat 1983 --json >"$tmp/c83" 2>&1 \

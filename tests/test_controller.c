@@ -34,25 +34,26 @@ static void resistances_scaled(void **state)
     ENSURE_NEAR(ref83.steps.r_src[4], 0.036, 0.0);
 }
 
-/* Top step at 3200 rpm, I*R drop solved exactly: I = 73.1 / (0.04 + 0.781952 +
- * 0.0358283) = 85.2200 A, V_M = 85.2200 * 0.821952 = 70.0467 V, E_a I_a =
- * 0.781952 * 85.22^2 = 5678.88 W; the battery carries the whole current. */
+/* Top step at 3200 rpm (C = 3200 * 2.2240e-4 = 0.71168 ohm), I*R drop solved
+ * exactly: I = 73.1 / (0.04 + 0.71168 + 0.0358283) = 92.8244 A, V_M = 92.8244
+ * * 0.75168 = 69.7743 V, E_a I_a = 0.71168 * 92.8244^2 = 6132.10 W; the
+ * battery carries the whole current. */
 static void step_top_exact(void **state)
 {
     struct ctl_point pt;
 
     (void)state;
     ctl_step_point(&ref.steps, &ref.motor, 4, 3200.0, 73.1, 0.0, true, &pt);
-    ENSURE_NEAR(pt.motor.i_a, 85.219959, 1e-5);
-    ENSURE_NEAR(pt.motor.v, 70.046715, 1e-5);
-    ENSURE_NEAR(pt.motor.ea_ia_w, 5678.8805, 1e-3);
+    ENSURE_NEAR(pt.motor.i_a, 92.824421, 1e-5);
+    ENSURE_NEAR(pt.motor.v, 69.774261, 1e-5);
+    ENSURE_NEAR(pt.motor.ea_ia_w, 6132.1004, 1e-3);
     ENSURE_NEAR(pt.battery_a, pt.motor.i_a, 1e-12);
     /* The network delivers V_M I_a: the drop is inside the battery. */
     ENSURE_NEAR(pt.battery_w, pt.motor.v * pt.motor.i_a, 1e-9);
 }
 
-/* First step at 1000 rpm: I = 0.167 * 73.1 / (0.04 + 0.24436 + 0.00099523) =
- * 12.2077 / 0.285355 = 42.7807 A; the battery current is f I = 7.14438 A
+/* First step at 1000 rpm: I = 0.167 * 73.1 / (0.04 + 0.2224 + 0.00099523) =
+ * 12.2077 / 0.263395 = 46.3475 A; the battery current is f I = 7.74003 A
  * (power balance through the series-parallel network). */
 static void step_first(void **state)
 {
@@ -60,24 +61,24 @@ static void step_first(void **state)
 
     (void)state;
     ctl_step_point(&ref.steps, &ref.motor, 0, 1000.0, 73.1, 0.0, true, &pt);
-    ENSURE_NEAR(pt.motor.i_a, 42.780712, 1e-5);
-    ENSURE_NEAR(pt.battery_a, 7.1443790, 1e-6);
+    ENSURE_NEAR(pt.motor.i_a, 46.347460, 1e-5);
+    ENSURE_NEAR(pt.battery_a, 7.7400259, 1e-6);
 }
 
 /* The listing's iteration, top step at 3200 rpm from zero current:
- * V = 73.1, I = 88.9346, drop 3.20165 V (> 0.3 V from 0); V = 69.8984,
- * I = 85.0395, drop 3.06142 V (0.14 V change): stop at I = 85.0395 A, short of
- * the fixed point 73.1 / 0.857952 = 85.2029 A. */
+ * V = 73.1, I = 73.1 / 0.75168 = 97.2488, drop 3.50096 V (> 0.3 V from 0);
+ * V = 69.5990, I = 92.5913, drop 3.33329 V (0.17 V change): stop at
+ * I = 92.5913 A, short of the fixed point 73.1 / 0.78768 = 92.8042 A. */
 static void step_listing_iteration(void **state)
 {
     struct ctl_point pt;
 
     (void)state;
     ctl_step_point(&ref83.steps, &ref83.motor, 4, 3200.0, 73.1, 0.0, false, &pt);
-    ENSURE_NEAR(pt.motor.i_a, 85.039459, 1e-5);
-    ENSURE_NEAR(pt.motor.v, 69.898353, 1e-5);
+    ENSURE_NEAR(pt.motor.i_a, 92.591318, 1e-5);
+    ENSURE_NEAR(pt.motor.v, 69.599042, 1e-5);
     ctl_step_point(&ref83.steps, &ref83.motor, 4, 3200.0, 73.1, 0.0, true, &pt);
-    ENSURE_NEAR(pt.motor.i_a, 85.202902, 1e-5);
+    ENSURE_NEAR(pt.motor.i_a, 92.804184, 1e-5);
 }
 
 /* VSTEP takes the first step that reaches 80 % of the requirement, so the one
@@ -99,9 +100,10 @@ static void step_select_share(void **state)
     }
 }
 
-/* At 300 rpm and 20 kW asked: steps 1 to 4 give at most E_a I_a = 10.1 kW; the
- * top step would draw 73.1 / (0.04 + 0.073308 + 0.0358283) = 490.2 A > 400 A,
- * so VSTEP falls back to step 4 (371.6 A). */
+/* At 300 rpm (C = 0.06672 ohm) and 20 kW asked: steps 1 to 4 give at most
+ * E_a I_a = 10.2 kW; the top step would draw 73.1 / (0.04 + 0.06672 +
+ * 0.0358283) = 512.8 A > 400 A, so VSTEP falls back to step 4:
+ * 0.667 * 73.1 / (0.04 + 0.06672 + 0.0179141) = 391.2 A. */
 static void step_select_current_limit(void **state)
 {
     struct ctl_point pt;
@@ -110,7 +112,7 @@ static void step_select_current_limit(void **state)
     ctl_step_select(&ref.steps, &ref.motor, 300.0, 73.1, 20000.0, true, &pt);
     assert_int_equal(pt.step, 3);
     assert_true(pt.current_limited);
-    ENSURE_NEAR(pt.motor.i_a, 371.566, 1e-2);
+    ENSURE_NEAR(pt.motor.i_a, 391.2066, 1e-3);
 }
 
 /* More than the top step can give at speed: the top step, marked voltage limited. */
@@ -144,30 +146,32 @@ static void step_shunt_floor(void **state)
 }
 
 /* Eq 47 at 3200 rpm through 0.0358283 ohm: V_M = (73.1 - 1.5) / (1.03 +
- * 0.0358283 / 0.821952) = 71.6 / 1.073589 = 66.6922 V, I = 81.1388 A, well
- * under the current limit's 328.8 V: voltage limited. */
+ * 0.0358283 / 0.75168) = 71.6 / 1.077665 = 66.4400 V, I = 88.3887 A, well
+ * under the current limit's 400 * 0.75168 = 300.7 V: voltage limited. */
 static void chopper_maximum(void **state)
 {
     bool current;
 
     (void)state;
     ENSURE_NEAR(ctl_chopper_max_v(&ref.motor, 3200.0, 73.1, ref.steps.r_src[4], &current),
-                66.692172, 1e-5);
+                66.439987, 1e-5);
     assert_false(current);
-    /* 600 rpm: 58.593 V by voltage, 74.646 V at 400 A: still voltage limited.
-     * 300 rpm: 53.187 V by voltage, 45.323 V at 400 A: current limited. */
+    /* 600 rpm: 57.902 V by voltage, 400 * 0.17344 = 69.376 V at 400 A: still
+     * voltage limited.  300 rpm: 52.426 V by voltage, 42.688 V at 400 A:
+     * current limited. */
     ENSURE_NEAR(ctl_chopper_max_v(&ref.motor, 600.0, 73.1, ref.steps.r_src[4], &current),
-                58.592983, 1e-5);
+                57.901890, 1e-5);
     assert_false(current);
     ENSURE_NEAR(ctl_chopper_max_v(&ref.motor, 300.0, 73.1, ref.steps.r_src[4], &current),
-                45.3232, 1e-9);
+                42.688, 1e-9);
     assert_true(current);
 }
 
 /* Power balance: at full conduction the battery current is the motor current
- * (5695.37 W both ways); at half the voltage, 33.3461 V and 40.5694 A, the
- * battery delivers (1.03 V + 1.5) I = 1454.27 W, i.e. I_B = 2P / (73.1 +
- * sqrt(73.1^2 - 4 R P)) = 20.0921 A, about half the motor current. */
+ * ((1.03 * 66.4400 + 1.5) * 88.3887 = 6181.30 W both ways); at half the
+ * voltage, 33.2200 V and 44.1943 A, the battery delivers (1.03 V + 1.5) I =
+ * 1578.47 W, i.e. I_B = 2P / (73.1 + sqrt(73.1^2 - 4 R P)) = 21.8268 A, about
+ * half the motor current. */
 static void chopper_power_balance(void **state)
 {
     double r = ref.steps.r_src[4];
@@ -175,14 +179,14 @@ static void chopper_power_balance(void **state)
 
     (void)state;
     ctl_chopper_at_voltage(&ref.motor, 3200.0, 73.1, r, 1000.0, &full);
-    ENSURE_NEAR(full.motor.v, 66.692172, 1e-5);
+    ENSURE_NEAR(full.motor.v, 66.439987, 1e-5);
     assert_true(full.voltage_limited);
     ENSURE_NEAR(full.battery_a, full.motor.i_a, 1e-9);
-    ENSURE_NEAR(full.battery_w, 5695.3684, 1e-3);
-    ctl_chopper_at_voltage(&ref.motor, 3200.0, 73.1, r, 66.692172 / 2.0, &half);
-    ENSURE_NEAR(half.motor.i_a, 40.569384, 1e-5);
-    ENSURE_NEAR(half.battery_w, 1454.2691, 1e-3);
-    ENSURE_NEAR(half.battery_a, 20.092103, 1e-5);
+    ENSURE_NEAR(full.battery_w, 6181.3005, 1e-3);
+    ctl_chopper_at_voltage(&ref.motor, 3200.0, 73.1, r, 66.439987 / 2.0, &half);
+    ENSURE_NEAR(half.motor.i_a, 44.194329, 1e-5);
+    ENSURE_NEAR(half.battery_w, 1578.4709, 1e-3);
+    ENSURE_NEAR(half.battery_a, 21.826810, 1e-5);
     /* The battery's output covers the motor input and the chopper's loss. */
     assert_true(half.battery_w > half.motor.p_in_w);
 }
@@ -199,21 +203,22 @@ static void chopper_for_power(void **state)
                      0);
     ENSURE_NEAR(pt.motor.p_out_w, 3000.0, 1e-2);
     assert_false(pt.voltage_limited || pt.current_limited);
-    assert_true(pt.motor.v < 66.69);
+    assert_true(pt.motor.v < 66.43);
     assert_true(pt.battery_a < pt.motor.i_a);
     assert_int_equal(ctl_chopper_for_power(&ref.motor, ref.solver, 3200.0, 73.1, r, 10000.0, &pt),
                      0);
     assert_true(pt.voltage_limited);
-    ENSURE_NEAR(pt.motor.v, 66.692172, 1e-5);
+    ENSURE_NEAR(pt.motor.v, 66.439987, 1e-5);
     /* Nothing asked, nothing drawn. */
     assert_int_equal(ctl_chopper_for_power(&ref.motor, ref.solver, 3200.0, 73.1, r, 0.0, &pt), 0);
     ENSURE_NEAR(pt.battery_a, 0.0, 0.0);
 }
 
 /* VCHOP (SPEC §12.6), 3 kW at 3200 rpm through 0.036 ohm: eta = 86.0 % (3000 W
- * is 50 %); E_a I_a = max(3000, 3000 * 0.781952 / (0.86 * 0.821952)) = 3318.61 W;
- * I = sqrt(3318.61 / 0.781952) = 65.1461 A; needed V = 65.1461 * (0.036 + 1.03
- * * 0.821952) + 1.5 = 58.9986 V <= 73.1 and below V_max = 354.54 V: exact. */
+ * is 50 %); E_a I_a = max(3000, 3000 * 0.71168 / (0.86 * 0.75168)) = 3302.74 W;
+ * I = sqrt(3302.74 / 0.71168) = 68.1232 A; needed V = 68.1232 * (0.036 + 1.03
+ * * 0.75168) + 1.5 = 56.6955 V <= 73.1 and below the 325.59 V that 400 A
+ * would need: exact. */
 static void chopper_listing_exact(void **state)
 {
     struct ctl_point pt;
@@ -223,24 +228,24 @@ static void chopper_listing_exact(void **state)
     ctl_chopper_listing(&ref83.motor, 3200.0, 73.1, 0.036, 3000.0, &pt, &exact);
     assert_true(exact);
     ENSURE_NEAR(pt.motor.p_out_w, 3000.0, 0.0);
-    ENSURE_NEAR(pt.motor.ea_ia_w, 3318.6117, 1e-3);
-    ENSURE_NEAR(pt.battery_a, 65.146063, 1e-5);
+    ENSURE_NEAR(pt.motor.ea_ia_w, 3302.7414, 1e-3);
+    ENSURE_NEAR(pt.battery_a, 68.123179, 1e-5);
 }
 
 /* VCHOP short of voltage: 10 kW at 3200 rpm needs more than 73.1 V, so V = 73.1:
- * I = (73.1 - 1.5) / (0.036 + 1.03 * 0.821952) = 81.1228 A, E_a I_a = C I^2. */
+ * I = (73.1 - 1.5) / (0.036 + 1.03 * 0.75168) = 88.3699 A, E_a I_a = C I^2. */
 static void chopper_listing_voltage(void **state)
 {
     struct ctl_point pt;
     bool exact;
-    double i = 71.6 / (0.036 + 1.03 * 0.821952);
+    double i = 71.6 / (0.036 + 1.03 * 0.75168);
 
     (void)state;
     ctl_chopper_listing(&ref83.motor, 3200.0, 73.1, 0.036, 10000.0, &pt, &exact);
     assert_false(exact);
     assert_true(pt.voltage_limited);
     ENSURE_NEAR(pt.motor.i_a, i, 1e-9);
-    ENSURE_NEAR(pt.motor.ea_ia_w, 0.781952 * i * i, 1e-6);
+    ENSURE_NEAR(pt.motor.ea_ia_w, 0.71168 * i * i, 1e-6);
     assert_true(pt.motor.p_out_w <= pt.motor.ea_ia_w);
     ENSURE_NEAR(pt.battery_a, pt.motor.i_a, 0.0);
 }

@@ -4,7 +4,7 @@
 #include "fixtures.h"
 #include "motor.h"
 
-/* Reference series motor (SPEC §11): k* = 2.4436e-4 ohm/rpm, R_a + R_f = 0.040 ohm. */
+/* Reference series motor (SPEC §11): k* = 2.2240e-4 ohm/rpm, R_a + R_f = 0.040 ohm. */
 static struct model ref;
 /* The shunt motor of shunt-chopper-cvt.deck: k* = 6.338e-3, R_a 0.03, R_f 20 ohm. */
 static struct model shunt;
@@ -25,26 +25,29 @@ static int teardown(void **state)
     return 0;
 }
 
-/* Eq 32-33 at the rating point, 72 V and 3200 rpm: C = 3200 * 2.4436e-4 =
- * 0.781952 ohm; I_a = 72 / 0.821952 = 87.5964 A; E_a I_a = 0.781952 * 87.5964^2
- * = 6000.0 W, the rated power the reference k* was chosen for. */
+/* Eq 32-33 at the rating point, 72 V and 3200 rpm: C = 3200 * 2.2240e-4 =
+ * 0.71168 ohm; I_a = 72 / 0.75168 = 95.7854 A, the rated current SPEC §11
+ * chose k* for (V I = 6896.55 W, 6 kW at the shaft through 87 %); E_a I_a =
+ * 0.71168 * 95.7854^2 = 6529.56 W. */
 static void series_rating_point(void **state)
 {
     struct motor_point pt;
 
     (void)state;
     motor_at_voltage(&ref.motor, 3200.0, 72.0, &pt);
-    ENSURE_NEAR(pt.i_a, 87.596356, 1e-5);
+    ENSURE_NEAR(pt.i_a, 95.785441, 1e-5);
     ENSURE_NEAR(pt.i_f, pt.i_a, 0.0);
-    ENSURE_NEAR(pt.ea_ia_w, 6000.0128, 1e-3);
-    ENSURE_NEAR(pt.p_in_w, 6306.9376, 1e-3);
+    ENSURE_NEAR(pt.ea_ia_w, 6529.5577, 1e-3);
+    ENSURE_NEAR(pt.p_in_w, 6896.5517, 1e-3);
     /* Eq 28: E_a I_a = V I - I^2 (R_a + R_f). */
     ENSURE_NEAR(pt.ea_ia_w, pt.p_in_w - pt.i_a * pt.i_a * 0.040, 1e-6);
 }
 
-/* Eq 40 at the rating point: the map gives 87.0 % at 3200 rpm, 100 % power
- * (rows 3000 and 3500 are both 87.0; E_a I_a is 100.0002 %, a hair into the
- * 110 % column's 86.8); P_out = 0.87 * 6306.94 = 5487.04 W, below E_a I_a. */
+/* Eq 40 at the rating point: the map is entered at E_a I_a = 108.826 % of
+ * rated power, between the 100 % column's 87.0 and the 110 % column's 86.8
+ * (rows 3000 and 3500 rpm hold the same values): 87.0 - 0.2 * 0.88260 =
+ * 86.8235 %, and P_out = 0.868235 * 6896.55 = 5987.83 W, the rated 6 kW at
+ * the shaft to 0.2 % (the 87 % SPEC reads is the map's at 100 %). */
 static void series_output(void **state)
 {
     struct motor_point pt;
@@ -52,17 +55,17 @@ static void series_output(void **state)
     (void)state;
     motor_at_voltage(&ref.motor, 3200.0, 72.0, &pt);
     motor_output(&ref.motor, &pt);
-    ENSURE_NEAR(pt.eff_pct, 87.0, 1e-5);
-    ENSURE_NEAR(pt.p_out_w, 5487.0357, 1e-2);
+    ENSURE_NEAR(pt.eff_pct, 86.823481, 1e-5);
+    ENSURE_NEAR(pt.p_out_w, 5987.8263, 1e-2);
 }
 
 /* The current limit: 400 A on 72 V means C = 72/400 - 0.04 = 0.14 ohm, i.e.
- * n = 0.14 / 2.4436e-4 = 572.9 rpm, where E_a I_a = 0.14 * 400^2 = 22.4 kW,
+ * n = 0.14 / 2.2240e-4 = 629.5 rpm, where E_a I_a = 0.14 * 400^2 = 22.4 kW,
  * SPEC §11's "about 22.4 kW" and nearly the 24 kW PMAX. */
 static void series_current_limit(void **state)
 {
     struct motor_point pt;
-    double n = 0.14 / 2.4436e-4;
+    double n = 0.14 / 2.2240e-4;
 
     (void)state;
     motor_at_voltage(&ref.motor, n, 72.0, &pt);
@@ -87,9 +90,9 @@ static void series_edges(void **state)
     ENSURE_NEAR(pt.i_a, 0.0, 0.0);
 }
 
-/* The cap of Eq 40: at 100 rpm and 72 V, C = 0.024436, I_a = 72 / 0.064436 =
- * 1117.39 A, E_a I_a = 30509.7 W but P_in = 80451.9 W; the map (clamped to
- * its 500 rpm, 300 % corner) gives 77.6 %, 62.4 kW > E_a I_a, so the output is
+/* The cap of Eq 40: at 100 rpm and 72 V, C = 0.02224, I_a = 72 / 0.06224 =
+ * 1156.81 A, E_a I_a = 29761.9 W but P_in = 83290.5 W; the map (clamped to
+ * its 500 rpm, 300 % corner) gives 77.6 %, 64.6 kW > E_a I_a, so the output is
  * E_a I_a. */
 static void series_output_cap(void **state)
 {
@@ -100,7 +103,7 @@ static void series_output_cap(void **state)
     motor_output(&ref.motor, &pt);
     ENSURE_NEAR(pt.eff_pct, 77.6, 1e-9);
     ENSURE_NEAR(pt.p_out_w, pt.ea_ia_w, 0.0);
-    ENSURE_NEAR(pt.ea_ia_w, 30509.70, 1e-1);
+    ENSURE_NEAR(pt.ea_ia_w, 29761.90, 1e-1);
 }
 
 /* Series characteristic: at fixed voltage, current and power fall with speed. */
@@ -184,7 +187,7 @@ static void rating_scale(void **state)
     (void)state;
     motor_at_voltage(&ref.motor, 3200.0, 72.0, &a);
     motor_scale_rating(&m, 12000.0);
-    ENSURE_NEAR(m.k_star, 2.4436e-4 / 2.0, 1e-15);
+    ENSURE_NEAR(m.k_star, 2.2240e-4 / 2.0, 1e-15);
     ENSURE_NEAR(m.r_a, 0.0125, 1e-15);
     ENSURE_NEAR(m.r_f, 0.0075, 1e-15);
     ENSURE_NEAR(m.max_current_a, 800.0, 1e-9);

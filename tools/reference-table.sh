@@ -16,8 +16,15 @@ printf 'time_s,speed_kmh\n0,150\n900,150\n' >"$tmp/top.csv"
 for mode in default 1983; do
     "$evsim" run --compat $mode --json >"$tmp/fuds.$mode"
     "$evsim" run --compat $mode --schedule cruise:88 --repeat until-empty --json >"$tmp/cruise.$mode"
+    # The first 1-s increment at or above 50 km/h (an increment that can reach
+    # the schedule's 50 ends on it exactly: a whole second by construction);
+    # and, from 0.1-s increments, the moment the speed, linear between
+    # increments, passes 50.
     "$evsim" run --compat $mode --schedule "$tmp/accel.csv" --csv - \
         | awk -F, 'NR > 1 && $3 >= 50 { print $1 + 0; exit }' >"$tmp/accel.$mode"
+    [ $mode = default ] && "$evsim" run --compat $mode --schedule "$tmp/accel.csv" --step 0.1 --csv - \
+        | awk -F, 'NR > 1 && $3 >= 50 { printf "%.1f\n", t0 + (50 - v0) / ($3 - v0) * ($1 - t0); exit }
+                   NR > 1 { t0 = $1; v0 = $3 }' >>"$tmp/accel.$mode"
     "$evsim" run --compat $mode --schedule "$tmp/top.csv" --csv - \
         | awk -F, 'NR > 1 && $3 > m { m = $3 } END { printf "%.1f\n", m }' >"$tmp/top.$mode"
 done
@@ -41,6 +48,10 @@ row "88 km/h range to 100 % discharge, km" 173 "$(printf '%.1f' "$(num range_km 
     "$(printf '%.1f' "$(num range_km "$tmp/cruise.1983")")"
 row "speed at the end of the range, km/h" 86.9 "$(printf '%.1f' "$(num end_speed_kmh "$tmp/cruise.default")")" \
     "$(printf '%.1f' "$(num end_speed_kmh "$tmp/cruise.1983")")"
-row "0-50 km/h, s" 13 "$(cat "$tmp/accel.default")" "$(cat "$tmp/accel.1983")"
+row "0-50 km/h, s" 13 "$(sed -n 1p "$tmp/accel.default")" "$(sed -n 1p "$tmp/accel.1983")"
+# (The 1983 mode's 0.05 km/h steps of the terminal speed leave it on a grid
+# below 50 at 0.1-s increments: it has no such moment.)
+printf '| %s | 13 | %s | - | %s | - |\n' "  the moment it passes 50 km/h (0.1-s increments, interpolated), s" \
+    "$(sed -n 2p "$tmp/accel.default")" "$(pct "$(sed -n 2p "$tmp/accel.default")" 13)"
 row "top speed, km/h" 90 "$(cat "$tmp/top.default")" "$(cat "$tmp/top.1983")"
 row "urban endurance from one FUDS, min" 157 "$(endurance "$tmp/fuds.default")" "$(endurance "$tmp/fuds.1983")"
