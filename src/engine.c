@@ -39,6 +39,7 @@ struct sim {
     int pass;                    /* 1-based */
     double pass_ah;              /* charge drawn when the pass began */
     double v;                    /* speed now, m/s */
+    double accel_kmh_s;          /* over the last increment: where a forward search starts */
     int gear;                    /* 0-based, carried from increment to increment */
     double ah;                   /* module-referred charge drawn (Eq 51-53) */
     double df;                   /* discharge fraction now */
@@ -368,9 +369,9 @@ static void match_begin(struct match *mt, struct pt_increment *inc, struct solve
     mt->trial.v1_kmh = (double)NAN;
 }
 
-/* Forward-facing: the terminal speed at which the command's power balances
- * the road load.  The balance falls as the speed rises. */
-static void match_forward(struct match *mt)
+/* Forward-facing from rest upward: the bracket from v = 0, where the balance
+ * says whether the car moves at all, to a speed above the root. */
+static void forward_from_rest(struct match *mt)
 {
     double lo = 0.0, flo, hi, fhi;
 
@@ -411,10 +412,80 @@ static void match_forward(struct match *mt)
     solve_between(mt, lo, flo, hi, fhi);
 }
 
+/* Forward-facing: the terminal speed at which the command's power balances
+ * the road load.  The balance falls as the speed rises, so it has one
+ * root; the search starts where the last increment's acceleration would
+ * take the car (guess_kmh) and widens a bracket about it by doublings of
+ * the change that acceleration gives, which at the dashboard's 1/8 s is a
+ * bracket a few hundredths of a km/h wide: a handful of trials, where one
+ * from rest to 20 km/h above the speed took nine.  Near rest, or a guess
+ * below it, the search is from rest as it always was. */
+#define ENGINE_WARM_MIN_KMH 0.5     /* below this the search starts from rest */
+#define ENGINE_WARM_STEP_KMH 0.02   /* the smallest first widening */
+
+static void match_forward(struct match *mt, double guess_kmh)
+{
+    double v0 = mt->inc->v0_ms * 3.6, g = guess_kmh, step, lo, flo, hi, fhi, fg;
+
+    if (!(g >= ENGINE_WARM_MIN_KMH) || v0 < ENGINE_WARM_MIN_KMH) {
+        forward_from_rest(mt);
+        return;
+    }
+    step = fmax(fabs(g - v0), ENGINE_WARM_STEP_KMH);
+    fg = balance_at(g, mt);
+    if (fg == 0.0) {
+        trial_at(mt, g);
+        return;
+    }
+    if (fg > 0.0) {
+        lo = g;
+        flo = fg;
+        for (;;) {
+            hi = lo + step;
+            fhi = balance_at(hi, mt);
+            if (fhi <= 0.0)
+                break;
+            if (hi > 1000.0) {
+                trial_at(mt, hi);
+                return;
+            }
+            lo = hi;
+            flo = fhi;
+            step *= 2.0;
+        }
+        if (fhi == 0.0) {
+            trial_at(mt, hi);
+            return;
+        }
+        solve_between(mt, lo, flo, hi, fhi);
+        return;
+    }
+    hi = g;
+    fhi = fg;
+    for (;;) {
+        lo = hi - step;
+        if (lo <= ENGINE_WARM_MIN_KMH) {
+            forward_from_rest(mt);   /* the root is near rest, or the car stops */
+            return;
+        }
+        flo = balance_at(lo, mt);
+        if (flo >= 0.0)
+            break;
+        hi = lo;
+        fhi = flo;
+        step *= 2.0;
+    }
+    if (flo == 0.0) {
+        trial_at(mt, lo);
+        return;
+    }
+    solve_between(mt, lo, flo, hi, fhi);
+}
+
 /* Forward-facing under the increment's command as the power stage lets it
  * through: a step past a step stage's top is its top, and the stage holds
  * back a step that would pass the current limit. */
-static void match_command(struct match *mt)
+static void match_command(struct match *mt, double guess_kmh)
 {
     struct pt_increment *inc = mt->inc;
     const struct sim_command *asked = inc->cmd;
@@ -422,13 +493,13 @@ static void match_command(struct match *mt)
     int top = inc->m->steps.steps, within;
 
     if (inc->m->cfg.ctl.type != SIM_CTL_STEP) {
-        match_forward(mt);
+        match_forward(mt, guess_kmh);
         return;
     }
     within = asked->step < 0 ? 0 : asked->step > top ? top : asked->step;
     limited.step = within > 1 ? pt_step_within_current(inc, within) : within;
     inc->cmd = &limited;
-    match_forward(mt);
+    match_forward(mt, guess_kmh);
     if (limited.step < within && mt->trial.drawn)
         mt->trial.ctl.current_limited = true;
     inc->cmd = asked;
@@ -624,6 +695,7 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     s->ah += i_mod * dt / 3600.0;
     s->t += dt;
     s->df = df;
+    s->accel_kmh_s = dt > 0.0 ? (v1_kmh - s->v * 3.6) / dt : 0.0;
     s->v = v1_kmh / 3.6;
     if (t->gear >= 0)
         s->gear = t->gear;
@@ -753,7 +825,7 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
         s->braking = false;
     if (mt.forward) {
         hold_start_gear(&inc, s->gear);
-        match_command(&mt);
+        match_command(&mt, s->v * 3.6 + s->accel_kmh_s * dt);
     } else {
         double target = sched_kmh;
 
@@ -803,7 +875,7 @@ enum sim_status sim_probe_accel(struct sim *s, double v_kmh, const struct sim_co
     increment_begin(s, v_kmh / 3.6, dt, 0, cmd, &roadload_level, &inc);
     hold_start_gear(&inc, 0);
     match_begin(&mt, &inc, s->solver);
-    match_command(&mt);
+    match_command(&mt, (double)NAN);   /* from rest: a table is the same whatever came before */
     if (inc.status != 0 || !isfinite(mt.trial.v1_kmh)) {
         snprintf(s->cause, sizeof s->cause,
                  "the power balance from %.1f km/h could not be solved (%s)", v_kmh,

@@ -1,80 +1,127 @@
-/* solve.c - bracketed root finding with GSL's Brent solver. */
+/* solve.c - bracketed root finding by Brent's method (Brent 1973, ch. 4).
+ *
+ * Written out here rather than through GSL's gsl_root_fsolver_brent: the
+ * engine solves for a terminal speed at every increment, and GSL's solver
+ * evaluates the bracket's ends again, returns to its caller at every
+ * iteration and tests convergence there, which together cost more than the
+ * few function evaluations a well-started bracket needs.  The statuses are
+ * GSL's, for gsl_strerror. */
+#include <float.h>
+#include <stdbool.h>
 #include <math.h>
 #include <stdlib.h>
 
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 
 #include "solve.h"
 
 #define SOLVE_MAX_ITER 100
 
+/* Nothing is kept between solves; the type stays so that a solver with a
+ * state of its own could be put back without touching its callers. */
 struct solver {
-    gsl_root_fsolver *brent;
+    int unused;
 };
 
 struct solver *solve_new(void)
 {
-    struct solver *s = malloc(sizeof *s);
-
-    if (s == NULL)
-        return NULL;
-    s->brent = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    if (s->brent == NULL) {
-        free(s);
-        return NULL;
-    }
-    return s;
+    return calloc(1, sizeof(struct solver));
 }
 
 void solve_free(struct solver *s)
 {
-    if (s == NULL)
-        return;
-    gsl_root_fsolver_free(s->brent);
     free(s);
+}
+
+/* Is b close enough: within the bracket's tolerance, or a residual small
+ * against what f balances there? */
+static bool residual_met(double fb, double b, const struct solve_tol *tol, void *params)
+{
+    return tol->ftol > 0.0
+           && fabs(fb) <= tol->ftol * (tol->scale != NULL ? tol->scale(b, params) : 1.0);
 }
 
 int solve_bracketed(struct solver *s, solve_fn f, void *params, double lo, double hi,
                     const struct solve_tol *tol, double *root)
 {
-    gsl_function fn = { f, params };
-    double flo = f(lo, params), fhi = f(hi, params);
-    int status;
+    double a = lo, b = hi, fa = f(lo, params), fb = f(hi, params), c, fc, d, e;
 
-    if (!isfinite(flo) || !isfinite(fhi))
+    (void)s;
+    if (!isfinite(fa) || !isfinite(fb))
         return GSL_EBADFUNC;
-    /* An end of the bracket that is a root needs no search (and GSL would
-     * refuse a bracket without a strict sign change). */
-    if (flo == 0.0) {
+    /* An end of the bracket that is a root needs no search. */
+    if (fa == 0.0) {
         *root = lo;
         return GSL_SUCCESS;
     }
-    if (fhi == 0.0) {
+    if (fb == 0.0) {
         *root = hi;
         return GSL_SUCCESS;
     }
-    if ((flo > 0.0) == (fhi > 0.0))
+    if ((fa > 0.0) == (fb > 0.0))
         return GSL_EINVAL;
-    status = gsl_root_fsolver_set(s->brent, &fn, lo, hi);
-    if (status != GSL_SUCCESS)
-        return status;
+    /* b is the best estimate, [b, c] brackets the root, a is the previous b. */
+    c = a;
+    fc = fa;
+    d = e = b - a;
     for (int iter = 0; iter < SOLVE_MAX_ITER; iter++) {
-        status = gsl_root_fsolver_iterate(s->brent);
-        if (status != GSL_SUCCESS)
-            return status;
-        lo = gsl_root_fsolver_x_lower(s->brent);
-        hi = gsl_root_fsolver_x_upper(s->brent);
-        *root = gsl_root_fsolver_root(s->brent);
-        /* The callers' f remembers its recent values, so this costs nothing. */
-        if (gsl_root_test_interval(lo, hi, tol->xtol, 0.0) == GSL_SUCCESS)
-            return GSL_SUCCESS;
-        if (tol->ftol > 0.0) {
-            double fr = fabs(f(*root, params));
+        double tol1, m;
 
-            if (fr <= tol->ftol * (tol->scale != NULL ? tol->scale(*root, params) : 1.0))
-                return GSL_SUCCESS;
+        if ((fb > 0.0) == (fc > 0.0)) {
+            c = a;
+            fc = fa;
+            d = e = b - a;
         }
+        if (fabs(fc) < fabs(fb)) {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        tol1 = 2.0 * DBL_EPSILON * fabs(b) + 0.5 * tol->xtol;
+        m = 0.5 * (c - b);
+        if (fabs(m) <= tol1 || fb == 0.0 || residual_met(fb, b, tol, params)) {
+            *root = b;
+            return GSL_SUCCESS;
+        }
+        if (fabs(e) >= tol1 && fabs(fa) > fabs(fb)) {
+            /* Interpolate: linearly from two points, inversely quadratically
+             * from three; accept it only if it falls well inside the bracket
+             * and shrinks faster than bisection has been. */
+            double sr = fb / fa, p, q;
+
+            if (a == c) {
+                p = 2.0 * m * sr;
+                q = 1.0 - sr;
+            } else {
+                double qa = fa / fc, r = fb / fc;
+
+                p = sr * (2.0 * m * qa * (qa - r) - (b - a) * (r - 1.0));
+                q = (qa - 1.0) * (r - 1.0) * (sr - 1.0);
+            }
+            if (p > 0.0)
+                q = -q;
+            else
+                p = -p;
+            if (2.0 * p < fmin(3.0 * m * q - fabs(tol1 * q), fabs(e * q))) {
+                e = d;
+                d = p / q;
+            } else {
+                d = m;
+                e = m;
+            }
+        } else {
+            d = m;
+            e = m;
+        }
+        a = b;
+        fa = fb;
+        b += fabs(d) > tol1 ? d : m > 0.0 ? tol1 : -tol1;
+        fb = f(b, params);
+        if (!isfinite(fb))
+            return GSL_EBADFUNC;
     }
     return GSL_EMAXITER;
 }

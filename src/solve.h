@@ -1,5 +1,5 @@
 /*
- * solve.h - one-dimensional root finding for the models (GSL's Brent solver):
+ * solve.h - one-dimensional root finding for the models (Brent's method):
  * the terminal speed of an increment, a chopper's motor voltage.
  */
 #ifndef EVSIM_SOLVE_H
