@@ -95,22 +95,48 @@ static int open_named(struct savefile *s)
     return -1;
 }
 
+/* Is path another name for an open file descriptor (/dev/stdout, /dev/fd/N,
+ * /proc/self/fd/N), itself or through the link it is?  Such a path is
+ * written through, whatever the descriptor is: a file renamed over it would
+ * take the place of the link, and what was written would not reach the
+ * descriptor (the terminal, the file the shell redirected to). */
+static bool names_a_descriptor(const char *path)
+{
+    static const char *const prefix[] = { "/dev/stdout", "/dev/stderr", "/dev/fd/", "/proc/" };
+    char target[4096];
+    ssize_t n;
+
+    for (size_t i = 0; i < sizeof prefix / sizeof prefix[0]; i++) {
+        if (strncmp(path, prefix[i], strlen(prefix[i])) == 0
+            && (i < 3 || strstr(path, "/fd/") != NULL))
+            return true;
+    }
+    n = readlink(path, target, sizeof target - 1);
+    if (n <= 0)
+        return false;
+    target[n] = '\0';
+    return strncmp(target, "/proc/", 6) == 0 && strstr(target, "/fd/") != NULL;
+}
+
 /* Is path something other than a file or a directory: a device, a pipe, a
- * socket?  Renaming a file over it would put a file where it was (over
- * /dev/null, as root), so it is written to instead. */
+ * socket, or a descriptor's other name?  Renaming a file over it would put a
+ * file where it was (over /dev/null, as root), so it is written to instead. */
 static bool is_special(const char *path)
 {
     struct stat st;
 
-    return stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+    if (stat(path, &st) != 0)
+        return false;
+    return (!S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) || names_a_descriptor(path);
 }
 
-/* A device or a pipe, opened to write as it is. */
+/* A device, a pipe or a descriptor, opened to write as it is: at its end,
+ * after what has been written to it already. */
 static int open_direct(struct savefile *s, const char **why)
 {
-    int fd = open(s->path, O_WRONLY | O_CLOEXEC);
+    int fd = open(s->path, O_WRONLY | O_APPEND | O_CLOEXEC);
 
-    if (fd < 0 || (s->f = fdopen(fd, "w")) == NULL) {
+    if (fd < 0 || (s->f = fdopen(fd, "a")) == NULL) {
         *why = strerror(errno);
         if (fd >= 0)
             close(fd);
@@ -119,6 +145,22 @@ static int open_direct(struct savefile *s, const char **why)
     s->direct = 1;
     stage(SAVEFILE_STAGE_OPENED);
     return 0;
+}
+
+/* A symbolic link to a file is kept: the file it names is the one replaced.
+ * The path to save to, into out (path itself if it is no link, or a link
+ * to nothing yet). */
+static void through_links(const char *path, char *out, size_t size)
+{
+    struct stat st;
+    char *real;
+
+    if (lstat(path, &st) != 0 || !S_ISLNK(st.st_mode) || (real = realpath(path, NULL)) == NULL) {
+        snprintf(out, size, "%s", path);
+        return;
+    }
+    snprintf(out, size, "%s", real);
+    free(real);
 }
 
 int savefile_open(struct savefile *s, const char *path, const char **why)
@@ -134,6 +176,8 @@ int savefile_open(struct savefile *s, const char *path, const char **why)
     snprintf(s->path, sizeof s->path, "%s", path);
     if (is_special(path))
         return open_direct(s, why);
+    through_links(path, s->path, sizeof s->path);
+    path = s->path;
     split_path(path, s->dir, sizeof s->dir, &base);
     remove_stale(s->dir, base);
     /* The mode is the umask's, as for any file the user makes. */

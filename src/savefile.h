@@ -2,8 +2,10 @@
  * savefile.h - writing a file so that it is always either the old one or the
  * whole new one: write a temporary beside it, flush it to disk, rename it.
  * No temporary outlives the process that made it (the next save in that
- * place removes one a kill left).  A path that names a device or a pipe
- * (/dev/null, /dev/stdout, a FIFO) is written to as it is, never replaced.
+ * place removes one a kill left).  A path that names a device, a pipe or
+ * an open descriptor (/dev/null, a FIFO, /dev/stdout, /proc/self/fd/N) is
+ * written to as it is, at its end, never replaced; a symbolic link to a
+ * file stays a link, and the file it names is the one replaced.
  */
 #ifndef EVSIM_SAVEFILE_H
 #define EVSIM_SAVEFILE_H

@@ -37,6 +37,15 @@ static char *slurp(const char *path)
     return buf;
 }
 
+static void write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+
+    assert_non_null(f);
+    fputs(text, f);
+    assert_int_equal(fclose(f), 0);
+}
+
 /* The entries of a directory but . and .. */
 static int entries(const char *dir)
 {
@@ -357,6 +366,69 @@ static void into_a_pipe(void **state)
     rmdir(dir);
 }
 
+/* A symbolic link to a file stays a link: the file it names is replaced. */
+static void through_a_link(void **state)
+{
+    char dir[] = "/tmp/evsim-link-XXXXXX", target[64], link[64];
+    struct savefile sf;
+    struct stat st;
+    const char *why = NULL;
+    char *text;
+
+    (void)state;
+    assert_non_null(mkdtemp(dir));
+    snprintf(target, sizeof target, "%s/run.csv", dir);
+    snprintf(link, sizeof link, "%s/latest.csv", dir);
+    write_file(target, "old\n");
+    assert_int_equal(symlink("run.csv", link), 0);
+    assert_int_equal(savefile_open(&sf, link, &why), 0);
+    fputs("new\n", sf.f);
+    assert_int_equal(savefile_commit(&sf, &why), 0);
+    assert_int_equal(lstat(link, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+    text = slurp(target);
+    assert_string_equal(text, "new\n");
+    free(text);
+    unlink(link);
+    unlink(target);
+    rmdir(dir);
+}
+
+/* /proc/self/fd/N (what /dev/stdout is a link to) is written through, after
+ * what the descriptor has written already: the file a shell redirected to
+ * keeps its inode and gets both, where a rename would have put a new file
+ * in the link's place and the descriptor's file would have got nothing. */
+static void through_a_descriptor(void **state)
+{
+    char dir[] = "/tmp/evsim-fd-XXXXXX", file[64], alias[64];
+    struct savefile sf;
+    struct stat before, after;
+    const char *why = NULL;
+    char *text;
+    int fd;
+
+    (void)state;
+    assert_non_null(mkdtemp(dir));
+    snprintf(file, sizeof file, "%s/out", dir);
+    fd = open(file, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    assert_true(fd >= 0);
+    assert_int_equal(write(fd, "report\n", 7), 7);
+    assert_int_equal(fstat(fd, &before), 0);
+    snprintf(alias, sizeof alias, "/proc/self/fd/%d", fd);
+    assert_int_equal(savefile_check(alias, &why), 0);
+    assert_int_equal(savefile_open(&sf, alias, &why), 0);
+    fputs("time_s\n", sf.f);
+    assert_int_equal(savefile_commit(&sf, &why), 0);
+    assert_int_equal(stat(file, &after), 0);
+    assert_true(before.st_ino == after.st_ino);
+    text = slurp(file);
+    assert_string_equal(text, "report\ntime_s\n");
+    free(text);
+    close(fd);
+    unlink(file);
+    rmdir(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -366,6 +438,8 @@ int main(void)
         cmocka_unit_test(refuses_bad),
         cmocka_unit_test(journal_reads),
         cmocka_unit_test(into_a_pipe),
+        cmocka_unit_test(through_a_link),
+        cmocka_unit_test(through_a_descriptor),
     };
 
     ensure_main();
