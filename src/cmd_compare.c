@@ -248,8 +248,11 @@ static void print_reduced_text(const struct reduced *r, int w)
     }
     printf("\nrms: of speed less set point, km/h; report: Table VII's RMS column; effort: "
            "the integral\nof (u - V_cs)^2, V^2 s; |u| dt: V s.  The report's other column, "
-           "headed energy (urban\n0.91 / 4.35 / 1.06, cruise 1.20 / 3.76 / 1.76 for cases "
-           "1 / 3 / 8), is of a measure it does\nnot name: no figure here is that.\n");
+           "headed energy (urban\n%.2f / %.2f / %.2f, cruise %.2f / %.2f / %.2f for cases "
+           "%d / %d / %d), is of a measure it does\nnot name: no figure here is that.\n",
+           report_t7[0].energy[0], report_t7[1].energy[0], report_t7[2].energy[0],
+           report_t7[0].energy[1], report_t7[1].energy[1], report_t7[2].energy[1],
+           report_t7[0].case_no, report_t7[1].case_no, report_t7[2].case_no);
 }
 
 /* The rows from the core's table of drivers, and the user's controller

@@ -107,20 +107,29 @@ static double hill(const struct response *r, double t)
                : 0.0;
 }
 
-/* Eq 64's set-point law, the reference in the report's convention (K3*). */
-static double control(const struct response *r, const double *x)
+/* Eq 64's set-point law for the set point v_as (km/h), the reference in
+ * the report's convention (K3*). */
+static double set_point_law(const struct sim_lqr *g, const double *x, double v_as)
 {
-    return -r->g->kx1 * x[0] - r->g->kx2 * x[1] + r->g->k3 * r->v_as / PLANT_DC_KMH_PER_V;
+    return -g->kx1 * x[0] - g->kx2 * x[1] + g->k3 * v_as / PLANT_DC_KMH_PER_V;
 }
 
-/* Eq 60 closed by Eq 64, for GSL's integrator. */
+static double control(const struct response *r, const double *x)
+{
+    return set_point_law(r->g, x, r->v_as);
+}
+
+/* Eq 60 closed by Eq 64, for GSL's integrator; the disturbance enters the
+ * speed as x1 does (Eq 60's 0.63 d). */
 static int plant_rhs(double t, const double *x, double *dx, void *params)
 {
     const struct response *r = params;
+    struct lqr_plant p;
     double u = control(r, x);
 
-    dx[0] = -10.0 * x[0] + 60.0 * u;
-    dx[1] = 0.63 * x[0] - 0.5 * x[1] + 0.63 * hill(r, t);
+    lqr_reduced_plant(&p);
+    dx[0] = p.a[0] * x[0] + p.a[1] * x[1] + p.b[0] * u;
+    dx[1] = p.a[2] * x[0] + p.a[3] * x[1] + p.b[1] * u + p.a[2] * hill(r, t);
     return GSL_SUCCESS;
 }
 
@@ -187,7 +196,7 @@ struct segment_sums {
 /* The integrands at z: (x2 - v_as)^2, (u - V_cs)^2, |u|. */
 static void segment_point(struct segment_sums *s, const double *z, double w)
 {
-    double u = -s->g->kx1 * z[0] - s->g->kx2 * z[1] + s->g->k3 * z[2] / PLANT_DC_KMH_PER_V;
+    double u = set_point_law(s->g, z, z[2]);
     double du = u - z[2] / PLANT_DC_KMH_PER_V;
 
     s->sq_err += w * (z[1] - z[2]) * (z[1] - z[2]);
@@ -209,15 +218,20 @@ static void apply(const gsl_matrix *e, double *z)
     memcpy(z, y, sizeof y);
 }
 
-/* e = e^(M h) for the closed loop under g. */
+/* e = e^(M h) for the closed loop under g: Eq 60's A - b K' on the plant's
+ * states, b K3* / 7.56 on the set point, whose slope is its derivative. */
 static int closed_loop_exp(const struct sim_lqr *g, double h, gsl_matrix *m, gsl_matrix *e)
 {
+    struct lqr_plant p;
+    const double k[2] = { g->kx1, g->kx2 };
+
+    lqr_reduced_plant(&p);
     gsl_matrix_set_zero(m);
-    gsl_matrix_set(m, 0, 0, (-10.0 - 60.0 * g->kx1) * h);
-    gsl_matrix_set(m, 0, 1, -60.0 * g->kx2 * h);
-    gsl_matrix_set(m, 0, 2, 60.0 * g->k3 / PLANT_DC_KMH_PER_V * h);
-    gsl_matrix_set(m, 1, 0, 0.63 * h);
-    gsl_matrix_set(m, 1, 1, -0.5 * h);
+    for (size_t i = 0; i < 2; i++) {
+        for (size_t j = 0; j < 2; j++)
+            gsl_matrix_set(m, i, j, (p.a[i * 2 + j] - p.b[i] * k[j]) * h);
+        gsl_matrix_set(m, i, 2, p.b[i] * g->k3 / PLANT_DC_KMH_PER_V * h);
+    }
     gsl_matrix_set(m, 2, 3, h);
     return gsl_linalg_exponential_ss(m, e, GSL_PREC_DOUBLE);
 }
