@@ -21,6 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -94,14 +95,20 @@ static bool busy(int rc)
     return (rc & 0xff) == SQLITE_BUSY || (rc & 0xff) == SQLITE_LOCKED;
 }
 
+static bool disk_full(const struct history *h);
+
 static int sql_fail(struct history *h, const char *what, char *err, size_t errlen)
 {
     /* What access() did not see (a file opened read-only by another's
      * hand, say) is still said as the user would put it. */
     if (h->db != NULL && sqlite3_errcode(h->db) == SQLITE_READONLY)
         snprintf(err, errlen, "%s is read-only: %s: %s", h->path, what, sqlite3_errmsg(h->db));
-    /* A full disk fails the write-ahead log's index as "disk I/O error". */
-    else if (h->db != NULL && sqlite3_system_errno(h->db) == ENOSPC)
+    /* A full disk fails the write-ahead log's index as "disk I/O error", and
+     * a log that cannot grow as "database or disk is full" (which is the
+     * disk only if the disk has no room left). */
+    else if (h->db != NULL
+             && (sqlite3_system_errno(h->db) == ENOSPC
+                 || ((sqlite3_errcode(h->db) & 0xff) == SQLITE_FULL && disk_full(h))))
         snprintf(err, errlen, "%s: %s: the disk is full", h->path, what);
     else if (h->db != NULL && busy(sqlite3_errcode(h->db)))
         snprintf(err, errlen, "%s is busy (another evsim is writing it): %s: %s", h->path, what,
@@ -132,6 +139,16 @@ static void dir_of(const char *path, char *out, size_t n)
         snprintf(out, n, "/");
     else
         snprintf(out, n, "%.*s", (int)(slash - path), path);
+}
+
+/* Has the file system the history is on no room left for a page? */
+static bool disk_full(const struct history *h)
+{
+    char dir[4096];
+    struct statvfs fs;
+
+    dir_of(h->path, dir, sizeof dir);
+    return statvfs(dir, &fs) == 0 && (unsigned long long)fs.f_bavail * fs.f_frsize < 65536;
 }
 
 /* Why the history cannot be written (access's errno e, for the file or its
@@ -402,6 +419,11 @@ static int open_writer(struct history *h, char *err, size_t errlen)
     if (exec(h, "PRAGMA synchronous = NORMAL;", "cannot set its synchronous mode", err, errlen)
         != 0)
         return -1;
+    /* Nor does a writer checkpoint as it closes (two syncs and a truncation
+     * of the log a run): the log is folded into the file when it has grown
+     * (SQLite's automatic checkpoint, at a thousand pages), and readers read
+     * through it meanwhile. */
+    sqlite3_db_config(h->db, SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, (int *)NULL);
     v = schema_of(h, err, errlen);
     if (v < 0 || (v < HISTORY_SCHEMA && migrate(h, err, errlen) != 0))
         return -1;
