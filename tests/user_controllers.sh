@@ -190,13 +190,15 @@ prog_sh() {
     rc=$?
     took=$(($(date +%s) - start))
     sleep 0.2
-    [ $rc -eq "$rcw" ] && grep -q -- "$want" sh.err && [ "$took" -le 20 ] \
+    [ $rc -eq "$rcw" ] && grep -qE -- "$want" sh.err && [ "$took" -le 20 ] \
         && ! pgrep -f 'sleep 1234' >/dev/null
     ok $? "exec: $cmd: $want (exit $rcw, in ${took}s, nothing left behind)" "rc $rc" "$(tail -3 sh.err)"
 }
 prog_sh "it did not answer within 1 s" 1 "sh -c 'yes flooding >&2'"
 prog_sh "it did not read its input within 1 s" 1 "sh -c 'while :; do echo {\\\"accel\\\":0.1}; done'"
-prog_sh "it did not answer within 1 s" 1 "sh -c 'sleep 1234 & exit 0'"
+# The shell exits at once and its child holds the pipe: whether evsim sees the
+# exit or the silence first is the scheduler's; either way nothing is left.
+prog_sh "it (did not answer within 1 s|exited with status 0)" 1 "sh -c 'sleep 1234 & exit 0'"
 "$E" run --controller "exec:./no-such-program --x" --summary >bad.out 2>bad.err
 [ $? -eq 2 ] && grep -q "cannot run './no-such-program': No such file or directory" bad.err
 ok $? "a program that is not there is refused at once" "$(cat bad.err)"
