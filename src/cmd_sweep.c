@@ -582,6 +582,11 @@ static int cmd_sweep_exec(int argc, char **argv)
         return rc == OPTIONS_HELP ? 0 : rc;
     if (own.json && own.csv != NULL && strcmp(own.csv, "-") == 0)
         return usage_error("--json and --csv - both want the standard output");
+    /* The rows are one format: --json sends them to the standard output,
+     * and a --csv FILE beside it would be left unwritten. */
+    if (own.json && own.csv != NULL)
+        return usage_error("--json and --csv FILE: the rows are either JSON lines on the "
+                           "standard output or CSV in the file; give one");
     if (own.plot != NULL && (own.json || (own.csv != NULL && strcmp(own.csv, "-") == 0)))
         return usage_error("--plot draws on the standard output: send the rows to --csv FILE");
     if (opts.driver.cls != NULL && opts.driver.cls->arg != NULL)

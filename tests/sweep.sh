@@ -162,4 +162,10 @@ ok $? "--plot draws a labelled heat map with its scale, in plain characters off 
     "status $rc" "$(cat "$tmp/map")"
 bad "--plot end: expected a figure of the summary" sweep $grid --plot end
 
+# --json with --csv FILE: the rows cannot go to both, and the file must not
+# be silently left unwritten.
+bad "--json and --csv FILE" sweep $grid --json --csv "$tmp/both.csv"
+[ ! -e "$tmp/both.csv" ]
+ok $? "sweep --json --csv FILE writes no file it was refused" "$(ls -l "$tmp/both.csv" 2>&1)"
+
 done_testing
