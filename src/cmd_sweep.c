@@ -184,7 +184,8 @@ static int size_axis(const char *opt, const char *column, const char *text,
 /* A --vary axis: a key the deck has, every value of it checked now as
  * --set checks it (a design with a bad value is the command line's
  * mistake, not a design that failed). */
-static int vary_axis(const char *arg, const struct sim_config *read, struct sweep_axis *ax)
+static int vary_axis(const char *arg, const struct run_options *o, const struct sim_config *read,
+                     struct sweep_axis *ax)
 {
     char name[300], why[200], v[40];
     const char *text;
@@ -211,14 +212,40 @@ static int vary_axis(const char *arg, const struct sim_config *read, struct swee
                   name);
         return EXIT_BAD_INPUT;
     }
+    /* Every design is resized to the size axes (the deck's sizes when they
+     * are not given), which would undo a rating or a mass set here. */
+    if ((strcasecmp(ax->sec, "motor") == 0 && strcasecmp(ax->key, "rated_power_kw") == 0)
+        || (strcasecmp(ax->sec, "battery") == 0 && strcasecmp(ax->key, "mass_kg") == 0)) {
+        bool motor = strcasecmp(ax->sec, "motor") == 0;
+
+        cli_error("%s: every design is resized to the %s axis (the deck's %s without it); "
+                  "give the %s as %s A:B:STEP",
+                  name, motor ? "--motor-kw" : "--battery-kg", motor ? "rating" : "mass",
+                  motor ? "ratings" : "masses", motor ? "--motor-kw" : "--battery-kg");
+        return EXIT_BAD_INPUT;
+    }
     if (!sweep_axis_parse(text, ax, why, sizeof why)) {
         cli_error("%s: %s", name, why);
         return EXIT_BAD_INPUT;
     }
     for (long long i = 0; i < ax->n; i++) {
         struct sim_config scratch = *read;
+        const char *opt = setup_overridden(o, ax->sec, ax->key, sweep_axis_value(ax, i));
 
         sweep_number_text(sweep_axis_value(ax, i), v, sizeof v);
+        /* An option that decides the key for every design would make the
+         * axis a column of values no design ran with. */
+        if (opt != NULL && strcmp(opt, "--controller") == 0) {
+            cli_error("%s: a driver (--controller) runs at 1/8 s at most, so %s s would run at "
+                      "0.125 s; vary time_step_s up to 0.125",
+                      name, v);
+            return EXIT_BAD_INPUT;
+        }
+        if (opt != NULL) {
+            cli_error("%s: %s sets %s.%s for every design; give the one or the other", name,
+                      opt, ax->sec, ax->key);
+            return EXIT_BAD_INPUT;
+        }
         if (setup_set_key(&scratch, name, ax->sec, ax->key, v) != 0)
             return EXIT_BAD_INPUT;
     }
@@ -435,7 +462,8 @@ static void keep(const struct run_setup *setup, const struct sweep *sw, const st
 
 /* The grid from the options: the sizes first, then the --vary keys, the
  * last varying fastest. */
-static int make_grid(struct sweep *sw, const struct sweep_own *own, const struct run_setup *s)
+static int make_grid(struct sweep *sw, const struct sweep_own *own, const struct run_options *o,
+                     const struct run_setup *s)
 {
     int rc = size_axis("motor-kw", "motor_kw", own->motor, &s->read, "motor", "rated_power_kw",
                        s->read.motor.rated_kw, &sw->axes[0]);
@@ -449,7 +477,7 @@ static int make_grid(struct sweep *sw, const struct sweep_own *own, const struct
     sw->battery_axis = 1;
     sw->naxes = 2;
     for (int i = 0; i < own->nvary; i++) {
-        rc = vary_axis(own->vary[i], &s->read, &sw->axes[sw->naxes]);
+        rc = vary_axis(own->vary[i], o, &s->read, &sw->axes[sw->naxes]);
         if (rc != 0)
             return rc;
         for (int a = 2; a < sw->naxes; a++) {
@@ -608,7 +636,7 @@ static int cmd_sweep_exec(int argc, char **argv)
         return usage_error("the deck's [program] option = design searches for one vehicle; a "
                            "sweep runs each design as it is (--set program.option=evaluate)");
     }
-    rc = make_grid(&sw, &own, &setup);
+    rc = make_grid(&sw, &own, &opts, &setup);
     if (rc == 0) {
         long online = sysconf(_SC_NPROCESSORS_ONLN);
 

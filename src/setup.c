@@ -617,6 +617,41 @@ int setup_shape(const struct run_options *o, struct sim_config *cfg, int *states
     return 0;
 }
 
+const char *setup_overridden(const struct run_options *o, const char *sec, const char *key,
+                             double v)
+{
+    /* The keys setup_shape sets from the options, each with the option.
+     * The power stage is not among them: a stage is built from the deck's
+     * controller, so a key of it set still counts. */
+    const struct {
+        const char *sec, *key, *opt;
+        bool given;
+    } shaped[] = {
+        { "schedule", "repeat", "--repeat", o->repeat_given },
+        { "environment", "grade_pct", "--grade", o->grade_given },
+        { "environment", "headwind_kmh", "--wind", o->wind_given },
+        { "environment", "gust_kmh", "--gust", o->gust_given },
+        { "environment", "gust_period_s", "--gust", o->gust_given },
+        { "environment", "hill_start_km", "--hill", o->hill_given },
+        { "environment", "hill_length_km", "--hill", o->hill_given },
+        { "environment", "hill_grade_pct", "--hill", o->hill_given },
+        { "program", "compat", "--compat", o->compat_given },
+        { "motor", "rated_power_kw", "--motor-kw", o->motor_kw > 0.0 },
+        { "battery", "mass_kg", "--battery-kg", o->battery_kg > 0.0 },
+        { "schedule", "time_step_s", "--step", o->step_s > 0.0 },
+        /* A driver samples at 8 Hz: a longer increment is cut to 1/8 s. */
+        { "schedule", "time_step_s", "--controller",
+          o->driver.cls != NULL && !o->session_stages && v > 1.0 / SIM_SAMPLE_HZ },
+    };
+
+    for (size_t i = 0; i < sizeof shaped / sizeof shaped[0]; i++) {
+        if (shaped[i].given && strcasecmp(sec, shaped[i].sec) == 0
+            && strcasecmp(key, shaped[i].key) == 0)
+            return shaped[i].opt;
+    }
+    return NULL;
+}
+
 int setup_load(const struct run_options *o, struct run_setup *out)
 {
     struct sim_config *cfg;

@@ -106,6 +106,12 @@ void setup_free(struct run_setup *s);
 int setup_shape(const struct run_options *o, struct sim_config *cfg, int *states, double *dt,
                 char *why, size_t whylen);
 
+/* The option of o that setup_shape lets decide a deck key's value v
+ * ("--repeat" for schedule.repeat, "--controller" for a time_step_s above
+ * a driver's 1/8 s), or NULL when the key keeps v. */
+const char *setup_overridden(const struct run_options *o, const char *sec, const char *key,
+                             double v);
+
 /* "SECTION.KEY=VALUE" (--set) or "SECTION.KEY=A:B:STEP" (--vary): the
  * section and the key into sec and key, *value after the '='.  False if it
  * is not of that form or a name is too long. */

@@ -168,4 +168,30 @@ bad "--json and --csv FILE" sweep $grid --json --csv "$tmp/both.csv"
 [ ! -e "$tmp/both.csv" ]
 ok $? "sweep --json --csv FILE writes no file it was refused" "$(ls -l "$tmp/both.csv" 2>&1)"
 
+# A --vary key that something else decides for every design would be a
+# column of values no design ran with: the size axes resize each design,
+# and the options setup_shape applies replace the deck's keys.
+bad "--vary motor.rated_power_kw=4:6:1: every design is resized to the --motor-kw axis" sweep \
+    --vary motor.rated_power_kw=4:6:1
+bad "give the masses as --battery-kg A:B:STEP" sweep $grid --vary battery.mass_kg=300:400:50
+bad "--vary schedule.repeat=1:3:1: --repeat sets schedule.repeat for every design" sweep \
+    --vary schedule.repeat=1:3:1 --repeat 2
+bad "--step sets schedule.time_step_s for every design" sweep \
+    --vary schedule.time_step_s=0.5:1:0.5 --step 0.25
+bad "--gust sets environment.gust_period_s" sweep --vary environment.gust_period_s=10:20:10 \
+    --gust 5:30
+bad "a driver (--controller) runs at 1/8 s at most, so 0.2 s would run at 0.125 s" sweep \
+    --vary schedule.time_step_s=0.1:0.2:0.1 --controller micro:1
+# Within a driver's 1/8 s the increment is the key's: each row is run --set.
+"$EVSIM" sweep --vary schedule.time_step_s=0.0625:0.125:0.0625 --controller micro:1 --json \
+    >"$tmp/steps" 2>&1
+"$EVSIM" run --set schedule.time_step_s=0.0625 --controller micro:1 --json --no-history \
+    >"$tmp/step-run" 2>&1
+sed -n 1p "$tmp/steps" | sed 's/, "schedule.time_step_s": 0.0625, /, /' | row_figures >"$tmp/s1"
+[ "$(wc -l <"$tmp/steps")" -eq 2 ] && [ "$(cat "$tmp/s1")" = "$(run_figures "$tmp/step-run")" ] \
+    && [ "$(cat "$tmp/s1")" != "$(sed -n 2p "$tmp/steps" | sed 's/, "[^"]*": 0.125, /, /' \
+        | row_figures)" ]
+ok $? "--vary time_step_s within a driver's 1/8 s: rows differ, each is run --set with it" \
+    "$(cat "$tmp/steps")" "run: $(cat "$tmp/step-run")"
+
 done_testing
