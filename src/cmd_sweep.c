@@ -259,7 +259,7 @@ struct emit {
     bool json;
     int plot;                            /* the figure's index in a row, or -1 */
     double *z;                           /* [map][motor][battery] */
-    long long done, count;
+    long long count;
     struct timespec start, last;
     bool progress, shown;
     int failed;
@@ -336,7 +336,6 @@ static void put_row(const struct emit *e, const struct sweep_row *row)
 static void each_row(void *ctx, const struct sweep_row *row)
 {
     struct emit *e = ctx;
-    struct timespec now;
 
     if (e->out != NULL)
         put_row(e, row);
@@ -351,9 +350,15 @@ static void each_row(void *ctx, const struct sweep_row *row)
 
         e->z[(map * nm + im) * nb + ib] = row->fig[e->plot].v;
     }
-    e->done++;
-    if (!e->progress)
-        return;
+}
+
+/* How far the sweep has come, from the designs run (the rows come a chunk
+ * at a time, after its designs have run). */
+static void each_done(void *ctx, long long done)
+{
+    struct emit *e = ctx;
+    struct timespec now;
+
     clock_gettime(CLOCK_MONOTONIC, &now);
     /* Only a sweep that takes a while says how far it has come. */
     if (since(&e->start, &now) < 1.0 || (e->shown && since(&e->last, &now) < 0.25))
@@ -361,8 +366,8 @@ static void each_row(void *ctx, const struct sweep_row *row)
     e->last = now;
     e->shown = true;
     fprintf(stderr, "\r\033[Kevsim: sweep: %lld of %lld designs, %.0f s, about %.0f s to go",
-            e->done, e->count, since(&e->start, &now),
-            since(&e->start, &now) * (double)(e->count - e->done) / (double)e->done);
+            done, e->count, since(&e->start, &now),
+            since(&e->start, &now) * (double)(e->count - done) / (double)done);
 }
 
 /* The maps: one for each combination of the --vary keys' values. */
@@ -567,9 +572,10 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
 #endif
-    e.progress = isatty(STDERR_FILENO);
+    /* A progress line on the terminal the rows go to would run into them. */
+    e.progress = isatty(STDERR_FILENO) && (e.out != stdout || !isatty(STDOUT_FILENO));
     clock_gettime(CLOCK_MONOTONIC, &e.start);
-    rc = sweep_run(sw, each_row, &e);
+    rc = sweep_run(sw, each_row, e.progress ? each_done : NULL, &e);
     if (e.shown)
         fputs("\r\033[K", stderr);
     if (e.out != NULL && e.out != stdout) {

@@ -192,29 +192,40 @@ struct chunk {
     const struct sweep *sw;
     long long first, count;
     atomic_llong next;
+    atomic_llong done;                   /* the shard's designs run, over every chunk */
     struct sweep_row *rows;
+    sweep_progress_fn progress;          /* the calling thread's, or NULL */
+    void *ctx;
 };
 
-static void *work(void *arg)
+static void work(struct chunk *c, bool caller)
 {
-    struct chunk *c = arg;
     long long k;
 
     while ((k = atomic_fetch_add(&c->next, 1)) < c->count) {
-        long long j = c->first + k;
+        long long j = c->first + k, done;
 
         run_design(c->sw, (long long)(c->sw->shard_k - 1) + j * c->sw->shard_n, &c->rows[k]);
+        done = atomic_fetch_add(&c->done, 1) + 1;
+        if (caller && c->progress != NULL)
+            c->progress(c->ctx, done);
     }
+}
+
+static void *helper(void *arg)
+{
+    work(arg, false);
     return NULL;
 }
 
-int sweep_run(const struct sweep *sw, sweep_row_fn fn, void *ctx)
+int sweep_run(const struct sweep *sw, sweep_row_fn fn, sweep_progress_fn progress, void *ctx)
 {
     long long count = sweep_shard_count(sw);
     int helpers = sw->jobs > 1 ? sw->jobs - 1 : 0;
     pthread_t *threads = calloc((size_t)helpers + 1, sizeof *threads);
-    struct chunk c = { .sw = sw };
+    struct chunk c = { .sw = sw, .progress = progress, .ctx = ctx };
 
+    atomic_init(&c.done, 0);
     c.rows = malloc(SWEEP_CHUNK * sizeof *c.rows);
     if (threads == NULL || c.rows == NULL) {
         cli_error("out of memory for the sweep's rows");
@@ -231,7 +242,7 @@ int sweep_run(const struct sweep *sw, sweep_row_fn fn, void *ctx)
          * thread the system will not give makes the sweep slower, not
          * wrong: the calling thread runs whatever the others do not. */
         for (int t = 0; t < helpers && t + 1 < c.count; t++) {
-            int err = pthread_create(&threads[t], NULL, work, &c);
+            int err = pthread_create(&threads[t], NULL, helper, &c);
 
             if (err != 0) {
                 cli_error("the sweep goes on in %d threads: no more to be had (%s)", t + 1,
@@ -241,7 +252,7 @@ int sweep_run(const struct sweep *sw, sweep_row_fn fn, void *ctx)
             }
             started++;
         }
-        work(&c);
+        work(&c, true);
         for (int t = 0; t < started; t++)
             pthread_join(threads[t], NULL);
         for (long long k = 0; k < c.count; k++)

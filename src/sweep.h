@@ -66,9 +66,13 @@ struct sweep_row {
 long long sweep_shard_count(const struct sweep *sw);
 
 /* Every design of this shard to fn, in the grid's order, from the calling
- * thread (the others only run designs).  0, or 1 if memory could not be
+ * thread (the others only run designs); and, unless progress is NULL, how
+ * many of the shard's designs have run to progress, from the calling
+ * thread after each design it runs itself (rows are handed over a chunk at
+ * a time, long after the designs ran).  0, or 1 if memory could not be
  * had (a message said so). */
 typedef void (*sweep_row_fn)(void *ctx, const struct sweep_row *row);
-int sweep_run(const struct sweep *sw, sweep_row_fn fn, void *ctx);
+typedef void (*sweep_progress_fn)(void *ctx, long long done);
+int sweep_run(const struct sweep *sw, sweep_row_fn fn, sweep_progress_fn progress, void *ctx);
 
 #endif

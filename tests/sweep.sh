@@ -194,4 +194,18 @@ sed -n 1p "$tmp/steps" | sed 's/, "schedule.time_step_s": 0.0625, /, /' | row_fi
 ok $? "--vary time_step_s within a driver's 1/8 s: rows differ, each is run --set with it" \
     "$(cat "$tmp/steps")" "run: $(cat "$tmp/step-run")"
 
+# The progress line is for a terminal the rows do not go to: with both on
+# the one terminal it would run into them.  A sweep of a few seconds, its
+# rows and its standard error on a terminal (script's).
+if command -v script >/dev/null 2>&1; then
+    script -qec "\"$EVSIM\" sweep --motor-kw 4:30:0.5 --battery-kg 200:700:5 --no-history" \
+        "$tmp/typescript" >/dev/null 2>&1 </dev/null
+    rows=$(grep -c '^[0-9.]*,[0-9.]*,ok,' "$tmp/typescript")
+    [ "$rows" -eq 5353 ] && ! grep -q 'designs, ' "$tmp/typescript"
+    ok $? "no progress line on the terminal the rows go to" "$rows rows" \
+        "$(tr '\r' '\n' <"$tmp/typescript" | grep 'designs, ' | head -3)"
+else
+    ok 0 "# SKIP no script(1) for a terminal"
+fi
+
 done_testing
