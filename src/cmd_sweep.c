@@ -257,6 +257,7 @@ struct emit {
     const struct sweep *sw;
     FILE *out;                           /* CSV or JSON lines; NULL for none */
     bool json;
+    int nfig;                            /* the header's figures: a failed row's empty fields */
     int plot;                            /* the figure's index in a row, or -1 */
     double *z;                           /* [map][motor][battery] */
     long long count;
@@ -323,8 +324,12 @@ static void put_row(const struct emit *e, const struct sweep_row *row)
     }
     fputs(row->rc == 0 ? "ok," : "failed,", e->out);
     csv_text(e->out, row->why);
-    for (int i = 0; i < row->nfig; i++) {
+    /* A design that did not run has no figures: empty fields, so that
+     * every row has the header's columns. */
+    for (int i = 0; i < e->nfig; i++) {
         fputc(',', e->out);
+        if (i >= row->nfig)
+            continue;
         if (row->fig[i].word != NULL)
             fputs(row->fig[i].word, e->out);
         else if (isfinite(row->fig[i].v))
@@ -516,7 +521,7 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
     struct report_figure names[REPORT_MAX_FIGURES];
     int nfig = figure_names(&setup->deck.cfg, names);
     struct emit e = { .sw = sw, .plot = -1, .count = sweep_shard_count(sw),
-                      .json = own->json };
+                      .json = own->json, .nfig = nfig };
     struct savefile save;
     const char *why;
     int rc;

@@ -208,4 +208,13 @@ else
     ok 0 "# SKIP no script(1) for a terminal"
 fi
 
+# A design that did not run has a row as wide as the header: its figures'
+# fields are there, empty (fields counted outside quotes, RFC 4180).
+"$EVSIM" sweep --vary transmission.upshift_rpm=100:6100:1500 >"$tmp/failed.csv" 2>"$tmp/err"
+tr -d '\r' <"$tmp/failed.csv" | sed 's/"[^"]*"//g' | awk -F, '{ print NF }' | sort -u >"$tmp/widths"
+[ "$(grep -c ',failed,' "$tmp/failed.csv")" -eq 1 ] && [ "$(wc -l <"$tmp/widths")" -eq 1 ] \
+    && [ "$(cat "$tmp/widths")" -gt 10 ]
+ok $? "a failed design's CSV row has as many fields as the header" "widths: $(cat "$tmp/widths")" \
+    "$(cut -c1-200 "$tmp/failed.csv")"
+
 done_testing
