@@ -84,10 +84,18 @@ void heatmap_print(FILE *f, const struct heatmap *h)
         fputc('\n', f);
     }
     /* A value under each column where it fits with room to spare, the last
-     * column's always, and a tick above each value. */
+     * column's always, and a tick above each value.  The last value is
+     * moved left as far as it must to end where the map does, so that no
+     * line is wider than the map; a value that would run into the next one
+     * is left out. */
     {
         char line[MAX_CELLS * 6 + 64], ticks[MAX_CELLS * 6 + 64];
-        int used = 0, end = cols * cw, last_at = (cols - 1) * cw;
+        int used = 0, end = cols * cw;
+        int last_n = snprintf(label, sizeof label, "%.6g", h->x[sample(cols - 1, cols, h->nx)]);
+        int last_at = end - last_n < (cols - 1) * cw ? end - last_n : (cols - 1) * cw;
+
+        if (last_at < 0)
+            last_at = 0;   /* a map narrower than its one value */
 
         memset(line, ' ', sizeof line);
         memset(ticks, '-', sizeof ticks);
@@ -95,13 +103,15 @@ void heatmap_print(FILE *f, const struct heatmap *h)
             int n = snprintf(label, sizeof label, "%.6g", h->x[sample(c, cols, h->nx)]);
             int at = c * cw;
 
-            if (c < cols - 1 && (at < used || at + n + 3 > last_at))
+            if (c == cols - 1)
+                at = last_at;
+            else if (at < used || at + n + 3 > last_at)
                 continue;
             memcpy(line + at, label, (size_t)n);
-            ticks[at] = '+';
+            ticks[c * cw] = '+';
             used = at + n + 3;
         }
-        line[used > 3 ? used - 3 : 0] = '\0';
+        line[used - 3] = '\0';
         ticks[end] = '\0';
         fprintf(f, "%*s +%s\n", lw, "", ticks);
         fprintf(f, "%*s  %s\n", lw, "", line);

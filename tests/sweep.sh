@@ -217,4 +217,12 @@ tr -d '\r' <"$tmp/failed.csv" | sed 's/"[^"]*"//g' | awk -F, '{ print NF }' | so
 ok $? "a failed design's CSV row has as many fields as the header" "widths: $(cat "$tmp/widths")" \
     "$(cut -c1-200 "$tmp/failed.csv")"
 
+# Long values along the motor axis: the last still labelled, every line
+# within the map's 80 columns (off a terminal).
+"$EVSIM" sweep --motor-kw 1.234567:1.9:0.01 --plot endurance_min --jobs 2 >"$tmp/wide" 2>&1
+widest=$(awk '{ if (length($0) > w) w = length($0) } END { print w + 0 }' "$tmp/wide")
+[ "$widest" -le 80 ] && grep -q ' 1\.23457 .* 1\.89457$' "$tmp/wide"
+ok $? "a heat map with long x labels keeps every line within 80 columns, the last labelled" \
+    "widest $widest" "$(cat "$tmp/wide")"
+
 done_testing
