@@ -628,6 +628,11 @@ static int cmd_sweep_exec(int argc, char **argv)
                            "standard output or CSV in the file; give one");
     if (own.plot != NULL && (own.json || (own.csv != NULL && strcmp(own.csv, "-") == 0)))
         return usage_error("--plot draws on the standard output: send the rows to --csv FILE");
+    /* A shard holds one design in N: its map would be mostly blank cells. */
+    if (own.plot != NULL && own.shard_n > 1)
+        return usage_error("--plot draws the whole grid and --shard runs a part of it: plot "
+                           "the joined shards' CSV (decks/sweep-map.gp), or sweep without "
+                           "--shard");
     if (opts.driver.cls != NULL && opts.driver.cls->arg != NULL)
         return usage_error("a sweep runs the built-in drivers; a controller of your own drives "
                            "one run at a time (evsim run --controller)");

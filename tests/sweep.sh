@@ -225,4 +225,8 @@ widest=$(awk '{ if (length($0) > w) w = length($0) } END { print w + 0 }' "$tmp/
 ok $? "a heat map with long x labels keeps every line within 80 columns, the last labelled" \
     "widest $widest" "$(cat "$tmp/wide")"
 
+# A shard's map would be one cell in N, a checkerboard: refused.
+bad "--plot draws the whole grid and --shard runs a part of it" sweep $grid --plot endurance_min \
+    --shard 1/2
+
 done_testing
