@@ -334,15 +334,12 @@ static void *field(struct deck_state *st, const struct deck_key *k)
     return (char *)st->cfg + k->offset;
 }
 
-static void read_scalar(struct deck_state *st, const struct deck_key *k, char *value)
+/* A number key's value, its n tokens (value as given, for the messages). */
+static void take_scalar(struct deck_state *st, const struct deck_key *k, const char *value,
+                        char **tokens, int n)
 {
-    char *tokens[DECK_MAX_TOKENS];
-    char copy[INI_MAX_LINE];
-    int n;
     double v;
 
-    snprintf(copy, sizeof copy, "%s", value);
-    n = tokenize(copy, tokens, DECK_MAX_TOKENS);
     if (n == 0) {
         diag_key(st, k, "no value; expected %s%s%s%s", k->what, k->unit[0] ? " (" : "", k->unit,
                  k->unit[0] ? ")" : "");
@@ -366,6 +363,19 @@ static void read_scalar(struct deck_state *st, const struct deck_key *k, char *v
         return;
     }
     *(double *)field(st, k) = v;
+}
+
+static void read_scalar(struct deck_state *st, const struct deck_key *k, char *value)
+{
+    char *tokens[DECK_MAX_TOKENS];
+    char *copy = strdup(value);   /* tokenized; a --set's value may be any length */
+
+    if (copy == NULL) {
+        diag_key(st, k, "out of memory for its value");
+        return;
+    }
+    take_scalar(st, k, value, tokens, tokenize(copy, tokens, DECK_MAX_TOKENS));
+    free(copy);
 }
 
 static void read_choice(struct deck_state *st, const struct deck_key *k, char *value)
@@ -411,15 +421,13 @@ static void read_list(struct deck_state *st, const struct deck_key *k, char *val
     *(int *)((char *)st->cfg + k->count_offset) = st->count[idx];
 }
 
-static void read_table_row(struct deck_state *st, const struct deck_key *k, char *value)
+/* One row of a table from its n values' tokens (those of a row too long
+ * counted, not read). */
+static void take_table_row(struct deck_state *st, const struct deck_key *k, char **tokens, int n)
 {
-    char *tokens[DECK_MAX_TOKENS];
     int idx = (int)(k - deck_keys);
-    int n = tokenize(value, tokens, DECK_MAX_TOKENS);
     double *row;
 
-    if (n == 0)
-        return;   /* the key's own line may be empty, the rows following */
     if (st->count[idx] >= k->max_count) {
         diag_key(st, k, "more than %d rows; the most is %d", k->max_count, k->max_count);
         return;
@@ -436,6 +444,16 @@ static void read_table_row(struct deck_state *st, const struct deck_key *k, char
             break;
     }
     st->count[idx]++;
+}
+
+static void read_table_row(struct deck_state *st, const struct deck_key *k, char *value)
+{
+    char *tokens[DECK_MAX_TOKENS];
+    int n = tokenize(value, tokens, DECK_MAX_TOKENS);
+
+    if (n == 0)
+        return;   /* the key's own line may be empty, the rows following */
+    take_table_row(st, k, tokens, n);   /* only n == k->cols is read, and cols < the most */
 }
 
 static void read_path(struct deck_state *st, const struct deck_key *k, char *value)
@@ -812,7 +830,6 @@ static const struct deck_key *paired_key(const struct deck_key *k)
 static void set_table(struct deck_state *st, const struct deck_key *k, char *value, int rows)
 {
     char *tokens[SIM_MOTOR_MAX_ROWS * SIM_MOTOR_COLS + 1];
-    char row[INI_MAX_LINE];
     int most = (int)(sizeof tokens / sizeof tokens[0]);
     int n = tokenize(value, tokens, most);
 
@@ -821,15 +838,10 @@ static void set_table(struct deck_state *st, const struct deck_key *k, char *val
                  k->what);
         return;
     }
-    for (int r = 0; r < rows; r++) {
-        size_t used = 0;
-
-        row[0] = '\0';
-        for (int j = 0; j < k->cols; j++)
-            used += (size_t)snprintf(row + used, sizeof row - used, "%s ",
-                                     tokens[r * k->cols + j]);
-        read_table_row(st, k, row);
-    }
+    /* Each row's tokens straight from the value's: a row of long numbers
+     * written back out would not fit a deck's line. */
+    for (int r = 0; r < rows; r++)
+        take_table_row(st, k, tokens + r * k->cols, k->cols);
 }
 
 enum sim_status sim_deck_set(struct sim_config *cfg, const char *section, const char *key,
@@ -837,7 +849,7 @@ enum sim_status sim_deck_set(struct sim_config *cfg, const char *section, const 
 {
     struct deck_state st;
     const struct deck_key *k, *pair;
-    char val[INI_MAX_LINE], cond[160];
+    char *val, cond[160];
     int sec = deck_section_find(section), before = 0;
 
     diags->count = 0;
@@ -868,12 +880,14 @@ enum sim_status sim_deck_set(struct sim_config *cfg, const char *section, const 
         diag_add(diags, 0, k->section, k->name, "only read when %s", cond);
         return SIM_EDECK;
     }
-    if (strlen(value) >= sizeof val) {
-        diag_key(&st, k, "value of %zu characters, more than %zu", strlen(value),
-                 sizeof val - 1);
+    /* As long as it is: a whole map is a few hundred numbers on one line,
+     * more than a deck's line would hold. */
+    val = malloc(strlen(value) + 1);
+    if (val == NULL) {
+        diag_key(&st, k, "out of memory for its value of %zu characters", strlen(value));
         return SIM_EDECK;
     }
-    snprintf(val, sizeof val, "%s", value);
+    memcpy(val, value, strlen(value) + 1);
     strip_comment(val);
     /* A map keeps its rows and their axis its values: one of the pair alone
      * cannot change how many there are. */
@@ -898,5 +912,6 @@ enum sim_status sim_deck_set(struct sim_config *cfg, const char *section, const 
                              "both)",
                      n, n == 1 ? "value" : "values", before, pair->name);
     }
+    free(val);
     return diags->count > 0 || diags->dropped > 0 ? SIM_EDECK : SIM_OK;
 }

@@ -229,4 +229,25 @@ ok $? "a heat map with long x labels keeps every line within 80 columns, the las
 bad "--plot draws the whole grid and --shard runs a part of it" sweep $grid --plot endurance_min \
     --shard 1/2
 
+# A whole table by --set: the motor's efficiency map, 300 numbers on one
+# line (each written long, a row alone wider than a deck's line), runs as
+# the same map edited into the deck.
+awk '/^efficiency_pct =/ { inmap = 1; print; next }
+     inmap && /^    [0-9]/ { line = "   "
+                            for (i = 1; i <= NF; i++) line = line sprintf(" %.2f", $i - 3)
+                            print line; next }
+     { inmap = 0; print }' "$decks/testbed.deck" >"$tmp/map.deck"
+map=$(sed -n '/^efficiency_pct =/,/^$/p' "$tmp/map.deck" | sed 1d | tr -s ' \n' '  ' \
+    | sed 's/\([0-9]\) /\1000000 /g; s/^ //; s/ $//')
+"$EVSIM" run "$tmp/map.deck" --json --no-history >"$tmp/map-deck" 2>&1
+"$EVSIM" run "$decks/testbed.deck" --set "motor.efficiency_pct=$map" --json --no-history \
+    >"$tmp/map-set" 2>&1
+"$EVSIM" run "$decks/testbed.deck" --json --no-history >"$tmp/map-plain" 2>&1
+[ "$(echo "$map" | wc -w)" -eq 300 ] && [ "${#map}" -gt 2000 ] \
+    && [ "$(run_figures "$tmp/map-set")" = "$(run_figures "$tmp/map-deck")" ] \
+    && [ "$(run_figures "$tmp/map-set")" != "$(run_figures "$tmp/map-plain")" ]
+ok $? "--set motor.efficiency_pct=<300 numbers> runs as the map edited into the deck" \
+    "$(echo "$map" | wc -w) numbers, ${#map} characters" "set: $(cut -c1-300 "$tmp/map-set")" \
+    "deck: $(cut -c1-300 "$tmp/map-deck")"
+
 done_testing
