@@ -18,14 +18,24 @@
  * a megabyte or two. */
 #define SWEEP_CHUNK 1024
 
-/* Digits after the decimal point as written, or -1 for an exponent. */
+/* Decimals of a number as written: the digits after its point, less its
+ * exponent (1e-1 has one, 2.5e-2 three, 1.5e3 none); -1 for an exponent
+ * too large to mean decimals. */
 static int decimals_of(const char *s)
 {
-    const char *dot = strchr(s, '.');
+    const char *e = strpbrk(s, "eE"), *dot = strchr(s, '.');
+    const char *mantissa_end = e != NULL ? e : s + strlen(s);
+    long digits = dot != NULL && dot < mantissa_end ? (long)(mantissa_end - dot - 1) : 0;
 
-    if (strpbrk(s, "eE") != NULL)
-        return -1;
-    return dot != NULL ? (int)strlen(dot + 1) : 0;
+    if (e != NULL) {
+        char *end;
+        long x = strtol(e + 1, &end, 10);
+
+        if (*end != '\0' || x < -100 || x > 100)
+            return -1;
+        digits -= x;
+    }
+    return digits < 0 ? 0 : (int)digits;
 }
 
 bool sweep_axis_parse(const char *text, struct sweep_axis *ax, char *why, size_t n)

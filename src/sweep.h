@@ -21,7 +21,8 @@ struct sweep_axis {
     char name[136];          /* "motor_kw", "battery_kg", or a --vary key, "SECTION.KEY" */
     char sec[64], key[64];   /* a --vary key's section and key; "" for the sizes */
     double a, b, step;
-    int decimals;            /* of A and STEP as written: each value rounded to them; -1 none */
+    int decimals;            /* of A and STEP as written (1e-1: 1): each value rounded to
+                                them; -1 none */
     long long n;             /* how many values */
 };
 

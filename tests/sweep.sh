@@ -250,4 +250,14 @@ ok $? "--set motor.efficiency_pct=<300 numbers> runs as the map edited into the 
     "$(echo "$map" | wc -w) numbers, ${#map} characters" "set: $(cut -c1-300 "$tmp/map-set")" \
     "deck: $(cut -c1-300 "$tmp/map-deck")"
 
+# An axis written with exponents is rounded to the decimals it means:
+# 1e-1 has one, 2.5e-2 three.
+"$EVSIM" sweep --motor-kw 1e-1:0.7:1e-1 --battery-kg 350 --vary \
+    vehicle.drag_coefficient=0.4:0.45:2.5e-2 >"$tmp/exp.csv" 2>"$tmp/err"
+motors=$(tail -n +2 "$tmp/exp.csv" | cut -d, -f1 | uniq | tr '\n' ' ')
+drags=$(tail -n +2 "$tmp/exp.csv" | cut -d, -f3 | sort -u | tr '\n' ' ')
+[ "$motors" = "0.1 0.2 0.3 0.4 0.5 0.6 0.7 " ] && [ "$drags" = "0.4 0.425 0.45 " ]
+ok $? "axes written with exponents (1e-1, 2.5e-2) give their values in their decimals" \
+    "motor_kw: $motors" "drag: $drags" "$(cat "$tmp/err")"
+
 done_testing
