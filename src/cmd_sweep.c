@@ -40,8 +40,8 @@ struct sweep_own {
     const char *plot;
 };
 
-enum { OPT_MOTOR, OPT_BATTERY, OPT_VARY, OPT_CSV, OPT_JSON, OPT_JOBS, OPT_SHARD, OPT_PLOT,
-       OPT_NO_HISTORY };
+enum sweep_opt { OPT_MOTOR, OPT_BATTERY, OPT_VARY, OPT_CSV, OPT_JSON, OPT_JOBS, OPT_SHARD,
+                 OPT_PLOT, OPT_NO_HISTORY };
 
 static const struct option_def sweep_options[] = {
     { "motor-kw", "A:B:STEP", "motor ratings from A to B kW, each rescaled by Eq 38-39",
@@ -79,7 +79,9 @@ static int take_own(void *ctx, int id, const char *value)
     struct sweep_own *own = ctx;
     long k, n;
 
-    switch (id) {
+    /* Each option by its name, and no default: a new option without its
+     * case is a warning (-Wswitch), not one that turns the history off. */
+    switch ((enum sweep_opt)id) {
     case OPT_MOTOR:
         own->motor = value;
         return 0;
@@ -132,10 +134,12 @@ static int take_own(void *ctx, int id, const char *value)
     case OPT_PLOT:
         own->plot = value;
         return 0;
-    default:
+    case OPT_NO_HISTORY:
         own->keep = false;
         return 0;
     }
+    cli_error("sweep: option %d has no meaning here", id);
+    return 1;
 }
 
 /* The summary's figures' names, as every row has them (from a run that

@@ -260,4 +260,17 @@ drags=$(tail -n +2 "$tmp/exp.csv" | cut -d, -f3 | sort -u | tr '\n' ' ')
 ok $? "axes written with exponents (1e-1, 2.5e-2) give their values in their decimals" \
     "motor_kw: $motors" "drag: $drags" "$(cat "$tmp/err")"
 
+# Only --no-history keeps a sweep out of the history; every other option of
+# sweep's own leaves it in.
+before=$("$EVSIM" history --json | grep -o '"kind": "sweep"' | wc -l)
+"$EVSIM" sweep $grid --vary vehicle.drag_coefficient=0.3 --jobs 1 --shard 1/1 --json \
+    >/dev/null 2>&1
+"$EVSIM" sweep $grid --csv "$tmp/kept.csv" --plot endurance_min >/dev/null 2>&1
+middle=$("$EVSIM" history --json | grep -o '"kind": "sweep"' | wc -l)
+"$EVSIM" sweep $grid --no-history >/dev/null 2>&1
+after=$("$EVSIM" history --json | grep -o '"kind": "sweep"' | wc -l)
+[ "$middle" -eq $((before + 2)) ] && [ "$after" -eq "$middle" ]
+ok $? "sweep's own options keep the sweep in the history, --no-history alone keeps it out" \
+    "$before, then $middle, then $after"
+
 done_testing
