@@ -272,8 +272,8 @@ tests_bench_SOURCES = tests/bench.c
 tests_bench_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_bench_LDADD = $(CORE_LIBS)
 CLEANFILES += tests/bench
-bench: tests/bench$(EXEEXT)
-	./tests/bench$(EXEEXT)
+bench: tests/bench$(EXEEXT) evsim$(EXEEXT)
+	EVSIM=./evsim$(EXEEXT) ./tests/bench$(EXEEXT)
 .PHONY: bench
 
 # The soak: `make soak` drives SOAK_HOURS (24) simulated hours with hand-overs
