@@ -419,11 +419,6 @@ static int open_writer(struct history *h, char *err, size_t errlen)
     if (exec(h, "PRAGMA synchronous = NORMAL;", "cannot set its synchronous mode", err, errlen)
         != 0)
         return -1;
-    /* Nor does a writer checkpoint as it closes (two syncs and a truncation
-     * of the log a run): the log is folded into the file when it has grown
-     * (SQLite's automatic checkpoint, at a thousand pages), and readers read
-     * through it meanwhile. */
-    sqlite3_db_config(h->db, SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, (int *)NULL);
     v = schema_of(h, err, errlen);
     if (v < 0 || (v < HISTORY_SCHEMA && migrate(h, err, errlen) != 0))
         return -1;
