@@ -98,6 +98,10 @@ static int cmd_run_exec(int argc, char **argv)
     rc = setup_parse("run", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
+    /* --csv /dev/stdout (or the file the output is redirected to) is --csv -:
+     * the trace alone, not interleaved with the report. */
+    if (out.csv != NULL && savefile_descriptor(out.csv) == 1)
+        out.csv = "-";
     if (out.json && out.csv != NULL && strcmp(out.csv, "-") == 0)
         return usage_error("--json and --csv - both want the standard output");
     /* An output that cannot be written is known before the run, not after. */

@@ -623,6 +623,8 @@ static int cmd_sweep_exec(int argc, char **argv)
     rc = setup_parse("sweep", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
+    if (own.csv != NULL && savefile_descriptor(own.csv) == 1)
+        own.csv = "-";   /* the standard output by another name: as run takes it */
     if (own.json && own.csv != NULL && strcmp(own.csv, "-") == 0)
         return usage_error("--json and --csv - both want the standard output");
     /* The rows are one format: --json sends them to the standard output,

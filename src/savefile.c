@@ -95,47 +95,69 @@ static int open_named(struct savefile *s)
     return -1;
 }
 
-/* Is path another name for an open file descriptor (/dev/stdout, /dev/fd/N,
- * /proc/self/fd/N), itself or through the link it is?  Such a path is
- * written through, whatever the descriptor is: a file renamed over it would
- * take the place of the link, and what was written would not reach the
- * descriptor (the terminal, the file the shell redirected to). */
+/* Which of this process's standard output and error path is the file of,
+ * however it is named (/dev/stdout, a link to it, the file the shell
+ * redirected to), or -1.  Writing such a path through its own descriptor
+ * keeps one position in it: opened again, what the descriptor wrote and
+ * what the save writes would overwrite each other. */
+int savefile_descriptor(const char *path)
+{
+    struct stat p, d;
+
+    if (stat(path, &p) != 0)
+        return -1;
+    for (int fd = 1; fd <= 2; fd++) {
+        if (fstat(fd, &d) == 0 && d.st_dev == p.st_dev && d.st_ino == p.st_ino)
+            return fd;
+    }
+    return -1;
+}
+
+/* Is path another name for an open descriptor (/dev/fd/N, /proc/self/fd/N)?
+ * A file renamed over it would take the place of the link, and what was
+ * written would not reach the descriptor. */
 static bool names_a_descriptor(const char *path)
 {
-    static const char *const prefix[] = { "/dev/stdout", "/dev/stderr", "/dev/fd/", "/proc/" };
-    char target[4096];
-    ssize_t n;
-
-    for (size_t i = 0; i < sizeof prefix / sizeof prefix[0]; i++) {
-        if (strncmp(path, prefix[i], strlen(prefix[i])) == 0
-            && (i < 3 || strstr(path, "/fd/") != NULL))
-            return true;
-    }
-    n = readlink(path, target, sizeof target - 1);
-    if (n <= 0)
-        return false;
-    target[n] = '\0';
-    return strncmp(target, "/proc/", 6) == 0 && strstr(target, "/fd/") != NULL;
+    return strncmp(path, "/dev/fd/", 8) == 0
+           || (strncmp(path, "/proc/", 6) == 0 && strstr(path, "/fd/") != NULL);
 }
 
 /* Is path something other than a file or a directory: a device, a pipe, a
- * socket, or a descriptor's other name?  Renaming a file over it would put a
- * file where it was (over /dev/null, as root), so it is written to instead. */
+ * socket, or a descriptor?  Renaming a file over it would put a file where
+ * it was (over /dev/null, as root), so it is written to instead. */
 static bool is_special(const char *path)
 {
     struct stat st;
 
+    if (savefile_descriptor(path) >= 0)
+        return true;
     if (stat(path, &st) != 0)
         return false;
     return (!S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) || names_a_descriptor(path);
 }
 
-/* A device, a pipe or a descriptor, opened to write as it is: at its end,
- * after what has been written to it already. */
+/* A device, a pipe or a descriptor, written as it is: the standard output or
+ * error through their own descriptor, what the program has written to it
+ * first; anything else opened at its end.  A pipe nobody reads is refused
+ * rather than waited on. */
 static int open_direct(struct savefile *s, const char **why)
 {
-    int fd = open(s->path, O_WRONLY | O_APPEND | O_CLOEXEC);
+    int own = savefile_descriptor(s->path), fd;
 
+    if (own >= 0) {
+        fflush(own == 1 ? stdout : stderr);
+        fd = fcntl(own, F_DUPFD_CLOEXEC, 3);
+    } else {
+        fd = open(s->path, O_WRONLY | O_APPEND | O_NONBLOCK | O_CLOEXEC);
+        if (fd < 0 && errno == ENXIO) {
+            *why = "no process is reading it";
+            return -1;
+        }
+        if (fd >= 0 && fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK) != 0) {
+            close(fd);
+            fd = -1;
+        }
+    }
     if (fd < 0 || (s->f = fdopen(fd, "a")) == NULL) {
         *why = strerror(errno);
         if (fd >= 0)
@@ -148,19 +170,24 @@ static int open_direct(struct savefile *s, const char **why)
 }
 
 /* A symbolic link to a file is kept: the file it names is the one replaced.
- * The path to save to, into out (path itself if it is no link, or a link
- * to nothing yet). */
-static void through_links(const char *path, char *out, size_t size)
+ * The path to save to, into out (path itself if it is no link); -1 with errno
+ * for a link that leads nowhere (to a closed descriptor, a missing
+ * directory, itself), which is not replaced by a file either. */
+static int through_links(const char *path, char *out, size_t size)
 {
     struct stat st;
     char *real;
 
-    if (lstat(path, &st) != 0 || !S_ISLNK(st.st_mode) || (real = realpath(path, NULL)) == NULL) {
+    if (lstat(path, &st) != 0 || !S_ISLNK(st.st_mode)) {
         snprintf(out, size, "%s", path);
-        return;
+        return 0;
     }
+    real = realpath(path, NULL);
+    if (real == NULL)
+        return -1;
     snprintf(out, size, "%s", real);
     free(real);
+    return 0;
 }
 
 int savefile_open(struct savefile *s, const char *path, const char **why)
@@ -176,7 +203,10 @@ int savefile_open(struct savefile *s, const char *path, const char **why)
     snprintf(s->path, sizeof s->path, "%s", path);
     if (is_special(path))
         return open_direct(s, why);
-    through_links(path, s->path, sizeof s->path);
+    if (through_links(path, s->path, sizeof s->path) != 0) {
+        *why = errno == ENOENT ? "it is a link to nothing" : strerror(errno);
+        return -1;
+    }
     path = s->path;
     split_path(path, s->dir, sizeof s->dir, &base);
     remove_stale(s->dir, base);
@@ -294,6 +324,8 @@ int savefile_check(const char *path, const char **why)
         *why = "is a directory";
         return -1;
     }
+    if (savefile_descriptor(path) >= 0)
+        return 0;   /* open already, and written through */
     /* Opening a pipe to write waits for its reader: ask instead. */
     if (is_special(path)) {
         if (access(path, W_OK) != 0) {

@@ -30,6 +30,10 @@ int savefile_commit(struct savefile *s, const char **why);
 /* Give up: the temporary goes, the old file stays. */
 void savefile_abort(struct savefile *s);
 
+/* 1 or 2 if path is the file this process's standard output or error is
+ * (/dev/stdout, a link to it, the file the shell redirected to), else -1. */
+int savefile_descriptor(const char *path);
+
 /* Could path be saved to now (a run's output checked before the run)?  0,
  * or -1 with *why ("Permission denied", "is a directory"). */
 int savefile_check(const char *path, const char **why);

@@ -70,6 +70,26 @@ head -n 1 "$tmp/trace.csv" | grep -q '^time_s,' && [ "$(wc -l <"$tmp/trace.csv")
     && [ -z "$(ls "$tmp" | grep 'trace.csv.tmp')" ]
 ok $((rc + $?)) "--csv FILE replaces the file whole and leaves no temporary"
 
+# The standard output by another name (here a link of the test's own to
+# /proc/self/fd/1, as /dev/stdout is) is --csv -: the trace alone, whole, in
+# the file the output went to, and the link still a link.
+ln -s /proc/self/fd/1 "$tmp/stdout"
+"$EVSIM" run --csv "$tmp/stdout" --no-history >"$tmp/via.csv" 2>"$tmp/via.err"
+rc=$?
+"$EVSIM" run --csv - --no-history >"$tmp/dash.csv" 2>/dev/null
+[ "$rc" -eq 0 ] && cmp -s "$tmp/via.csv" "$tmp/dash.csv" && [ -L "$tmp/stdout" ]
+ok $? "--csv naming the standard output is --csv -, and the link stays" "rc $rc" "$(head -c 300 "$tmp/via.csv")" "$(cat "$tmp/via.err")"
+mkfifo "$tmp/nobody"
+"$EVSIM" run --csv "$tmp/nobody" --no-history >/dev/null 2>"$tmp/fifo.err" &
+pid=$!
+( sleep 20; kill "$pid" 2>/dev/null ) &
+watchdog=$!
+wait "$pid"
+rc=$?
+kill "$watchdog" 2>/dev/null
+[ "$rc" -ne 0 ] && [ "$rc" -lt 128 ] && grep -q "no process is reading it" "$tmp/fifo.err"
+ok $? "--csv to a pipe nobody reads is refused, not waited on" "rc $rc" "$(cat "$tmp/fifo.err")"
+
 echo "old contents" >"$tmp/keep.csv"
 "$EVSIM" run "$EVSIM_SRCDIR/tests/bad-decks/unknown-key.deck" --csv "$tmp/keep.csv" >/dev/null 2>&1
 rc=$?

@@ -429,6 +429,77 @@ static void through_a_descriptor(void **state)
     rmdir(dir);
 }
 
+/* A pipe nobody reads is refused at once, not waited on; a link that leads
+ * nowhere is refused and stays a link. */
+static void refuses_nowhere(void **state)
+{
+    char dir[] = "/tmp/evsim-nowhere-XXXXXX", fifo[64], link[64];
+    struct savefile sf;
+    struct stat st;
+    const char *why = NULL;
+
+    (void)state;
+    assert_non_null(mkdtemp(dir));
+    snprintf(fifo, sizeof fifo, "%s/p", dir);
+    assert_int_equal(mkfifo(fifo, 0600), 0);
+    assert_int_equal(savefile_open(&sf, fifo, &why), -1);
+    assert_string_equal(why, "no process is reading it");
+    snprintf(link, sizeof link, "%s/l", dir);
+    assert_int_equal(symlink("no-such-dir/x.csv", link), 0);
+    assert_int_equal(savefile_open(&sf, link, &why), -1);
+    assert_string_equal(why, "it is a link to nothing");
+    assert_int_equal(lstat(link, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+    unlink(fifo);
+    unlink(link);
+    rmdir(dir);
+}
+
+/* The standard output by another name (a link to /proc/self/fd/1, as
+ * /dev/stdout is) is written through its own descriptor, after what was
+ * printed and not yet flushed: a child's output redirected to a file gets
+ * both, in order, and the link stays a link. */
+static void through_standard_output(void **state)
+{
+    char dir[] = "/tmp/evsim-stdout-XXXXXX", file[64], link[64];
+    struct stat st;
+    char *text;
+    pid_t pid;
+    int status;
+
+    (void)state;
+    assert_non_null(mkdtemp(dir));
+    snprintf(file, sizeof file, "%s/out", dir);
+    snprintf(link, sizeof link, "%s/stdout", dir);
+    assert_int_equal(symlink("/proc/self/fd/1", link), 0);
+    pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        struct savefile sf;
+        const char *why;
+        int fd = open(file, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+
+        if (fd < 0 || dup2(fd, 1) < 0)
+            _exit(3);
+        printf("report\n");   /* buffered: the save must flush it first */
+        if (savefile_check(link, &why) != 0 || savefile_open(&sf, link, &why) != 0)
+            _exit(4);
+        fputs("time_s\n", sf.f);
+        _exit(savefile_commit(&sf, &why) != 0 ? 5 : fflush(stdout) != 0 ? 6 : 0);
+    }
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), 0);
+    text = slurp(file);
+    assert_string_equal(text, "report\ntime_s\n");
+    free(text);
+    assert_int_equal(lstat(link, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+    unlink(link);
+    unlink(file);
+    rmdir(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -440,6 +511,8 @@ int main(void)
         cmocka_unit_test(into_a_pipe),
         cmocka_unit_test(through_a_link),
         cmocka_unit_test(through_a_descriptor),
+        cmocka_unit_test(refuses_nowhere),
+        cmocka_unit_test(through_standard_output),
     };
 
     ensure_main();

@@ -87,6 +87,8 @@ static int cmd_replay_exec(int argc, char **argv)
         return usage_error("which recording?");
     if (!batch && (out.json || out.csv != NULL || !out.table))
         return usage_error("--json, --csv and --summary go with --batch");
+    if (out.csv != NULL && savefile_descriptor(out.csv) == 1)
+        out.csv = "-";   /* the standard output by another name: as run takes it */
     if (out.json && out.csv != NULL && strcmp(out.csv, "-") == 0)
         return usage_error("--json and --csv - both want the standard output");
     rc = recorder_load(file, &rec);
