@@ -42,6 +42,10 @@ int cmd_drive_exec(int argc, char **argv);
 /* A command-line number: all of s, finite.  False for anything else. */
 bool cli_number(const char *s, double *out);
 
+/* A command-line whole number from lo to hi, as cli_number reads it (so
+ * "1e3" is 1000).  False for anything else. */
+bool cli_whole(const char *s, long lo, long hi, long *out);
+
 /* Print "evsim: " and the message to stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 

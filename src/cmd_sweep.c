@@ -63,17 +63,6 @@ static const struct option_def sweep_options[] = {
     { NULL, NULL, NULL, 0, NULL },
 };
 
-/* A whole number from lo to hi, all of s. */
-static bool whole(const char *s, long lo, long hi, long *out)
-{
-    double v;
-
-    if (!cli_number(s, &v) || v != floor(v) || v < (double)lo || v > (double)hi)
-        return false;
-    *out = (long)v;
-    return true;
-}
-
 static int take_own(void *ctx, int id, const char *value)
 {
     struct sweep_own *own = ctx;
@@ -102,7 +91,7 @@ static int take_own(void *ctx, int id, const char *value)
         own->json = true;
         return 0;
     case OPT_JOBS:
-        if (!whole(value, 1, MAX_JOBS, &n)) {
+        if (!cli_whole(value, 1, MAX_JOBS, &n)) {
             cli_error("--jobs %s: expected a number of threads from 1 to %d", value, MAX_JOBS);
             return EXIT_BAD_INPUT;
         }
@@ -115,7 +104,7 @@ static int take_own(void *ctx, int id, const char *value)
         if (slash == NULL || (size_t)(slash - value) >= sizeof kbuf)
             goto bad_shard;
         snprintf(kbuf, sizeof kbuf, "%.*s", (int)(slash - value), value);
-        if (!whole(slash + 1, 1, 1000000, &n) || !whole(kbuf, -1000000000, 1000000000, &k))
+        if (!cli_whole(slash + 1, 1, 1000000, &n) || !cli_whole(kbuf, -1000000000, 1000000000, &k))
             goto bad_shard;
         if (k < 1 || k > n) {
             cli_error("--shard %s: shard %ld is not one of the %ld; expected K from 1 to %ld",

@@ -166,7 +166,7 @@ static double chopper_shortfall(double v, void *params)
     return pt.motor.p_out_w - t->p_req_w;
 }
 
-int ctl_chopper_for_power(const struct motor_model *m, struct solver *s, double rpm,
+int ctl_chopper_for_power(const struct motor_model *m, double rpm,
                           double vb0, double r_src, double p_req_w, struct ctl_point *out)
 {
     struct chopper_target t = { m, rpm, vb0, r_src, p_req_w };
@@ -199,7 +199,7 @@ int ctl_chopper_for_power(const struct motor_model *m, struct solver *s, double 
         hi = vmax;
     (void)flo;
     tol.xtol = 1e-9 * vmax;
-    status = solve_bracketed(s, chopper_shortfall, &t, lo, hi, &tol, &v);
+    status = solve_bracketed(chopper_shortfall, &t, lo, hi, &tol, &v);
     if (status != 0)
         return status;
     ctl_chopper_at_voltage(m, rpm, vb0, r_src, v, out);

@@ -76,7 +76,7 @@ void ctl_chopper_at_voltage(const struct motor_model *m, double rpm, double vb0,
 
 /* The chopper delivering p_req_w if it can (the motor voltage found with the
  * solver), or its maximum.  Returns 0, or a GSL status if the solver failed. */
-int ctl_chopper_for_power(const struct motor_model *m, struct solver *s, double rpm,
+int ctl_chopper_for_power(const struct motor_model *m, double rpm,
                           double vb0, double r_src, double p_req_w, struct ctl_point *out);
 
 /* The listing's VCHOP (SPEC §12.6) for p_req_w: exact delivery when neither

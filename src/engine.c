@@ -29,7 +29,6 @@
 struct sim {
     struct model m;
     struct sim_config base;      /* the deck as created, before any power stage */
-    struct solver *solver;       /* the terminal speed's; the model's own serves the chopper */
     struct sim_schedule *sched;
     double duration;             /* of the current pass, s */
     double pass_from;            /* schedule time at which the current pass begins */
@@ -64,7 +63,6 @@ struct sim {
  * recent values, since GSL's Brent evaluates the bracket's ends again. */
 struct match {
     struct pt_increment *inc;
-    struct solver *solver;
     bool forward;
     struct pt_trial trial;       /* the trial last evaluated */
     double memo_v[4], memo_f[4], memo_p[4];   /* speed, balance, power balanced */
@@ -134,7 +132,7 @@ static void solve_between(struct match *mt, double a, double fa, double b, doubl
 {
     const struct solve_tol tol = { ENGINE_XTOL_KMH, ENGINE_FTOL, power_at };
     double root;
-    int st = solve_bracketed(mt->solver, balance_at, mt, a < b ? a : b, a < b ? b : a, &tol,
+    int st = solve_bracketed(balance_at, mt, a < b ? a : b, a < b ? b : a, &tol,
                              &root);
 
     if (st != GSL_SUCCESS) {
@@ -359,10 +357,9 @@ static void hold_start_gear(struct pt_increment *inc, int from_gear)
 }
 
 /* The solver's view of inc, nothing tried yet. */
-static void match_begin(struct match *mt, struct pt_increment *inc, struct solver *solver)
+static void match_begin(struct match *mt, struct pt_increment *inc)
 {
     mt->inc = inc;
-    mt->solver = solver;
     mt->forward = inc->cmd != NULL;
     mt->memo_n = 0;
     mt->memo_next = 0;
@@ -425,61 +422,39 @@ static void forward_from_rest(struct match *mt)
 
 static void match_forward(struct match *mt, double guess_kmh)
 {
-    double v0 = mt->inc->v0_ms * 3.6, g = guess_kmh, step, lo, flo, hi, fhi, fg;
+    double v0 = mt->inc->v0_ms * 3.6, g = guess_kmh, step, a, fa, b, fb, dir;
 
     if (!(g >= ENGINE_WARM_MIN_KMH) || v0 < ENGINE_WARM_MIN_KMH) {
         forward_from_rest(mt);
         return;
     }
     step = fmax(fabs(g - v0), ENGINE_WARM_STEP_KMH);
-    fg = balance_at(g, mt);
-    if (fg == 0.0) {
+    fa = balance_at(g, mt);
+    if (fa == 0.0) {
         trial_at(mt, g);
         return;
     }
-    if (fg > 0.0) {
-        lo = g;
-        flo = fg;
-        for (;;) {
-            hi = lo + step;
-            fhi = balance_at(hi, mt);
-            if (fhi <= 0.0)
-                break;
-            if (hi > 1000.0) {
-                trial_at(mt, hi);
-                return;
-            }
-            lo = hi;
-            flo = fhi;
-            step *= 2.0;
-        }
-        if (fhi == 0.0) {
-            trial_at(mt, hi);
-            return;
-        }
-        solve_between(mt, lo, flo, hi, fhi);
-        return;
-    }
-    hi = g;
-    fhi = fg;
-    for (;;) {
-        lo = hi - step;
-        if (lo <= ENGINE_WARM_MIN_KMH) {
+    /* Towards the root: up while there is power to spare, down while short. */
+    dir = fa > 0.0 ? 1.0 : -1.0;
+    for (a = g;; a = b, fa = fb, step *= 2.0) {
+        b = a + dir * step;
+        if (dir < 0.0 && b <= ENGINE_WARM_MIN_KMH) {
             forward_from_rest(mt);   /* the root is near rest, or the car stops */
             return;
         }
-        flo = balance_at(lo, mt);
-        if (flo >= 0.0)
+        fb = balance_at(b, mt);
+        if ((fb > 0.0) != (fa > 0.0) || fb == 0.0)
             break;
-        hi = lo;
-        fhi = flo;
-        step *= 2.0;
+        if (b > 1000.0) {
+            trial_at(mt, b);
+            return;
+        }
     }
-    if (flo == 0.0) {
-        trial_at(mt, lo);
+    if (fb == 0.0) {
+        trial_at(mt, b);
         return;
     }
-    solve_between(mt, lo, flo, hi, fhi);
+    solve_between(mt, a, fa, b, fb);
 }
 
 /* Forward-facing under the increment's command as the power stage lets it
@@ -557,8 +532,7 @@ enum sim_status sim_create(const struct sim_config *cfg, const struct sim_schedu
     }
     s->base = *cfg;
     s->sched = sim_schedule_clone(schedule);
-    s->solver = solve_new();
-    if (s->sched == NULL || s->solver == NULL) {
+    if (s->sched == NULL) {
         sim_free(s);
         return SIM_ENOMEM;
     }
@@ -577,7 +551,6 @@ void sim_free(struct sim *s)
         return;
     model_free(&s->m);
     sim_schedule_free(s->sched);
-    solve_free(s->solver);
     free(s->tr_t);
     free(s->tr_driven);
     free(s->tr_target);
@@ -637,7 +610,7 @@ static enum sim_status pack_share(struct sim *s, double i_mod, double dt, double
         *share = 0.0;   /* empty at this load from its start */
         return SIM_OK;
     }
-    st = solve_bracketed(s->m.solver, past_empty, &p, 0.0, 1.0, &tol, share);
+    st = solve_bracketed(past_empty, &p, 0.0, 1.0, &tol, share);
     if (st != 0) {
         snprintf(s->cause, sizeof s->cause,
                  "where the pack empties within the increment at t = %.3f s could not be solved "
@@ -820,7 +793,7 @@ enum sim_status sim_step(struct sim *s, double dt, const struct sim_command *cmd
         inc.cmd = &coast;
         inc.engaged = false;
     }
-    match_begin(&mt, &inc, s->solver);
+    match_begin(&mt, &inc);
     if (phase != SIM_PHASE_BRAKE)
         s->braking = false;
     if (mt.forward) {
@@ -874,7 +847,7 @@ enum sim_status sim_probe_accel(struct sim *s, double v_kmh, const struct sim_co
      * level road in still air. */
     increment_begin(s, v_kmh / 3.6, dt, 0, cmd, &roadload_level, &inc);
     hold_start_gear(&inc, 0);
-    match_begin(&mt, &inc, s->solver);
+    match_begin(&mt, &inc);
     match_command(&mt, (double)NAN);   /* from rest: a table is the same whatever came before */
     if (inc.status != 0 || !isfinite(mt.trial.v1_kmh)) {
         snprintf(s->cause, sizeof s->cause,

@@ -102,12 +102,6 @@ enum sim_status model_build(struct model *m, const struct sim_config *cfg)
     m->road.temperature_c = cfg->env.temperature_c;
     update_motor_mass(m);
     update_mass(m);
-
-    m->solver = solve_new();
-    if (m->solver == NULL) {
-        model_free(m);
-        return SIM_ENOMEM;
-    }
     return SIM_OK;
 }
 
@@ -115,10 +109,8 @@ void model_free(struct model *m)
 {
     interp_table_free(m->motor.eff);
     interp_table_free(m->cvt_map);
-    solve_free(m->solver);
     m->motor.eff = NULL;
     m->cvt_map = NULL;
-    m->solver = NULL;
 }
 
 void model_set_battery_mass(struct model *m, double mass_kg)

@@ -32,7 +32,6 @@ struct model {
     int hybrid_top_gear;             /* 0-based highest gear with the engine */
     double battery_mass_kg;          /* BM now */
     double nominal_battery_kg;       /* BM of the deck, at which resistances are given */
-    struct solver *solver;
 };
 
 /* Build the models of a valid configuration.  Returns SIM_OK, SIM_ENOMEM, or

@@ -157,7 +157,7 @@ void pt_trial_backward(struct pt_increment *inc, double v1_kmh, struct pt_trial 
     if (inc->hold_saturated) {
         ctl_chopper_at_voltage(&m->motor, t->rpm, inc->vb0, m->chopper_r_ohm, HUGE_VAL, &t->ctl);
     } else {
-        int st = ctl_chopper_for_power(&m->motor, m->solver, t->rpm, inc->vb0, m->chopper_r_ohm,
+        int st = ctl_chopper_for_power(&m->motor, t->rpm, inc->vb0, m->chopper_r_ohm,
                                        t->p_req_w, &t->ctl);
 
         if (st != 0 && inc->status == 0)

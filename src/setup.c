@@ -175,6 +175,7 @@ static int take_disturbance(int id, const char *val, struct run_options *o)
 static int take_one(struct run_options *o, int id, const char *val)
 {
     double d;
+    long n;
 
     switch (id) {
     case OPT_CARD:
@@ -214,8 +215,8 @@ static int take_one(struct run_options *o, int id, const char *val)
         o->repeat_given = true;
         if (strcmp(val, "until-empty") == 0) {
             o->repeat = 0;
-        } else if (cli_number(val, &d) && d >= 1.0 && d <= 100000.0 && d == floor(d)) {
-            o->repeat = (int)d;
+        } else if (cli_whole(val, 1, 100000, &n)) {
+            o->repeat = (int)n;
         } else {
             cli_error("--repeat %s: expected a whole number of passes from 1 to 100000, or "
                       "until-empty",

@@ -9,29 +9,12 @@
 #include <float.h>
 #include <stdbool.h>
 #include <math.h>
-#include <stdlib.h>
 
 #include <gsl/gsl_errno.h>
 
 #include "solve.h"
 
 #define SOLVE_MAX_ITER 100
-
-/* Nothing is kept between solves; the type stays so that a solver with a
- * state of its own could be put back without touching its callers. */
-struct solver {
-    int unused;
-};
-
-struct solver *solve_new(void)
-{
-    return calloc(1, sizeof(struct solver));
-}
-
-void solve_free(struct solver *s)
-{
-    free(s);
-}
 
 /* Is b close enough: within the bracket's tolerance, or a residual small
  * against what f balances there? */
@@ -41,12 +24,11 @@ static bool residual_met(double fb, double b, const struct solve_tol *tol, void 
            && fabs(fb) <= tol->ftol * (tol->scale != NULL ? tol->scale(b, params) : 1.0);
 }
 
-int solve_bracketed(struct solver *s, solve_fn f, void *params, double lo, double hi,
-                    const struct solve_tol *tol, double *root)
+int solve_bracketed(solve_fn f, void *params, double lo, double hi, const struct solve_tol *tol,
+                    double *root)
 {
     double a = lo, b = hi, fa = f(lo, params), fb = f(hi, params), c, fc, d, e;
 
-    (void)s;
     if (!isfinite(fa) || !isfinite(fb))
         return GSL_EBADFUNC;
     /* An end of the bracket that is a root needs no search. */

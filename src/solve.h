@@ -5,13 +5,7 @@
 #ifndef EVSIM_SOLVE_H
 #define EVSIM_SOLVE_H
 
-struct solver;
-
 typedef double (*solve_fn)(double x, void *params);
-
-/* A reusable solver; NULL on no memory. */
-struct solver *solve_new(void);
-void solve_free(struct solver *s);
 
 /* How close is close enough: x to within xtol, or |f(x)| <= ftol * scale(x)
  * at the solver's estimate (scale NULL for 1; ftol 0 for the interval test
@@ -25,7 +19,7 @@ struct solve_tol {
  * one of them zero), to the tolerance.  Returns 0 and sets *root, or a GSL
  * status (GSL_EINVAL for no sign change, GSL_EBADFUNC for a non-finite f,
  * GSL_EMAXITER). */
-int solve_bracketed(struct solver *s, solve_fn f, void *params, double lo, double hi,
-                    const struct solve_tol *tol, double *root);
+int solve_bracketed(solve_fn f, void *params, double lo, double hi, const struct solve_tol *tol,
+                    double *root);
 
 #endif

@@ -199,18 +199,18 @@ static void chopper_for_power(void **state)
     struct ctl_point pt;
 
     (void)state;
-    assert_int_equal(ctl_chopper_for_power(&ref.motor, ref.solver, 3200.0, 73.1, r, 3000.0, &pt),
+    assert_int_equal(ctl_chopper_for_power(&ref.motor, 3200.0, 73.1, r, 3000.0, &pt),
                      0);
     ENSURE_NEAR(pt.motor.p_out_w, 3000.0, 1e-2);
     assert_false(pt.voltage_limited || pt.current_limited);
     assert_true(pt.motor.v < 66.43);
     assert_true(pt.battery_a < pt.motor.i_a);
-    assert_int_equal(ctl_chopper_for_power(&ref.motor, ref.solver, 3200.0, 73.1, r, 10000.0, &pt),
+    assert_int_equal(ctl_chopper_for_power(&ref.motor, 3200.0, 73.1, r, 10000.0, &pt),
                      0);
     assert_true(pt.voltage_limited);
     ENSURE_NEAR(pt.motor.v, 66.439987, 1e-5);
     /* Nothing asked, nothing drawn. */
-    assert_int_equal(ctl_chopper_for_power(&ref.motor, ref.solver, 3200.0, 73.1, r, 0.0, &pt), 0);
+    assert_int_equal(ctl_chopper_for_power(&ref.motor, 3200.0, 73.1, r, 0.0, &pt), 0);
     ENSURE_NEAR(pt.battery_a, 0.0, 0.0);
 }
 
