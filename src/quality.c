@@ -178,21 +178,24 @@ void sim_tolerance(const double *t, const double *driven_kmh, const double *targ
         *excused_s = j.excused;
 }
 
-/* The J2951 speed trace, made a sample at a time with no array of its own
- * (a FUDS is 13,690 samples a trace, and fresh memory costs more to touch
- * than the arithmetic): resampled linearly at 10 Hz from t[0], in m/s; two
- * passes of a centred 5-point moving average, shorter at the ends; rest
- * below the stop speed.  Sample i of the result is ready once sample i + 4
- * of the resampling is, so each stage keeps the last few in a ring. */
+/* The J2951 speed traces, driven and target, made a sample at a time with
+ * no array of their own (a FUDS is 13,690 samples a trace, and fresh memory
+ * costs more to touch than the arithmetic): resampled linearly at 10 Hz from
+ * t[0], in m/s; two passes of a centred 5-point moving average, shorter at
+ * the ends; rest below the stop speed.  Sample i of the result is ready once
+ * sample i + 4 of the resampling is, so each stage keeps the last few in a
+ * ring.  The two traces share their times, so they go together, a lane
+ * each: one search for the segment, and the same steps for both. */
 #define RING 8
 #define AT(ring, i) ((ring)[(i) % RING])
+#define LANES 2                      /* 0 driven, 1 target */
 
 struct trace_stream {
-    const double *t, *v_kmh;
+    const double *t, *v_kmh[LANES];
     size_t n, k;                     /* the input, and the segment resampling is in */
-    double slope;                    /* the segment's, km/h a second */
+    double slope[LANES];             /* the segment's, km/h a second */
     size_t m;                        /* samples at 10 Hz */
-    double r[RING], p1[RING], w[RING];   /* resampled, one pass, the trace */
+    double r[LANES][RING], p1[LANES][RING], w[LANES][RING];   /* resampled, one pass, the trace */
 };
 
 static double segment_slope(const double *t, const double *v, size_t k)
@@ -202,46 +205,61 @@ static double segment_slope(const double *t, const double *v, size_t k)
     return span > 0.0 ? (v[k + 1] - v[k]) / span : 0.0;
 }
 
-static void stream_begin(struct trace_stream *s, const double *t, const double *v_kmh, size_t n,
-                         size_t m)
+static void stream_begin(struct trace_stream *s, const double *t, const double *driven_kmh,
+                         const double *target_kmh, size_t n, size_t m)
 {
-    *s = (struct trace_stream){ .t = t, .v_kmh = v_kmh, .n = n, .m = m };
-    s->slope = segment_slope(t, v_kmh, 0);
+    *s = (struct trace_stream){ .t = t, .v_kmh = { driven_kmh, target_kmh }, .n = n, .m = m };
+    for (int l = 0; l < LANES; l++)
+        s->slope[l] = segment_slope(t, s->v_kmh[l], 0);
 }
 
-/* Sample i of the resampling (i increasing, n >= 2). */
-static double resampled(struct trace_stream *s, size_t i)
+/* Sample i of the resampling into both lanes (i increasing, n >= 2). */
+static void resample(struct trace_stream *s, size_t i)
 {
-    const double *t = s->t, *v = s->v_kmh;
+    const double *t = s->t;
     double ti = t[0] + (double)i * J2951_DT;
     size_t k;
 
     if (s->k + 2 < s->n && t[s->k + 1] < ti) {
         while (s->k + 2 < s->n && t[s->k + 1] < ti)
             s->k++;
-        s->slope = segment_slope(t, v, s->k);
+        for (int l = 0; l < LANES; l++)
+            s->slope[l] = segment_slope(t, s->v_kmh[l], s->k);
     }
     k = s->k;
-    if (ti <= t[k])
-        return v[k] * (1.0 / 3.6);
-    if (ti >= t[k + 1])
-        return v[k + 1] * (1.0 / 3.6);
-    return (v[k] + (ti - t[k]) * s->slope) * (1.0 / 3.6);
+    for (int l = 0; l < LANES; l++) {
+        const double *v = s->v_kmh[l];
+
+        AT(s->r[l], i) = ti <= t[k]       ? v[k] * (1.0 / 3.6)
+                         : ti >= t[k + 1] ? v[k + 1] * (1.0 / 3.6)
+                                          : (v[k] + (ti - t[k]) * s->slope[l]) * (1.0 / 3.6);
+    }
 }
 
-/* The average of ring's samples about a, within [0, m). */
+/* The average of the five ring samples centred on a. */
+static double centred5(const double *ring, size_t a)
+{
+    return (AT(ring, a - 2) + AT(ring, a - 1) + AT(ring, a) + AT(ring, a + 1) + AT(ring, a + 2))
+           * 0.2;
+}
+
+/* The average of ring's samples about a, within [0, m): five, or fewer at
+ * the ends. */
 static double average5(const double *ring, size_t a, size_t m)
 {
     size_t lo = a >= 2 ? a - 2 : 0, hi = a + 2 < m ? a + 2 : m - 1;
     double sum = 0.0;
 
     if (hi - lo == 4)
-        return (AT(ring, a - 2) + AT(ring, a - 1) + AT(ring, a) + AT(ring, a + 1)
-                + AT(ring, a + 2))
-               * 0.2;
+        return centred5(ring, a);
     for (size_t k = lo; k <= hi; k++)
         sum += AT(ring, k);
     return sum / (double)(hi - lo + 1);
+}
+
+static double stopped(double w)
+{
+    return w <= J2951_STOP_MS ? 0.0 : w;
 }
 
 /* Step j: resampled sample j, first-pass sample j - 2, trace sample j - 4,
@@ -249,13 +267,23 @@ static double average5(const double *ring, size_t a, size_t m)
 static void stream_step(struct trace_stream *s, size_t j)
 {
     if (j < s->m)
-        AT(s->r, j) = resampled(s, j);
-    if (j >= 2 && j - 2 < s->m)
-        AT(s->p1, j - 2) = average5(s->r, j - 2, s->m);
-    if (j >= 4 && j - 4 < s->m) {
-        double w = average5(s->p1, j - 4, s->m);
+        resample(s, j);
+    for (int l = 0; l < LANES; l++) {
+        if (j >= 2 && j - 2 < s->m)
+            AT(s->p1[l], j - 2) = average5(s->r[l], j - 2, s->m);
+        if (j >= 4 && j - 4 < s->m)
+            AT(s->w[l], j - 4) = stopped(average5(s->p1[l], j - 4, s->m));
+    }
+}
 
-        AT(s->w, j - 4) = w <= J2951_STOP_MS ? 0.0 : w;
+/* The same, for 6 <= j < m, where every average has all five samples: the
+ * FUDS but for its first and last half-second. */
+static void stream_step_inside(struct trace_stream *s, size_t j)
+{
+    resample(s, j);
+    for (int l = 0; l < LANES; l++) {
+        AT(s->p1[l], j - 2) = centred5(s->r[l], j - 2);
+        AT(s->w[l], j - 4) = stopped(centred5(s->p1[l], j - 4));
     }
 }
 
@@ -300,7 +328,7 @@ static bool road_table_make(struct road_table *rt, double v_max,
 static double road_table_at(const struct road_table *rt, double v)
 {
     double x = v / ROAD_TABLE_STEP_MS, u;
-    size_t j = (size_t)x;
+    long j = (long)x;   /* signed: one instruction each way, where size_t takes a dozen */
     const double *p = rt->f + j;   /* p[0..3]: the nodes at j-1 .. j+2 steps */
 
     u = x - (double)j;
@@ -318,13 +346,13 @@ struct j2951_sums {
     double iw;     /* sum of F_I d over F_I >= 0 */
 };
 
-/* Sample i of a trace s into the sums (its neighbours are in the ring). */
-static void j2951_add(const struct trace_stream *s, size_t i, double me,
+/* Sample i of a trace w (its neighbours are in the ring, m samples in all)
+ * into the sums. */
+static void j2951_add(const double *w, size_t i, size_t m, double me,
                       const struct road_table *road, struct j2951_sums *sum)
 {
-    double v = AT(s->w, i);
-    double a = i > 0 && i + 1 < s->m ? (AT(s->w, i + 1) - AT(s->w, i - 1)) * (0.5 * J2951_HZ)
-                                     : 0.0;
+    double v = AT(w, i);
+    double a = i > 0 && i + 1 < m ? (AT(w, i + 1) - AT(w, i - 1)) * (0.5 * J2951_HZ) : 0.0;
     double d = J2951_DT * v, f_i = me * a, f_eng = road_table_at(road, v) + f_i;
 
     if (f_eng > 0.0)
@@ -347,7 +375,7 @@ enum sim_status sim_j2951(const double *t, const double *driven_kmh, const doubl
     size_t m;
     double sq = 0.0, me = J2951_MASS_FACTOR * test_mass_kg;
     struct j2951_sums d = { 0 }, g = { 0 };
-    struct trace_stream sd, st;
+    struct trace_stream s;
     struct road_table rt;
 
     out->er = out->dr = out->eer = out->ascr = out->iwr = out->rmsse_kmh = 0.0;
@@ -357,18 +385,19 @@ enum sim_status sim_j2951(const double *t, const double *driven_kmh, const doubl
     /* Smoothing never raises the highest speed, and resampling keeps it. */
     if (!road_table_make(&rt, fmax(highest(driven_kmh, n), highest(target_kmh, n)), road, ctx))
         return SIM_ENOMEM;
-    stream_begin(&sd, t, driven_kmh, n, m);
-    stream_begin(&st, t, target_kmh, n, m);
+    stream_begin(&s, t, driven_kmh, target_kmh, n, m);
     /* Sample i's sums need the trace to i + 1, which step i + 5 makes. */
     for (size_t j = 0; j < m + 5; j++) {
-        stream_step(&sd, j);
-        stream_step(&st, j);
+        if (j >= 6 && j < m)
+            stream_step_inside(&s, j);
+        else
+            stream_step(&s, j);
         if (j >= 5) {
             size_t i = j - 5;
-            double dv = AT(sd.w, i) - AT(st.w, i);
+            double dv = AT(s.w[0], i) - AT(s.w[1], i);
 
-            j2951_add(&sd, i, me, &rt, &d);
-            j2951_add(&st, i, me, &rt, &g);
+            j2951_add(s.w[0], i, m, me, &rt, &d);
+            j2951_add(s.w[1], i, m, me, &rt, &g);
             sq += dv * dv;
         }
     }
