@@ -1,16 +1,59 @@
 /* roadload.c - road loads for one increment (report ch. II, Eq 1-12, 19). */
 #include <math.h>
+#include <threads.h>
 
 #include "roadload.h"
 
 const struct roadload_way roadload_level = { 0.0, 0.0 };
+
+/* Eq 3's v^2.8, read from a table by cubic (Catmull-Rom) interpolation from
+ * 1/32 m/s to 64 m/s (230 km/h), and by pow() outside.  Every trial of every
+ * increment takes the rolling force, and pow() was a fifth of a trial's time;
+ * through nodes 1/32 m/s apart the term is within 2e-6 of itself above 1 m/s
+ * and 5e-6 (m/s)^2.8 below (the speed term within 3e-10 of the rolling
+ * force), rising with speed as it should, far inside the 0.1 % to which a
+ * terminal speed's power balance is solved.  The first interval is left to
+ * pow(): no cubic through the nodes stays at or above zero from rest.  The
+ * table is the same for every car, so it is made once, by whichever thread
+ * asks first. */
+#define SPEED_NODES_PER_MS 32
+#define SPEED_TABLE_TOP_MS 64.0
+#define SPEED_TABLE_N (64 * SPEED_NODES_PER_MS + 2)
+
+static double speed_table[SPEED_TABLE_N];   /* [k] = (k / 32 m/s)^2.8 */
+static once_flag speed_table_once = ONCE_FLAG_INIT;
+
+static void speed_table_make(void)
+{
+    for (int k = 0; k < SPEED_TABLE_N; k++)
+        speed_table[k] = pow((double)k / SPEED_NODES_PER_MS, 2.8);
+}
+
+double roadload_v_2_8(double v_ms)
+{
+    double x = v_ms * SPEED_NODES_PER_MS, u;
+    const double *p;
+    int j;
+
+    if (!(x >= 1.0 && v_ms < SPEED_TABLE_TOP_MS))
+        return pow(v_ms, 2.8);
+    call_once(&speed_table_once, speed_table_make);
+    j = (int)x;
+    u = x - (double)j;
+    p = speed_table + j - 1;   /* p[0..3]: the nodes j-1 .. j+2 */
+    return p[1]
+           + 0.5 * u
+                 * (p[2] - p[0]
+                    + u * (2.0 * p[0] - 5.0 * p[1] + 4.0 * p[2] - p[3]
+                           + u * (3.0 * (p[1] - p[2]) + p[3] - p[0])));
+}
 
 /* Eq 1-3: F_R = (C_R* + 2.09e-7 v^2.8) VM g.  The report adds the sine of the
  * slope to C_R* (ch. II), so a grade acts through the same term. */
 double roadload_rolling_n(const struct roadload_params *p, const struct roadload_way *w,
                           double v_ms)
 {
-    double speed_term = v_ms > 0.0 ? 2.09e-7 * pow(v_ms, 2.8) : 0.0;
+    double speed_term = v_ms > 0.0 ? 2.09e-7 * roadload_v_2_8(v_ms) : 0.0;
 
     return (p->rolling_coefficient + w->sin_slope + speed_term) * p->mass_kg * ROADLOAD_G;
 }

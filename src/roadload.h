@@ -34,6 +34,10 @@ struct roadload {
     double power_w;             /* P = F v-bar, Eq 8-12 */
 };
 
+/* Eq 3's v^2.8 for v >= 0 (m/s), to within 2e-6 of itself above 1 m/s and
+ * 5e-6 (m/s)^2.8 below: a table, where pow() would cost a fifth of a trial. */
+double roadload_v_2_8(double v_ms);
+
 /* Eq 1-3: rolling resistance at speed v (m/s). */
 double roadload_rolling_n(const struct roadload_params *p, const struct roadload_way *w,
                           double v_ms);

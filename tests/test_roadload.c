@@ -32,6 +32,32 @@ static void rolling_at_speed(void **state)
     ENSURE_NEAR(roadload_rolling_n(&reference, LEVEL, 25.0), 152.0089, 1e-3);
 }
 
+/* Eq 3's v^2.8 is read from a table (roadload.c): against pow() it is
+ * within 2e-6 of itself above 1 m/s, 5e-6 (m/s)^2.8 below, exact at the
+ * nodes and pow() itself below 1/32 m/s and from 64 m/s up; and it rises
+ * with speed. */
+static void speed_term_table(void **state)
+{
+    double last = -1.0;
+
+    (void)state;
+    for (double v = 0.0; v < 90.0; v += 0.000731) {
+        double got = roadload_v_2_8(v), want = pow(v, 2.8);
+
+        if (v > 1.0)
+            ENSURE_REL(got, want, 2e-6);
+        else
+            ENSURE_NEAR(got, want, 5e-6);
+        assert_true(got > last);
+        last = got;
+    }
+    for (int j = 0; j < 64 * 32; j += 37)
+        ENSURE_REL(roadload_v_2_8(j / 32.0), pow(j / 32.0, 2.8), 1e-12);
+    assert_true(roadload_v_2_8(0.03) == pow(0.03, 2.8));
+    assert_true(roadload_v_2_8(64.0) == pow(64.0, 2.8));
+    assert_true(roadload_v_2_8(70.5) == pow(70.5, 2.8));
+}
+
 /* Ch. II: a 2 % grade adds sin(atan 0.02) = 0.019996 to C_R*:
  * (0.0105 + 0.019996) * 12443.985 = 379.49 N at rest. */
 static void rolling_on_grade(void **state)
@@ -198,6 +224,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(rolling_at_rest),
         cmocka_unit_test(rolling_at_speed),
+        cmocka_unit_test(speed_term_table),
         cmocka_unit_test(rolling_on_grade),
         cmocka_unit_test(drag_at_speed),
         cmocka_unit_test(drag_with_wind),
