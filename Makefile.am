@@ -3,11 +3,12 @@
 
 AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir)/src -I$(top_builddir)
 AM_CFLAGS = $(EVSIM_WARN_CFLAGS) $(EVSIM_SAN_CFLAGS)
-AM_LDFLAGS = $(EVSIM_SAN_CFLAGS)
+AM_LDFLAGS = $(EVSIM_SAN_CFLAGS) $(EVSIM_CORE_CFLAGS)
 
 # --- The simulation core: never curses, never terminal or file I/O. ---
 noinst_LIBRARIES = src/libevsim.a
 src_libevsim_a_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(LUA_CFLAGS)
+src_libevsim_a_CFLAGS = $(AM_CFLAGS) $(EVSIM_CORE_CFLAGS)
 src_libevsim_a_SOURCES = \
 	src/sim.h \
 	src/roadload.c src/roadload.h \

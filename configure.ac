@@ -155,6 +155,31 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; retur
 AM_CONDITIONAL([FUZZING], [test "x$enable_fuzzing" = xyes])
 AC_SUBST([EVSIM_SAN_CFLAGS])
 
+# The simulation core with link-time optimisation: an increment is a chain
+# of small model functions, a file to each equation group as the report
+# groups them, and inlining them across files makes a FUDS about a tenth
+# faster (make bench).  Floating point is unchanged (no contraction, no
+# fast-math): the figures are the same to the last bit.  Off with
+# --disable-lto, and under the sanitizers or the fuzzing build, which want
+# the code as written.
+AC_ARG_ENABLE([lto],
+  [AS_HELP_STRING([--disable-lto], [build the simulation core without link-time optimisation])],
+  [], [enable_lto=yes])
+EVSIM_CORE_CFLAGS=""
+AS_IF([test "x$enable_lto" = xyes && test "x$enable_sanitizers" != xyes && test "x$enable_fuzzing" != xyes], [
+  AC_MSG_CHECKING([whether $CC optimises across files (-flto=auto)])
+  evsim_save_CFLAGS=$CFLAGS
+  evsim_save_LDFLAGS=$LDFLAGS
+  CFLAGS="$CFLAGS -flto=auto"
+  LDFLAGS="$LDFLAGS -flto=auto"
+  AC_LINK_IFELSE([AC_LANG_PROGRAM([], [])],
+    [AC_MSG_RESULT([yes]); EVSIM_CORE_CFLAGS="-flto=auto"],
+    [AC_MSG_RESULT([no])])
+  CFLAGS=$evsim_save_CFLAGS
+  LDFLAGS=$evsim_save_LDFLAGS
+])
+AC_SUBST([EVSIM_CORE_CFLAGS])
+
 # Is tmux here?  The dashboard tests drive the real binary in it, as a user would.
 AC_PATH_PROG([TMUX], [tmux], [])
 AC_SUBST([TMUX])
