@@ -214,7 +214,7 @@ static void stream_begin(struct trace_stream *s, const double *t, const double *
 }
 
 /* Sample i of the resampling into both lanes (i increasing, n >= 2). */
-static void resample(struct trace_stream *s, size_t i)
+static inline void resample(struct trace_stream *s, size_t i)
 {
     const double *t = s->t;
     double ti = t[0] + (double)i * J2951_DT;
@@ -237,7 +237,7 @@ static void resample(struct trace_stream *s, size_t i)
 }
 
 /* The average of the five ring samples centred on a. */
-static double centred5(const double *ring, size_t a)
+static inline double centred5(const double *ring, size_t a)
 {
     return (AT(ring, a - 2) + AT(ring, a - 1) + AT(ring, a) + AT(ring, a + 1) + AT(ring, a + 2))
            * 0.2;
@@ -257,7 +257,7 @@ static double average5(const double *ring, size_t a, size_t m)
     return sum / (double)(hi - lo + 1);
 }
 
-static double stopped(double w)
+static inline double stopped(double w)
 {
     return w <= J2951_STOP_MS ? 0.0 : w;
 }
@@ -325,7 +325,7 @@ static bool road_table_make(struct road_table *rt, double v_max,
 }
 
 /* The force at v (0 <= v <= the table's v_max). */
-static double road_table_at(const struct road_table *rt, double v)
+static inline double road_table_at(const struct road_table *rt, double v)
 {
     double x = v / ROAD_TABLE_STEP_MS, u;
     long j = (long)x;   /* signed: one instruction each way, where size_t takes a dozen */
@@ -348,7 +348,7 @@ struct j2951_sums {
 
 /* Sample i of a trace w (its neighbours are in the ring, m samples in all)
  * into the sums. */
-static void j2951_add(const double *w, size_t i, size_t m, double me,
+static inline void j2951_add(const double *w, size_t i, size_t m, double me,
                       const struct road_table *road, struct j2951_sums *sum)
 {
     double v = AT(w, i);
