@@ -167,16 +167,30 @@ AC_ARG_ENABLE([lto],
   [], [enable_lto=yes])
 EVSIM_CORE_CFLAGS=""
 AS_IF([test "x$enable_lto" = xyes && test "x$enable_sanitizers" != xyes && test "x$enable_fuzzing" != xyes], [
-  AC_MSG_CHECKING([whether $CC optimises across files (-flto=auto)])
+  # The core is an archive: $AR and $RANLIB must index the LTO objects
+  # (the compiler's plugin), so the test links a program against one.
+  AC_MSG_CHECKING([whether $CC, $AR and $RANLIB optimise an archive across files (-flto=auto)])
   evsim_save_CFLAGS=$CFLAGS
   evsim_save_LDFLAGS=$LDFLAGS
+  evsim_save_LIBS=$LIBS
   CFLAGS="$CFLAGS -flto=auto"
   LDFLAGS="$LDFLAGS -flto=auto"
-  AC_LINK_IFELSE([AC_LANG_PROGRAM([], [])],
-    [AC_MSG_RESULT([yes]); EVSIM_CORE_CFLAGS="-flto=auto"],
-    [AC_MSG_RESULT([no])])
+  evsim_lto=no
+  rm -f libconftest.a
+  AC_COMPILE_IFELSE([AC_LANG_SOURCE([[int evsim_lto_probe(void);
+int evsim_lto_probe(void) { return 0; }]])],
+    [AS_IF([$AR cr libconftest.a conftest.$ac_objext >&AS_MESSAGE_LOG_FD 2>&1 &&
+            $RANLIB libconftest.a >&AS_MESSAGE_LOG_FD 2>&1], [
+       LIBS="./libconftest.a $LIBS"
+       AC_LINK_IFELSE([AC_LANG_PROGRAM([[int evsim_lto_probe(void);]],
+                                       [[return evsim_lto_probe();]])],
+         [evsim_lto=yes])])])
+  rm -f libconftest.a
+  AC_MSG_RESULT([$evsim_lto])
+  AS_IF([test "x$evsim_lto" = xyes], [EVSIM_CORE_CFLAGS="-flto=auto"])
   CFLAGS=$evsim_save_CFLAGS
   LDFLAGS=$evsim_save_LDFLAGS
+  LIBS=$evsim_save_LIBS
 ])
 AC_SUBST([EVSIM_CORE_CFLAGS])
 

@@ -1,6 +1,6 @@
 /* roadload.c - road loads for one increment (report ch. II, Eq 1-12, 19). */
 #include <math.h>
-#include <threads.h>
+#include <pthread.h>
 
 #include "roadload.h"
 
@@ -8,20 +8,21 @@ const struct roadload_way roadload_level = { 0.0, 0.0 };
 
 /* Eq 3's v^2.8, read from a table by cubic (Catmull-Rom) interpolation from
  * 1/32 m/s to 64 m/s (230 km/h), and by pow() outside.  Every trial of every
- * increment takes the rolling force, and pow() was a fifth of a trial's time;
- * through nodes 1/32 m/s apart the term is within 2e-6 of itself above 1 m/s
- * and 5e-6 (m/s)^2.8 below (the speed term within 3e-10 of the rolling
- * force), rising with speed as it should, far inside the 0.1 % to which a
- * terminal speed's power balance is solved.  The first interval is left to
- * pow(): no cubic through the nodes stays at or above zero from rest.  The
- * table is the same for every car, so it is made once, by whichever thread
- * asks first. */
+ * increment takes the rolling force, and pow() was a fifth of a trial's
+ * time; through nodes 1/32 m/s apart the term is within 2e-6 of itself above
+ * 1 m/s and 5e-6 (m/s)^2.8 below (the speed term within 3e-10 of the rolling
+ * force), far inside the 0.1 % to which a terminal speed's power balance is
+ * solved, and it never falls with speed but by its last bit (at two nodes
+ * the value an ulp below the node is an ulp above it).  The first interval
+ * is left to pow(): no cubic through the nodes stays at or above zero from
+ * rest.  The table is the same for every car, so it is made once, by
+ * whichever thread asks first. */
 #define SPEED_NODES_PER_MS 32
 #define SPEED_TABLE_TOP_MS 64.0
 #define SPEED_TABLE_N (64 * SPEED_NODES_PER_MS + 2)
 
 static double speed_table[SPEED_TABLE_N];   /* [k] = (k / 32 m/s)^2.8 */
-static once_flag speed_table_once = ONCE_FLAG_INIT;
+static pthread_once_t speed_table_once = PTHREAD_ONCE_INIT;
 
 static void speed_table_make(void)
 {
@@ -37,7 +38,7 @@ double roadload_v_2_8(double v_ms)
 
     if (!(x >= 1.0 && v_ms < SPEED_TABLE_TOP_MS))
         return pow(v_ms, 2.8);
-    call_once(&speed_table_once, speed_table_make);
+    pthread_once(&speed_table_once, speed_table_make);
     j = (int)x;
     u = x - (double)j;
     p = speed_table + j - 1;   /* p[0..3]: the nodes j-1 .. j+2 */

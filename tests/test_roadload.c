@@ -35,7 +35,8 @@ static void rolling_at_speed(void **state)
 /* Eq 3's v^2.8 is read from a table (roadload.c): against pow() it is
  * within 2e-6 of itself above 1 m/s, 5e-6 (m/s)^2.8 below, exact at the
  * nodes and pow() itself below 1/32 m/s and from 64 m/s up; and it rises
- * with speed. */
+ * with speed (here at steps of 0.73 mm/s: within an ulp of a node it may
+ * not, by its last bit). */
 static void speed_term_table(void **state)
 {
     double last = -1.0;
