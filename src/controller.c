@@ -191,15 +191,17 @@ int ctl_chopper_for_power(const struct motor_model *m, double rpm,
     hi = fmin(1.02 * v, vmax);
     flo = chopper_shortfall(lo, &t);
     fhi = chopper_shortfall(hi, &t);
+    /* Otherwise the whole range: nothing at rest, the most at vmax. */
     if (flo > 0.0) {
         lo = 0.0;
         flo = -p_req_w;
     }
-    if (fhi < 0.0)
+    if (fhi < 0.0) {
         hi = vmax;
-    (void)flo;
+        fhi = out->motor.p_out_w - p_req_w;
+    }
     tol.xtol = 1e-9 * vmax;
-    status = solve_bracketed(chopper_shortfall, &t, lo, hi, &tol, &v);
+    status = solve_bracketed(chopper_shortfall, &t, lo, flo, hi, fhi, &tol, &v);
     if (status != 0)
         return status;
     ctl_chopper_at_voltage(m, rpm, vb0, r_src, v, out);

@@ -59,13 +59,14 @@ struct sim {
     bool tr_failed;              /* out of memory keeping it: no quality figures */
 };
 
-/* The solver's view of an increment: a trial function and a small memory of
- * recent values, since GSL's Brent evaluates the bracket's ends again. */
+/* The solver's view of an increment: a trial function and the powers of the
+ * last few trials, the scale the solver judges its residual on wherever its
+ * best estimate is (the newest trial, or an end of the bracket). */
 struct match {
     struct pt_increment *inc;
     bool forward;
     struct pt_trial trial;       /* the trial last evaluated */
-    double memo_v[4], memo_f[4], memo_p[4];   /* speed, balance, power balanced */
+    double memo_v[4], memo_p[4];   /* speed, power balanced */
     int memo_n, memo_next;
 };
 
@@ -94,17 +95,12 @@ static double balance_at(double v1_kmh, void *params)
     struct match *mt = params;
     double f;
 
-    for (int i = 0; i < mt->memo_n; i++) {
-        if (mt->memo_v[i] == v1_kmh)
-            return mt->memo_f[i];
-    }
     if (mt->forward)
         pt_trial_forward(mt->inc, v1_kmh, &mt->trial);
     else
         pt_trial_backward(mt->inc, v1_kmh, &mt->trial);
     f = pt_balance(&mt->trial);
     mt->memo_v[mt->memo_next] = v1_kmh;
-    mt->memo_f[mt->memo_next] = f;
     mt->memo_p[mt->memo_next] = trial_power_w(&mt->trial);
     mt->memo_next = (mt->memo_next + 1) % 4;
     if (mt->memo_n < 4)
@@ -132,8 +128,8 @@ static void solve_between(struct match *mt, double a, double fa, double b, doubl
 {
     const struct solve_tol tol = { ENGINE_XTOL_KMH, ENGINE_FTOL, power_at };
     double root;
-    int st = solve_bracketed(balance_at, mt, a < b ? a : b, a < b ? b : a, &tol,
-                             &root);
+    int st = a < b ? solve_bracketed(balance_at, mt, a, fa, b, fb, &tol, &root)
+                   : solve_bracketed(balance_at, mt, b, fb, a, fa, &tol, &root);
 
     if (st != GSL_SUCCESS) {
         if (mt->inc->status == 0 && st != GSL_EINVAL)
@@ -212,7 +208,6 @@ static void cross_held(struct match *mt, double v, double f)
 
     /* The held state is the one chosen at v, so its balance there stands. */
     mt->memo_v[0] = v;
-    mt->memo_f[0] = fa;
     mt->memo_p[0] = trial_power_w(&mt->trial);
     mt->memo_n = 1;
     mt->memo_next = 1;
@@ -382,12 +377,12 @@ static void forward_from_rest(struct match *mt)
          * rolling resistance: look just above rest. */
         double eps = 1e-3;
 
-        if (balance_at(eps, mt) <= 0.0) {
+        flo = balance_at(eps, mt);
+        if (flo <= 0.0) {
             trial_at(mt, 0.0);
             return;
         }
         lo = eps;
-        flo = balance_at(eps, mt);
     }
     hi = mt->inc->v0_ms * 3.6 + 20.0;
     for (;;) {
@@ -599,18 +594,21 @@ static enum sim_status pack_share(struct sim *s, double i_mod, double dt, double
 {
     struct pack_end p = { s->ah, s->t, i_mod, dt, s->m.cfg.env.temperature_c };
     struct solve_tol tol = { 1e-12, 0.0, NULL };
+    double at_start, at_end;
     int st;
 
     *share = 1.0;
     *df = battery_discharge_fraction(s->ah + i_mod * dt / 3600.0, s->t + dt, i_mod, p.temp_c);
     if (s->m.listing || *df <= 1.0)
         return SIM_OK;
+    at_end = *df - 1.0;   /* past_empty(1.0, &p) */
     *df = 1.0;
-    if (past_empty(0.0, &p) >= 0.0) {
+    at_start = past_empty(0.0, &p);
+    if (at_start >= 0.0) {
         *share = 0.0;   /* empty at this load from its start */
         return SIM_OK;
     }
-    st = solve_bracketed(past_empty, &p, 0.0, 1.0, &tol, share);
+    st = solve_bracketed(past_empty, &p, 0.0, at_start, 1.0, at_end, &tol, share);
     if (st != 0) {
         snprintf(s->cause, sizeof s->cause,
                  "where the pack empties within the increment at t = %.3f s could not be solved "

@@ -24,10 +24,10 @@ static bool residual_met(double fb, double b, const struct solve_tol *tol, void 
            && fabs(fb) <= tol->ftol * (tol->scale != NULL ? tol->scale(b, params) : 1.0);
 }
 
-int solve_bracketed(solve_fn f, void *params, double lo, double hi, const struct solve_tol *tol,
-                    double *root)
+int solve_bracketed(solve_fn f, void *params, double lo, double f_lo, double hi, double f_hi,
+                    const struct solve_tol *tol, double *root)
 {
-    double a = lo, b = hi, fa = f(lo, params), fb = f(hi, params), c, fc, d, e;
+    double a = lo, b = hi, fa = f_lo, fb = f_hi, c, fc, d, e;
 
     if (!isfinite(fa) || !isfinite(fb))
         return GSL_EBADFUNC;

@@ -15,11 +15,12 @@ struct solve_tol {
     solve_fn scale;
 };
 
-/* Find x in [lo, hi] with f(x) = 0, f(lo) and f(hi) of opposite signs (or
- * one of them zero), to the tolerance.  Returns 0 and sets *root, or a GSL
- * status (GSL_EINVAL for no sign change, GSL_EBADFUNC for a non-finite f,
- * GSL_EMAXITER). */
-int solve_bracketed(solve_fn f, void *params, double lo, double hi, const struct solve_tol *tol,
-                    double *root);
+/* Find x in [lo, hi] with f(x) = 0, f_lo = f(lo) and f_hi = f(hi) of
+ * opposite signs (or one of them zero), to the tolerance.  The ends' values
+ * are the caller's: it has just computed them to find the bracket.  Returns
+ * 0 and sets *root, or a GSL status (GSL_EINVAL for no sign change,
+ * GSL_EBADFUNC for a non-finite f, GSL_EMAXITER). */
+int solve_bracketed(solve_fn f, void *params, double lo, double f_lo, double hi, double f_hi,
+                    const struct solve_tol *tol, double *root);
 
 #endif
