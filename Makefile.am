@@ -11,7 +11,7 @@ src_libevsim_a_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(LUA_CFLA
 src_libevsim_a_CFLAGS = $(AM_CFLAGS) $(EVSIM_CORE_CFLAGS)
 src_libevsim_a_SOURCES = \
 	src/sim.h \
-	src/roadload.c src/roadload.h \
+	src/roadload.c src/roadload.h src/catmull_rom.h \
 	src/mass.c src/mass.h \
 	src/transmission.c src/transmission.h \
 	src/motor.c src/motor.h \

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "catmull_rom.h"
 #include "sim.h"
 
 #define J2951_HZ 10.0
@@ -332,11 +333,7 @@ static inline double road_table_at(const struct road_table *rt, double v)
     const double *p = rt->f + j;   /* p[0..3]: the nodes at j-1 .. j+2 steps */
 
     u = x - (double)j;
-    return p[1]
-           + 0.5 * u
-                 * (p[2] - p[0]
-                    + u * (2.0 * p[0] - 5.0 * p[1] + 4.0 * p[2] - p[3]
-                           + u * (3.0 * (p[1] - p[2]) + p[3] - p[0])));
+    return catmull_rom(p, u);
 }
 
 struct j2951_sums {

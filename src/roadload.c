@@ -2,6 +2,7 @@
 #include <math.h>
 #include <pthread.h>
 
+#include "catmull_rom.h"
 #include "roadload.h"
 
 const struct roadload_way roadload_level = { 0.0, 0.0 };
@@ -42,11 +43,7 @@ double roadload_v_2_8(double v_ms)
     j = (int)x;
     u = x - (double)j;
     p = speed_table + j - 1;   /* p[0..3]: the nodes j-1 .. j+2 */
-    return p[1]
-           + 0.5 * u
-                 * (p[2] - p[0]
-                    + u * (2.0 * p[0] - 5.0 * p[1] + 4.0 * p[2] - p[3]
-                           + u * (3.0 * (p[1] - p[2]) + p[3] - p[0])));
+    return catmull_rom(p, u);
 }
 
 /* Eq 1-3: F_R = (C_R* + 2.09e-7 v^2.8) VM g.  The report adds the sine of the
