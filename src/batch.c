@@ -39,6 +39,17 @@ int batch_take_output(void *ctx, int id, const char *value)
     return 0;
 }
 
+const char *batch_output_stdout(const char **csv, bool json)
+{
+    /* --csv /dev/stdout (or the file the output is redirected to) is --csv -:
+     * the trace alone, not interleaved with the report. */
+    if (*csv != NULL && savefile_descriptor(*csv) == 1)
+        *csv = "-";
+    if (json && *csv != NULL && strcmp(*csv, "-") == 0)
+        return "--json and --csv - both want the standard output";
+    return NULL;
+}
+
 int batch_driver_failed(const char *prefix, const struct sim_driver_fault *f)
 {
     cli_error("%s%s", prefix, f->text);

@@ -27,6 +27,12 @@ struct batch_output {
 extern const struct option_def batch_output_options[];
 int batch_take_output(void *ctx, int id, const char *value);
 
+/* --csv and --json together: a --csv that names the standard output by
+ * another name (/dev/stdout, the file it is redirected to) becomes "-", as
+ * if given so; NULL, or what is wrong when both would write the standard
+ * output. */
+const char *batch_output_stdout(const char **csv, bool json);
+
 /* What a run came to: the recording's result, its totals and quality; for
  * a controller of the user's own, every command it gave (owned; a
  * recording of the run plays them back). */

@@ -91,6 +91,7 @@ static int cmd_run_exec(int argc, char **argv)
         { batch_output_options, batch_take_output, &out },
         { run_options, take_own, &own },
     };
+    const char *clash;
     int rc;
 
     memset(&opts, 0, sizeof opts);
@@ -98,12 +99,9 @@ static int cmd_run_exec(int argc, char **argv)
     rc = setup_parse("run", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
-    /* --csv /dev/stdout (or the file the output is redirected to) is --csv -:
-     * the trace alone, not interleaved with the report. */
-    if (out.csv != NULL && savefile_descriptor(out.csv) == 1)
-        out.csv = "-";
-    if (out.json && out.csv != NULL && strcmp(out.csv, "-") == 0)
-        return usage_error("--json and --csv - both want the standard output");
+    clash = batch_output_stdout(&out.csv, out.json);
+    if (clash != NULL)
+        return usage_error(clash);
     /* An output that cannot be written is known before the run, not after. */
     for (int i = 0; i < 2; i++) {
         const char *path = i == 0 ? out.csv : own.record, *why;

@@ -605,6 +605,7 @@ static int cmd_sweep_exec(int argc, char **argv)
         { setup_run_options, setup_take, &opts },
         { sweep_options, take_own, &own },
     };
+    const char *clash;
     int rc;
 
     memset(&opts, 0, sizeof opts);
@@ -612,10 +613,9 @@ static int cmd_sweep_exec(int argc, char **argv)
     rc = setup_parse("sweep", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
-    if (own.csv != NULL && savefile_descriptor(own.csv) == 1)
-        own.csv = "-";   /* the standard output by another name: as run takes it */
-    if (own.json && own.csv != NULL && strcmp(own.csv, "-") == 0)
-        return usage_error("--json and --csv - both want the standard output");
+    clash = batch_output_stdout(&own.csv, own.json);
+    if (clash != NULL)
+        return usage_error(clash);
     /* The rows are one format: --json sends them to the standard output,
      * and a --csv FILE beside it would be left unwritten. */
     if (own.json && own.csv != NULL)

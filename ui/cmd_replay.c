@@ -63,7 +63,7 @@ static int cmd_replay_exec(int argc, char **argv)
     struct recording rec;
     struct run_setup setup;
     struct batch_outcome oc;
-    const char *file = NULL;
+    const char *file = NULL, *clash;
     bool batch = false;
     const struct option_group groups[] = {
         { replay_options, take_batch, &batch },
@@ -87,10 +87,9 @@ static int cmd_replay_exec(int argc, char **argv)
         return usage_error("which recording?");
     if (!batch && (out.json || out.csv != NULL || !out.table))
         return usage_error("--json, --csv and --summary go with --batch");
-    if (out.csv != NULL && savefile_descriptor(out.csv) == 1)
-        out.csv = "-";   /* the standard output by another name: as run takes it */
-    if (out.json && out.csv != NULL && strcmp(out.csv, "-") == 0)
-        return usage_error("--json and --csv - both want the standard output");
+    clash = batch_output_stdout(&out.csv, out.json);
+    if (clash != NULL)
+        return usage_error(clash);
     rc = recorder_load(file, &rec);
     if (rc != 0)
         return rc;
