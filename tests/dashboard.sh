@@ -21,6 +21,16 @@ lit() {
     grep -o "$(printf '\033')\\[[0-9;]*m[^$(printf '\033')]*$1" "$tmp/attrs" \
         | grep -Eq '[[;]4[13][;m]'
 }
+# Until it is lit (a frame arrives in pieces), 20 s at most.
+wait_lit() {
+    i=0
+    while [ $i -lt 200 ]; do
+        lit "$1" && return 0
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
 
 # The value after a gauge's label: "speed     35.3 km/h" -> 35.3.
 gauge() { screen | sed -n "s/.* $1  *\\([-+]*[0-9][0-9.]*\\).*/\\1/p" | head -1; }
@@ -29,10 +39,8 @@ E="$EVSIM"
 
 # --- It opens on the reference deck: trace, gauges, battery bar. ---
 start 100x30 "$E"
-wait_for 'armature' && s=$(screen) && echo "$s" | grep -q 'testbed.deck (built in)' \
-    && echo "$s" | grep -q 'FUDS' && echo "$s" | grep -q 'km/h' && echo "$s" | grep -q 'schedule' \
-    && echo "$s" | grep -q 'battery  █' && echo "$s" | grep -q 'driver: you' \
-    && echo "$s" | grep -q '100 % left' && echo "$s" | has_braille && echo "$s" | grep -q ' s$'
+wait_for 'armature' 'testbed\.deck \(built in\)' 'FUDS' 'km/h' 'schedule' 'battery  █' \
+    'driver: you' '100 % left' ' s$' && has_braille <"$tmp/screen"
 ok $? "evsim alone opens the dashboard on the reference deck: trace, gauges, battery bar" "$(screen)"
 wait_for 't [1-9][0-9.]* s'
 ok $? "at 1x the drive runs with the wall clock" "$(screen)"
@@ -44,13 +52,13 @@ ok $? "q asks before losing a drive, y quits, and the terminal is sane afterward
 # --- The stage's current limit: a full pedal from rest starts on step 1. ---
 start 100x30 "$E --paused"
 wait_for 't 0.0 s' && ! lit 'CURRENT LIMIT' && keys 9 && wait_for 'pedal .* 5 of 5' && keys .
-wait_for 't 0.1 s' && grep -q 'step .* 1 of 5' "$tmp/screen" \
+wait_for 't 0.1 s' 'step .* 1 of 5' 'armature .* [0-9]+/400 A' \
     && a=$(sed -n 's/.*armature .* \([0-9][0-9]*\)\/400 A.*/\1/p' "$tmp/screen") \
-    && [ -n "$a" ] && [ "$a" -le 400 ] && lit 'CURRENT LIMIT'
+    && [ -n "$a" ] && [ "$a" -le 400 ] && wait_lit 'CURRENT LIMIT'
 ok $? "a full pedal from rest starts on step 1 within the motor's 400 A ($a A), CURRENT LIMIT lit" \
     "$(cat "$tmp/attrs")"
 keys '>' '>'
-wait_for 't 2.1 s' && grep -q 'step .* 5 of 5' "$tmp/screen" \
+wait_for 't 2.1 s' 'step .* 5 of 5' 'armature .* [0-9]+/400 A' \
     && a=$(sed -n 's/.*armature .* \([0-9][0-9]*\)\/400 A.*/\1/p' "$tmp/screen") \
     && [ -n "$a" ] && [ "$a" -le 400 ] && ! lit 'CURRENT LIMIT'
 ok $? "as the car gathers speed the stage lets the pedal's step in ($a A), CURRENT LIMIT out" \
@@ -126,7 +134,7 @@ ok $? "and the pedal answers again" "$(screen)"
 
 # --- Help, rate, redraw. ---
 keys '?'
-wait_for 'hand throttle' && grep -q 'LQR regulator drives' "$tmp/screen" && grep -q 'Ctrl-L' "$tmp/screen"
+wait_for 'hand throttle' 'LQR regulator drives' 'Ctrl-L'
 ok $? "? shows the help with every key and the pedal's feel" "$(screen)"
 keys x
 wait_for 'Up/Down pedal'
@@ -146,10 +154,10 @@ tm resize-window -t t -x 60 -y 20
 wait_for 'terminal too small \(have 60×20, need 80×24\)'
 ok $? "at 60x20 the dashboard says the terminal is too small" "$(screen)"
 tm resize-window -t t -x 100 -y 30
-wait_for 'armature' && grep -q 'driver: you' "$tmp/screen" && grep -q 'battery' "$tmp/screen"
+wait_for 'armature' 'driver: you' 'battery'
 ok $? "back at 100x30 the layout is restored" "$(screen)"
 tm resize-window -t t -x 80 -y 24
-wait_for 'armature' && grep -q 'OUT OF BAND' "$tmp/screen" && grep -q 'time ' "$tmp/screen"
+wait_for 'armature' 'OUT OF BAND' 'time '
 ok $? "at 80x24 everything still fits" "$(screen)"
 tm resize-window -t t -x 200 -y 60
 plot_rows() { screen | grep -c '^ *[0-9]* *[│┤]'; }
@@ -191,10 +199,10 @@ wait_for 'prompt'
 keys "LANG=C.UTF-8 $E --paused" Enter
 wait_for 'armature'
 keys C-z
-wait_for 'Stopped' && grep -q 'prompt' "$tmp/screen" && ! grep -q 'armature' "$tmp/screen"
+wait_for 'Stopped' 'prompt' && ! grep -q 'armature' "$tmp/screen"
 ok $? "Ctrl-Z suspends the dashboard and gives the shell its screen back" "$(screen)"
 keys fg Enter
-wait_for 'armature' && grep -q 'PAUSED' "$tmp/screen"
+wait_for 'armature' 'PAUSED'
 ok $? "fg resumes it" "$(screen)"
 keys q
 wait_for 'prompt' && keys "stty -a | tr ' ;' '\\n\\n' | grep -E '^-?(icanon|echo)\$' | tr '\\n' ' '; echo MO''DES" Enter
@@ -203,7 +211,7 @@ ok $? "and q leaves the shell's terminal sane" "$(screen)"
 
 # --- The end of the run. ---
 start 100x30 "$E --schedule j227a-b --rate max"
-wait_for 'The schedule is done' && grep -Eq 'J2951 %  +ER [-+][0-9.]+ DR' "$tmp/screen" && grep -q 'r  drive again' "$tmp/screen"
+wait_for 'The schedule is done' 'J2951 %  +ER [-+][0-9.]+ DR' 'r  drive again'
 ok $? "at the fastest rate a schedule runs to its end-of-run panel" "$(screen)"
 keys r
 wait_for 'Start again\?  s saves first, y starts over, any other key goes back' && keys y && wait_for 'a new drive'
@@ -222,7 +230,7 @@ function control(s)
 end
 LUA
 start 100x30 "$E --controller lua:mine.lua --paused"
-wait_for 'driver: lua mine.lua' && grep -q 'driver   lua mine.lua' "$tmp/screen"
+wait_for 'driver: lua mine\.lua' 'driver   lua mine\.lua'
 ok $? "--controller lua:FILE drives from the start, named on the title and the gauges" "$(screen)"
 keys m
 wait_for 'driver: you'
@@ -230,7 +238,7 @@ keys u
 wait_for 'lua mine.lua drives, sampling at 8 Hz' && wait_for 'driver: lua mine.lua'
 ok $? "m takes the wheel, u gives it back to your controller" "$(screen)"
 keys '?'
-wait_for 'your controller drives' && grep -q 'u  *your controller drives (--controller lua:FILE, exec:CMD)' "$tmp/screen"
+wait_for 'u  *your controller drives \(--controller lua:FILE, exec:CMD\)'
 ok $? "the help names the key for your controller" "$(screen)"
 keys x
 i=0
@@ -250,7 +258,7 @@ function control(s)
 end
 LUA
 start 100x30 "$E --schedule j227a-c --controller lua:p.lua --rate max"
-wait_for 'The schedule is done' && keys s && wait_for 'saved to evsim-drive-'
+wait_for 'The schedule is done' && keys s && wait_for 'saved to evsim-drive-[0-9-]*\.evrec'
 saved=$(sed -n 's/.*saved to \(evsim-drive-[0-9-]*\.evrec\).*/\1/p' "$tmp/screen" | head -1)
 keys q
 mv "$tmp/p.lua" "$tmp/p.lua.away"
@@ -284,7 +292,7 @@ tm capture-pane -e -p -t t >"$tmp/mono"
 ok $? "--no-color too" "$(head -5 "$tmp/mono")"
 DASH_LANG=C
 start 100x30 "$E --paused"
-wait_for 'armature' && s=$(screen) && ! echo "$s" | has_braille && ! echo "$s" | has_blocks && echo "$s" | grep -q 'battery  #'
+wait_for 'armature' 'battery  #' && ! has_braille <"$tmp/screen" && ! has_blocks <"$tmp/screen"
 ok $? "in a plain C locale the dashboard is clean ASCII" "$(screen)"
 unset DASH_LANG
 

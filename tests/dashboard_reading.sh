@@ -86,20 +86,18 @@ ok $? "NO_COLOR: the band dim, your speed bold, outside the band underlined" "$(
 # --- Boxes fit 80x24. ---
 start 80x24 "$E --paused"
 wait_for 't 0.0 s' && keys '?'
-wait_for 'Down for more' && tail -2 "$tmp/screen" | head -1 | grep -q '└─*┘' \
-    && grep -q '│ Up k / Down j' "$tmp/screen"
+wait_for 'Down for more' '│ Up k / Down j' && tail -2 "$tmp/screen" | head -1 | grep -q '└─*┘'
 ok $? "80x24: the help fits, its frame whole, and says it scrolls" "$(screen)"
 keys NPage
-wait_for 'Up scrolls back' && grep -q 'q               quit' "$tmp/screen" \
-    && grep -q 'the brake; PgUp or a digit lifts the foot off it' "$tmp/screen"
+wait_for 'Up scrolls back' 'q               quit' \
+    'the brake; PgUp or a digit lifts the foot off it'
 ok $? "PgDn scrolls it to its last line" "$(screen)"
 keys x
 wait_for 'armature' && ! grep -q 'keys ─' "$tmp/screen"
 ok $? "any other key closes it" "$(screen)"
 keys h
-wait_for 'Any key closes' && grep -q 'operator (now)' "$tmp/screen" \
-    && grep -q 'micro 2 (now)' "$tmp/screen" && grep -q 'LQR case 8 (now)' "$tmp/screen" \
-    && grep -q 'distance per discharge' "$tmp/screen" && grep -q '└─*┘' "$tmp/screen"
+wait_for 'Any key closes' 'operator \(now\)' 'micro 2 \(now\)' 'LQR case 8 \(now\)' \
+    'distance per discharge' '└─*┘'
 ok $? "80x24: h on a fresh install runs the controllers, its box whole" "$(screen)"
 keys z
 wait_for 'armature' && ! grep -q 'history: this deck' "$tmp/screen"
@@ -112,8 +110,8 @@ wait_for 'Quit\?' && keys x && wait_for 'armature' && ! grep -q 'Quit\?' "$tmp/s
     && ! grep -q 'EXIT=' "$tmp/screen"
 ok $? "q, then any other key: back to the drive" "$(screen)"
 keys r
-wait_for 'Start again\?' && keys 7 && wait_for 'armature' && ! grep -q 'Start again' "$tmp/screen" \
-    && grep -q 't 1.0 s' "$tmp/screen" && grep -q 'pedal .* 0 of 5' "$tmp/screen"
+wait_for 'Start again\?' && keys 7 && wait_for 'armature' 't 1\.0 s' 'pedal .* 0 of 5' \
+    && ! grep -q 'Start again' "$tmp/screen"
 ok $? "r, then any other key: back, the key not taken as a pedal" "$(screen)"
 
 # --- Digits mean steps: N is step N, and past the top, the top. ---
@@ -121,14 +119,14 @@ keys 3
 wait_for 'pedal .* 3 of 5'
 ok $? "3 is step 3 on the five-step car" "$(screen)"
 keys 5
-wait_for 'pedal .* 5 of 5' && grep -q 'stage *deck, 5 steps' "$tmp/screen"
+wait_for 'pedal .* 5 of 5' 'stage *deck, 5 steps'
 ok $? "5 is step 5 (the stage says 'deck, 5 steps')" "$(screen)"
 keys 0
 wait_for 'pedal .* 0 of 5'
 ok $? "0 is off" "$(screen)"
 keys q y
 start 100x30 "$E --paused $EVSIM_SRCDIR/decks/testbed-chopper.deck"
-wait_for 't 0.0 s' && keys 5 && wait_for 'pedal .* 10 of 20' && grep -q 'deck, chopper' "$tmp/screen"
+wait_for 't 0.0 s' && keys 5 && wait_for 'pedal .* 10 of 20' 'deck, chopper'
 ok $? "on a chopper a digit is tenths: 5 is half" "$(screen)"
 keys q y
 
@@ -137,16 +135,15 @@ DATA="$tmp/shared"
 start 80x24 "$E --paused --schedule j227a-b"
 wait_for 't 0.0 s' && keys 9 '>' '>' c c c
 wait_for 'driver: micro 3' && keys p + + + + + + + + + +
-wait_for 'The schedule is done: the whole drive' && grep -Eq 'driven by +micro 3 9[0-9] %, you [0-9] %' "$tmp/screen" \
-    && grep -q '^who  *micro 3' "$tmp/screen" && grep -q 'r  drive again     s  save the drive' "$tmp/screen" \
-    && grep -Eq 'J2951 %  +ER [-+][0-9.]+ DR' "$tmp/screen"
+wait_for 'The schedule is done: the whole drive' 'driven by +micro 3 9[0-9] %, you [0-9] %' \
+    '^who  *micro 3' 'r  drive again     s  save the drive' 'J2951 %  +ER [-+][0-9.]+ DR'
 ok $? "at the end the whole drive in one picture: who drove it, and the keys that work" "$(screen)"
 runs
 run_has "$(sgr 33)" && run_has "$(sgr 32)"
 ok $? "the whole drive's picture has the schedule and your speed in their colours" "$(shown)"
 keys h
-wait_for 'Any key closes' && grep -Eq '│ micro 3  +1 ' "$tmp/screen" && ! grep -q '│ you ' "$tmp/screen" \
-    && grep -q 'against the operator' "$tmp/screen"
+wait_for 'Any key closes' '│ micro 3  +1 ' 'against the operator' \
+    && ! grep -q '│ you ' "$tmp/screen"
 ok $? "the history keeps it as micro 3's, not yours" "$(screen)"
 keys x r
 wait_for 'Start again\?' && keys y
@@ -160,12 +157,12 @@ unset DATA
 DATA="$tmp/again"
 start 100x30 "$E --paused --schedule j227a-b"
 wait_for 't 0.0 s' && keys 9 '>' '>' '>' '>' '>' '>'
-wait_for 't 6.0 s' && keys s && wait_for 'saved to evsim-drive-'
+wait_for 't 6.0 s' && keys s && wait_for 'saved to evsim-drive-[0-9-]*\.evrec'
 first=$(sed -n 's/.*saved to \(evsim-drive-[0-9-]*\.evrec\).*/\1/p' "$tmp/screen" | head -1)
 sleep 1.1   # the next drive's file is named by the second
 keys r
 wait_for 'a new drive: you drive' && keys 9 + + + + + + + + + +
-wait_for 'The schedule is done' && keys PPage && keys s && wait_for 'saved to evsim-drive-'
+wait_for 'The schedule is done' && keys PPage && keys s && wait_for 'saved to evsim-drive-[0-9-]*\.evrec'
 second=$(sed -n 's/.*saved to \(evsim-drive-[0-9-]*\.evrec\).*/\1/p' "$tmp/screen" | head -1)
 keys q
 wait_for 'EXIT=0' && grep -q "the drive is saved in $second" "$tmp/screen"
@@ -190,11 +187,11 @@ keys q q
 
 # --- A replay seeks like a player: a drive micro 2 made, saved. ---
 start 100x30 "$E --schedule j227a-b --controller micro:2 --rate max"
-wait_for 'The schedule is done' && keys s && wait_for 'saved to evsim-drive-'
+wait_for 'The schedule is done' && keys s && wait_for 'saved to evsim-drive-[0-9-]*\.evrec'
 saved=$(sed -n 's/.*saved to \(evsim-drive-[0-9-]*\.evrec\).*/\1/p' "$tmp/screen" | head -1)
 keys q
 start 100x30 "$E replay --paused $saved"
-wait_for 't 0.0 s' && grep -q 'driver: micro 2' "$tmp/screen"
+wait_for 't 0\.0 s' 'driver: micro 2'
 ok $? "a replay names its driver from t = 0" "$(screen)"
 keys End
 wait_for 't 72.0 s' && wait_for 'r  play again'
@@ -210,11 +207,10 @@ wait_for 'time, s:' && keys 3 0 Enter
 wait_for 't 30.0 s' && wait_for '█+░+ 30/72 s'
 ok $? "t and a typed time go there; the status line's bar shows where" "$(screen)"
 keys t 4 x
-wait_for 'armature' && ! grep -q 'time, s:' "$tmp/screen" && grep -q 't 30.0 s' "$tmp/screen"
+wait_for 'armature' 't 30\.0 s' && ! grep -q 'time, s:' "$tmp/screen"
 ok $? "any other key leaves the time unentered" "$(screen)"
 keys w
-wait_for 'The recording: the whole drive, the replay at 30.0 s ▲' \
-    && grep -Eq 'time +72.0 s' "$tmp/screen"
+wait_for 'The recording: the whole drive, the replay at 30.0 s ▲' 'time +72.0 s'
 ok $? "w: the whole recording in one picture, the replay's place marked" "$(screen)"
 keys w
 wait_for 'armature'

@@ -35,7 +35,7 @@ done
 
 # The next start offers the drive back, whatever stopped it.
 DATA=$tmp/data-SEGV start 100x30 "$E"
-wait_for 'a drive was cut short' && grep -q 'stopped at 5.0 s' "$tmp/screen"
+wait_for 'a drive was cut short' 'stopped at 5\.0 s'
 ok $? "after a crash the next start offers the drive back" "$(screen)"
 keys d q
 wait_for 'MODES'

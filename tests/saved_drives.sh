@@ -167,10 +167,7 @@ ok $? "a corrupt database: runs go on with a warning, history says what is wrong
 start "$E --schedule j227a-b --paused"
 wait_for 'PAUSED'
 keys h
-# The view is drawn top to bottom: its last line first, then what is above it
-# (a capture can catch a screen half drawn).
-wait_for 'Any key closes' && wait_for 'history: this deck and schedule' && grep -q 'you ' "$tmp/screen" \
-    && grep -q 'micro 2' "$tmp/screen" && grep -q 'operator' "$tmp/screen" && grep -q 'change %' "$tmp/screen"
+wait_for 'Any key closes' 'history: this deck and schedule' 'you ' 'micro 2' 'operator' 'change %'
 ok $? "h shows your drives beside the controllers' runs, in Table IV's shape" "$(screen)"
 keys x g
 wait_for 'racing your best' && wait_for 'ghost'
@@ -184,7 +181,7 @@ start "$E --schedule j227a-b --paused --ghost $saved"
 wait_for 'racing evsim-drive-' && ! grep -q 'no longer drives' "$tmp/screen"
 ok $? "--ghost FILE races a recording" "$(screen)"
 keys '>' '>' '>' '>' '>' '>' '>' '>' '>' '>'
-wait_for 't 10.0 s' && grep -q '┄┄ ghost' "$tmp/screen"
+wait_for 't 10\.0 s' '┄┄ ghost'
 tm capture-pane -e -p -t t >"$tmp/attrs"
 LC_ALL=C grep -q "$(printf '\033')\\[35m\($(printf '\033')\\[[0-9;]*m\)*$(printf '\342')[$(printf '\240-\243')]" "$tmp/attrs"
 ok $? "the ghost is a line of its own: dashed in the legend, magenta on the trace" "$(cat -v "$tmp/attrs" | head -20)"
@@ -194,7 +191,7 @@ wait_for 'DONE'
 # the ghost still runs, and the status line says it is not the drive that was.
 sed 's/^\(result [0-9]* [^ ]* \)[^ ]*/\199.5/' "$saved" >"$tmp/other.evrec"
 start "$E --schedule j227a-b --paused --ghost $tmp/other.evrec"
-wait_for 'racing other.evrec' && grep -q 'no longer drives as it went' "$tmp/screen"
+wait_for 'racing other\.evrec' 'no longer drives as it went'
 ok $? "a ghost that no longer drives as it went says so" "$(screen)" "$(grep '^result' "$tmp/other.evrec")"
 keys q
 wait_for 'DONE'
@@ -211,7 +208,7 @@ wait_for 'DONE'
 ls "$DATA"/evsim/journal/drive-*.journal >/dev/null 2>&1
 ok $? "a drive killed with -9 leaves its journal" "$(ls -R "$DATA" 2>&1)"
 start "XDG_DATA_HOME=$DATA $E"
-wait_for 'a drive was cut short' && grep -q 'over FUDS, stopped at 12.0 s' "$tmp/screen"
+wait_for 'a drive was cut short' 'over FUDS, stopped at 12\.0 s'
 ok $? "the next start offers to recover it" "$(screen)"
 keys r
 wait_for 'recovered at 12.0 s' && wait_for 'PAUSED' && wait_for 'pedal .* 3 of 5'

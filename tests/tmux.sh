@@ -4,8 +4,11 @@
 #   new_server    the next server (no race with the last one's exit)
 #   tm ARGS       tmux on the current server
 #   screen        the pane's text;  keys KEYS...  send them
-#   wait_for RE   until the screen matches (grep -E), 20 s at most; the
-#                 screen it matched is in $tmp/screen
+#   wait_for RE...  until one capture of the screen matches every RE
+#                 (grep -E), 20 s at most; that capture is in $tmp/screen.
+#                 A frame reaches the pane in pieces (the pty hands tmux a
+#                 few kilobytes at a time), so what one frame draws is
+#                 asked of one capture, never matched once and grepped after.
 #   dash_pid      the process the pane's shell runs
 #   need_tmux     a failing test and the end, where there is no tmux
 #   start SIZE CMD  a fresh session running CMD, reporting its end
@@ -33,11 +36,17 @@ wait_for() {
     i=0
     while [ $i -lt 200 ]; do
         screen >"$tmp/screen"
-        grep -q -E -- "$1" "$tmp/screen" && return 0
+        screen_has "$@" && return 0
         sleep 0.1
         i=$((i + 1))
     done
     return 1
+}
+# Does $tmp/screen match every RE given?
+screen_has() {
+    for wf_re in "$@"; do
+        grep -q -E -- "$wf_re" "$tmp/screen" || return 1
+    done
 }
 dash_pid() { pgrep -P "$(tm display-message -p -t t '#{pane_pid}')" | head -1; }
 
