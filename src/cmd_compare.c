@@ -366,7 +366,7 @@ static int cmd_compare_exec(int argc, char **argv)
      * fuel would pay for the coarse stages' climbs and the range would no
      * longer compare the stages.  (Table VII's cases share one stage.) */
     electric = setup.deck.cfg;
-    electric.hybrid.engage_kmh = INFINITY;
+    electric.hybrid.engage_kmh = HUGE_VAL;
     find_rows(&rows, &setup.driver);
     for (int f = 0; f < rows.n4; f++) {
         for (int k = 0; k < 3; k++) {

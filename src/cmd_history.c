@@ -127,7 +127,7 @@ static void print_run(void *ctx, const struct history_run *r)
         const struct sim_quality q = { .violations = r->violations,
                                        .violation_s = r->violation_s, .er = r->er, .dr = r->dr,
                                        .eer = r->eer, .ascr = r->ascr, .iwr = r->iwr,
-                                       .rmsse_kmh = r->rmsse_kmh, .excused_s = NAN };
+                                       .rmsse_kmh = r->rmsse_kmh, .excused_s = (double)NAN };
 
         printf("%s{\"id\": %lld, ", p->n == 0 ? "" : ", ", r->id);
         report_json_string(stdout, "at", r->at, true);

@@ -214,7 +214,8 @@ static int print_segment(const struct sim_lqr *g, int segment, bool json)
 static int cmd_lqr_exec(int argc, char **argv)
 {
     struct lqr_args a = {
-        .case_no = 0, .test = -1, .segment = SEGMENT_NONE, .q11 = NAN, .q22 = NAN, .r = NAN,
+        .case_no = 0, .test = -1, .segment = SEGMENT_NONE,
+        .q11 = (double)NAN, .q22 = (double)NAN, .r = (double)NAN,
         .dt = 0.05, .duration = 20.0, .json = false,
     };
     const struct option_group groups[] = { { lqr_options, take_arg, &a } };

@@ -546,7 +546,7 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
             return 1;
         }
         for (long long i = 0; i < sw->total; i++)
-            e.z[i] = NAN;
+            e.z[i] = (double)NAN;
     }
     /* The rows go to the standard output unless a file or the map takes it. */
     if (own->json || (own->csv != NULL && strcmp(own->csv, "-") == 0)

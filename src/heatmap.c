@@ -40,7 +40,7 @@ static void cell(FILE *f, int k, bool color)
 void heatmap_print(FILE *f, const struct heatmap *h)
 {
     char label[32], ylab[MAX_CELLS][16];
-    double lo = INFINITY, hi = -INFINITY;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
     int lw = (int)strlen(h->y_name), cols, rows, cw;
 
     for (int i = 0; i < h->nx * h->ny; i++) {

@@ -147,7 +147,7 @@ static double time_to(const struct trace *tr, double kmh)
         if (tr->v[i] >= kmh)
             return tr->t[i];
     }
-    return INFINITY;
+    return HUGE_VAL;
 }
 
 /* Fig 23: every case settles at the 40 km/h set point (Eq 67-68 make it the
@@ -188,7 +188,7 @@ static void hill_response(void **state)
     for (int c = 0; c < 3; c++) {
         struct trace tr = { .n = 0 };
         struct sim_lqr g;
-        double low = INFINITY;
+        double low = HUGE_VAL;
 
         assert_int_equal(sim_lqr_case(cases[c], &g), SIM_OK);
         assert_int_equal(sim_lqr_response(&g, SIM_LQR_HILL, 0.05, 20.0, keep, &tr), SIM_OK);
@@ -335,7 +335,7 @@ static void table7_bad_arguments(void **state)
     assert_int_equal(sim_lqr_segment(&g, cruise, 301.0, 100.0, &f), SIM_EDECK);
     assert_int_equal(sim_lqr_segment(&g, cruise, 0.0, 100.0, &f), SIM_EDECK);
     assert_int_equal(sim_lqr_segment(&g, cruise, 300.0, 0.0, &f), SIM_EDECK);
-    assert_int_equal(sim_lqr_segment(&g, cruise, 300.0, NAN, &f), SIM_EDECK);
+    assert_int_equal(sim_lqr_segment(&g, cruise, 300.0, (double)NAN, &f), SIM_EDECK);
     sim_schedule_free(cruise);
 }
 

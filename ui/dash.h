@@ -144,7 +144,7 @@ bool dash_load_ghost(struct dash *d, const char *path);
 bool dash_ghost_best(struct dash *d);
 void dash_ghost_free(struct dash *d);
 
-/* The rate's factor (INFINITY for as fast as it goes) and its label. */
+/* The rate's factor (infinite for as fast as it goes) and its label. */
 double dash_rate_factor(int rate);
 const char *dash_rate_label(int rate, bool unicode);
 

@@ -35,7 +35,7 @@
 #define HELD_WAIT_MS 250             /* waiting for a key while held: still see signals */
 #define MESSAGE_S 4.0
 
-static const double rates[DASH_RATES] = { 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64, INFINITY };
+static const double rates[DASH_RATES] = { 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64, HUGE_VAL };
 static const char *const rate_utf8[DASH_RATES] = {
     "\u00bc\u00d7", "\u00bd\u00d7", "1\u00d7", "2\u00d7", "4\u00d7", "8\u00d7",
     "16\u00d7", "32\u00d7", "64\u00d7", "max"

@@ -116,10 +116,10 @@ static void column_span(const struct plot *p, int x, double *from, double *to)
 static void span_band(const struct session *s, double from, double to, double *smin,
                       double *smax, double *lo, double *hi)
 {
-    double bmin = INFINITY, bmax = -INFINITY;
+    double bmin = HUGE_VAL, bmax = -HUGE_VAL;
 
-    *smin = INFINITY;
-    *smax = -INFINITY;
+    *smin = HUGE_VAL;
+    *smax = -HUGE_VAL;
     for (double t = from - SIM_TOLERANCE_WINDOW_S; t <= to + SIM_TOLERANCE_WINDOW_S + 1e-9;
          t += SPAN_STEP_S) {
         double v = session_schedule_kmh(s, fmax(t, 0.0));
@@ -149,8 +149,8 @@ void plot_schedule(struct plot *p, const struct session *s, bool span)
         column_span(p, x, &from, &to);
         t = 0.5 * (from + to);
         if (t < 0.0) {
-            p->band_lo[x] = -INFINITY;
-            p->band_hi[x] = INFINITY;
+            p->band_lo[x] = -HUGE_VAL;
+            p->band_hi[x] = HUGE_VAL;
             p->band_top[x] = p->band_bottom[x] = -1;
             continue;
         }
