@@ -7,6 +7,12 @@ AC_CONFIG_HEADERS([build-config.h])
 AM_INIT_AUTOMAKE([1.16 foreign subdir-objects -Wall -Werror color-tests])
 AM_SILENT_RULES([yes])
 
+# EVSIM_ENABLE_CHOICE(VAR, OPTION, CHOICES): --enable-OPTION=X for an X not in
+# CHOICES stops configure, rather than being taken quietly as one of them.
+m4_define([EVSIM_ENABLE_CHOICE],
+  [AS_CASE([" $3 "], [*" $enable_$1 "*], [],
+    [AC_MSG_ERROR([--enable-$2=$enable_$1: expected one of: $3])])])
+
 # A C11 compiler and a static-library archiver for the simulation core.
 AC_PROG_CC
 AS_CASE([$ac_cv_prog_cc_c11], [no], [AC_MSG_ERROR([evsim needs a C11 compiler])])
@@ -45,6 +51,7 @@ AC_ARG_ENABLE([static-libs],
   [AS_HELP_STRING([--disable-static-libs],
     [link ncursesw, GSL, inih, Lua and SQLite as shared libraries])],
   [], [enable_static_libs=auto])
+EVSIM_ENABLE_CHOICE([static_libs], [static-libs], [yes no auto])
 AS_IF([test "x$enable_static_libs" != xno], [
   evsim_static_ok=yes
   # VAR_LIBS becomes the module's archives, then the C library's own parts
@@ -104,6 +111,7 @@ m4_foreach_w([flag], [-Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
 AC_ARG_ENABLE([werror],
   [AS_HELP_STRING([--enable-werror], [treat compiler warnings as errors])],
   [], [enable_werror=no])
+EVSIM_ENABLE_CHOICE([werror], [werror], [yes no])
 AS_IF([test "x$enable_werror" = xyes],
   [EVSIM_WARN_CFLAGS="$EVSIM_WARN_CFLAGS -Werror"])
 AC_SUBST([EVSIM_WARN_CFLAGS])
@@ -115,6 +123,7 @@ AC_SUBST([EVSIM_WARN_CFLAGS])
 AC_ARG_ENABLE([sanitizers],
   [AS_HELP_STRING([--enable-sanitizers], [build with ASan and UBSan])],
   [], [enable_sanitizers=no])
+EVSIM_ENABLE_CHOICE([sanitizers], [sanitizers], [yes no])
 EVSIM_SAN_CFLAGS=""
 AS_IF([test "x$enable_sanitizers" = xyes], [
   EVSIM_SAN_CFLAGS="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer -g"
@@ -135,6 +144,7 @@ AM_CONDITIONAL([SANITIZERS], [test "x$enable_sanitizers" = xyes])
 AC_ARG_ENABLE([fuzzing],
   [AS_HELP_STRING([--enable-fuzzing], [build the libFuzzer harnesses (CC=clang); make fuzz-smoke runs them])],
   [], [enable_fuzzing=no])
+EVSIM_ENABLE_CHOICE([fuzzing], [fuzzing], [yes no])
 AS_IF([test "x$enable_fuzzing" = xyes], [
   EVSIM_SAN_CFLAGS="-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer -g"
   evsim_save_CFLAGS=$CFLAGS
@@ -165,6 +175,7 @@ AC_SUBST([EVSIM_SAN_CFLAGS])
 AC_ARG_ENABLE([lto],
   [AS_HELP_STRING([--disable-lto], [build the simulation core without link-time optimisation])],
   [], [enable_lto=yes])
+EVSIM_ENABLE_CHOICE([lto], [lto], [yes no])
 EVSIM_CORE_CFLAGS=""
 AS_IF([test "x$enable_lto" = xyes && test "x$enable_sanitizers" != xyes && test "x$enable_fuzzing" != xyes], [
   # The core is an archive: $AR and $RANLIB must index the LTO objects
