@@ -122,7 +122,7 @@ MODEL_TESTS = \
 	tests/test_deck tests/test_schedule tests/test_engine tests/test_card \
 	tests/test_lqr tests/test_quality tests/test_driver \
 	tests/test_session tests/test_ui tests/test_savefile tests/test_history \
-	tests/test_user_controller tests/test_property tests/test_fixed
+	tests/test_user_controller tests/test_property tests/test_fixed tests/test_solve
 # tests/lqr_segment_ref: an independent simulation that controllers_cli.sh
 # holds `evsim lqr --segment` against (a helper, not a test of its own).
 check_PROGRAMS = $(MODEL_TESTS) tests/lqr_segment_ref
@@ -181,6 +181,9 @@ tests_test_session_LDADD = $(APP_TEST_LIBS)
 tests_test_fixed_SOURCES = tests/test_fixed.c tests/ensure.h
 tests_test_fixed_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_fixed_LDADD = $(APP_TEST_LIBS)
+tests_test_solve_SOURCES = tests/test_solve.c tests/ensure.h
+tests_test_solve_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_solve_LDADD = $(TEST_LIBS)
 tests_test_savefile_SOURCES = tests/test_savefile.c tests/ensure.h
 tests_test_savefile_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_savefile_LDADD = $(APP_TEST_LIBS)
