@@ -21,11 +21,20 @@ lit() {
     grep -o "$(printf '\033')\\[[0-9;]*m[^$(printf '\033')]*$1" "$tmp/attrs" \
         | grep -Eq '[[;]4[13][;m]'
 }
-# Until it is lit (a frame arrives in pieces), 20 s at most.
+# Until it is lit, or out (a frame arrives in pieces), 20 s at most.
 wait_lit() {
     i=0
     while [ $i -lt 200 ]; do
         lit "$1" && return 0
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
+wait_unlit() {
+    i=0
+    while [ $i -lt 200 ]; do
+        lit "$1" || return 0
         sleep 0.1
         i=$((i + 1))
     done
@@ -60,7 +69,7 @@ ok $? "a full pedal from rest starts on step 1 within the motor's 400 A ($a A), 
 keys '>' '>'
 wait_for 't 2.1 s' 'step .* 5 of 5' 'armature .* [0-9]+/400 A' \
     && a=$(sed -n 's/.*armature .* \([0-9][0-9]*\)\/400 A.*/\1/p' "$tmp/screen") \
-    && [ -n "$a" ] && [ "$a" -le 400 ] && ! lit 'CURRENT LIMIT'
+    && [ -n "$a" ] && [ "$a" -le 400 ] && wait_unlit 'CURRENT LIMIT'
 ok $? "as the car gathers speed the stage lets the pedal's step in ($a A), CURRENT LIMIT out" \
     "$(cat "$tmp/attrs")"
 keys q y
@@ -160,10 +169,13 @@ tm resize-window -t t -x 80 -y 24
 wait_for 'armature' 'OUT OF BAND' 'time '
 ok $? "at 80x24 everything still fits" "$(screen)"
 tm resize-window -t t -x 200 -y 60
-plot_rows() { screen | grep -c '^ *[0-9]* *[│┤]'; }
+# The trace's rows and the gauges, asked of one capture (a 200x60 frame is
+# tens of kilobytes, and reaches the pane in pieces).
+plot_rows() { grep -c '^ *[0-9]* *[│┤]' "$tmp/screen"; }
+grown() { screen >"$tmp/screen"; [ "$(plot_rows)" -ge 40 ] && grep -q 'armature' "$tmp/screen"; }
 i=0
-while [ "$(plot_rows)" -lt 40 ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
-[ "$(plot_rows)" -ge 40 ] && screen | grep -q 'armature'
+until grown || [ $i -ge 200 ]; do sleep 0.1; i=$((i + 1)); done
+grown
 ok $? "at 200x60 the trace grows ($(plot_rows) rows)" "$(screen)"
 tm resize-window -t t -x 60 -y 20
 wait_for 'too small'

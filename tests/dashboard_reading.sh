@@ -30,6 +30,18 @@ run_has() {
     done
     [ -s "$tmp/match" ]
 }
+# wait_runs RE...: runs, until one matches every RE (a frame arrives in
+# pieces, so its last rows may not be drawn yet), 20 s at most.
+wait_runs() {
+    i=0
+    while [ $i -lt 200 ]; do
+        runs
+        run_has "$@" && return 0
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
 shown() { cat -v "$tmp/runs"; }
 # An SGR sequence holding parameter P: ESC[P m, ESC[..;P;..m.
 sgr() { printf '%s' "\\[([0-9;]*;)?$1(;[0-9;]*)?m"; }
@@ -50,7 +62,7 @@ in_and_out() {
 for size in 120x40 80x24; do
     start $size "$E --paused"
     in_and_out
-    runs
+    wait_runs "$(sgr 4)"
     run_has "$(sgr '(4[0-7]|48;5;[0-9]+)')"
     ok $? "$size: the band is a shaded corridor (a background colour)" "$(shown)"
     run_has "$(sgr 33)"
@@ -67,7 +79,7 @@ done
 # edges, in blue, and nothing has a background.
 start 100x30 "TERM=screen $E --paused"
 in_and_out
-runs
+wait_runs "$(sgr 4)"
 run_has "$(sgr 34)" && ! run_has "$(sgr '(4[0-7]|48;5;[0-9]+)')" && run_has "$(sgr 31)" "$(sgr 4)"
 ok $? "8 colours: the band is blue edges, no corridor; outside the band still red, underlined" \
     "$(shown)"
@@ -76,7 +88,7 @@ ok $? "8 colours: the band is blue edges, no corridor; outside the band still re
 # bold, outside the band underlined too, and no colour at all.
 start 100x30 "NO_COLOR=1 $E --paused"
 in_and_out
-runs
+wait_runs "$(sgr 4)"
 ! grep -q "$(sgr '(3[0-7]|4[0-7]|38;5;[0-9]+|48;5;[0-9]+)')" "$tmp/runs" \
     && ! grep -Eq "$esc\\[([0-9;]*;)?(3[0-7]|4[0-7])(;[0-9;]*)?m" "$tmp/attrs"
 ok $? "NO_COLOR: no colour anywhere on the screen" "$(shown)"
@@ -86,7 +98,7 @@ ok $? "NO_COLOR: the band dim, your speed bold, outside the band underlined" "$(
 # --- Boxes fit 80x24. ---
 start 80x24 "$E --paused"
 wait_for 't 0.0 s' && keys '?'
-wait_for 'Down for more' '│ Up k / Down j' && tail -2 "$tmp/screen" | head -1 | grep -q '└─*┘'
+wait_for 'Down for more' '│ Up k / Down j' '└─*┘' && tail -2 "$tmp/screen" | head -1 | grep -q '└─*┘'
 ok $? "80x24: the help fits, its frame whole, and says it scrolls" "$(screen)"
 keys NPage
 wait_for 'Up scrolls back' 'q               quit' \
@@ -106,12 +118,12 @@ ok $? "any key closes the history" "$(screen)"
 # --- Any other key goes back, in every dialog (a drive begun, to lose). ---
 keys '>'
 wait_for 't 1.0 s' && keys q
-wait_for 'Quit\?' && keys x && wait_for 'armature' && ! grep -q 'Quit\?' "$tmp/screen" \
+wait_for 'Quit\?' && keys x && wait_gone 'Quit\?' && wait_for 'armature' \
     && ! grep -q 'EXIT=' "$tmp/screen"
 ok $? "q, then any other key: back to the drive" "$(screen)"
 keys r
-wait_for 'Start again\?' && keys 7 && wait_for 'armature' 't 1\.0 s' 'pedal .* 0 of 5' \
-    && ! grep -q 'Start again' "$tmp/screen"
+wait_for 'Start again\?' && keys 7 && wait_gone 'Start again' \
+    && wait_for 'armature' 't 1\.0 s' 'pedal .* 0 of 5'
 ok $? "r, then any other key: back, the key not taken as a pedal" "$(screen)"
 
 # --- Digits mean steps: N is step N, and past the top, the top. ---
@@ -138,7 +150,7 @@ wait_for 'driver: micro 3' && keys p + + + + + + + + + +
 wait_for 'The schedule is done: the whole drive' 'driven by +micro 3 9[0-9] %, you [0-9] %' \
     '^who  *micro 3' 'r  drive again     s  save the drive' 'J2951 %  +ER [-+][0-9.]+ DR'
 ok $? "at the end the whole drive in one picture: who drove it, and the keys that work" "$(screen)"
-runs
+wait_runs "$(sgr 33)"
 run_has "$(sgr 33)" && run_has "$(sgr 32)"
 ok $? "the whole drive's picture has the schedule and your speed in their colours" "$(shown)"
 keys h
@@ -207,7 +219,7 @@ wait_for 'time, s:' && keys 3 0 Enter
 wait_for 't 30.0 s' && wait_for '█+░+ 30/72 s'
 ok $? "t and a typed time go there; the status line's bar shows where" "$(screen)"
 keys t 4 x
-wait_for 'armature' 't 30\.0 s' && ! grep -q 'time, s:' "$tmp/screen"
+wait_gone 'time, s:' && wait_for 'armature' 't 30\.0 s'
 ok $? "any other key leaves the time unentered" "$(screen)"
 keys w
 wait_for 'The recording: the whole drive, the replay at 30.0 s ▲' 'time +72.0 s'

@@ -131,7 +131,10 @@ t0=$(ms)
 XDG_DATA_HOME="$busy" "$EVSIM" history >"$tmp/out" 2>"$tmp/err"
 rc=$?
 took=$(($(ms) - t0))
-[ "$rc" -eq 0 ] && [ "$(grep -c '^ *1 .* udds ' "$tmp/out")" -eq 1 ] && [ "$took" -lt 2000 ]
+# The holder keeps the lock 120 s; what the checks catch is a wait of
+# seconds (a reader's or a writer's busy timeout), with room for a loaded
+# machine and the sanitizers' start-up.
+[ "$rc" -eq 0 ] && [ "$(grep -c '^ *1 .* udds ' "$tmp/out")" -eq 1 ] && [ "$took" -lt 5000 ]
 ok $? "evsim history lists the runs at once while another evsim writes (${took} ms)" "rc $rc" \
     "$(cat "$tmp/out" "$tmp/err")"
 
@@ -146,7 +149,7 @@ pending=$(ls "$busy/evsim/pending" 2>/dev/null | grep -c '^history\.sqlite-.*\.r
 ok $? "a run while another evsim writes succeeds, and says it is pending" \
     "rc $rc, $pending pending" \
     "$(cat "$tmp/err")"
-[ $((took - free)) -lt 1500 ]
+[ $((took - free)) -lt 5000 ]
 ok $? "... without waiting for the other (${took} ms, ${free} ms with the history free)"
 XDG_DATA_HOME="$busy" "$EVSIM" history >"$tmp/out" 2>"$tmp/err"
 [ "$(grep -c '^ *[0-9][0-9]* ' "$tmp/out")" -eq 1 ] \

@@ -5,7 +5,9 @@ terminal (so closing it sends no SIGHUP), draws, steps a drive, and then
 the terminal's far side is closed, so that its writes fail (EIO) and its
 reads see the end.  Prints how evsim ended and how long it took; exits 0
 if it ended within 10 s, on its own."""
+import glob
 import os
+import re
 import select
 import subprocess
 import sys
@@ -22,11 +24,12 @@ proc = subprocess.Popen([evsim, "--paused"], stdin=slave, stdout=slave, stderr=s
 os.close(slave)
 
 
-def read_for(seconds):
-    """What evsim wrote within seconds."""
+def read_until(done, seconds=20.0):
+    """What evsim wrote until done(what it wrote) holds, or seconds passed (a
+    slow build on a loaded machine takes its time; nothing here guesses it)."""
     got = b""
     end = time.time() + seconds
-    while time.time() < end:
+    while not done(got) and time.time() < end:
         r, _, _ = select.select([master], [], [], 0.1)
         if r:
             try:
@@ -36,13 +39,30 @@ def read_for(seconds):
     return got
 
 
-screen = read_for(2.0)
-if b"armature" not in screen:
-    print("evsim did not draw its dashboard:", screen[-200:])
+def stepped(_):
+    """Has the journal noted a step past t = 0 (it is written before the
+    frame that shows it)?"""
+    for path in glob.glob(os.path.join(data, "evsim", "journal", "drive-*.journal")):
+        with open(path, "rb") as f:
+            if re.search(rb"^at [1-9]", f.read(), re.MULTILINE):
+                return True
+    return False
+
+
+def fail(why, screen):
+    print(why, screen[-200:])
     proc.kill()
     sys.exit(1)
+
+
+screen = read_until(lambda got: b"armature" in got)
+if b"armature" not in screen:
+    fail("evsim did not draw its dashboard:", screen)
+# Three seconds at full pedal: a drive begun, so its journal is kept.
 os.write(master, b"9>>>")
-read_for(1.0)
+screen = read_until(stepped)
+if not stepped(screen):
+    fail("evsim did not step the drive:", screen)
 os.close(master)
 start = time.time()
 try:

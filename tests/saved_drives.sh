@@ -186,6 +186,7 @@ tm capture-pane -e -p -t t >"$tmp/attrs"
 LC_ALL=C grep -q "$(printf '\033')\\[35m\($(printf '\033')\\[[0-9;]*m\)*$(printf '\342')[$(printf '\240-\243')]" "$tmp/attrs"
 ok $? "the ghost is a line of its own: dashed in the legend, magenta on the trace" "$(cat -v "$tmp/attrs" | head -20)"
 keys q
+wait_for 'Quit\?' && keys y
 wait_for 'DONE'
 # A recording whose drive went otherwise (as one made by another evsim may):
 # the ghost still runs, and the status line says it is not the drive that was.

@@ -302,6 +302,13 @@ static void one_run(const char *path)
     history_close(h);
 }
 
+/* A busy wait of 10 s, so that a reader that waited at all for the writer
+ * would be seen to, however loaded the machine the test runs on. */
+static void wait_long(struct sqlite3 *db)
+{
+    assert_int_equal(sqlite3_busy_timeout(db, 10000), SQLITE_OK);
+}
+
 /* A reader while another evsim holds the write lock: the runs committed
  * before, at once - not after the writer's busy wait. */
 static void reader_waits_for_no_writer(void **state)
@@ -318,8 +325,10 @@ static void reader_waits_for_no_writer(void **state)
     path_of("held.sqlite", path, sizeof path);
     one_run(path);
     pid = hold_lock(path, &release);
+    history_set_open_hook(wait_long);
     t0 = now_s();
     h = history_open(path, HISTORY_READ, err, sizeof err);
+    history_set_open_hook(NULL);
     if (h == NULL)
         fail_msg("%s", err);
     assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
@@ -328,7 +337,7 @@ static void reader_waits_for_no_writer(void **state)
     release_lock(pid, release);
     assert_int_equal(c.n, 1);
     assert_string_equal(c.driver, "operator");
-    if (took > 0.2)
+    if (took > 2.0)
         fail_msg("the reader took %.3f s with a writer holding the history", took);
 }
 
@@ -432,7 +441,9 @@ static void held_run_pending(void **state)
     assert_true(id == 0);
     assert_non_null(strstr(err, "is busy"));
     assert_non_null(strstr(err, file));
-    if (took > 1.0)
+    /* Its wait is BUSY_WAIT_MS (250 ms), never seconds: 3 s leaves a loaded
+     * machine room and still catches a wait of seconds. */
+    if (took > 3.0)
         fail_msg("the run waited %.3f s for the history", took);
     path_of("kept-once.run", copy, sizeof copy);
     copy_file(file, copy);

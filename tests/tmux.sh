@@ -9,6 +9,8 @@
 #                 A frame reaches the pane in pieces (the pty hands tmux a
 #                 few kilobytes at a time), so what one frame draws is
 #                 asked of one capture, never matched once and grepped after.
+#   wait_gone RE  until a capture no longer matches RE (a box closed), 20 s
+#                 at most; that capture is in $tmp/screen
 #   dash_pid      the process the pane's shell runs
 #   need_tmux     a failing test and the end, where there is no tmux
 #   start SIZE CMD  a fresh session running CMD, reporting its end
@@ -37,6 +39,16 @@ wait_for() {
     while [ $i -lt 200 ]; do
         screen >"$tmp/screen"
         screen_has "$@" && return 0
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
+wait_gone() {
+    i=0
+    while [ $i -lt 200 ]; do
+        screen >"$tmp/screen"
+        grep -q -E -- "$1" "$tmp/screen" || return 0
         sleep 0.1
         i=$((i + 1))
     done
