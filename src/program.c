@@ -39,6 +39,7 @@ struct program {
     char last_words[200];            /* its last line on stderr */
     int status;                      /* as waitpid gave it, once reaped */
     bool reaped;
+    bool answered;                   /* it has answered once (its start-up is behind it) */
 };
 
 int program_split(const char *command, char *buf, size_t n, char **argv, int max,
@@ -424,8 +425,10 @@ static int program_ask(void *ctx, void *link, const char *line, char *reply, siz
     drain_err(pr, sv, 0);
     wrote = write_line(pr, line, until);
     got = wrote == -1 ? 0 : wrote == -2 ? -1 : read_line(pr, sv, until, reply, n);
-    if (got == 1)
+    if (got == 1) {
+        pr->answered = true;
         return 0;
+    }
     if (got == 2) {
         /* What it said is passed back as the answer, for the driver to
          * quote and refuse. */
@@ -442,9 +445,15 @@ static int program_ask(void *ctx, void *link, const char *line, char *reply, siz
         how_it_ended(pr, why, why_n);
         return -1;
     }
-    snprintf(why, why_n, wrote == -2 ? "it did not read its input within %g s"
-                                     : "it did not answer within %g s",
-             sv->timeout_s);
+    if (wrote == -2)
+        snprintf(why, why_n, "it did not read its input within %g s", sv->timeout_s);
+    else
+        /* The first answer waits for the program's start too (an
+         * interpreter, its imports), which may be what took the time. */
+        snprintf(why, why_n, "it did not answer within %g s%s", sv->timeout_s,
+                 pr->answered ? ""
+                              : " (its first answer waits for its start-up too; "
+                                "--controller-timeout SECONDS allows longer)");
     return -1;
 }
 

@@ -180,7 +180,8 @@ if command -v python3 >/dev/null 2>&1; then
     prog_bad "at t = 0.000 s it answered 'hello', not {\"accel\": A" 2 'import sys\nsys.stdin.readline()\nprint("hello", flush=True)\nimport time\ntime.sleep(30)\n'
     prog_bad "it answered '{\"accel\": \"full\"}'" 2 'import sys\nsys.stdin.readline()\nprint("{\\"accel\\": \\"full\\"}", flush=True)\n'
     prog_bad "it exited with status 3; its last words: 'giving up'" 1 'import sys\nsys.stdin.readline()\nsys.stderr.write("giving up\\n")\nsys.exit(3)\n'
-    prog_bad "it did not answer within 0.5 s" 1 'import sys, time\nsys.stdin.readline()\ntime.sleep(60)\n' --controller-timeout 0.5
+    prog_bad "at t = 0.000 s: it did not answer within 0.5 s (its first answer waits for its start-up too; --controller-timeout SECONDS allows longer)" 1 'import sys, time\nsys.stdin.readline()\ntime.sleep(60)\n' --controller-timeout 0.5
+    prog_bad "at t = 0.125 s: it did not answer within 0.5 s$" 1 'import sys, time\nsys.stdin.readline()\nprint("{\\"accel\\": 0.2}", flush=True)\nsys.stdin.readline()\ntime.sleep(60)\n' --controller-timeout 0.5
     prog_bad "at t = 12.000 s: it exited" 1 'import sys, json\nfor line in sys.stdin:\n    if json.loads(line)["t"] >= 12: sys.exit(0)\n    print("{\\"accel\\": 0.2, \\"brake\\": 0}", flush=True)\n'
     prog_bad "it answered '(a line longer than 4095 bytes)'" 2 'import sys\nsys.stdin.readline()\nprint("{\\"accel\\": 0.3}" + " " * 5000 + "x", flush=True)\n'
     prog_bad "it answered '(a line with a NUL byte in it)'" 2 'import sys\nsys.stdin.readline()\nsys.stdout.write("{\\"accel\\": 0.3}\\0junk\\n"); sys.stdout.flush()\nimport time; time.sleep(5)\n'
