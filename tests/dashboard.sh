@@ -21,25 +21,10 @@ lit() {
     grep -o "$(printf '\033')\\[[0-9;]*m[^$(printf '\033')]*$1" "$tmp/attrs" \
         | grep -Eq '[[;]4[13][;m]'
 }
+unlit() { ! lit "$1"; }
 # Until it is lit, or out (a frame arrives in pieces), 20 s at most.
-wait_lit() {
-    i=0
-    while [ $i -lt 200 ]; do
-        lit "$1" && return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
-wait_unlit() {
-    i=0
-    while [ $i -lt 200 ]; do
-        lit "$1" || return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
+wait_lit() { poll lit "$1"; }
+wait_unlit() { poll unlit "$1"; }
 
 # The value after a gauge's label: "speed     35.3 km/h" -> 35.3.
 gauge() { screen | sed -n "s/.* $1  *\\([-+]*[0-9][0-9.]*\\).*/\\1/p" | head -1; }
@@ -173,9 +158,7 @@ tm resize-window -t t -x 200 -y 60
 # tens of kilobytes, and reaches the pane in pieces).
 plot_rows() { grep -c '^ *[0-9]* *[│┤]' "$tmp/screen"; }
 grown() { screen >"$tmp/screen"; [ "$(plot_rows)" -ge 40 ] && grep -q 'armature' "$tmp/screen"; }
-i=0
-until grown || [ $i -ge 200 ]; do sleep 0.1; i=$((i + 1)); done
-grown
+poll grown
 ok $? "at 200x60 the trace grows ($(plot_rows) rows)" "$(screen)"
 tm resize-window -t t -x 60 -y 20
 wait_for 'too small'

@@ -32,16 +32,8 @@ run_has() {
 }
 # wait_runs RE...: runs, until one matches every RE (a frame arrives in
 # pieces, so its last rows may not be drawn yet), 20 s at most.
-wait_runs() {
-    i=0
-    while [ $i -lt 200 ]; do
-        runs
-        run_has "$@" && return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
+runs_have() { runs && run_has "$@"; }
+wait_runs() { poll runs_have "$@"; }
 shown() { cat -v "$tmp/runs"; }
 # An SGR sequence holding parameter P: ESC[P m, ESC[..;P;..m.
 sgr() { printf '%s' "\\[([0-9;]*;)?$1(;[0-9;]*)?m"; }

@@ -11,6 +11,7 @@
 #                 asked of one capture, never matched once and grepped after.
 #   wait_gone RE  until a capture no longer matches RE (a box closed), 20 s
 #                 at most; that capture is in $tmp/screen
+#   poll CMD...   until CMD succeeds, tried every 0.1 s, 20 s at most
 #   dash_pid      the process the pane's shell runs
 #   need_tmux     a failing test and the end, where there is no tmux
 #   start SIZE CMD  a fresh session running CMD, reporting its end
@@ -34,31 +35,27 @@ new_server() {
 trap 'tm kill-server 2>/dev/null; rm -rf "$tmp"; rm -f "${TMUX_TMPDIR:-/tmp}/tmux-$(id -u)/$tmux_base"-*' EXIT
 screen() { tm capture-pane -p -t t; }
 keys() { tm send-keys -t t "$@"; }
-wait_for() {
-    i=0
-    while [ $i -lt 200 ]; do
-        screen >"$tmp/screen"
-        screen_has "$@" && return 0
+poll() {
+    poll_i=0
+    while [ $poll_i -lt 200 ]; do
+        "$@" && return 0
         sleep 0.1
-        i=$((i + 1))
+        poll_i=$((poll_i + 1))
     done
     return 1
 }
-wait_gone() {
-    i=0
-    while [ $i -lt 200 ]; do
-        screen >"$tmp/screen"
-        grep -q -E -- "$1" "$tmp/screen" || return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
-# Does $tmp/screen match every RE given?
-screen_has() {
+wait_for() { poll capture_has "$@"; }
+wait_gone() { poll capture_lacks "$1"; }
+# A capture into $tmp/screen: does it match every RE given?  Does it lack RE?
+capture_has() {
+    screen >"$tmp/screen"
     for wf_re in "$@"; do
         grep -q -E -- "$wf_re" "$tmp/screen" || return 1
     done
+}
+capture_lacks() {
+    screen >"$tmp/screen"
+    ! grep -q -E -- "$1" "$tmp/screen"
 }
 dash_pid() { pgrep -P "$(tm display-message -p -t t '#{pane_pid}')" | head -1; }
 
