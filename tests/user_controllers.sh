@@ -171,17 +171,16 @@ if command -v python3 >/dev/null 2>&1; then
         # Time for Python to start, unless the timeout is what is tested.
         [ $# -eq 0 ] && set -- --controller-timeout 10
         start=$(date +%s)
-        "$E" run --controller "exec:python3 bad.py" "$@" --summary >bad.out 2>bad.err
+        "$E" run --controller "exec:python3 $tmp/bad.py" "$@" --summary >bad.out 2>bad.err
         rc=$?
         took=$(($(date +%s) - start))
-        [ $rc -eq "$rcw" ] && grep -q -- "$want" bad.err && ! pgrep -f "python3 bad.py" >/dev/null
+        [ $rc -eq "$rcw" ] && grep -q -- "$want" bad.err && ! pgrep -f "python3 $tmp/bad.py" >/dev/null
         ok $? "exec: $want (exit $rcw, in ${took}s, no child left)" "rc $rc" "$(cat bad.err)"
     }
     prog_bad "at t = 0.000 s it answered 'hello', not {\"accel\": A" 2 'import sys\nsys.stdin.readline()\nprint("hello", flush=True)\nimport time\ntime.sleep(30)\n'
     prog_bad "it answered '{\"accel\": \"full\"}'" 2 'import sys\nsys.stdin.readline()\nprint("{\\"accel\\": \\"full\\"}", flush=True)\n'
     prog_bad "it exited with status 3; its last words: 'giving up'" 1 'import sys\nsys.stdin.readline()\nsys.stderr.write("giving up\\n")\nsys.exit(3)\n'
     prog_bad "at t = 0.000 s: it did not answer within 0.5 s (its first answer waits for its start-up too; --controller-timeout SECONDS allows longer)" 1 'import sys, time\nsys.stdin.readline()\ntime.sleep(60)\n' --controller-timeout 0.5
-    prog_bad "at t = 0.125 s: it did not answer within 0.5 s$" 1 'import sys, time\nsys.stdin.readline()\nprint("{\\"accel\\": 0.2}", flush=True)\nsys.stdin.readline()\ntime.sleep(60)\n' --controller-timeout 0.5
     prog_bad "at t = 12.000 s: it exited" 1 'import sys, json\nfor line in sys.stdin:\n    if json.loads(line)["t"] >= 12: sys.exit(0)\n    print("{\\"accel\\": 0.2, \\"brake\\": 0}", flush=True)\n'
     prog_bad "it answered '(a line longer than 4095 bytes)'" 2 'import sys\nsys.stdin.readline()\nprint("{\\"accel\\": 0.3}" + " " * 5000 + "x", flush=True)\n'
     prog_bad "it answered '(a line with a NUL byte in it)'" 2 'import sys\nsys.stdin.readline()\nsys.stdout.write("{\\"accel\\": 0.3}\\0junk\\n"); sys.stdout.flush()\nimport time; time.sleep(5)\n'
@@ -198,14 +197,20 @@ prog_sh() {
     took=$(($(date +%s) - start))
     sleep 0.2
     [ $rc -eq "$rcw" ] && grep -qE -- "$want" sh.err && [ "$took" -le 20 ] \
-        && ! pgrep -f 'sleep 1234' >/dev/null
+        && ! pgrep -xf "sleep $nap" >/dev/null
     ok $? "exec: $cmd: $want (exit $rcw, in ${took}s, nothing left behind)" "rc $rc" "$(tail -3 sh.err)"
 }
+# What a program leaves behind is looked for by a sleep of a length this run
+# alone uses (another suite may be running on the machine).
+nap=$((100000 + $$))
 prog_sh "it did not answer within 1 s" 1 "sh -c 'yes flooding >&2'"
 prog_sh "it did not read its input within 1 s" 1 "sh -c 'while :; do echo {\\\"accel\\\":0.1}; done'"
+# Late after its first answer (a shell starts in a millisecond, so that one
+# is in time): no word of start-up.
+prog_sh "at t = 0.125 s: it did not answer within 1 s$" 1 "sh -c 'read l; echo {\\\"accel\\\":0.2}; read l; sleep $nap'"
 # The shell exits at once and its child holds the pipe: whether evsim sees the
 # exit or the silence first is the scheduler's; either way nothing is left.
-prog_sh "it (did not answer within 1 s|exited with status 0)" 1 "sh -c 'sleep 1234 & exit 0'"
+prog_sh "it (did not answer within 1 s|exited with status 0)" 1 "sh -c 'sleep $nap & exit 0'"
 "$E" run --controller "exec:./no-such-program --x" --summary >bad.out 2>bad.err
 [ $? -eq 2 ] && grep -q "cannot run './no-such-program': No such file or directory" bad.err
 ok $? "a program that is not there is refused at once" "$(cat bad.err)"
