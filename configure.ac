@@ -10,8 +10,10 @@ AM_SILENT_RULES([yes])
 # EVSIM_ENABLE_CHOICE(VAR, OPTION, CHOICES): --enable-OPTION=X for an X not in
 # CHOICES stops configure, rather than being taken quietly as one of them.
 m4_define([EVSIM_ENABLE_CHOICE],
-  [AS_CASE([" $3 "], [*" $enable_$1 "*], [],
-    [AC_MSG_ERROR([--enable-$2=$enable_$1: expected one of: $3])])])
+  [AS_CASE([$enable_$1], [*" "*|""], [evsim_choice=no], [evsim_choice=yes])
+   AS_CASE([" $3 "], [*" $enable_$1 "*], [], [evsim_choice=no])
+   AS_IF([test "x$evsim_choice" = xno],
+     [AC_MSG_ERROR([--enable-$2=$enable_$1: expected one of: $3])])])
 
 # A C11 compiler and a static-library archiver for the simulation core.
 AC_PROG_CC
