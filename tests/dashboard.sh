@@ -21,7 +21,8 @@ lit() {
     grep -o "$(printf '\033')\\[[0-9;]*m[^$(printf '\033')]*$1" "$tmp/attrs" \
         | grep -Eq '[[;]4[13][;m]'
 }
-unlit() { ! lit "$1"; }
+# Out: the label there, not lit.
+unlit() { ! lit "$1" && grep -q -- "$1" "$tmp/attrs"; }
 # Until it is lit, or out (a frame arrives in pieces), 20 s at most.
 wait_lit() { poll lit "$1"; }
 wait_unlit() { poll unlit "$1"; }

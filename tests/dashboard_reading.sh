@@ -210,8 +210,8 @@ keys Home t
 wait_for 'time, s:' && keys 3 0 Enter
 wait_for 't 30.0 s' && wait_for '█+░+ 30/72 s'
 ok $? "t and a typed time go there; the status line's bar shows where" "$(screen)"
-keys t 4 x
-wait_gone 'time, s:' && wait_for 'armature' 't 30\.0 s'
+keys t 4
+wait_for 'time, s: *4' && keys x && wait_gone 'time, s:' && wait_for 'armature' 't 30\.0 s'
 ok $? "any other key leaves the time unentered" "$(screen)"
 keys w
 wait_for 'The recording: the whole drive, the replay at 30.0 s ▲' 'time +72.0 s'

@@ -131,9 +131,9 @@ t0=$(ms)
 XDG_DATA_HOME="$busy" "$EVSIM" history >"$tmp/out" 2>"$tmp/err"
 rc=$?
 took=$(($(ms) - t0))
-# The holder keeps the lock 120 s; what the checks catch is a wait of
-# seconds (a reader's or a writer's busy timeout), with room for a loaded
-# machine and the sanitizers' start-up.
+# The holder keeps the lock 120 s; the checks catch a wait for it, with room
+# for a loaded machine and the sanitizers' start-up.  (test_history holds a
+# reader to no wait at all for the writer, and a pending run to 3 s.)
 [ "$rc" -eq 0 ] && [ "$(grep -c '^ *1 .* udds ' "$tmp/out")" -eq 1 ] && [ "$took" -lt 5000 ]
 ok $? "evsim history lists the runs at once while another evsim writes (${took} ms)" "rc $rc" \
     "$(cat "$tmp/out" "$tmp/err")"

@@ -83,6 +83,7 @@ static void an_end_at_zero_is_the_root(void **state)
     (void)state;
     assert_int_equal(solve_bracketed(square_minus, &s, 2.0, 0.0, 5.0, 21.0, &tol, &root), 0);
     assert_true(root == 2.0);
+    root = -1.0;
     assert_int_equal(solve_bracketed(square_minus, &s, 0.0, -4.0, 2.0, 0.0, &tol, &root), 0);
     assert_true(root == 2.0);
     assert_int_equal(s.calls, 0);
