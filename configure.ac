@@ -10,8 +10,10 @@ AM_SILENT_RULES([yes])
 # EVSIM_ENABLE_CHOICE(VAR, OPTION, CHOICES): --enable-OPTION=X for an X not in
 # CHOICES stops configure, rather than being taken quietly as one of them.
 m4_define([EVSIM_ENABLE_CHOICE],
-  [AS_CASE([$enable_$1], [*" "*|""], [evsim_choice=no], [evsim_choice=yes])
-   AS_CASE([" $3 "], [*" $enable_$1 "*], [], [evsim_choice=no])
+  [evsim_choice=no
+   for evsim_c in $3; do
+     AS_IF([test "x$enable_$1" = "x$evsim_c"], [evsim_choice=yes])
+   done
    AS_IF([test "x$evsim_choice" = xno],
      [AC_MSG_ERROR([--enable-$2=$enable_$1: expected one of: $3])])])
 

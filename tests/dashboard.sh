@@ -158,7 +158,7 @@ tm resize-window -t t -x 200 -y 60
 # The trace's rows and the gauges, asked of one capture (a 200x60 frame is
 # tens of kilobytes, and reaches the pane in pieces).
 plot_rows() { grep -c '^ *[0-9]* *[│┤]' "$tmp/screen"; }
-grown() { screen >"$tmp/screen"; [ "$(plot_rows)" -ge 40 ] && grep -q 'armature' "$tmp/screen"; }
+grown() { capture_has 'armature' && [ "$(plot_rows)" -ge 40 ]; }
 poll grown
 ok $? "at 200x60 the trace grows ($(plot_rows) rows)" "$(screen)"
 tm resize-window -t t -x 60 -y 20

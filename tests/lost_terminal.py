@@ -39,7 +39,7 @@ def read_until(done, seconds=20.0):
     return got
 
 
-def stepped(_):
+def stepped():
     """Has the journal noted a step past t = 0 (it is written before the
     frame that shows it)?"""
     for path in glob.glob(os.path.join(data, "evsim", "journal", "drive-*.journal")):
@@ -60,8 +60,8 @@ if b"armature" not in screen:
     fail("evsim did not draw its dashboard:", screen)
 # Three seconds at full pedal: a drive begun, so its journal is kept.
 os.write(master, b"9>>>")
-screen = read_until(stepped)
-if not stepped(screen):
+screen = read_until(lambda got: stepped())
+if not stepped():
     fail("evsim did not step the drive:", screen)
 os.close(master)
 start = time.time()

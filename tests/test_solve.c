@@ -127,40 +127,34 @@ static void non_finite_inside_refused(void **state)
     assert_true(root == 7.0);
 }
 
-/* A step (f = -1 below 0, 1 from it) with no tolerance but the rounding's:
- * the bracket shrinks towards 0, where 2 eps |b| shrinks with it, so no
- * interval is ever small enough and the search gives up at its limit. */
-static double step_at_zero(double x, void *params)
+/* A step: f = -1 below *params, 1 from it. */
+static double step_at(double x, void *params)
 {
-    (void)params;
-    return x < 0.0 ? -1.0 : 1.0;
+    return x < *(const double *)params ? -1.0 : 1.0;
 }
 
+/* A step at 0 with no tolerance but the rounding's: the bracket shrinks
+ * towards 0, where 2 eps |b| shrinks with it, so no interval is ever small
+ * enough and the search gives up at its limit. */
 static void gives_up_at_the_iteration_limit(void **state)
 {
     const struct solve_tol tol = { 0.0, 0.0, NULL };
-    double root = 7.0;
+    double at = 0.0, root = 7.0;
 
     (void)state;
-    assert_int_equal(solve_bracketed(step_at_zero, NULL, -1.0, -1.0, 3.0, 1.0, &tol, &root),
+    assert_int_equal(solve_bracketed(step_at, &at, -1.0, -1.0, 3.0, 1.0, &tol, &root),
                      GSL_EMAXITER);
     assert_true(root == 7.0);
 }
 
 /* A step elsewhere, with an xtol: the root is the step, to that tolerance. */
-static double step_at_one(double x, void *params)
-{
-    (void)params;
-    return x < 1.0 ? -1.0 : 1.0;
-}
-
 static void finds_a_step_to_xtol(void **state)
 {
     const struct solve_tol tol = { 1e-9, 0.0, NULL };
-    double root = 0.0;
+    double at = 1.0, root = 0.0;
 
     (void)state;
-    assert_int_equal(solve_bracketed(step_at_one, NULL, 0.0, -1.0, 3.0, 1.0, &tol, &root), 0);
+    assert_int_equal(solve_bracketed(step_at, &at, 0.0, -1.0, 3.0, 1.0, &tol, &root), 0);
     ENSURE_NEAR(root, 1.0, 1e-9);
 }
 

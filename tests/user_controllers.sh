@@ -52,11 +52,12 @@ share=$(inside lua.csv)
 ok $? "a proportional Lua driver drives the FUDS: rms $rms km/h, $km km, $share % inside the band" \
     "rc $rc" "$(cat lua.err)" "$(cat lua.json)"
 
+# A Python program's first answer includes Python's start, which a loaded
+# machine can stretch past the 2 s default: given longer wherever the timeout
+# is not what is tested (it is, below).
+py_start="--controller-timeout 10"
 if command -v python3 >/dev/null 2>&1; then
-    # Its first answer includes Python's start, which a loaded machine can
-    # stretch past the 2 s default; the timeouts are tested below.
-    "$E" run --controller "exec:python3 p.py" --controller-timeout 10 --json --csv py.csv \
-        >py.json 2>py.err
+    "$E" run --controller "exec:python3 p.py" $py_start --json --csv py.csv >py.json 2>py.err
     rc=$?
     [ $rc -eq 0 ] && cmp -s lua.csv py.csv && [ ! -s py.err ]
     ok $? "the same law in Python over the pipe drives the same, increment for increment" \
@@ -79,8 +80,8 @@ eco_kwh=$("$E" run --controller "lua:$decks/eco-lookahead.lua" --json | num batt
 less "$eco_kwh" "$lua_kwh"
 ok $? "the look-ahead eco driver uses less energy than the PI driver ($eco_kwh against $lua_kwh kWh)"
 if command -v python3 >/dev/null 2>&1; then
-    "$E" run --controller "exec:python3 $decks/pi-speed.py" --controller-timeout 10 \
-        --csv pyex.csv --summary >/dev/null 2>pyex.err
+    "$E" run --controller "exec:python3 $decks/pi-speed.py" $py_start --csv pyex.csv --summary \
+        >/dev/null 2>pyex.err
     "$E" run --controller "lua:$decks/pi-speed.lua" --csv luaex.csv --summary >/dev/null 2>&1
     cmp -s pyex.csv luaex.csv && [ ! -s pyex.err ]
     ok $? "decks/pi-speed.py, stdlib Python, drives as decks/pi-speed.lua does" "$(cat pyex.err)"
@@ -168,8 +169,7 @@ if command -v python3 >/dev/null 2>&1; then
         rcw=$2
         printf '%b' "$3" >bad.py
         shift 3
-        # Time for Python to start, unless the timeout is what is tested.
-        [ $# -eq 0 ] && set -- --controller-timeout 10
+        [ $# -eq 0 ] && set -- $py_start
         start=$(date +%s)
         "$E" run --controller "exec:python3 $tmp/bad.py" "$@" --summary >bad.out 2>bad.err
         rc=$?
