@@ -1,90 +1,99 @@
-# Makefile.am - evsim: the simulation core (src/, a library with no I/O), the
-# command line and dashboard front ends, decks, man pages and tests.
+# Makefile.am - evsim in its layers, each a library that sees only the
+# layers below it (its include path holds their folders and its own, so an
+# include of a layer above does not compile):
+#   src/core  the simulation: no I/O, no curses           sees nothing of ours
+#   src/app   decks, runs, sessions, recordings, history  sees core
+#   ui        the ncurses dashboard                        sees app, core
+#   src/cmd   the commands and main                        sees them all
+# then decks, man pages and tests.
 
-AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir)/src -I$(top_builddir)
+CORE_INC = -I$(top_srcdir)/src/core -I$(top_builddir)/src/core
+APP_INC = $(CORE_INC) -I$(top_srcdir)/src/app
+UI_INC = $(APP_INC) -I$(top_srcdir)/ui
+CMD_INC = $(UI_INC) -I$(top_srcdir)/src/cmd
+AM_CPPFLAGS = -I$(top_builddir)
 AM_CFLAGS = $(EVSIM_WARN_CFLAGS) $(EVSIM_SAN_CFLAGS)
 AM_LDFLAGS = $(EVSIM_SAN_CFLAGS) $(EVSIM_CORE_CFLAGS)
 
 # --- The simulation core: never curses, never terminal or file I/O. ---
-noinst_LIBRARIES = src/libevsim.a
-src_libevsim_a_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(LUA_CFLAGS)
-src_libevsim_a_CFLAGS = $(AM_CFLAGS) $(EVSIM_CORE_CFLAGS)
-src_libevsim_a_SOURCES = \
-	src/sim.h \
-	src/roadload.c src/roadload.h src/catmull_rom.h \
-	src/mass.c src/mass.h \
-	src/transmission.c src/transmission.h \
-	src/motor.c src/motor.h \
-	src/controller.c src/controller.h \
-	src/battery.c src/battery.h \
-	src/hybrid.c src/hybrid.h \
-	src/interp.c src/interp.h \
-	src/solve.c src/solve.h \
-	src/deck.c src/deck_keys.c src/deck_keys.h \
-	src/config.c src/config.h \
-	src/diag.c src/diag.h \
-	src/fault.c src/fault.h \
-	src/model.c src/model.h \
-	src/schedule.c src/schedule.h \
-	src/powertrain.c src/powertrain.h \
-	src/engine.c \
-	src/design.c \
-	src/lqr.c src/lqr.h \
-	src/regulator.c \
-	src/stage.c \
-	src/driver.c src/driver.h src/driver_view.c \
-	src/driver_operator.c src/driver_micro.c src/driver_lqr.c src/driver_lua.c \
-	src/driver_exec.c \
-	src/quality.c \
-	src/disturb.c \
-	src/summary.c \
-	src/card.c \
-	src/builtin.c src/builtin.h
-nodist_src_libevsim_a_SOURCES = src/builtin_data.c
+noinst_LIBRARIES = src/core/libevsim.a
+src_core_libevsim_a_CPPFLAGS = $(AM_CPPFLAGS) $(CORE_INC) $(GSL_CFLAGS) $(INIH_CFLAGS) $(LUA_CFLAGS)
+src_core_libevsim_a_CFLAGS = $(AM_CFLAGS) $(EVSIM_CORE_CFLAGS)
+src_core_libevsim_a_SOURCES = \
+	src/core/sim.h \
+	src/core/roadload.c src/core/roadload.h src/core/catmull_rom.h \
+	src/core/mass.c src/core/mass.h \
+	src/core/transmission.c src/core/transmission.h \
+	src/core/motor.c src/core/motor.h \
+	src/core/controller.c src/core/controller.h \
+	src/core/battery.c src/core/battery.h \
+	src/core/hybrid.c src/core/hybrid.h \
+	src/core/interp.c src/core/interp.h \
+	src/core/solve.c src/core/solve.h \
+	src/core/deck.c src/core/deck_keys.c src/core/deck_keys.h \
+	src/core/config.c src/core/config.h \
+	src/core/diag.c src/core/diag.h \
+	src/core/fault.c src/core/fault.h \
+	src/core/model.c src/core/model.h \
+	src/core/schedule.c src/core/schedule.h \
+	src/core/powertrain.c src/core/powertrain.h \
+	src/core/engine.c \
+	src/core/design.c \
+	src/core/lqr.c src/core/lqr.h \
+	src/core/regulator.c \
+	src/core/stage.c \
+	src/core/driver.c src/core/driver.h src/core/driver_view.c \
+	src/core/driver_operator.c src/core/driver_micro.c src/core/driver_lqr.c src/core/driver_lua.c \
+	src/core/driver_exec.c \
+	src/core/quality.c \
+	src/core/disturb.c \
+	src/core/summary.c \
+	src/core/card.c \
+	src/core/builtin.c src/core/builtin.h
+nodist_src_core_libevsim_a_SOURCES = src/core/builtin_data.c
 
 # The decks and schedules the binary carries (tools/embed.sh).
 EMBEDDED = \
 	decks/testbed.deck decks/testbed-electric.deck decks/testbed-chopper.deck \
 	decks/testbed-design.deck decks/shunt-chopper-cvt.deck decks/testbed.card \
 	decks/udds.csv decks/hwfet.csv decks/us06.csv
-BUILT_SOURCES = src/builtin_data.c
-CLEANFILES = src/builtin_data.c
-src/builtin_data.c: $(EMBEDDED) $(top_srcdir)/tools/embed.sh
-	$(AM_V_GEN)$(MKDIR_P) src && \
+BUILT_SOURCES = src/core/builtin_data.c
+CLEANFILES = src/core/builtin_data.c
+src/core/builtin_data.c: $(EMBEDDED) $(top_srcdir)/tools/embed.sh
+	$(AM_V_GEN)$(MKDIR_P) src/core && \
 	$(SHELL) $(top_srcdir)/tools/embed.sh $(top_srcdir) $(EMBEDDED) > $@-t && mv $@-t $@
 
-CORE_LIBS = src/libevsim.a $(GSL_LIBS) $(INIH_LIBS) $(LUA_LIBS) $(LIBS)
+CORE_LIBS = src/core/libevsim.a $(GSL_LIBS) $(INIH_LIBS) $(LUA_LIBS) $(LIBS)
 
-# --- The application layer (app.h): decks and schedules from files, the
+# --- The application layer (src/app): decks and schedules from files, the
 # command line's overrides, sessions, recordings and journals, the history,
-# a batch run's output.  It prints and reads files; the core does not. ---
-noinst_LIBRARIES += src/libevsimapp.a
-src_libevsimapp_a_CPPFLAGS = $(AM_CPPFLAGS) $(SQLITE3_CFLAGS)
-src_libevsimapp_a_SOURCES = \
-	src/app.h \
-	src/cli.c src/cli.h \
-	src/options.c src/options.h \
-	src/deckfile.c src/deckfile.h \
-	src/setup.c src/setup.h \
-	src/report.c src/report.h \
-	src/fixed.c src/fixed.h \
-	src/savefile.c src/savefile.h \
-	src/session.c src/session.h \
-	src/recording.c src/recording.h \
-	src/recorder.c src/recorder.h \
-	src/journal.c src/journal.h \
-	src/datadir.c src/datadir.h \
-	src/history.c src/history.h \
-	src/pending.c src/pending.h \
-	src/program.c src/program.h \
-	src/batch.c src/batch.h \
-	src/sweep.c src/sweep.h \
-	src/heatmap.c src/heatmap.h
-APP_LIBS = src/libevsimapp.a $(SQLITE3_LIBS) $(CORE_LIBS)
+# a batch run's output.  It reads and writes files; the core does not. ---
+noinst_LIBRARIES += src/app/libevsimapp.a
+src_app_libevsimapp_a_CPPFLAGS = $(AM_CPPFLAGS) $(APP_INC) $(SQLITE3_CFLAGS)
+src_app_libevsimapp_a_SOURCES = \
+	src/app/cli.c src/app/cli.h \
+	src/app/options.c src/app/options.h \
+	src/app/deckfile.c src/app/deckfile.h \
+	src/app/setup.c src/app/setup.h \
+	src/app/report.c src/app/report.h \
+	src/app/fixed.c src/app/fixed.h \
+	src/app/savefile.c src/app/savefile.h \
+	src/app/session.c src/app/session.h \
+	src/app/recording.c src/app/recording.h \
+	src/app/recorder.c src/app/recorder.h \
+	src/app/journal.c src/app/journal.h \
+	src/app/datadir.c src/app/datadir.h \
+	src/app/history.c src/app/history.h \
+	src/app/pending.c src/app/pending.h \
+	src/app/program.c src/app/program.h \
+	src/app/batch.c src/app/batch.h \
+	src/app/sweep.c src/app/sweep.h \
+	src/app/heatmap.c src/app/heatmap.h
+APP_LIBS = src/app/libevsimapp.a $(SQLITE3_LIBS) $(CORE_LIBS)
 
-# --- The dashboard: curses lives here and only here; src/ never includes ui/. ---
+# --- The dashboard: curses lives here and only here; core and app never include ui/. ---
 noinst_LIBRARIES += ui/libevsimui.a
-ui_libevsimui_a_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS)
+ui_libevsimui_a_CPPFLAGS = $(AM_CPPFLAGS) $(UI_INC) $(NCURSESW_CFLAGS)
 ui_libevsimui_a_SOURCES = \
 	ui/canvas.c ui/canvas.h \
 	ui/layout.c ui/layout.h \
@@ -95,15 +104,16 @@ ui_libevsimui_a_SOURCES = \
 	ui/widgets.c ui/widgets.h \
 	ui/plot.c ui/plot.h \
 	ui/view_trace.c ui/view_gauges.c ui/view_panels.c ui/view_overview.c \
-	ui/dash_history.c ui/dash_replay.c \
-	ui/cmd_drive.c ui/cmd_replay.c
+	ui/dash_history.c ui/dash_replay.c
 
 # --- The command line: main and the batch commands. ---
 bin_PROGRAMS = evsim
+evsim_CPPFLAGS = $(AM_CPPFLAGS) $(CMD_INC)
 evsim_SOURCES = \
-	src/main.c \
-	src/cmd_check.c src/cmd_run.c src/cmd_design.c src/cmd_lqr.c src/cmd_compare.c \
-	src/cmd_history.c src/cmd_sweep.c
+	src/cmd/cmd.h src/cmd/main.c \
+	src/cmd/cmd_check.c src/cmd/cmd_run.c src/cmd/cmd_design.c src/cmd/cmd_lqr.c \
+	src/cmd/cmd_compare.c src/cmd/cmd_history.c src/cmd/cmd_sweep.c \
+	src/cmd/cmd_drive.c src/cmd/cmd_replay.c
 evsim_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_LIBS)
 
 # --- What is installed besides the binary. ---
@@ -127,7 +137,7 @@ MODEL_TESTS = \
 # holds `evsim lqr --segment` against (a helper, not a test of its own).
 check_PROGRAMS = $(MODEL_TESTS) tests/lqr_segment_ref
 tests_lqr_segment_ref_SOURCES = tests/lqr_segment_ref.c
-TEST_CPPFLAGS = $(AM_CPPFLAGS) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
+TEST_CPPFLAGS = $(AM_CPPFLAGS) $(APP_INC) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
 TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
 APP_TEST_LIBS = $(APP_LIBS) $(CMOCKA_LIBS)
 tests_test_roadload_SOURCES = tests/test_roadload.c tests/ensure.h
@@ -198,7 +208,7 @@ tests_test_property_SOURCES = tests/test_property.c tests/ensure.h
 tests_test_property_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_property_LDADD = $(TEST_LIBS)
 tests_test_ui_SOURCES = tests/test_ui.c tests/ensure.h
-tests_test_ui_CPPFLAGS = $(TEST_CPPFLAGS) -I$(top_srcdir)/ui $(NCURSESW_CFLAGS)
+tests_test_ui_CPPFLAGS = $(TEST_CPPFLAGS) $(UI_INC) $(NCURSESW_CFLAGS)
 tests_test_ui_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_TEST_LIBS)
 
 # The fuzz harnesses of the readers (tests/fuzz/fuzz.h): in every build,
@@ -317,7 +327,7 @@ AM_TESTS_ENVIRONMENT = \
 EXTRA_DIST = \
 	README.md NEWS.md .ci/run build-aux/tap-driver.sh \
 	tools/embed.sh tools/refmap.py tools/make-bad-decks.py tools/reference-table.sh \
-	tools/dashboard-budget.sh tools/valgrind.sh \
+	tools/dashboard-budget.sh tools/valgrind.sh tools/run-hashes.sh \
 	docs \
 	tests/tap.sh tests/tmux.sh tests/lsan.supp tests/bad-decks tests/lost_terminal.py \
 	tests/fuzz/seeds tests/fuzz/regress \

@@ -1,7 +1,7 @@
 # configure.ac - evsim, the 1983 EVSIM electric-vehicle simulation with a live dashboard.
 AC_PREREQ([2.69])
 AC_INIT([evsim], [0.4.0], [], [evsim])
-AC_CONFIG_SRCDIR([src/sim.h])
+AC_CONFIG_SRCDIR([src/core/sim.h])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_HEADERS([build-config.h])
 AM_INIT_AUTOMAKE([1.16 foreign subdir-objects -Wall -Werror color-tests])

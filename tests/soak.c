@@ -18,7 +18,9 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "app.h"
+#include "session.h"
+#include "setup.h"
+#include "sim.h"
 
 #define HAND_OVER_S 180.0            /* simulated seconds between hand-overs */
 #define SETTLED_DRIVE 3              /* the drive whose most the others are held to */

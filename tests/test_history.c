@@ -5,6 +5,9 @@
  * another holds the history pending until it is free, and a full database
  * said as such. */
 #include "ensure.h"
+#include "history.h"
+#include "setup.h"
+#include "sim.h"
 
 #include <dirent.h>
 #include <stdio.h>
@@ -17,7 +20,6 @@
 
 #include <sqlite3.h>
 
-#include "app.h"
 
 static char dir[64];
 

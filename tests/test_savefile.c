@@ -4,6 +4,11 @@
  * stage of the commit; the parent reads what is left.  And recordings that
  * are cut short or corrupt are refused with the line that is wrong. */
 #include "ensure.h"
+#include "journal.h"
+#include "recording.h"
+#include "savefile.h"
+#include "session.h"
+#include "sim.h"
 
 #include <dirent.h>
 #include <fcntl.h>
@@ -15,7 +20,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "app.h"
 
 static int kill_at;
 

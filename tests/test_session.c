@@ -2,13 +2,13 @@
  * notches as commands, handing the wheel over and back, the band, a whole
  * drive by a controller. */
 #include "ensure.h"
+#include "fixtures.h"
+#include "session.h"
+#include "sim.h"
 
 #include <stdlib.h>
 #include <string.h>
 
-#include "app.h"
-#include "fixtures.h"
-#include "sim.h"
 
 #define MICRO sim_driver_class_find("micro")
 #define LQR sim_driver_class_find("lqr")

@@ -2,15 +2,16 @@
  * what a Lua script sees and how its answer is met, the program protocol
  * against a host of the test's own (no processes), the replies it refuses,
  * and a command split as a shell splits it. */
+#include "driver.h"
 #include "ensure.h"
+#include "fixtures.h"
+#include "program.h"
+#include "sim.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "app.h"
-#include "driver.h"
-#include "fixtures.h"
 
 #define LUA sim_driver_class_find("lua")
 #define EXEC sim_driver_class_find("exec")

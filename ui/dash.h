@@ -8,10 +8,17 @@
 
 #include <stdbool.h>
 
-#include "app.h"
 #include "canvas.h"
+#include "history.h"
+#include "journal.h"
 #include "layout.h"
+#include "options.h"
 #include "plot.h"
+#include "program.h"
+#include "recording.h"
+#include "session.h"
+#include "setup.h"
+#include "sim.h"
 
 struct journal;
 struct recording;

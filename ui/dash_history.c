@@ -14,8 +14,14 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "app.h"
+#include "batch.h"
 #include "dash.h"
+#include "history.h"
+#include "recorder.h"
+#include "recording.h"
+#include "session.h"
+#include "setup.h"
+#include "sim.h"
 #include "theme.h"
 #include "widgets.h"
 

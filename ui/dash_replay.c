@@ -6,6 +6,9 @@
 #include <stdlib.h>
 
 #include "dash.h"
+#include "recorder.h"
+#include "session.h"
+#include "sim.h"
 
 double dash_replay_length(const struct dash *d)
 {

@@ -20,9 +20,18 @@
 
 #include <curses.h>
 
-#include "app.h"
+#include "cli.h"
 #include "dash.h"
+#include "history.h"
+#include "journal.h"
 #include "keys.h"
+#include "options.h"
+#include "program.h"
+#include "recorder.h"
+#include "recording.h"
+#include "session.h"
+#include "setup.h"
+#include "sim.h"
 #include "terminal.h"
 #include "theme.h"
 

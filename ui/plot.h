@@ -11,9 +11,10 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "app.h"
 #include "canvas.h"
 #include "layout.h"
+#include "session.h"
+#include "sim.h"
 
 #define PLOT_LABEL_COLS 5            /* "100 |" */
 

@@ -8,9 +8,11 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "app.h"
 #include "dash.h"
+#include "deckfile.h"
 #include "keys.h"
+#include "session.h"
+#include "sim.h"
 #include "theme.h"
 #include "widgets.h"
 

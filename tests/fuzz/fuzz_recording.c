@@ -4,8 +4,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "app.h"
 #include "fuzz.h"
+#include "recorder.h"
+#include "recording.h"
+#include "session.h"
+#include "setup.h"
+#include "sim.h"
 
 #define FUZZ_PLAYED 400              /* increments of the playback */
 

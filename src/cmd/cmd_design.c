@@ -3,7 +3,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "app.h"
+#include "batch.h"
+#include "cli.h"
+#include "cmd.h"
+#include "options.h"
+#include "report.h"
+#include "setup.h"
+#include "sim.h"
 
 #define USAGE "[DECK] [OPTIONS]"
 

@@ -7,7 +7,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "app.h"
+#include "cmd.h"
+#include "deckfile.h"
+#include "history.h"
+#include "options.h"
+#include "report.h"
+#include "sim.h"
 
 #define USAGE "[OPTIONS]"
 

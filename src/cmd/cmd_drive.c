@@ -9,8 +9,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "app.h"
+#include "cmd.h"
 #include "dash.h"
+#include "journal.h"
+#include "options.h"
+#include "recorder.h"
+#include "recording.h"
+#include "session.h"
+#include "setup.h"
+#include "sim.h"
 #include "terminal.h"
 
 #define DRIVE_DT (1.0 / SIM_SAMPLE_HZ)   /* the test bed's 8 Hz */

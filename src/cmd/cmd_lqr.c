@@ -4,7 +4,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "app.h"
+#include "cli.h"
+#include "cmd.h"
+#include "options.h"
+#include "report.h"
+#include "sim.h"
 
 #define USAGE \
     "[--case N | --q11 X --q22 Y --r Z] [--json] [--step | --hill | --segment urban|cruise] " \

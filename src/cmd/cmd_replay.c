@@ -7,9 +7,15 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "app.h"
+#include "batch.h"
 #include "build-config.h"
+#include "cli.h"
+#include "cmd.h"
 #include "dash.h"
+#include "options.h"
+#include "recorder.h"
+#include "recording.h"
+#include "setup.h"
 
 #define USAGE "FILE [--batch [--json] [--csv FILE|-] [--summary]] [OPTIONS]"
 

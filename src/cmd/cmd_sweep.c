@@ -14,8 +14,15 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "app.h"
+#include "batch.h"
+#include "cli.h"
+#include "cmd.h"
 #include "heatmap.h"
+#include "options.h"
+#include "report.h"
+#include "savefile.h"
+#include "setup.h"
+#include "sim.h"
 #include "sweep.h"
 
 #define USAGE "[DECK] --motor-kw A:B:STEP --battery-kg A:B:STEP [OPTIONS]"

@@ -2,7 +2,12 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "app.h"
+#include "cli.h"
+#include "cmd.h"
+#include "deckfile.h"
+#include "options.h"
+#include "setup.h"
+#include "sim.h"
 
 static void print_summary(const struct run_setup *setup)
 {

@@ -2,7 +2,15 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "app.h"
+#include "batch.h"
+#include "cli.h"
+#include "cmd.h"
+#include "options.h"
+#include "recorder.h"
+#include "recording.h"
+#include "savefile.h"
+#include "setup.h"
+#include "sim.h"
 
 #define USAGE "[DECK] [OPTIONS]"
 

@@ -12,7 +12,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "app.h"
+#include "batch.h"
+#include "cli.h"
+#include "cmd.h"
+#include "options.h"
+#include "report.h"
+#include "session.h"
+#include "setup.h"
+#include "sim.h"
 
 /* Table IV's rows: the classes compared on each stage, then the schedule
  * itself; Table VII's: each shown variant of the regulators. */

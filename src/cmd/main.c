@@ -6,8 +6,9 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "cli.h"
 #include "build-config.h"
+#include "cli.h"
+#include "cmd.h"
 
 static const struct cmd_entry *const cmd_table[] = {
     &cmd_drive_entry,
