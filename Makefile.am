@@ -72,9 +72,11 @@ noinst_LIBRARIES += src/app/libevsimapp.a
 src_app_libevsimapp_a_CPPFLAGS = $(AM_CPPFLAGS) $(APP_INC) $(SQLITE3_CFLAGS)
 src_app_libevsimapp_a_SOURCES = \
 	src/app/cli.c src/app/cli.h \
+	src/app/fail.c src/app/fail.h \
 	src/app/options.c src/app/options.h \
 	src/app/deckfile.c src/app/deckfile.h \
 	src/app/setup.c src/app/setup.h \
+	src/app/json.c src/app/json.h \
 	src/app/report.c src/app/report.h \
 	src/app/fixed.c src/app/fixed.h \
 	src/app/savefile.c src/app/savefile.h \
@@ -83,9 +85,10 @@ src_app_libevsimapp_a_SOURCES = \
 	src/app/recorder.c src/app/recorder.h \
 	src/app/journal.c src/app/journal.h \
 	src/app/datadir.c src/app/datadir.h \
-	src/app/history.c src/app/history.h \
+	src/app/history.c src/app/history.h src/app/history_run.h \
 	src/app/pending.c src/app/pending.h \
 	src/app/program.c src/app/program.h \
+	src/app/scenario.c src/app/scenario.h \
 	src/app/batch.c src/app/batch.h \
 	src/app/sweep.c src/app/sweep.h \
 	src/app/heatmap.c src/app/heatmap.h
@@ -111,6 +114,8 @@ bin_PROGRAMS = evsim
 evsim_CPPFLAGS = $(AM_CPPFLAGS) $(CMD_INC)
 evsim_SOURCES = \
 	src/cmd/cmd.h src/cmd/main.c \
+	src/cmd/say.c src/cmd/say.h src/cmd/parse.c src/cmd/parse.h \
+	src/cmd/output.c src/cmd/output.h src/cmd/dash_options.c src/cmd/dash_options.h \
 	src/cmd/cmd_check.c src/cmd/cmd_run.c src/cmd/cmd_design.c src/cmd/cmd_lqr.c \
 	src/cmd/cmd_compare.c src/cmd/cmd_history.c src/cmd/cmd_sweep.c \
 	src/cmd/cmd_drive.c src/cmd/cmd_replay.c
@@ -132,7 +137,8 @@ MODEL_TESTS = \
 	tests/test_deck tests/test_schedule tests/test_engine tests/test_card \
 	tests/test_lqr tests/test_quality tests/test_driver \
 	tests/test_session tests/test_ui tests/test_savefile tests/test_history \
-	tests/test_user_controller tests/test_property tests/test_fixed tests/test_solve
+	tests/test_user_controller tests/test_property tests/test_fixed tests/test_solve \
+	tests/test_app_records tests/test_scenario
 # tests/lqr_segment_ref: an independent simulation that controllers_cli.sh
 # holds `evsim lqr --segment` against (a helper, not a test of its own).
 check_PROGRAMS = $(MODEL_TESTS) tests/lqr_segment_ref
@@ -191,6 +197,12 @@ tests_test_session_LDADD = $(APP_TEST_LIBS)
 tests_test_fixed_SOURCES = tests/test_fixed.c tests/ensure.h
 tests_test_fixed_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_fixed_LDADD = $(APP_TEST_LIBS)
+tests_test_app_records_SOURCES = tests/test_app_records.c tests/ensure.h
+tests_test_app_records_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_app_records_LDADD = $(APP_TEST_LIBS)
+tests_test_scenario_SOURCES = tests/test_scenario.c tests/ensure.h tests/fixtures.c tests/fixtures.h
+tests_test_scenario_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_scenario_LDADD = $(APP_TEST_LIBS)
 tests_test_solve_SOURCES = tests/test_solve.c tests/ensure.h
 tests_test_solve_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_solve_LDADD = $(TEST_LIBS)

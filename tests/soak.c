@@ -18,6 +18,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "fail.h"
 #include "session.h"
 #include "setup.h"
 #include "sim.h"
@@ -71,6 +72,7 @@ int main(void)
     double hours = hours_env != NULL ? atof(hours_env) : 24.0, driven = 0.0, next_hour = 3600.0;
     struct run_options o = { .repeat_given = true, .repeat = 0, .states = SIM_STAGE_DECK };
     struct run_setup setup;
+    struct fail why;
     struct session s;
     long first_peak = -1, last_peak = -1, peak = 0, rss, drives = 1, hand_overs = 0;
     int turn = 0;
@@ -79,8 +81,11 @@ int main(void)
     gsl_set_error_handler_off();
     /* The reference deck over the FUDS until the pack is empty, as
      * `evsim --repeat until-empty` sets it up. */
-    if (setup_load(&o, &setup) != 0)
+    fail_clear(&why);
+    if (setup_load(&o, &setup, &why) != 0) {
+        fprintf(stderr, "soak: the reference deck does not load\n");
         return 1;
+    }
     if (session_start(&s, &setup.deck.cfg, setup.schedule, 1.0 / SIM_SAMPLE_HZ) != SIM_OK) {
         fprintf(stderr, "soak: cannot start a drive\n");
         return 1;

@@ -5,6 +5,7 @@
  * another holds the history pending until it is free, and a full database
  * said as such. */
 #include "ensure.h"
+#include "fail.h"
 #include "history.h"
 #include "setup.h"
 #include "sim.h"
@@ -20,6 +21,84 @@
 
 #include <sqlite3.h>
 
+
+/* The history's functions, what they say as the text a front end shows. */
+static void text_of(const struct fail *why, char *err, size_t n)
+{
+    err[0] = '\0';
+    if (why->n > 0)
+        fail_line_text(why, 0, NULL, err, n);
+}
+
+static struct history *open_text(const char *path, enum history_mode mode, char *err, size_t n)
+{
+    struct fail why;
+    struct history *h;
+
+    fail_clear(&why);
+    h = history_open(path, mode, &why);
+    text_of(&why, err, n);
+    return h;
+}
+
+static int add_text(struct history *h, const struct history_run *r, long long *id, char *err,
+                    size_t n)
+{
+    struct fail why;
+    int rc;
+
+    fail_clear(&why);
+    rc = history_add(h, r, id, &why);
+    text_of(&why, err, n);
+    return rc;
+}
+
+static int keep_text(const char *path, const struct history_run *r, long long *id, char *err,
+                     size_t n)
+{
+    struct fail why;
+    int rc;
+
+    fail_clear(&why);
+    rc = history_keep(path, r, id, &why);
+    text_of(&why, err, n);
+    return rc;
+}
+
+static int list_text(struct history *h, const struct history_filter *f, history_fn fn, void *ctx,
+                     char *err, size_t n)
+{
+    struct fail why;
+    int rc;
+
+    fail_clear(&why);
+    rc = history_list(h, f, fn, ctx, &why);
+    text_of(&why, err, n);
+    return rc;
+}
+
+static int pending_text(struct history *h, char *err, size_t n)
+{
+    struct fail why;
+    int rc;
+
+    fail_clear(&why);
+    rc = history_pending(h, &why);
+    text_of(&why, err, n);
+    return rc;
+}
+
+static int set_recording_text(struct history *h, long long id, const char *path, char *err,
+                              size_t n)
+{
+    struct fail why;
+    int rc;
+
+    fail_clear(&why);
+    rc = history_set_recording(h, id, path, &why);
+    text_of(&why, err, n);
+    return rc;
+}
 
 static char dir[64];
 
@@ -90,24 +169,24 @@ static void created(void **state)
 
     (void)state;
     path_of("new.sqlite", path, sizeof path);
-    h = history_open(path, HISTORY_WRITE, err, sizeof err);
+    h = open_text(path, HISTORY_WRITE, err, sizeof err);
     assert_non_null(h);
     assert_int_equal(history_schema(h), HISTORY_SCHEMA);
     a_run(&r, "micro 2", 11.6, 12.5);
     ENSURE_NEAR(r.range_km, 92.8, 1e-9);   /* 11.6 km for 12.5 %: 92.8 km to 100 % */
-    assert_int_equal(history_add(h, &r, &id, err, sizeof err), 0);
+    assert_int_equal(add_text(h, &r, &id, err, sizeof err), 0);
     assert_true(id > 0);
-    assert_int_equal(history_set_recording(h, id, "/x/y.evrec", err, sizeof err), 0);
-    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(set_recording_text(h, id, "/x/y.evrec", err, sizeof err), 0);
+    assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
     assert_int_equal(c.n, 1);
     assert_string_equal(c.driver, "micro 2");
     f.driver = "micro";
     c.n = 0;
-    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
     assert_int_equal(c.n, 1);
     f.driver = "LQR";
     c.n = 0;
-    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
     assert_int_equal(c.n, 0);
     history_close(h);
 }
@@ -138,17 +217,17 @@ static void migrated(void **state)
                      SQLITE_OK);
     sqlite3_close(db);
     /* A reader migrates it too: it could not read schema 1's table. */
-    h = history_open(path, HISTORY_READ, err, sizeof err);
+    h = open_text(path, HISTORY_READ, err, sizeof err);
     if (h == NULL)
         fail_msg("%s", err);
     assert_int_equal(history_schema(h), HISTORY_SCHEMA);
-    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
     assert_int_equal(c.n, 1);
     assert_string_equal(c.driver, "you");
     ENSURE_NEAR(c.range_km, 80.0, 1e-9);
     history_close(h);
     /* Opened again, nothing more to do. */
-    h = history_open(path, HISTORY_WRITE, err, sizeof err);
+    h = open_text(path, HISTORY_WRITE, err, sizeof err);
     assert_non_null(h);
     assert_int_equal(history_schema(h), HISTORY_SCHEMA);
     history_close(h);
@@ -166,7 +245,7 @@ static void refused(void **state)
     assert_int_equal(sqlite3_exec(db, "PRAGMA user_version = 99;", NULL, NULL, NULL), SQLITE_OK);
     sqlite3_close(db);
     for (int mode = HISTORY_READ; mode <= HISTORY_WRITE; mode++) {
-        assert_null(history_open(path, mode, err, sizeof err));
+        assert_null(open_text(path, mode, err, sizeof err));
         assert_non_null(strstr(err, "schema 99 is newer"));
     }
     path_of("junk.sqlite", path, sizeof path);
@@ -177,7 +256,7 @@ static void refused(void **state)
         fputs("junk junk junk junk junk junk junk junk\n", f);
     fclose(f);
     for (int mode = HISTORY_READ; mode <= HISTORY_WRITE; mode++) {
-        assert_null(history_open(path, mode, err, sizeof err));
+        assert_null(open_text(path, mode, err, sizeof err));
         assert_non_null(strstr(err, path));
         assert_non_null(strstr(err, "file is not a database"));
     }
@@ -211,7 +290,7 @@ static void shared(void **state)
                 _exit(4);
             a_run(&r, k == 0 ? "you" : "operator", 10.0, 12.0);
             for (int i = 0; i < 20; i++)
-                if (history_keep(path, &r, NULL, err, sizeof err) < 0) {
+                if (keep_text(path, &r, NULL, err, sizeof err) < 0) {
                     fprintf(stderr, "# child %d: %s\n", k, err);
                     _exit(3);
                 }
@@ -227,12 +306,12 @@ static void shared(void **state)
         assert_true(WIFEXITED(status));
         assert_int_equal(WEXITSTATUS(status), 0);
     }
-    h = history_open(path, HISTORY_WRITE, err, sizeof err);
+    h = open_text(path, HISTORY_WRITE, err, sizeof err);
     if (h == NULL)
         fail_msg("%s", err);
-    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
     assert_int_equal(c.n, 120);
-    assert_int_equal(history_pending(h, err, sizeof err), 0);
+    assert_int_equal(pending_text(h, err, sizeof err), 0);
     history_close(h);
 }
 
@@ -294,13 +373,13 @@ static double now_s(void)
 static void one_run(const char *path)
 {
     char err[600];
-    struct history *h = history_open(path, HISTORY_WRITE, err, sizeof err);
+    struct history *h = open_text(path, HISTORY_WRITE, err, sizeof err);
     struct history_run r;
 
     if (h == NULL)
         fail_msg("%s", err);
     a_run(&r, "operator", 10.0, 12.0);
-    assert_int_equal(history_add(h, &r, NULL, err, sizeof err), 0);
+    assert_int_equal(add_text(h, &r, NULL, err, sizeof err), 0);
     history_close(h);
 }
 
@@ -329,11 +408,11 @@ static void reader_waits_for_no_writer(void **state)
     pid = hold_lock(path, &release);
     history_set_open_hook(wait_long);
     t0 = now_s();
-    h = history_open(path, HISTORY_READ, err, sizeof err);
+    h = open_text(path, HISTORY_READ, err, sizeof err);
     history_set_open_hook(NULL);
     if (h == NULL)
         fail_msg("%s", err);
-    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
     history_close(h);
     took = now_s() - t0;
     release_lock(pid, release);
@@ -358,10 +437,10 @@ static void reader_writes_nothing(void **state)
     one_run(path);
     assert_int_equal(stat(path, &before), 0);
     usleep(20000);                   /* past the file system's clock's tick */
-    h = history_open(path, HISTORY_READ, err, sizeof err);
+    h = open_text(path, HISTORY_READ, err, sizeof err);
     if (h == NULL)
         fail_msg("%s", err);
-    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
     history_close(h);
     assert_int_equal(stat(path, &after), 0);
     assert_int_equal(c.n, 1);
@@ -434,7 +513,7 @@ static void held_run_pending(void **state)
     r.eer = (double)NAN;
     pid = hold_lock(path, &release);
     t0 = now_s();
-    rc = history_keep(path, &r, &id, err, sizeof err);
+    rc = keep_text(path, &r, &id, err, sizeof err);
     took = now_s() - t0;
     assert_int_equal(pending_files("busy.sqlite", file, sizeof file), rc == HISTORY_PENDING);
     release_lock(pid, release);
@@ -450,12 +529,12 @@ static void held_run_pending(void **state)
     path_of("kept-once.run", copy, sizeof copy);
     copy_file(file, copy);
 
-    h = history_open(path, HISTORY_WRITE, err, sizeof err);
+    h = open_text(path, HISTORY_WRITE, err, sizeof err);
     if (h == NULL)
         fail_msg("%s", err);
     memset(&got, 0, sizeof got);
-    assert_int_equal(history_list(h, &f, newest, &got, err, sizeof err), 0);
-    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(list_text(h, &f, newest, &got, err, sizeof err), 0);
+    assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
     history_close(h);
     assert_int_equal(c.n, 2);
     assert_int_equal(pending_files("busy.sqlite", file, sizeof file), 0);
@@ -471,10 +550,10 @@ static void held_run_pending(void **state)
     /* Its file again: nothing more is kept, and it goes. */
     copy_file(copy, file);
     assert_int_equal(pending_files("busy.sqlite", file, sizeof file), 1);
-    h = history_open(path, HISTORY_WRITE, err, sizeof err);
+    h = open_text(path, HISTORY_WRITE, err, sizeof err);
     assert_non_null(h);
     c.n = 0;
-    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
     history_close(h);
     assert_int_equal(c.n, 2);
     assert_int_equal(pending_files("busy.sqlite", file, sizeof file), 0);
@@ -500,7 +579,7 @@ static void odd_pending_file(void **state)
     fputs("evsim pending run 1\ndriver you\nspeed fast\n", f);
     fclose(f);
     a_run(&r, "you", 10.0, 12.0);
-    assert_int_equal(history_keep(path, &r, &id, err, sizeof err), 0);
+    assert_int_equal(keep_text(path, &r, &id, err, sizeof err), 0);
     assert_true(id == 2);
     assert_non_null(strstr(err, "odd.sqlite-by-hand.run:3: not a pending run: not a field of a"
                                 " run"));
@@ -532,16 +611,16 @@ static void full(void **state)
     /* More than the free room in the table's page: it needs another. */
     memset(r.recording, 'x', sizeof r.recording - 1);
     history_set_open_hook(no_more_pages);
-    rc = history_keep(path, &r, &id, err, sizeof err);
+    rc = keep_text(path, &r, &id, err, sizeof err);
     history_set_open_hook(NULL);
     assert_int_equal(rc, -1);
     assert_true(id == 0);
     assert_non_null(strstr(err, path));
     assert_non_null(strstr(err, "cannot keep the run: database or disk is full"));
     assert_int_equal(pending_files("full.sqlite", file, sizeof file), 0);
-    h = history_open(path, HISTORY_READ, err, sizeof err);
+    h = open_text(path, HISTORY_READ, err, sizeof err);
     assert_non_null(h);
-    assert_int_equal(history_list(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
     history_close(h);
     assert_int_equal(c.n, 1);
 }

@@ -4,6 +4,7 @@
  * stage of the commit; the parent reads what is left.  And recordings that
  * are cut short or corrupt are refused with the line that is wrong. */
 #include "ensure.h"
+#include "fail.h"
 #include "journal.h"
 #include "recording.h"
 #include "savefile.h"
@@ -20,6 +21,35 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+
+/* The readers, their problem as the text a front end shows ("FILE:LINE: what"). */
+static int parse_text(const char *text, size_t len, const char *file, struct recording *r,
+                      char *err, size_t n)
+{
+    struct fail why;
+    int rc;
+
+    fail_clear(&why);
+    rc = recording_parse(text, len, file, r, &why);
+    err[0] = '\0';
+    if (why.n > 0)
+        fail_line_text(&why, 0, NULL, err, n);
+    return rc;
+}
+
+static int parse_journal_text(const char *text, size_t len, const char *file, struct recording *r,
+                              long *at, char *err, size_t n)
+{
+    struct fail why;
+    int rc;
+
+    fail_clear(&why);
+    rc = recording_parse_journal(text, len, file, r, at, &why);
+    err[0] = '\0';
+    if (why.n > 0)
+        fail_line_text(&why, 0, NULL, err, n);
+    return rc;
+}
 
 static int kill_at;
 
@@ -177,7 +207,7 @@ static void reads_back(void **state)
     size_t len;
 
     (void)state;
-    assert_int_equal(recording_parse(good, strlen(good), "g", &r, err, sizeof err), 0);
+    assert_int_equal(parse_text(good, strlen(good), "g", &r, err, sizeof err), 0);
     assert_int_equal(r.kind, RECORDING_DRIVE);
     assert_int_equal(r.argc, 2);
     assert_string_equal(r.argv[1], "j227a-b");
@@ -198,7 +228,7 @@ static void reads_back(void **state)
     {
         struct recording r2;
 
-        assert_int_equal(recording_parse(buf, len, "w", &r2, err, sizeof err), 0);
+        assert_int_equal(parse_text(buf, len, "w", &r2, err, sizeof err), 0);
         assert_int_equal(r2.n_events, 3);
         assert_string_equal(r2.deck_text, r.deck_text);
         assert_true(recording_same_result(&r.result, &r2.result));
@@ -219,7 +249,7 @@ static void names_escaped(void **state)
     FILE *f;
 
     (void)state;
-    assert_int_equal(recording_parse(good, strlen(good), "g", &r, err, sizeof err), 0);
+    assert_int_equal(parse_text(good, strlen(good), "g", &r, err, sizeof err), 0);
     assert_int_equal(recording_format_of(&r), 1);
     snprintf(r.deck_name, sizeof r.deck_name, "odd\nname\\x\r.deck");
     free(r.argv[1]);
@@ -232,7 +262,7 @@ static void names_escaped(void **state)
     assert_non_null(strstr(buf, "evsim-recording 3\n"));
     assert_non_null(strstr(buf, "\ndeck-name odd\\nname\\\\x\\r.deck\n"));
     assert_non_null(strstr(buf, "\noption sched\\tule\\x01\\n\n"));
-    if (recording_parse(buf, len, "w", &r2, err, sizeof err) != 0)
+    if (parse_text(buf, len, "w", &r2, err, sizeof err) != 0)
         fail_msg("%s", err);
     assert_string_equal(r2.deck_name, r.deck_name);
     assert_string_equal(r2.argv[1], r.argv[1]);
@@ -298,7 +328,7 @@ static void refuses_bad(void **state)
         pre = (size_t)(at - good);
         snprintf(text, sizeof text, "%.*s%s%s", (int)pre, good, cases[i].to,
                  at + strlen(cases[i].from));
-        assert_int_equal(recording_parse(text, strlen(text), "g", &r, err, sizeof err), -1);
+        assert_int_equal(parse_text(text, strlen(text), "g", &r, err, sizeof err), -1);
         if (strstr(err, cases[i].expect) == NULL)
             fail_msg("case %zu: got '%s', expected '%s'", i, err, cases[i].expect);
     }
@@ -306,13 +336,13 @@ static void refuses_bad(void **state)
     for (size_t n = 0; n < strlen(good) - 4; n += 7) {
         struct recording r;
 
-        assert_int_equal(recording_parse(good, n, "g", &r, err, sizeof err), -1);
+        assert_int_equal(parse_text(good, n, "g", &r, err, sizeof err), -1);
     }
     {
         struct recording r;
         static const char bin[] = "evsim-recording 1\n\0\1\2";
 
-        assert_int_equal(recording_parse(bin, sizeof bin, "b", &r, err, sizeof err), -1);
+        assert_int_equal(parse_text(bin, sizeof bin, "b", &r, err, sizeof err), -1);
         assert_non_null(strstr(err, "not a text file"));
     }
 }
@@ -330,7 +360,7 @@ static void journal_reads(void **state)
     char err[600];
 
     (void)state;
-    assert_int_equal(recording_parse_journal(j, strlen(j), "j", &r, &at, err, sizeof err), 0);
+    assert_int_equal(parse_journal_text(j, strlen(j), "j", &r, &at, err, sizeof err), 0);
     assert_int_equal(r.n_events, 2);   /* after the restart: pedal 1, driver lqr 3 */
     assert_int_equal(r.events[0].a, 1);
     assert_ptr_equal(r.events[1].driver, sim_driver_class_find("lqr"));

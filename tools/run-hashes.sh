@@ -71,4 +71,38 @@ lua:decks/pi-speed.lua exec:python3_decks/pi-speed.py"
     done
     hash_of lqr --segment urban
     hash_of lqr --segment cruise
+    # What evsim says when it refuses: every bad deck of the test corpus, and
+    # a bad value, a bad option and a bad file for each command.
+    for deck in tests/bad-decks/*.deck; do
+        hash_of check "$deck"
+        hash_of run "$deck" --no-history --json
+    done
+    hash_of run --grade 99 --no-history
+    hash_of run --set motor.nonesuch=1 --no-history
+    hash_of run --set motor.rated_power_kw=-3 --no-history
+    hash_of run --schedule nonesuch --no-history
+    hash_of run --schedule "$work/none.csv" --no-history
+    hash_of run --states 7 --no-history
+    hash_of run --controller micro:9 --no-history
+    hash_of run --controller lua:"$work/none.lua" --no-history
+    hash_of run --fast
+    hash_of run --json --csv -
+    hash_of run "$work/none.deck"
+    hash_of compare --controller micro:2
+    hash_of design --max-discharge 0
+    hash_of lqr --case 9
+    hash_of lqr --segment town
+    hash_of history --limit 0
+    hash_of sweep --motor-kw 10:4:1 --battery-kg 300:400:100 --no-history
+    hash_of sweep --vary vehicle.nonesuch=1:2:1 --no-history
+    hash_of sweep --motor-kw 4:6:1 --jobs 0 --no-history
+    hash_of replay "$work/none.evrec" --batch
+    "$evsim" run --no-history --grade 1 --record "$work/r.evrec" >/dev/null 2>&1
+    sed 's/^step .*/step banana/' "$work/r.evrec" >"$work/bad.evrec"
+    hash_of replay "$work/bad.evrec" --batch
+    sed 's/^option --grade/option --fast/' "$work/r.evrec" >"$work/bad.evrec"
+    hash_of replay "$work/bad.evrec" --batch
+    hash_of replay "$work/r.evrec"
+    hash_of help nonesuch
+    hash_of nonesuch
 } >"$out"

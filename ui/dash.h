@@ -214,12 +214,6 @@ struct dash_options {
     const char *ghost;               /* --ghost FILE: a recording to race */
 };
 
-/* The dashboard's options (--no-color, --ascii, --paused, --stats, --rate
- * 1/4|1/2|1..64|max), and an option_group's function that takes them into a
- * dash_options (ctx). */
-extern const struct option_def dash_option_defs[];
-int dash_take_option(void *ctx, int id, const char *value);
-
 /* Run the dashboard on a deck and schedule; returns the exit status. */
 int dashboard_run(const struct sim_config *deck, const struct sim_schedule *schedule,
                   double dt, const char *deck_name, const struct dash_options *o);

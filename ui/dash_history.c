@@ -6,19 +6,19 @@
  * yours, the RMS speed deviation); and a ghost - a recording played in
  * advance - races you on the trace.
  */
-#include <fcntl.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "batch.h"
 #include "dash.h"
+#include "fail.h"
 #include "history.h"
 #include "recorder.h"
 #include "recording.h"
+#include "scenario.h"
 #include "session.h"
 #include "setup.h"
 #include "sim.h"
@@ -41,6 +41,7 @@ static void absolute(const char *path, char *out, size_t n)
 void dash_keep_drive(struct dash *d)
 {
     char who[64], shares[200], rec[4096] = "";
+    struct fail note;
 
     if (d->opts->play != NULL || d->setup == NULL || d->history_id != 0 || d->drive.failed != SIM_OK)
         return;
@@ -50,29 +51,38 @@ void dash_keep_drive(struct dash *d)
         shares[0] = '\0';
     if (dash_saved_whole(d))
         absolute(d->saved_path, rec, sizeof rec);
-    d->message[0] = '\0';
+    fail_clear(&note);
     d->history_id = batch_keep("drive", d->setup, who, shares, 0, &d->drive.totals,
-                                     &d->drive.quality, rec, d->message, sizeof d->message);
-    if (d->message[0] != '\0')
+                               &d->drive.quality, rec, &note);
+    d->message[0] = '\0';
+    if (note.n > 0) {
+        fail_line_text(&note, 0, NULL, d->message, sizeof d->message);
         d->message_until = d->now + 6.0;
+    }
 }
 
 void dash_note_saved(struct dash *d)
 {
-    char err[600], rec[4096];
+    char err[FAIL_TEXT_MAX], rec[4096];
+    struct fail why;
     struct history *h;
 
     if (d->history_id == 0)
         return;
+    fail_clear(&why);
     /* A drive still pending has no row yet to note it in. */
     if (d->history_id == BATCH_PENDING) {
         dash_say(d, "the history does not know the recording: the drive is pending");
         return;
     }
-    h = history_open(NULL, HISTORY_WRITE, err, sizeof err);
+    h = history_open(NULL, HISTORY_WRITE, &why);
     absolute(d->saved_path, rec, sizeof rec);
-    if (h == NULL || history_set_recording(h, d->history_id, rec, err, sizeof err) != 0)
+    if (h == NULL || history_set_recording(h, d->history_id, rec, &why) != 0) {
+        err[0] = '\0';
+        if (why.n > 0)
+            fail_line_text(&why, 0, NULL, err, sizeof err);
         dash_say(d, "the history does not know the recording: %s", err);
+    }
     else if (history_note(h)[0] != '\0')
         dash_say(d, "%s", history_note(h));
     history_close(h);
@@ -170,36 +180,33 @@ static bool has_row(const struct dash_history_table *t, const char *driver)
 static bool run_now(const struct dash *d, const struct sim_driver_spec *spec,
                     struct dash_history_best *b)
 {
-    const struct sim_config *deck = d->drive.deck;
-    const struct sim_schedule *sc = d->drive.schedule;
-    int states = sim_driver_states(spec, SIM_STAGE_DECK);
-    struct sim_config cfg;
-    struct sim_driver *drv = NULL;
-    struct sim_totals tot;
-    struct sim_quality q;
-    struct sim *s = NULL;
-    bool ok = false;
+    struct scenario sc = {
+        .name = d->deck_name,
+        .cfg = d->drive.deck,
+        .schedule = d->drive.schedule,
+        .dt = 1.0 / SIM_SAMPLE_HZ,
+        .driver = *spec,
+        .states = SIM_STAGE_DECK,
+        .fit_stage = true,
+        .judge = true,
+    };
+    struct scenario_result res;
+    struct fail why;
+    bool ok;
 
-    if (sim_config_power_stage(deck, states, &cfg) != SIM_OK || sim_create(&cfg, sc, &s) != SIM_OK)
-        return false;
-    sim_judge(s);
-    if (sim_driver_create(spec, s, states, &drv, NULL) == SIM_OK) {
-        ok = sim_drive(s, drv, 1.0 / SIM_SAMPLE_HZ, NULL, NULL) == SIM_OK;
-        sim_get_totals(s, &tot);
-        ok = ok && tot.end == SIM_END_SCHEDULE && tot.discharge_pct > 0.0
-             && sim_get_quality(s, &q) == SIM_OK;
-        if (ok) {
-            memset(b, 0, sizeof *b);
-            sim_driver_describe(spec, b->driver, sizeof b->driver);
-            snprintf(b->kind, sizeof b->kind, "now");
-            b->runs = 1;
-            b->range_km = tot.distance_km * 100.0 / tot.discharge_pct;
-            b->rms_kmh = tot.rms_deviation_kmh;
-            b->violations = q.violations;
-        }
+    fail_clear(&why);
+    ok = scenario_run(&sc, &res, &why) == 0 && res.tot.end == SIM_END_SCHEDULE
+         && res.tot.discharge_pct > 0.0;
+    if (ok) {
+        memset(b, 0, sizeof *b);
+        sim_driver_describe(spec, b->driver, sizeof b->driver);
+        snprintf(b->kind, sizeof b->kind, "now");
+        b->runs = 1;
+        b->range_km = res.tot.distance_km * 100.0 / res.tot.discharge_pct;
+        b->rms_kmh = res.tot.rms_deviation_kmh;
+        b->violations = res.q.violations;
     }
-    sim_driver_free(drv);
-    sim_free(s);
+    scenario_result_free(&res);
     return ok;
 }
 
@@ -264,17 +271,24 @@ void dash_open_history(struct dash *d)
     struct history_filter f = { NULL, NULL, NULL, NULL, 500 };
     char hash[17];
     struct history *h;
+    struct fail why;
 
     memset(t, 0, sizeof *t);
     d->overlay = OVERLAY_HISTORY;
-    h = history_open(NULL, HISTORY_READ, t->err, sizeof t->err);
-    if (h == NULL)
-        return;
-    deck_hash(d, hash);
-    f.deck_hash = hash;
-    if (history_list(h, &f, gather_run, &g, t->err, sizeof t->err) != 0)
-        t->n = 0;
-    history_close(h);
+    fail_clear(&why);
+    h = history_open(NULL, HISTORY_READ, &why);
+    if (h != NULL) {
+        deck_hash(d, hash);
+        f.deck_hash = hash;
+        if (history_list(h, &f, gather_run, &g, &why) != 0)
+            t->n = 0;
+        history_close(h);
+    }
+    if (why.n > 0) {
+        fail_line_text(&why, 0, NULL, t->err, sizeof t->err);
+        if (h == NULL)
+            return;
+    }
     if (t->err[0] == '\0')
         run_missing(d, t);
     qsort(t->rows, (size_t)t->n, sizeof t->rows[0], by_driver);
@@ -333,41 +347,24 @@ void dash_ghost_free(struct dash *d)
     d->ghost_n = 0;
 }
 
-/* stderr away from the terminal while curses has it, and back. */
-static int quiet_stderr(void)
-{
-    int saved = dup(STDERR_FILENO), null = open("/dev/null", O_WRONLY);
-
-    if (null >= 0) {
-        dup2(null, STDERR_FILENO);
-        close(null);
-    }
-    return saved;
-}
-
-static void loud_stderr(int saved)
-{
-    if (saved >= 0) {
-        dup2(saved, STDERR_FILENO);
-        close(saved);
-    }
-}
-
 /* Play the recording at path through to its end, keeping its speeds. */
 static bool play_ghost(struct dash *d, const char *path, const char *name)
 {
     struct recording rec;
     struct run_setup setup;
-    struct session s;
-    bool ok = false;
-    int saved = quiet_stderr();
-    int rc = recorder_load(path, &rec);
+    struct scenario_result res;
+    struct scenario sc;
+    struct recording_result got;
+    struct fail why;
+    const struct session *s;
+    int rc;
 
-    if (rc == 0 && (rec.kind != RECORDING_DRIVE || recorder_setup(&rec, &setup) != 0)) {
+    fail_clear(&why);
+    rc = recorder_load(path, &rec, &why);
+    if (rc == 0 && (rec.kind != RECORDING_DRIVE || recorder_setup(&rec, &setup, &why) != 0)) {
         recording_free(&rec);
         rc = 1;
     }
-    loud_stderr(saved);
     if (rc != 0) {
         dash_say(d, "cannot race %s: not a dashboard drive this evsim can play", path);
         return false;
@@ -376,39 +373,51 @@ static bool play_ghost(struct dash *d, const char *path, const char *name)
         dash_say(d, "the ghost drove %s, not %s",
                  dash_schedule_label(sim_schedule_name(setup.schedule)),
                  dash_schedule_label(d->schedule_name));
-    } else if (session_start(&s, &setup.deck.cfg, setup.schedule, setup.dt) == SIM_OK) {
-        struct recording_result got;
-
-        recorder_play(&s, &rec);
-        while (!s.ended)
-            session_step(&s);
-        if (s.failed != SIM_OK) {
-            dash_say(d, "cannot race %s: played again it stops at t = %.1f s (%s)", name,
-                     sim_time(s.sim), sim_cause(s.sim));
-            session_stop(&s);
-            setup_free(&setup);
-            recording_free(&rec);
-            return false;
-        }
-        recording_result_of(s.k, &s.totals, s.trace_hash, &got);
-        dash_ghost_free(d);
-        d->ghost_t = s.hist_t;
-        d->ghost_kmh = s.hist_kmh;
-        d->ghost_n = s.hist_n;
-        s.hist_t = s.hist_kmh = NULL;
-        session_stop(&s);
-        ok = true;
-        /* The ghost is the drive played again; a changed evsim may drive it
-         * otherwise than it went. */
-        if (rec.has_result && !recording_same_result(&rec.result, &got))
-            dash_say(d, "racing %s (g to drop it); made by evsim %s, it no longer drives as "
-                        "it went", name, rec.version);
-        else
-            dash_say(d, "racing %s (g to drop it)", name);
+        setup_free(&setup);
+        recording_free(&rec);
+        return false;
     }
+    memset(&sc, 0, sizeof sc);
+    sc.name = setup.deck.name;
+    sc.cfg = &setup.deck.cfg;
+    sc.schedule = setup.schedule;
+    sc.dt = setup.dt;
+    sc.states = setup.states;
+    sc.replay = true;
+    sc.play = rec.events;
+    sc.n_play = rec.n_events;
+    sc.play_stop = rec.stopped && rec.has_result ? rec.result.increments : 0;
+    sc.keep_session = true;
+    if (scenario_run(&sc, &res, &why) != 0) {
+        char cause[FAIL_TEXT_MAX] = "";
+
+        if (why.n > 0)
+            fail_line_text(&why, 0, NULL, cause, sizeof cause);
+        dash_say(d, "cannot race %s: played again it stops at t = %.1f s (%s)", name, res.end_s,
+                 cause);
+        scenario_result_free(&res);
+        setup_free(&setup);
+        recording_free(&rec);
+        return false;
+    }
+    s = res.session;
+    recording_result_of(s->k, &s->totals, s->trace_hash, &got);
+    dash_ghost_free(d);
+    d->ghost_t = s->hist_t;
+    d->ghost_kmh = s->hist_kmh;
+    d->ghost_n = s->hist_n;
+    res.session->hist_t = res.session->hist_kmh = NULL;
+    scenario_result_free(&res);
+    /* The ghost is the drive played again; a changed evsim may drive it
+     * otherwise than it went. */
+    if (rec.has_result && !recording_same_result(&rec.result, &got))
+        dash_say(d, "racing %s (g to drop it); made by evsim %s, it no longer drives as "
+                    "it went", name, rec.version);
+    else
+        dash_say(d, "racing %s (g to drop it)", name);
     setup_free(&setup);
     recording_free(&rec);
-    return ok;
+    return true;
 }
 
 bool dash_load_ghost(struct dash *d, const char *path)
@@ -441,9 +450,14 @@ bool dash_ghost_best(struct dash *d)
 {
     struct history_filter f = { NULL, NULL, NULL, "you", 500 };
     struct pick p;
-    char err[600], hash[17];
-    struct history *h = history_open(NULL, HISTORY_READ, err, sizeof err);
+    char err[FAIL_TEXT_MAX] = "", hash[17];
+    struct fail why;
+    struct history *h;
 
+    fail_clear(&why);
+    h = history_open(NULL, HISTORY_READ, &why);
+    if (why.n > 0)
+        fail_line_text(&why, 0, NULL, err, sizeof err);
     memset(&p, 0, sizeof p);
     p.schedule = d->schedule_name;
     if (h == NULL || d->setup == NULL) {
@@ -453,8 +467,9 @@ bool dash_ghost_best(struct dash *d)
     }
     deck_hash(d, hash);
     f.deck_hash = hash;
-    if (history_list(h, &f, pick_best, &p, err, sizeof err) != 0) {
+    if (history_list(h, &f, pick_best, &p, &why) != 0) {
         history_close(h);
+        fail_line_text(&why, why.n - 1, NULL, err, sizeof err);
         dash_say(d, "cannot read the history: %s", err);
         return false;
     }

@@ -22,6 +22,7 @@
 
 #include "cli.h"
 #include "dash.h"
+#include "fail.h"
 #include "history.h"
 #include "journal.h"
 #include "keys.h"
@@ -52,60 +53,6 @@ static const char *const rate_utf8[DASH_RATES] = {
 static const char *const rate_ascii[DASH_RATES] = {
     "1/4x", "1/2x", "1x", "2x", "4x", "8x", "16x", "32x", "64x", "max"
 };
-
-static int parse_rate(const char *arg, int *rate)
-{
-    static const char *const names[DASH_RATES] = { "1/4", "1/2", "1", "2", "4", "8", "16", "32",
-                                                   "64", "max" };
-
-    for (int r = 0; r < DASH_RATES; r++) {
-        if (strcmp(arg, names[r]) == 0 || (r == 0 && strcmp(arg, "0.25") == 0)
-            || (r == 1 && strcmp(arg, "0.5") == 0)) {
-            *rate = r;
-            return 0;
-        }
-    }
-    return -1;
-}
-
-enum { OPT_NO_COLOR, OPT_ASCII, OPT_PAUSED, OPT_STATS, OPT_RATE };
-
-const struct option_def dash_option_defs[] = {
-    { "no-color", NULL, "no colour (so does NO_COLOR in the environment)", OPT_NO_COLOR, NULL },
-    { "ascii", NULL, "plain ASCII, even where Unicode would do", OPT_ASCII, NULL },
-    { "paused", NULL, "start paused: . steps an increment, > a second", OPT_PAUSED, NULL },
-    { "stats", NULL, "on the way out, the frame rate and CPU used", OPT_STATS, NULL },
-    { "rate", "R", "the starting rate: 1/4, 1/2, 1, 2, 4, 8, 16, 32, 64 or max", OPT_RATE,
-      NULL },
-    { NULL, NULL, NULL, 0, NULL },
-};
-
-int dash_take_option(void *ctx, int id, const char *value)
-{
-    struct dash_options *o = ctx;
-
-    switch (id) {
-    case OPT_NO_COLOR:
-        o->no_color = true;
-        break;
-    case OPT_ASCII:
-        o->ascii = true;
-        break;
-    case OPT_PAUSED:
-        o->paused = true;
-        break;
-    case OPT_STATS:
-        o->stats = true;
-        break;
-    default:
-        if (parse_rate(value, &o->rate) != 0) {
-            cli_error("--rate takes 1/4, 1/2, 1, 2, 4, 8, 16, 32, 64 or max, not '%s'", value);
-            return EXIT_BAD_INPUT;
-        }
-        break;
-    }
-    return 0;
-}
 
 double dash_rate_factor(int rate)
 {
@@ -357,6 +304,7 @@ static bool unsaved(const struct dash *d)
 static bool save_drive(struct dash *d)
 {
     struct recording rec;
+    struct fail fail;
     const char *why;
 
     if (d->opts->play != NULL) {
@@ -374,9 +322,10 @@ static bool save_drive(struct dash *d)
         localtime_r(&now, &tm);
         strftime(d->saved_path, sizeof d->saved_path, "evsim-drive-%Y%m%d-%H%M%S.evrec", &tm);
     }
-    if (recorder_begin(&rec, RECORDING_DRIVE, d->setup, d->argc, d->argv) != 0
-        || recorder_take_script(&rec, d->script_of) != 0
-        || recorder_take_session(&rec, &d->drive) != 0) {
+    fail_clear(&fail);
+    if (recorder_begin(&rec, RECORDING_DRIVE, d->setup, d->argc, d->argv, &fail) != 0
+        || recorder_take_script(&rec, d->script_of, &fail) != 0
+        || recorder_take_session(&rec, &d->drive, &fail) != 0) {
         recording_free(&rec);
         dash_say(d, "cannot save: out of memory");
         return false;
@@ -425,12 +374,14 @@ static void seek(struct dash *d, double t, double *owed)
 static void journal_begin(struct dash *d)
 {
     struct recording rec;
+    struct fail fail;
     const char *why = "out of memory";   /* the recorder's failures; the journal says its own */
 
     if (d->journal == NULL || d->opts->play != NULL || d->setup == NULL)
         return;
-    if (recorder_begin(&rec, RECORDING_DRIVE, d->setup, d->argc, d->argv) != 0
-        || recorder_take_script(&rec, d->script_of) != 0
+    fail_clear(&fail);
+    if (recorder_begin(&rec, RECORDING_DRIVE, d->setup, d->argc, d->argv, &fail) != 0
+        || recorder_take_script(&rec, d->script_of, &fail) != 0
         || journal_open(d->journal, &rec, &why) != 0) {
         dash_say(d, "no journal for this drive (a crash would lose it): %s", why);
         d->journal = NULL;

@@ -1,6 +1,8 @@
 /*
  * batch.h - a batch run's whole output, as `evsim run`, `evsim design` and
- * `evsim replay --batch` make it, and a finished run kept in the history.
+ * `evsim replay --batch` make it: the EVSIM report with its table of
+ * increments, the CSV trace and the JSON summary, into the streams the
+ * command opened; and a finished run kept in the history.
  */
 #ifndef EVSIM_BATCH_H
 #define EVSIM_BATCH_H
@@ -9,29 +11,19 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "options.h"
 #include "recording.h"
 #include "sim.h"
 
+struct fail;
 struct run_setup;
 
-/* What a run prints. */
+/* Where a run's output goes: each stream NULL for none. */
 struct batch_output {
-    const char *csv;          /* --csv FILE or "-" */
-    bool json;                /* --json */
-    bool table;               /* the table of increments in the report */
+    FILE *report;                    /* the EVSIM report */
+    bool table;                      /* the report's table of increments */
+    FILE *csv;                       /* the trace of every increment */
+    FILE *json;                      /* the summary as one JSON object, a line */
 };
-
-/* The output options: --json, --summary, --csv FILE|-; an option_group's
- * function takes them into a batch_output (ctx). */
-extern const struct option_def batch_output_options[];
-int batch_take_output(void *ctx, int id, const char *value);
-
-/* --csv and --json together: a --csv that names the standard output by
- * another name (/dev/stdout, the file it is redirected to) becomes "-", as
- * if given so; NULL, or what is wrong when both would write the standard
- * output. */
-const char *batch_output_stdout(const char **csv, bool json);
 
 /* What a run came to: the recording's result, its totals and quality; for
  * a controller of the user's own, every command it gave (owned; a
@@ -49,39 +41,32 @@ struct batch_outcome {
 /* Free the outcome's commands (its events); the rest is its own. */
 void batch_outcome_free(struct batch_outcome *oc);
 
-/* A driver that failed: its message, after prefix ("" or "compare: "); the
- * exit status, EXIT_BAD_INPUT for a fault of its own making (a script that
- * does not load or run, an answer that is not one), 1 for one that went
- * silent (its program exited or did not answer). */
-int batch_driver_failed(const char *prefix, const struct sim_driver_fault *f);
-
-/* A run's whole output (the report, or the JSON summary; the CSV trace):
- * as `evsim run` makes it, or playing a recording back.  What it came to
- * to *oc.  0, or an exit status after a message. */
+/* A run's whole output, as `evsim run` makes it, or playing a recording
+ * back (the design option unless played).  What it came to to *oc.  0, or
+ * an exit status with what went wrong in *why. */
 int batch_run(struct run_setup *setup, const struct batch_output *out,
-              const struct recording *play, struct batch_outcome *oc);
+              const struct recording *play, struct batch_outcome *oc, struct fail *why);
 
 /* One run of setup as batch_run makes it (the schedule or a built-in
- * driver), for its figures alone: nothing printed, nothing kept.  0, or
- * an exit status with the message (for after "evsim: ") in why.  Safe in
- * threads of their own, each with its own setup (the deck's text and the
- * schedule may be shared: they are read, not written). */
+ * driver), for its figures alone: nothing written, nothing kept.  0, or an
+ * exit status with what went wrong in *why.  Safe in threads of their own,
+ * each with its own setup (the deck's text and the schedule may be shared:
+ * they are read, not written). */
 int batch_evaluate(struct run_setup *setup, struct sim_totals *tot, struct sim_quality *q,
-                   char *why, size_t whylen);
+                   struct fail *why);
 
-/* The design option's iterations and the final vehicle's run, to report
- * (or NULL) and csv (or NULL); the JSON summary to stdout if json. */
-int batch_design(struct run_setup *setup, FILE *report, FILE *csv, bool table, bool json);
+/* The design option's iterations and the final vehicle's run, to out
+ * (the report, the CSV, the JSON summary).  0, or an exit status with *why. */
+int batch_design(struct run_setup *setup, const struct batch_output *out, struct fail *why);
 
 /* Keep a finished run in the history (shares: each driver's, "" for one
- * driver); a warning, not a failure, if it cannot be kept or must wait for
- * another evsim to let go of the history: to stderr, or into err if it is
- * not NULL (the dashboard has the terminal).  The run's id, BATCH_PENDING
- * if it waits to be kept, or 0 if it is not kept. */
+ * driver).  A run that cannot be kept is no failure: *note (status 0) says
+ * why, or that it must wait for another evsim to let go of the history, or
+ * what keeping it met.  The run's id, BATCH_PENDING if it waits to be
+ * kept, or 0 if it is not kept. */
 #define BATCH_PENDING (-1LL)
 long long batch_keep(const char *kind, const struct run_setup *setup, const char *driver,
                      const char *shares, int states, const struct sim_totals *t,
-                     const struct sim_quality *q, const char *recording, char *err,
-                     size_t errlen);
+                     const struct sim_quality *q, const char *recording, struct fail *note);
 
 #endif

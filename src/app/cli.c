@@ -1,21 +1,9 @@
-/* cli.c - what every front end says and reads on the command line (cli.h). */
+/* cli.c - the numbers the command line and a recording's options take (cli.h). */
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "cli.h"
-
-void cli_error(const char *fmt, ...)
-{
-    va_list ap;
-
-    fputs("evsim: ", stderr);
-    va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
-    va_end(ap);
-    fputc('\n', stderr);
-}
 
 bool cli_number(const char *s, double *out)
 {

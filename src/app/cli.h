@@ -1,13 +1,12 @@
 /*
  * cli.h - what the command line and a recording's options share: the exit
- * statuses, the numbers options take, and the errors every front end
- * prints.  The commands themselves are src/cmd's (cmd.h).
+ * statuses and the numbers options take.  The commands themselves are
+ * src/cmd's (cmd.h); so is what they print.
  */
 #ifndef EVSIM_CLI_H
 #define EVSIM_CLI_H
 
 #include <stdbool.h>
-#include <stdio.h>
 
 #include "sim.h"
 
@@ -23,8 +22,5 @@ bool cli_number(const char *s, double *out);
 /* A command-line whole number from lo to hi, as cli_number reads it (so
  * "1e3" is 1000).  False for anything else. */
 bool cli_whole(const char *s, long lo, long hi, long *out);
-
-/* Print "evsim: " and the message to stderr. */
-void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 #endif

@@ -29,6 +29,7 @@
 
 #include "build-config.h"
 #include "datadir.h"
+#include "fail.h"
 #include "history.h"
 #include "pending.h"
 
@@ -95,6 +96,8 @@ static bool busy(int rc)
     return (rc & 0xff) == SQLITE_BUSY || (rc & 0xff) == SQLITE_LOCKED;
 }
 
+static int add_run(struct history *h, const struct history_run *r, long long *id, char *err,
+                   size_t errlen);
 static bool disk_full(const struct history *h);
 
 static int sql_fail(struct history *h, const char *what, char *err, size_t errlen)
@@ -543,7 +546,7 @@ static struct history *history_new(const char *path, char *err, size_t errlen)
     return h;
 }
 
-struct history *history_open(const char *path, enum history_mode mode, char *err,
+static struct history *open_history(const char *path, enum history_mode mode, char *err,
                              size_t errlen)
 {
     struct history *h = history_new(path, err, errlen);
@@ -557,7 +560,7 @@ struct history *history_open(const char *path, enum history_mode mode, char *err
     return h;
 }
 
-int history_keep(const char *path, const struct history_run *run, long long *id, char *err,
+static int keep_run(const char *path, const struct history_run *run, long long *id, char *err,
                  size_t errlen)
 {
     struct history *h = history_new(path, err, errlen);
@@ -571,7 +574,7 @@ int history_keep(const char *path, const struct history_run *run, long long *id,
     if (open_writer(h, err, errlen) != 0 && !h->held)
         rc = -1;
     else
-        rc = history_add(h, run, id, err, errlen);
+        rc = add_run(h, run, id, err, errlen);
     if (rc == 0)
         snprintf(err, errlen, "%s", h->note);
     history_close(h);
@@ -583,7 +586,7 @@ const char *history_note(const struct history *h)
     return h->note;
 }
 
-int history_pending(struct history *h, char *err, size_t errlen)
+static int count_pending(struct history *h, char *err, size_t errlen)
 {
     char **names;
     int n = pending_list(&h->pending, &names, err, errlen);
@@ -682,7 +685,7 @@ static int pend(struct history *h, const struct history_run *r, char *err, size_
     return HISTORY_PENDING;
 }
 
-int history_add(struct history *h, const struct history_run *r, long long *id, char *err,
+static int add_run(struct history *h, const struct history_run *r, long long *id, char *err,
                 size_t errlen)
 {
     int rc;
@@ -703,7 +706,7 @@ int history_add(struct history *h, const struct history_run *r, long long *id, c
     return pend(h, r, err, errlen);
 }
 
-int history_set_recording(struct history *h, long long id, const char *path, char *err,
+static int set_recording(struct history *h, long long id, const char *path, char *err,
                           size_t errlen)
 {
     sqlite3_stmt *st;
@@ -726,7 +729,7 @@ static void column_text(sqlite3_stmt *st, int col, char *out, size_t n)
     snprintf(out, n, "%s", t != NULL ? (const char *)t : "");
 }
 
-int history_list(struct history *h, const struct history_filter *f, history_fn fn, void *ctx,
+static int list_runs(struct history *h, const struct history_filter *f, history_fn fn, void *ctx,
                  char *err, size_t errlen)
 {
     static const char sql[] =
@@ -779,4 +782,79 @@ int history_list(struct history *h, const struct history_filter *f, history_fn f
     if (rc != SQLITE_DONE)
         return sql_fail(h, "cannot read the history", err, errlen);
     return 0;
+}
+
+/* ---- The history's functions: each tells what went wrong (or what keeping
+ * a run left to say) in a fail record. ---- */
+
+/* The functions above say what went wrong into a buffer: long enough for
+ * a message about a path of PATH_MAX. */
+#define HISTORY_ERR_MAX 16384
+
+/* err into *why: a failure (status 1), or a note (status 0) if not empty. */
+static void tell(struct fail *why, int status, const char *err)
+{
+    if (err[0] != '\0')
+        fail_add(why, status, "", "%s", err);
+}
+
+struct history *history_open(const char *path, enum history_mode mode, struct fail *why)
+{
+    char err[HISTORY_ERR_MAX] = "";
+    struct history *h = open_history(path, mode, err, sizeof err);
+
+    if (h == NULL)
+        tell(why, 1, err);
+    return h;
+}
+
+int history_keep(const char *path, const struct history_run *run, long long *id,
+                 struct fail *why)
+{
+    char err[HISTORY_ERR_MAX] = "";
+    int rc = keep_run(path, run, id, err, sizeof err);
+
+    tell(why, rc < 0 ? 1 : 0, err);
+    return rc;
+}
+
+int history_add(struct history *h, const struct history_run *run, long long *id,
+                struct fail *why)
+{
+    char err[HISTORY_ERR_MAX] = "";
+    int rc = add_run(h, run, id, err, sizeof err);
+
+    tell(why, rc < 0 ? 1 : 0, err);
+    return rc;
+}
+
+int history_pending(struct history *h, struct fail *why)
+{
+    char err[HISTORY_ERR_MAX] = "";
+    int n = count_pending(h, err, sizeof err);
+
+    if (n < 0)
+        tell(why, 1, err);
+    return n;
+}
+
+int history_set_recording(struct history *h, long long id, const char *path, struct fail *why)
+{
+    char err[HISTORY_ERR_MAX] = "";
+    int rc = set_recording(h, id, path, err, sizeof err);
+
+    if (rc != 0)
+        tell(why, 1, err);
+    return rc;
+}
+
+int history_list(struct history *h, const struct history_filter *f, history_fn fn, void *ctx,
+                 struct fail *why)
+{
+    char err[HISTORY_ERR_MAX] = "";
+    int rc = list_runs(h, f, fn, ctx, err, sizeof err);
+
+    if (rc != 0)
+        tell(why, 1, err);
+    return rc;
 }

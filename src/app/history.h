@@ -13,35 +13,15 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "history_run.h"
 #include "sim.h"
+
+struct fail;
 
 #define HISTORY_SCHEMA 4
 #define HISTORY_PENDING 1            /* a run waits in pending/ for the history to be free */
 
 struct history;
-
-struct history_run {
-    long long id;
-    char at[32];                     /* local time, YYYY-MM-DD HH:MM:SS */
-    char kind[8];                    /* "drive" (the dashboard) or "run" */
-    char deck[SIM_PATH_MAX];
-    char deck_hash[17];
-    char schedule[64];
-    char driver[64];                 /* "you", "operator", "micro 2", "LQR case 3", "lua pi.lua",
-                                        "schedule"; a drive's is the driver's who drove most of it,
-                                        "you" if you drove (almost) all of it, "you (70 %)" if not */
-    char shares[200];                /* each driver's share of a drive: "you 72 %, micro 3 28 %" */
-    int states;                      /* the power stage (0: the deck's) */
-    double time_s, distance_km, battery_kwh, discharge_pct;
-    double range_km;                 /* distance per discharge, to 100 % */
-    double rms_kmh;
-    int violations;
-    double violation_s;
-    double er, dr, eer, ascr, iwr, rmsse_kmh;
-    char end[16];                    /* "schedule", "battery", ... */
-    char recording[4096];            /* the saved recording, or "" */
-    char version[32];
-};
 
 enum history_mode {
     HISTORY_READ,                    /* to list runs: waits for no writer, writes nothing */
@@ -50,41 +30,40 @@ enum history_mode {
 
 /* Open the database at path, or the default one if path is NULL: made if
  * it is not there yet, migrated if its schema is behind; to write, with the
- * runs pending folded in.  NULL with the problem in err ("... is read-only"
- * for a writer that may not write it). */
-struct history *history_open(const char *path, enum history_mode mode, char *err,
-                             size_t errlen);
+ * runs pending folded in.  NULL with the problem in *why ("... is
+ * read-only" for a writer that may not write it). */
+struct history *history_open(const char *path, enum history_mode mode, struct fail *why);
 void history_close(struct history *h);
 
 /* The schema version a database at path has now (0: none yet). */
 int history_schema(struct history *h);
 
 /* Keep a finished run in the history at path (NULL: evsim's own).  0, its
- * id to *id, and in err what folding in the runs pending before it left to
- * say, or "".  HISTORY_PENDING if another evsim held the history past a
- * moment's wait: the run waits in a file of its own under pending/ beside
- * it, for the next evsim that opens the history to write to fold in, and
- * err says where.  Or -1 with why it is not kept in err. */
-int history_keep(const char *path, const struct history_run *run, long long *id, char *err,
-                 size_t errlen);
+ * id to *id, and in *why (status 0) what folding in the runs pending
+ * before it left to say, if anything.  HISTORY_PENDING if another evsim
+ * held the history past a moment's wait: the run waits in a file of its
+ * own under pending/ beside it, for the next evsim that opens the history
+ * to write to fold in, and *why (status 0) says where.  Or -1 with why it
+ * is not kept in *why. */
+int history_keep(const char *path, const struct history_run *run, long long *id,
+                 struct fail *why);
 
 /* Keep a finished run in a history opened to write, as history_keep does. */
-int history_add(struct history *h, const struct history_run *run, long long *id, char *err,
-                size_t errlen);
+int history_add(struct history *h, const struct history_run *run, long long *id,
+                struct fail *why);
 
 /* What opening a history to write left to say (a pending file that is not
  * a run, say), or "". */
 const char *history_note(const struct history *h);
 
-/* How many runs wait in pending/ for the history; -1 with err. */
-int history_pending(struct history *h, char *err, size_t errlen);
+/* How many runs wait in pending/ for the history; -1 with *why. */
+int history_pending(struct history *h, struct fail *why);
 
-/* A saved recording for a run kept before it was saved. */
-int history_set_recording(struct history *h, long long id, const char *path, char *err,
-                          size_t errlen);
+/* A saved recording for a run kept before it was saved: 0, or -1 with *why. */
+int history_set_recording(struct history *h, long long id, const char *path, struct fail *why);
 
 /* Runs matching the filters (NULL or "" for any), newest first, at most
- * limit, each to fn.  0, or -1 with the problem in err. */
+ * limit, each to fn.  0, or -1 with the problem in *why. */
 struct history_filter {
     const char *deck_hash;
     const char *deck;                /* a substring of the name */
@@ -96,7 +75,7 @@ struct history_filter {
 typedef void (*history_fn)(void *ctx, const struct history_run *run);
 
 int history_list(struct history *h, const struct history_filter *f, history_fn fn, void *ctx,
-                 char *err, size_t errlen);
+                 struct fail *why);
 
 /* Fill a history_run from a run's outcome. */
 void history_fill(struct history_run *run, const char *kind, const char *deck,

@@ -11,6 +11,7 @@
 #include "cli.h"
 #include "datadir.h"
 #include "deckfile.h"
+#include "fail.h"
 #include "journal.h"
 
 #define JOURNAL_SYNC_S 1.0           /* to disk at most this often */
@@ -136,19 +137,17 @@ bool journal_find_orphan(char *out, size_t n)
     return found;
 }
 
-int journal_load(const char *path, struct recording *rec, long *at_k)
+int journal_load(const char *path, struct recording *rec, long *at_k, struct fail *why)
 {
-    const char *why;
+    const char *err;
     size_t len;
-    char *text = deckfile_read(path, 64u << 20, &len, &why);
-    char err[600];
+    char *text = deckfile_read(path, 64u << 20, &len, &err);
 
     if (text == NULL) {
-        fprintf(stderr, "%s: cannot read the journal: %s\n", path, why);
+        fail_add(why, EXIT_BAD_INPUT, path, "cannot read the journal: %s", err);
         return -1;
     }
-    if (recording_parse_journal(text, len, path, rec, at_k, err, sizeof err) != 0) {
-        fprintf(stderr, "%s\n", err);
+    if (recording_parse_journal(text, len, path, rec, at_k, why) != 0) {
         free(text);
         return -1;
     }

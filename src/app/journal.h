@@ -14,6 +14,8 @@
 #include "recording.h"
 #include "session.h"
 
+struct fail;
+
 struct journal {
     FILE *f;
     char path[4096];
@@ -42,7 +44,7 @@ void journal_close(struct journal *j, bool remove_it);
 bool journal_find_orphan(char *out, size_t n);
 
 /* Read an orphaned journal: its drive as a recording, how far it got.  0,
- * or -1 after a message naming the file and line. */
-int journal_load(const char *path, struct recording *rec, long *at_k);
+ * or -1 with the problem, at its file and line, in *why. */
+int journal_load(const char *path, struct recording *rec, long *at_k, struct fail *why);
 
 #endif

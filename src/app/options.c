@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "fail.h"
 #include "options.h"
 
 #define OPTIONS_MAX 64
@@ -41,18 +42,18 @@ static void flatten(const struct option_group *groups, size_t n_groups, struct f
     f->longs[f->n + 1] = (struct option){ NULL, 0, NULL, 0 };
 }
 
-int options_usage_error(const char *cmd, const char *usage, const char *what)
+int options_usage_fail(struct fail *why, const char *cmd, const char *usage, const char *what)
 {
     if (usage == NULL)
-        cli_error("%s: %s", cmd, what);
-    else
-        cli_error("%s: %s\nusage: evsim %s %s ('evsim %s --help' lists the options)", cmd, what,
-                  cmd, usage, cmd);
-    return EXIT_BAD_INPUT;
+        return fail_add(why, EXIT_BAD_INPUT, "", "%s: %s", cmd, what);
+    return fail_add(why, EXIT_BAD_INPUT, "",
+                    "%s: %s\nusage: evsim %s %s ('evsim %s --help' lists the options)", cmd, what,
+                    cmd, usage, cmd);
 }
 
 /* An option getopt refused: unknown, or the prefix of several. */
-static int refused(const char *cmd, const char *usage, const struct flat *f, const char *token)
+static int refused(const char *cmd, const char *usage, const struct flat *f, const char *token,
+                   struct fail *why)
 {
     char what[400];
     size_t len = strcspn(token, "=");
@@ -70,23 +71,22 @@ static int refused(const char *cmd, const char *usage, const struct flat *f, con
             }
         }
         if (matches > 1)
-            return options_usage_error(cmd, usage, what);
+            return options_usage_fail(why, cmd, usage, what);
     }
     snprintf(what, sizeof what, "unknown option '%.*s'", (int)len, token);
-    return options_usage_error(cmd, usage, what);
+    return options_usage_fail(why, cmd, usage, what);
 }
 
 int options_parse(const char *cmd, const char *usage, int argc, char **argv,
-                  const struct option_group *groups, size_t n_groups, int *first)
+                  const struct option_group *groups, size_t n_groups, int *first,
+                  struct fail *why)
 {
     struct flat f;
     char **positional = malloc((size_t)(argc > 0 ? argc : 1) * sizeof *positional);
     int npos = 0, ch, index, rc = 0;
 
-    if (positional == NULL) {
-        cli_error("%s: out of memory", cmd);
-        return 1;
-    }
+    if (positional == NULL)
+        return fail_add(why, 1, "", "%s: out of memory", cmd);
     flatten(groups, n_groups, &f);
     opterr = 0;
     optind = 0;   /* glibc: start afresh, as for a new argv */
@@ -96,10 +96,9 @@ int options_parse(const char *cmd, const char *usage, int argc, char **argv,
         if (ch == 1) {
             positional[npos++] = optarg;
         } else if (ch == 'h' && usage != NULL) {
-            options_help(cmd, usage, groups, n_groups);
             rc = OPTIONS_HELP;
         } else if (ch == 'h') {
-            rc = refused(cmd, usage, &f, argv[optind - 1]);
+            rc = refused(cmd, usage, &f, argv[optind - 1], why);
         } else if (ch == ':') {
             char what[160];
 
@@ -108,15 +107,15 @@ int options_parse(const char *cmd, const char *usage, int argc, char **argv,
                          f.def[optopt - OPT_BASE]->arg);
             else
                 snprintf(what, sizeof what, "'%s' needs a value", argv[optind - 1]);
-            rc = options_usage_error(cmd, usage, what);
+            rc = options_usage_fail(why, cmd, usage, what);
         } else if (ch == '?') {
             char token[3] = { '-', (char)optopt, '\0' };
 
-            rc = refused(cmd, usage, &f, optopt != 0 ? token : argv[optind - 1]);
+            rc = refused(cmd, usage, &f, optopt != 0 ? token : argv[optind - 1], why);
         } else {
             const struct option_group *g = &groups[f.group[ch - OPT_BASE]];
 
-            rc = g->take(g->ctx, f.def[ch - OPT_BASE]->id, optarg);
+            rc = g->take(g->ctx, f.def[ch - OPT_BASE]->id, optarg, why);
         }
     }
     /* The other arguments at the end of argv, in the order given. */
@@ -125,32 +124,4 @@ int options_parse(const char *cmd, const char *usage, int argc, char **argv,
     *first = argc - npos;
     free(positional);
     return rc;
-}
-
-void options_help(const char *cmd, const char *usage, const struct option_group *groups,
-                  size_t n_groups)
-{
-    int width = 0;
-
-    for (size_t g = 0; g < n_groups; g++) {
-        for (const struct option_def *d = groups[g].defs; d->name != NULL; d++) {
-            int w = (int)strlen(d->name) + (d->arg != NULL ? (int)strlen(d->arg) + 1 : 0);
-
-            width = w > width ? w : width;
-        }
-    }
-    printf("usage: evsim %s %s\n\noptions:\n", cmd, usage);
-    for (size_t g = 0; g < n_groups; g++) {
-        for (const struct option_def *d = groups[g].defs; d->name != NULL; d++) {
-            char left[96], choices[400] = "";
-
-            snprintf(left, sizeof left, "%s%s%s", d->name, d->arg != NULL ? " " : "",
-                     d->arg != NULL ? d->arg : "");
-            if (d->choices != NULL)
-                d->choices(choices, sizeof choices);
-            printf("  --%-*s  %s%s%s\n", width, left, d->help, choices[0] != '\0' ? " " : "",
-                   choices);
-        }
-    }
-    printf("  --%-*s  %s\n\nSee evsim(1).\n", width, "help", "this help");
 }

@@ -8,7 +8,7 @@
 
 #include <stddef.h>
 
-#include "history.h"
+#include "history_run.h"
 
 /* Where a history's pending runs wait: the directory, and the start of the
  * names of its runs there (the history's own name), so that histories side

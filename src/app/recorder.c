@@ -8,13 +8,14 @@
 #include "build-config.h"
 #include "cli.h"
 #include "deckfile.h"
+#include "fail.h"
 #include "recorder.h"
 #include "savefile.h"
 
 #define RECORDING_MAX_BYTES (64u << 20)
 
 int recorder_begin(struct recording *r, enum recording_kind kind, const struct run_setup *setup,
-                   int argc, const char *const *argv)
+                   int argc, const char *const *argv, struct fail *why)
 {
     const struct sim_schedule *sc = setup->schedule;
 
@@ -68,18 +69,16 @@ int recorder_begin(struct recording *r, enum recording_kind kind, const struct r
     return 0;
 nomem:
     recording_free(r);
-    cli_error("out of memory making the recording");
-    return 1;
+    return fail_add(why, 1, "", "out of memory making the recording");
 }
 
-int recorder_take_events(struct recording *r, const struct session_event *events, size_t n)
+int recorder_take_events(struct recording *r, const struct session_event *events, size_t n,
+                         struct fail *why)
 {
     struct session_event *ev = malloc((n ? n : 1) * sizeof *ev);
 
-    if (ev == NULL) {
-        cli_error("out of memory making the recording");
-        return 1;
-    }
+    if (ev == NULL)
+        return fail_add(why, 1, "", "out of memory making the recording");
     memcpy(ev, events, n * sizeof *ev);
     free(r->events);
     r->events = ev;
@@ -87,15 +86,13 @@ int recorder_take_events(struct recording *r, const struct session_event *events
     return 0;
 }
 
-int recorder_take_script(struct recording *r, const struct recording *from)
+int recorder_take_script(struct recording *r, const struct recording *from, struct fail *why)
 {
     if (r->script_text != NULL || from == NULL || from->script_text == NULL)
         return 0;
     r->script_text = malloc(from->script_len + 1);
-    if (r->script_text == NULL) {
-        cli_error("out of memory making the recording");
-        return 1;
-    }
+    if (r->script_text == NULL)
+        return fail_add(why, 1, "", "out of memory making the recording");
     memcpy(r->script_text, from->script_text, from->script_len + 1);
     r->script_len = from->script_len;
     snprintf(r->script_name, sizeof r->script_name, "%s", from->script_name);
@@ -103,13 +100,11 @@ int recorder_take_script(struct recording *r, const struct recording *from)
     return 0;
 }
 
-int recorder_take_session(struct recording *r, const struct session *s)
+int recorder_take_session(struct recording *r, const struct session *s, struct fail *why)
 {
-    if (s->events_failed) {
-        cli_error("out of memory: the drive's commands were not all kept");
-        return 1;
-    }
-    if (recorder_take_events(r, s->events, s->n_events) != 0)
+    if (s->events_failed)
+        return fail_add(why, 1, "", "out of memory: the drive's commands were not all kept");
+    if (recorder_take_events(r, s->events, s->n_events, why) != 0)
         return 1;
     r->has_result = false;
     r->stopped = false;
@@ -146,19 +141,15 @@ int recorder_save(const struct recording *r, const char *path, const char **why)
     return savefile_commit(&sf, why);
 }
 
-int recorder_load(const char *path, struct recording *r)
+int recorder_load(const char *path, struct recording *r, struct fail *why)
 {
-    const char *why;
+    const char *err;
     size_t len;
-    char *text = deckfile_read(path, RECORDING_MAX_BYTES, &len, &why);
-    char err[600];
+    char *text = deckfile_read(path, RECORDING_MAX_BYTES, &len, &err);
 
-    if (text == NULL) {
-        fprintf(stderr, "%s: cannot read the recording: %s\n", path, why);
-        return EXIT_BAD_INPUT;
-    }
-    if (recording_parse(text, len, path, r, err, sizeof err) != 0) {
-        fprintf(stderr, "%s\n", err);
+    if (text == NULL)
+        return fail_add(why, EXIT_BAD_INPUT, path, "cannot read the recording: %s", err);
+    if (recording_parse(text, len, path, r, why) != 0) {
         free(text);
         return EXIT_BAD_INPUT;
     }
@@ -166,7 +157,7 @@ int recorder_load(const char *path, struct recording *r)
     return 0;
 }
 
-int recorder_setup(const struct recording *r, struct run_setup *out)
+int recorder_setup(const struct recording *r, struct run_setup *out, struct fail *why)
 {
     const char *file = r->file[0] != '\0' ? r->file : r->deck_name;
     struct run_options o;
@@ -185,33 +176,29 @@ int recorder_setup(const struct recording *r, struct run_setup *out)
     argv[0] = what;
     memcpy(argv + 1, r->argv, (size_t)r->argc * sizeof argv[0]);
     rc = options_parse(what, NULL, r->argc + 1, argv, groups, sizeof groups / sizeof groups[0],
-                       &first);
-    if (rc == 0 && first < r->argc + 1) {
-        cli_error("%s: the recording's option '%s' is not one this evsim knows", file,
-                  argv[first]);
-        rc = EXIT_BAD_INPUT;
-    }
-    if (rc != 0) {
-        cli_error("%s: its options (above) are refused by this evsim (%s; the recording was made "
-                  "by evsim %s)",
-                  file, PACKAGE_VERSION, r->version);
-        return rc == OPTIONS_HELP ? EXIT_BAD_INPUT : rc;
-    }
+                       &first, why);
+    if (rc == 0 && first < r->argc + 1)
+        rc = fail_add(why, EXIT_BAD_INPUT, "",
+                      "%s: the recording's option '%s' is not one this evsim knows", file,
+                      argv[first]);
+    if (rc != 0)
+        return fail_add(why, rc == OPTIONS_HELP ? EXIT_BAD_INPUT : rc, "",
+                        "%s: its options (above) are refused by this evsim (%s; the recording was "
+                        "made by evsim %s)",
+                        file, PACKAGE_VERSION, r->version);
     /* A recording plays from what it holds: never a file or program it names. */
-    if (o.driver.cls != NULL && o.driver.cls->arg != NULL) {
-        cli_error("%s: the recording's options name a controller of the user's own "
-                  "(--controller %s:%s); a recording holds what it asked instead",
-                  file, o.driver.cls->name, o.driver.source);
-        return EXIT_BAD_INPUT;
-    }
+    if (o.driver.cls != NULL && o.driver.cls->arg != NULL)
+        return fail_add(why, EXIT_BAD_INPUT, "",
+                        "%s: the recording's options name a controller of the user's own "
+                        "(--controller %s:%s); a recording holds what it asked instead",
+                        file, o.driver.cls->name, o.driver.source);
     if (r->points > 0
         && sim_schedule_from_points(r->point_t, r->point_kmh, r->points, r->schedule_name, &sc)
-               != SIM_OK) {
-        cli_error("%s: the recording's schedule is not one (times from 0 rising to at most %g s, "
-                  "speeds from 0 to %g km/h, at most %d points)",
-                  file, SIM_SCHEDULE_MAX_S, SIM_SCHEDULE_MAX_KMH, SIM_SCHEDULE_MAX_POINTS);
-        return EXIT_BAD_INPUT;
-    }
+               != SIM_OK)
+        return fail_add(why, EXIT_BAD_INPUT, "",
+                        "%s: the recording's schedule is not one (times from 0 rising to at "
+                        "most %g s, speeds from 0 to %g km/h, at most %d points)",
+                        file, SIM_SCHEDULE_MAX_S, SIM_SCHEDULE_MAX_KMH, SIM_SCHEDULE_MAX_POINTS);
     o.recording = file;
     o.recording_version = r->version;
     o.deck_line = r->deck_line;
@@ -221,7 +208,7 @@ int recorder_setup(const struct recording *r, struct run_setup *out)
     o.schedule_given = sc;
     /* The step is the recording's, whatever the deck says. */
     o.step_s = r->dt;
-    rc = setup_load(&o, out);
+    rc = setup_load(&o, out, why);
     sim_schedule_free(sc);
     return rc;
 }

@@ -11,35 +11,39 @@
 #include "session.h"
 #include "setup.h"
 
-/* A recording of a run about to be made from setup, with the run options
- * argv[0..argc) as given.  0, or 1 (out of memory, after a message). */
-int recorder_begin(struct recording *r, enum recording_kind kind, const struct run_setup *setup,
-                   int argc, const char *const *argv);
+struct fail;
 
-/* The drive's events and, if it has ended, its result.  0, or 1 (no memory). */
-int recorder_take_session(struct recording *r, const struct session *s);
+/* A recording of a run about to be made from setup, with the run options
+ * argv[0..argc) as given.  0, or 1 (out of memory) with *why. */
+int recorder_begin(struct recording *r, enum recording_kind kind, const struct run_setup *setup,
+                   int argc, const char *const *argv, struct fail *why);
+
+/* The drive's events and, if it has ended, its result.  0, or 1 (no
+ * memory) with *why. */
+int recorder_take_session(struct recording *r, const struct session *s, struct fail *why);
 
 /* Play r back in s: its events, and where a drive saved before its end
  * stops. */
 void recorder_play(struct session *s, const struct recording *r);
 
 /* A copy of a run's events (a controller of the user's own's commands).
- * 0, or 1 (no memory). */
-int recorder_take_events(struct recording *r, const struct session_event *events, size_t n);
+ * 0, or 1 (no memory) with *why. */
+int recorder_take_events(struct recording *r, const struct session_event *events, size_t n,
+                         struct fail *why);
 
 /* The script another recording holds (a drive recovered from its journal
- * carries on with it), if r has none.  0, or 1 (no memory). */
-int recorder_take_script(struct recording *r, const struct recording *from);
+ * carries on with it), if r has none.  0, or 1 (no memory) with *why. */
+int recorder_take_script(struct recording *r, const struct recording *from, struct fail *why);
 
 /* Save atomically: the old file or the whole new one.  0, or -1 with *why. */
 int recorder_save(const struct recording *r, const char *path, const char **why);
 
-/* Read and check the recording at path; 0, or EXIT_BAD_INPUT after a message
- * naming the file and line. */
-int recorder_load(const char *path, struct recording *r);
+/* Read and check the recording at path; 0, or EXIT_BAD_INPUT with the
+ * problem, at its file and line, in *why. */
+int recorder_load(const char *path, struct recording *r, struct fail *why);
 
 /* The setup a recording ran with: its deck, options and schedule.  0, or an
- * exit status after a message. */
-int recorder_setup(const struct recording *r, struct run_setup *out);
+ * exit status with every problem in *why. */
+int recorder_setup(const struct recording *r, struct run_setup *out, struct fail *why);
 
 #endif

@@ -34,6 +34,8 @@
 #include <string.h>
 
 #include "build-config.h"
+#include "cli.h"
+#include "fail.h"
 #include "recording.h"
 
 /* The driver events name who takes the wheel by the class's name, "you" for
@@ -126,22 +128,23 @@ struct reader {
     const char *p, *end;
     const char *file;
     int line;
-    char *err;
-    size_t errlen;
+    struct fail *why;
     char buf[4096];
 };
 
 static int fail(struct reader *rd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
+/* What is wrong, at the file's line. */
 static int fail(struct reader *rd, const char *fmt, ...)
 {
-    char what[512];
+    char what[512], where[FAIL_WHERE_MAX];
     va_list ap;
 
     va_start(ap, fmt);
     vsnprintf(what, sizeof what, fmt, ap);
     va_end(ap);
-    snprintf(rd->err, rd->errlen, "%s:%d: %s", rd->file, rd->line, what);
+    snprintf(where, sizeof where, "%s:%d", rd->file, rd->line);
+    fail_add(rd->why, EXIT_BAD_INPUT, where, "%s", what);
     return -1;
 }
 
@@ -613,10 +616,10 @@ static int parse(struct reader *rd, struct recording *r, long *unused)
 /* Read text with one of the parsers: a text file only, and nothing kept
  * of one that fails. */
 static int read_with(int (*parser)(struct reader *, struct recording *, long *), const char *text,
-                     size_t len, const char *file, struct recording *out, long *at_k, char *err,
-                     size_t errlen)
+                     size_t len, const char *file, struct recording *out, long *at_k,
+                     struct fail *why)
 {
-    struct reader rd = { text, text + len, file, 0, err, errlen, { 0 } };
+    struct reader rd = { text, text + len, file, 0, why, { 0 } };
 
     memset(out, 0, sizeof *out);
     snprintf(out->file, sizeof out->file, "%s", file);
@@ -632,9 +635,9 @@ static int read_with(int (*parser)(struct reader *, struct recording *, long *),
 }
 
 int recording_parse(const char *text, size_t len, const char *file, struct recording *out,
-                    char *err, size_t errlen)
+                    struct fail *why)
 {
-    return read_with(parse, text, len, file, out, NULL, err, errlen);
+    return read_with(parse, text, len, file, out, NULL, why);
 }
 
 /* A journal's events: appended as they came, "at K" as the drive went on,
@@ -689,9 +692,9 @@ static int parse_journal(struct reader *rd, struct recording *r, long *at_k)
 }
 
 int recording_parse_journal(const char *text, size_t len, const char *file,
-                            struct recording *out, long *at_k, char *err, size_t errlen)
+                            struct recording *out, long *at_k, struct fail *why)
 {
-    return read_with(parse_journal, text, len, file, out, at_k, err, errlen);
+    return read_with(parse_journal, text, len, file, out, at_k, why);
 }
 
 /* The lines of text[0..len): a last one without its newline counts. */

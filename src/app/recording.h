@@ -15,6 +15,8 @@
 #include "session.h"
 #include "sim.h"
 
+struct fail;
+
 /* Format 1; 2 for a recording that holds a controller of the user's own
  * (its script, and the commands it gave); 3 for one with a string that must
  * be escaped to stay on its line.  A recording is written in the lowest
@@ -75,10 +77,10 @@ int recording_format_of(const struct recording *r);
 /* Write r; 0, or -1 on a write error. */
 int recording_write(FILE *f, const struct recording *r);
 
-/* Read a recording from text; 0, or -1 with the problem in err as
- * "FILE:LINE: what was expected". */
+/* Read a recording from text; 0, or -1 with the problem in *why at
+ * FILE:LINE, what was expected. */
 int recording_parse(const char *text, size_t len, const char *file, struct recording *out,
-                    char *err, size_t errlen);
+                    struct fail *why);
 
 void recording_free(struct recording *r);
 
@@ -89,9 +91,9 @@ int recording_write_head(FILE *f, const struct recording *r, const char *magic, 
 int recording_write_event(FILE *f, const struct session_event *e, double dt, int format);
 
 /* Read a journal back: its head and events into out, how far the drive had
- * got (increments) to *at_k.  0, or -1 with the problem in err. */
+ * got (increments) to *at_k.  0, or -1 with the problem in *why. */
 int recording_parse_journal(const char *text, size_t len, const char *file,
-                            struct recording *out, long *at_k, char *err, size_t errlen);
+                            struct recording *out, long *at_k, struct fail *why);
 
 /* The result of a run of `increments` increments with totals t. */
 void recording_result_of(long increments, const struct sim_totals *t,

@@ -203,29 +203,6 @@ void report_csv_row(FILE *f, const struct sim_record *r)
             r->engine_engaged);
 }
 
-/* JSON has no infinity or NaN; a number that is not finite is null. */
-void report_json_number(FILE *f, const char *key, double v, bool comma)
-{
-    if (isfinite(v))
-        fprintf(f, "\"%s\": " REPORT_NUMBER_FORMAT "%s", key, v, comma ? ", " : "");
-    else
-        fprintf(f, "\"%s\": null%s", key, comma ? ", " : "");
-}
-
-void report_json_string(FILE *f, const char *key, const char *s, bool comma)
-{
-    fprintf(f, "\"%s\": \"", key);
-    for (; *s != '\0'; s++) {
-        if (*s == '"' || *s == '\\')
-            fprintf(f, "\\%c", *s);
-        else if ((unsigned char)*s < 0x20)
-            fprintf(f, "\\u%04x", *s);
-        else
-            fputc(*s, f);
-    }
-    fprintf(f, "\"%s", comma ? ", " : "");
-}
-
 /* The drive quality's figures (the J2951 ones as "j2951.KEY"). */
 static int quality_figures(const struct sim_quality *q, struct report_figure *out)
 {
@@ -245,7 +222,7 @@ static int quality_figures(const struct sim_quality *q, struct report_figure *ou
     return (int)(sizeof f / sizeof f[0]);
 }
 
-void report_json_figures(FILE *f, const struct report_figure *fig, int n)
+void report_json_figures(struct json *j, const struct report_figure *fig, int n)
 {
     for (int i = 0; i < n; i++) {
         const char *dot = strchr(fig[i].key, '.');
@@ -255,24 +232,26 @@ void report_json_figures(FILE *f, const struct report_figure *fig, int n)
         bool closes = dot != NULL
                       && (i == n - 1 || strncmp(fig[i + 1].key, fig[i].key, glen + 1) != 0);
 
-        if (i > 0)
-            fputs(", ", f);
-        if (opens)
-            fprintf(f, "\"%.*s\": {", (int)glen, fig[i].key);
+        if (opens) {
+            char group[64];
+
+            snprintf(group, sizeof group, "%.*s", (int)glen, fig[i].key);
+            json_object(j, group);
+        }
         if (fig[i].word != NULL)
-            fprintf(f, "\"%s\": \"%s\"", key, fig[i].word);
+            json_string(j, key, fig[i].word);
         else
-            report_json_number(f, key, fig[i].v, false);
+            json_number(j, key, fig[i].v);
         if (closes)
-            fputc('}', f);
+            json_end_object(j);
     }
 }
 
-void report_json_quality(FILE *f, const struct sim_quality *q)
+void report_json_quality(struct json *j, const struct sim_quality *q)
 {
     struct report_figure fig[REPORT_MAX_FIGURES];
 
-    report_json_figures(f, fig, quality_figures(q, fig));
+    report_json_figures(j, fig, quality_figures(q, fig));
 }
 
 int report_summary_figures(const struct sim_config *c, const struct sim_totals *t,
@@ -326,18 +305,20 @@ void report_json_summary(FILE *f, const struct sim_config *c, const struct sim_t
                          const struct sim_quality *q, const struct report_context *ctx)
 {
     struct report_figure fig[REPORT_MAX_FIGURES];
+    struct json j;
 
-    fputc('{', f);
-    report_json_figures(f, fig, report_summary_figures(c, t, q, fig));
+    json_start(&j, f);
+    json_object(&j, NULL);
+    report_json_figures(&j, fig, report_summary_figures(c, t, q, fig));
     /* What the figures are of, so that a file of them stands alone. */
     if (ctx != NULL) {
-        fprintf(f, ", \"context\": {");
-        report_json_string(f, "deck", ctx->deck, true);
-        report_json_string(f, "schedule", ctx->schedule, true);
-        report_json_string(f, "controller", ctx->controller, true);
-        report_json_string(f, "compat", sim_compat_name(c->program.compat), true);
-        report_json_string(f, "evsim", PACKAGE_VERSION, false);
-        fputc('}', f);
+        json_object(&j, "context");
+        json_string(&j, "deck", ctx->deck);
+        json_string(&j, "schedule", ctx->schedule);
+        json_string(&j, "controller", ctx->controller);
+        json_string(&j, "compat", sim_compat_name(c->program.compat));
+        json_string(&j, "evsim", PACKAGE_VERSION);
+        json_end_object(&j);
     }
-    fputc('}', f);
+    json_end_object(&j);
 }

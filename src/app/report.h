@@ -8,6 +8,7 @@
 
 #include <stdio.h>
 
+#include "json.h"
 #include "sim.h"
 
 /* The constants block of Fig 12, with the derived masses. */
@@ -26,12 +27,9 @@ void report_recap(FILE *f, const struct sim_config *cfg, const struct sim_totals
 void report_csv_header(FILE *f);
 void report_csv_row(FILE *f, const struct sim_record *r);
 
-/* JSON pieces the commands share: "KEY": number (null if not finite),
- * "KEY": "string" (escaped), each with ", " after if comma; and a run's
- * drive quality as "violations", "violation_s" and the "j2951" object. */
-void report_json_number(FILE *f, const char *key, double v, bool comma);
-void report_json_string(FILE *f, const char *key, const char *s, bool comma);
-void report_json_quality(FILE *f, const struct sim_quality *q);
+/* A run's drive quality as "violations", "violation_s", "excused_s" and the
+ * "j2951" object, members of the object j is writing. */
+void report_json_quality(struct json *j, const struct sim_quality *q);
 
 /* One figure of a run's summary as `run --json` names it ("j2951.er" for
  * the "er" of its "j2951" object), a number (NaN: null) or a word. */
@@ -48,12 +46,12 @@ struct report_figure {
 int report_summary_figures(const struct sim_config *final_cfg, const struct sim_totals *t,
                            const struct sim_quality *q, struct report_figure *out);
 
-/* Figures as JSON members, those of a group ("j2951.er") in an object of
- * their own, ", " between; numbers as report_json_number prints them. */
-void report_json_figures(FILE *f, const struct report_figure *fig, int n);
+/* Figures as JSON members of the object j is writing, those of a group
+ * ("j2951.er") in an object of their own. */
+void report_json_figures(struct json *j, const struct report_figure *fig, int n);
 
 /* How a summary's numbers are printed, in JSON and a sweep's CSV. */
-#define REPORT_NUMBER_FORMAT "%.10g"
+#define REPORT_NUMBER_FORMAT JSON_NUMBER_FORMAT
 
 /* What a run's figures are of: its deck's name, its schedule's, who drove
  * ("schedule" for the backward-facing run). */

@@ -6,8 +6,9 @@
 #include <strings.h>
 #include <sys/stat.h>
 
-#include "build-config.h"
+#include "cli.h"
 #include "deckfile.h"
+#include "fail.h"
 #include "options.h"
 #include "setup.h"
 
@@ -90,39 +91,39 @@ bool setup_split_key(const char *arg, char *sec, size_t nsec, char *key, size_t 
     return true;
 }
 
-/* The diags of a --set (file: the option as given), each after "evsim: ". */
-static void print_set_diags(const char *opt, struct sim_diags *diags)
+/* The diags of a --set (file: the option as given), each evsim's own. */
+static int set_diags(const char *opt, struct sim_diags *diags, struct fail *why)
 {
     char line[SIM_PATH_MAX + 400];
 
     snprintf(diags->file, sizeof diags->file, "%s", opt);
     for (int i = 0; i < diags->count; i++) {
         sim_diag_format(diags, i, line, sizeof line);
-        cli_error("%s", line);
+        fail_add(why, EXIT_BAD_INPUT, "", "%s", line);
     }
+    return EXIT_BAD_INPUT;
 }
 
 int setup_set_key(struct sim_config *cfg, const char *opt, const char *sec, const char *key,
-                  const char *value)
+                  const char *value, struct fail *why)
 {
     struct sim_diags diags;
 
     if (sim_deck_set(cfg, sec, key, value, &diags) == SIM_OK)
         return 0;
-    print_set_diags(opt, &diags);
-    return EXIT_BAD_INPUT;
+    return set_diags(opt, &diags, why);
 }
 
 /* --motor-kw or --battery-kg: a number the deck's key would take. */
 static int take_size(const char *opt, const char *sec, const char *key, const char *val,
-                     double *out)
+                     double *out, struct fail *why)
 {
     struct sim_config scratch;
     char name[160];
 
     snprintf(name, sizeof name, "--%s %s", opt, val);
     sim_config_default(&scratch);
-    if (setup_set_key(&scratch, name, sec, key, val) != 0)
+    if (setup_set_key(&scratch, name, sec, key, val, why) != 0)
         return EXIT_BAD_INPUT;
     *out = strcmp(sec, "motor") == 0 ? scratch.motor.rated_kw : scratch.battery.mass_kg;
     return 0;
@@ -130,39 +131,39 @@ static int take_size(const char *opt, const char *sec, const char *key, const ch
 
 /* The disturbance options: --grade PCT, --wind KMH, --gust KMH:PERIOD_S,
  * --hill START_KM:LENGTH_KM:PCT. */
-static int take_disturbance(int id, const char *val, struct run_options *o)
+static int take_disturbance(int id, const char *val, struct run_options *o, struct fail *why)
 {
     double v[3];
 
     if (id == OPT_GRADE) {
         if (!cli_number(val, &v[0]) || fabs(v[0]) > 30.0) {
-            cli_error("--grade %s: expected a grade from -30 to 30 %%", val);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "", "--grade %s: expected a grade from -30 to 30 %%",
+                            val);
         }
         o->grade_given = true;
         o->grade_pct = v[0];
     } else if (id == OPT_WIND) {
         if (!cli_number(val, &v[0]) || fabs(v[0]) > 200.0) {
-            cli_error("--wind %s: expected a head wind from -200 to 200 km/h", val);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "",
+                            "--wind %s: expected a head wind from -200 to 200 km/h", val);
         }
         o->wind_given = true;
         o->wind_kmh = v[0];
     } else if (id == OPT_GUST) {
         if (parse_tuple(val, v, 2) != 2 || v[0] < 0.0 || v[0] > 200.0 || v[1] < 1.0) {
-            cli_error("--gust %s: expected KMH:PERIOD_S, gusts of up to 200 km/h every 1 s or "
-                      "more",
-                      val);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "",
+                            "--gust %s: expected KMH:PERIOD_S, gusts of up to 200 km/h every 1 s "
+                            "or more",
+                            val);
         }
         o->gust_given = true;
         o->gust_kmh = v[0];
         o->gust_period_s = v[1];
     } else {
         if (parse_tuple(val, v, 3) != 3 || v[0] < 0.0 || v[1] <= 0.0 || fabs(v[2]) > 30.0) {
-            cli_error("--hill %s: expected START_KM:LENGTH_KM:PCT, a grade from -30 to 30 %%",
-                      val);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "",
+                            "--hill %s: expected START_KM:LENGTH_KM:PCT, a grade from -30 to 30 %%",
+                            val);
         }
         o->hill_given = true;
         o->hill_start_km = v[0];
@@ -172,7 +173,7 @@ static int take_disturbance(int id, const char *val, struct run_options *o)
     return 0;
 }
 
-static int take_one(struct run_options *o, int id, const char *val)
+static int take_one(struct run_options *o, int id, const char *val, struct fail *why)
 {
     double d;
     long n;
@@ -186,14 +187,13 @@ static int take_one(struct run_options *o, int id, const char *val)
             char choices[300];
 
             sim_driver_choices(choices, sizeof choices);
-            cli_error("--controller %s: expected %s", val, choices);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "", "--controller %s: expected %s", val, choices);
         }
         return 0;
     case OPT_STATES:
         if (!cli_number(val, &d) || (d != 3.0 && d != 6.0 && d != 256.0)) {
-            cli_error("--states %s: expected 3, 6 or 256 (Table IV's power stages)", val);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "",
+                            "--states %s: expected 3, 6 or 256 (Table IV's power stages)", val);
         }
         o->states = (int)d;
         return 0;
@@ -204,8 +204,7 @@ static int take_one(struct run_options *o, int id, const char *val)
         } else if (strcmp(val, "default") == 0) {
             o->compat = SIM_COMPAT_DEFAULT;
         } else {
-            cli_error("--compat %s: expected 1983 or default", val);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "", "--compat %s: expected 1983 or default", val);
         }
         return 0;
     case OPT_SCHEDULE:
@@ -218,16 +217,16 @@ static int take_one(struct run_options *o, int id, const char *val)
         } else if (cli_whole(val, 1, 100000, &n)) {
             o->repeat = (int)n;
         } else {
-            cli_error("--repeat %s: expected a whole number of passes from 1 to 100000, or "
-                      "until-empty",
-                      val);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "",
+                            "--repeat %s: expected a whole number of passes from 1 to 100000, or "
+                            "until-empty",
+                            val);
         }
         return 0;
     case OPT_TIMEOUT:
         if (!cli_number(val, &d) || !(d > 0.0) || d > 3600.0) {
-            cli_error("--controller-timeout %s: expected seconds above 0, up to 3600", val);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "",
+                            "--controller-timeout %s: expected seconds above 0, up to 3600", val);
         }
         o->controller_timeout_s = d;
         return 0;
@@ -236,32 +235,32 @@ static int take_one(struct run_options *o, int id, const char *val)
         const char *v;
 
         if (!setup_split_key(val, sec, sizeof sec, key, sizeof key, &v)) {
-            cli_error("--set %s: expected SECTION.KEY=VALUE, a deck key and its value "
-                      "(motor.rated_power_kw=20; evsim-deck(5) lists them)",
-                      val);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "",
+                            "--set %s: expected SECTION.KEY=VALUE, a deck key and its value "
+                            "(motor.rated_power_kw=20; evsim-deck(5) lists them)",
+                            val);
         }
         if (o->nsets >= SETUP_MAX_SETS) {
-            cli_error("--set %s: at most %d --set options", val, SETUP_MAX_SETS);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "", "--set %s: at most %d --set options", val,
+                            SETUP_MAX_SETS);
         }
         o->sets[o->nsets++] = val;
         return 0;
     }
     case OPT_MOTOR_KW:
-        return take_size("motor-kw", "motor", "rated_power_kw", val, &o->motor_kw);
+        return take_size("motor-kw", "motor", "rated_power_kw", val, &o->motor_kw, why);
     case OPT_BATTERY_KG:
-        return take_size("battery-kg", "battery", "mass_kg", val, &o->battery_kg);
+        return take_size("battery-kg", "battery", "mass_kg", val, &o->battery_kg, why);
     case OPT_STEP:
         if (!cli_number(val, &d) || d < SIM_STEP_MIN_S || d > SIM_STEP_MAX_S) {
-            cli_error("--step %s: expected an increment from %g to %g seconds", val,
-                      SIM_STEP_MIN_S, SIM_STEP_MAX_S);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "",
+                            "--step %s: expected an increment from %g to %g seconds", val,
+                            SIM_STEP_MIN_S, SIM_STEP_MAX_S);
         }
         o->step_s = d;
         return 0;
     default:
-        return take_disturbance(id, val, o);
+        return take_disturbance(id, val, o, why);
     }
 }
 
@@ -283,10 +282,10 @@ static const char *option_name(int id)
     return "";
 }
 
-int setup_take(void *ctx, int id, const char *value)
+int setup_take(void *ctx, int id, const char *value, struct fail *why)
 {
     struct run_options *o = ctx;
-    int rc = take_one(o, id, value);
+    int rc = take_one(o, id, value, why);
 
     /* What the run runs with, for a recording of it, by the option's whole
      * name: --card only says how to read the deck, whose text the recording
@@ -299,19 +298,6 @@ int setup_take(void *ctx, int id, const char *value)
             o->args[o->nargs++] = value;
     }
     return rc;
-}
-
-int setup_parse(const char *cmd, const char *usage, int argc, char **argv,
-                const struct option_group *groups, size_t n_groups, struct run_options *o)
-{
-    int first, rc = options_parse(cmd, usage, argc, argv, groups, n_groups, &first);
-
-    if (rc != 0)
-        return rc;
-    if (argc - first > 1)
-        return options_usage_error(cmd, usage, "one deck at a time");
-    o->deck = first < argc ? argv[first] : NULL;
-    return 0;
 }
 
 /* The schedules evsim carries, by the names the command line takes. */
@@ -349,28 +335,31 @@ bool setup_schedule_name(const char *arg, struct sim_schedule_ref *ref)
 }
 
 /* A --schedule that is no name and no file: what it could have been. */
-static bool schedule_misnamed(const char *arg)
+static bool schedule_misnamed(const char *arg, struct fail *why)
 {
     struct stat st;
 
     if (strncasecmp(arg, "cruise:", 7) == 0) {
-        cli_error("--schedule %s: expected cruise:KMH, a speed above 0 and up to 300 km/h", arg);
+        fail_add(why, EXIT_BAD_INPUT, "",
+                 "--schedule %s: expected cruise:KMH, a speed above 0 and up to 300 km/h", arg);
         return true;
     }
     if (stat(arg, &st) == 0 || strchr(arg, '/') != NULL || strchr(arg, '.') != NULL)
         return false;   /* a file, or a path that names one: its own message */
-    cli_error("--schedule %s: no such schedule or file; expected " SCHEDULE_FORMS, arg);
+    fail_add(why, EXIT_BAD_INPUT, "",
+             "--schedule %s: no such schedule or file; expected " SCHEDULE_FORMS, arg);
     return true;
 }
 
 /* A schedule file: relative paths from the deck's directory when the deck
  * named it, from the working directory when the command line did. */
 static int load_schedule_file(const char *path, const char *dir, enum sim_speed_unit unit,
-                              enum sim_compat compat, struct sim_schedule **out)
+                              enum sim_compat compat, struct sim_schedule **out,
+                              struct fail *why)
 {
     char full[SIM_PATH_MAX];
     struct sim_diags diags;
-    const char *why;
+    const char *err;
     size_t len;
     char *text;
     int n;
@@ -379,163 +368,91 @@ static int load_schedule_file(const char *path, const char *dir, enum sim_speed_
         n = snprintf(full, sizeof full, "%s/%s", dir, path);
     else
         n = snprintf(full, sizeof full, "%s", path);
-    if (n < 0 || (size_t)n >= sizeof full) {
-        fprintf(stderr, "%s: cannot read schedule: path too long\n", path);
-        return EXIT_BAD_INPUT;
-    }
-    text = deckfile_read(full, SCHEDULE_MAX_BYTES, &len, &why);
-    if (text == NULL) {
-        fprintf(stderr, "%s: cannot read schedule: %s\n", full, why);
-        return EXIT_BAD_INPUT;
-    }
+    if (n < 0 || (size_t)n >= sizeof full)
+        return fail_add(why, EXIT_BAD_INPUT, path, "cannot read schedule: path too long");
+    text = deckfile_read(full, SCHEDULE_MAX_BYTES, &len, &err);
+    if (text == NULL)
+        return fail_add(why, EXIT_BAD_INPUT, full, "cannot read schedule: %s", err);
     memcpy(diags.file, full, sizeof full);
     if (sim_schedule_parse(text, len, unit, compat, out, &diags) != SIM_OK) {
-        deckfile_print_diags(&diags);
         free(text);
-        return EXIT_BAD_INPUT;
+        return fail_diags(why, &diags);
     }
     free(text);
     return 0;
-}
-
-static int load_card(const struct run_options *o, struct run_setup *out)
-{
-    struct sim_diags diags;
-    enum sim_compat compat = o->compat_given ? o->compat : SIM_COMPAT_DEFAULT;
-    const char *why;
-
-    snprintf(out->deck.name, sizeof out->deck.name, "%s", o->deck);
-    out->deck.text = deckfile_read(o->deck, 4u << 20, &out->deck.len, &why);
-    if (out->deck.text == NULL) {
-        fprintf(stderr, "%s: cannot read card deck: %s\n", o->deck, why);
-        return EXIT_BAD_INPUT;
-    }
-    sim_config_default(&out->deck.cfg);
-    snprintf(diags.file, sizeof diags.file, "%s", o->deck);
-    if (sim_card_parse(out->deck.text, out->deck.len, compat, &out->deck.cfg, &out->schedule,
-                       &diags) != SIM_OK) {
-        deckfile_print_diags(&diags);
-        return EXIT_BAD_INPUT;
-    }
-    out->from_card = true;
-    return 0;
-}
-
-/* A recording's deck's problems, where they are in the recording (its
- * line, and the deck's own line and name after it), then what was refused. */
-static void print_text_diags(const struct run_options *o, struct sim_diags *diags)
-{
-    char line[SIM_PATH_MAX + 400];
-
-    if (o->recording == NULL) {
-        deckfile_print_diags(diags);
-        return;
-    }
-    for (int i = 0; i < diags->count; i++) {
-        struct sim_diags one = *diags;
-        int deck_line = diags->d[i].line;
-
-        snprintf(one.file, sizeof one.file, "%s", o->recording);
-        if (deck_line > 0)
-            one.d[i].line = o->deck_line + deck_line;
-        sim_diag_format(&one, i, line, sizeof line);
-        if (deck_line > 0)
-            fprintf(stderr, "%s (line %d of its deck, %s)\n", line, deck_line, diags->file);
-        else
-            fprintf(stderr, "%s (its deck, %s)\n", line, diags->file);
-    }
-    if (diags->dropped > 0)
-        fprintf(stderr, "%s: and %d more problems\n", o->recording, diags->dropped);
-    fprintf(stderr, "%s: the deck it holds does not load in this evsim (%s; the recording was made "
-                    "by evsim %s)\n",
-            o->recording, PACKAGE_VERSION,
-            o->recording_version != NULL ? o->recording_version : "unknown");
 }
 
 /* A replay opens nothing a recording names: a schedule file it names is
  * refused (a recording holds the schedule it was driven over). */
-static bool refuse_named_file(const struct run_options *o, const char *whose, const char *path)
+static bool refuse_named_file(const struct run_options *o, const char *whose, const char *path,
+                              struct fail *why)
 {
     if (o->recording == NULL)
         return false;
-    cli_error("%s: the recording's %s a schedule file, '%s', and the recording holds no "
-              "schedule; a recording plays only from what it holds, and opens no file it names",
-              o->recording, whose, path);
+    fail_add(why, EXIT_BAD_INPUT, "",
+             "%s: the recording's %s a schedule file, '%s', and the recording holds no "
+             "schedule; a recording plays only from what it holds, and opens no file it names",
+             o->recording, whose, path);
     return true;
 }
 
-/* A deck given as text (a recording's), INI or card by its content. */
-static int load_text(const struct run_options *o, struct run_setup *out)
+/* The deck, wherever it is: a file (INI or card), built in, or a
+ * recording's text. */
+static int load_deck(const struct run_options *o, struct run_setup *out, struct fail *why)
 {
-    struct sim_diags diags;
-    enum sim_compat compat = o->compat_given ? o->compat : SIM_COMPAT_DEFAULT;
-    struct sim_config *cfg = &out->deck.cfg;
+    struct deck_source src = {
+        .path = o->deck,
+        .text = o->deck_text,
+        .len = o->deck_len,
+        .card = o->card && o->deck_text == NULL,
+        .compat = o->compat_given ? o->compat : SIM_COMPAT_DEFAULT,
+        .recording = o->recording,
+        .recording_line = o->deck_line,
+        .recording_version = o->recording_version,
+    };
+    int rc = deckfile_load(&src, &out->deck, why);
 
-    snprintf(out->deck.name, sizeof out->deck.name, "%s", o->deck != NULL ? o->deck : "deck");
-    out->deck.text = malloc(o->deck_len + 1);
-    if (out->deck.text == NULL) {
-        cli_error("out of memory");
-        return 1;
-    }
-    memcpy(out->deck.text, o->deck_text, o->deck_len);
-    out->deck.text[o->deck_len] = '\0';
-    out->deck.len = o->deck_len;
-    sim_config_default(cfg);
-    snprintf(diags.file, sizeof diags.file, "%s", out->deck.name);
-    if (sim_text_is_card_deck(o->deck_text, o->deck_len)) {
-        out->from_card = true;
-        if (sim_card_parse(out->deck.text, out->deck.len, compat, cfg, &out->schedule, &diags)
-            != SIM_OK) {
-            print_text_diags(o, &diags);
-            return EXIT_BAD_INPUT;
-        }
-    } else if (sim_deck_parse(out->deck.text, out->deck.len, cfg, &diags) != SIM_OK) {
-        print_text_diags(o, &diags);
-        return EXIT_BAD_INPUT;
-    }
+    if (rc != 0)
+        return rc;
+    out->from_card = out->deck.card;
+    /* A card deck brings its schedule. */
+    out->schedule = out->deck.schedule;
+    out->deck.schedule = NULL;
     return 0;
 }
 
-/* Is the file at path a card deck by its content? */
-static bool looks_like_card(const char *path)
+/* The lines a controller of the user's own prints, named, to the front
+ * end's say (or nowhere). */
+static void say_named(void *ctx, const char *line)
 {
-    const char *why;
-    size_t len;
-    char *text = deckfile_read(path, 4u << 20, &len, &why);
-    bool card = text != NULL && sim_text_is_card_deck(text, len);
+    const struct run_setup *setup = ctx;
+    char text[1200];
 
-    free(text);
-    return card;
-}
-
-/* The stderr of batch runs: a controller's lines, named. */
-static void say_to_stderr(void *ctx, const char *line)
-{
-    const struct program_service *sv = ctx;
-
-    fprintf(stderr, "%s: %s\n", sv->name, line);
+    snprintf(text, sizeof text, "%s: %s", setup->service.name, line);
+    setup->say(setup->say_ctx, text);
 }
 
 /* A controller of the user's own: a Lua script's text, read now; for both,
  * the host that serves it. */
-static int load_controller(const struct run_options *o, struct run_setup *out)
+static int load_controller(const struct run_options *o, struct run_setup *out, struct fail *why)
 {
     out->service.timeout_s = o->controller_timeout_s > 0.0 ? o->controller_timeout_s
                                                            : PROGRAM_TIMEOUT_S;
-    out->service.say = say_to_stderr;
-    out->service.say_ctx = &out->service;
+    out->say = o->say;
+    out->say_ctx = o->say_ctx;
+    out->service.say = o->say != NULL ? say_named : NULL;
+    out->service.say_ctx = out;
     out->service.name = o->driver.source;
     program_host(&out->host, &out->service);
     out->driver.host = &out->host;
     if (o->driver.cls->wants_text) {
-        const char *why;
+        const char *err;
 
         out->controller_text = deckfile_read(o->driver.source, CONTROLLER_MAX_BYTES,
-                                             &out->driver.len, &why);
-        if (out->controller_text == NULL) {
-            fprintf(stderr, "%s: cannot read the controller: %s\n", o->driver.source, why);
-            return EXIT_BAD_INPUT;
-        }
+                                             &out->driver.len, &err);
+        if (out->controller_text == NULL)
+            return fail_add(why, EXIT_BAD_INPUT, o->driver.source,
+                            "cannot read the controller: %s", err);
         out->driver.text = out->controller_text;
     }
     return 0;
@@ -543,7 +460,7 @@ static int load_controller(const struct run_options *o, struct run_setup *out)
 
 /* The --set keys, in order, on the deck as read; then the relations
  * between keys, as a deck's are checked. */
-static int apply_sets(const struct run_options *o, struct sim_config *cfg)
+static int apply_sets(const struct run_options *o, struct sim_config *cfg, struct fail *why)
 {
     struct sim_diags diags;
     char opt[SIM_PATH_MAX];
@@ -554,7 +471,7 @@ static int apply_sets(const struct run_options *o, struct sim_config *cfg)
 
         snprintf(opt, sizeof opt, "--set %s", o->sets[i]);
         setup_split_key(o->sets[i], sec, sizeof sec, key, sizeof key, &v);
-        if (setup_set_key(cfg, opt, sec, key, v) != 0)
+        if (setup_set_key(cfg, opt, sec, key, v, why) != 0)
             return EXIT_BAD_INPUT;
     }
     if (o->nsets > 0 && sim_config_validate(cfg, &diags) != SIM_OK) {
@@ -562,14 +479,13 @@ static int apply_sets(const struct run_options *o, struct sim_config *cfg)
             snprintf(opt, sizeof opt, "--set %s", o->sets[0]);
         else
             snprintf(opt, sizeof opt, "the deck with its --set keys");
-        print_set_diags(opt, &diags);
-        return EXIT_BAD_INPUT;
+        return set_diags(opt, &diags, why);
     }
     return 0;
 }
 
 int setup_shape(const struct run_options *o, struct sim_config *cfg, int *states, double *dt,
-                char *why, size_t whylen)
+                struct fail *why)
 {
     if (o->compat_given)
         cfg->program.compat = o->compat;
@@ -591,20 +507,16 @@ int setup_shape(const struct run_options *o, struct sim_config *cfg, int *states
     /* The sizes after --compat: the test mass that widens the car (Eq 21)
      * is the listing's in 1983 mode. */
     if ((o->motor_kw > 0.0 || o->battery_kg > 0.0)
-        && sim_config_resize(cfg, o->motor_kw, o->battery_kg, cfg) != SIM_OK) {
-        snprintf(why, whylen, "cannot build the vehicle's models to resize it");
-        return EXIT_BAD_INPUT;
-    }
+        && sim_config_resize(cfg, o->motor_kw, o->battery_kg, cfg) != SIM_OK)
+        return fail_add(why, EXIT_BAD_INPUT, "", "cannot build the vehicle's models to resize it");
     *states = o->driver.cls != NULL && !o->session_stages ? sim_driver_states(&o->driver,
                                                                               o->states)
                                                           : o->states;
     if (*states != SIM_STAGE_DECK) {
         struct sim_config staged;
 
-        if (sim_config_power_stage(cfg, *states, &staged) != SIM_OK) {
-            snprintf(why, whylen, "no power stage of %d states", *states);
-            return EXIT_BAD_INPUT;
-        }
+        if (sim_config_power_stage(cfg, *states, &staged) != SIM_OK)
+            return fail_add(why, EXIT_BAD_INPUT, "", "no power stage of %d states", *states);
         *cfg = staged;
     }
     /* A controller works its power stage, and samples at 8 Hz: the run's
@@ -653,50 +565,20 @@ const char *setup_overridden(const struct run_options *o, const char *sec, const
     return NULL;
 }
 
-int setup_load(const struct run_options *o, struct run_setup *out)
+/* The schedule the run is driven over: a recording's, the command line's
+ * (a name or a file), the card deck's, or the deck's. */
+static int load_schedule(const struct run_options *o, struct run_setup *out, struct fail *why)
 {
-    struct sim_config *cfg;
+    struct sim_config *cfg = &out->deck.cfg;
     struct sim_schedule_ref ref;
     struct sim_diags diags;
-    char why[200];
-    int rc;
 
-    memset(out, 0, sizeof *out);
-    if (o->deck_text != NULL)
-        rc = load_text(o, out);
-    else if (o->deck != NULL && (o->card || looks_like_card(o->deck)))
-        rc = load_card(o, out);
-    else
-        rc = deckfile_load(o->deck, &out->deck);
-    if (rc == 0)
-        rc = apply_sets(o, &out->deck.cfg);
-    if (rc != 0) {
-        setup_free(out);
-        return rc;
-    }
-    cfg = &out->deck.cfg;
-    out->read = *cfg;
-    out->driver = o->driver;
-    if (o->driver.cls != NULL && o->driver.cls->arg != NULL
-        && (rc = load_controller(o, out)) != 0) {
-        setup_free(out);
-        return rc;
-    }
-    rc = setup_shape(o, cfg, &out->states, &out->dt, why, sizeof why);
-    if (rc != 0) {
-        cli_error("%s", why);
-        setup_free(out);
-        return rc;
-    }
     if (o->schedule_given != NULL) {
         sim_schedule_free(out->schedule);
         out->schedule = sim_schedule_clone(o->schedule_given);
         cfg->schedule.cycle = SIM_CYCLE_FILE;
-        if (out->schedule == NULL) {
-            cli_error("out of memory");
-            setup_free(out);
-            return 1;
-        }
+        if (out->schedule == NULL)
+            return fail_add(why, 1, "", "out of memory");
     } else if (o->schedule != NULL) {
         sim_schedule_free(out->schedule);
         out->schedule = NULL;
@@ -704,47 +586,51 @@ int setup_load(const struct run_options *o, struct run_setup *out)
         if (setup_schedule_name(o->schedule, &ref)) {
             cfg->schedule.cycle = ref.cycle;
             cfg->schedule.cruise_kmh = ref.cruise_kmh;
-        } else if (schedule_misnamed(o->schedule)) {
-            setup_free(out);
-            return EXIT_BAD_INPUT;
-        } else if (refuse_named_file(o, "options name", o->schedule)) {
-            setup_free(out);
+        } else if (schedule_misnamed(o->schedule, why)
+                   || refuse_named_file(o, "options name", o->schedule, why)) {
             return EXIT_BAD_INPUT;
         } else {
             cfg->schedule.cycle = SIM_CYCLE_FILE;
             snprintf(cfg->schedule.file, sizeof cfg->schedule.file, "%s", o->schedule);
-            rc = load_schedule_file(o->schedule, NULL, SIM_UNIT_UNSTATED, cfg->program.compat,
-                                    &out->schedule);
-            if (rc != 0) {
-                setup_free(out);
-                return rc;
-            }
+            return load_schedule_file(o->schedule, NULL, SIM_UNIT_UNSTATED, cfg->program.compat,
+                                      &out->schedule, why);
         }
     }
-    if (out->schedule == NULL) {
-        if (cfg->schedule.cycle == SIM_CYCLE_FILE
-            && refuse_named_file(o, "deck names", cfg->schedule.file)) {
-            setup_free(out);
+    if (out->schedule != NULL)
+        return 0;
+    if (cfg->schedule.cycle == SIM_CYCLE_FILE) {
+        if (refuse_named_file(o, "deck names", cfg->schedule.file, why))
             return EXIT_BAD_INPUT;
-        }
-        if (cfg->schedule.cycle == SIM_CYCLE_FILE) {
-            rc = load_schedule_file(cfg->schedule.file, out->deck.dir, cfg->schedule.unit,
-                                    cfg->program.compat, &out->schedule);
-            if (rc != 0) {
-                setup_free(out);
-                return rc;
-            }
-        } else {
-            snprintf(diags.file, sizeof diags.file, "%s", out->deck.name);
-            if (sim_schedule_make(&cfg->schedule, cfg->program.compat, &out->schedule, &diags)
-                != SIM_OK) {
-                deckfile_print_diags(&diags);
-                setup_free(out);
-                return EXIT_BAD_INPUT;
-            }
-        }
+        return load_schedule_file(cfg->schedule.file, out->deck.dir, cfg->schedule.unit,
+                                  cfg->program.compat, &out->schedule, why);
     }
+    snprintf(diags.file, sizeof diags.file, "%s", out->deck.name);
+    if (sim_schedule_make(&cfg->schedule, cfg->program.compat, &out->schedule, &diags) != SIM_OK)
+        return fail_diags(why, &diags);
     return 0;
+}
+
+int setup_load(const struct run_options *o, struct run_setup *out, struct fail *why)
+{
+    int rc;
+
+    memset(out, 0, sizeof *out);
+    rc = load_deck(o, out, why);
+    if (rc == 0)
+        rc = apply_sets(o, &out->deck.cfg, why);
+    if (rc == 0) {
+        out->read = out->deck.cfg;
+        out->driver = o->driver;
+        if (o->driver.cls != NULL && o->driver.cls->arg != NULL)
+            rc = load_controller(o, out, why);
+    }
+    if (rc == 0)
+        rc = setup_shape(o, &out->deck.cfg, &out->states, &out->dt, why);
+    if (rc == 0)
+        rc = load_schedule(o, out, why);
+    if (rc != 0)
+        setup_free(out);
+    return rc;
 }
 
 void setup_free(struct run_setup *s)

@@ -9,10 +9,11 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "cli.h"
 #include "deckfile.h"
 #include "options.h"
 #include "program.h"
+
+struct fail;
 
 #define SETUP_MAX_ARGS 32
 #define SETUP_MAX_SETS 16
@@ -55,6 +56,10 @@ struct run_options {
     const char *recording;
     const char *recording_version;
     int deck_line;               /* the recording's line before the deck's first */
+    /* Where the lines a controller of the user's own prints go, each
+     * "SOURCE: LINE" (NULL: nowhere): the front end's to print. */
+    void (*say)(void *ctx, const char *text);
+    void *say_ctx;
 };
 
 /* A configuration ready to run. */
@@ -72,6 +77,8 @@ struct run_setup {
     char *controller_text;
     struct sim_driver_host host;
     struct program_service service;
+    void (*say)(void *ctx, const char *text);   /* run_options' */
+    void *say_ctx;
 };
 
 /* The options every run takes: how to read the deck (--card, --compat),
@@ -84,27 +91,21 @@ extern const struct option_def setup_run_options[];
 extern const struct option_def setup_size_options[];
 
 /* Take one of them (an option_group's function; ctx is a run_options):
- * 0, or EXIT_BAD_INPUT after a message for a bad value. */
-int setup_take(void *ctx, int id, const char *value);
+ * 0, or EXIT_BAD_INPUT with what is wrong with the value in *why. */
+int setup_take(void *ctx, int id, const char *value, struct fail *why);
 
-/* A command line of a command that runs a deck: its option groups read,
- * its one argument the deck.  0, OPTIONS_HELP (the help printed: exit 0),
- * or an exit status after a message. */
-int setup_parse(const char *cmd, const char *usage, int argc, char **argv,
-                const struct option_group *groups, size_t n_groups, struct run_options *o);
-
-/* Read the deck and the schedule with the overrides applied.  Prints every
- * problem; returns 0, EXIT_BAD_INPUT or 1. */
-int setup_load(const struct run_options *o, struct run_setup *out);
+/* Read the deck and the schedule with the overrides applied: 0; or
+ * EXIT_BAD_INPUT or 1 with every problem in *why, and nothing to free. */
+int setup_load(const struct run_options *o, struct run_setup *out, struct fail *why);
 void setup_free(struct run_setup *s);
 
 /* What setup_load does to the deck as read (cfg, setup->read) with the
  * rest of the options: --compat, --repeat and the disturbances, the sizes,
  * the power stage and the increment; the stage to *states and the
- * increment to *dt.  A sweep makes each of its designs so, in threads: it
- * prints nothing.  0, or EXIT_BAD_INPUT with the problem in why. */
+ * increment to *dt.  A sweep makes each of its designs so, in threads.
+ * 0, or EXIT_BAD_INPUT with the problem in *why. */
 int setup_shape(const struct run_options *o, struct sim_config *cfg, int *states, double *dt,
-                char *why, size_t whylen);
+                struct fail *why);
 
 /* The option of o that setup_shape lets decide a deck key's value v
  * ("--repeat" for schedule.repeat, "--controller" for a time_step_s above
@@ -118,11 +119,11 @@ const char *setup_overridden(const struct run_options *o, const char *sec, const
 bool setup_split_key(const char *arg, char *sec, size_t nsec, char *key, size_t nkey,
                      const char **value);
 
-/* Set a key of cfg (setup_split_key's parts) as --set does; on a bad one
- * its message, after "evsim: " and opt ("--set motor.type=shunt"), to
- * stderr.  0 or EXIT_BAD_INPUT. */
+/* Set a key of cfg (setup_split_key's parts) as --set does: 0, or
+ * EXIT_BAD_INPUT with the problem, after opt ("--set motor.type=shunt"),
+ * in *why. */
 int setup_set_key(struct sim_config *cfg, const char *opt, const char *sec, const char *key,
-                  const char *value);
+                  const char *value, struct fail *why);
 
 /* A schedule named on the command line: udds, fuds, hwfet, us06, j227a-b/c/d,
  * cruise:KMH; anything else is a file.  Fills ref; false for a file. */

@@ -11,6 +11,10 @@
 #include <string.h>
 
 #include "batch.h"
+#include "cli.h"
+#include "fail.h"
+#include "report.h"
+#include "setup.h"
 #include "sweep.h"
 
 /* Designs run between two hand-overs: enough that the threads rarely wait
@@ -115,13 +119,21 @@ double sweep_axis_value(const struct sweep_axis *ax, long long i)
     return v;
 }
 
+int sweep_number_digits(double v)
+{
+    char buf[40];
+
+    for (int digits = 15; digits < 17; digits++) {
+        snprintf(buf, sizeof buf, "%.*g", digits, v);
+        if (strtod(buf, NULL) == v)
+            return digits;
+    }
+    return 17;
+}
+
 void sweep_number_text(double v, char *buf, size_t n)
 {
-    for (int digits = 15; digits <= 17; digits++) {
-        snprintf(buf, n, "%.*g", digits, v);
-        if (strtod(buf, NULL) == v)
-            return;
-    }
+    snprintf(buf, n, "%.*g", sweep_number_digits(v), v);
 }
 
 long long sweep_shard_count(const struct sweep *sw)
@@ -157,6 +169,7 @@ static void run_design(const struct sweep *sw, long long index, struct sweep_row
     struct sim_totals tot;
     struct sim_quality q;
     struct sim_diags diags;
+    struct fail why;
     long long rest = index;
     bool varied = false;
 
@@ -187,13 +200,16 @@ static void run_design(const struct sweep *sw, long long index, struct sweep_row
         o.motor_kw = row->values[sw->motor_axis];
     if (sw->battery_axis >= 0)
         o.battery_kg = row->values[sw->battery_axis];
-    row->rc = setup_shape(&o, &cfg, &s.states, &s.dt, row->why, sizeof row->why);
-    if (row->rc != 0)
-        return;
-    s.deck.cfg = cfg;
-    row->rc = batch_evaluate(&s, &tot, &q, row->why, sizeof row->why);
+    fail_clear(&why);
+    row->rc = setup_shape(&o, &cfg, &s.states, &s.dt, &why);
+    if (row->rc == 0) {
+        s.deck.cfg = cfg;
+        row->rc = batch_evaluate(&s, &tot, &q, &why);
+    }
     if (row->rc == 0)
         row->nfig = report_summary_figures(&s.deck.cfg, &tot, &q, row->fig);
+    else if (why.n > 0)
+        fail_line_text(&why, 0, NULL, row->why, sizeof row->why);
 }
 
 /* A chunk of the shard's designs, taken one at a time by whichever thread
@@ -228,7 +244,8 @@ static void *helper(void *arg)
     return NULL;
 }
 
-int sweep_run(const struct sweep *sw, sweep_row_fn fn, sweep_progress_fn progress, void *ctx)
+int sweep_run(const struct sweep *sw, sweep_row_fn fn, sweep_progress_fn progress, void *ctx,
+              struct fail *why)
 {
     long long count = sweep_shard_count(sw);
     int helpers = sw->jobs > 1 ? sw->jobs - 1 : 0;
@@ -238,10 +255,9 @@ int sweep_run(const struct sweep *sw, sweep_row_fn fn, sweep_progress_fn progres
     atomic_init(&c.done, 0);
     c.rows = malloc(SWEEP_CHUNK * sizeof *c.rows);
     if (threads == NULL || c.rows == NULL) {
-        cli_error("out of memory for the sweep's rows");
         free(threads);
         free(c.rows);
-        return 1;
+        return fail_add(why, 1, "", "out of memory for the sweep's rows");
     }
     for (c.first = 0; c.first < count; c.first += SWEEP_CHUNK) {
         int started = 0;
@@ -255,8 +271,8 @@ int sweep_run(const struct sweep *sw, sweep_row_fn fn, sweep_progress_fn progres
             int err = pthread_create(&threads[t], NULL, helper, &c);
 
             if (err != 0) {
-                cli_error("the sweep goes on in %d threads: no more to be had (%s)", t + 1,
-                          strerror(err));
+                fail_add(why, 0, "", "the sweep goes on in %d threads: no more to be had (%s)",
+                         t + 1, strerror(err));
                 helpers = t;
                 break;
             }

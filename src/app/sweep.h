@@ -13,6 +13,8 @@
 #include "report.h"
 #include "setup.h"
 
+struct fail;
+
 #define SWEEP_MAX_AXES 6                 /* the motor, the pack and four --vary keys */
 #define SWEEP_MAX_DESIGNS 10000000LL     /* 10^7: a grid is a study, not a search */
 
@@ -39,6 +41,7 @@ double sweep_axis_value(const struct sweep_axis *ax, long long i);
 /* v in the fewest digits that read back as v exactly (%.15g to %.17g):
  * the text `evsim run` is given for a row. */
 void sweep_number_text(double v, char *buf, size_t n);
+int sweep_number_digits(double v);
 
 /* A sweep: the options every design runs with (their sizes the deck's),
  * the deck read once, the grid, and how it is shared out. */
@@ -70,10 +73,12 @@ long long sweep_shard_count(const struct sweep *sw);
  * thread (the others only run designs); and, unless progress is NULL, how
  * many of the shard's designs have run to progress, from the calling
  * thread after each design it runs itself (rows are handed over a chunk at
- * a time, long after the designs ran).  0, or 1 if memory could not be
- * had (a message said so). */
+ * a time, long after the designs ran).  0 (with a note in *why if fewer
+ * threads could be had than asked for), or 1 if memory could not be had,
+ * with *why. */
 typedef void (*sweep_row_fn)(void *ctx, const struct sweep_row *row);
 typedef void (*sweep_progress_fn)(void *ctx, long long done);
-int sweep_run(const struct sweep *sw, sweep_row_fn fn, sweep_progress_fn progress, void *ctx);
+int sweep_run(const struct sweep *sw, sweep_row_fn fn, sweep_progress_fn progress, void *ctx,
+              struct fail *why);
 
 #endif

@@ -5,7 +5,10 @@
 #include "cli.h"
 #include "cmd.h"
 #include "deckfile.h"
+#include "fail.h"
 #include "options.h"
+#include "parse.h"
+#include "say.h"
 #include "setup.h"
 #include "sim.h"
 
@@ -16,7 +19,7 @@ static void print_summary(const struct run_setup *setup)
     struct sim_summary s;
 
     if (sim_config_summary(c, &s) != SIM_OK) {
-        cli_error("%s: out of memory", d->name);
+        say_error("%s: out of memory", d->name);
         return;
     }
     printf("%s: ok\n", d->name);
@@ -89,11 +92,12 @@ static const struct option_def check_options[] = {
     { NULL, NULL, NULL, 0, NULL },
 };
 
-static int take_none(void *ctx, int id, const char *value)
+static int take_none(void *ctx, int id, const char *value, struct fail *why)
 {
     (void)ctx;
     (void)id;
     (void)value;
+    (void)why;
     return 0;
 }
 
@@ -103,13 +107,13 @@ static int check_one(const char *path)
 {
     struct run_options o;
     struct run_setup setup;
-    int rc;
+    struct fail why;
 
     memset(&o, 0, sizeof o);
     o.deck = path;
-    rc = setup_load(&o, &setup);
-    if (rc != 0)
-        return rc;
+    fail_clear(&why);
+    if (setup_load(&o, &setup, &why) != 0)
+        return say_fail(&why);
     print_summary(&setup);
     setup_free(&setup);
     return 0;
@@ -120,7 +124,7 @@ static int cmd_check_exec(int argc, char **argv)
     const struct option_group groups[] = { { check_options, take_none, NULL } };
     int rc, status = 0, first;
 
-    rc = options_parse("check", USAGE, argc, argv, groups, 1, &first);
+    rc = parse_options("check", USAGE, argc, argv, groups, 1, &first);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
     if (first == argc)

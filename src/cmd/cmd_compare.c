@@ -12,12 +12,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "batch.h"
 #include "cli.h"
 #include "cmd.h"
+#include "fail.h"
+#include "json.h"
 #include "options.h"
-#include "report.h"
-#include "session.h"
+#include "parse.h"
+#include "say.h"
+#include "scenario.h"
 #include "setup.h"
 #include "sim.h"
 
@@ -83,61 +85,43 @@ static void add_deviation(void *ctx, const struct sim_record *r)
     d->sum2 += r->deviation_kmh * r->deviation_kmh * d->dt;
 }
 
-/* One run of cfg over sched with a driver (or following the schedule). */
-static int run_one(const struct sim_config *base, const struct sim_schedule *sched, int states,
-                   const struct sim_driver_spec *spec, struct outcome *out)
+/* One run of cfg over sched on a power stage of `states`, with a driver
+ * (or following the schedule): 0, or an exit status with *why. */
+static int run_one(const char *name, const struct sim_config *base,
+                   const struct sim_schedule *sched, int states,
+                   const struct sim_driver_spec *spec, struct outcome *out, struct fail *why)
 {
-    struct sim_config cfg;
-    struct sim *s;
-    struct sim_driver *drv = NULL;
-    struct sim_totals t;
-    struct sim_driver_fault fault;
-    enum sim_status st;
     struct deviation dev = { 0.0, 0.0, 0.0 };
-    double sum, sum2;
+    struct scenario sc = {
+        .name = name,
+        .cfg = base,
+        .schedule = sched,
+        .states = states,
+        .fit_stage = true,
+        .each = add_deviation,
+        .ctx = &dev,
+    };
+    struct scenario_result res;
+    const struct sim_totals *t = &res.tot;
+    int rc;
 
-    if (sim_config_power_stage(base, spec != NULL ? sim_driver_states(spec, states) : states,
-                               &cfg) != SIM_OK
-        || sim_create(&cfg, sched, &s) != SIM_OK)
-        return 1;
-    if (spec != NULL && (st = sim_driver_create(spec, s, sim_driver_states(spec, states), &drv,
-                                                &fault))
-                            != SIM_OK) {
-        if (st == SIM_EDRIVER) {
-            sim_free(s);
-            return batch_driver_failed("compare: ", &fault);
-        }
-        cli_error("compare: a driver cannot take the wheel (%s)",
-                  st == SIM_ENOMEM              ? "out of memory"
-                  : sim_cause(s)[0] != '\0' ? sim_cause(s)
-                                              : "its law has no solution");
-        sim_free(s);
-        return 1;
-    }
+    if (spec != NULL)
+        sc.driver = *spec;
     /* Drivers sample at 8 Hz; the schedule-follower takes the report's 1 s. */
-    dev.dt = spec != NULL ? 1.0 / SIM_SAMPLE_HZ : cfg.schedule.time_step_s;
-    st = sim_drive(s, drv, dev.dt, add_deviation, &dev);
-    if (st != SIM_OK) {
-        int rc = st == SIM_EDRIVER ? batch_driver_failed("compare: ", sim_driver_fault(drv)) : 1;
-
-        if (st != SIM_EDRIVER)
-            cli_error("compare: %s", sim_cause(s));
-        sim_driver_free(drv);
-        sim_free(s);
+    dev.dt = spec != NULL ? 1.0 / SIM_SAMPLE_HZ : base->schedule.time_step_s;
+    sc.dt = dev.dt;
+    rc = scenario_run(&sc, &res, why);
+    scenario_result_free(&res);
+    if (rc != 0)
         return rc;
-    }
-    sum = dev.sum;
-    sum2 = dev.sum2;
-    sim_get_totals(s, &t);
-    out->distance_km = t.distance_km;
-    out->range_km = t.discharge_pct > 0.0 ? t.distance_km * 100.0 / t.discharge_pct : (double)NAN;
-    out->rms_kmh = t.rms_deviation_kmh;
-    out->sigma_kmh = sqrt(fmax(sum2 / t.time_s - (sum / t.time_s) * (sum / t.time_s), 0.0));
-    out->battery_kwh = t.battery_kwh;
-    out->motor_kwh = t.motor_kwh;
-    out->engine_kwh = t.engine_kwh;
-    sim_driver_free(drv);
-    sim_free(s);
+    out->distance_km = t->distance_km;
+    out->range_km = t->discharge_pct > 0.0 ? t->distance_km * 100.0 / t->discharge_pct : (double)NAN;
+    out->rms_kmh = t->rms_deviation_kmh;
+    out->sigma_kmh = sqrt(fmax(dev.sum2 / t->time_s - (dev.sum / t->time_s) * (dev.sum / t->time_s),
+                               0.0));
+    out->battery_kwh = t->battery_kwh;
+    out->motor_kwh = t->motor_kwh;
+    out->engine_kwh = t->engine_kwh;
     return 0;
 }
 
@@ -192,7 +176,7 @@ struct reduced {
     int n;
 };
 
-static int reduced_rows(const struct rows *rows, struct reduced *out)
+static int reduced_rows(const struct rows *rows, struct reduced *out, struct fail *why)
 {
     out->n = 0;
     for (int c = 0; c < rows->n7; c++) {
@@ -204,35 +188,36 @@ static int reduced_rows(const struct rows *rows, struct reduced *out)
         out->case_no[k] = rows->t7[c].variant;
         if (sim_lqr_case(out->case_no[k], &g) != SIM_OK
             || sim_lqr_table7(&g, SIM_LQR_URBAN, &out->f[k][0]) != SIM_OK
-            || sim_lqr_table7(&g, SIM_LQR_CRUISE, &out->f[k][1]) != SIM_OK) {
-            cli_error("compare: LQR case %d on the reduced plant could not be integrated",
-                      out->case_no[k]);
-            return 1;
-        }
+            || sim_lqr_table7(&g, SIM_LQR_CRUISE, &out->f[k][1]) != SIM_OK)
+            return fail_add(why, 1, "",
+                            "compare: LQR case %d on the reduced plant could not be integrated",
+                            out->case_no[k]);
         out->n++;
     }
     return 0;
 }
 
-static void print_reduced_json(const struct reduced *r)
+static void print_reduced_json(struct json *j, const struct reduced *r)
 {
-    printf(", \"table7_reduced\": [");
+    json_array(j, "table7_reduced");
     for (int k = 0; k < r->n; k++) {
         for (int g = 0; g < 2; g++) {
             const struct sim_lqr_figures *f = &r->f[k][g];
 
-            printf("{\"driver\": \"lqr\", \"case\": %d, \"segment\": \"%s\", "
-                   "\"plant\": \"reduced\", ",
-                   r->case_no[k], g == 0 ? "urban" : "cruise");
-            report_json_number(stdout, "rms_kmh", f->rms_kmh, true);
-            report_json_number(stdout, "effort_v2s", f->effort_v2s, true);
-            report_json_number(stdout, "abs_u_vs", f->abs_u_vs, true);
-            report_json_number(stdout, "peak_control_v", f->peak_control_v, true);
-            report_json_number(stdout, "report_rms_kmh", report_rms(r->case_no[k], g), false);
-            printf("}%s", k == r->n - 1 && g == 1 ? "" : ", ");
+            json_object(j, NULL);
+            json_string(j, "driver", "lqr");
+            json_integer(j, "case", r->case_no[k]);
+            json_string(j, "segment", g == 0 ? "urban" : "cruise");
+            json_string(j, "plant", "reduced");
+            json_number(j, "rms_kmh", f->rms_kmh);
+            json_number(j, "effort_v2s", f->effort_v2s);
+            json_number(j, "abs_u_vs", f->abs_u_vs);
+            json_number(j, "peak_control_v", f->peak_control_v);
+            json_number(j, "report_rms_kmh", report_rms(r->case_no[k], g));
+            json_end_object(j);
         }
     }
-    printf("]");
+    json_end_array(j);
 }
 
 static void print_reduced_text(const struct reduced *r, int w)
@@ -309,27 +294,260 @@ static const struct option_def compare_options[] = {
     { NULL, NULL, NULL, 0, NULL },
 };
 
-static int take_own(void *ctx, int id, const char *value)
+static int take_own(void *ctx, int id, const char *value, struct fail *why)
 {
     bool *json = ctx;
 
     (void)id;
     (void)value;
+    (void)why;
     *json = true;
     return 0;
+}
+
+/* The comparisons as computed, for printing. */
+struct tables {
+    const char *deck;
+    bool hybrid;                     /* the deck's hybrid engine rode along, not engaged */
+    struct rows rows;
+    struct outcome t4[MAX_ROWS][3], t7[MAX_ROWS][2];
+    struct reduced reduced;
+};
+
+/* The schedules the comparisons run over: the FUDS, its first five
+ * minutes, and five minutes of cruise at 88 km/h from rest. */
+struct segments {
+    struct sim_schedule *udds, *urban, *cruise;
+};
+
+static int make_segments(const struct sim_config *cfg, struct segments *sg, struct fail *why)
+{
+    struct sim_schedule_ref ref = cfg->schedule;
+    struct sim_diags diags = { .file = "compare" };
+
+    memset(sg, 0, sizeof *sg);
+    ref.cycle = SIM_CYCLE_UDDS;
+    if (sim_schedule_make(&ref, cfg->program.compat, &sg->udds, &diags) != SIM_OK)
+        return fail_diags(why, &diags);
+    ref.cycle = SIM_CYCLE_CRUISE;
+    ref.cruise_kmh = 88.0;
+    ref.cruise_s = 300.0;
+    ref.cruise_ramp_kmh_s = 3.0;
+    sg->urban = segment(sg->udds, 300.0);
+    if (sg->urban == NULL)
+        return fail_add(why, 1, "", "out of memory");
+    if (sim_schedule_make(&ref, cfg->program.compat, &sg->cruise, &diags) != SIM_OK)
+        return fail_diags(why, &diags);
+    return 0;
+}
+
+static void free_segments(struct segments *sg)
+{
+    sim_schedule_free(sg->udds);
+    sim_schedule_free(sg->urban);
+    sim_schedule_free(sg->cruise);
+}
+
+/* Table IV: each row's class on each stage over the FUDS. */
+static int run_table4(const struct sim_config *deck, const char *name, const struct segments *sg,
+                      struct tables *t, struct fail *why)
+{
+    /* Table IV compares the stages on the electric drive.  A hybrid engine
+     * stays aboard (its mass counts) but is never engaged: it helps only at a
+     * stage's top state, which a coarse stage reaches far more often, so its
+     * fuel would pay for the coarse stages' climbs and the range would no
+     * longer compare the stages.  (Table VII's cases share one stage.) */
+    struct sim_config electric = *deck;
+
+    electric.hybrid.engage_kmh = HUGE_VAL;
+    for (int f = 0; f < t->rows.n4; f++) {
+        for (int k = 0; k < 3; k++) {
+            struct sim_driver_spec spec = t->rows.t4[f];
+            int rc;
+
+            if (spec.cls != NULL && spec.cls->arg == NULL)
+                spec.variant = sim_driver_variant_for(spec.cls, states_of[k]);
+            rc = run_one(name, &electric, sg->udds, states_of[k], spec.cls != NULL ? &spec : NULL,
+                         &t->t4[f][k], why);
+            if (rc != 0)
+                return rc;
+        }
+    }
+    return 0;
+}
+
+/* Table VII: each regulator row on the urban segment and the cruise. */
+static int run_table7(const struct sim_config *deck, const char *name, const struct segments *sg,
+                      struct tables *t, struct fail *why)
+{
+    for (int c = 0; c < t->rows.n7; c++) {
+        int rc = run_one(name, deck, sg->urban, SIM_STAGE_DECK, &t->rows.t7[c], &t->t7[c][0], why);
+
+        if (rc == 0)
+            rc = run_one(name, deck, sg->cruise, SIM_STAGE_DECK, &t->rows.t7[c], &t->t7[c][1],
+                         why);
+        if (rc != 0)
+            return rc;
+    }
+    return 0;
+}
+
+/* Both tables for the deck of setup (and the user's controller's rows). */
+static int compute(const struct run_setup *setup, struct tables *t, struct fail *why)
+{
+    struct sim_config deck = setup->deck.cfg;
+    struct segments sg;
+    int rc;
+
+    /* The comparisons are the report's: over the FUDS, once. */
+    deck.schedule.repeat = 1;
+    deck.schedule.time_step_s = 1.0;
+    t->deck = setup->deck.name;
+    t->hybrid = deck.hybrid.present;
+    find_rows(&t->rows, &setup->driver);
+    rc = make_segments(&deck, &sg, why);
+    if (rc == 0)
+        rc = run_table4(&deck, setup->deck.name, &sg, t, why);
+    if (rc == 0)
+        rc = run_table7(&deck, setup->deck.name, &sg, t, why);
+    if (rc == 0)
+        rc = reduced_rows(&t->rows, &t->reduced, why);
+    free_segments(&sg);
+    return rc;
+}
+
+static void print_json(const struct tables *t)
+{
+    const struct outcome *op = &t->t4[0][0];
+    struct json j;
+
+    json_start(&j, stdout);
+    json_object(&j, NULL);
+    json_array(&j, "table4");
+    for (int f = 0; f < t->rows.n4; f++) {
+        for (int k = 0; k < 3; k++) {
+            const struct outcome *o = &t->t4[f][k];
+
+            json_object(&j, NULL);
+            json_string(&j, "driver", row_name(&t->rows.t4[f]));
+            json_integer(&j, "states", states_of[k]);
+            json_number(&j, "range_km", o->range_km);
+            json_number(&j, "range_change_pct", change_pct(o->range_km, op->range_km));
+            json_number(&j, "sigma_kmh", o->sigma_kmh);
+            json_number(&j, "battery_kwh", o->battery_kwh);
+            json_number(&j, "motor_kwh", o->motor_kwh);
+            json_number(&j, "engine_kwh", o->engine_kwh);
+            json_number(&j, "distance_km", o->distance_km);
+            json_number(&j, "motor_km_per_kwh", motor_km_per_kwh(o));
+            json_number(&j, "motor_change_pct",
+                        change_pct(motor_km_per_kwh(o), motor_km_per_kwh(op)));
+            json_end_object(&j);
+        }
+    }
+    json_end_array(&j);
+    json_array(&j, "table7");
+    for (int c = 0; c < t->rows.n7; c++) {
+        for (int g = 0; g < 2; g++) {
+            const struct sim_driver_spec *r7 = &t->rows.t7[c];
+
+            json_object(&j, NULL);
+            json_string(&j, "driver", row_name(r7));
+            if (r7->cls->variant_word != NULL)
+                json_integer(&j, r7->cls->variant_word, r7->variant);
+            json_string(&j, "segment", g == 0 ? "urban" : "cruise");
+            json_number(&j, "energy_kwh", t->t7[c][g].battery_kwh);
+            json_number(&j, "rms_kmh", t->t7[c][g].rms_kmh);
+            json_end_object(&j);
+        }
+    }
+    json_end_array(&j);
+    print_reduced_json(&j, &t->reduced);
+    json_end_object(&j);
+    printf("\n");
+}
+
+/* Table IV as the report sets it out: range and its change, the spread
+ * of the speed; then on the motor's energy. */
+static void print_table4(const struct tables *t, int w)
+{
+    const struct outcome *op = &t->t4[0][0];
+
+    printf("%s: who drives, as the report's Table IV compares it (FUDS)\n\n", t->deck);
+    printf("%-*s %28s %28s %28s\n", w, "", "3 states", "6 states", "256 states");
+    printf("%-*s", w, "");
+    for (int k = 0; k < 3; k++)
+        printf(" %9s %9s %8s", "range km", "change %", "sigma");
+    printf("\n");
+    for (int f = 0; f < t->rows.n4; f++) {
+        printf("%-*s", w, row_name(&t->rows.t4[f]));
+        for (int k = 0; k < 3; k++)
+            printf(" %9s %9s %8.2f", cell(t->t4[f][k].range_km, 1, false),
+                   cell(change_pct(t->t4[f][k].range_km, op->range_km), 1, true),
+                   t->t4[f][k].sigma_kmh);
+        printf("\n");
+    }
+    printf("\non the report's basis, the motor's output energy:\n");
+    printf("%-*s", w, "");
+    for (int k = 0; k < 3; k++)
+        printf(" %9s %9s%s", "km/kWh", "change %", k < 2 ? "         " : "\n");
+    for (int f = 0; f < t->rows.n4; f++) {
+        printf("%-*s", w, row_name(&t->rows.t4[f]));
+        for (int k = 0; k < 3; k++)
+            printf(" %9s %9s%s", cell(motor_km_per_kwh(&t->t4[f][k]), 2, false),
+                   cell(change_pct(motor_km_per_kwh(&t->t4[f][k]), motor_km_per_kwh(op)), 1,
+                        true),
+                   k < 2 ? "         " : "\n");
+    }
+    printf("\nrange: distance per discharge, to 100 %%; change against the operator on 3 "
+           "states; sigma: spread of the speed about the schedule, km/h\n");
+    printf("operator and micro at 8 Hz on their stage (micro types 1, 2, 3); schedule: the "
+           "backward-facing run\n");
+    if (t->hybrid)
+        printf("the hybrid engine rides along but is not engaged: the stages are compared "
+               "on the electric drive\n");
+    printf("\n");
+}
+
+/* Table VII's shape in the full vehicle, then on the reduced plant. */
+static void print_table7(const struct tables *t, int w)
+{
+    printf("the LQR cases in the full vehicle, Table VII's shape (256 states)\n\n");
+    printf("%-*s %24s %24s\n", w, "", "urban, first 5 minutes", "cruise at 88 km/h, 5 min");
+    printf("%-*s %12s %11s %12s %11s\n", w, "case", "energy kWh", "rms km/h", "energy kWh",
+           "rms km/h");
+    for (int c = 0; c < t->rows.n7; c++) {
+        char label[64];
+
+        if (t->rows.t7[c].cls->arg == NULL)
+            snprintf(label, sizeof label, "%d", t->rows.t7[c].variant);
+        else
+            snprintf(label, sizeof label, "%s", row_name(&t->rows.t7[c]));
+        printf("%-*s %12.4f %11.2f %12.4f %11.2f\n", w, label, t->t7[c][0].battery_kwh,
+               t->t7[c][0].rms_kmh, t->t7[c][1].battery_kwh, t->t7[c][1].rms_kmh);
+    }
+    print_reduced_text(&t->reduced, w);
+}
+
+static void print_text(const struct tables *t)
+{
+    /* The rows' names, in a column as wide as the longest. */
+    int w = 10;
+
+    for (int f = 0; f < t->rows.n4; f++) {
+        int n = (int)strlen(row_name(&t->rows.t4[f])) + 1;
+
+        w = n > w ? n : w;
+    }
+    print_table4(t, w);
+    print_table7(t, w);
 }
 
 static int cmd_compare_exec(int argc, char **argv)
 {
     struct run_options opts;
     struct run_setup setup;
-    struct outcome t4[MAX_ROWS][3], t7[MAX_ROWS][2];
-    struct rows rows;
-    struct reduced reduced;
-    struct sim_schedule *urban = NULL, *cruise = NULL, *udds = NULL;
-    struct sim_schedule_ref ref;
-    struct sim_diags diags = { .file = "compare" };
-    struct sim_config electric;
+    struct tables *t;
+    struct fail why;
     bool json = false;
     const struct option_group groups[] = {
         { setup_deck_options, setup_take, &opts },
@@ -339,169 +557,33 @@ static int cmd_compare_exec(int argc, char **argv)
     int rc;
 
     memset(&opts, 0, sizeof opts);
-    rc = setup_parse("compare", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
+    fail_clear(&why);
+    rc = parse_run("compare", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
     if (opts.driver.cls != NULL && opts.driver.cls->arg == NULL)
-        return options_usage_error("compare", USAGE, "--controller adds a controller of your own "
-                                                     "(lua:FILE or exec:COMMAND); the built-in "
-                                                     "ones are all compared");
-    /* Each row's stage is fitted below; the deck keeps its own. */
+        return parse_usage_error("compare", USAGE,
+                                 "--controller adds a controller of your own (lua:FILE or "
+                                 "exec:COMMAND); the built-in ones are all compared");
+    /* Each row's stage is fitted as it runs; the deck keeps its own. */
     opts.session_stages = true;
-    rc = setup_load(&opts, &setup);
+    rc = setup_load(&opts, &setup, &why);
     if (rc != 0)
-        return rc;
-    /* The comparisons are the report's: over the FUDS, once. */
-    setup.deck.cfg.schedule.repeat = 1;
-    setup.deck.cfg.schedule.time_step_s = 1.0;
-    ref = setup.deck.cfg.schedule;
-    ref.cycle = SIM_CYCLE_UDDS;
-    rc = 1;
-    if (sim_schedule_make(&ref, setup.deck.cfg.program.compat, &udds, &diags) != SIM_OK)
-        goto done;
-    ref.cycle = SIM_CYCLE_CRUISE;
-    ref.cruise_kmh = 88.0;
-    ref.cruise_s = 300.0;
-    ref.cruise_ramp_kmh_s = 3.0;
-    urban = segment(udds, 300.0);
-    if (urban == NULL || sim_schedule_make(&ref, setup.deck.cfg.program.compat, &cruise, &diags)
-                             != SIM_OK)
-        goto done;
-    /* Table IV compares the stages on the electric drive.  A hybrid engine
-     * stays aboard (its mass counts) but is never engaged: it helps only at a
-     * stage's top state, which a coarse stage reaches far more often, so its
-     * fuel would pay for the coarse stages' climbs and the range would no
-     * longer compare the stages.  (Table VII's cases share one stage.) */
-    electric = setup.deck.cfg;
-    electric.hybrid.engage_kmh = HUGE_VAL;
-    find_rows(&rows, &setup.driver);
-    for (int f = 0; f < rows.n4; f++) {
-        for (int k = 0; k < 3; k++) {
-            struct sim_driver_spec spec = rows.t4[f];
-
-            if (spec.cls != NULL && spec.cls->arg == NULL)
-                spec.variant = sim_driver_variant_for(spec.cls, states_of[k]);
-            rc = run_one(&electric, udds, states_of[k], spec.cls != NULL ? &spec : NULL,
-                         &t4[f][k]);
-            if (rc != 0)
-                goto done;
-        }
+        return say_fail(&why);
+    t = calloc(1, sizeof *t);
+    rc = t == NULL ? fail_add(&why, 1, "", "out of memory") : compute(&setup, t, &why);
+    if (rc == 0 && json)
+        print_json(t);
+    else if (rc == 0)
+        print_text(t);
+    if (rc != 0) {
+        /* What failed, in compare; a run that could not be made names its deck. */
+        fail_preface(&why, "compare: ");
+        if (rc == 1)
+            fail_add(&why, 1, "", "compare: %s: a run could not be made", setup.deck.name);
+        say_fail(&why);
     }
-    for (int c = 0; c < rows.n7; c++) {
-        rc = run_one(&setup.deck.cfg, urban, SIM_STAGE_DECK, &rows.t7[c], &t7[c][0]);
-        if (rc == 0)
-            rc = run_one(&setup.deck.cfg, cruise, SIM_STAGE_DECK, &rows.t7[c], &t7[c][1]);
-        if (rc != 0)
-            goto done;
-    }
-    rc = reduced_rows(&rows, &reduced);
-    if (rc != 0)
-        goto done;
-    if (json) {
-        printf("{\"table4\": [");
-        for (int f = 0; f < rows.n4; f++) {
-            for (int k = 0; k < 3; k++) {
-                const struct outcome *o = &t4[f][k];
-
-                printf("{\"driver\": \"%s\", \"states\": %d, ", row_name(&rows.t4[f]),
-                       states_of[k]);
-                report_json_number(stdout, "range_km", o->range_km, true);
-                report_json_number(stdout, "range_change_pct",
-                                   change_pct(o->range_km, t4[0][0].range_km), true);
-                report_json_number(stdout, "sigma_kmh", o->sigma_kmh, true);
-                report_json_number(stdout, "battery_kwh", o->battery_kwh, true);
-                report_json_number(stdout, "motor_kwh", o->motor_kwh, true);
-                report_json_number(stdout, "engine_kwh", o->engine_kwh, true);
-                report_json_number(stdout, "distance_km", o->distance_km, true);
-                report_json_number(stdout, "motor_km_per_kwh", motor_km_per_kwh(o), true);
-                report_json_number(stdout, "motor_change_pct",
-                                   change_pct(motor_km_per_kwh(o), motor_km_per_kwh(&t4[0][0])),
-                                   false);
-                printf("}%s", f == rows.n4 - 1 && k == 2 ? "" : ", ");
-            }
-        }
-        printf("], \"table7\": [");
-        for (int c = 0; c < rows.n7; c++) {
-            for (int g = 0; g < 2; g++) {
-                const struct sim_driver_spec *r7 = &rows.t7[c];
-
-                printf("{\"driver\": \"%s\", ", row_name(r7));
-                if (r7->cls->variant_word != NULL)
-                    printf("\"%s\": %d, ", r7->cls->variant_word, r7->variant);
-                printf("\"segment\": \"%s\", ", g == 0 ? "urban" : "cruise");
-                report_json_number(stdout, "energy_kwh", t7[c][g].battery_kwh, true);
-                report_json_number(stdout, "rms_kmh", t7[c][g].rms_kmh, false);
-                printf("}%s", c == rows.n7 - 1 && g == 1 ? "" : ", ");
-            }
-        }
-        printf("]");
-        print_reduced_json(&reduced);
-        printf("}\n");
-    } else {
-        /* The rows' names, in a column as wide as the longest. */
-        int w = 10;
-
-        for (int f = 0; f < rows.n4; f++)
-            w = (int)strlen(row_name(&rows.t4[f])) + 1 > w ? (int)strlen(row_name(&rows.t4[f])) + 1
-                                                         : w;
-        printf("%s: who drives, as the report's Table IV compares it (FUDS)\n\n",
-               setup.deck.name);
-        printf("%-*s %28s %28s %28s\n", w, "", "3 states", "6 states", "256 states");
-        printf("%-*s", w, "");
-        for (int k = 0; k < 3; k++)
-            printf(" %9s %9s %8s", "range km", "change %", "sigma");
-        printf("\n");
-        for (int f = 0; f < rows.n4; f++) {
-            printf("%-*s", w, row_name(&rows.t4[f]));
-            for (int k = 0; k < 3; k++)
-                printf(" %9s %9s %8.2f", cell(t4[f][k].range_km, 1, false),
-                       cell(change_pct(t4[f][k].range_km, t4[0][0].range_km), 1, true),
-                       t4[f][k].sigma_kmh);
-            printf("\n");
-        }
-        printf("\non the report's basis, the motor's output energy:\n");
-        printf("%-*s", w, "");
-        for (int k = 0; k < 3; k++)
-            printf(" %9s %9s%s", "km/kWh", "change %", k < 2 ? "         " : "\n");
-        for (int f = 0; f < rows.n4; f++) {
-            printf("%-*s", w, row_name(&rows.t4[f]));
-            for (int k = 0; k < 3; k++)
-                printf(" %9s %9s%s", cell(motor_km_per_kwh(&t4[f][k]), 2, false),
-                       cell(change_pct(motor_km_per_kwh(&t4[f][k]), motor_km_per_kwh(&t4[0][0])),
-                            1, true),
-                       k < 2 ? "         " : "\n");
-        }
-        printf("\nrange: distance per discharge, to 100 %%; change against the operator on 3 "
-               "states; sigma: spread of the speed about the schedule, km/h\n");
-        printf("operator and micro at 8 Hz on their stage (micro types 1, 2, 3); schedule: the "
-               "backward-facing run\n");
-        if (setup.deck.cfg.hybrid.present)
-            printf("the hybrid engine rides along but is not engaged: the stages are compared "
-                   "on the electric drive\n");
-        printf("\n");
-        printf("the LQR cases in the full vehicle, Table VII's shape (256 states)\n\n");
-        printf("%-*s %24s %24s\n", w, "", "urban, first 5 minutes", "cruise at 88 km/h, 5 min");
-        printf("%-*s %12s %11s %12s %11s\n", w, "case", "energy kWh", "rms km/h", "energy kWh",
-               "rms km/h");
-        for (int c = 0; c < rows.n7; c++) {
-            char label[64];
-
-            if (rows.t7[c].cls->arg == NULL)
-                snprintf(label, sizeof label, "%d", rows.t7[c].variant);
-            else
-                snprintf(label, sizeof label, "%s", row_name(&rows.t7[c]));
-            printf("%-*s %12.4f %11.2f %12.4f %11.2f\n", w, label, t7[c][0].battery_kwh,
-                   t7[c][0].rms_kmh, t7[c][1].battery_kwh, t7[c][1].rms_kmh);
-        }
-        print_reduced_text(&reduced, w);
-    }
-    rc = 0;
-done:
-    if (rc == 1)
-        cli_error("compare: %s: a run could not be made", setup.deck.name);
-    sim_schedule_free(udds);
-    sim_schedule_free(urban);
-    sim_schedule_free(cruise);
+    free(t);
     setup_free(&setup);
     return rc;
 }

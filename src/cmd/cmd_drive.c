@@ -11,10 +11,14 @@
 
 #include "cmd.h"
 #include "dash.h"
+#include "dash_options.h"
+#include "fail.h"
 #include "journal.h"
 #include "options.h"
+#include "parse.h"
 #include "recorder.h"
 #include "recording.h"
+#include "say.h"
 #include "session.h"
 #include "setup.h"
 #include "sim.h"
@@ -26,7 +30,7 @@
 
 static int usage_error(const char *what)
 {
-    return options_usage_error("drive", USAGE, what);
+    return parse_usage_error("drive", USAGE, what);
 }
 
 static const struct option_def drive_options[] = {
@@ -34,11 +38,12 @@ static const struct option_def drive_options[] = {
     { NULL, NULL, NULL, 0, NULL },
 };
 
-static int take_ghost(void *ctx, int id, const char *value)
+static int take_ghost(void *ctx, int id, const char *value, struct fail *why)
 {
     struct dash_options *dash = ctx;
 
     (void)id;
+    (void)why;
     dash->ghost = value;
     return 0;
 }
@@ -49,14 +54,17 @@ static bool find_orphan(char *path, size_t n, struct recording *rec, struct run_
                         long *at_k)
 {
     char bad[4200];
+    struct fail why;
 
     if (!journal_find_orphan(path, n))
         return false;
-    if (journal_load(path, rec, at_k) == 0) {
-        if (recorder_setup(rec, setup) == 0)
+    fail_clear(&why);
+    if (journal_load(path, rec, at_k, &why) == 0) {
+        if (recorder_setup(rec, setup, &why) == 0)
             return true;
         recording_free(rec);
     }
+    say_fail(&why);
     snprintf(bad, sizeof bad, "%s.bad", path);
     if (rename(path, bad) == 0)
         fprintf(stderr, "evsim: the cut-short drive cannot be recovered; set aside as %s\n", bad);
@@ -82,6 +90,7 @@ int cmd_drive_exec(int argc, char **argv)
     char orphan[4096];
     struct recording rec;
     struct run_setup rec_setup;
+    struct fail why;
     bool have_orphan;
     double dt = DRIVE_DT;
     int nkept = 0, rc;
@@ -89,7 +98,8 @@ int cmd_drive_exec(int argc, char **argv)
     memset(&opts, 0, sizeof opts);
     memset(&dash, 0, sizeof dash);
     dash.rate = DASH_RATE_ONE;
-    rc = setup_parse("drive", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
+    fail_clear(&why);
+    rc = parse_run("drive", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
     /* What the drive runs with, for its recording: who drives is the
@@ -110,9 +120,9 @@ int cmd_drive_exec(int argc, char **argv)
     }
     /* The session fits each driver's power stage itself, on the deck as it is. */
     opts.session_stages = true;
-    rc = setup_load(&opts, &setup);
+    rc = setup_load(&opts, &setup, &why);
     if (rc != 0)
-        return rc;
+        return say_fail(&why);
     setup.dt = dt;
     dash.driver = setup.driver;
     dash.setup = &setup;

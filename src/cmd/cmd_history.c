@@ -9,16 +9,20 @@
 
 #include "cmd.h"
 #include "deckfile.h"
+#include "fail.h"
 #include "history.h"
+#include "json.h"
 #include "options.h"
+#include "parse.h"
 #include "report.h"
+#include "say.h"
 #include "sim.h"
 
 #define USAGE "[OPTIONS]"
 
 static int usage_error(const char *what)
 {
-    return options_usage_error("history", USAGE, what);
+    return parse_usage_error("history", USAGE, what);
 }
 
 /* What the options ask for. */
@@ -28,7 +32,7 @@ struct history_args {
     bool json, wide;
 };
 
-enum { OPT_DECK, OPT_SCHEDULE, OPT_DRIVER, OPT_LIMIT, OPT_JSON, OPT_WIDE, OPT_DB };
+enum history_opt { OPT_DECK, OPT_SCHEDULE, OPT_DRIVER, OPT_LIMIT, OPT_JSON, OPT_WIDE, OPT_DB };
 
 static const struct option_def history_options[] = {
     { "deck", "NAME", "runs of decks whose name holds NAME", OPT_DECK, NULL },
@@ -43,12 +47,12 @@ static const struct option_def history_options[] = {
     { NULL, NULL, NULL, 0, NULL },
 };
 
-static int take_arg(void *ctx, int id, const char *value)
+static int take_arg(void *ctx, int id, const char *value, struct fail *why)
 {
     struct history_args *a = ctx;
     char *end;
 
-    switch (id) {
+    switch ((enum history_opt)id) {
     case OPT_DECK:
         a->f.deck = value;
         break;
@@ -67,10 +71,11 @@ static int take_arg(void *ctx, int id, const char *value)
     case OPT_WIDE:
         a->wide = true;
         break;
-    default:
+    case OPT_LIMIT:
         a->f.limit = (int)strtol(value, &end, 10);
         if (a->f.limit <= 0 || *end != '\0')
-            return usage_error("--limit takes a number of runs, 1 or more");
+            return options_usage_fail(why, "history", USAGE,
+                                      "--limit takes a number of runs, 1 or more");
         break;
     }
     return 0;
@@ -80,6 +85,7 @@ struct printer {
     bool json;
     bool wide;                       /* every column, however wide */
     int n;
+    struct json j;                   /* the array the runs are written into, with --json */
 };
 
 /* A deck's name without its directories or "(built in)". */
@@ -134,27 +140,29 @@ static void print_run(void *ctx, const struct history_run *r)
                                        .eer = r->eer, .ascr = r->ascr, .iwr = r->iwr,
                                        .rmsse_kmh = r->rmsse_kmh, .excused_s = (double)NAN };
 
-        printf("%s{\"id\": %lld, ", p->n == 0 ? "" : ", ", r->id);
-        report_json_string(stdout, "at", r->at, true);
-        report_json_string(stdout, "kind", r->kind, true);
-        report_json_string(stdout, "deck", r->deck, true);
-        report_json_string(stdout, "deck_hash", r->deck_hash, true);
-        report_json_string(stdout, "schedule", r->schedule, true);
-        report_json_string(stdout, "driver", r->driver, true);
-        report_json_string(stdout, "shares", r->shares, true);
-        printf("\"states\": %d, ", r->states);
-        report_json_number(stdout, "time_s", r->time_s, true);
-        report_json_number(stdout, "distance_km", r->distance_km, true);
-        report_json_number(stdout, "battery_kwh", r->battery_kwh, true);
-        report_json_number(stdout, "discharge_pct", r->discharge_pct, true);
-        report_json_number(stdout, "range_km", r->range_km, true);
-        report_json_number(stdout, "rms_deviation_kmh", r->rms_kmh, true);
-        report_json_quality(stdout, &q);
-        printf(", ");
-        report_json_string(stdout, "end", r->end, true);
-        report_json_string(stdout, "recording", r->recording, true);
-        report_json_string(stdout, "version", r->version, false);
-        printf("}");
+        struct json *j = &p->j;
+
+        json_object(j, NULL);
+        json_integer(j, "id", r->id);
+        json_string(j, "at", r->at);
+        json_string(j, "kind", r->kind);
+        json_string(j, "deck", r->deck);
+        json_string(j, "deck_hash", r->deck_hash);
+        json_string(j, "schedule", r->schedule);
+        json_string(j, "driver", r->driver);
+        json_string(j, "shares", r->shares);
+        json_integer(j, "states", r->states);
+        json_number(j, "time_s", r->time_s);
+        json_number(j, "distance_km", r->distance_km);
+        json_number(j, "battery_kwh", r->battery_kwh);
+        json_number(j, "discharge_pct", r->discharge_pct);
+        json_number(j, "range_km", r->range_km);
+        json_number(j, "rms_deviation_kmh", r->rms_kmh);
+        report_json_quality(j, &q);
+        json_string(j, "end", r->end);
+        json_string(j, "recording", r->recording);
+        json_string(j, "version", r->version);
+        json_end_object(j);
     }
     p->n++;
 }
@@ -164,11 +172,13 @@ static void print_run(void *ctx, const struct history_run *r)
  * output may be JSON). */
 static void say_pending(struct history *h)
 {
-    char err[600];
-    int n = history_pending(h, err, sizeof err);
+    struct fail why;
+    int n;
 
+    fail_clear(&why);
+    n = history_pending(h, &why);
     if (n < 0)
-        fprintf(stderr, "evsim: %s\n", err);
+        say_fail(&why);
     else if (n > 0)
         fprintf(stderr, "evsim: %d more run%s pending, kept when an evsim next keeps a run\n", n,
                 n == 1 ? " is" : "s are");
@@ -179,12 +189,13 @@ static int cmd_history_exec(int argc, char **argv)
     struct history_args a = { { NULL, NULL, NULL, NULL, 0 }, NULL, false, false };
     const struct option_group groups[] = { { history_options, take_arg, &a } };
     struct history_filter *f = &a.f;
-    struct printer p = { false, false, 0 };
+    struct printer p = { .json = false };
     struct history *h;
-    char err[600];
+    struct fail why;
     int rc, first;
 
-    rc = options_parse("history", USAGE, argc, argv, groups, 1, &first);
+    fail_clear(&why);
+    rc = parse_options("history", USAGE, argc, argv, groups, 1, &first);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
     if (first < argc) {
@@ -195,23 +206,27 @@ static int cmd_history_exec(int argc, char **argv)
     }
     p.json = a.json;
     p.wide = a.wide;
-    h = history_open(a.db, HISTORY_READ, err, sizeof err);
+    h = history_open(a.db, HISTORY_READ, &why);
     if (h == NULL) {
-        fprintf(stderr, "evsim: %s\n", err);
+        say_fail(&why);
         return 1;
     }
-    if (p.json)
-        putchar('[');
-    rc = history_list(h, f, print_run, &p, err, sizeof err);
-    if (p.json)
-        printf("]\n");
+    if (p.json) {
+        json_start(&p.j, stdout);
+        json_array(&p.j, NULL);
+    }
+    rc = history_list(h, f, print_run, &p, &why);
+    if (p.json) {
+        json_end_array(&p.j);
+        printf("\n");
+    }
     else if (rc == 0 && p.n == 0)
         printf("no runs kept%s\n", f->deck || f->schedule || f->driver ? " that match" : " yet");
     if (rc == 0)
         say_pending(h);
     history_close(h);
     if (rc != 0) {
-        fprintf(stderr, "evsim: %s\n", err);
+        say_fail(&why);
         return 1;
     }
     return fflush(stdout) == 0 ? 0 : 1;

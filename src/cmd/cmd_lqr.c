@@ -6,8 +6,12 @@
 
 #include "cli.h"
 #include "cmd.h"
+#include "fail.h"
+#include "json.h"
 #include "options.h"
+#include "parse.h"
 #include "report.h"
+#include "say.h"
 #include "sim.h"
 
 #define USAGE \
@@ -16,7 +20,7 @@
 
 static int usage_error(const char *what)
 {
-    return options_usage_error("lqr", USAGE, what);
+    return parse_usage_error("lqr", USAGE, what);
 }
 
 /* What the options ask for. */
@@ -26,7 +30,7 @@ struct lqr_args {
     bool json;
 };
 
-enum {
+enum lqr_opt {
     OPT_CASE, OPT_Q11, OPT_Q22, OPT_R, OPT_DT, OPT_DURATION, OPT_JSON, OPT_STEP, OPT_HILL,
     OPT_SEGMENT
 };
@@ -55,64 +59,84 @@ static const struct option_def lqr_options[] = {
     { NULL, NULL, NULL, 0, NULL },
 };
 
-static int take_arg(void *ctx, int id, const char *value)
+/* A mistake in an option's value, with the usage. */
+static int usage_fail(struct fail *why, const char *what)
+{
+    return options_usage_fail(why, "lqr", USAGE, what);
+}
+
+/* --NAME's value (option id) as a number into *v. */
+static int number_of(int id, const char *value, double *v, struct fail *why)
+{
+    const struct option_def *d = lqr_options;
+    char what[96];
+
+    if (cli_number(value, v))
+        return 0;
+    while (d->id != id)
+        d++;
+    snprintf(what, sizeof what, "--%s needs a number", d->name);
+    return usage_fail(why, what);
+}
+
+static int take_segment(struct lqr_args *a, const char *value, struct fail *why)
+{
+    char what[96];
+
+    for (int i = 0; i < 2; i++) {
+        if (strcmp(value, segment_names[i]) == 0) {
+            a->segment = i;
+            return 0;
+        }
+    }
+    snprintf(what, sizeof what, "--segment takes urban or cruise, not '%.40s'", value);
+    return usage_fail(why, what);
+}
+
+static int take_arg(void *ctx, int id, const char *value, struct fail *why)
 {
     struct lqr_args *a = ctx;
     double v = 0.0;
 
-    if (id == OPT_JSON || id == OPT_STEP || id == OPT_HILL) {
-        if (id == OPT_JSON)
-            a->json = true;
-        else
-            a->test = id == OPT_STEP ? SIM_LQR_STEP : SIM_LQR_HILL;
+    switch ((enum lqr_opt)id) {
+    case OPT_JSON:
+        a->json = true;
         return 0;
-    }
-    if (id == OPT_SEGMENT) {
-        char what[96];
-
-        for (int i = 0; i < 2; i++) {
-            if (strcmp(value, segment_names[i]) == 0) {
-                a->segment = i;
-                return 0;
-            }
-        }
-        snprintf(what, sizeof what, "--segment takes urban or cruise, not '%.40s'", value);
-        return usage_error(what);
-    }
-    if (!cli_number(value, &v)) {
-        const struct option_def *d = lqr_options;
-        char what[96];
-
-        while (d->id != id)
-            d++;
-        snprintf(what, sizeof what, "--%s needs a number", d->name);
-        return usage_error(what);
-    }
-    switch (id) {
+    case OPT_STEP:
+        a->test = SIM_LQR_STEP;
+        return 0;
+    case OPT_HILL:
+        a->test = SIM_LQR_HILL;
+        return 0;
+    case OPT_SEGMENT:
+        return take_segment(a, value, why);
     case OPT_CASE:
+        if (number_of(id, value, &v, why) != 0)
+            return EXIT_BAD_INPUT;
         if (v != floor(v) || v < 1 || v > 8)
-            return usage_error("--case takes 1 to 8 (Table V's seven and the operator's 8)");
+            return usage_fail(why, "--case takes 1 to 8 (Table V's seven and the operator's 8)");
         a->case_no = (int)v;
-        break;
+        return 0;
     case OPT_Q11:
-        a->q11 = v;
-        break;
+        return number_of(id, value, &a->q11, why);
     case OPT_Q22:
-        a->q22 = v;
-        break;
+        return number_of(id, value, &a->q22, why);
     case OPT_R:
-        a->r = v;
-        break;
+        return number_of(id, value, &a->r, why);
     case OPT_DT:
+        if (number_of(id, value, &v, why) != 0)
+            return EXIT_BAD_INPUT;
         if (!(v >= 1e-4 && v <= 10.0))
-            return usage_error("--dt takes 0.0001 to 10 seconds");
+            return usage_fail(why, "--dt takes 0.0001 to 10 seconds");
         a->dt = v;
-        break;
-    default:
+        return 0;
+    case OPT_DURATION:
+        if (number_of(id, value, &v, why) != 0)
+            return EXIT_BAD_INPUT;
         if (!(v > 0.0 && v <= 3600.0))
-            return usage_error("--duration takes up to 3600 seconds");
+            return usage_fail(why, "--duration takes up to 3600 seconds");
         a->duration = v;
-        break;
+        return 0;
     }
     return 0;
 }
@@ -146,21 +170,42 @@ static void print_text(const struct sim_lqr *g)
     printf("\n");
 }
 
+/* The regulator's case (null for weights of one's own), as a member. */
+static void json_case(struct json *j, const struct sim_lqr *g)
+{
+    if (g->case_no > 0)
+        json_integer(j, "case", g->case_no);
+    else
+        json_null(j, "case");
+}
+
 static void print_json(const struct sim_lqr *g)
 {
-    printf("{\"case\": ");
-    if (g->case_no > 0)
-        printf("%d, ", g->case_no);
-    else
-        printf("null, ");
-    report_json_number(stdout, "q11", g->q11, true);
-    report_json_number(stdout, "q22", g->q22, true);
-    report_json_number(stdout, "r", g->r, true);
-    printf("\"k1\": %.10g, \"k2\": %.10g, \"k3\": %.10g, \"feedback\": [%.10g, %.10g], "
-           "\"eigenvalues\": [{\"re\": %.10g, \"im\": %.10g}, {\"re\": %.10g, \"im\": %.10g}], "
-           "\"residual\": %.3g}",
-           g->k1, g->k2, g->k3, g->kx1, g->kx2, g->eig_re[0], g->eig_im[0], g->eig_re[1],
-           g->eig_im[1], g->residual);
+    struct json j;
+
+    json_start(&j, stdout);
+    json_object(&j, NULL);
+    json_case(&j, g);
+    json_number(&j, "q11", g->q11);
+    json_number(&j, "q22", g->q22);
+    json_number(&j, "r", g->r);
+    json_number(&j, "k1", g->k1);
+    json_number(&j, "k2", g->k2);
+    json_number(&j, "k3", g->k3);
+    json_array(&j, "feedback");
+    json_number(&j, NULL, g->kx1);
+    json_number(&j, NULL, g->kx2);
+    json_end_array(&j);
+    json_array(&j, "eigenvalues");
+    for (int i = 0; i < 2; i++) {
+        json_object(&j, NULL);
+        json_number(&j, "re", g->eig_re[i]);
+        json_number(&j, "im", g->eig_im[i]);
+        json_end_object(&j);
+    }
+    json_end_array(&j);
+    json_number_digits(&j, "residual", g->residual, 3);
+    json_end_object(&j);
 }
 
 static void print_sample(void *ctx, const struct sim_lqr_sample *s)
@@ -178,23 +223,30 @@ static int print_segment(const struct sim_lqr *g, int segment, bool json)
 
     if (sim_lqr_table7(g, segment == SEGMENT_URBAN ? SIM_LQR_URBAN : SIM_LQR_CRUISE, &f)
         != SIM_OK) {
-        cli_error("lqr: the %s segment could not be integrated", segment_names[segment]);
+        say_error("lqr: the %s segment could not be integrated", segment_names[segment]);
         return 1;
     }
     if (json) {
-        if (g->case_no > 0)
-            printf("{\"case\": %d, ", g->case_no);
-        else
-            printf("{\"case\": null, \"q11\": %.10g, \"q22\": %.10g, \"r\": %.10g, ", g->q11,
-                   g->q22, g->r);
-        printf("\"segment\": \"%s\", \"plant\": \"reduced\", \"seconds\": %g, ",
-               segment_names[segment], f.seconds);
-        report_json_number(stdout, "rms_kmh", f.rms_kmh, true);
-        report_json_number(stdout, "effort_v2s", f.effort_v2s, true);
-        report_json_number(stdout, "abs_u_vs", f.abs_u_vs, true);
-        report_json_number(stdout, "peak_control_v", f.peak_control_v, true);
-        report_json_number(stdout, "peak_motor_v", f.peak_motor_v, false);
-        printf("}\n");
+        struct json j;
+
+        json_start(&j, stdout);
+        json_object(&j, NULL);
+        json_case(&j, g);
+        if (g->case_no <= 0) {
+            json_number(&j, "q11", g->q11);
+            json_number(&j, "q22", g->q22);
+            json_number(&j, "r", g->r);
+        }
+        json_string(&j, "segment", segment_names[segment]);
+        json_string(&j, "plant", "reduced");
+        json_number_digits(&j, "seconds", f.seconds, 6);
+        json_number(&j, "rms_kmh", f.rms_kmh);
+        json_number(&j, "effort_v2s", f.effort_v2s);
+        json_number(&j, "abs_u_vs", f.abs_u_vs);
+        json_number(&j, "peak_control_v", f.peak_control_v);
+        json_number(&j, "peak_motor_v", f.peak_motor_v);
+        json_end_object(&j);
+        printf("\n");
         return 0;
     }
     printf("# Table VII on the reduced-order plant (Eq 60-64), from rest, u unclamped: ");
@@ -227,7 +279,7 @@ static int cmd_lqr_exec(int argc, char **argv)
     enum sim_status st;
     int rc, first;
 
-    rc = options_parse("lqr", USAGE, argc, argv, groups, 1, &first);
+    rc = parse_options("lqr", USAGE, argc, argv, groups, 1, &first);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
     if (first < argc) {
@@ -245,12 +297,12 @@ static int cmd_lqr_exec(int argc, char **argv)
         if (st == SIM_EDECK)
             return usage_error("the weights need q11 >= 0, q22 >= 0 and r > 0");
         if (st != SIM_OK) {
-            cli_error("lqr: no stabilising Riccati solution for these weights");
+            say_error("lqr: no stabilising Riccati solution for these weights");
             return 1;
         }
     } else if (a.case_no != 0) {
         if (sim_lqr_case(a.case_no, &g) != SIM_OK) {
-            cli_error("lqr: case %d could not be solved", a.case_no);
+            say_error("lqr: case %d could not be solved", a.case_no);
             return 1;
         }
     } else if (a.test >= 0 || a.segment != SEGMENT_NONE) {
@@ -263,7 +315,7 @@ static int cmd_lqr_exec(int argc, char **argv)
             print_text_header();
         for (int c = 1; c <= 8; c++) {
             if (sim_lqr_case(c, &g) != SIM_OK) {
-                cli_error("lqr: case %d could not be solved", c);
+                say_error("lqr: case %d could not be solved", c);
                 return 1;
             }
             if (a.json) {
@@ -292,7 +344,7 @@ static int cmd_lqr_exec(int argc, char **argv)
         st = sim_lqr_response(&g, (enum sim_lqr_test)a.test, a.dt, a.duration, print_sample,
                               NULL);
         if (st != SIM_OK) {
-            cli_error("lqr: the response could not be integrated");
+            say_error("lqr: the response could not be integrated");
             return 1;
         }
         return 0;

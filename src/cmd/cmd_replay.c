@@ -12,16 +12,21 @@
 #include "cli.h"
 #include "cmd.h"
 #include "dash.h"
+#include "dash_options.h"
+#include "fail.h"
 #include "options.h"
+#include "output.h"
+#include "parse.h"
 #include "recorder.h"
 #include "recording.h"
+#include "say.h"
 #include "setup.h"
 
 #define USAGE "FILE [--batch [--json] [--csv FILE|-] [--summary]] [OPTIONS]"
 
 static int usage_error(const char *what)
 {
-    return options_usage_error("replay", USAGE, what);
+    return parse_usage_error("replay", USAGE, what);
 }
 
 static const struct option_def replay_options[] = {
@@ -29,12 +34,13 @@ static const struct option_def replay_options[] = {
     { NULL, NULL, NULL, 0, NULL },
 };
 
-static int take_batch(void *ctx, int id, const char *value)
+static int take_batch(void *ctx, int id, const char *value, struct fail *why)
 {
     bool *batch = ctx;
 
     (void)id;
     (void)value;
+    (void)why;
     *batch = true;
     return 0;
 }
@@ -64,24 +70,27 @@ static int check_result(const char *file, const struct recording *rec,
 
 static int cmd_replay_exec(int argc, char **argv)
 {
-    struct batch_output out = { .table = true };
+    struct output out = { .table = true };
+    struct batch_output streams;
     struct dash_options dash;
     struct recording rec;
     struct run_setup setup;
     struct batch_outcome oc;
+    struct fail why;
     const char *file = NULL, *clash;
     bool batch = false;
     const struct option_group groups[] = {
         { replay_options, take_batch, &batch },
-        { batch_output_options, batch_take_output, &out },
+        { output_options, output_take, &out },
         { dash_option_defs, dash_take_option, &dash },
     };
     int rc, first;
 
     memset(&dash, 0, sizeof dash);
     memset(&oc, 0, sizeof oc);
+    fail_clear(&why);
     dash.rate = DASH_RATE_ONE;
-    rc = options_parse("replay", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0],
+    rc = parse_options("replay", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0],
                        &first);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
@@ -93,28 +102,34 @@ static int cmd_replay_exec(int argc, char **argv)
         return usage_error("which recording?");
     if (!batch && (out.json || out.csv != NULL || !out.table))
         return usage_error("--json, --csv and --summary go with --batch");
-    clash = batch_output_stdout(&out.csv, out.json);
+    clash = output_stdout_clash(&out.csv, out.json);
     if (clash != NULL)
         return usage_error(clash);
-    rc = recorder_load(file, &rec);
-    if (rc != 0)
-        return rc;
+    if (recorder_load(file, &rec, &why) != 0)
+        return say_fail(&why);
     /* Its refusals say what was refused, and where. */
-    rc = recorder_setup(&rec, &setup);
+    rc = recorder_setup(&rec, &setup, &why);
     if (rc != 0) {
         recording_free(&rec);
-        return rc;
+        return say_fail(&why);
     }
     if (batch) {
-        rc = batch_run(&setup, &out, &rec, &oc);
+        rc = output_open(&out, &streams);
+        if (rc == 0) {
+            rc = batch_run(&setup, &streams, &rec, &oc, &why);
+            if (rc != 0)
+                say_fail(&why);
+            rc = output_close(&out, rc);
+        }
         if (rc == 0)
             rc = check_result(file, &rec, &oc.res);
+        batch_outcome_free(&oc);
         if (fflush(stdout) != 0) {
-            cli_error("cannot write the standard output");
+            say_error("cannot write the standard output");
             rc = 1;
         }
     } else if (rec.kind != RECORDING_DRIVE) {
-        cli_error("%s: a recording of 'evsim run'; play it with --batch", file);
+        say_error("%s: a recording of 'evsim run'; play it with --batch", file);
         rc = EXIT_BAD_INPUT;
     } else {
         dash.play = &rec;

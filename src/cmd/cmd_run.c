@@ -5,10 +5,14 @@
 #include "batch.h"
 #include "cli.h"
 #include "cmd.h"
+#include "fail.h"
 #include "options.h"
+#include "output.h"
+#include "parse.h"
 #include "recorder.h"
 #include "recording.h"
 #include "savefile.h"
+#include "say.h"
 #include "setup.h"
 #include "sim.h"
 
@@ -16,7 +20,7 @@
 
 static int usage_error(const char *what)
 {
-    return options_usage_error("run", USAGE, what);
+    return parse_usage_error("run", USAGE, what);
 }
 
 /* run's own options. */
@@ -34,10 +38,11 @@ static const struct option_def run_options[] = {
     { NULL, NULL, NULL, 0, NULL },
 };
 
-static int take_own(void *ctx, int id, const char *value)
+static int take_own(void *ctx, int id, const char *value, struct fail *why)
 {
     struct run_own *own = ctx;
 
+    (void)why;
     if (id == OPT_RECORD)
         own->record = value;
     else
@@ -52,11 +57,12 @@ static int save_run(const struct run_setup *setup, const char *path, int argc,
 {
     const char *kept[SETUP_MAX_ARGS];
     struct recording rec;
+    struct fail fail;
     const char *why;
     int n = 0;
 
     if (oc->events_failed) {
-        cli_error("out of memory: the drive's commands were not all kept");
+        say_error("out of memory: the drive's commands were not all kept");
         return 1;
     }
     /* A controller of the user's own is played back from what it asked,
@@ -67,8 +73,9 @@ static int save_run(const struct run_setup *setup, const char *path, int argc,
         else
             kept[n++] = argv[i];
     }
-    if (recorder_begin(&rec, RECORDING_RUN, setup, n, kept) != 0)
-        return 1;
+    fail_clear(&fail);
+    if (recorder_begin(&rec, RECORDING_RUN, setup, n, kept, &fail) != 0)
+        return say_fail(&fail);
     rec.events = oc->events;
     rec.n_events = oc->n_events;
     oc->events = NULL;
@@ -87,16 +94,18 @@ static int save_run(const struct run_setup *setup, const char *path, int argc,
 static int cmd_run_exec(int argc, char **argv)
 {
     struct run_options opts;
-    struct batch_output out = { .table = true };
+    struct output out = { .table = true };
+    struct batch_output streams;
     struct run_own own = { NULL, true };
     struct run_setup setup;
     struct batch_outcome oc;
+    struct fail why;
     const struct option_group groups[] = {
         { setup_deck_options, setup_take, &opts },
         { setup_driver_options, setup_take, &opts },
         { setup_run_options, setup_take, &opts },
         { setup_size_options, setup_take, &opts },
-        { batch_output_options, batch_take_output, &out },
+        { output_options, output_take, &out },
         { run_options, take_own, &own },
     };
     const char *clash;
@@ -104,29 +113,36 @@ static int cmd_run_exec(int argc, char **argv)
 
     memset(&opts, 0, sizeof opts);
     memset(&oc, 0, sizeof oc);
-    rc = setup_parse("run", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
+    fail_clear(&why);
+    rc = parse_run("run", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
-    clash = batch_output_stdout(&out.csv, out.json);
+    clash = output_stdout_clash(&out.csv, out.json);
     if (clash != NULL)
         return usage_error(clash);
     /* An output that cannot be written is known before the run, not after. */
     for (int i = 0; i < 2; i++) {
-        const char *path = i == 0 ? out.csv : own.record, *why;
+        const char *path = i == 0 ? out.csv : own.record, *err;
 
-        if (path != NULL && strcmp(path, "-") != 0 && savefile_check(path, &why) != 0) {
-            fprintf(stderr, "%s: cannot write: %s\n", path, why);
+        if (path != NULL && strcmp(path, "-") != 0 && savefile_check(path, &err) != 0) {
+            fprintf(stderr, "%s: cannot write: %s\n", path, err);
             return EXIT_BAD_INPUT;
         }
     }
-    rc = setup_load(&opts, &setup);
+    rc = setup_load(&opts, &setup, &why);
     if (rc != 0)
-        return rc;
+        return say_fail(&why);
     if (own.record != NULL && setup.deck.cfg.program.option == SIM_PROGRAM_DESIGN) {
         setup_free(&setup);
         return usage_error("--record keeps a run, not the design option's iterations");
     }
-    rc = batch_run(&setup, &out, NULL, &oc);
+    rc = output_open(&out, &streams);
+    if (rc == 0) {
+        rc = batch_run(&setup, &streams, NULL, &oc, &why);
+        if (rc != 0)
+            say_fail(&why);
+        rc = output_close(&out, rc);
+    }
     if (rc == 0 && own.record != NULL)
         rc = save_run(&setup, own.record, opts.nargs, opts.args, &oc);
     if (rc == 0 && own.keep && setup.deck.cfg.program.option != SIM_PROGRAM_DESIGN) {
@@ -136,13 +152,15 @@ static int cmd_run_exec(int argc, char **argv)
             sim_driver_describe(&setup.driver, who, sizeof who);
         else
             snprintf(who, sizeof who, "schedule");
+        fail_clear(&why);
         batch_keep("run", &setup, who, "", setup.states, &oc.tot, &oc.q,
-                   own.record != NULL ? own.record : "", NULL, 0);
+                   own.record != NULL ? own.record : "", &why);
+        say_fail(&why);
     }
     batch_outcome_free(&oc);
     setup_free(&setup);
     if (fflush(stdout) != 0) {
-        cli_error("cannot write the standard output");
+        say_error("cannot write the standard output");
         return 1;
     }
     return rc;

@@ -17,10 +17,15 @@
 #include "batch.h"
 #include "cli.h"
 #include "cmd.h"
+#include "fail.h"
 #include "heatmap.h"
+#include "json.h"
 #include "options.h"
+#include "output.h"
+#include "parse.h"
 #include "report.h"
 #include "savefile.h"
+#include "say.h"
 #include "setup.h"
 #include "sim.h"
 #include "sweep.h"
@@ -32,7 +37,7 @@
 
 static int usage_error(const char *what)
 {
-    return options_usage_error("sweep", USAGE, what);
+    return parse_usage_error("sweep", USAGE, what);
 }
 
 /* sweep's own options. */
@@ -70,7 +75,7 @@ static const struct option_def sweep_options[] = {
     { NULL, NULL, NULL, 0, NULL },
 };
 
-static int take_own(void *ctx, int id, const char *value)
+static int take_own(void *ctx, int id, const char *value, struct fail *why)
 {
     struct sweep_own *own = ctx;
     long k, n;
@@ -86,8 +91,8 @@ static int take_own(void *ctx, int id, const char *value)
         return 0;
     case OPT_VARY:
         if (own->nvary >= MAX_VARY) {
-            cli_error("--vary %s: at most %d --vary keys", value, MAX_VARY);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "", "--vary %s: at most %d --vary keys", value,
+                            MAX_VARY);
         }
         own->vary[own->nvary++] = value;
         return 0;
@@ -99,8 +104,9 @@ static int take_own(void *ctx, int id, const char *value)
         return 0;
     case OPT_JOBS:
         if (!cli_whole(value, 1, MAX_JOBS, &n)) {
-            cli_error("--jobs %s: expected a number of threads from 1 to %d", value, MAX_JOBS);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "",
+                            "--jobs %s: expected a number of threads from 1 to %d", value,
+                            MAX_JOBS);
         }
         own->jobs = (int)n;
         return 0;
@@ -114,18 +120,18 @@ static int take_own(void *ctx, int id, const char *value)
         if (!cli_whole(slash + 1, 1, 1000000, &n) || !cli_whole(kbuf, -1000000000, 1000000000, &k))
             goto bad_shard;
         if (k < 1 || k > n) {
-            cli_error("--shard %s: shard %ld is not one of the %ld; expected K from 1 to %ld",
-                      value, k, n, n);
-            return EXIT_BAD_INPUT;
+            return fail_add(why, EXIT_BAD_INPUT, "",
+                            "--shard %s: shard %ld is not one of the %ld; expected K from 1 to %ld",
+                            value, k, n, n);
         }
         own->shard_k = (int)k;
         own->shard_n = (int)n;
         return 0;
     bad_shard:
-        cli_error("--shard %s: expected K/N, the K-th of N parts (whole numbers, 1 <= K <= N, "
-                  "N at most 1000000)",
-                  value);
-        return EXIT_BAD_INPUT;
+        return fail_add(why, EXIT_BAD_INPUT, "",
+                        "--shard %s: expected K/N, the K-th of N parts (whole numbers, 1 <= K <= "
+                        "N, N at most 1000000)",
+                        value);
     }
     case OPT_PLOT:
         own->plot = value;
@@ -134,8 +140,7 @@ static int take_own(void *ctx, int id, const char *value)
         own->keep = false;
         return 0;
     }
-    cli_error("sweep: option %d has no meaning here", id);
-    return 1;
+    return fail_add(why, 1, "", "sweep: option %d has no meaning here", id);
 }
 
 /* The summary's figures' names, as every row has them (from a run that
@@ -158,8 +163,10 @@ static int size_axis(const char *opt, const char *column, const char *text,
 {
     char name[200], why[200], v[40];
     struct sim_config scratch = *read;
+    struct fail fail;
 
     memset(ax, 0, sizeof *ax);
+    fail_clear(&fail);
     snprintf(ax->name, sizeof ax->name, "%s", column);
     if (text == NULL) {
         ax->a = ax->b = deck;
@@ -170,13 +177,13 @@ static int size_axis(const char *opt, const char *column, const char *text,
     }
     snprintf(name, sizeof name, "--%s %s", opt, text);
     if (!sweep_axis_parse(text, ax, why, sizeof why)) {
-        cli_error("%s: %s", name, why);
+        say_error("%s: %s", name, why);
         return EXIT_BAD_INPUT;
     }
     for (int end = 0; end < 2; end++) {
         sweep_number_text(sweep_axis_value(ax, end == 0 ? 0 : ax->n - 1), v, sizeof v);
-        if (setup_set_key(&scratch, name, sec, key, v) != 0)
-            return EXIT_BAD_INPUT;
+        if (setup_set_key(&scratch, name, sec, key, v, &fail) != 0)
+            return say_fail(&fail);
     }
     return 0;
 }
@@ -188,12 +195,14 @@ static int vary_axis(const char *arg, const struct run_options *o, const struct 
                      struct sweep_axis *ax)
 {
     char name[300], why[200], v[40];
+    struct fail fail;
     const char *text;
 
     memset(ax, 0, sizeof *ax);
+    fail_clear(&fail);
     snprintf(name, sizeof name, "--vary %s", arg);
     if (!setup_split_key(arg, ax->sec, sizeof ax->sec, ax->key, sizeof ax->key, &text)) {
-        cli_error("%s: expected SECTION.KEY=A:B:STEP, a deck key and its values "
+        say_error("%s: expected SECTION.KEY=A:B:STEP, a deck key and its values "
                   "(vehicle.drag_coefficient=0.3:0.45:0.05)",
                   name);
         return EXIT_BAD_INPUT;
@@ -207,7 +216,7 @@ static int vary_axis(const char *arg, const struct run_options *o, const struct 
     /* The schedule is made once for every design. */
     if (strcasecmp(ax->sec, "schedule") == 0 && strcasecmp(ax->key, "time_step_s") != 0
         && strcasecmp(ax->key, "repeat") != 0) {
-        cli_error("%s: every design runs over the one schedule; of [schedule] a sweep varies "
+        say_error("%s: every design runs over the one schedule; of [schedule] a sweep varies "
                   "time_step_s and repeat (--schedule or --set chooses the schedule)",
                   name);
         return EXIT_BAD_INPUT;
@@ -218,14 +227,14 @@ static int vary_axis(const char *arg, const struct run_options *o, const struct 
         || (strcasecmp(ax->sec, "battery") == 0 && strcasecmp(ax->key, "mass_kg") == 0)) {
         bool motor = strcasecmp(ax->sec, "motor") == 0;
 
-        cli_error("%s: every design is resized to the %s axis (the deck's %s without it); "
+        say_error("%s: every design is resized to the %s axis (the deck's %s without it); "
                   "give the %s as %s A:B:STEP",
                   name, motor ? "--motor-kw" : "--battery-kg", motor ? "rating" : "mass",
                   motor ? "ratings" : "masses", motor ? "--motor-kw" : "--battery-kg");
         return EXIT_BAD_INPUT;
     }
     if (!sweep_axis_parse(text, ax, why, sizeof why)) {
-        cli_error("%s: %s", name, why);
+        say_error("%s: %s", name, why);
         return EXIT_BAD_INPUT;
     }
     for (long long i = 0; i < ax->n; i++) {
@@ -236,18 +245,18 @@ static int vary_axis(const char *arg, const struct run_options *o, const struct 
         /* An option that decides the key for every design would make the
          * axis a column of values no design ran with. */
         if (opt != NULL && strcmp(opt, "--controller") == 0) {
-            cli_error("%s: a driver (--controller) runs at 1/8 s at most, so %s s would run at "
+            say_error("%s: a driver (--controller) runs at 1/8 s at most, so %s s would run at "
                       "0.125 s; vary time_step_s up to 0.125",
                       name, v);
             return EXIT_BAD_INPUT;
         }
         if (opt != NULL) {
-            cli_error("%s: %s sets %s.%s for every design; give the one or the other", name,
+            say_error("%s: %s sets %s.%s for every design; give the one or the other", name,
                       opt, ax->sec, ax->key);
             return EXIT_BAD_INPUT;
         }
-        if (setup_set_key(&scratch, name, ax->sec, ax->key, v) != 0)
-            return EXIT_BAD_INPUT;
+        if (setup_set_key(&scratch, name, ax->sec, ax->key, v, &fail) != 0)
+            return say_fail(&fail);
     }
     return 0;
 }
@@ -303,19 +312,21 @@ static void put_row(const struct emit *e, const struct sweep_row *row)
     char v[40];
 
     if (e->json) {
-        fputc('{', e->out);
-        for (int a = 0; a < e->sw->naxes; a++) {
-            sweep_number_text(row->values[a], v, sizeof v);
-            fprintf(e->out, "\"%s\": %s, ", e->sw->axes[a].name, v);
-        }
-        if (row->rc == 0) {
-            fputs("\"status\": \"ok\", ", e->out);
-            report_json_figures(e->out, row->fig, row->nfig);
-        } else {
-            fputs("\"status\": \"failed\", ", e->out);
-            report_json_string(e->out, "why", row->why, false);
-        }
-        fputs("}\n", e->out);
+        struct json j;
+
+        json_start(&j, e->out);
+        json_object(&j, NULL);
+        /* Each axis's value as the command line gives it to a run. */
+        for (int a = 0; a < e->sw->naxes; a++)
+            json_number_digits(&j, e->sw->axes[a].name, row->values[a],
+                               sweep_number_digits(row->values[a]));
+        json_string(&j, "status", row->rc == 0 ? "ok" : "failed");
+        if (row->rc == 0)
+            report_json_figures(&j, row->fig, row->nfig);
+        else
+            json_string(&j, "why", row->why);
+        json_end_object(&j);
+        fputc('\n', e->out);
         return;
     }
     for (int a = 0; a < e->sw->naxes; a++) {
@@ -397,7 +408,7 @@ static void print_maps(const struct sweep *sw, const struct emit *e, const char 
     char title[600];
 
     if (x == NULL || y == NULL) {
-        cli_error("out of memory for the heat map");
+        say_error("out of memory for the heat map");
         free(x);
         free(y);
         return;
@@ -450,6 +461,7 @@ static void keep(const struct run_setup *setup, const struct sweep *sw, const st
 {
     struct sim_totals t;
     struct sim_quality q;
+    struct fail note;
     char who[64], grid[200];
     int used;
 
@@ -467,7 +479,9 @@ static void keep(const struct run_setup *setup, const struct sweep *sw, const st
     if (sw->shard_n > 1 && used < (int)sizeof grid)
         snprintf(grid + used, sizeof grid - (size_t)used, ", shard %d/%d", sw->shard_k,
                  sw->shard_n);
-    batch_keep("sweep", setup, who, grid, setup->states, &t, &q, "", NULL, 0);
+    fail_clear(&note);
+    batch_keep("sweep", setup, who, grid, setup->states, &t, &q, "", &note);
+    say_fail(&note);
 }
 
 /* The grid from the options: the sizes first, then the --vary keys, the
@@ -492,7 +506,7 @@ static int make_grid(struct sweep *sw, const struct sweep_own *own, const struct
             return rc;
         for (int a = 2; a < sw->naxes; a++) {
             if (strcasecmp(sw->axes[a].name, sw->axes[sw->naxes].name) == 0) {
-                cli_error("--vary %s: the key is varied twice", own->vary[i]);
+                say_error("--vary %s: the key is varied twice", own->vary[i]);
                 return EXIT_BAD_INPUT;
             }
         }
@@ -505,7 +519,7 @@ static int make_grid(struct sweep *sw, const struct sweep_own *own, const struct
 
             for (int b = 0; b < sw->naxes; b++)
                 all *= (double)sw->axes[b].n;
-            cli_error("sweep: a grid of %.0f designs is more than %lld (10^7); take a coarser "
+            say_error("sweep: a grid of %.0f designs is more than %lld (10^7); take a coarser "
                       "STEP or a smaller range",
                       all, SWEEP_MAX_DESIGNS);
             return EXIT_BAD_INPUT;
@@ -523,6 +537,7 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
     struct emit e = { .sw = sw, .plot = -1, .count = sweep_shard_count(sw),
                       .json = own->json, .nfig = nfig };
     struct savefile save;
+    struct fail fail;
     const char *why;
     int rc;
 
@@ -538,18 +553,18 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
                     used += snprintf(keys + used, sizeof keys - (size_t)used, "%s%s",
                                      used > 0 ? ", " : "", names[i].key);
             }
-            cli_error("--plot %s: expected a figure of the summary: %s", own->plot, keys);
+            say_error("--plot %s: expected a figure of the summary: %s", own->plot, keys);
             return EXIT_BAD_INPUT;
         }
         if (maps > MAX_MAPS) {
-            cli_error("--plot %s: a map for each of %lld combinations of the --vary keys' "
+            say_error("--plot %s: a map for each of %lld combinations of the --vary keys' "
                       "values; at most %d",
                       own->plot, maps, MAX_MAPS);
             return EXIT_BAD_INPUT;
         }
         e.z = malloc((size_t)sw->total * sizeof *e.z);
         if (e.z == NULL) {
-            cli_error("out of memory for the heat map");
+            say_error("out of memory for the heat map");
             return 1;
         }
         for (long long i = 0; i < sw->total; i++)
@@ -580,9 +595,11 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
     /* A progress line on the terminal the rows go to would run into them. */
     e.progress = isatty(STDERR_FILENO) && (e.out != stdout || !isatty(STDOUT_FILENO));
     clock_gettime(CLOCK_MONOTONIC, &e.start);
-    rc = sweep_run(sw, each_row, e.progress ? each_done : NULL, &e);
+    fail_clear(&fail);
+    rc = sweep_run(sw, each_row, e.progress ? each_done : NULL, &e, &fail);
     if (e.shown)
         fputs("\r\033[K", stderr);
+    say_fail(&fail);
     if (e.out != NULL && e.out != stdout) {
         if (rc != 0) {
             savefile_abort(&save);
@@ -594,7 +611,7 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
     if (rc == 0 && e.z != NULL)
         print_maps(sw, &e, own->plot, setup->deck.name);
     if (rc == 0 && e.failed > 0)
-        cli_error("sweep: %d of %lld designs did not run; their rows say why", e.failed,
+        say_error("sweep: %d of %lld designs did not run; their rows say why", e.failed,
                   e.count);
     free(e.z);
     return rc;
@@ -606,6 +623,7 @@ static int cmd_sweep_exec(int argc, char **argv)
     struct sweep_own own = { .keep = true, .shard_k = 1, .shard_n = 1 };
     struct run_setup setup;
     struct sweep sw;
+    struct fail fail;
     const struct option_group groups[] = {
         { setup_deck_options, setup_take, &opts },
         { setup_driver_options, setup_take, &opts },
@@ -617,10 +635,10 @@ static int cmd_sweep_exec(int argc, char **argv)
 
     memset(&opts, 0, sizeof opts);
     memset(&sw, 0, sizeof sw);
-    rc = setup_parse("sweep", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
+    rc = parse_run("sweep", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)
         return rc == OPTIONS_HELP ? 0 : rc;
-    clash = batch_output_stdout(&own.csv, own.json);
+    clash = output_stdout_clash(&own.csv, own.json);
     if (clash != NULL)
         return usage_error(clash);
     /* The rows are one format: --json sends them to the standard output,
@@ -646,9 +664,10 @@ static int cmd_sweep_exec(int argc, char **argv)
             return EXIT_BAD_INPUT;
         }
     }
-    rc = setup_load(&opts, &setup);
+    fail_clear(&fail);
+    rc = setup_load(&opts, &setup, &fail);
     if (rc != 0)
-        return rc;
+        return say_fail(&fail);
     if (setup.read.program.option == SIM_PROGRAM_DESIGN) {
         setup_free(&setup);
         return usage_error("the deck's [program] option = design searches for one vehicle; a "
@@ -671,7 +690,7 @@ static int cmd_sweep_exec(int argc, char **argv)
         keep(&setup, &sw, &own);
     setup_free(&setup);
     if (fflush(stdout) != 0) {
-        cli_error("cannot write the standard output");
+        say_error("cannot write the standard output");
         return 1;
     }
     return rc;

@@ -9,6 +9,7 @@
 #include "build-config.h"
 #include "cli.h"
 #include "cmd.h"
+#include "say.h"
 
 static const struct cmd_entry *const cmd_table[] = {
     &cmd_drive_entry,
@@ -70,7 +71,7 @@ static int help(int argc, char **argv)
     }
     c = find_command(argv[2]);
     if (c == NULL) {
-        cli_error("help: no command '%s'; try 'evsim --help'", argv[2]);
+        say_error("help: no command '%s'; try 'evsim --help'", argv[2]);
         return EXIT_BAD_INPUT;
     }
     args[0] = argv[2];
@@ -116,7 +117,7 @@ int main(int argc, char **argv)
         argv[0] = drive_name;
         return cmd_drive_exec(argc, argv);
     }
-    cli_error("unknown command '%s'; try 'evsim --help' (a deck to drive: 'evsim drive DECK')",
+    say_error("unknown command '%s'; try 'evsim --help' (a deck to drive: 'evsim drive DECK')",
               argv[1]);
     return EXIT_BAD_INPUT;
 }

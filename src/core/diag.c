@@ -45,21 +45,39 @@ void diag_sort(struct sim_diags *d)
     }
 }
 
-void sim_diag_format(const struct sim_diags *diags, int i, char *buf, size_t size)
+void sim_diag_where(const struct sim_diags *diags, int i, char *buf, size_t size)
 {
     const struct sim_diag *e = &diags->d[i];
-    char place[128] = "";
 
-    if (e->item[0] != '\0')
-        snprintf(place, sizeof place, " %s:", e->item);
-    else if (e->section[0] != '\0' && e->key[0] != '\0')
-        snprintf(place, sizeof place, " [%s] %s:", e->section, e->key);
-    else if (e->section[0] != '\0')
-        snprintf(place, sizeof place, " [%s]:", e->section);
-    else if (e->key[0] != '\0')
-        snprintf(place, sizeof place, " %s:", e->key);
     if (e->line > 0)
-        snprintf(buf, size, "%s:%d:%s %s", diags->file, e->line, place, e->text);
+        snprintf(buf, size, "%s:%d", diags->file, e->line);
     else
-        snprintf(buf, size, "%s:%s %s", diags->file, place, e->text);
+        snprintf(buf, size, "%s", diags->file);
+}
+
+void sim_diag_text(const struct sim_diags *diags, int i, char *buf, size_t size)
+{
+    const struct sim_diag *e = &diags->d[i];
+
+    /* The READ item of a card deck, else the section and key, as far as
+     * they are known. */
+    if (e->item[0] != '\0')
+        snprintf(buf, size, "%s: %s", e->item, e->text);
+    else if (e->section[0] != '\0' && e->key[0] != '\0')
+        snprintf(buf, size, "[%s] %s: %s", e->section, e->key, e->text);
+    else if (e->section[0] != '\0')
+        snprintf(buf, size, "[%s]: %s", e->section, e->text);
+    else if (e->key[0] != '\0')
+        snprintf(buf, size, "%s: %s", e->key, e->text);
+    else
+        snprintf(buf, size, "%s", e->text);
+}
+
+void sim_diag_format(const struct sim_diags *diags, int i, char *buf, size_t size)
+{
+    char where[SIM_PATH_MAX + 16], text[400];
+
+    sim_diag_where(diags, i, where, sizeof where);
+    sim_diag_text(diags, i, text, sizeof text);
+    snprintf(buf, size, "%s: %s", where, text);
 }

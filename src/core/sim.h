@@ -237,8 +237,12 @@ enum sim_status sim_deck_set(struct sim_config *cfg, const char *section, const 
 /* Check a configuration that did not come from a deck (line 0 in the diags). */
 enum sim_status sim_config_validate(const struct sim_config *cfg, struct sim_diags *diags);
 
-/* Format one problem as "file:line: [section] key: text" into buf. */
+/* Format one problem as "file:line: [section] key: text" into buf: its
+ * place, "file:line" ("file" for the whole file), and what it is,
+ * "[section] key: text" (a card deck's READ item for the section and key). */
 void sim_diag_format(const struct sim_diags *diags, int i, char *buf, size_t size);
+void sim_diag_where(const struct sim_diags *diags, int i, char *buf, size_t size);
+void sim_diag_text(const struct sim_diags *diags, int i, char *buf, size_t size);
 
 /* What `evsim check` prints about a vehicle: the derived quantities of Eq 18,
  * 42-43 and 48-57 at the start of a run. */

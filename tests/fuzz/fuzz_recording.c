@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "fail.h"
 #include "fuzz.h"
 #include "recorder.h"
 #include "recording.h"
@@ -17,8 +18,10 @@ static void play(const struct recording *r)
 {
     struct run_setup setup;
     struct session s;
+    struct fail why;
 
-    if (recorder_setup(r, &setup) != 0)
+    fail_clear(&why);
+    if (recorder_setup(r, &setup, &why) != 0)
         return;
     if (session_start(&s, &setup.deck.cfg, setup.schedule, setup.dt) == SIM_OK) {
         recorder_play(&s, r);
@@ -33,16 +36,18 @@ int fuzz_recording(const uint8_t *data, size_t size)
 {
     char *text = fuzz_text(data, size);
     struct recording r;
-    char err[600];
+    struct fail why;
     long at_k;
 
     if (text == NULL)
         return 0;
-    if (recording_parse(text, size, "fuzz.evrec", &r, err, sizeof err) == 0) {
+    fail_clear(&why);
+    if (recording_parse(text, size, "fuzz.evrec", &r, &why) == 0) {
         play(&r);
         recording_free(&r);
     }
-    if (recording_parse_journal(text, size, "fuzz.journal", &r, &at_k, err, sizeof err) == 0) {
+    fail_clear(&why);
+    if (recording_parse_journal(text, size, "fuzz.journal", &r, &at_k, &why) == 0) {
         play(&r);
         recording_free(&r);
     }

@@ -1,0 +1,43 @@
+/*
+ * output.h - what a batch run writes, as the command line asks (--json,
+ * --summary, --csv FILE|-): the report or the JSON summary on the standard
+ * output, the CSV trace there or in a file saved whole or not at all.
+ */
+#ifndef EVSIM_OUTPUT_H
+#define EVSIM_OUTPUT_H
+
+#include <stdbool.h>
+
+#include "batch.h"
+#include "options.h"
+#include "savefile.h"
+
+struct fail;
+
+struct output {
+    const char *csv;                 /* --csv FILE or "-" */
+    bool json;                       /* --json */
+    bool table;                      /* the table of increments in the report (not --summary) */
+    struct savefile save;            /* the CSV file, while it is written */
+};
+
+/* The options, and an option_group's function that takes them into an
+ * output (ctx). */
+extern const struct option_def output_options[];
+int output_take(void *ctx, int id, const char *value, struct fail *why);
+
+/* --csv and --json together: a --csv that names the standard output by
+ * another name (/dev/stdout, the file it is redirected to) becomes "-", as
+ * if given so; NULL, or what is wrong when both would write the standard
+ * output. */
+const char *output_stdout_clash(const char **csv, bool json);
+
+/* The streams of a run into *b: 0, or EXIT_BAD_INPUT after saying the CSV
+ * file cannot be written. */
+int output_open(struct output *o, struct batch_output *b);
+
+/* The run came to rc: the CSV file kept whole (or, if the run failed,
+ * given up).  rc, or 1 after saying it cannot be written. */
+int output_close(struct output *o, int rc);
+
+#endif
