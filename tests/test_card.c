@@ -1,4 +1,4 @@
-/* test_card.c - original 1983 card decks (SPEC §13): the reference car as
+/* test_card.c - original 1983 card decks (docs/design.md §13): the reference car as
  * cards, fixed columns and implied decimals, and bad cards by line and READ. */
 #include "ensure.h"
 

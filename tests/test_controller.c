@@ -214,7 +214,7 @@ static void chopper_for_power(void **state)
     ENSURE_NEAR(pt.battery_a, 0.0, 0.0);
 }
 
-/* VCHOP (SPEC §12.6), 3 kW at 3200 rpm through 0.036 ohm: eta = 86.0 % (3000 W
+/* VCHOP (docs/design.md §12.6), 3 kW at 3200 rpm through 0.036 ohm: eta = 86.0 % (3000 W
  * is 50 %); E_a I_a = max(3000, 3000 * 0.71168 / (0.86 * 0.75168)) = 3302.74 W;
  * I = sqrt(3302.74 / 0.71168) = 68.1232 A; needed V = 68.1232 * (0.036 + 1.03
  * * 0.75168) + 1.5 = 56.6955 V <= 73.1 and below the 325.59 V that 400 A

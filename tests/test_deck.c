@@ -37,7 +37,7 @@ static const char *reference_text(void)
     return b->text;
 }
 
-/* The shipped reference deck holds Fig 12's values (SPEC §11). */
+/* The shipped reference deck holds Fig 12's values (docs/design.md §11). */
 static void reference_values(void **state)
 {
     struct sim_config c;

@@ -1,5 +1,5 @@
 /*
- * test_engine.c - the simulation engine (report ch. III, SPEC §8, §12) by its
+ * test_engine.c - the simulation engine (report ch. III, docs/design.md §8, §12) by its
  * invariants: distance and speed, energy balance, discharge, the time step,
  * the 1983 listing's stepping, forward-facing commands, determinism.
  */
@@ -92,7 +92,7 @@ static void distance_is_integral(void **state)
     sim_schedule_free(s);
 }
 
-/* With the schedule met, the FUDS is its own 11.99 km (SPEC §9). */
+/* With the schedule met, the FUDS is its own 11.99 km (docs/design.md §9). */
 static void fuds_met(void **state)
 {
     struct sim_config c;
@@ -383,7 +383,7 @@ static void on_listing_grid(void *ctx, const struct sim_record *r)
     }
 }
 
-/* 1983 mode steps the terminal speed as the listing does (SPEC §12.3), so
+/* 1983 mode steps the terminal speed as the listing does (docs/design.md §12.3), so
  * every deviation is a multiple of 0.05 km/h; the default mode's root finder
  * lands between. */
 static void listing_stepping(void **state)
@@ -410,7 +410,7 @@ static void listing_stepping(void **state)
 }
 
 /* The 1983 mode charges the cost to the motor's output, the default to the
- * battery's; the two bases are each what SPEC §8 says. */
+ * battery's; the two bases are each what docs/design.md §8 says. */
 static void cost_basis(void **state)
 {
     struct sim_config c;
@@ -656,7 +656,7 @@ static void j227a_phases(void **state)
     sim_schedule_free(s);
 }
 
-/* The design option (SPEC §8) on testbed-design.deck converges, and its
+/* The design option (docs/design.md §8) on testbed-design.deck converges, and its
  * final vehicle, evaluated over the same schedule, keeps within both limits. */
 static void design_converges(void **state)
 {

@@ -8,7 +8,7 @@
 #include "lqr.h"
 #include "sim.h"
 
-/* Table VI, with case 2's misprinted -0.20 read as -2.03 (SPEC §10).  The
+/* Table VI, with case 2's misprinted -0.20 read as -2.03 (docs/design.md §10).  The
  * report's gains are cut, not rounded, to three decimals: 2.4386 prints as
  * 2.438. */
 static const struct {

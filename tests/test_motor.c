@@ -4,7 +4,7 @@
 #include "fixtures.h"
 #include "motor.h"
 
-/* Reference series motor (SPEC §11): k* = 2.2240e-4 ohm/rpm, R_a + R_f = 0.040 ohm. */
+/* Reference series motor (docs/design.md §11): k* = 2.2240e-4 ohm/rpm, R_a + R_f = 0.040 ohm. */
 static struct model ref;
 /* The shunt motor of shunt-chopper-cvt.deck: k* = 6.338e-3, R_a 0.03, R_f 20 ohm. */
 static struct model shunt;
@@ -26,7 +26,7 @@ static int teardown(void **state)
 }
 
 /* Eq 32-33 at the rating point, 72 V and 3200 rpm: C = 3200 * 2.2240e-4 =
- * 0.71168 ohm; I_a = 72 / 0.75168 = 95.7854 A, the rated current SPEC §11
+ * 0.71168 ohm; I_a = 72 / 0.75168 = 95.7854 A, the rated current docs/design.md §11
  * chose k* for (V I = 6896.55 W, 6 kW at the shaft through 87 %); E_a I_a =
  * 0.71168 * 95.7854^2 = 6529.56 W. */
 static void series_rating_point(void **state)
@@ -47,7 +47,7 @@ static void series_rating_point(void **state)
  * rated power, between the 100 % column's 87.0 and the 110 % column's 86.8
  * (rows 3000 and 3500 rpm hold the same values): 87.0 - 0.2 * 0.88260 =
  * 86.8235 %, and P_out = 0.868235 * 6896.55 = 5987.83 W, the rated 6 kW at
- * the shaft to 0.2 % (the 87 % SPEC reads is the map's at 100 %). */
+ * the shaft to 0.2 % (the 87 % of docs/design.md §11 is the map's at 100 %). */
 static void series_output(void **state)
 {
     struct motor_point pt;
@@ -61,7 +61,7 @@ static void series_output(void **state)
 
 /* The current limit: 400 A on 72 V means C = 72/400 - 0.04 = 0.14 ohm, i.e.
  * n = 0.14 / 2.2240e-4 = 629.5 rpm, where E_a I_a = 0.14 * 400^2 = 22.4 kW,
- * SPEC §11's "about 22.4 kW" and nearly the 24 kW PMAX. */
+ * docs/design.md §11's "about 22.4 kW" and nearly the 24 kW PMAX. */
 static void series_current_limit(void **state)
 {
     struct motor_point pt;

@@ -1,4 +1,4 @@
-/* test_quality.c - drive quality (SPEC §14): the tolerance band and SAE J2951 on short synthetic traces. */
+/* test_quality.c - drive quality (docs/design.md §14): the band and SAE J2951 on short traces. */
 #include "ensure.h"
 
 #include <math.h>
@@ -110,7 +110,7 @@ static void creep_is_rest(void **state)
     assert_true(q.dr < -40.0);
 }
 
-/* The band (SPEC §14): 3.2 km/h about the target's extremes within 1 s. */
+/* The band (docs/design.md §14): 3.2 km/h about the target's extremes within 1 s. */
 static void band(void **state)
 {
     double vt[N], lo, hi;
@@ -177,7 +177,7 @@ static void excursions(void **state)
     ENSURE_NEAR(sec, 8.0, 1e-12);
 }
 
-/* The band found sample by sample, as SPEC §14 words it: the reference the
+/* The band found sample by sample, as docs/design.md §14 words it: the reference the
  * trace-wide scan must agree with exactly. */
 static void tolerance_by_hand(const double *t, const double *vd, const double *vt,
                               const unsigned char *full, size_t n, int *count, double *sec,

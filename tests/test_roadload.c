@@ -5,7 +5,7 @@
 #include "roadload.h"
 #include "transmission.h"
 
-/* The reference car of SPEC §11: VM = 1268.5 kg, FA 1.80 m^2, C_D 0.42, 27 C. */
+/* The reference car of docs/design.md §11: VM = 1268.5 kg, FA 1.80 m^2, C_D 0.42, 27 C. */
 static const struct roadload_params reference = {
     .mass_kg = 1268.5,
     .rolling_coefficient = 0.0105,
@@ -183,7 +183,7 @@ static void steady_load_rises_with_speed(void **state)
     }
 }
 
-/* The report's sanity figures (ch. I, SPEC §11) for a 1200 kg, 1.9 m^2 car
+/* The report's sanity figures (ch. I, docs/design.md §11) for a 1200 kg, 1.9 m^2 car
  * with C_D 0.42 at 25 C, through the reference drivetrain's axle and top-gear
  * fits (PMAX 24 kW, VMAX 112 km/h, overdrive 0.88).
  *
@@ -195,7 +195,7 @@ static void steady_load_rises_with_speed(void **state)
  *
  * 80 km/h: P = 8.253 kW at the wheels, eta_A 92.03 %, eta_T 98.38 %, so 9.12 kW
  * at the motor.  The report's "about 10.5 kW" is its estimate from published
- * data before the model existed (SPEC §11); the model gives 9.1 kW, and the
+ * data before the model existed (docs/design.md §11); the model gives 9.1 kW, and the
  * test holds the model to its own equations, not to the estimate. */
 static double sanity_motor_kw(double kmh)
 {

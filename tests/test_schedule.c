@@ -1,4 +1,4 @@
-/* test_schedule.c - driving schedules: the EPA tables, SAE J227a, cruise, user files (SPEC §9). */
+/* test_schedule.c - schedules: EPA tables, SAE J227a, cruise, user files (docs/design.md §9). */
 #include "ensure.h"
 
 #include <stdio.h>
@@ -21,7 +21,7 @@ static struct sim_schedule *make(enum sim_cycle cycle, enum sim_compat compat)
     return s;
 }
 
-/* SPEC §9: the FUDS is 1370 one-second points, 0-1369 s, 11.99 km, top speed
+/* docs/design.md §9: the FUDS is 1370 one-second points, 0-1369 s, 11.99 km, top speed
  * 91.2 km/h (56.7 mph * 1.609344 = 91.2498). */
 static void udds(void **state)
 {

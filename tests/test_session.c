@@ -247,7 +247,7 @@ static void clutch(void **state)
     close_drive(e);
 }
 
-/* SPEC §14's band from the schedule: at rest for the FUDS's first 20 s it is
+/* docs/design.md §14's band from the schedule: at rest for the FUDS's first 20 s it is
  * 0 to 3.2 km/h; on a steady cruise 3.2 either side; after the last pass the
  * schedule is at rest. */
 static void band(void **state)

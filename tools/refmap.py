@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""refmap.py - print the reference motor efficiency map of SPEC §11 as deck rows.
+"""refmap.py - print the reference motor efficiency map of docs/design.md §11 as deck rows.
 
 eta(n, p) = min(88, max(75, base(p) + delta(n))), base(p) = 87 - 11 log10(p/100)^2 for
 p <= 100 and 87 - 2.3 (p - 100)/100 above; delta(n) = -5 ((2500 - n)/2000)^2 below

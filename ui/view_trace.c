@@ -1,7 +1,7 @@
 /*
  * view_trace.c - the live speed trace, as a dynamometer driver's aid shows
  * it: the schedule scrolling from the right inside the tolerance band's
- * corridor (SPEC §14), your speed a heavy line over it up to the present
+ * corridor (docs/design.md §14), your speed a heavy line over it up to the present
  * moment, red where it leaves the corridor, and a ghost dashed.  The present
  * stands at seven tenths of the width so that the schedule ahead is in view.
  */

@@ -18,7 +18,7 @@ void report_constants(FILE *f, const struct sim_config *cfg, const struct sim_sc
 void report_table_header(FILE *f);
 void report_table_row(FILE *f, const struct sim_record *r);
 
-/* The recap at the end of a run (SPEC §8). */
+/* The recap at the end of a run (docs/design.md §8). */
 void report_recap(FILE *f, const struct sim_config *cfg, const struct sim_totals *t,
                   const struct sim_quality *q);
 

@@ -186,7 +186,7 @@ bool session_clutch_auto(struct session *s);
 /* The scheduled speed at drive time t, pass after pass; 0 after the last. */
 double session_schedule_kmh(const struct session *s, double t);
 
-/* The tolerance band (SPEC §14) at time t, from the schedule itself:
+/* The tolerance band (docs/design.md §14) at time t, from the schedule itself:
  * 3.2 km/h outside its highest and lowest speed within 1 s. */
 void session_band(const struct session *s, double t, double *lower, double *upper);
 

@@ -1,4 +1,4 @@
-/* cmd_design.c - `evsim design [DECK]`: the design option on any deck (SPEC §8). */
+/* cmd_design.c - `evsim design [DECK]`: the design option on any deck (docs/design.md §8). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

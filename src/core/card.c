@@ -1,5 +1,5 @@
 /*
- * card.c - reading an original 1983 EVSIM card deck (SPEC §13): one FORTRAN
+ * card.c - reading an original 1983 EVSIM card deck (docs/design.md §13): one FORTRAN
  * READ after another, list-directed (blank- or comma-separated values that
  * may continue over lines) or in fixed columns (10F5.1, 18F4.1, where a field
  * without a decimal point has one implied decimal and a blank field is 0).
@@ -22,7 +22,7 @@ struct card {
     const char *text;
     size_t len, pos;
     int line;                     /* line last read, from 1 */
-    int read_no;                  /* the READ being read, numbered as SPEC §13 */
+    int read_no;                  /* the READ being read, numbered as docs/design.md §13 */
     const char *what;             /* its variables, for messages */
     char buf[CARD_MAX_LINE];      /* the current line */
     const char *cur;              /* list-directed: where the next value starts */
@@ -79,7 +79,7 @@ static void begin(struct card *c, int n, const char *what)
     c->cur = NULL;   /* each READ starts on a new line */
 }
 
-/* SPEC §13: the r of an r*value token (tok, its star at star): FORTRAN's unsigned
+/* docs/design.md §13: the r of an r*value token (tok, its star at star): FORTRAN's unsigned
  * nonzero integer constant, and no more values than the READ has left, so
  * that a count the deck cannot hold is refused on its own line at once. */
 static bool repeat_count(struct card *c, const char *tok, const char *star, int left, int *reps)
@@ -107,7 +107,7 @@ static bool repeat_count(struct card *c, const char *tok, const char *star, int 
     return true;
 }
 
-/* A list-directed READ of count values (SPEC §13, "*"): blanks and commas
+/* A list-directed READ of count values (docs/design.md §13, "*"): blanks and commas
  * separate them, r*v repeats v r times, and the values may run on over
  * lines.  Blank lines are passed over, as FORTRAN does. */
 static bool read_list(struct card *c, double *out, int count)
@@ -272,7 +272,7 @@ static const struct card_key card_keys[] = {
     { "program", "max_speed_deviation_kmh", "DVMAX", 20 },
 };
 
-/* The READs in the order of SPEC §13, numbered for the messages. */
+/* The READs in the order of docs/design.md §13, numbered for the messages. */
 static const char *const read_names[] = {
     [1] = "CD FA PM FM",
     [2] = "TMP ECOST FCOST",

@@ -208,7 +208,7 @@ int ctl_chopper_for_power(const struct motor_model *m, double rpm,
     return 0;
 }
 
-/* VCHOP as SPEC §12.6 reads it.  The needed no-load pack voltage is compared
+/* VCHOP as docs/design.md §12.6 reads it.  The needed no-load pack voltage is compared
  * with the pack's; the shunt branch compares the motor voltage directly. */
 void ctl_chopper_listing(const struct motor_model *m, double rpm, double vb0, double r_src,
                          double p_req_w, struct ctl_point *out, bool *exact)

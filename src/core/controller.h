@@ -79,7 +79,7 @@ void ctl_chopper_at_voltage(const struct motor_model *m, double rpm, double vb0,
 int ctl_chopper_for_power(const struct motor_model *m, double rpm,
                           double vb0, double r_src, double p_req_w, struct ctl_point *out);
 
-/* The listing's VCHOP (SPEC §12.6) for p_req_w: exact delivery when neither
+/* The listing's VCHOP (docs/design.md §12.6) for p_req_w: exact delivery when neither
  * limit holds, else the limited point; the battery current is the armature
  * current, as the listing charges it.  *exact says whether the request was met
  * without a limit, in which case out->motor.p_out_w is p_req_w. */

@@ -1,5 +1,5 @@
 /*
- * design.c - the design option (report ch. III, SPEC §8): run the schedule,
+ * design.c - the design option (report ch. III, docs/design.md §8): run the schedule,
  * and at the first increment that breaks a limit add battery (too much
  * discharge) or motor (too far behind), rescale the vehicle, and run again.
  */

@@ -1,5 +1,5 @@
 /*
- * driver.c - who decides the command (report ch. IV-V, SPEC §10): the table
+ * driver.c - who decides the command (report ch. IV-V, docs/design.md §10): the table
  * of driver classes, and the frame every driver runs in.  A driver samples at
  * its own rate and asks the power stage for a motor voltage or a state; the
  * stage turns it into a command (the nearest of off and the steps at their

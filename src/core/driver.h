@@ -1,5 +1,5 @@
 /*
- * driver.h - what every driver shares (report ch. IV-V, SPEC §10): the class's
+ * driver.h - what every driver shares (report ch. IV-V, docs/design.md §10): the class's
  * functions, the sampling frame driver.c runs them in, and the power stage
  * that turns what a driver asks into a command.  One driver a file:
  * driver_operator.c, driver_micro.c, driver_lqr.c, driver_lua.c,

@@ -1,6 +1,6 @@
 /*
  * driver_micro.c - the test bed's microcomputer controllers, types 1-3
- * (report ch. IV, SPEC §10): a velocity feedback asks for an acceleration,
+ * (report ch. IV, docs/design.md §10): a velocity feedback asks for an acceleration,
  * met from stored data of what each state of the stage gives - by "a
  * subsequent table look up" (types 1, 2) or by having "solved an equation"
  * for the chopper's voltage (type 3).

@@ -1,5 +1,5 @@
 /*
- * driver_operator.c - the simulated human operator (report ch. IV, SPEC §10):
+ * driver_operator.c - the simulated human operator (report ch. IV, docs/design.md §10):
  * a driver who sees the speed a moment late, aims at the trace a little
  * ahead, and moves the pedal once a second in notches.
  */

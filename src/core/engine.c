@@ -51,7 +51,7 @@ struct sim {
     bool in_step;
     char cause[200];
     struct sim_record last;      /* the last increment's record, for sim_get_state() */
-    /* The trace drive quality is judged on (SPEC §14). */
+    /* The trace drive quality is judged on (docs/design.md §14). */
     double *tr_t, *tr_driven, *tr_target;
     unsigned char *tr_full;
     size_t tr_n, tr_cap;
@@ -282,7 +282,7 @@ static void match_backward(struct match *mt, double v_s)
     }
 }
 
-/* Backward-facing, the 1983 listing (SPEC §12.3): step the terminal speed by
+/* Backward-facing, the 1983 listing (docs/design.md §12.3): step the terminal speed by
  * 0.5 km/h, or 0.05 km/h once the mismatch is small, up while the power
  * available exceeds the power required (until the first trial where it does
  * not) or down while it falls short. */
@@ -874,7 +874,7 @@ void sim_get_totals(const struct sim *s, struct sim_totals *out)
     out->end_speed_kmh = s->v * 3.6;
     out->rms_deviation_kmh = s->t > 0.0 ? sqrt(s->sum_dev2_dt / s->t) : 0.0;
     out->fuel_l = hybrid_fuel_l(s->tot.engine_kwh, c->hybrid.fuel_l_per_kwh);
-    /* SPEC §8: mains energy is battery energy / 0.6 (70 % battery, 85 %
+    /* docs/design.md §8: mains energy is battery energy / 0.6 (70 % battery, 85 %
      * charger); the 1983 listing charged the motor's output instead. */
     out->cost_from_motor = s->m.listing;
     kwh = s->m.listing ? s->tot.motor_kwh : s->tot.battery_kwh;

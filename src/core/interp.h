@@ -11,7 +11,7 @@
 enum interp_edges {
     INTERP_CLAMP,     /* hold the edge value on every side (the default mode) */
     INTERP_LISTING    /* the listing: hold below the first row and column,
-                         extrapolate linearly past the last ones (SPEC §12.7) */
+                         extrapolate linearly past the last ones (docs/design.md §12.7) */
 };
 
 struct interp_table;

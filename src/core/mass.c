@@ -23,7 +23,7 @@ double mass_test_kg(double fixed_kg, double payload_kg, double battery_kg, doubl
 }
 
 /* Eq 42 (3200 rpm motors) and Eq 43 (other rated speeds).  The OCR of Eq 43
- * is garbled; the factor 0.162^log10(n_r/3200) is SPEC's reading: it is 1 at
+ * is garbled; the factor 0.162^log10(n_r/3200) is evsim's reading (docs/design.md §2): it is 1 at
  * 3200 rpm and makes faster motors of the same power lighter. */
 double mass_motor_kg(double rated_kw, double rated_rpm, bool speed_factor)
 {

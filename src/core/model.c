@@ -9,7 +9,7 @@
 
 /* Eq 54-55, 58: a source resistance given at 25 C and the deck's battery mass,
  * at the run's temperature and battery mass.  The listing scales with the
- * mass only (SPEC §12.5). */
+ * mass only (docs/design.md §12.5). */
 static double scaled_resistance(const struct model *m, double r_deck)
 {
     double r = r_deck * (m->nominal_battery_kg / m->battery_mass_kg);
@@ -37,7 +37,7 @@ static void update_mass(struct model *m)
     m->road.mass_kg = m->test_mass_kg;
 }
 
-/* Eq 42-43 plus the engine; the listing has no rated-speed factor (SPEC §12.7). */
+/* Eq 42-43 plus the engine; the listing has no rated-speed factor (docs/design.md §12.7). */
 static void update_motor_mass(struct model *m)
 {
     const struct sim_config *c = &m->cfg;

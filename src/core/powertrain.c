@@ -174,7 +174,7 @@ int pt_step_within_current(const struct pt_increment *inc, int step)
     const struct sim_config *c = &m->cfg;
     double rpm = motor_rpm_at(c, inc->v0_ms, inc->hold_gear >= 0 ? inc->hold_gear : inc->gear);
     double i_a;
-    /* VSTEP's rule (SPEC §5): no step above the first may draw more than the
+    /* VSTEP's rule (docs/design.md §5): no step above the first may draw more than the
      * maximum armature current.  The stage judges the current at the speed
      * the increment starts from, as a current relay would, so the terminal
      * speed's balance stays continuous. */

@@ -1,5 +1,5 @@
 /*
- * quality.c - drive quality (SPEC §14): the dynamometer's speed tolerance
+ * quality.c - drive quality (docs/design.md §14): the dynamometer's speed tolerance
  * band (40 CFR 86.115, 600.109) and the SAE J2951 ratings.
  */
 #include <math.h>
@@ -83,7 +83,7 @@ static void extreme_drop_before(struct extreme *q, const double *t, size_t i)
     }
 }
 
-/* SPEC §14: the band's edges at every sample in turn, to each(): 3.2 km/h
+/* docs/design.md §14: the band's edges at every sample in turn, to each(): 3.2 km/h
  * outside the highest and lowest target within 1 s.  The cost grows with
  * the samples, not with the samples times those a window holds (2,000 at a
  * 1 ms step).  False if memory is short. */
@@ -116,7 +116,7 @@ static bool each_band(const double *t, const double *target, size_t n,
     return true;
 }
 
-/* SPEC §14: the excursions out of the band, judged a sample at a time (2 s
+/* docs/design.md §14: the excursions out of the band, judged a sample at a time (2 s
  * or more is a violation; slow at full available power is allowed). */
 struct judge {
     const double *t, *driven;
@@ -163,7 +163,7 @@ static void each_band_slowly(const double *t, const double *target, size_t n, st
     }
 }
 
-/* SPEC §14 (40 CFR 86.115): the whole trace judged. */
+/* docs/design.md §14 (40 CFR 86.115): the whole trace judged. */
 void sim_tolerance(const double *t, const double *driven_kmh, const double *target_kmh,
                    const unsigned char *full, size_t n, int *violations, double *violation_s,
                    double *excused_s)

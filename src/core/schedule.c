@@ -1,4 +1,4 @@
-/* schedule.c - driving schedules: EPA tables, SAE J227a, cruise, user files (report ch. III, SPEC §9). */
+/* schedule.c - driving schedules: EPA tables, SAE J227a, cruise, user files (docs/design.md §9). */
 #include <ctype.h>
 #include <math.h>
 #include <stdio.h>
@@ -177,7 +177,7 @@ double sim_schedule_distance_km(const struct sim_schedule *s)
     return d / 3600.0;
 }
 
-/* SAE J227a (SPEC §9; the standard itself is not at hand, these are its
+/* SAE J227a (docs/design.md §9; the standard itself is not at hand, these are its
  * commonly quoted values): accelerate at a constant rate to the cruise
  * speed, cruise, coast without tractive power, brake to rest, idle. */
 struct j227a {

@@ -1,5 +1,5 @@
 /*
- * schedule.h - driving schedules inside the core (report ch. III, SPEC §9):
+ * schedule.h - driving schedules inside the core (report ch. III, docs/design.md §9):
  * speed against time with linear interpolation between points, and the
  * J227a phases a speed table cannot say (coast, brake to rest).
  */

@@ -35,7 +35,7 @@ enum sim_motor_type { SIM_MOTOR_SERIES, SIM_MOTOR_SHUNT };
 enum sim_controller_type { SIM_CTL_STEP, SIM_CTL_CHOPPER };
 enum sim_program_option { SIM_PROGRAM_EVALUATE, SIM_PROGRAM_DESIGN };
 
-/* Driving schedules the core carries (report ch. III, SPEC §9). */
+/* Driving schedules the core carries (report ch. III, docs/design.md §9). */
 enum sim_cycle {
     SIM_CYCLE_UDDS,             /* EPA urban schedule, the report's FUDS */
     SIM_CYCLE_HWFET,
@@ -214,7 +214,7 @@ void sim_set_assert_hook(sim_assert_fn fn);
  * required keys are left NaN or unset so that a deck must give them. */
 void sim_config_default(struct sim_config *cfg);
 
-/* The reference test-bed vehicle of SPEC §11 with the hybrid, as shipped in
+/* The reference test-bed vehicle of docs/design.md §11 with the hybrid, as shipped in
  * decks/testbed.deck; for tests and for front ends that want a car without a deck. */
 void sim_config_reference(struct sim_config *cfg);
 
@@ -259,7 +259,7 @@ struct sim_summary {
 /* Derive the summary of a valid configuration: SIM_OK, or SIM_ENOMEM. */
 enum sim_status sim_config_summary(const struct sim_config *cfg, struct sim_summary *out);
 
-/* ---- Driving schedules (report ch. III, SPEC §9). ---- */
+/* ---- Driving schedules (report ch. III, docs/design.md §9). ---- */
 
 struct sim_schedule;
 
@@ -327,7 +327,7 @@ struct sim_command {
 /* How the schedule's segment at an increment was driven. */
 enum sim_phase { SIM_PHASE_FOLLOW, SIM_PHASE_COAST, SIM_PHASE_BRAKE };
 
-/* One increment's outputs: SPEC §8's columns and what the dashboard shows. */
+/* One increment's outputs: docs/design.md §8's columns and what the dashboard shows. */
 struct sim_record {
     double t_s;                      /* time at the end of the increment */
     double sched_kmh;                /* scheduled speed then */
@@ -367,7 +367,7 @@ enum sim_end {
 
 #define SIM_MAX_PASSES 10000
 
-/* Running totals (SPEC §8's recap and more). */
+/* Running totals (docs/design.md §8's recap and more). */
 struct sim_totals {
     double time_s;
     double distance_km;
@@ -435,7 +435,7 @@ double sim_test_mass_kg(const struct sim *s);
  * start's). */
 double sim_schedule_at(const struct sim *s, double t_s);
 
-/* ---- The design option (SPEC §8). ---- */
+/* ---- The design option (docs/design.md §8). ---- */
 
 /* Why a design iteration stopped. */
 enum sim_design_reason {
@@ -480,7 +480,7 @@ enum sim_status sim_design(const struct sim_config *cfg, const struct sim_schedu
 enum sim_status sim_config_resize(const struct sim_config *cfg, double motor_kw,
                                   double battery_kg, struct sim_config *out);
 
-/* ---- Who decides the command (report ch. IV-V, SPEC §10). ---- */
+/* ---- Who decides the command (report ch. IV-V, docs/design.md §10). ---- */
 
 /* The power stage a controller drives (Table IV): the deck's own controller,
  * three states (off, half and full pack: a contactor controller), six (off
@@ -650,7 +650,7 @@ double sim_driver_sample_hz(const struct sim_driver *d);
 
 #define SIM_SAMPLE_HZ 8.0
 
-/* ---- Drive quality (SPEC §14). ---- */
+/* ---- Drive quality (docs/design.md §14). ---- */
 
 struct sim_quality {
     int violations;                  /* excursions outside the tolerance band of 2 s or more */
@@ -676,7 +676,7 @@ enum sim_status sim_j2951(const double *t, const double *driven_kmh, const doubl
                           size_t n, double test_mass_kg, double (*road)(const void *ctx, double v_ms),
                           const void *ctx, struct sim_quality *out);
 
-/* The tolerance band (SPEC §14) over a trace of n samples at times t (the
+/* The tolerance band (docs/design.md §14) over a trace of n samples at times t (the
  * sample standing for the dt before it): 3.2 km/h above the highest and below
  * the lowest target within 1 s; count and seconds of excursions of 2 s or
  * more, running slow at full power (full[i] nonzero) not counting; the time
@@ -762,7 +762,7 @@ enum sim_lqr_segment_kind { SIM_LQR_URBAN, SIM_LQR_CRUISE };
 enum sim_status sim_lqr_table7(const struct sim_lqr *g, enum sim_lqr_segment_kind which,
                                struct sim_lqr_figures *out);
 
-/* ---- Original 1983 card decks (SPEC §13). ---- */
+/* ---- Original 1983 card decks (docs/design.md §13). ---- */
 
 /* Does text look like a card deck (numbers only) rather than an INI deck? */
 bool sim_text_is_card_deck(const char *text, size_t len);

@@ -1,4 +1,4 @@
-/* fuzz_card.c - an original 1983 card deck (SPEC §13): read in both modes,
+/* fuzz_card.c - an original 1983 card deck (docs/design.md §13): read in both modes,
  * and if it reads, built and driven a little over the schedule it holds. */
 #include <stdlib.h>
 
