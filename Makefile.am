@@ -306,7 +306,8 @@ soak: tests/soak$(EXEEXT)
 SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh \
 	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh \
 	tests/dashboard_signals.sh tests/saved_drives.sh tests/user_controllers.sh \
-	tests/history_faults.sh tests/hostile_inputs.sh tests/readme.sh tests/sweep.sh
+	tests/history_faults.sh tests/hostile_inputs.sh tests/readme.sh tests/sweep.sh \
+	tests/standalone.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
