@@ -30,7 +30,7 @@ static int parse_tuple(const char *val, double *out, int most)
 }
 
 /* The ids of the run options. */
-enum {
+enum run_opt {
     OPT_CARD, OPT_COMPAT, OPT_SCHEDULE, OPT_REPEAT, OPT_STEP, OPT_CONTROLLER, OPT_STATES,
     OPT_TIMEOUT, OPT_GRADE, OPT_WIND, OPT_GUST, OPT_HILL, OPT_SET, OPT_MOTOR_KW, OPT_BATTERY_KG
 };
@@ -178,7 +178,9 @@ static int take_one(struct run_options *o, int id, const char *val, struct fail 
     double d;
     long n;
 
-    switch (id) {
+    /* Each option by its name, and no default: an option without its case
+     * is a warning (-Wswitch). */
+    switch ((enum run_opt)id) {
     case OPT_CARD:
         o->card = true;
         return 0;
@@ -259,9 +261,13 @@ static int take_one(struct run_options *o, int id, const char *val, struct fail 
         }
         o->step_s = d;
         return 0;
-    default:
+    case OPT_GRADE:
+    case OPT_WIND:
+    case OPT_GUST:
+    case OPT_HILL:
         return take_disturbance(id, val, o, why);
     }
+    return fail_add(why, 1, "", "option %d has no meaning here", id);
 }
 
 /* The option's name as the tables give it, for a recording. */
