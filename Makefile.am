@@ -106,6 +106,8 @@ ui_libevsimui_a_SOURCES = \
 	ui/theme.c ui/theme.h \
 	ui/widgets.c ui/widgets.h \
 	ui/plot.c ui/plot.h \
+	ui/rate.c ui/rate.h \
+	ui/status.c ui/status.h \
 	ui/view_trace.c ui/view_gauges.c ui/view_panels.c ui/view_overview.c \
 	ui/dash_history.c ui/dash_replay.c
 

@@ -6,6 +6,7 @@
 #ifndef EVSIM_UI_DASH_H
 #define EVSIM_UI_DASH_H
 
+#include <stdarg.h>
 #include <stdbool.h>
 
 #include "canvas.h"
@@ -15,19 +16,16 @@
 #include "options.h"
 #include "plot.h"
 #include "program.h"
+#include "rate.h"
 #include "recording.h"
 #include "session.h"
 #include "setup.h"
 #include "sim.h"
+#include "status.h"
 
 struct journal;
 struct recording;
 struct run_setup;
-
-/* Rates of simulated to wall time; the last is as fast as it goes. */
-#define DASH_RATES 10
-#define DASH_RATE_ONE 2              /* index of 1x */
-#define DASH_RATE_MAX (DASH_RATES - 1)
 
 enum overlay {
     OVERLAY_NONE,
@@ -96,8 +94,7 @@ struct dash {
     bool recorded_failed;            /* it could not be played (said once) */
     unsigned char *judged;           /* each sample of the drive outside its band? */
     size_t judged_n, judged_cap;
-    char message[160];               /* the status line's, until message_until (wall s) */
-    double message_until;
+    struct status status;            /* the status line's message */
     double now;                      /* wall clock, s */
     const struct dash_options *opts;
     long saved_events;               /* events in the drive when it was last saved, or -1 */
@@ -151,15 +148,16 @@ bool dash_load_ghost(struct dash *d, const char *path);
 bool dash_ghost_best(struct dash *d);
 void dash_ghost_free(struct dash *d);
 
-/* The rate's factor (infinite for as fast as it goes) and its label. */
-double dash_rate_factor(int rate);
-const char *dash_rate_label(int rate, bool unicode);
-
 /* Put a message on the status line for a few seconds. */
-void dash_say(struct dash *d, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static inline __attribute__((format(printf, 2, 3))) void dash_say(struct dash *d,
+                                                                  const char *fmt, ...)
+{
+    va_list ap;
 
-/* The schedule's name as the dashboard shows it ("FUDS" for udds). */
-const char *dash_schedule_label(const char *name);
+    va_start(ap, fmt);
+    status_vsay(&d->status, d->now, fmt, ap);
+    va_end(ap);
+}
 
 /* The views: each draws its part of the layout on stdscr. */
 void view_title(const struct dash *d);
@@ -179,10 +177,6 @@ void view_too_small(const struct dash *d);
 /* A new drive in d->drive (restarted, recovered): what the whole drive's
  * picture knew of the last one is forgotten. */
 void dash_forget_drive(struct dash *d);
-
-/* Why the drive ended, as the whole drive's picture is titled: "The
- * schedule is done", "The battery is exhausted", ... */
-const char *dash_end_reason(const struct session *s);
 
 /* A replay (dash_replay.c): its length, s (its result's time, or the
  * schedule's passes); its whole recorded drive (the replay itself at its

@@ -22,6 +22,7 @@
 #include "session.h"
 #include "setup.h"
 #include "sim.h"
+#include "status.h"
 #include "theme.h"
 #include "widgets.h"
 
@@ -40,7 +41,7 @@ static void absolute(const char *path, char *out, size_t n)
 
 void dash_keep_drive(struct dash *d)
 {
-    char who[64], shares[200], rec[4096] = "";
+    char who[64], shares[200], rec[4096] = "", msg[sizeof d->status.text];
     struct fail note;
 
     if (d->opts->play != NULL || d->setup == NULL || d->history_id != 0 || d->drive.failed != SIM_OK)
@@ -54,10 +55,12 @@ void dash_keep_drive(struct dash *d)
     fail_clear(&note);
     d->history_id = batch_keep("drive", d->setup, who, shares, 0, &d->drive.totals,
                                &d->drive.quality, rec, &note);
-    d->message[0] = '\0';
+    /* What the history says (a drive kept pending, say) stays up longer. */
+    status_clear(&d->status);
     if (note.n > 0) {
-        fail_line_text(&note, 0, NULL, d->message, sizeof d->message);
-        d->message_until = d->now + 6.0;
+        fail_line_text(&note, 0, NULL, msg, sizeof msg);
+        dash_say(d, "%s", msg);
+        status_hold(&d->status, d->now, 6.0);
     }
 }
 
@@ -371,8 +374,8 @@ static bool play_ghost(struct dash *d, const char *path, const char *name)
     }
     if (strcmp(sim_schedule_name(setup.schedule), d->schedule_name) != 0) {
         dash_say(d, "the ghost drove %s, not %s",
-                 dash_schedule_label(sim_schedule_name(setup.schedule)),
-                 dash_schedule_label(d->schedule_name));
+                 status_schedule_label(sim_schedule_name(setup.schedule)),
+                 status_schedule_label(d->schedule_name));
         setup_free(&setup);
         recording_free(&rec);
         return false;

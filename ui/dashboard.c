@@ -10,7 +10,6 @@
 #include <math.h>
 #include <poll.h>
 #include <signal.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,11 +27,13 @@
 #include "keys.h"
 #include "options.h"
 #include "program.h"
+#include "rate.h"
 #include "recorder.h"
 #include "recording.h"
 #include "session.h"
 #include "setup.h"
 #include "sim.h"
+#include "status.h"
 #include "terminal.h"
 #include "theme.h"
 
@@ -43,36 +44,6 @@
                                         trace is still seen to go by */
 #define QUALITY_EVERY_S 1.0          /* drive quality brought up to date this often */
 #define HELD_WAIT_MS 250             /* waiting for a key while held: still see signals */
-#define MESSAGE_S 4.0
-
-static const double rates[DASH_RATES] = { 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64, HUGE_VAL };
-static const char *const rate_utf8[DASH_RATES] = {
-    "\u00bc\u00d7", "\u00bd\u00d7", "1\u00d7", "2\u00d7", "4\u00d7", "8\u00d7",
-    "16\u00d7", "32\u00d7", "64\u00d7", "max"
-};
-static const char *const rate_ascii[DASH_RATES] = {
-    "1/4x", "1/2x", "1x", "2x", "4x", "8x", "16x", "32x", "64x", "max"
-};
-
-double dash_rate_factor(int rate)
-{
-    return rates[rate];
-}
-
-const char *dash_rate_label(int rate, bool unicode)
-{
-    return unicode ? rate_utf8[rate] : rate_ascii[rate];
-}
-
-void dash_say(struct dash *d, const char *fmt, ...)
-{
-    va_list ap;
-
-    va_start(ap, fmt);
-    vsnprintf(d->message, sizeof d->message, fmt, ap);
-    va_end(ap);
-    d->message_until = d->now + MESSAGE_S;
-}
 
 static double wall_now(void)
 {
@@ -96,7 +67,7 @@ static void say_fault(struct dash *d)
     if (s->fault.kind == SIM_FAULT_NONE)
         return;
     dash_say(d, "you have the wheel: %s", s->fault.text);
-    d->message_until = d->now + 3.0 * MESSAGE_S;
+    status_hold(&d->status, d->now, 3.0 * STATUS_SHOW_S);
     s->fault.kind = SIM_FAULT_NONE;
 }
 
@@ -113,7 +84,7 @@ static void after_steps(struct dash *d)
 static void advance(struct dash *d, double wall, double *owed)
 {
     struct session *s = &d->drive;
-    double rate = dash_rate_factor(d->rate);
+    double rate = rate_factor(d->rate);
 
     if (isinf(rate)) {
         double until = wall_now() + FAST_SHARE_S, sim_until = sim_time(s->sim) + FAST_SIM_S;
@@ -152,7 +123,7 @@ static void hand_over(struct dash *d, const struct sim_driver_spec *who)
 
     if (st == SIM_EDRIVER) {
         dash_say(d, "cannot hand over: %s", s->fault.text);
-        d->message_until = d->now + 3.0 * MESSAGE_S;
+        status_hold(&d->status, d->now, 3.0 * STATUS_SHOW_S);
         s->fault.kind = SIM_FAULT_NONE;
         return;
     }
@@ -239,10 +210,10 @@ static void restart(struct dash *d, double *owed)
     d->saved_events = -1;
     d->history_id = 0;
     /* At the wall clock's pace, running. */
-    d->rate = DASH_RATE_ONE;
+    d->rate = RATE_ONE;
     d->paused = false;
     dash_say(d, "%sa new drive: you drive, at %s (? lists who can take the wheel)", saved,
-             dash_rate_label(d->rate, d->unicode));
+             rate_label(d->rate, d->unicode));
 }
 
 static void step_paused(struct dash *d, int increments)
@@ -509,8 +480,8 @@ static void drive_key(struct dash *d, const struct key_action *a, bool *quit, do
     case ACT_FASTER:
     case ACT_SLOWER:
         d->rate += a->act == ACT_FASTER ? 1 : -1;
-        d->rate = d->rate < 0 ? 0 : d->rate > DASH_RATE_MAX ? DASH_RATE_MAX : d->rate;
-        dash_say(d, "rate %s", dash_rate_label(d->rate, d->unicode));
+        d->rate = d->rate < 0 ? 0 : d->rate > RATE_MAX ? RATE_MAX : d->rate;
+        dash_say(d, "rate %s", rate_label(d->rate, d->unicode));
         break;
     case ACT_RESTART:
         if (unsaved(d))
@@ -699,7 +670,7 @@ static void draw(struct dash *d)
     /* The trace, or the whole drive in one picture: at the end, and in a
      * replay whenever asked. */
     if (d->whole || d->drive.ended) {
-        view_overview(d, d->drive.ended ? dash_end_reason(&d->drive) : "The recording");
+        view_overview(d, d->drive.ended ? status_end_reason(&d->drive) : "The recording");
     } else {
         view_trace(d);
         view_gauges(d);
@@ -739,9 +710,9 @@ static int wait_ms(const struct dash *d, double next_frame)
     double until = next_frame;
 
     if (held(d)) {
-        if (d->message[0] == '\0' || d->now >= d->message_until)
+        if (status_showing(&d->status, d->now) == NULL)
             return HELD_WAIT_MS;
-        until = fmin(d->message_until, d->now + HELD_WAIT_MS / 1000.0);
+        until = fmin(d->status.until, d->now + HELD_WAIT_MS / 1000.0);
     }
     return (int)fmax(0.0, ceil((until - wall_now()) * 1000.0));
 }

@@ -12,7 +12,9 @@
 #include "deckfile.h"
 #include "keys.h"
 #include "session.h"
+#include "rate.h"
 #include "sim.h"
+#include "status.h"
 #include "theme.h"
 #include "widgets.h"
 
@@ -26,18 +28,11 @@ static int columns(const char *s)
     return n;
 }
 
-/* The report calls the EPA's urban schedule (UDDS) the FUDS; so does the
- * dashboard, wherever it names it. */
-const char *dash_schedule_label(const char *name)
-{
-    return strcmp(name, "udds") == 0 ? "FUDS" : name;
-}
-
 /* The title's left part, said as fully as room columns allow. */
 static const char *title_left(const struct dash *d, int room)
 {
     static char text[SIM_PATH_MAX + 128];
-    const char *deck = d->deck_name, *schedule = dash_schedule_label(d->schedule_name);
+    const char *deck = d->deck_name, *schedule = status_schedule_label(d->schedule_name);
     const char *replay = d->opts->play != NULL ? "replay of " : "";
     int bare = (int)deckfile_bare_len(deck);
 
@@ -62,7 +57,7 @@ void view_title(const struct dash *d)
     int rc;
 
     snprintf(right, sizeof right, "driver: %s   %s%s%s   t %.1f s ", session_driver_name(s),
-             dash_rate_label(d->rate, d->unicode), d->paused ? " PAUSED" : "",
+             rate_label(d->rate, d->unicode), d->paused ? " PAUSED" : "",
              d->lagging && !d->paused ? " LAGGING" : "", sim_time(s->sim));
     rc = columns(right);
     attrset(theme_attr(STYLE_TITLE));
@@ -159,14 +154,14 @@ static const char *end_keys(const struct dash *d)
 void view_status(const struct dash *d)
 {
     const struct rect *r = &d->layout.status;
-    bool say = d->message[0] != '\0' && d->now < d->message_until;
+    const char *say = status_showing(&d->status, d->now);
     char keys[80];
 
     move(r->y, 0);
     clrtoeol();
     driver_keys(d, keys, sizeof keys);
     if (say)
-        widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_VALUE), "%s", d->message);
+        widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_VALUE), "%s", say);
     else if (d->drive.ended)
         widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_LABEL), "%s", end_keys(d));
     else if (d->opts->play != NULL)
@@ -222,31 +217,13 @@ void view_confirm(const struct dash *d, const char *question)
     widget_text(in.y + 1, in.x, in.w, theme_attr(STYLE_VALUE), "%s", question);
 }
 
-const char *dash_end_reason(const struct session *s)
-{
-    if (s->failed != SIM_OK)
-        return "Stopped: the simulation failed";
-    if (s->stopped)
-        return "The recording stops here, where the drive was saved";
-    switch (s->totals.end) {
-    case SIM_END_BATTERY:
-        return "The battery is exhausted";
-    case SIM_END_NO_DRAIN:
-        return "Stopped: a pass drew no charge";
-    case SIM_END_PASS_LIMIT:
-        return "Stopped at the pass limit";
-    default:
-        return "The schedule is done";
-    }
-}
-
 void view_recover(const struct dash *d)
 {
     const struct dash_options *o = d->opts;
     struct rect in = widget_box_centred(8, 72, "a drive was cut short", d->unicode);
 
     widget_text(in.y, in.x, in.w, A_NORMAL, "%s over %s, stopped at %.1f s.", o->recover->deck_name,
-                dash_schedule_label(sim_schedule_name(o->recover_setup->schedule)),
+                status_schedule_label(sim_schedule_name(o->recover_setup->schedule)),
                 (double)o->recover_k * o->recover->dt);
     widget_text(in.y + 1, in.x, in.w, theme_attr(STYLE_DIM), "%s", o->recover_path);
     widget_text(in.y + 3, in.x, in.w, theme_attr(STYLE_VALUE), "%s",

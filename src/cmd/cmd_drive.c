@@ -97,7 +97,7 @@ int cmd_drive_exec(int argc, char **argv)
 
     memset(&opts, 0, sizeof opts);
     memset(&dash, 0, sizeof dash);
-    dash.rate = DASH_RATE_ONE;
+    dash.rate = RATE_ONE;
     fail_clear(&why);
     rc = parse_run("drive", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
     if (rc != 0)

@@ -89,7 +89,7 @@ static int cmd_replay_exec(int argc, char **argv)
     memset(&dash, 0, sizeof dash);
     memset(&oc, 0, sizeof oc);
     fail_clear(&why);
-    dash.rate = DASH_RATE_ONE;
+    dash.rate = RATE_ONE;
     rc = parse_options("replay", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0],
                        &first);
     if (rc != 0)

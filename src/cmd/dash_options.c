@@ -1,25 +1,9 @@
 /* dash_options.c - the dashboard's command-line options (dash_options.h). */
-#include <string.h>
-
 #include "cli.h"
 #include "dash.h"
 #include "dash_options.h"
 #include "fail.h"
-
-static int parse_rate(const char *arg, int *rate)
-{
-    static const char *const names[DASH_RATES] = { "1/4", "1/2", "1", "2", "4", "8", "16", "32",
-                                                   "64", "max" };
-
-    for (int r = 0; r < DASH_RATES; r++) {
-        if (strcmp(arg, names[r]) == 0 || (r == 0 && strcmp(arg, "0.25") == 0)
-            || (r == 1 && strcmp(arg, "0.5") == 0)) {
-            *rate = r;
-            return 0;
-        }
-    }
-    return -1;
-}
+#include "rate.h"
 
 enum dash_option { OPT_NO_COLOR, OPT_ASCII, OPT_PAUSED, OPT_STATS, OPT_RATE };
 
@@ -51,7 +35,7 @@ int dash_take_option(void *ctx, int id, const char *value, struct fail *why)
         o->stats = true;
         break;
     case OPT_RATE:
-        if (parse_rate(value, &o->rate) != 0)
+        if (!rate_parse(value, &o->rate))
             return fail_add(why, EXIT_BAD_INPUT, "",
                             "--rate takes 1/4, 1/2, 1, 2, 4, 8, 16, 32, 64 or max, not '%s'",
                             value);
