@@ -100,7 +100,7 @@ ui_libevsimui_a_CPPFLAGS = $(AM_CPPFLAGS) $(UI_INC) $(NCURSESW_CFLAGS)
 ui_libevsimui_a_SOURCES = \
 	ui/canvas.c ui/canvas.h \
 	ui/layout.c ui/layout.h \
-	ui/dash.h ui/dashboard.c \
+	ui/dash.h ui/dashboard.c ui/dashboard.h \
 	ui/keys.c ui/keys.h \
 	ui/terminal.c ui/terminal.h \
 	ui/theme.c ui/theme.h \

@@ -20,12 +20,12 @@
 #include <curses.h>
 
 #include "cli.h"
+#include "dashboard.h"
 #include "dash.h"
 #include "fail.h"
 #include "history.h"
 #include "journal.h"
 #include "keys.h"
-#include "options.h"
 #include "program.h"
 #include "rate.h"
 #include "recorder.h"

@@ -10,12 +10,13 @@
 #include <string.h>
 
 #include "cmd.h"
-#include "dash.h"
 #include "dash_options.h"
+#include "dashboard.h"
 #include "fail.h"
 #include "journal.h"
 #include "options.h"
 #include "parse.h"
+#include "rate.h"
 #include "recorder.h"
 #include "recording.h"
 #include "say.h"

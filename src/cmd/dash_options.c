@@ -1,7 +1,7 @@
 /* dash_options.c - the dashboard's command-line options (dash_options.h). */
 #include "cli.h"
-#include "dash.h"
 #include "dash_options.h"
+#include "dashboard.h"
 #include "fail.h"
 #include "rate.h"
 
