@@ -108,7 +108,9 @@ ui_libevsimui_a_SOURCES = \
 	ui/plot.c ui/plot.h \
 	ui/rate.c ui/rate.h \
 	ui/status.c ui/status.h \
-	ui/view_trace.c ui/view_gauges.c ui/view_panels.c ui/view_overview.c \
+	ui/frame.c ui/frame.h \
+	ui/views.c ui/views.h \
+	ui/view_trace.c ui/view_gauges.c ui/view_panels.c ui/view_overview.c ui/view_history.c \
 	ui/dash_history.c ui/dash_replay.c
 
 # --- The command line: main and the batch commands. ---

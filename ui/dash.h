@@ -9,13 +9,12 @@
 #include <stdarg.h>
 #include <stdbool.h>
 
-#include "canvas.h"
 #include "dashboard.h"
+#include "frame.h"
 #include "history.h"
 #include "journal.h"
 #include "layout.h"
 #include "options.h"
-#include "plot.h"
 #include "program.h"
 #include "rate.h"
 #include "recording.h"
@@ -28,51 +27,12 @@ struct journal;
 struct recording;
 struct run_setup;
 
-enum overlay {
-    OVERLAY_NONE,
-    OVERLAY_HELP,
-    OVERLAY_CONFIRM_QUIT,
-    OVERLAY_CONFIRM_RESTART,
-    OVERLAY_RECOVER,                 /* an interrupted drive's journal: recover it? */
-    OVERLAY_HISTORY,                 /* your drives beside the controllers', Table IV's shape */
-    OVERLAY_END,                     /* the drive is over: totals, restart or quit */
-    OVERLAY_GOTO                     /* a replay: the time to go to, typed */
-};
-
 /* Driver classes the dashboard keeps a variant for. */
 #define DASH_DRIVER_CLASSES 16
 
-/* The history view: each driver's best over this deck and schedule. */
-#define DASH_HISTORY_ROWS 11
-
-struct dash_history_best {
-    char driver[64];
-    char kind[8];                    /* "drive" (the dashboard's), "run" (a batch run's), or
-                                        "now" (run as the view opened: none kept yet) */
-    int runs;
-    double range_km, rms_kmh;
-    int violations;
-};
-
-struct dash_history_table {
-    struct dash_history_best rows[DASH_HISTORY_ROWS];
-    int n;
-    double base_km;                  /* the range changes are against: yours, or the operator's */
-    const char *base;                /* whose it is: "yours", "the operator's" or NULL */
-    char err[600];                   /* why there is none to show, or "" */
-};
-
-/* What the whole drive's picture was drawn of: the session, as far as its
- * samples went, in which rectangle, in Braille or not. */
-struct dash_picture {
-    const struct session *s;
-    size_t hist_n;
-    struct rect r;
-    bool unicode;
-};
-
 struct dash {
     struct session drive;
+    unsigned long drive_no;          /* counts the drives: a restart or a recovery is another */
     const char *deck_name;
     const char *schedule_name;
     int rate;                        /* index into the rates */
@@ -84,17 +44,10 @@ struct dash {
     bool unicode;                    /* the locale can show Braille and block cells */
     struct layout layout;
     int cols, rows;
-    struct canvas canvas;
-    struct plot plot;                /* the trace's, drawn on canvas */
-    struct canvas whole_canvas;      /* the whole drive's picture */
-    struct plot whole_plot;
-    struct dash_picture picture;     /* what it was drawn of (s NULL: nothing yet) */
     bool whole;                      /* a replay shows the whole drive (w) */
     struct session recorded;         /* a replay's whole drive once w asks for it (sim NULL
                                         until then) */
     bool recorded_failed;            /* it could not be played (said once) */
-    unsigned char *judged;           /* each sample of the drive outside its band? */
-    size_t judged_n, judged_cap;
     struct status status;            /* the status line's message */
     double now;                      /* wall clock, s */
     const struct dash_options *opts;
@@ -130,9 +83,6 @@ struct dash {
     /* Each driver class's variant last handed the wheel (by its place in
      * the core's table), for its key to go on from. */
     int last_variant[DASH_DRIVER_CLASSES];
-    /* The trace's speed axis, for the schedule it was found for. */
-    const struct sim_schedule *top_for;
-    double top_kmh;
 };
 
 /* The history (dash_history.c): keep the finished drive; note its
@@ -144,7 +94,6 @@ void dash_keep_drive(struct dash *d);
 bool dash_saved_whole(const struct dash *d);
 void dash_note_saved(struct dash *d);
 void dash_open_history(struct dash *d);
-void view_history(const struct dash *d);
 bool dash_load_ghost(struct dash *d, const char *path);
 bool dash_ghost_best(struct dash *d);
 void dash_ghost_free(struct dash *d);
@@ -160,31 +109,13 @@ static inline __attribute__((format(printf, 2, 3))) void dash_say(struct dash *d
     va_end(ap);
 }
 
-/* The views: each draws its part of the layout on stdscr. */
-void view_title(const struct dash *d);
-void view_trace(struct dash *d);
-/* The speed axis's top, found once for each schedule the dashboard drives. */
-double dash_top_kmh(struct dash *d);
-void view_gauges(const struct dash *d);
-void view_annunciators(const struct dash *d);
-void view_status(const struct dash *d);
-void view_help(struct dash *d);
-void view_confirm(const struct dash *d, const char *question);
-void view_overview(struct dash *d, const char *title);
-void view_recover(const struct dash *d);
-void view_goto(const struct dash *d);
-void view_too_small(const struct dash *d);
-
-/* A new drive in d->drive (restarted, recovered): what the whole drive's
- * picture knew of the last one is forgotten. */
-void dash_forget_drive(struct dash *d);
-
 /* A replay (dash_replay.c): its length, s (its result's time, or the
- * schedule's passes); its whole recorded drive (the replay itself at its
- * end, else played to the end once asked; NULL if not a replay, or out of
- * memory, said once); and that freed. */
+ * schedule's passes); its whole recorded drive, played to its end once the
+ * picture needs it (said once if it cannot be); the session the whole
+ * drive's picture shows, or NULL while the trace is shown; and that freed. */
 double dash_replay_length(const struct dash *d);
-const struct session *dash_replay_whole(struct dash *d);
+void dash_replay_ready(struct dash *d);
+const struct session *dash_replay_picture(const struct dash *d);
 void dash_replay_free(struct dash *d);
 
 #endif

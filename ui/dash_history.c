@@ -302,46 +302,6 @@ void dash_open_history(struct dash *d)
         base_row(t, "operator", "the operator's");
 }
 
-void view_history(const struct dash *d)
-{
-    const struct dash_history_table *t = &d->history;
-    struct rect in = widget_box_centred(DASH_HISTORY_ROWS + 7, 76,
-                                        "history: this deck and schedule", d->unicode);
-    attr_t l = theme_attr(STYLE_LABEL), v = theme_attr(STYLE_VALUE);
-
-    if (t->err[0] != '\0') {
-        widget_text(in.y, in.x, in.w, A_NORMAL, "%s", t->err);
-        return;
-    }
-    widget_text(in.y, in.x, in.w, l, "%-24s %4s %9s %8s %8s %5s", "driver", "runs", "range km",
-                "change %", "rms km/h", "band");
-    for (int i = 0; i < t->n; i++) {
-        const struct dash_history_best *b = &t->rows[i];
-        char label[96];
-
-        /* Your drives as they are, the batch runs and those run now marked. */
-        snprintf(label, sizeof label, "%s%s", b->driver,
-                 strcmp(b->kind, "run") == 0   ? " (run)"
-                 : strcmp(b->kind, "now") == 0 ? " (now)"
-                                               : "");
-        widget_text(in.y + 1 + i, in.x, in.w, v, "%-24.24s %4d %9.1f %8s %8.2f %5d", label, b->runs,
-                    b->range_km, "", b->rms_kmh, b->violations);
-        if (t->base_km > 0.0)
-            widget_text(in.y + 1 + i, in.x + 40, 8, v, "%+8.1f",
-                        (b->range_km - t->base_km) / t->base_km * 100.0);
-    }
-    if (t->n == 0)
-        widget_text(in.y + 1, in.x, in.w, A_NORMAL, "%s",
-                    "nothing yet: finish a drive, or 'evsim run --controller micro:2'");
-    widget_text(in.y + in.h - 3, in.x, in.w, theme_attr(STYLE_DIM),
-                "The best range (distance per discharge) over whole schedules; change");
-    widget_text(in.y + in.h - 2, in.x, in.w, theme_attr(STYLE_DIM),
-                "against %s.  Unmarked: drives in the dashboard; (run): evsim",
-                t->base != NULL ? t->base : "nobody yet");
-    widget_text(in.y + in.h - 1, in.x, in.w, theme_attr(STYLE_DIM), "%s",
-                "run's; (now): run as this opened, not kept.  Any key closes.");
-}
-
 void dash_ghost_free(struct dash *d)
 {
     free(d->ghost_t);

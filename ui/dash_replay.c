@@ -7,6 +7,7 @@
 
 #include "dash.h"
 #include "recorder.h"
+#include "recording.h"
 #include "session.h"
 #include "sim.h"
 
@@ -20,30 +21,43 @@ double dash_replay_length(const struct dash *d)
     return sim_schedule_duration(s->schedule) * (passes > 0 ? passes : 1);
 }
 
-/* The recording is played as the replay plays it, to its end: the same
- * increments, so its samples up to any time are the replay's own.  A
- * replay at its end is the whole drive already; one that cannot be played
- * again (no memory) is said once, and the replay so far stands for it. */
-const struct session *dash_replay_whole(struct dash *d)
+/* The one place the whole recording is run: played as the replay plays it,
+ * to its end, the same increments, so that its samples up to any time are
+ * the replay's own.  False if it cannot be (no memory). */
+static bool whole_play(const struct session *replay, const struct recording *rec,
+                       struct session *out)
 {
-    const struct session *s = &d->drive;
+    if (session_start(out, replay->deck, replay->schedule, replay->dt) != SIM_OK) {
+        session_stop(out);
+        return false;
+    }
+    recorder_play(out, rec);
+    while (!out->ended)
+        session_step(out);
+    session_update_quality(out);
+    return true;
+}
 
-    if (d->opts->play == NULL || d->recorded_failed)
-        return NULL;
-    if (s->ended)
-        return s;
-    if (d->recorded.sim != NULL)
-        return &d->recorded;
-    if (session_start(&d->recorded, s->deck, s->schedule, s->dt) != SIM_OK) {
-        session_stop(&d->recorded);
+/* Only a replay shown whole before its end needs it: at its end the replay
+ * is the whole drive already.  One that cannot be played again is said
+ * once, and the replay so far stands for it. */
+void dash_replay_ready(struct dash *d)
+{
+    if (d->opts->play == NULL || !d->whole || d->drive.ended || d->layout.too_small
+        || d->recorded.sim != NULL || d->recorded_failed)
+        return;
+    if (!whole_play(&d->drive, d->opts->play, &d->recorded)) {
         d->recorded_failed = true;
         dash_say(d, "the whole recording cannot be shown: out of memory");
-        return NULL;
     }
-    recorder_play(&d->recorded, d->opts->play);
-    while (!d->recorded.ended)
-        session_step(&d->recorded);
-    session_update_quality(&d->recorded);
+}
+
+const struct session *dash_replay_picture(const struct dash *d)
+{
+    if (!d->whole && !d->drive.ended)
+        return NULL;
+    if (d->opts->play == NULL || d->drive.ended || d->recorded.sim == NULL)
+        return &d->drive;
     return &d->recorded;
 }
 

@@ -23,6 +23,7 @@
 #include "dashboard.h"
 #include "dash.h"
 #include "fail.h"
+#include "frame.h"
 #include "history.h"
 #include "journal.h"
 #include "keys.h"
@@ -36,6 +37,7 @@
 #include "status.h"
 #include "terminal.h"
 #include "theme.h"
+#include "views.h"
 
 #define FRAME_S 0.04                 /* 25 frames a second */
 #define MAX_CATCHUP_S 0.25           /* wall time a frame can owe: a stopped process does not race */
@@ -195,7 +197,7 @@ static void restart(struct dash *d, double *owed)
         dash_say(d, "cannot restart: out of memory");
         return;
     }
-    dash_forget_drive(d);
+    d->drive_no++;
     if (d->journal != NULL && journal_restart(d->journal, &why) != 0)
         journal_failed(d, why);
     *owed = 0.0;
@@ -377,7 +379,7 @@ static void recover(struct dash *d, double *owed)
     struct session *s = &d->drive;
 
     session_stop(s);
-    dash_forget_drive(d);
+    d->drive_no++;
     d->n_ran = 0;   /* its deck and schedule may be others */
     if (session_start(s, &rs->deck.cfg, rs->schedule, rs->dt) != SIM_OK) {
         dash_say(d, "cannot recover the drive: its vehicle does not build");
@@ -648,7 +650,21 @@ static void handle_key(struct dash *d, int ch, bool *quit, double *owed)
     }
 }
 
-static void draw(struct dash *d)
+/* The help scrolls within what does not fit of it. */
+static void fit_help(struct dash *d)
+{
+    int over = view_help_overflow(d->rows);
+
+    d->help_more = over > 0;
+    if (!d->help_more)
+        d->help_top = 0;
+    else if (d->help_top > over)
+        d->help_top = over;
+}
+
+/* The layout for the screen as it is now; a q pressed on a small screen is
+ * not owed to a later one. */
+static void fit_screen(struct dash *d)
 {
     int rows, cols;
 
@@ -658,49 +674,23 @@ static void draw(struct dash *d)
         d->cols = cols;
         layout_compute(cols, rows, &d->layout);
     }
-    erase();
-    if (d->layout.too_small) {
-        view_too_small(d);
-        refresh();
+    if (d->layout.too_small)
         return;
-    }
-    /* A q pressed on the small screen is not owed to a later one. */
     d->quit_armed = false;
-    view_title(d);
-    /* The trace, or the whole drive in one picture: at the end, and in a
-     * replay whenever asked. */
-    if (d->whole || d->drive.ended) {
-        view_overview(d, d->drive.ended ? status_end_reason(&d->drive) : "The recording");
-    } else {
-        view_trace(d);
-        view_gauges(d);
-        view_annunciators(d);
-    }
-    view_status(d);
-    switch (d->overlay) {
-    case OVERLAY_HELP:
-        view_help(d);
-        break;
-    case OVERLAY_CONFIRM_QUIT:
-        view_confirm(d, "Quit?  s saves first, y quits without saving, any other key goes back");
-        break;
-    case OVERLAY_CONFIRM_RESTART:
-        view_confirm(d, "Start again?  s saves first, y starts over, any other key goes back");
-        break;
-    case OVERLAY_RECOVER:
-        view_recover(d);
-        break;
-    case OVERLAY_HISTORY:
-        view_history(d);
-        break;
-    case OVERLAY_GOTO:
-        view_goto(d);
-        break;
-    case OVERLAY_END:
-    case OVERLAY_NONE:
-        break;
-    }
-    refresh();
+    if (d->overlay == OVERLAY_HELP)
+        fit_help(d);
+}
+
+/* A frame: the state made ready for it (the screen measured, a replay's
+ * whole recording played if the picture needs it), then drawn from it. */
+static void draw(struct dash *d, struct views *v)
+{
+    struct dash_frame f;
+
+    fit_screen(d);
+    dash_replay_ready(d);
+    frame_fill(&f, d);
+    views_draw(&f, v);
 }
 
 /* How long to wait for a key: until the next frame while the car runs or a
@@ -732,7 +722,7 @@ struct loop_stats {
     double ended_after;              /* wall time to the drive's end, or 0 */
 };
 
-static int loop(struct dash *d, struct loop_stats *st)
+static int loop(struct dash *d, struct views *v, struct loop_stats *st)
 {
     double last = wall_now(), next_frame = last, owed = 0.0, quality_at = last;
     bool quit = false;
@@ -765,7 +755,7 @@ static int loop(struct dash *d, struct loop_stats *st)
             quality_at = d->now;
         }
         if (keyed || d->now >= next_frame || held(d)) {
-            draw(d);
+            draw(d, v);
             st->frames++;
             next_frame = d->now + FRAME_S;
             if (keyed)
@@ -826,6 +816,7 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
                   double dt, const char *deck_name, const struct dash_options *o)
 {
     struct dash d;
+    struct views views;
     enum sim_status st;
     struct loop_stats stats = { 0.0, 0, 0.0, 0.0 };
     struct journal journal;
@@ -844,6 +835,7 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
         return 2;
     }
     memset(&d, 0, sizeof d);
+    memset(&views, 0, sizeof views);
     st = session_start(&d.drive, deck, schedule, dt);
     /* A controller of yours fails into your hands, not out of the drive. */
     d.drive.forgiving = true;
@@ -897,7 +889,7 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
         dash_load_ghost(&d, o->ghost);
     if (o->recover != NULL && o->play == NULL)
         d.overlay = OVERLAY_RECOVER;
-    sig = loop(&d, &stats);
+    sig = loop(&d, &views, &stats);
     term_close();
     /* The screen that said where the drive was saved is gone: say it again. */
     if (d.saved_path[0] != '\0')
@@ -910,11 +902,7 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
         journal_close(d.journal, sig == 0 || !d.drive.stepped);
     if (o->stats)
         print_stats(&stats);
-    canvas_free(&d.canvas);
-    plot_free(&d.plot);
-    canvas_free(&d.whole_canvas);
-    plot_free(&d.whole_plot);
-    free(d.judged);
+    views_free(&views);
     dash_replay_free(&d);
     dash_ghost_free(&d);
     session_stop(&d.drive);

@@ -8,8 +8,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "dash.h"
+#include "frame.h"
 #include "theme.h"
+#include "views.h"
 #include "widgets.h"
 
 #define LABEL_W 9                    /* "armature " */
@@ -25,32 +26,32 @@ static void line(const struct rect *c, int row, const char *label, const char *v
 }
 
 /* A labelled bar with its value after it. */
-static void bar_line(const struct dash *d, const struct rect *c, int row, const char *label,
+static void bar_line(const struct dash_frame *f, const struct rect *c, int row, const char *label,
                      double fraction, enum style fill, const char *value)
 {
     int value_w = 10;
     int bar_w = c->w - LABEL_W - value_w - 2;
 
     widget_text(c->y + row, c->x + 1, LABEL_W, theme_attr(STYLE_LABEL), "%s", label);
-    widget_bar(c->y + row, c->x + 1 + LABEL_W, bar_w, fraction, theme_attr(fill), d->unicode);
+    widget_bar(c->y + row, c->x + 1 + LABEL_W, bar_w, fraction, theme_attr(fill), f->unicode);
     widget_text(c->y + row, c->x + 2 + LABEL_W + bar_w, value_w, theme_attr(STYLE_VALUE), "%s",
                 value);
 }
 
-static void motor_column(const struct dash *d, const struct rect *c)
+static void motor_column(const struct dash_frame *f, const struct rect *c)
 {
-    const struct session *s = &d->drive;
+    const struct session *s = f->drive;
     const struct sim_record *r = &s->last;
     const struct sim_config *cfg = sim_get_config(s->sim);
     double limit = cfg->motor.max_current_a, frac = limit > 0.0 ? fabs(r->armature_a) / limit : 0.0;
     char v[64];
 
     snprintf(v, sizeof v, "%.0f/%.0f A", fabs(r->armature_a), limit);
-    bar_line(d, c, 0, "armature", frac, r->current_limited ? STYLE_BAR_ALARM
+    bar_line(f, c, 0, "armature", frac, r->current_limited ? STYLE_BAR_ALARM
                                        : frac > 0.8 ? STYLE_BAR_WARN : STYLE_BAR, v);
     if (cfg->ctl.type == SIM_CTL_STEP) {
         snprintf(v, sizeof v, "%d of %d", r->step, cfg->ctl.steps);
-        bar_line(d, c, 1, "step", (double)r->step / cfg->ctl.steps, STYLE_BAR, v);
+        bar_line(f, c, 1, "step", (double)r->step / cfg->ctl.steps, STYLE_BAR, v);
     } else {
         struct sim_state st;
         double level;
@@ -58,7 +59,7 @@ static void motor_column(const struct dash *d, const struct rect *c)
         sim_get_state(s->sim, &st);
         level = st.motor_v_max > 0.0 ? fmin(r->motor_v / st.motor_v_max, 1.0) : 0.0;
         snprintf(v, sizeof v, "%3.0f/255", level * 255.0);
-        bar_line(d, c, 1, "chopper", level, STYLE_BAR, v);
+        bar_line(f, c, 1, "chopper", level, STYLE_BAR, v);
     }
     if (cfg->trans.type == SIM_TRANS_GEARS)
         snprintf(v, sizeof v, "%d/%d %5.0f rpm", r->gear > 0 ? r->gear : 1, cfg->trans.gears,
@@ -91,9 +92,9 @@ static void motor_column(const struct dash *d, const struct rect *c)
     line(c, 6, "stage", v);
 }
 
-static void battery_column(const struct dash *d, const struct rect *c)
+static void battery_column(const struct dash_frame *f, const struct rect *c)
 {
-    const struct session *s = &d->drive;
+    const struct session *s = f->drive;
     const struct sim_record *r = &s->last;
     const struct sim_totals *t = &s->totals;
     struct sim_state st;
@@ -102,7 +103,7 @@ static void battery_column(const struct dash *d, const struct rect *c)
 
     sim_get_state(s->sim, &st);
     snprintf(v, sizeof v, "%.0f %% left", fmax(left, 0.0));
-    bar_line(d, c, 0, "battery", left / 100.0,
+    bar_line(f, c, 0, "battery", left / 100.0,
              t->discharge_pct >= BATTERY_LOW_PCT ? STYLE_BAR_ALARM
              : t->discharge_pct >= 0.5 * BATTERY_LOW_PCT ? STYLE_BAR_WARN : STYLE_BAR, v);
     snprintf(v, sizeof v, "%.1f V %5.1f A", s->stepped ? r->battery_v : st.pack_v, r->battery_a);
@@ -121,9 +122,9 @@ static void battery_column(const struct dash *d, const struct rect *c)
     }
 }
 
-static void driver_column(const struct dash *d, const struct rect *c)
+static void driver_column(const struct dash_frame *f, const struct rect *c)
 {
-    const struct session *s = &d->drive;
+    const struct session *s = f->drive;
     const struct sim_record *r = &s->last;
     double now = sim_time(s->sim), sched = session_schedule_kmh(s, now);
     char v[64];
@@ -134,10 +135,10 @@ static void driver_column(const struct dash *d, const struct rect *c)
         line(c, 1, "pedal", v);
     } else if (s->pedal < 0) {
         snprintf(v, sizeof v, "%3d %%", -s->pedal * 100 / PEDAL_BRAKE_NOTCHES);
-        bar_line(d, c, 1, "brake", (double)-s->pedal / PEDAL_BRAKE_NOTCHES, STYLE_BAR_WARN, v);
+        bar_line(f, c, 1, "brake", (double)-s->pedal / PEDAL_BRAKE_NOTCHES, STYLE_BAR_WARN, v);
     } else {
         snprintf(v, sizeof v, "%d of %d", s->pedal, session_pedal_notches(s));
-        bar_line(d, c, 1, "pedal", (double)s->pedal / session_pedal_notches(s), STYLE_BAR, v);
+        bar_line(f, c, 1, "pedal", (double)s->pedal / session_pedal_notches(s), STYLE_BAR, v);
     }
     snprintf(v, sizeof v, "%5.1f km/h", r->speed_kmh);
     line(c, 2, "speed", v);
@@ -155,30 +156,30 @@ static void driver_column(const struct dash *d, const struct rect *c)
     line(c, 6, "time", v);
 }
 
-void view_gauges(const struct dash *d)
+void view_gauges(const struct dash_frame *f)
 {
-    const struct layout *l = &d->layout;
+    const struct layout *l = f->layout;
     int rule = l->gauges[0].y - 1;
 
     attrset(theme_attr(STYLE_DIM));
-    if (d->unicode) {
+    if (f->unicode) {
         for (int x = 0; x < l->trace.w; x++)
             mvaddstr(rule, x, "\u2500");
     } else {
         mvhline(rule, 0, '-', l->trace.w);
     }
     attrset(A_NORMAL);
-    motor_column(d, &l->gauges[0]);
-    battery_column(d, &l->gauges[1]);
-    driver_column(d, &l->gauges[2]);
+    motor_column(f, &l->gauges[0]);
+    battery_column(f, &l->gauges[1]);
+    driver_column(f, &l->gauges[2]);
 }
 
-void view_annunciators(const struct dash *d)
+void view_annunciators(const struct dash_frame *f)
 {
-    const struct session *s = &d->drive;
+    const struct session *s = f->drive;
     const struct sim_record *r = &s->last;
     double now = sim_time(s->sim), lo, hi;
-    int x = d->layout.annunciators.x + 1, y = d->layout.annunciators.y;
+    int x = f->layout->annunciators.x + 1, y = f->layout->annunciators.y;
 
     /* Before the first increment the record is all zero: nothing lit. */
     session_band(s, now, &lo, &hi);
@@ -199,7 +200,7 @@ void view_annunciators(const struct dash *d)
     for (int i = 0; i < 6; i++) {
         int w = (int)strlen(ann[i].name) + 2;
 
-        if (x + w > d->cols)
+        if (x + w > f->cols)
             break;
         attrset(theme_attr(!ann[i].on ? STYLE_ANN_OFF : ann[i].alarm ? STYLE_ANN_ALARM
                                                                      : STYLE_ANN_ON));

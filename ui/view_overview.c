@@ -10,9 +10,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "dash.h"
+#include "frame.h"
 #include "plot.h"
+#include "session.h"
 #include "theme.h"
+#include "views.h"
 #include "widgets.h"
 
 #define SIDE_MIN_COLS 110            /* wide enough for the summary beside the picture */
@@ -22,45 +24,45 @@
 #define SUMMARY_VALUE 26
 
 /* Is each sample of the drive outside its band?  Judged once each, as the
- * drive grows (a restart starts again). */
-static const unsigned char *judged(struct dash *d, const struct session *s)
+ * drive grows (a new drive, or one that shrank, starts again). */
+static const unsigned char *judged(struct view_overview_state *st, const struct session *s,
+                                   unsigned long drive_no)
 {
-    if (d->judged_n > s->hist_n)
-        d->judged_n = 0;
-    if (d->judged_cap < s->hist_n) {
+    if (st->judged_no != drive_no || st->judged_n > s->hist_n) {
+        st->judged_no = drive_no;
+        st->judged_n = 0;
+    }
+    if (st->judged_cap < s->hist_n) {
         size_t cap = s->hist_n + 4096;
-        unsigned char *p = realloc(d->judged, cap);
+        unsigned char *p = realloc(st->judged, cap);
 
         if (p == NULL)
             return NULL;
-        d->judged = p;
-        d->judged_cap = cap;
+        st->judged = p;
+        st->judged_cap = cap;
     }
-    for (; d->judged_n < s->hist_n; d->judged_n++) {
-        double lo, hi, v = s->hist_kmh[d->judged_n];
+    for (; st->judged_n < s->hist_n; st->judged_n++) {
+        double lo, hi, v = s->hist_kmh[st->judged_n];
 
-        session_band(s, s->hist_t[d->judged_n], &lo, &hi);
-        d->judged[d->judged_n] = v > hi + 1e-9 || v < lo - 1e-9;
+        session_band(s, s->hist_t[st->judged_n], &lo, &hi);
+        st->judged[st->judged_n] = v > hi + 1e-9 || v < lo - 1e-9;
     }
-    return d->judged;
+    return st->judged;
 }
 
-void dash_forget_drive(struct dash *d)
+/* Is the picture on the canvas that of s as it is now, in r?  If not, it
+ * is noted as being drawn now. */
+static bool picture_current(struct view_overview_state *st, const struct dash_frame *f,
+                            const struct session *s, const struct rect *r)
 {
-    d->judged_n = 0;
-    d->picture.s = NULL;
-}
-
-/* Is the picture on whole_canvas that of s as it is now, in r?  If not,
- * it is noted as being drawn now. */
-static bool picture_current(struct dash *d, const struct session *s, const struct rect *r)
-{
-    struct dash_picture now = { s, s->hist_n, *r, d->unicode };
-
-    if (d->picture.s == now.s && d->picture.hist_n == now.hist_n
-        && memcmp(&d->picture.r, &now.r, sizeof now.r) == 0 && d->picture.unicode == now.unicode)
+    if (st->drawn.s == s && st->drawn.drive_no == f->drive_no && st->drawn.hist_n == s->hist_n
+        && memcmp(&st->drawn.r, r, sizeof *r) == 0 && st->drawn.unicode == f->unicode)
         return true;
-    d->picture = now;
+    st->drawn.s = s;
+    st->drawn.drive_no = f->drive_no;
+    st->drawn.hist_n = s->hist_n;
+    st->drawn.r = *r;
+    st->drawn.unicode = f->unicode;
     return false;
 }
 
@@ -151,18 +153,17 @@ static int summary_lines(const struct session *s, char lines[SUMMARY_ROWS][2][96
     return n;
 }
 
-void view_overview(struct dash *d, const char *title)
+void view_overview(const struct dash_frame *f, struct view_overview_state *st, double top_kmh)
 {
     /* A replay's picture is of its whole recording, now marked on it. */
-    const struct session *whole = dash_replay_whole(d);
-    const struct session *s = whole != NULL ? whole : &d->drive;
-    int top = 1, bottom = d->rows - 1, side = d->cols >= SIDE_MIN_COLS;
-    int pw = side ? d->cols - SIDE_COLS - 1 : d->cols;
+    const struct session *s = f->picture;
+    int top = 1, bottom = f->rows - 1, side = f->cols >= SIDE_MIN_COLS;
+    int pw = side ? f->cols - SIDE_COLS - 1 : f->cols;
     int sum_rows = side ? 0 : (SUMMARY_ROWS + 1) / 2;
     /* The title, the plot (legend, rows, axis), who drove, the summary. */
     struct rect r = { 0, top + 1, pw, bottom - top - 1 - 1 - sum_rows - 1 };
     char lines[SUMMARY_ROWS][2][96];
-    const unsigned char *out = judged(d, s);
+    const unsigned char *out = judged(st, s, f->drive_no);
     double span = span_s(s), per_col;
     int present = -1;
     int n;
@@ -172,29 +173,29 @@ void view_overview(struct dash *d, const char *title)
         clrtoeol();
     }
     per_col = span / (r.w - PLOT_LABEL_COLS - 1);
-    if (whole != NULL && !d->drive.ended)
-        present = (int)(sim_time(d->drive.sim) / per_col);
+    if (f->picture_marks_now)
+        present = (int)(sim_time(f->drive->sim) / per_col);
     if (present >= 0)
-        widget_text(top, 1, d->cols - 2, theme_attr(STYLE_VALUE),
-                    "%s: the whole drive, the replay at %.1f s %s", title, sim_time(d->drive.sim),
-                    d->unicode ? "\u25b2" : "^");
+        widget_text(top, 1, f->cols - 2, theme_attr(STYLE_VALUE),
+                    "%s: the whole drive, the replay at %.1f s %s", f->picture_title,
+                    sim_time(f->drive->sim), f->unicode ? "\u25b2" : "^");
     else
-        widget_text(top, 1, d->cols - 2, theme_attr(STYLE_VALUE), "%s: the whole drive", title);
+        widget_text(top, 1, f->cols - 2, theme_attr(STYLE_VALUE), "%s: the whole drive",
+                    f->picture_title);
     if (r.h < 5)
         return;
     /* The picture is drawn again only when the drive or the screen changed;
      * each frame puts it on the screen, the replay's place moved. */
-    if (!picture_current(d, s, &r)) {
-        if (!plot_begin(&d->whole_plot, &d->whole_canvas, &r, d->unicode, 0.0, per_col,
-                        dash_top_kmh(d), present))
+    if (!picture_current(st, f, s, &r)) {
+        if (!plot_begin(&st->plot, &st->canvas, &r, f->unicode, 0.0, per_col, top_kmh, present))
             return;
-        plot_schedule(&d->whole_plot, s, true);
-        plot_series(&d->whole_plot, s->hist_t, s->hist_kmh, out, out != NULL ? s->hist_n : 0,
+        plot_schedule(&st->plot, s, true);
+        plot_series(&st->plot, s->hist_t, s->hist_kmh, out, out != NULL ? s->hist_n : 0,
                     LAYER_ACTUAL, PLOT_HEAVY);
     }
-    d->whole_plot.present = present;
-    plot_draw(&d->whole_plot, d->unicode, false);
-    draw_stretches(s, &d->whole_plot, r.y + r.h);
+    st->plot.present = present;
+    plot_draw(&st->plot, f->unicode, false);
+    draw_stretches(s, &st->plot, r.y + r.h);
     n = summary_lines(s, lines);
     for (int i = 0; i < n; i++) {
         int x, y, lw = SUMMARY_LABEL;
@@ -203,14 +204,14 @@ void view_overview(struct dash *d, const char *title)
             x = pw + 1;
             y = top + 2 + i;
         } else {
-            x = (i / sum_rows) * (d->cols / 2) + 1;
+            x = (i / sum_rows) * (f->cols / 2) + 1;
             y = r.y + r.h + 1 + i % sum_rows;
         }
         widget_text(y, x, lw, theme_attr(STYLE_LABEL), "%s", lines[i][0]);
-        widget_text(y, x + lw, (side ? SIDE_COLS : d->cols / 2) - lw - 1, theme_attr(STYLE_VALUE),
+        widget_text(y, x + lw, (side ? SIDE_COLS : f->cols / 2) - lw - 1, theme_attr(STYLE_VALUE),
                     "%s", lines[i][1]);
     }
     if (s->failed != SIM_OK)
-        widget_text(bottom - 1, 1, d->cols - 2, theme_attr(STYLE_BAR_ALARM), "%s",
+        widget_text(bottom - 1, 1, f->cols - 2, theme_attr(STYLE_BAR_ALARM), "%s",
                     sim_cause(s->sim));
 }

@@ -8,14 +8,13 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "dash.h"
 #include "deckfile.h"
+#include "frame.h"
 #include "keys.h"
 #include "session.h"
-#include "rate.h"
 #include "sim.h"
-#include "status.h"
 #include "theme.h"
+#include "views.h"
 #include "widgets.h"
 
 /* Columns a UTF-8 string takes (every character here is one column wide). */
@@ -29,11 +28,11 @@ static int columns(const char *s)
 }
 
 /* The title's left part, said as fully as room columns allow. */
-static const char *title_left(const struct dash *d, int room)
+static const char *title_left(const struct dash_frame *f, int room)
 {
     static char text[SIM_PATH_MAX + 128];
-    const char *deck = d->deck_name, *schedule = status_schedule_label(d->schedule_name);
-    const char *replay = d->opts->play != NULL ? "replay of " : "";
+    const char *deck = f->deck_name, *schedule = f->schedule;
+    const char *replay = f->replay ? "replay of " : "";
     int bare = (int)deckfile_bare_len(deck);
 
     snprintf(text, sizeof text, "evsim  %s%s  %s", replay, deck, schedule);
@@ -49,23 +48,23 @@ static const char *title_left(const struct dash *d, int room)
     return text;
 }
 
-void view_title(const struct dash *d)
+void view_title(const struct dash_frame *f)
 {
-    const struct session *s = &d->drive;
-    const struct rect *r = &d->layout.title;
+    const struct session *s = f->drive;
+    const struct rect *r = &f->layout->title;
     char right[128];
     int rc;
 
     snprintf(right, sizeof right, "driver: %s   %s%s%s   t %.1f s ", session_driver_name(s),
-             rate_label(d->rate, d->unicode), d->paused ? " PAUSED" : "",
-             d->lagging && !d->paused ? " LAGGING" : "", sim_time(s->sim));
+             f->rate, f->paused ? " PAUSED" : "", f->lagging && !f->paused ? " LAGGING" : "",
+             sim_time(s->sim));
     rc = columns(right);
     attrset(theme_attr(STYLE_TITLE));
     widget_blank(r->y, 0, r->w);
     /* The deck's name gives way to who drives, the rate and the time, and
      * to the schedule's: its "(built in)", then its "replay of", then itself. */
     widget_text(r->y, 1, r->w - rc - 2, theme_attr(STYLE_TITLE), "%s",
-                title_left(d, r->w - rc - 2));
+                title_left(f, r->w - rc - 2));
     attrset(theme_attr(STYLE_TITLE));
     if (rc < r->w)
         mvaddstr(r->y, r->w - rc, right);
@@ -74,14 +73,14 @@ void view_title(const struct dash *d)
 
 /* The drivers' keys the status line names: "c micro  l LQR", and "u yours"
  * when you brought a controller of your own. */
-static void driver_keys(const struct dash *d, char *out, size_t n)
+static void driver_keys(const struct dash_frame *f, char *out, size_t n)
 {
     const struct sim_driver_class *c;
     size_t used = 0;
 
     out[0] = '\0';
     for (size_t i = 0; (c = sim_driver_class_at(i)) != NULL && used < n; i++) {
-        if (c->key == 0 || c->key_label == NULL || (c->arg != NULL && d->yours.cls != c))
+        if (c->key == 0 || c->key_label == NULL || (c->arg != NULL && f->yours != c))
             continue;
         used += (size_t)snprintf(out + used, n - used, "%c %s  ", c->key, c->key_label);
     }
@@ -104,33 +103,33 @@ static const char *fitting(int room, const char *const *say, size_t n)
 }
 
 /* A replay's status line: where it is, as a bar, and its keys. */
-static void replay_status(const struct dash *d, const struct rect *r)
+static void replay_status(const struct dash_frame *f, const struct rect *r)
 {
-    double len = dash_replay_length(d), now = sim_time(d->drive.sim);
+    double len = f->replay_s, now = sim_time(f->drive->sim);
     int bar = r->w >= 140 ? 24 : 12;
     char where[48];
 
-    widget_bar(r->y, 1, bar, len > 0.0 ? now / len : 0.0, theme_attr(STYLE_BAR), d->unicode);
+    widget_bar(r->y, 1, bar, len > 0.0 ? now / len : 0.0, theme_attr(STYLE_BAR), f->unicode);
     snprintf(where, sizeof where, "%.0f/%.0f s", now, len);
     widget_text(r->y, bar + 2, 14, theme_attr(STYLE_VALUE), "%s", where);
     widget_text(r->y, bar + 16, r->w - bar - 17, theme_attr(STYLE_DIM), "%s",
                 fitting(r->w - bar - 17, seek_keys, sizeof seek_keys / sizeof seek_keys[0]));
 }
 
-void view_goto(const struct dash *d)
+void view_goto(const struct dash_frame *f)
 {
-    struct rect in = widget_box_centred(5, 48, "go to", d->unicode);
+    struct rect in = widget_box_centred(5, 48, "go to", f->unicode);
 
-    widget_text(in.y, in.x, in.w, theme_attr(STYLE_VALUE), "time, s: %s%s", d->goto_text,
-                d->unicode ? "\u2581" : "_");
+    widget_text(in.y, in.x, in.w, theme_attr(STYLE_VALUE), "time, s: %s%s", f->goto_text,
+                f->unicode ? "\u2581" : "_");
     widget_text(in.y + 2, in.x, in.w, theme_attr(STYLE_DIM), "%s",
                 "Enter goes there; any other key goes back");
 }
 
 /* The keys of a drive, as fully as the status line has room for. */
-static void drive_hints(const struct dash *d, const struct rect *r, const char *keys)
+static void drive_hints(const struct dash_frame *f, const struct rect *r, const char *keys)
 {
-    const char *pedal = !session_controlled(&d->drive) ? "Up/Down pedal  space brake"
+    const char *pedal = !session_controlled(f->drive) ? "Up/Down pedal  space brake"
                                                         : "m take the wheel";
     char say[4][200];
     const char *const forms[4] = { say[0], say[1], say[2], say[3] };
@@ -144,88 +143,101 @@ static void drive_hints(const struct dash *d, const struct rect *r, const char *
 }
 
 /* The keys that work once the drive is over, under its whole picture. */
-static const char *end_keys(const struct dash *d)
+static const char *end_keys(const struct dash_frame *f)
 {
-    if (d->opts->play != NULL)
+    if (f->replay)
         return "r  play again   Left, PgUp, Home, t  seek back   h  history   ? help   q  quit";
     return "r  drive again     s  save the drive     h  history     ? help     q  quit";
 }
 
-void view_status(const struct dash *d)
+void view_status(const struct dash_frame *f)
 {
-    const struct rect *r = &d->layout.status;
-    const char *say = status_showing(&d->status, d->now);
+    const struct rect *r = &f->layout->status;
     char keys[80];
 
     move(r->y, 0);
     clrtoeol();
-    driver_keys(d, keys, sizeof keys);
-    if (say)
-        widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_VALUE), "%s", say);
-    else if (d->drive.ended)
-        widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_LABEL), "%s", end_keys(d));
-    else if (d->opts->play != NULL)
-        replay_status(d, r);
+    driver_keys(f, keys, sizeof keys);
+    if (f->message != NULL)
+        widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_VALUE), "%s", f->message);
+    else if (f->drive->ended)
+        widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_LABEL), "%s", end_keys(f));
+    else if (f->replay)
+        replay_status(f, r);
     else
-        drive_hints(d, r, keys);
+        drive_hints(f, r, keys);
 }
 
 /* The help: every key, and how the pedal feels.  Taller than the screen
  * (80 x 24), it scrolls with Up and Down; any other key closes it. */
-void view_help(struct dash *d)
-{
-    static const char *const pedal[] = {
-        "The pedal stays where you leave it, as a hand throttle does: a terminal",
-        "cannot tell when a key is let go.  Down past off brakes harder, Up eases",
-        "the brake; PgUp or a digit lifts the foot off it.",
-    };
-    struct key_help keys_help[KEYS_HELP_MAX];
-    int n = keys_help_lines(keys_help), lines = n + 1 + 3, w = 78, rows, h, top;
-    struct rect in;
+static const char *const pedal_help[] = {
+    "The pedal stays where you leave it, as a hand throttle does: a terminal",
+    "cannot tell when a key is let go.  Down past off brakes harder, Up eases",
+    "the brake; PgUp or a digit lifts the foot off it.",
+};
 
-    /* What fits: the screen less the title and the status line. */
-    rows = d->rows - 2 - 2 - 1; /* the box's frame, and its footer */
-    d->help_more = lines > rows;
-    if (!d->help_more)
-        d->help_top = 0;
-    else if (d->help_top > lines - rows)
-        d->help_top = lines - rows;
-    top = d->help_top;
-    h = (d->help_more ? rows : lines) + 2 + 1;
-    in = widget_box_centred(h, w, "keys", d->unicode);
+#define PEDAL_HELP_LINES ((int)(sizeof pedal_help / sizeof pedal_help[0]))
+
+/* The help's lines: the keys', a blank, the pedal's. */
+static int help_lines(int keys)
+{
+    return keys + 1 + PEDAL_HELP_LINES;
+}
+
+/* The rows it has: the screen less the title and the status line, the
+ * box's frame and its footer. */
+static int help_room(int rows)
+{
+    return rows - 2 - 2 - 1;
+}
+
+int view_help_overflow(int rows)
+{
+    struct key_help keys_help[KEYS_HELP_MAX];
+
+    return help_lines(keys_help_lines(keys_help)) - help_room(rows);
+}
+
+void view_help(const struct dash_frame *f)
+{
+    struct key_help keys_help[KEYS_HELP_MAX];
+    int n = keys_help_lines(keys_help), lines = help_lines(n), w = 78;
+    int rows = help_room(f->rows), top = f->help_top;
+    int h = (f->help_more ? rows : lines) + 2 + 1;
+    struct rect in = widget_box_centred(h, w, "keys", f->unicode);
+
     for (int i = 0; i < in.h - 1; i++) {
         int k = top + i;
 
         if (k < n) {
             widget_text(in.y + i, in.x, 16, theme_attr(STYLE_VALUE), "%s", keys_help[k].keys);
             widget_text(in.y + i, in.x + 16, in.w - 16, A_NORMAL, "%s", keys_help[k].what);
-        } else if (k > n && k - n - 1 < 3) {
-            widget_text(in.y + i, in.x, in.w, theme_attr(STYLE_DIM), "%s", pedal[k - n - 1]);
+        } else if (k > n && k - n - 1 < PEDAL_HELP_LINES) {
+            widget_text(in.y + i, in.x, in.w, theme_attr(STYLE_DIM), "%s", pedal_help[k - n - 1]);
         }
     }
     widget_text(in.y + in.h - 1, in.x, in.w, theme_attr(STYLE_LABEL), "%s",
-                !d->help_more         ? "Any key closes this."
+                !f->help_more         ? "Any key closes this."
                 : top + rows >= lines ? "Up scrolls back; any other key closes this."
                                       : "Down for more, Up back; any other key closes this.");
 }
 
-void view_confirm(const struct dash *d, const char *question)
+void view_confirm(const struct dash_frame *f, const char *question)
 {
     int w = (int)strlen(question) + 8;
-    struct rect in = widget_box_centred(5, w < 40 ? 40 : w, "", d->unicode);
+    struct rect in = widget_box_centred(5, w < 40 ? 40 : w, "", f->unicode);
 
     widget_text(in.y + 1, in.x, in.w, theme_attr(STYLE_VALUE), "%s", question);
 }
 
-void view_recover(const struct dash *d)
+void view_recover(const struct dash_frame *f)
 {
-    const struct dash_options *o = d->opts;
-    struct rect in = widget_box_centred(8, 72, "a drive was cut short", d->unicode);
+    const struct frame_recover *o = &f->recover;
+    struct rect in = widget_box_centred(8, 72, "a drive was cut short", f->unicode);
 
-    widget_text(in.y, in.x, in.w, A_NORMAL, "%s over %s, stopped at %.1f s.", o->recover->deck_name,
-                status_schedule_label(sim_schedule_name(o->recover_setup->schedule)),
-                (double)o->recover_k * o->recover->dt);
-    widget_text(in.y + 1, in.x, in.w, theme_attr(STYLE_DIM), "%s", o->recover_path);
+    widget_text(in.y, in.x, in.w, A_NORMAL, "%s over %s, stopped at %.1f s.", o->deck_name,
+                o->schedule, o->stopped_s);
+    widget_text(in.y + 1, in.x, in.w, theme_attr(STYLE_DIM), "%s", o->path);
     widget_text(in.y + 3, in.x, in.w, theme_attr(STYLE_VALUE), "%s",
                 "r  recovers it      d  discards it      any other key: later");
 }
@@ -238,11 +250,11 @@ static void centred(int y, const char *text, int cols)
     mvaddnstr(y, len < cols ? (cols - len) / 2 : 0, text, cols);
 }
 
-void view_too_small(const struct dash *d)
+void view_too_small(const struct dash_frame *f)
 {
     char msg[120];
-    int rows = d->rows, cols = d->cols;
-    const char *by = d->unicode ? "\u00d7" : "x";
+    int rows = f->rows, cols = f->cols;
+    const char *by = f->unicode ? "\u00d7" : "x";
 
     snprintf(msg, sizeof msg, "terminal too small (have %d%s%d, need %d%s%d): paused", cols, by,
              rows, LAYOUT_MIN_COLS, by, LAYOUT_MIN_ROWS);
@@ -251,5 +263,5 @@ void view_too_small(const struct dash *d)
     centred(rows / 2 - 1 > 0 ? rows / 2 - 1 : 0, msg, cols);
     attrset(A_NORMAL);
     centred(rows / 2 + 1 < rows ? rows / 2 + 1 : rows - 1,
-            d->quit_armed ? "q again quits without saving the drive" : "q quits", cols);
+            f->quit_armed ? "q again quits without saving the drive" : "q quits", cols);
 }

@@ -7,37 +7,29 @@
  */
 #include <math.h>
 
-#include "dash.h"
+#include "frame.h"
 #include "plot.h"
+#include "views.h"
 
 #define SECONDS_PER_COL 1.0
 #define PRESENT_AT 0.7               /* of the plot's width */
 #define MIN_AHEAD_S 22.0             /* at least this much schedule ahead */
 
-double dash_top_kmh(struct dash *d)
+void view_trace(const struct dash_frame *f, struct view_trace_state *st, double top_kmh)
 {
-    if (d->top_for != d->drive.schedule) {
-        d->top_for = d->drive.schedule;
-        d->top_kmh = plot_top_kmh(d->drive.schedule);
-    }
-    return d->top_kmh;
-}
-
-void view_trace(struct dash *d)
-{
-    const struct rect *r = &d->layout.trace;
-    const struct session *s = &d->drive;
+    const struct rect *r = &f->layout->trace;
+    const struct session *s = f->drive;
     int cols = r->w - PLOT_LABEL_COLS - 1;
     int present = (int)(cols * PRESENT_AT);
 
     if ((cols - present) * SECONDS_PER_COL < MIN_AHEAD_S)
         present = cols - (int)ceil(MIN_AHEAD_S / SECONDS_PER_COL);
-    if (!plot_begin(&d->plot, &d->canvas, r, d->unicode,
-                    sim_time(s->sim) - present * SECONDS_PER_COL, SECONDS_PER_COL,
-                    dash_top_kmh(d), present))
+    if (!plot_begin(&st->plot, &st->canvas, r, f->unicode,
+                    sim_time(s->sim) - present * SECONDS_PER_COL, SECONDS_PER_COL, top_kmh,
+                    present))
         return;
-    plot_schedule(&d->plot, s, false);
-    plot_series(&d->plot, d->ghost_t, d->ghost_kmh, NULL, d->ghost_n, LAYER_GHOST, PLOT_DASHED);
-    plot_series(&d->plot, s->hist_t, s->hist_kmh, NULL, s->hist_n, LAYER_ACTUAL, PLOT_HEAVY);
-    plot_draw(&d->plot, d->unicode, d->ghost_n > 0);
+    plot_schedule(&st->plot, s, false);
+    plot_series(&st->plot, f->ghost_t, f->ghost_kmh, NULL, f->ghost_n, LAYER_GHOST, PLOT_DASHED);
+    plot_series(&st->plot, s->hist_t, s->hist_kmh, NULL, s->hist_n, LAYER_ACTUAL, PLOT_HEAVY);
+    plot_draw(&st->plot, f->unicode, f->ghost_n > 0);
 }
