@@ -100,7 +100,6 @@ ui_libevsimui_a_CPPFLAGS = $(AM_CPPFLAGS) $(UI_INC) $(NCURSESW_CFLAGS)
 ui_libevsimui_a_SOURCES = \
 	ui/canvas.c ui/canvas.h \
 	ui/layout.c ui/layout.h \
-	ui/dash.h ui/dashboard.c ui/dashboard.h \
 	ui/keys.c ui/keys.h \
 	ui/terminal.c ui/terminal.h \
 	ui/theme.c ui/theme.h \
@@ -108,10 +107,14 @@ ui_libevsimui_a_SOURCES = \
 	ui/plot.c ui/plot.h \
 	ui/rate.c ui/rate.h \
 	ui/status.c ui/status.h \
+	ui/dashboard.c ui/dashboard.h \
+	ui/dash.h ui/dash_input.c \
+	ui/dash_pace.c ui/dash_controls.c ui/dash_wheel.c \
+	ui/dash_save.c ui/dash_journal.c ui/dash_restart.c ui/dash_seek.c ui/dash_recover.c \
+	ui/dash_keep.c ui/dash_history.c ui/dash_ghost.c ui/dash_whole.c \
 	ui/frame.c ui/frame.h \
 	ui/views.c ui/views.h \
-	ui/view_trace.c ui/view_gauges.c ui/view_panels.c ui/view_overview.c ui/view_history.c \
-	ui/dash_history.c ui/dash_replay.c
+	ui/view_trace.c ui/view_gauges.c ui/view_panels.c ui/view_overview.c ui/view_history.c
 
 # --- The command line: main and the batch commands. ---
 bin_PROGRAMS = evsim

@@ -1,25 +1,21 @@
 /*
- * dash.h - the dashboard's state, shared by its loop (dashboard.c) and its
- * views (view_*.c): the drive, how fast it runs, what is overlaid, and how
- * the terminal can show it.
+ * dash.h - the dashboard's state and the actions that change it.  The loop
+ * (dashboard.c) reads keys, which the input (dash_input.c) turns into
+ * actions, one idea a file (dash_NAME.c, in sections below); the views
+ * never see this state, only the frame filled from it (frame.h).
  */
 #ifndef EVSIM_UI_DASH_H
 #define EVSIM_UI_DASH_H
 
 #include <stdarg.h>
 #include <stdbool.h>
+#include <stddef.h>
 
 #include "dashboard.h"
 #include "frame.h"
-#include "history.h"
-#include "journal.h"
 #include "layout.h"
-#include "options.h"
 #include "program.h"
-#include "rate.h"
-#include "recording.h"
 #include "session.h"
-#include "setup.h"
 #include "sim.h"
 #include "status.h"
 
@@ -31,40 +27,45 @@ struct run_setup;
 #define DASH_DRIVER_CLASSES 16
 
 struct dash {
+    /* The drive, and what it is given. */
     struct session drive;
     unsigned long drive_no;          /* counts the drives: a restart or a recovery is another */
     const char *deck_name;
     const char *schedule_name;
-    int rate;                        /* index into the rates */
+    const struct dash_options *opts;
+    /* Its pace (dash_pace.c). */
+    int rate;                        /* index of rate.h's */
     bool paused;
-    enum overlay overlay;
-    int help_top;                    /* the help's first line shown, when it scrolls */
-    char goto_text[16];              /* the time typed to go to */
-    bool help_more;                  /* the help is taller than the screen */
+    bool lagging;                    /* the simulation could not keep up with the rate */
+    double owed;                     /* simulated time owed to the wall clock, s */
+    double now;                      /* wall clock, s */
+    /* The screen. */
     bool unicode;                    /* the locale can show Braille and block cells */
     struct layout layout;
     int cols, rows;
-    bool whole;                      /* a replay shows the whole drive (w) */
-    struct session recorded;         /* a replay's whole drive once w asks for it (sim NULL
-                                        until then) */
-    bool recorded_failed;            /* it could not be played (said once) */
+    bool quit_armed;                 /* too small a screen: q pressed once */
     struct status status;            /* the status line's message */
-    double now;                      /* wall clock, s */
-    const struct dash_options *opts;
+    /* What is laid over the dashboard (dash_input.c). */
+    enum overlay overlay;
+    int help_top;                    /* the help's first line shown, when it scrolls */
+    bool help_more;                  /* the help is taller than the screen */
+    char goto_text[16];              /* the time typed to go to */
+    /* A replay's whole drive in one picture (dash_whole.c). */
+    struct dash_whole {
+        bool shown;                  /* w asked for it */
+        struct session recorded;     /* the whole recording, once played (sim NULL until then) */
+        bool failed;                 /* it could not be played (said once) */
+    } whole;
+    /* The drive's recording and its journal (dash_save.c, dash_journal.c). */
     long saved_events;               /* events in the drive when it was last saved, or -1 */
     char saved_path[4096];
-    /* What a save needs (the options' or, once recovered, the journal's). */
-    const struct run_setup *setup;
-    int argc;
+    const struct run_setup *setup;   /* what a save needs: the options', or once recovered, */
+    int argc;                        /* the journal's */
     const char *const *argv;
     const struct recording *script_of;   /* a recovered drive's: its controller's script */
     struct journal *journal;         /* the drive as it goes, or NULL */
-    bool lagging;                    /* the simulation could not keep up with the rate */
-    bool quit_armed;                 /* too small a screen: q pressed once */
+    /* The history (dash_keep.c, dash_history.c). */
     long long history_id;            /* the finished drive in the history, BATCH_PENDING, or 0 */
-    /* A ghost: another drive's speed to race, or none (ghost_n 0). */
-    double *ghost_t, *ghost_kmh;
-    size_t ghost_n;
     struct dash_history_table history;    /* read when the history view opens */
     /* The report's drivers run on this deck and schedule for that view, once
      * each while the dashboard is open (a recovery brings another deck). */
@@ -74,29 +75,21 @@ struct dash {
         struct dash_history_best row;
     } ran[DASH_HISTORY_ROWS];
     int n_ran;
-    /* Your own controller (--controller lua:FILE or exec:COMMAND), cls NULL
-     * if none, served by the dashboard: what it prints goes to the status
-     * line. */
+    /* A ghost: another drive's speed to race, or none (n 0) (dash_ghost.c). */
+    struct dash_ghost {
+        double *t, *kmh;
+        size_t n;
+    } ghost;
+    /* Who has the wheel (dash_wheel.c): your own controller (--controller
+     * lua:FILE or exec:COMMAND; cls NULL if none), served by the dashboard,
+     * what it prints going to the status line; and each driver class's
+     * variant last handed the wheel (by its place in the core's table), for
+     * its key to go on from. */
     struct sim_driver_spec yours;
     struct sim_driver_host host;
     struct program_service service;
-    /* Each driver class's variant last handed the wheel (by its place in
-     * the core's table), for its key to go on from. */
     int last_variant[DASH_DRIVER_CLASSES];
 };
-
-/* The history (dash_history.c): keep the finished drive; note its
- * recording once saved; read the history view's table as it opens, and
- * draw it; load a ghost from a recording or your best drive.  Messages go
- * to the status line. */
-void dash_keep_drive(struct dash *d);
-/* Is the drive saved as it is now (every event in its recording)? */
-bool dash_saved_whole(const struct dash *d);
-void dash_note_saved(struct dash *d);
-void dash_open_history(struct dash *d);
-bool dash_load_ghost(struct dash *d, const char *path);
-bool dash_ghost_best(struct dash *d);
-void dash_ghost_free(struct dash *d);
 
 /* Put a message on the status line for a few seconds. */
 static inline __attribute__((format(printf, 2, 3))) void dash_say(struct dash *d,
@@ -109,13 +102,100 @@ static inline __attribute__((format(printf, 2, 3))) void dash_say(struct dash *d
     va_end(ap);
 }
 
-/* A replay (dash_replay.c): its length, s (its result's time, or the
- * schedule's passes); its whole recorded drive, played to its end once the
- * picture needs it (said once if it cannot be); the session the whole
- * drive's picture shows, or NULL while the trace is shown; and that freed. */
-double dash_replay_length(const struct dash *d);
-void dash_replay_ready(struct dash *d);
-const struct session *dash_replay_picture(const struct dash *d);
-void dash_replay_free(struct dash *d);
+/* dash_input.c: a key, as the overlay on the screen takes it; true if the
+ * dashboard is to quit. */
+bool dash_input_key(struct dash *d, int ch);
+
+/* dash_pace.c: the wall clock (s); does the drive wait (paused, over, a
+ * question or the help up, the screen too small); run it for `wall`
+ * seconds of wall time at its rate; notice what increments brought (a
+ * controller of yours that failed, the drive's end); p; + and - (by +1 or
+ * -1); and, paused, a number of increments. */
+double dash_pace_clock(void);
+bool dash_pace_held(const struct dash *d);
+void dash_pace_advance(struct dash *d, double wall);
+void dash_pace_notice(struct dash *d);
+void dash_pace_pause(struct dash *d);
+void dash_pace_change(struct dash *d, int by);
+void dash_pace_step(struct dash *d, int increments);
+
+/* dash_controls.c: the pedal a number of notches (Up, Down), a quarter of
+ * the accelerator (PgUp, PgDn: way +1 or -1), to a digit's step; the brake
+ * (space, B); the hybrid clutch by hand (e) and automatic again (E). */
+void dash_controls_pedal(struct dash *d, int notches);
+void dash_controls_quarter(struct dash *d, int way);
+void dash_controls_digit(struct dash *d, int digit);
+void dash_controls_brake(struct dash *d, bool full);
+void dash_controls_clutch(struct dash *d);
+void dash_controls_clutch_auto(struct dash *d);
+
+/* dash_wheel.c: the wheel as the options give it (your controller served,
+ * each class's key at its first variant or the one asked for); taken back
+ * (m); handed to the driver class at index in the core's table (its key). */
+void dash_wheel_begin(struct dash *d, const struct dash_options *o);
+void dash_wheel_take(struct dash *d);
+void dash_wheel_key(struct dash *d, size_t index);
+
+/* dash_save.c: the drive saved as a recording (s), true if it was; is it
+ * saved as it is now (every event in its recording); would quitting or
+ * starting again lose it? */
+bool dash_save_drive(struct dash *d);
+bool dash_save_current(const struct dash *d);
+bool dash_save_unsaved(const struct dash *d);
+
+/* dash_journal.c: the drive's journal, which a crash leaves to recover:
+ * begun (not for a replay); brought up to now (the loop, each turn);
+ * begun again for a new drive; the old one put away for a drive of its
+ * own (a recovery); closed, removed if it has served. */
+void dash_journal_begin(struct dash *d);
+void dash_journal_note(struct dash *d);
+void dash_journal_restart(struct dash *d);
+void dash_journal_anew(struct dash *d);
+void dash_journal_close(struct dash *d, bool served);
+
+/* dash_restart.c: the drive again from the start (r): a replay as
+ * recorded, a drive anew with you at the wheel. */
+void dash_restart(struct dash *d);
+
+/* dash_seek.c: a replay to t seconds; by seconds from where it is; to the
+ * time typed in (Enter). */
+void dash_seek_to(struct dash *d, double t);
+void dash_seek_by(struct dash *d, double seconds);
+void dash_seek_typed(struct dash *d);
+
+/* dash_recover.c: the drive a crash cut short, recovered (r at the
+ * question) or discarded (d). */
+void dash_recover(struct dash *d);
+void dash_recover_discard(struct dash *d);
+
+/* dash_keep.c: the finished drive kept in the history, with its recording
+ * (an absolute path) if it has one that is whole, else ""; the recording
+ * saved since noted in its row. */
+void dash_keep_drive(struct dash *d, const char *recording);
+void dash_keep_note_saved(struct dash *d);
+
+/* dash_history.c: the history view's table, read as it opens (h), with the
+ * report's drivers it has no run of run now; the deck's hash, which the
+ * history knows it by; those runs forgotten (another deck). */
+void dash_history_open(struct dash *d);
+void dash_history_deck_hash(const struct dash *d, char out[17]);
+void dash_history_forget(struct dash *d);
+
+/* dash_ghost.c: race the recording at path; g (your best saved drive over
+ * this deck and schedule, or no ghost if one races); and none. */
+bool dash_ghost_load(struct dash *d, const char *path);
+void dash_ghost_toggle(struct dash *d);
+void dash_ghost_free(struct dash *d);
+
+/* dash_whole.c: a replay's length, s (its result's time, or the
+ * schedule's passes); w (the whole drive's picture, or the trace); the
+ * whole recording played once the picture needs it (said once if it cannot
+ * be); the session the whole drive's picture shows, or NULL while the trace
+ * is shown; and that freed. */
+double dash_whole_length(const struct dash *d);
+void dash_whole_toggle(struct dash *d);
+void dash_whole_ready(struct dash *d);
+const struct session *dash_whole_picture(const struct dash *d);
+void dash_whole_free(struct dash *d);
 
 #endif

@@ -7,6 +7,8 @@
 #include "dash.h"
 #include "frame.h"
 #include "rate.h"
+#include "recording.h"
+#include "setup.h"
 #include "sim.h"
 #include "status.h"
 
@@ -28,11 +30,11 @@ void frame_fill(struct dash_frame *f, const struct dash *d)
     f->schedule = status_schedule_label(d->schedule_name);
     f->yours = d->yours.cls;
     f->replay = d->opts->play != NULL;
-    f->replay_s = dash_replay_length(d);
-    f->ghost_t = d->ghost_t;
-    f->ghost_kmh = d->ghost_kmh;
-    f->ghost_n = d->ghost_n;
-    f->picture = dash_replay_picture(d);
+    f->replay_s = dash_whole_length(d);
+    f->ghost_t = d->ghost.t;
+    f->ghost_kmh = d->ghost.kmh;
+    f->ghost_n = d->ghost.n;
+    f->picture = dash_whole_picture(d);
     f->picture_title = d->drive.ended ? status_end_reason(&d->drive) : "The recording";
     f->picture_marks_now = f->picture != NULL && f->picture != &d->drive;
     f->rate = rate_label(d->rate, d->unicode);

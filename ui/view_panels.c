@@ -4,7 +4,6 @@
  * dashboard: the help, a question, a time to go to, a drive to recover, and
  * the screen a terminal too small for the dashboard gets instead.
  */
-#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
