@@ -226,7 +226,7 @@ tests_test_user_controller_LDADD = $(APP_TEST_LIBS)
 tests_test_property_SOURCES = tests/test_property.c tests/ensure.h
 tests_test_property_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_property_LDADD = $(TEST_LIBS)
-tests_test_ui_SOURCES = tests/test_ui.c tests/ensure.h
+tests_test_ui_SOURCES = tests/test_ui.c tests/ensure.h tests/fixtures.c tests/fixtures.h
 tests_test_ui_CPPFLAGS = $(TEST_CPPFLAGS) $(UI_INC) $(NCURSESW_CFLAGS)
 tests_test_ui_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_TEST_LIBS)
 

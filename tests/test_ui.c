@@ -1,14 +1,23 @@
 /* test_ui.c - the dashboard's parts that need no terminal: the canvas's
- * Braille and ASCII cells, the layout at the sizes users have, and the keys. */
+ * Braille and ASCII cells, the layout at the sizes users have, the keys,
+ * the rates and the status line's words, and the state as keys change it
+ * and the frame shows it. */
 #include "ensure.h"
 
 #include <curses.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "canvas.h"
+#include "dash.h"
+#include "fixtures.h"
+#include "frame.h"
 #include "keys.h"
 #include "layout.h"
+#include "rate.h"
+#include "session.h"
 #include "sim.h"
+#include "status.h"
 
 /* Unicode Braille: dots 1-8 are bits 0-7 of U+2800 + n; dot 1 top left,
  * dot 4 top right, dots 7 and 8 the bottom row. */
@@ -183,6 +192,201 @@ static void keys(void **state)
     }
 }
 
+/* The rates by the command line's names, their labels and factors. */
+static void rates(void **state)
+{
+    int r = -1;
+
+    (void)state;
+    assert_true(rate_parse("1", &r));
+    assert_int_equal(r, RATE_ONE);
+    ENSURE_NEAR(rate_factor(r), 1.0, 0.0);
+    assert_string_equal(rate_label(r, false), "1x");
+    assert_string_equal(rate_label(r, true), "1\u00d7");
+    assert_true(rate_parse("0.25", &r));
+    assert_int_equal(r, 0);
+    assert_string_equal(rate_label(r, false), "1/4x");
+    assert_true(rate_parse("1/2", &r));
+    assert_int_equal(r, 1);
+    assert_true(rate_parse("max", &r));
+    assert_int_equal(r, RATE_MAX);
+    assert_true(isinf(rate_factor(r)));
+    r = 5;
+    assert_false(rate_parse("3", &r));
+    assert_false(rate_parse("2x", &r));
+    assert_int_equal(r, 5);   /* untouched by a name that is not a rate */
+}
+
+/* A message is up for its seconds, longer once held, gone once cleared;
+ * the schedule's and the end's words. */
+static void status_words(void **state)
+{
+    struct status st = { "", 0.0 };
+    struct session s;
+
+    (void)state;
+    assert_null(status_showing(&st, 0.0));
+    status_say(&st, 10.0, "rate %s", "2x");
+    assert_string_equal(status_showing(&st, 10.0), "rate 2x");
+    assert_non_null(status_showing(&st, 10.0 + STATUS_SHOW_S - 0.01));
+    assert_null(status_showing(&st, 10.0 + STATUS_SHOW_S));
+    status_hold(&st, 10.0, 3.0 * STATUS_SHOW_S);
+    assert_non_null(status_showing(&st, 10.0 + 2.0 * STATUS_SHOW_S));
+    status_clear(&st);
+    assert_null(status_showing(&st, 10.0));
+    assert_string_equal(status_schedule_label("udds"), "FUDS");
+    assert_string_equal(status_schedule_label("hwfet"), "hwfet");
+    memset(&s, 0, sizeof s);
+    s.totals.end = SIM_END_BATTERY;
+    assert_string_equal(status_end_reason(&s), "The battery is exhausted");
+    s.totals.end = SIM_END_SCHEDULE;
+    assert_string_equal(status_end_reason(&s), "The schedule is done");
+    s.stopped = true;
+    assert_string_equal(status_end_reason(&s),
+                        "The recording stops here, where the drive was saved");
+    s.failed = SIM_ENUMERIC;
+    assert_string_equal(status_end_reason(&s), "Stopped: the simulation failed");
+}
+
+/* A dashboard's state without a terminal: the reference deck over the
+ * FUDS at 1 s increments, you at the pedal, nothing to save it with. */
+struct bench {
+    struct sim_config cfg;
+    struct sim_schedule *sched;
+    struct dash_options o;
+    struct dash d;
+};
+
+static struct bench *bench_open(void)
+{
+    struct bench *b = calloc(1, sizeof *b);
+    struct sim_diags diags = { .file = "t" };
+
+    assert_non_null(b);
+    fixture_config("testbed.deck", &b->cfg);
+    assert_int_equal(sim_schedule_make(&b->cfg.schedule, SIM_COMPAT_DEFAULT, &b->sched, &diags),
+                     SIM_OK);
+    b->o.rate = RATE_ONE;
+    assert_int_equal(session_start(&b->d.drive, &b->cfg, b->sched, 1.0), SIM_OK);
+    b->d.opts = &b->o;
+    b->d.rate = RATE_ONE;
+    b->d.saved_events = -1;
+    b->d.now = 100.0;
+    b->d.deck_name = "testbed.deck";
+    b->d.schedule_name = sim_schedule_name(b->sched);
+    layout_compute(120, 40, &b->d.layout);
+    b->d.cols = 120;
+    b->d.rows = 40;
+    return b;
+}
+
+static void bench_close(struct bench *b)
+{
+    session_stop(&b->d.drive);
+    sim_schedule_free(b->sched);
+    free(b);
+}
+
+/* Keys as each overlay takes them: the help closes on any key, the pace
+ * and the pedal change the drive, a question guards a drive not saved. */
+static void input_keys(void **state)
+{
+    struct bench *b = bench_open();
+    struct dash *d = &b->d;
+
+    (void)state;
+    assert_false(dash_input_key(d, '?'));
+    assert_int_equal(d->overlay, OVERLAY_HELP);
+    assert_false(dash_input_key(d, 'k'));   /* closes the help; the pedal stays */
+    assert_int_equal(d->overlay, OVERLAY_NONE);
+    assert_int_equal(d->drive.pedal, 0);
+    assert_false(dash_input_key(d, 'k'));
+    assert_int_equal(d->drive.pedal, 1);
+    assert_false(dash_input_key(d, '+'));
+    assert_int_equal(d->rate, RATE_ONE + 1);
+    assert_string_equal(status_showing(&d->status, d->now), "rate 2x");
+    assert_false(dash_input_key(d, '.'));   /* not paused: says so, steps nothing */
+    assert_int_equal(d->drive.k, 0);
+    assert_false(dash_input_key(d, 'p'));
+    assert_true(d->paused);
+    assert_false(dash_input_key(d, '>'));   /* a second: one increment of 1 s */
+    assert_int_equal(d->drive.k, 1);
+    /* A drive now to lose: q asks, n goes back, q y quits. */
+    assert_false(dash_input_key(d, 'q'));
+    assert_int_equal(d->overlay, OVERLAY_CONFIRM_QUIT);
+    assert_false(dash_input_key(d, 'n'));
+    assert_int_equal(d->overlay, OVERLAY_NONE);
+    assert_false(dash_input_key(d, 'q'));
+    assert_true(dash_input_key(d, 'y'));
+    /* Too small a screen to ask: q, and q again. */
+    d->overlay = OVERLAY_NONE;
+    layout_compute(60, 20, &d->layout);
+    assert_false(dash_input_key(d, 'q'));
+    assert_true(d->quit_armed);
+    assert_true(dash_input_key(d, 'q'));
+    bench_close(b);
+}
+
+/* Once the drive is over, the keys that work under its picture do, the
+ * car's controls do not, and a question goes back to the end. */
+static void input_at_end(void **state)
+{
+    struct bench *b = bench_open();
+    struct dash *d = &b->d;
+
+    (void)state;
+    while (!d->drive.ended)
+        session_step(&d->drive);
+    dash_pace_notice(d);
+    assert_int_equal(d->overlay, OVERLAY_END);
+    assert_false(dash_input_key(d, 'c'));   /* a hand-over: nothing at the end */
+    assert_null(d->drive.who.cls);
+    assert_false(dash_input_key(d, '+'));
+    assert_int_equal(d->rate, RATE_ONE);
+    assert_false(dash_input_key(d, 'p'));
+    assert_true(d->paused);
+    assert_false(dash_input_key(d, 'r'));
+    assert_int_equal(d->overlay, OVERLAY_CONFIRM_RESTART);
+    assert_false(dash_input_key(d, 'x'));
+    assert_int_equal(d->overlay, OVERLAY_END);
+    assert_false(dash_input_key(d, 'w'));   /* the whole picture: for replays */
+    assert_false(d->whole.shown);
+    assert_non_null(strstr(status_showing(&d->status, d->now), "is for replays"));
+    bench_close(b);
+}
+
+/* The frame says what the state is: the status text while it is up, the
+ * rate's label, the trace while the drive runs and its picture at the end. */
+static void frames(void **state)
+{
+    struct bench *b = bench_open();
+    struct dash *d = &b->d;
+    struct dash_frame f;
+
+    (void)state;
+    frame_fill(&f, d);
+    assert_ptr_equal(f.drive, &d->drive);
+    assert_null(f.message);
+    assert_string_equal(f.rate, "1x");
+    assert_string_equal(f.schedule, "FUDS");
+    assert_null(f.picture);
+    assert_false(f.replay);
+    ENSURE_NEAR(f.replay_s, sim_schedule_duration(b->sched), 1e-9);
+    dash_say(d, "hello");
+    frame_fill(&f, d);
+    assert_string_equal(f.message, "hello");
+    d->now += STATUS_SHOW_S;
+    frame_fill(&f, d);
+    assert_null(f.message);
+    while (!d->drive.ended)
+        session_step(&d->drive);
+    frame_fill(&f, d);
+    assert_ptr_equal(f.picture, &d->drive);
+    assert_false(f.picture_marks_now);
+    assert_string_equal(f.picture_title, "The schedule is done");
+    bench_close(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -191,6 +395,11 @@ int main(void)
         cmocka_unit_test(ascii_cells),
         cmocka_unit_test(layouts),
         cmocka_unit_test(keys),
+        cmocka_unit_test(rates),
+        cmocka_unit_test(status_words),
+        cmocka_unit_test(input_keys),
+        cmocka_unit_test(input_at_end),
+        cmocka_unit_test(frames),
     };
 
     ensure_main();
