@@ -104,10 +104,10 @@ static bool has_row(const struct dash_history_table *t, const char *driver)
 }
 
 /* The one place the view runs a driver: over the drive's deck and
- * schedule, as `evsim run` would drive it; its row, or false if it could
- * not finish. */
+ * schedule, as `evsim run` would drive it.  True if it finished the
+ * schedule, its totals and quality in tot and q. */
 static bool run_driver(const struct dash *d, const struct sim_driver_spec *spec,
-                       struct dash_history_best *b)
+                       struct sim_totals *tot, struct sim_quality *q)
 {
     struct scenario sc = {
         .name = d->deck_name,
@@ -126,17 +126,24 @@ static bool run_driver(const struct dash *d, const struct sim_driver_spec *spec,
     fail_clear(&why);
     ok = scenario_run(&sc, &res, &why) == 0 && res.tot.end == SIM_END_SCHEDULE
          && res.tot.discharge_pct > 0.0;
-    if (ok) {
-        memset(b, 0, sizeof *b);
-        sim_driver_describe(spec, b->driver, sizeof b->driver);
-        snprintf(b->kind, sizeof b->kind, "now");
-        b->runs = 1;
-        b->range_km = res.tot.distance_km * 100.0 / res.tot.discharge_pct;
-        b->rms_kmh = res.tot.rms_deviation_kmh;
-        b->violations = res.q.violations;
-    }
+    *tot = res.tot;
+    *q = res.q;
     scenario_result_free(&res);
     return ok;
+}
+
+/* A driver's row from the run made now: the range is the distance per
+ * discharge, as the report's Table IV gives it. */
+static void row_of(const struct sim_driver_spec *spec, const struct sim_totals *tot,
+                   const struct sim_quality *q, struct dash_history_best *b)
+{
+    memset(b, 0, sizeof *b);
+    sim_driver_describe(spec, b->driver, sizeof b->driver);
+    snprintf(b->kind, sizeof b->kind, "now");
+    b->runs = 1;
+    b->range_km = tot->distance_km * 100.0 / tot->discharge_pct;
+    b->rms_kmh = tot->rms_deviation_kmh;
+    b->violations = q->violations;
 }
 
 /* The driver's run now, as an earlier opening of the view made it or
@@ -145,6 +152,8 @@ static const struct dash_history_best *ran_now(struct dash *d, const struct sim_
                                                const char *name)
 {
     struct dash_ran *r;
+    struct sim_totals tot;
+    struct sim_quality q;
 
     for (int i = 0; i < d->n_ran; i++)
         if (strcmp(d->ran[i].name, name) == 0)
@@ -153,8 +162,11 @@ static const struct dash_history_best *ran_now(struct dash *d, const struct sim_
         return NULL;
     r = &d->ran[d->n_ran++];
     snprintf(r->name, sizeof r->name, "%s", name);
-    r->ok = run_driver(d, spec, &r->row);
-    return r->ok ? &r->row : NULL;
+    r->ok = run_driver(d, spec, &tot, &q);
+    if (!r->ok)
+        return NULL;
+    row_of(spec, &tot, &q, &r->row);
+    return &r->row;
 }
 
 /* The report's drivers the history has no run of yet are run now, on this
