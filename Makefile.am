@@ -111,7 +111,7 @@ ui_libevsimui_a_SOURCES = \
 	ui/dash.h ui/dash_input.c \
 	ui/dash_pace.c ui/dash_controls.c ui/dash_wheel.c \
 	ui/dash_save.c ui/dash_journal.c ui/dash_restart.c ui/dash_seek.c ui/dash_recover.c \
-	ui/dash_keep.c ui/dash_history.c ui/dash_ghost.c ui/dash_whole.c \
+	ui/dash_keep.c ui/dash_history.c ui/dash_play.c ui/dash_ghost.c ui/dash_whole.c \
 	ui/frame.c ui/frame.h \
 	ui/views.c ui/views.h \
 	ui/view_trace.c ui/view_gauges.c ui/view_panels.c ui/view_overview.c ui/view_history.c

@@ -19,9 +19,11 @@
 #include "sim.h"
 #include "status.h"
 
+struct fail;
 struct journal;
 struct recording;
 struct run_setup;
+struct scenario_result;
 
 /* Driver classes the dashboard keeps a variant for. */
 #define DASH_DRIVER_CLASSES 16
@@ -53,7 +55,7 @@ struct dash {
     /* A replay's whole drive in one picture (dash_whole.c). */
     struct dash_whole {
         bool shown;                  /* w asked for it */
-        struct session recorded;     /* the whole recording, once played (sim NULL until then) */
+        struct session *recorded;    /* the whole recording, once played (NULL until then) */
         bool failed;                 /* it could not be played (said once) */
     } whole;
     /* The drive's recording and its journal (dash_save.c, dash_journal.c). */
@@ -186,6 +188,20 @@ void dash_history_forget(struct dash *d);
 bool dash_ghost_load(struct dash *d, const char *path);
 void dash_ghost_toggle(struct dash *d);
 void dash_ghost_free(struct dash *d);
+
+/* dash_play.c: a recording played through to its end on the vehicle, the
+ * schedule and the increment of its drive (the deck's name for messages),
+ * by the app layer's run, the finished drive kept in res (res->session);
+ * scenario_run's status, why in *why.  The caller frees res. */
+struct dash_play {
+    const char *name;
+    const struct sim_config *cfg;
+    const struct sim_schedule *schedule;
+    double dt;                       /* s */
+};
+
+int dash_play_recording(const struct dash_play *on, const struct recording *rec,
+                        struct scenario_result *res, struct fail *why);
 
 /* dash_whole.c: a replay's length, s (its result's time, or the
  * schedule's passes); w (the whole drive's picture, or the trace); the

@@ -41,25 +41,15 @@ static bool ghost_read(const char *path, struct recording *rec, struct run_setup
     return rc == 0;
 }
 
-/* The one place a ghost is run: the recording played through to its end,
- * as a replay plays it, the whole drive kept in res; 0, or why not. */
+/* The one place a ghost is run: the recording played through to its end
+ * (dash_play.c) on the vehicle and schedule of its own setup; 0, or why
+ * not. */
 static int ghost_run(const struct run_setup *setup, const struct recording *rec,
                      struct scenario_result *res, struct fail *why)
 {
-    struct scenario sc;
+    struct dash_play on = { setup->deck.name, &setup->deck.cfg, setup->schedule, setup->dt };
 
-    memset(&sc, 0, sizeof sc);
-    sc.name = setup->deck.name;
-    sc.cfg = &setup->deck.cfg;
-    sc.schedule = setup->schedule;
-    sc.dt = setup->dt;
-    sc.states = setup->states;
-    sc.replay = true;
-    sc.play = rec->events;
-    sc.n_play = rec->n_events;
-    sc.play_stop = rec->stopped && rec->has_result ? rec->result.increments : 0;
-    sc.keep_session = true;
-    return scenario_run(&sc, res, why);
+    return dash_play_recording(&on, rec, res, why);
 }
 
 /* The ghost's speeds from the drive played again, and what to say of it:

@@ -5,10 +5,12 @@
  * any drive the picture is of the drive itself.
  */
 #include <stdbool.h>
+#include <stdlib.h>
 
 #include "dash.h"
-#include "recorder.h"
+#include "fail.h"
 #include "recording.h"
+#include "scenario.h"
 #include "session.h"
 #include "sim.h"
 
@@ -27,37 +29,33 @@ void dash_whole_toggle(struct dash *d)
     d->whole.shown = !d->whole.shown;
 }
 
-/* The one place the whole recording is run: played as the replay plays it,
- * to its end, the same increments, so that its samples up to any time are
- * the replay's own.  False if it cannot be (no memory). */
-static bool whole_play(const struct session *replay, const struct recording *rec,
-                       struct session *out)
-{
-    if (session_start(out, replay->deck, replay->schedule, replay->dt) != SIM_OK) {
-        session_stop(out);
-        return false;
-    }
-    recorder_play(out, rec);
-    while (!out->ended)
-        session_step(out);
-    session_update_quality(out);
-    return true;
-}
-
-/* Only a replay shown whole before its end needs it: at its end the replay
- * is the whole drive already.  One that cannot be played again is said
- * once, and the replay so far stands for it. */
+/* The whole recording, played once on the replay's deck, schedule and
+ * increment (dash_play.c).  Only a replay shown whole before its end needs
+ * it: at its end the replay is the whole drive already.  One that cannot be
+ * played again is said once, and the replay so far stands for it. */
 void dash_whole_ready(struct dash *d)
 {
     struct dash_whole *w = &d->whole;
+    struct dash_play on = { d->deck_name, d->drive.deck, d->drive.schedule, d->drive.dt };
+    struct scenario_result res;
+    struct fail why;
 
     if (d->opts->play == NULL || !w->shown || d->drive.ended || d->layout.too_small
-        || w->recorded.sim != NULL || w->failed)
+        || w->recorded != NULL || w->failed)
         return;
-    if (!whole_play(&d->drive, d->opts->play, &w->recorded)) {
+    fail_clear(&why);
+    if (dash_play_recording(&on, d->opts->play, &res, &why) != 0) {
+        char cause[FAIL_TEXT_MAX] = "out of memory";
+
+        if (why.n > 0)
+            fail_line_text(&why, 0, NULL, cause, sizeof cause);
         w->failed = true;
-        dash_say(d, "the whole recording cannot be shown: out of memory");
+        dash_say(d, "the whole recording cannot be shown: %s", cause);
+    } else {
+        w->recorded = res.session;
+        res.session = NULL;
     }
+    scenario_result_free(&res);
 }
 
 const struct session *dash_whole_picture(const struct dash *d)
@@ -66,12 +64,15 @@ const struct session *dash_whole_picture(const struct dash *d)
 
     if (!w->shown && !d->drive.ended)
         return NULL;
-    if (d->opts->play == NULL || d->drive.ended || w->recorded.sim == NULL)
+    if (d->opts->play == NULL || d->drive.ended || w->recorded == NULL)
         return &d->drive;
-    return &w->recorded;
+    return w->recorded;
 }
 
 void dash_whole_free(struct dash *d)
 {
-    session_stop(&d->whole.recorded);
+    if (d->whole.recorded != NULL)
+        session_stop(d->whole.recorded);
+    free(d->whole.recorded);
+    d->whole.recorded = NULL;
 }
