@@ -42,7 +42,7 @@ src_core_libevsim_a_SOURCES = \
 	src/core/lqr.c src/core/lqr.h \
 	src/core/regulator.c \
 	src/core/stage.c \
-	src/core/driver.c src/core/driver.h src/core/driver_view.c \
+	src/core/driver.c src/core/driver.h src/core/driver_classes.c src/core/driver_view.c \
 	src/core/driver_operator.c src/core/driver_micro.c src/core/driver_lqr.c src/core/driver_lua.c \
 	src/core/driver_exec.c \
 	src/core/quality.c \

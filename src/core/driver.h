@@ -3,7 +3,7 @@
  * functions, the sampling frame driver.c runs them in, and the power stage
  * that turns what a driver asks into a command.  One driver a file:
  * driver_operator.c, driver_micro.c, driver_lqr.c, driver_lua.c,
- * driver_exec.c; the table is driver.c's.
+ * driver_exec.c; the table is driver_classes.c's.
  */
 #ifndef EVSIM_DRIVER_H
 #define EVSIM_DRIVER_H
