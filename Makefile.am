@@ -23,10 +23,12 @@ src_core_libevsim_a_SOURCES = \
 	src/core/sim.h \
 	src/core/roadload.c src/core/roadload.h src/core/catmull_rom.h \
 	src/core/mass.c src/core/mass.h \
-	src/core/transmission.c src/core/transmission.h \
-	src/core/motor.c src/core/motor.h \
+	src/core/transmission.c src/core/transmission.h src/core/transmission_kinds.c \
+	src/core/gearbox.c src/core/cvt.c \
+	src/core/motor.c src/core/motor.h src/core/motor_kinds.c src/core/motor_series.c \
+	src/core/motor_shunt.c \
 	src/core/controller.c src/core/controller.h \
-	src/core/battery.c src/core/battery.h \
+	src/core/battery.c src/core/battery.h src/core/battery_kinds.c src/core/battery_lead_acid.c \
 	src/core/hybrid.c src/core/hybrid.h \
 	src/core/interp.c src/core/interp.h \
 	src/core/solve.c src/core/solve.h \
@@ -41,7 +43,8 @@ src_core_libevsim_a_SOURCES = \
 	src/core/design.c \
 	src/core/lqr.c src/core/lqr.h \
 	src/core/regulator.c \
-	src/core/stage.c \
+	src/core/stage.c src/core/stage.h src/core/stage_kinds.c src/core/stage_step.c \
+	src/core/stage_chopper.c src/core/kind_table.h \
 	src/core/driver.c src/core/driver.h src/core/driver_classes.c src/core/driver_view.c \
 	src/core/driver_operator.c src/core/driver_micro.c src/core/driver_lqr.c src/core/driver_lua.c \
 	src/core/driver_exec.c \
@@ -145,7 +148,8 @@ MODEL_TESTS = \
 	tests/test_lqr tests/test_quality tests/test_driver \
 	tests/test_session tests/test_ui tests/test_savefile tests/test_history \
 	tests/test_user_controller tests/test_property tests/test_fixed tests/test_solve \
-	tests/test_app_records tests/test_scenario
+	tests/test_app_records tests/test_scenario \
+	tests/test_kinds
 # tests/lqr_segment_ref: an independent simulation that controllers_cli.sh
 # holds `evsim lqr --segment` against (a helper, not a test of its own).
 check_PROGRAMS = $(MODEL_TESTS) tests/lqr_segment_ref
@@ -162,6 +166,9 @@ tests_test_mass_LDADD = $(TEST_LIBS)
 tests_test_transmission_SOURCES = tests/test_transmission.c tests/ensure.h
 tests_test_transmission_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_transmission_LDADD = $(TEST_LIBS)
+tests_test_kinds_SOURCES = tests/test_kinds.c tests/ensure.h tests/fixtures.c tests/fixtures.h
+tests_test_kinds_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_kinds_LDADD = $(TEST_LIBS)
 tests_test_motor_SOURCES = tests/test_motor.c tests/ensure.h tests/fixtures.c tests/fixtures.h
 tests_test_motor_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_motor_LDADD = $(TEST_LIBS)
@@ -177,7 +184,7 @@ tests_test_hybrid_LDADD = $(TEST_LIBS)
 tests_test_interp_SOURCES = tests/test_interp.c tests/ensure.h
 tests_test_interp_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_interp_LDADD = $(TEST_LIBS)
-tests_test_deck_SOURCES = tests/test_deck.c tests/ensure.h
+tests_test_deck_SOURCES = tests/test_deck.c tests/ensure.h tests/fixtures.c tests/fixtures.h
 tests_test_deck_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_deck_LDADD = $(TEST_LIBS)
 tests_test_schedule_SOURCES = tests/test_schedule.c tests/ensure.h

@@ -1,6 +1,9 @@
 /* fixtures.c - the reference vehicle for the unit tests. */
 #include "ensure.h"
 
+#include <stdio.h>
+#include <stdlib.h>
+
 #include <gsl/gsl_errno.h>
 
 #include "fixtures.h"
@@ -28,4 +31,26 @@ void fixture_model(const char *name, enum sim_compat compat, struct model *m)
     fixture_config(name, &cfg);
     cfg.program.compat = compat;
     assert_int_equal(model_build(m, &cfg), SIM_OK);
+}
+
+char *fixture_source_text(const char *path)
+{
+    const char *srcdir = getenv("EVSIM_SRCDIR");
+    char full[1024], *text;
+    FILE *f;
+    long n;
+
+    snprintf(full, sizeof full, "%s/%s", srcdir != NULL ? srcdir : ".", path);
+    f = fopen(full, "rb");
+    if (f == NULL)
+        fail_msg("cannot open %s", full);
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    rewind(f);
+    text = malloc((size_t)n + 1);
+    assert_non_null(text);
+    assert_int_equal(fread(text, 1, (size_t)n, f), (size_t)n);
+    text[n] = '\0';
+    fclose(f);
+    return text;
 }

@@ -12,4 +12,9 @@ void fixture_config(const char *name, struct sim_config *cfg);
 /* Build the models of the built-in deck `name` in the given mode. */
 void fixture_model(const char *name, enum sim_compat compat, struct model *m);
 
+/* The whole of a file of the source tree ($EVSIM_SRCDIR, or .), e.g.
+ * "man/evsim-deck.5", NUL-ended; the caller frees it.  Fails the test if it
+ * cannot be read. */
+char *fixture_source_text(const char *path);
+
 #endif

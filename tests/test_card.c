@@ -173,12 +173,12 @@ static void small_card_reads(void **state)
     (void)state;
     if (parse(text, &c, &s, &d) != SIM_OK)
         fail_msg("%s", first(&d));
-    assert_int_equal(c.trans.type, SIM_TRANS_CVT);
+    assert_string_equal(c.trans.kind->word, "cvt");
     ENSURE_NEAR(c.trans.cvt_eff_pct[0][0], 80.0, 0.0);
     ENSURE_NEAR(c.trans.cvt_eff_pct[0][9], 89.0, 0.0);
     ENSURE_NEAR(c.trans.cvt_eff_pct[1][19], 85.0, 0.0);
-    assert_int_equal(c.motor.type, SIM_MOTOR_SHUNT);
-    assert_int_equal(c.ctl.type, SIM_CTL_CHOPPER);
+    assert_string_equal(c.motor.kind->word, "shunt");
+    assert_string_equal(c.ctl.kind->word, "chopper");
     assert_false(c.hybrid.present);
     assert_int_equal(sim_schedule_count(s), 4);
     ENSURE_NEAR(sim_schedule_point_kmh(s, 0), 0.0, 0.0);

@@ -10,6 +10,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "deck_keys.h"
+#include "fixtures.h"
 #include "sim.h"
 
 static struct sim_diags diags;
@@ -55,19 +56,19 @@ static void reference_values(void **state)
     ENSURE_NEAR(c.vehicle.rolling_coefficient, 0.0105, 0.0);
     ENSURE_NEAR(c.vehicle.axle_ratio, 4.13, 0.0);
     ENSURE_NEAR(c.vehicle.max_speed_kmh, 112.0, 0.0);
-    assert_int_equal(c.trans.type, SIM_TRANS_GEARS);
+    assert_string_equal(c.trans.kind->word, "gears");
     assert_int_equal(c.trans.gears, 4);
     ENSURE_NEAR(c.trans.ratios[3], 0.88, 0.0);
     ENSURE_NEAR(c.trans.upshift_rpm, 1500.0, 0.0);
     ENSURE_NEAR(c.trans.downshift_rpm, 500.0, 0.0);
-    assert_int_equal(c.motor.type, SIM_MOTOR_SERIES);
+    assert_string_equal(c.motor.kind->word, "series");
     ENSURE_NEAR(c.motor.rated_kw, 6.0, 0.0);
     ENSURE_NEAR(c.motor.base_rpm, 3200.0, 0.0);
     ENSURE_NEAR(c.motor.max_current_a, 400.0, 0.0);
     assert_int_equal(c.motor.eff_rows, 10);
     ENSURE_NEAR(c.motor.eff_pct[0][0], 75.0, 0.0);
     ENSURE_NEAR(c.motor.eff_pct[9][29], 82.1, 0.0);
-    assert_int_equal(c.ctl.type, SIM_CTL_STEP);
+    assert_string_equal(c.ctl.kind->word, "step");
     assert_int_equal(c.ctl.steps, 5);
     ENSURE_NEAR(c.ctl.fractions[0], 0.167, 0.0);
     ENSURE_NEAR(c.ctl.resistances_ohm[4], 0.036, 0.0);
@@ -111,7 +112,7 @@ static void defaults_and_conveniences(void **state)
     assert_int_equal(parse(minimal, &c), SIM_OK);
     assert_int_equal(c.trans.gears, 4);
     ENSURE_NEAR(c.trans.ratios[2], 1.26, 0.0);
-    assert_int_equal(c.motor.type, SIM_MOTOR_SERIES);
+    assert_string_equal(c.motor.kind->word, "series");
     assert_false(c.hybrid.present);
     assert_int_equal(c.schedule.cycle, SIM_CYCLE_UDDS);
     ENSURE_NEAR(c.schedule.time_step_s, 1.0, 0.0);
@@ -259,22 +260,9 @@ static void corrupted_decks(void **state)
 /* evsim-deck(5) documents every key under its section's heading. */
 static void every_key_documented(void **state)
 {
-    const char *srcdir = getenv("EVSIM_SRCDIR");
-    char path[1024], *text;
-    FILE *f;
-    long n;
+    char *text = fixture_source_text("man/evsim-deck.5");
 
     (void)state;
-    snprintf(path, sizeof path, "%s/man/evsim-deck.5", srcdir != NULL ? srcdir : ".");
-    f = fopen(path, "rb");
-    assert_non_null(f);
-    fseek(f, 0, SEEK_END);
-    n = ftell(f);
-    rewind(f);
-    text = malloc((size_t)n + 1);
-    assert_int_equal(fread(text, 1, (size_t)n, f), (size_t)n);
-    text[n] = '\0';
-    fclose(f);
     for (size_t i = 0; i < deck_key_count; i++) {
         char heading[64], item[96];
         const char *sec, *next, *key;

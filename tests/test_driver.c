@@ -34,7 +34,7 @@ static void power_stages(void **state)
     (void)state;
     fixture_config("testbed.deck", &c);
     assert_int_equal(sim_config_power_stage(&c, 3, &o), SIM_OK);
-    assert_int_equal(o.ctl.type, SIM_CTL_STEP);
+    assert_string_equal(o.ctl.kind->word, "step");
     assert_int_equal(o.ctl.steps, 2);
     ENSURE_NEAR(o.ctl.fractions[0], 0.5, 0.0);
     ENSURE_NEAR(o.ctl.resistances_ohm[0], 0.009, 0.0);
@@ -42,7 +42,7 @@ static void power_stages(void **state)
     assert_int_equal(sim_config_power_stage(&c, 6, &o), SIM_OK);
     assert_memory_equal(&o.ctl, &c.ctl, sizeof c.ctl);
     assert_int_equal(sim_config_power_stage(&c, 256, &o), SIM_OK);
-    assert_int_equal(o.ctl.type, SIM_CTL_CHOPPER);
+    assert_string_equal(o.ctl.kind->word, "chopper");
     ENSURE_NEAR(o.ctl.chopper_resistance_ohm, 0.036, 0.0);
     assert_int_equal(sim_config_power_stage(&c, 7, &o), SIM_EDECK);
     /* From a chopper deck the steps' networks are built: R f^2. */
@@ -323,14 +323,14 @@ static void stage_mid_run(void **state)
     assert_int_equal(sim_set_power_stage(sim, 7), SIM_EDECK);
     assert_int_equal(sim_get_config(sim)->ctl.steps, 5);
     assert_int_equal(sim_set_power_stage(sim, 256), SIM_OK);
-    assert_int_equal(sim_get_config(sim)->ctl.type, SIM_CTL_CHOPPER);
+    assert_string_equal(sim_get_config(sim)->ctl.kind->word, "chopper");
     ENSURE_NEAR(sim_speed_kmh(sim), v, 0.0);
     ENSURE_NEAR(sim_time(sim), t, 0.0);
     cmd.motor_v = 40.0;
     assert_int_equal(sim_step(sim, 0.125, &cmd, &r), SIM_OK);
     assert_true(fabs(r.speed_kmh - v) < 1.0);
     assert_int_equal(sim_set_power_stage(sim, SIM_STAGE_DECK), SIM_OK);
-    assert_int_equal(sim_get_config(sim)->ctl.type, SIM_CTL_STEP);
+    assert_string_equal(sim_get_config(sim)->ctl.kind->word, "step");
     assert_int_equal(sim_get_config(sim)->ctl.steps, 5);
     sim_free(sim);
     sim_schedule_free(s);

@@ -160,7 +160,7 @@ static void energy_balance(void **state)
         ENSURE_REL(t.battery_kwh, t.motor_input_kwh + t.controller_loss_kwh, 1e-9);
         assert_true(t.motor_kwh < t.motor_input_kwh);
         assert_true(t.motor_kwh > 0.5 * t.motor_input_kwh);
-        if (c.ctl.type == SIM_CTL_STEP)
+        if (sim_stage_steps(&c) > 0)
             ENSURE_NEAR(t.controller_loss_kwh, 0.0, 0.0);
         else
             assert_true(t.controller_loss_kwh > 0.0);

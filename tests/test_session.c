@@ -159,7 +159,7 @@ static void hand_over_and_back(void **state)
     assert_int_equal(session_set_driver(s, &(struct sim_driver_spec){ .cls = MICRO, .variant = 3 }), SIM_OK);
     assert_ptr_equal(s->who.cls, MICRO);
     assert_int_equal(s->states, 256);
-    assert_int_equal(sim_get_config(s->sim)->ctl.type, SIM_CTL_CHOPPER);
+    assert_string_equal(sim_get_config(s->sim)->ctl.kind->word, "chopper");
     ENSURE_NEAR(sim_speed_kmh(s->sim), v, 0.0);
     ENSURE_NEAR(sim_time(s->sim), t, 0.0);
     ENSURE_NEAR(s->totals.discharge_pct, dis, 0.0);
@@ -171,7 +171,7 @@ static void hand_over_and_back(void **state)
     assert_int_equal(session_set_driver(s, &(struct sim_driver_spec){ .cls = NULL }), SIM_OK);
     assert_null(s->who.cls);
     assert_int_equal(s->states, SIM_STAGE_DECK);
-    assert_int_equal(sim_get_config(s->sim)->ctl.type, SIM_CTL_STEP);
+    assert_string_equal(sim_get_config(s->sim)->ctl.kind->word, "step");
     ENSURE_NEAR(sim_speed_kmh(s->sim), v, 0.0);
     /* The pedal is the notch nearest the controller's last command: a
      * brake of less than half a notch (12.5 %) rounds to off. */

@@ -44,28 +44,17 @@ static void motor_column(const struct dash_frame *f, const struct rect *c)
     const struct sim_record *r = &s->last;
     const struct sim_config *cfg = sim_get_config(s->sim);
     double limit = cfg->motor.max_current_a, frac = limit > 0.0 ? fabs(r->armature_a) / limit : 0.0;
+    struct sim_state st;
+    struct sim_gauge stage;
     char v[64];
 
     snprintf(v, sizeof v, "%.0f/%.0f A", fabs(r->armature_a), limit);
     bar_line(f, c, 0, "armature", frac, r->current_limited ? STYLE_BAR_ALARM
                                        : frac > 0.8 ? STYLE_BAR_WARN : STYLE_BAR, v);
-    if (cfg->ctl.type == SIM_CTL_STEP) {
-        snprintf(v, sizeof v, "%d of %d", r->step, cfg->ctl.steps);
-        bar_line(f, c, 1, "step", (double)r->step / cfg->ctl.steps, STYLE_BAR, v);
-    } else {
-        struct sim_state st;
-        double level;
-
-        sim_get_state(s->sim, &st);
-        level = st.motor_v_max > 0.0 ? fmin(r->motor_v / st.motor_v_max, 1.0) : 0.0;
-        snprintf(v, sizeof v, "%3.0f/255", level * 255.0);
-        bar_line(f, c, 1, "chopper", level, STYLE_BAR, v);
-    }
-    if (cfg->trans.type == SIM_TRANS_GEARS)
-        snprintf(v, sizeof v, "%d/%d %5.0f rpm", r->gear > 0 ? r->gear : 1, cfg->trans.gears,
-                 r->motor_rpm);
-    else
-        snprintf(v, sizeof v, "CVT %5.0f rpm", r->motor_rpm);
+    sim_get_state(s->sim, &st);
+    cfg->ctl.kind->gauge(cfg, r, st.motor_v_max, &stage);
+    bar_line(f, c, 1, stage.label, stage.fraction, STYLE_BAR, stage.value);
+    cfg->trans.kind->gear_text(cfg, r, v, sizeof v);
     line(c, 2, "gear", v);
     snprintf(v, sizeof v, "%4.1f V %5.2f kW", r->motor_v, r->motor_kw);
     line(c, 3, "motor", v);
@@ -83,12 +72,14 @@ static void motor_column(const struct dash_frame *f, const struct rect *c)
                                                                            : "by hand: out");
         line(c, 5, "clutch", v);
     }
-    if (s->states == SIM_STAGE_DECK && cfg->ctl.type == SIM_CTL_STEP)
-        snprintf(v, sizeof v, "deck, %d steps", cfg->ctl.steps);
-    else if (s->states == SIM_STAGE_DECK)
-        snprintf(v, sizeof v, "deck, chopper");
-    else
+    if (s->states == SIM_STAGE_DECK) {
+        char size[32];
+
+        cfg->ctl.kind->brief(cfg, size, sizeof size);
+        snprintf(v, sizeof v, "deck, %s", size);
+    } else {
         snprintf(v, sizeof v, "%d states", s->states);
+    }
     line(c, 6, "stage", v);
 }
 

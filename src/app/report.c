@@ -1,4 +1,5 @@
 /* report.c - the EVSIM report (Fig 12), its CSV trace and JSON summary. */
+#include <ctype.h>
 #include <math.h>
 #include <string.h>
 
@@ -23,10 +24,22 @@ const char *report_end_text(enum sim_end end)
     return "?";
 }
 
+/* A kind's title as the listing prints its words: in capitals. */
+static const char *capitals(const char *title, char *buf, size_t n)
+{
+    size_t i;
+
+    for (i = 0; title[i] != '\0' && i + 1 < n; i++)
+        buf[i] = (char)toupper((unsigned char)title[i]);
+    buf[i] = '\0';
+    return buf;
+}
+
 void report_constants(FILE *f, const struct sim_config *c, const struct sim_schedule *sched,
                       double dt)
 {
     struct sim_summary s;
+    char word[64], lines[1024];
 
     fprintf(f, "* * * E L E C T R I C   V E H I C L E   S I M U L A T I O N * * *\n\n");
     fprintf(f, "VEHICLE CONSTANTS ARE:\n");
@@ -42,37 +55,17 @@ void report_constants(FILE *f, const struct sim_config *c, const struct sim_sche
     fprintf(f, "    TIRE ROLLING RADIUS = %.3f METERS\n", c->vehicle.rolling_radius_m);
     fprintf(f, "    ROLLING COEFFICIENT = %.4f\n", c->vehicle.rolling_coefficient);
     fprintf(f, "    AXLE RATIO = %.2f\n", c->vehicle.axle_ratio);
-    fprintf(f, "    NUMBER FORWARD GEARS = %d\n",
-            c->trans.type == SIM_TRANS_GEARS ? c->trans.gears : 0);
+    fprintf(f, "    NUMBER FORWARD GEARS = %d\n", sim_transmission_gears(c));
     fprintf(f, "    MAXIMUM VELOCITY = %.0f KM/HR\n", c->vehicle.max_speed_kmh);
-    if (c->trans.type == SIM_TRANS_GEARS) {
-        fprintf(f, "FIXED SPEED TRANSMISSION VARIABLES ARE:\n");
-        fprintf(f, "    MOTOR UPSHIFT SPEED = %.0f RPM\n", c->trans.upshift_rpm);
-        fprintf(f, "    MOTOR DOWNSHIFT SPEED = %.0f RPM\n", c->trans.downshift_rpm);
-        fprintf(f, "    GEAR RATIOS =");
-        for (int i = 0; i < c->trans.gears; i++)
-            fprintf(f, " %.3f", c->trans.ratios[i]);
-        fprintf(f, "\n");
-    } else {
-        fprintf(f, "CONTINUOUSLY VARIABLE TRANSMISSION VARIABLES ARE:\n");
-        fprintf(f, "    POWER RATING = %.1f KW\n", c->trans.cvt_rated_kw);
-    }
+    c->trans.kind->report(c, lines, sizeof lines);
+    fputs(lines, f);
     fprintf(f, "MOTOR VARIABLES ARE:\n");
-    fprintf(f, "    MOTOR TYPE = %s\n", c->motor.type == SIM_MOTOR_SERIES ? "SERIES" : "SHUNT");
+    fprintf(f, "    MOTOR TYPE = %s\n", capitals(c->motor.kind->title, word, sizeof word));
     fprintf(f, "    RATED POWER = %.1f KW\n", c->motor.rated_kw);
     fprintf(f, "    BASE SPEED = %.0f RPM\n", c->motor.base_rpm);
     fprintf(f, "    MAX ARMATURE CURRENT = %.0f AMPS\n", c->motor.max_current_a);
-    if (c->ctl.type == SIM_CTL_STEP) {
-        fprintf(f, "%d STEP CONTROLLER VARIABLES ARE:\n", c->ctl.steps);
-        for (int i = 0; i < c->ctl.steps; i++)
-            fprintf(f, "    VOLTAGE FRACTION = %.3f   SOURCE IMPEDANCE = %.4f OHMS\n",
-                    c->ctl.fractions[i], c->ctl.resistances_ohm[i]);
-    } else {
-        fprintf(f, "CHOPPER CONTROLLER VARIABLES ARE:\n");
-        fprintf(f, "    SOURCE IMPEDANCE = %.4f OHMS\n", c->ctl.chopper_resistance_ohm);
-        fprintf(f, "    ASSUMED JUNCTION DROP = 1.5 VOLTS\n");
-        fprintf(f, "    ASSUMED RESISTIVE LOSSES = 3%%\n");
-    }
+    c->ctl.kind->report(c, lines, sizeof lines);
+    fputs(lines, f);
     fprintf(f, "BATTERY VARIABLES ARE:\n");
     fprintf(f, "    NOMINAL VOLTAGE = %.0f\n", c->battery.nominal_v);
     fprintf(f, "    BATTERY MASS = %.0f\n", c->battery.mass_kg);
@@ -81,7 +74,7 @@ void report_constants(FILE *f, const struct sim_config *c, const struct sim_sche
         fprintf(f, "    HYBRID/MOTOR SPEED RATIO = %.3f\n", c->hybrid.speed_ratio);
         fprintf(f, "    COUPLING EFFICIENCY = %.1f%%\n", c->hybrid.coupling_pct);
         fprintf(f, "    ENGAGEMENT SPEED = %.1f KM/HR\n", c->hybrid.engage_kmh);
-        if (c->trans.type == SIM_TRANS_GEARS)
+        if (sim_transmission_gears(c) > 0)
             fprintf(f, "    TRANSMISSION POSITION = %d GEAR\n", c->hybrid.gear);
     }
     fprintf(f, "\nSYSTEM %s OPTION SELECTED\n",

@@ -240,19 +240,18 @@ void session_play(struct session *s, const struct session_event *events, size_t 
 
 int session_pedal_notches(const struct session *s)
 {
-    const struct sim_config *c = sim_get_config(s->sim);
+    int steps = sim_stage_steps(sim_get_config(s->sim));
 
-    return c->ctl.type == SIM_CTL_STEP ? c->ctl.steps : PEDAL_CHOPPER_NOTCHES;
+    return steps > 0 ? steps : PEDAL_CHOPPER_NOTCHES;
 }
 
 /* Your command: the pedal's notch as the stage in use realises it. */
 static void pedal_command(const struct session *s, struct sim_command *cmd)
 {
-    const struct sim_config *c = sim_get_config(s->sim);
     int notch = s->pedal > 0 ? s->pedal : 0;
 
     memset(cmd, 0, sizeof *cmd);
-    if (c->ctl.type == SIM_CTL_STEP) {
+    if (sim_stage_steps(sim_get_config(s->sim)) > 0) {
         cmd->step = notch;
     } else {
         struct sim_state st;
@@ -344,7 +343,7 @@ static double command_fraction(const struct session *s)
 {
     const struct sim_config *c = sim_get_config(s->sim);
 
-    if (c->ctl.type == SIM_CTL_STEP)
+    if (sim_stage_steps(c) > 0)
         return s->cmd.step > 0 ? c->ctl.fractions[s->cmd.step - 1] : 0.0;
     {
         struct sim_state st;
@@ -360,9 +359,9 @@ static int notch_for(const struct session *s, double fraction)
     const struct sim_config *c = sim_get_config(s->sim);
     int best = 0;
 
-    if (c->ctl.type != SIM_CTL_STEP)
+    if (sim_stage_steps(c) == 0)
         return (int)lround(fraction * PEDAL_CHOPPER_NOTCHES);
-    for (int k = 1; k <= c->ctl.steps; k++) {
+    for (int k = 1; k <= sim_stage_steps(c); k++) {
         double fb = best > 0 ? c->ctl.fractions[best - 1] : 0.0;
 
         if (fabs(c->ctl.fractions[k - 1] - fraction) < fabs(fb - fraction))
@@ -476,14 +475,14 @@ bool session_pedal_set(struct session *s, double fraction)
 
 bool session_pedal_digit(struct session *s, int digit)
 {
-    const struct sim_config *c = sim_get_config(s->sim);
+    bool stepped = sim_stage_steps(sim_get_config(s->sim)) > 0;
     int top = session_pedal_notches(s);
 
     if (!at_the_pedal(s))
         return false;
-    if (c->ctl.type == SIM_CTL_STEP && top <= 9)
+    if (stepped && top <= 9)
         pedal_to(s, digit < top ? digit : top);
-    else if (c->ctl.type == SIM_CTL_STEP)
+    else if (stepped)
         pedal_to(s, (int)lround(digit / 9.0 * top));
     else
         pedal_to(s, (int)lround(digit / 10.0 * top));

@@ -17,6 +17,7 @@ static void print_summary(const struct run_setup *setup)
     const struct loaded_deck *d = &setup->deck;
     const struct sim_config *c = &d->cfg;
     struct sim_summary s;
+    char line[400];
 
     if (sim_config_summary(c, &s) != SIM_OK) {
         say_error("%s: out of memory", d->name);
@@ -32,35 +33,20 @@ static void print_summary(const struct run_setup *setup)
         printf(" (engine %.1f kg)", s.engine_mass_kg);
     printf(", payload %.0f kg (half carried)\n", c->vehicle.payload_kg);
     printf("  motor         %s, %.1f kW rated at %.0f rpm, %.1f kW maximum, %.0f A\n",
-           c->motor.type == SIM_MOTOR_SERIES ? "series" : "shunt", c->motor.rated_kw,
+           c->motor.kind->title, c->motor.rated_kw,
            c->motor.base_rpm, s.max_motor_kw, c->motor.max_current_a);
-    if (c->ctl.type == SIM_CTL_STEP) {
-        printf("  controller    %d-step battery switching:", c->ctl.steps);
-        for (int i = 0; i < c->ctl.steps; i++)
-            printf(" %.1f", c->ctl.fractions[i] * s.pack_voltage_v);
-        printf(" V at rest\n");
-    } else {
-        printf("  controller    chopper, %.4f ohm source\n", c->ctl.chopper_resistance_ohm);
-    }
+    c->ctl.kind->summary(c, s.pack_voltage_v, line, sizeof line);
+    printf("  controller    %s\n", line);
     printf("  battery       %.0f V nominal, %.0f kg: %.1f V at rest, %.1f Ah at 80 A per "
            "module (%.0f C), %.1f kWh, %.4f ohm\n",
            c->battery.nominal_v, c->battery.mass_kg, s.pack_voltage_v, s.pack_capacity_ah,
            c->env.temperature_c, s.pack_energy_kwh, s.pack_resistance_ohm);
-    if (c->trans.type == SIM_TRANS_GEARS) {
-        printf("  transmission  %d gears", c->trans.gears);
-        for (int i = 0; i < c->trans.gears; i++)
-            printf(" %.2f", c->trans.ratios[i]);
-        printf(", axle %.2f, shift up %.0f / down %.0f rpm\n", c->vehicle.axle_ratio,
-               c->trans.upshift_rpm, c->trans.downshift_rpm);
-    } else {
-        printf("  transmission  CVT, %.1f kW rated, %d speed ratios %.2f to %.2f, axle %.2f\n",
-               c->trans.cvt_rated_kw, c->trans.cvt_rows, c->trans.cvt_speed_ratios[0],
-               c->trans.cvt_speed_ratios[c->trans.cvt_rows - 1], c->vehicle.axle_ratio);
-    }
+    c->trans.kind->summary(c, line, sizeof line);
+    printf("  transmission  %s\n", line);
     if (c->hybrid.present) {
         printf("  hybrid        engine ratio %.3f, coupling %.1f %%, engages at %.1f km/h",
                c->hybrid.speed_ratio, c->hybrid.coupling_pct, c->hybrid.engage_kmh);
-        if (c->trans.type == SIM_TRANS_GEARS)
+        if (sim_transmission_gears(c) > 0)
             printf(", gears 1 to %d", c->hybrid.gear);
         printf("\n");
     } else {

@@ -1,10 +1,34 @@
 /*
- * battery.h - the lead-acid battery (report ch. II, Eq 48-58): capacity with
- * current and temperature, discharge with load history, resistance and
- * voltage, all scaled from the report's six-volt, 29 kg golf-cart module.
+ * battery.h - what every kind of battery does (battery_lead_acid.c; the table
+ * is battery_kinds.c's), and the lead-acid battery's fits (report ch. II,
+ * Eq 48-58): capacity with current and temperature, discharge with load
+ * history, resistance and voltage, all scaled from the report's six-volt,
+ * 29 kg golf-cart module.
  */
 #ifndef EVSIM_BATTERY_H
 #define EVSIM_BATTERY_H
+
+#include "sim.h"
+
+struct model;
+
+/* What a kind of battery does.  The run keeps its charge drawn (Ah of the
+ * current the kind reckons in) and the discharge fraction (0 full, 1
+ * empty) that the kind makes of it.  Every operation is set. */
+struct sim_battery_ops {
+    /* No-load pack voltage at discharge fraction df, V. */
+    double (*open_circuit_v)(const struct model *m, double df);
+    /* The current the kind reckons its charge in for pack current i_b, A. */
+    double (*reckoned_a)(const struct model *m, double i_b);
+    /* The discharge fraction after ah (reckoned Ah) in t_s s, now drawing
+     * rate_a (reckoned A); 0 before any time has passed. */
+    double (*discharge)(const struct model *m, double ah, double t_s, double rate_a);
+    /* The factor on the deck's source resistances at the run's temperature
+     * (1 at the 25 C they are given at). */
+    double (*resistance_factor)(const struct model *m);
+    /* `check`'s figures of the pack (sim_summary's pack_*, modules). */
+    void (*summary)(const struct model *m, struct sim_summary *out);
+};
 
 /* Eq 48's quadratic has its minimum here (0.633 / (2 * 9.13e-4) A); above it
  * the fit would give capacity back, so the current is held at this value. */

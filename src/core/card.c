@@ -344,8 +344,9 @@ static bool read_vehicle(struct card *c, struct sim_config *cfg)
     cfg->vehicle.rolling_coefficient = v[1];
     cfg->vehicle.axle_ratio = v[2];
     cfg->vehicle.max_speed_kmh = v[4];
+    /* IS: the count of gears, or 0 for a CVT. */
+    cfg->trans.kind = sim_transmission_kind_card(is > 0 ? 1 : 0);
     if (is > 0) {
-        cfg->trans.type = SIM_TRANS_GEARS;
         cfg->trans.gears = is;
         begin_n(c, 4);
         if (!read_list(c, cfg->trans.ratios, is))
@@ -358,7 +359,6 @@ static bool read_vehicle(struct card *c, struct sim_config *cfg)
     } else {
         int rows;
 
-        cfg->trans.type = SIM_TRANS_CVT;
         begin_n(c, 4);
         if (!read_list(c, v, 2) || !whole(c, v[1], "ITSTP", 1, SIM_CVT_MAX_ROWS, &rows))
             return false;
@@ -380,7 +380,7 @@ static bool read_vehicle(struct card *c, struct sim_config *cfg)
         card_error(c, "MTYP is %g; expected 0 (shunt) or 1 (series)", v[0]);
         return false;
     }
-    cfg->motor.type = v[0] == 0.0 ? SIM_MOTOR_SHUNT : SIM_MOTOR_SERIES;
+    cfg->motor.kind = sim_motor_kind_card((int)v[0]);
     cfg->motor.k_star = v[1];
     cfg->motor.armature_ohm = v[2];
     cfg->motor.field_ohm = v[3];
@@ -410,8 +410,9 @@ static bool read_power(struct card *c, struct sim_config *cfg)
     begin_n(c, 10);
     if (!read_list(c, v, 1) || !whole(c, v[0], "CTYP", 1, 2, &ctyp))
         return false;
+    cfg->ctl.kind = sim_stage_kind_card(ctyp);
     if (ctyp == 1) {
-        cfg->ctl.type = SIM_CTL_STEP;
+        /* The card deck's step controller: ICSTP, then its fractions and resistances. */
         begin_n(c, 11);
         if (!read_list(c, v, 1) || !whole(c, v[0], "ICSTP", 1, SIM_MAX_STEPS, &steps))
             return false;
@@ -424,7 +425,6 @@ static bool read_power(struct card *c, struct sim_config *cfg)
             cfg->ctl.resistances_ohm[i] = v[steps + i];
         }
     } else {
-        cfg->ctl.type = SIM_CTL_CHOPPER;
         begin_n(c, 12);
         if (!read_list(c, v, 1))
             return false;

@@ -6,6 +6,9 @@
 
 #include "config.h"
 #include "diag.h"
+#include "motor.h"
+#include "stage.h"
+#include "transmission.h"
 
 void sim_config_default(struct sim_config *cfg)
 {
@@ -24,6 +27,10 @@ void sim_config_default(struct sim_config *cfg)
     cfg->env.gust_period_s = 30.0;
     cfg->hybrid.engine_mass_kg = 10.0;        /* the listing's HM */
     cfg->hybrid.fuel_l_per_kwh = 0.56;        /* ch. II, Ref 23 */
+    cfg->motor.kind = sim_motor_kind_at(0);   /* a deck must name them; the first until then */
+    cfg->ctl.kind = sim_stage_kind_at(0);
+    cfg->trans.kind = sim_transmission_kind_at(0);
+    cfg->battery.kind = sim_battery_kind_at(0);   /* the report's, unless a deck names another */
     cfg->schedule.cycle = SIM_CYCLE_UDDS;     /* the report's FUDS */
     cfg->schedule.cruise_s = 3600.0;
     cfg->schedule.cruise_ramp_kmh_s = 3.0;
@@ -87,17 +94,16 @@ bool config_when_holds(const struct sim_config *cfg, enum deck_when when)
     case WHEN_ALWAYS:
         return true;
     case WHEN_GEARS:
-        return cfg->trans.type == SIM_TRANS_GEARS;
     case WHEN_CVT:
-        return cfg->trans.type == SIM_TRANS_CVT;
+        return cfg->trans.kind->ops->keys == when;
     case WHEN_STEP:
-        return cfg->ctl.type == SIM_CTL_STEP;
     case WHEN_CHOPPER:
-        return cfg->ctl.type == SIM_CTL_CHOPPER;
+        return cfg->ctl.kind->ops->keys == when;
     case WHEN_HYBRID:
         return cfg->hybrid.present;
     case WHEN_HYBRID_GEARS:
-        return cfg->hybrid.present && cfg->trans.type == SIM_TRANS_GEARS;
+        /* The engine's gear is the gearbox's to name, however many it has. */
+        return cfg->hybrid.present && cfg->trans.kind->ops->keys == WHEN_GEARS;
     case WHEN_DESIGN:
         return cfg->program.option == SIM_PROGRAM_DESIGN;
     case WHEN_CRUISE:
@@ -111,8 +117,11 @@ bool config_when_holds(const struct sim_config *cfg, enum deck_when when)
 /* The word a choice key holds. */
 static const char *choice_word(const struct sim_config *cfg, const struct deck_key *k)
 {
-    int v = *(const int *)((const char *)cfg + k->offset);
+    int v;
 
+    if (k->kind == DECK_KIND)
+        return k->kinds->word_of(cfg);
+    v = *(const int *)((const char *)cfg + k->offset);
     for (const struct deck_choice *c = k->choices; c->word != NULL; c++) {
         if (c->value == v)
             return c->word;
@@ -120,21 +129,40 @@ static const char *choice_word(const struct sim_config *cfg, const struct deck_k
     return "?";
 }
 
+/* The word a condition wants its key to hold: the word of the kind whose
+ * own keys it reads (a gearbox's for the engine's gear too), or a choice's. */
+static const char *wanted_word(enum deck_when when)
+{
+    static const char *const choices[] = {
+        [WHEN_DESIGN] = "design", [WHEN_CRUISE] = "cruise", [WHEN_FILE] = "file",
+    };
+    enum deck_when own = when == WHEN_HYBRID_GEARS ? WHEN_GEARS : when;
+    const struct sim_transmission_kind *t;
+    const struct sim_stage_kind *s;
+
+    for (size_t i = 0; (t = sim_transmission_kind_at(i)) != NULL; i++) {
+        if (t->ops->keys == own)
+            return t->word;
+    }
+    for (size_t i = 0; (s = sim_stage_kind_at(i)) != NULL; i++) {
+        if (s->ops->keys == own)
+            return s->word;
+    }
+    return (size_t)when < sizeof choices / sizeof choices[0] && choices[when] != NULL
+               ? choices[when]
+               : "?";
+}
+
 void config_when_text(const struct sim_config *cfg, enum deck_when when, char *buf, size_t size)
 {
-    static const char *const wanted[] = {
-        [WHEN_GEARS] = "gears",   [WHEN_CVT] = "cvt",       [WHEN_STEP] = "step",
-        [WHEN_CHOPPER] = "chopper", [WHEN_DESIGN] = "design", [WHEN_CRUISE] = "cruise",
-        [WHEN_FILE] = "file",     [WHEN_HYBRID_GEARS] = "gears",
-    };
     const struct deck_key *k = config_when_key(when);
 
     if (when == WHEN_HYBRID) {
         snprintf(buf, size, "the deck has a [hybrid] section");
-    } else if (when == WHEN_HYBRID_GEARS && cfg->trans.type == SIM_TRANS_GEARS) {
+    } else if (when == WHEN_HYBRID_GEARS && cfg->trans.kind->ops->keys == WHEN_GEARS) {
         snprintf(buf, size, "the deck has a [hybrid] section");
     } else if (k != NULL) {
-        snprintf(buf, size, "[%s] %s = %s (it is %s)", k->section, k->name, wanted[when],
+        snprintf(buf, size, "[%s] %s = %s (it is %s)", k->section, k->name, wanted_word(when),
                  choice_word(cfg, k));
     } else {
         snprintf(buf, size, "never");
@@ -167,45 +195,39 @@ static int first_out_of_order(const double *a, int n, int direction)
     return 0;
 }
 
+/* A kind's problem, told as a key of its section. */
+struct kind_report_ctx {
+    config_report_fn report;
+    void *ctx;
+    const char *section;
+};
+
+static void kind_report(void *ctx, const char *key, const char *text)
+{
+    const struct kind_report_ctx *k = ctx;
+
+    k->report(k->ctx, deck_key_find(k->section, key), text);
+}
+
 void config_check(const struct sim_config *cfg, config_report_fn report, void *ctx)
 {
     const struct sim_transmission *t = &cfg->trans;
     const struct sim_motor *m = &cfg->motor;
-    int i;
+    struct kind_report_ctx kr_trans = { report, ctx, "transmission" };
+    struct kind_report_ctx kr_motor = { report, ctx, "motor" };
+    int i, gears = sim_transmission_gears(cfg);
 
-    if (t->type == SIM_TRANS_GEARS) {
-        i = first_out_of_order(t->ratios, t->gears, -1);
-        if (i > 0)
-            reportf(report, ctx, "transmission", "gear_ratios",
-                    "ratios must fall from first gear to top gear: %g after %g", t->ratios[i],
-                    t->ratios[i - 1]);
-        if (t->upshift_rpm <= t->downshift_rpm)
-            reportf(report, ctx, "transmission", "upshift_rpm",
-                    "%g rpm is not above downshift_rpm (%g rpm); the gearbox would hunt",
-                    t->upshift_rpm, t->downshift_rpm);
-    } else {
-        i = first_out_of_order(t->cvt_speed_ratios, t->cvt_rows, 1);
-        if (i > 0)
-            reportf(report, ctx, "transmission", "speed_ratios",
-                    "speed ratios must increase: %g after %g", t->cvt_speed_ratios[i],
-                    t->cvt_speed_ratios[i - 1]);
-    }
+    t->kind->ops->check(t, kind_report, &kr_trans);
     i = first_out_of_order(m->eff_rpm, m->eff_rows, 1);
     if (i > 0)
         reportf(report, ctx, "motor", "efficiency_speeds_rpm",
                 "speeds must increase: %g after %g", m->eff_rpm[i], m->eff_rpm[i - 1]);
-    if (m->type == SIM_MOTOR_SHUNT && m->base_rpm * m->k_star >= m->field_ohm)
-        reportf(report, ctx, "motor", "k_star_ohm_per_rpm",
-                "a shunt motor with this k* is past its no-load speed at its base speed "
-                "(n k* = %g ohm is not below R_f = %g ohm)",
-                m->base_rpm * m->k_star, m->field_ohm);
-    if (cfg->ctl.type == SIM_CTL_STEP) {
-        i = first_out_of_order(cfg->ctl.fractions, cfg->ctl.steps, 1);
-        if (i > 0)
-            reportf(report, ctx, "controller", "voltage_fractions",
-                    "fractions must increase from the first step: %g after %g",
-                    cfg->ctl.fractions[i], cfg->ctl.fractions[i - 1]);
-    }
+    m->kind->ops->check(m, kind_report, &kr_motor);
+    i = first_out_of_order(cfg->ctl.fractions, sim_stage_steps(cfg), 1);
+    if (i > 0)
+        reportf(report, ctx, "controller", "voltage_fractions",
+                "fractions must increase from the first step: %g after %g",
+                cfg->ctl.fractions[i], cfg->ctl.fractions[i - 1]);
     if (cfg->env.grade_points % 2 != 0)
         reportf(report, ctx, "environment", "grade_profile_km_pct",
                 "%d values; expected pairs of distance (km) and grade (%%)",
@@ -226,9 +248,9 @@ void config_check(const struct sim_config *cfg, config_report_fn report, void *c
             break;
         }
     }
-    if (cfg->hybrid.present && t->type == SIM_TRANS_GEARS && cfg->hybrid.gear > t->gears)
+    if (cfg->hybrid.present && gears > 0 && cfg->hybrid.gear > gears)
         reportf(report, ctx, "hybrid", "gear", "gear %d, but the gearbox has %d gears",
-                cfg->hybrid.gear, t->gears);
+                cfg->hybrid.gear, gears);
 }
 
 /* sim_config_validate: each key's presence and range, then config_check. */
@@ -298,6 +320,10 @@ enum sim_status sim_config_validate(const struct sim_config *cfg, struct sim_dia
             n = strcmp(k->section, "motor") == 0 ? cfg->motor.eff_rows : cfg->trans.cvt_rows;
             if (n >= 1 && n <= k->max_count)
                 check_values(k, (const double *)f, n * k->cols, diags);
+            break;
+        case DECK_KIND:
+            if (k->kinds->word_of(cfg) == NULL)
+                diag_add(diags, 0, k->section, k->name, "missing; expected %s", k->what);
             break;
         case DECK_CHOICE:
         case DECK_PATH:

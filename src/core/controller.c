@@ -5,39 +5,19 @@
 
 #define CTL_STEP_MAX_ITER 200   /* the listing's drop iteration contracts by R_m/(R + C) < 1 */
 
-/* Armature (plus, for a shunt motor, field) current per volt at speed rpm:
- * the motor seen from its supply as a conductance (Eq 32, 35-36). */
-static double supply_conductance(const struct motor_model *m, double rpm, bool with_field)
-{
-    double c = rpm * m->k_star;
-    double g;
-
-    if (m->type == SIM_MOTOR_SERIES)
-        return 1.0 / (m->r_a + m->r_f + c);
-    g = c >= m->r_f ? 0.0 : (1.0 - c / m->r_f) / m->r_a;
-    return with_field ? g + 1.0 / m->r_f : g;
-}
-
-/* Current the supply carries for the motor: the armature current, and for a
- * shunt motor its field current as well. */
-static double supply_current(const struct motor_model *m, const struct motor_point *pt)
-{
-    return m->type == SIM_MOTOR_SHUNT ? pt->i_a + pt->i_f : pt->i_a;
-}
-
 /* The motor point on step `step` without the efficiency map. */
 static void step_point_raw(const struct step_stage *st, const struct motor_model *m, int step,
                            double rpm, double vb0, double i_start, bool listing,
                            struct ctl_point *out)
 {
     double f = st->fraction[step], r = st->r_src[step];
-    double n = m->type == SIM_MOTOR_SHUNT && rpm < CTL_SHUNT_MIN_RPM ? CTL_SHUNT_MIN_RPM : rpm;
+    double floor = m->dc->step_min_rpm, n = rpm < floor ? floor : rpm;
     double v;
 
     if (!listing) {
         /* V = f V_B0 - g V R has the closed-form fixed point below; the
          * physics also carries a shunt field's current through the network. */
-        v = f * vb0 / (1.0 + supply_conductance(m, n, true) * r);
+        v = f * vb0 / (1.0 + m->dc->supply_conductance(m, n) * r);
         motor_at_voltage(m, n, v, &out->motor);
     } else {
         /* The listing starts from the previous step's current and stops
@@ -54,7 +34,7 @@ static void step_point_raw(const struct step_stage *st, const struct motor_model
         }
     }
     out->step = step;
-    out->battery_a = f * (listing ? out->motor.i_a : supply_current(m, &out->motor));
+    out->battery_a = f * (listing ? out->motor.i_a : out->motor.i_supply);
     out->battery_w = out->motor.p_in_w;
     out->current_limited = false;
     out->voltage_limited = false;
@@ -114,7 +94,7 @@ void ctl_step_select(const struct step_stage *st, const struct motor_model *m, d
 double ctl_chopper_max_v(const struct motor_model *m, double rpm, double vb0, double r_src,
                          bool *current_limit)
 {
-    double g = supply_conductance(m, rpm, true);
+    double g = m->dc->supply_conductance(m, rpm);
     double v_volt = fmax((vb0 - CTL_CHOPPER_JUNCTION_V) / (1.0 + CTL_CHOPPER_RESISTIVE + g * r_src),
                          0.0);
     double v_cur = motor_voltage_for_current(m, rpm, m->max_current_a);
@@ -143,7 +123,7 @@ void ctl_chopper_at_voltage(const struct motor_model *m, double rpm, double vb0,
     motor_output(m, &out->motor);
     out->step = -1;
     /* Eq 44 with Eq 45's E_a ~ V_M: the chopper draws (V_M + 1.5 + 0.03 V_M) I_M. */
-    i_m = supply_current(m, &out->motor);
+    i_m = out->motor.i_supply;
     p_b = ((1.0 + CTL_CHOPPER_RESISTIVE) * v + CTL_CHOPPER_JUNCTION_V) * i_m;
     disc = fmax(vb0 * vb0 - 4.0 * r_src * p_b, 0.0);
     /* The smaller root of R_B I^2 - V_B0 I + P_B = 0, in the form that does
@@ -208,89 +188,52 @@ int ctl_chopper_for_power(const struct motor_model *m, double rpm,
     return 0;
 }
 
-/* VCHOP as docs/design.md §12.6 reads it.  The needed no-load pack voltage is compared
- * with the pack's; the shunt branch compares the motor voltage directly. */
+/* VCHOP as docs/design.md §12.6 reads it: each motor kind's branch finds the point
+ * for the request (motor_vchop); exact delivery when neither limit holds,
+ * else the point at the limit that holds. */
 void ctl_chopper_listing(const struct motor_model *m, double rpm, double vb0, double r_src,
                          double p_req_w, struct ctl_point *out, bool *exact)
 {
-    double c = rpm * m->k_star, r = m->r_a + m->r_f;
     double eta = motor_eff_pct(m, rpm, p_req_w) / 100.0;
-    double e, i, v, vmax;
+    struct motor_vchop q;
     bool limited = false;
 
     out->step = -1;
     out->current_limited = false;
     out->voltage_limited = false;
     *exact = false;
-    if (m->type == SIM_MOTOR_SERIES) {
-        if (c <= 0.0) {
-            /* At rest a series motor converts no power (Eq 33). */
-            motor_at_voltage(m, rpm, 0.0, &out->motor);
-            out->battery_a = 0.0;
-            out->battery_w = 0.0;
-            return;
-        }
-        e = fmax(p_req_w, p_req_w * c / (eta * (c + r)));
-        i = sqrt(e / c);
-        v = i * (r_src + 1.03 * (r + c)) + CTL_CHOPPER_JUNCTION_V;
-        vmax = m->max_current_a * (r_src + 1.03 * (r + c)) + CTL_CHOPPER_JUNCTION_V;
-    } else {
-        if (c >= m->r_f) {
-            /* Above no-load speed the shunt formulas have no real root. */
-            motor_at_voltage(m, rpm, 0.0, &out->motor);
-            out->battery_a = 0.0;
-            out->battery_w = 0.0;
-            out->voltage_limited = true;
-            return;
-        }
-        e = fmax(p_req_w, p_req_w / eta * c / (m->r_f + m->r_a * m->r_f / (m->r_f - c)));
-        v = sqrt(e * m->r_a * m->r_f * m->r_f / (c * (m->r_f - c)));
-        vmax = m->max_current_a * m->r_a * m->r_f / (m->r_f - c);
-        i = e * m->r_f / (v * c);
+    if (!m->dc->vchop_demand(m, rpm, r_src, p_req_w, eta, &q)) {
+        motor_at_voltage(m, rpm, 0.0, &out->motor);
+        out->battery_a = 0.0;
+        out->battery_w = 0.0;
+        out->voltage_limited = q.voltage_bound;
+        return;
     }
-    if (v > vmax) {
+    if (q.v > q.vmax) {
         limited = true;
-        v = vmax;
-        i = m->max_current_a;
+        q.v = q.vmax;
+        q.i = m->max_current_a;
     }
-    if (v <= vb0 && !limited) {
+    if (q.v <= vb0 && !limited) {
         *exact = true;
-        out->motor.rpm = rpm;
-        out->motor.v = m->type == SIM_MOTOR_SERIES ? i * (r + c) : v;
-        out->motor.i_a = i;
-        out->motor.i_f = m->type == SIM_MOTOR_SERIES ? i : v / m->r_f;
-        out->motor.ea_ia_w = e;
+        m->dc->vchop_point(m, rpm, &q, &out->motor);
         out->motor.p_in_w = p_req_w / eta;
         out->motor.eff_pct = eta * 100.0;
         out->motor.p_out_w = p_req_w;
-        out->battery_a = i;
+        out->battery_a = q.i;
         out->battery_w = out->motor.p_in_w;
         return;
     }
-    if (v > vb0) {
-        v = vb0;
+    if (q.v > vb0) {
+        q.v = vb0;
         out->voltage_limited = true;
     } else {
         out->current_limited = true;
     }
-    if (m->type == SIM_MOTOR_SERIES) {
-        i = (v - CTL_CHOPPER_JUNCTION_V) / (r_src + 1.03 * (r + c));
-        e = c * i * i;
-    } else {
-        e = c * v * v * (1.0 - c / m->r_f) / (m->r_a * m->r_f);
-        i = e * m->r_f / (c * v);
-    }
-    out->motor.rpm = rpm;
-    out->motor.v = m->type == SIM_MOTOR_SERIES ? i * (r + c) : v;
-    out->motor.i_a = i;
-    out->motor.i_f = m->type == SIM_MOTOR_SERIES ? i : v / m->r_f;
-    out->motor.ea_ia_w = e;
-    out->motor.eff_pct = motor_eff_pct(m, rpm, e);
-    if (m->type == SIM_MOTOR_SERIES)
-        out->motor.p_in_w = e + i * i * r;
-    else
-        out->motor.p_in_w = e + i * i * m->r_a + v * v / m->r_f;
-    out->motor.p_out_w = fmin(out->motor.eff_pct / 100.0 * out->motor.p_in_w, e);
-    out->battery_a = i;
+    m->dc->vchop_at(m, rpm, r_src, &q);
+    m->dc->vchop_point(m, rpm, &q, &out->motor);
+    out->motor.eff_pct = motor_eff_pct(m, rpm, q.e);
+    out->motor.p_out_w = fmin(out->motor.eff_pct / 100.0 * out->motor.p_in_w, q.e);
+    out->battery_a = q.i;
     out->battery_w = out->motor.p_in_w;
 }

@@ -13,7 +13,8 @@
 #include "solve.h"
 
 /* VSTEP evaluates a shunt motor at no less than this speed (rpm): at rest its
- * full-field armature current would be V / R_a, far past any limit. */
+ * full-field armature current would be V / R_a, far past any limit.  The
+ * shunt kind gives it as its step_min_rpm. */
 #define CTL_SHUNT_MIN_RPM 1000.0
 
 /* VSTEP takes the first step whose power reaches this share of the power
@@ -36,7 +37,8 @@ struct step_stage {
 /* A controller's answer: the motor point and what the battery delivers. */
 struct ctl_point {
     struct motor_point motor;
-    int step;                 /* step-voltage: 0-based step in use; chopper: -1 */
+    int step;                 /* the stage's state in use, 0-based (a step); -1 for a stage
+                                 without states (a chopper) */
     double battery_a;         /* I_B, pack current */
     double battery_w;         /* pack terminal output V_B I_B */
     bool current_limited;     /* the maximum armature current bounded the point */

@@ -400,6 +400,26 @@ static void read_choice(struct deck_state *st, const struct deck_key *k, char *v
         diag_key(st, k, "expected one of: %s; got '%.40s'", words, value);
 }
 
+/* A kind: the row of its table whose word this is. */
+static void read_kind(struct deck_state *st, const struct deck_key *k, char *value)
+{
+    char words[160] = "";
+    const char *w;
+
+    trim(value);
+    if (k->kinds->set(st->cfg, value))
+        return;
+    for (size_t i = 0; (w = k->kinds->word_at(i)) != NULL; i++) {
+        size_t used = strlen(words);
+
+        snprintf(words + used, sizeof words - used, "%s%s", used ? ", " : "", w);
+    }
+    if (value[0] == '\0')
+        diag_key(st, k, "no value; expected one of: %s", words);
+    else
+        diag_key(st, k, "expected one of: %s; got '%.40s'", words, value);
+}
+
 static void read_list(struct deck_state *st, const struct deck_key *k, char *value)
 {
     char *tokens[DECK_MAX_TOKENS];
@@ -497,6 +517,9 @@ static void read_value(struct deck_state *st, const struct deck_key *k, char *va
         break;
     case DECK_CHOICE:
         read_choice(st, k, value);
+        break;
+    case DECK_KIND:
+        read_kind(st, k, value);
         break;
     case DECK_LIST:
         read_list(st, k, value);

@@ -10,29 +10,23 @@
 /* Scalar numbers: [lo, hi] or with open ends. */
 #define NUM(sec, key, field, lo, lo_open, hi, hi_open, unit, when, req, what)                \
     { sec, key, DECK_NUMBER, OFF(field), 0, lo, hi, lo_open, hi_open, 0, 0, unit, NULL, when,  \
-      req, what }
+      req, what, NULL }
 #define INT(sec, key, field, lo, hi, when, req, what)                                          \
     { sec, key, DECK_INTEGER, OFF(field), 0, lo, hi, false, false, 0, 0, "", NULL, when, req,  \
-      what }
+      what, NULL }
 #define CHOICE(sec, key, field, words, when, req, what)                                        \
     { sec, key, DECK_CHOICE, OFF(field), 0, 0, 0, false, false, 0, 0, "", words, when, req,    \
-      what }
+      what, NULL }
+#define KIND(sec, key, field, table, when, req, what)                                           \
+    { sec, key, DECK_KIND, OFF(field), 0, 0, 0, false, false, 0, 0, "", NULL, when, req, what,  \
+      &table }
 #define LIST(sec, key, field, count, most, lo, lo_open, hi, hi_open, unit, when, req, what)   \
     { sec, key, DECK_LIST, OFF(field), OFF(count), lo, hi, lo_open, hi_open, most, 0, unit,    \
-      NULL, when, req, what }
+      NULL, when, req, what, NULL }
 #define TABLE(sec, key, field, most, ncols, lo, lo_open, hi, hi_open, unit, when, req, what)  \
     { sec, key, DECK_TABLE, OFF(field), 0, lo, hi, lo_open, hi_open, most, ncols, unit, NULL,  \
-      when, req, what }
+      when, req, what, NULL }
 
-static const struct deck_choice transmission_types[] = {
-    { "gears", SIM_TRANS_GEARS }, { "cvt", SIM_TRANS_CVT }, { NULL, 0 }
-};
-static const struct deck_choice motor_types[] = {
-    { "series", SIM_MOTOR_SERIES }, { "shunt", SIM_MOTOR_SHUNT }, { NULL, 0 }
-};
-static const struct deck_choice controller_types[] = {
-    { "step", SIM_CTL_STEP }, { "chopper", SIM_CTL_CHOPPER }, { NULL, 0 }
-};
 static const struct deck_choice cycles[] = {
     { "udds", SIM_CYCLE_UDDS },       { "fuds", SIM_CYCLE_UDDS },
     { "hwfet", SIM_CYCLE_HWFET },     { "us06", SIM_CYCLE_US06 },
@@ -49,6 +43,33 @@ static const struct deck_choice program_options[] = {
 static const struct deck_choice compat_modes[] = {
     { "default", SIM_COMPAT_DEFAULT }, { "1983", SIM_COMPAT_1983 }, { NULL, 0 }
 };
+
+/* A kind key reads and names its table's rows: each table's three
+ * functions for struct deck_kinds, the config's field that holds the row. */
+#define KIND_TABLE(table, member)                                                              \
+    static const char *table##_word_at(size_t i)                                               \
+    {                                                                                          \
+        return sim_##table##_kind_at(i) != NULL ? sim_##table##_kind_at(i)->word : NULL;       \
+    }                                                                                          \
+    static bool table##_set(struct sim_config *cfg, const char *word)                          \
+    {                                                                                          \
+        const struct sim_##table##_kind *k = sim_##table##_kind_find(word);                    \
+                                                                                               \
+        if (k != NULL)                                                                         \
+            cfg->member = k;                                                                   \
+        return k != NULL;                                                                      \
+    }                                                                                          \
+    static const char *table##_word_of(const struct sim_config *cfg)                           \
+    {                                                                                          \
+        return cfg->member != NULL ? cfg->member->word : NULL;                                 \
+    }                                                                                          \
+    static const struct deck_kinds table##_kinds = { table##_word_at, table##_set,             \
+                                                     table##_word_of }
+
+KIND_TABLE(transmission, trans.kind);
+KIND_TABLE(motor, motor.kind);
+KIND_TABLE(stage, ctl.kind);
+KIND_TABLE(battery, battery.kind);
 
 const struct deck_section deck_sections[] = {
     { "vehicle", true },   { "environment", true }, { "transmission", true },
@@ -102,8 +123,8 @@ const struct deck_key deck_keys[] = {
         WHEN_ALWAYS, false, "time from one gust to the next"),
 
     /* Table II, transmission. */
-    CHOICE("transmission", "type", trans.type, transmission_types, WHEN_ALWAYS, true,
-           "transmission type"),
+    KIND("transmission", "type", trans.kind, transmission_kinds, WHEN_ALWAYS, true,
+         "transmission type"),
     LIST("transmission", "gear_ratios", trans.ratios, trans.gears, SIM_MAX_GEARS, 0.2, false,
          20, false, "", WHEN_GEARS, true, "gear ratios GR, first gear first"),
     NUM("transmission", "upshift_rpm", trans.upshift_rpm, 0, true, 30000, false, "rpm",
@@ -120,7 +141,7 @@ const struct deck_key deck_keys[] = {
           "CVT efficiency map, one row per speed ratio, 5 % to 100 % of rated power"),
 
     /* Table II, motor. */
-    CHOICE("motor", "type", motor.type, motor_types, WHEN_ALWAYS, true, "motor type"),
+    KIND("motor", "type", motor.kind, motor_kinds, WHEN_ALWAYS, true, "motor type"),
     NUM("motor", "rated_power_kw", motor.rated_kw, 0.1, false, 2000, false, "kW", WHEN_ALWAYS,
         true, "rated motor power P_r"),
     NUM("motor", "base_speed_rpm", motor.base_rpm, 100, false, 30000, false, "rpm", WHEN_ALWAYS,
@@ -143,8 +164,7 @@ const struct deck_key deck_keys[] = {
           "motor efficiency map, one row per speed, 10 % to 300 % of rated power"),
 
     /* Table II, controller. */
-    CHOICE("controller", "type", ctl.type, controller_types, WHEN_ALWAYS, true,
-           "controller type"),
+    KIND("controller", "type", ctl.kind, stage_kinds, WHEN_ALWAYS, true, "controller type"),
     LIST("controller", "voltage_fractions", ctl.fractions, ctl.steps, SIM_MAX_STEPS, 0, true, 1,
          false, "", WHEN_STEP, true, "voltage fraction of each step, lowest first"),
     LIST("controller", "source_resistances_ohm", ctl.resistances_ohm, ctl.steps, SIM_MAX_STEPS,
@@ -154,6 +174,7 @@ const struct deck_key deck_keys[] = {
         "ohm", WHEN_CHOPPER, true, "chopper source resistance at 25 deg C"),
 
     /* Table II, battery. */
+    KIND("battery", "type", battery.kind, battery_kinds, WHEN_ALWAYS, false, "battery type"),
     NUM("battery", "nominal_voltage_v", battery.nominal_v, 1, false, 2000, false, "V",
         WHEN_ALWAYS, true, "nominal pack voltage VNOM"),
     NUM("battery", "mass_kg", battery.mass_kg, 1, false, 50000, false, "kg", WHEN_ALWAYS, true,
@@ -182,13 +203,13 @@ const struct deck_key deck_keys[] = {
     NUM("schedule", "cruise_ramp_kmh_per_s", schedule.cruise_ramp_kmh_s, 0, false, 50, false,
         "km/h per s", WHEN_CRUISE, false, "rate at which the cruise schedule climbs from rest"),
     { "schedule", "file", DECK_PATH, OFF(schedule.file), 0, 0, 0, false, false, 0, 0, "", NULL,
-      WHEN_FILE, true, "schedule file (time s, speed), relative to the deck" },
+      WHEN_FILE, true, "schedule file (time s, speed), relative to the deck", NULL },
     CHOICE("schedule", "speed_unit", schedule.unit, speed_units, WHEN_FILE, false,
            "speed unit of the schedule file"),
     NUM("schedule", "time_step_s", schedule.time_step_s, SIM_STEP_MIN_S, false, SIM_STEP_MAX_S,
         false, "s", WHEN_ALWAYS, false, "simulation increment T"),
     { "schedule", "repeat", DECK_REPEAT, OFF(schedule.repeat), 0, 1, 100000, false, false, 0, 0,
-      "", NULL, WHEN_ALWAYS, false, "passes of the schedule" },
+      "", NULL, WHEN_ALWAYS, false, "passes of the schedule", NULL },
 
     /* Table II, program option. */
     CHOICE("program", "option", program.option, program_options, WHEN_ALWAYS, false,

@@ -13,6 +13,7 @@ enum deck_kind {
     DECK_NUMBER,     /* double */
     DECK_INTEGER,    /* int */
     DECK_CHOICE,     /* int set from one of the key's words */
+    DECK_KIND,       /* a component kind: its table's row, named by the row's word */
     DECK_LIST,       /* double[], count in an int field */
     DECK_TABLE,      /* double[rows][cols], one row per continuation line */
     DECK_PATH,       /* char[SIM_PATH_MAX] */
@@ -38,6 +39,20 @@ struct deck_choice {
     int value;
 };
 
+struct sim_config;
+
+/* A component kind's checks tell each problem of its own keys to this: the
+ * key's name in the kind's section, and why. */
+typedef void (*deck_report_fn)(void *ctx, const char *key, const char *text);
+
+/* A key that names a component kind: the words of its table's rows, and
+ * the row a configuration names (sim.h's sim_X_kind_at tables). */
+struct deck_kinds {
+    const char *(*word_at)(size_t i);                      /* row i's word; NULL past the last */
+    bool (*set)(struct sim_config *cfg, const char *word); /* names that row; false if none */
+    const char *(*word_of)(const struct sim_config *cfg);  /* its row's word; NULL for none */
+};
+
 struct deck_key {
     const char *section;
     const char *name;
@@ -53,6 +68,7 @@ struct deck_key {
     enum deck_when when;
     bool required;           /* must be given whenever `when` holds */
     const char *what;        /* what the value is, for messages */
+    const struct deck_kinds *kinds;      /* DECK_KIND */
 };
 
 extern const struct deck_key deck_keys[];

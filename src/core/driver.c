@@ -14,10 +14,6 @@
 
 #include "driver.h"
 
-/* A step stage's contactors (relays) hold a state at least this long before
- * they switch again: relays are not switched 8 times a second. */
-#define CONTACTOR_DWELL_S 0.5
-
 /* The automated drivers brake when they are this much faster than their
  * set point with nothing asked of the motor, and fully this much further on. */
 #define BRAKE_DEAD_KMH 1.0
@@ -137,12 +133,14 @@ double sim_schedule_at(const struct sim *s, double t_s)
 
 int driver_stage_voltages(const struct sim_config *c, const struct sim_state *st, double *v)
 {
-    if (c->ctl.type != SIM_CTL_STEP)
+    int steps = sim_stage_steps(c);
+
+    if (steps == 0)
         return 0;
     v[0] = 0.0;
-    for (int i = 0; i < c->ctl.steps; i++)
+    for (int i = 0; i < steps; i++)
         v[i + 1] = c->ctl.fractions[i] * st->pack_v;
-    return c->ctl.steps + 1;
+    return steps + 1;
 }
 
 double driver_clamp(double v, double lo, double hi)
@@ -198,8 +196,8 @@ static void hold(struct sim_driver *d, const struct sim_config *c, const struct 
     realize(d, c, st, ask, &next);
     /* A step stage's contactors keep their state for the dwell time; the
      * brake and a chopper answer at once. */
-    if (c->ctl.type == SIM_CTL_STEP && next.step != d->held.step
-        && st->t_s - d->held_since < CONTACTOR_DWELL_S - 1e-9)
+    if (c->ctl.kind->dwell_s > 0.0 && next.step != d->held.step
+        && st->t_s - d->held_since < c->ctl.kind->dwell_s - 1e-9)
         next.step = d->held.step;
     /* Never the brake against the motor: a contactor state held on keeps
      * the brake off, and the brake takes the chopper off. */

@@ -313,10 +313,10 @@ static void push_deck(lua_State *L, const struct sim_driver *d, const struct sim
     lua_setfield(L, -2, "nominal_v");
     lua_pushnumber(L, st.motor_v_max);
     lua_setfield(L, -2, "motor_v_max");
-    lua_pushinteger(L, c->ctl.type == SIM_CTL_STEP ? c->ctl.steps : 0);
+    lua_pushinteger(L, sim_stage_steps(c));
     lua_setfield(L, -2, "steps");
-    lua_createtable(L, c->ctl.type == SIM_CTL_STEP ? c->ctl.steps : 0, 0);
-    for (int i = 0; c->ctl.type == SIM_CTL_STEP && i < c->ctl.steps; i++) {
+    lua_createtable(L, sim_stage_steps(c), 0);
+    for (int i = 0; i < sim_stage_steps(c); i++) {
         lua_pushnumber(L, c->ctl.fractions[i]);
         lua_rawseti(L, -2, i + 1);
     }

@@ -45,15 +45,16 @@ struct micro {
  * it): one increment of each state, or chopper voltage, from each speed. */
 static enum sim_status table_build(struct micro *m, struct sim *s)
 {
-    const struct sim_config *c = sim_get_config(s);
+    int steps = sim_stage_steps(sim_get_config(s));
     struct sim_state now;
 
     sim_get_state(s, &now);
-    m->table_rows = c->ctl.type == SIM_CTL_STEP ? c->ctl.steps + 1 : TABLE_LEVELS;
+    /* A row a state, off and the steps; or levels of a continuous voltage. */
+    m->table_rows = steps > 0 ? steps + 1 : TABLE_LEVELS;
     for (int k = 0; k < m->table_rows; k++) {
         struct sim_command cmd = { k, 0.0, 0.0, 0 };
 
-        if (c->ctl.type != SIM_CTL_STEP) {
+        if (steps == 0) {
             m->table_v[k] = now.motor_v_max * k / (TABLE_LEVELS - 1);
             cmd.step = 0;
             cmd.motor_v = m->table_v[k];
@@ -190,7 +191,7 @@ static enum sim_status micro_sample(struct sim_driver *d, const struct sim *s,
     want = micro_want(m, e);
     table_column(m, st->speed_kmh, accel);
     micro_integrate(m, d->interval_s, st, accel, e, want);
-    if (sim_get_config(s)->ctl.type == SIM_CTL_STEP) {
+    if (sim_stage_steps(sim_get_config(s)) > 0) {
         ask->state = micro_table_state(m, accel, want);   /* the table names the state */
         ask->brake = driver_brake_for(ask->state > 0, st->speed_kmh, set);
     } else {

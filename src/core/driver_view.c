@@ -45,7 +45,7 @@ void driver_view(const struct sim_driver *d, const struct sim *s, const struct s
     v[k++] = st->pack_v;
     v[k++] = 100.0 - st->discharge_pct;
     v[k++] = st->step;
-    v[k++] = c->ctl.type == SIM_CTL_STEP ? c->ctl.steps : 0;
+    v[k++] = sim_stage_steps(c);
     v[k++] = st->gear;
     v[k++] = st->distance_km;
     v[k++] = st->limited;

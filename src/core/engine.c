@@ -16,6 +16,7 @@
 #include "powertrain.h"
 #include "schedule.h"
 #include "solve.h"
+#include "stage.h"
 #include "transmission.h"
 
 #define ENGINE_SCAN_KMH 0.5      /* first bracket step when the slope says nothing */
@@ -143,7 +144,7 @@ static void solve_between(struct match *mt, double a, double fa, double b, doubl
 static void hold_from(struct pt_increment *inc, const struct pt_trial *t, double f)
 {
     inc->hold_gear = t->gear;
-    inc->hold_step = inc->m->cfg.ctl.type == SIM_CTL_STEP ? t->ctl.step : -1;
+    inc->hold_step = t->ctl.step;   /* -1 for a stage without states */
     /* Short of power, the chopper and the engine are at their most; with
      * power to spare the engine (which only covers shortfalls) stays out. */
     inc->hold_saturated = f < 0.0;
@@ -159,39 +160,17 @@ static void release(struct pt_increment *inc)
 }
 
 /* Would the free choice at the held trial's speed be the held state?  The
- * gear by the shift rule at its average speed; the step by VSTEP's rule:
- * within the current limit, and the step below short of 80 %.  That last can
- * only fail if the speed came down from where the step was chosen (less is
- * needed), and the output is at most min(P_in, E_a I_a), so the map is rarely
- * looked up. */
+ * gear by the shift rule at its average speed; the stage's state as the
+ * stage judges it (a step by VSTEP's rule). */
 static bool hold_consistent(struct pt_increment *inc, const struct pt_trial *t, bool came_down)
 {
     const struct model *m = inc->m;
-    const struct sim_config *c = &m->cfg;
-    int s = inc->hold_step;
 
     if (!t->drawn)
         return true;
-    if (c->trans.type == SIM_TRANS_GEARS
-        && trans_select_gear(c->trans.ratios, pt_top_gear(m, inc->engaged), inc->gear,
-                             t->vbar_ms, c->vehicle.rolling_radius_m, c->vehicle.axle_ratio,
-                             c->trans.upshift_rpm, c->trans.downshift_rpm) != t->gear)
+    if (m->trans->gear_for(inc, inc->gear, t->vbar_ms) != t->gear)
         return false;
-    if (s < 0)
-        return true;
-    if (s > 0 && t->ctl.motor.i_a > m->motor.max_current_a)
-        return false;
-    if (s > 0 && came_down) {
-        double want = CTL_STEP_ACCEPT_SHARE * t->p_req_w, i_below;
-        struct ctl_point below;
-
-        if (ctl_step_bound_w(&m->steps, &m->motor, s - 1, t->rpm, inc->vb0, &i_below) < want)
-            return true;
-        ctl_step_point(&m->steps, &m->motor, s - 1, t->rpm, inc->vb0, 0.0, true, &below);
-        if (below.motor.p_out_w >= want && below.motor.i_a <= m->motor.max_current_a)
-            return false;
-    }
-    return true;
+    return m->stage->hold_stands(inc, t, came_down);
 }
 
 /* With the state held the balance falls monotonically with speed: find its
@@ -330,7 +309,7 @@ static void increment_begin(struct sim *s, double v0_ms, double dt, int from_gea
     inc->way = *way;
     inc->v0_ms = v0_ms;
     inc->dt_s = dt;
-    inc->vb0 = battery_pack_noload_v(s->df, m->cfg.battery.nominal_v);
+    inc->vb0 = m->battery->open_circuit_v(m, s->df);
     inc->gear = from_gear;
     inc->cmd = cmd;
     if (cmd != NULL)
@@ -342,13 +321,7 @@ static void increment_begin(struct sim *s, double v0_ms, double dt, int from_gea
  * the speed it starts from. */
 static void hold_start_gear(struct pt_increment *inc, int from_gear)
 {
-    const struct sim_config *c = &inc->m->cfg;
-
-    if (c->trans.type == SIM_TRANS_GEARS)
-        inc->hold_gear = trans_select_gear(c->trans.ratios, pt_top_gear(inc->m, inc->engaged),
-                                           from_gear, inc->v0_ms, c->vehicle.rolling_radius_m,
-                                           c->vehicle.axle_ratio, c->trans.upshift_rpm,
-                                           c->trans.downshift_rpm);
+    inc->hold_gear = inc->m->trans->gear_for(inc, from_gear, inc->v0_ms);   /* -1: none */
 }
 
 /* The solver's view of inc, nothing tried yet. */
@@ -453,24 +426,17 @@ static void match_forward(struct match *mt, double guess_kmh)
 }
 
 /* Forward-facing under the increment's command as the power stage lets it
- * through: a step past a step stage's top is its top, and the stage holds
- * back a step that would pass the current limit. */
+ * through (a step stage's top at most, and no step past the current limit). */
 static void match_command(struct match *mt, double guess_kmh)
 {
     struct pt_increment *inc = mt->inc;
     const struct sim_command *asked = inc->cmd;
-    struct sim_command limited = *asked;
-    int top = inc->m->steps.steps, within;
+    struct sim_command limited;
+    bool held = inc->m->stage->command_within(inc, asked, &limited);
 
-    if (inc->m->cfg.ctl.type != SIM_CTL_STEP) {
-        match_forward(mt, guess_kmh);
-        return;
-    }
-    within = asked->step < 0 ? 0 : asked->step > top ? top : asked->step;
-    limited.step = within > 1 ? pt_step_within_current(inc, within) : within;
     inc->cmd = &limited;
     match_forward(mt, guess_kmh);
-    if (limited.step < within && mt->trial.drawn)
+    if (held && mt->trial.drawn)
         mt->trial.ctl.current_limited = true;
     inc->cmd = asked;
 }
@@ -554,7 +520,7 @@ void sim_free(struct sim *s)
 }
 
 /* The pack current the discharge is charged with: the physics' battery
- * current, or the listing's armature current times the step's fraction. */
+ * current, or the listing's (the stage's reckoning of it). */
 static double battery_current(const struct sim *s, const struct pt_trial *t)
 {
     const struct model *m = &s->m;
@@ -563,22 +529,21 @@ static double battery_current(const struct sim *s, const struct pt_trial *t)
         return 0.0;
     if (!m->listing)
         return t->ctl.battery_a;
-    if (m->cfg.ctl.type == SIM_CTL_STEP)
-        return m->steps.fraction[t->ctl.step] * t->ctl.motor.i_a;
-    return t->ctl.motor.i_a;
+    return m->stage->listing_pack_a(m, &t->ctl);
 }
 
 /* The discharge (Eq 51-52) a share f of the increment would leave, less 1. */
 struct pack_end {
-    double ah, t, i_mod, dt, temp_c;
+    const struct model *m;
+    double ah, t, i_mod, dt;
 };
 
 static double past_empty(double f, void *params)
 {
     const struct pack_end *p = params;
 
-    return battery_discharge_fraction(p->ah + p->i_mod * f * p->dt / 3600.0, p->t + f * p->dt,
-                                      p->i_mod, p->temp_c)
+    return p->m->battery->discharge(p->m, p->ah + p->i_mod * f * p->dt / 3600.0,
+                                    p->t + f * p->dt, p->i_mod)
            - 1.0;
 }
 
@@ -592,13 +557,13 @@ static double past_empty(double f, void *params)
 static enum sim_status pack_share(struct sim *s, double i_mod, double dt, double *share,
                                   double *df)
 {
-    struct pack_end p = { s->ah, s->t, i_mod, dt, s->m.cfg.env.temperature_c };
+    struct pack_end p = { &s->m, s->ah, s->t, i_mod, dt };
     struct solve_tol tol = { 1e-12, 0.0, NULL };
     double at_start, at_end;
     int st;
 
     *share = 1.0;
-    *df = battery_discharge_fraction(s->ah + i_mod * dt / 3600.0, s->t + dt, i_mod, p.temp_c);
+    *df = s->m.battery->discharge(&s->m, s->ah + i_mod * dt / 3600.0, s->t + dt, i_mod);
     if (s->m.listing || *df <= 1.0)
         return SIM_OK;
     at_end = *df - 1.0;   /* past_empty(1.0, &p) */
@@ -628,7 +593,7 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     struct model *m = &s->m;
     const struct sim_config *c = &m->cfg;
     double i_b = battery_current(s, t), dev, share, df, dt, h, v1_kmh, vbar_ms;
-    double i_mod = battery_module_current_a(i_b, m->battery_mass_kg, c->battery.nominal_v);
+    double i_mod = m->battery->reckoned_a(m, i_b);
     enum sim_status st = pack_share(s, i_mod, inc->dt_s, &share, &df);
 
     if (st != SIM_OK)
@@ -642,24 +607,16 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     s->tot.distance_km += vbar_ms * dt / 1000.0;
     s->tot.regen_kwh += t->regen_w * h;
     if (t->drawn) {
-        const struct motor_point *mp = &t->ctl.motor;
-        double i_m = m->motor.type == SIM_MOTOR_SHUNT ? mp->i_a + mp->i_f : mp->i_a;
+        double pack_w, stage_w;
 
         s->tot.motor_kwh += t->p_motor_w * h;
         s->tot.engine_kwh += t->p_engine_w * h;
-        s->tot.motor_input_kwh += mp->p_in_w * h;
+        s->tot.motor_input_kwh += t->ctl.motor.p_in_w * h;
         s->tot.battery_kwh += t->ctl.battery_w * h;
         s->tot.battery_chemical_kwh += inc->vb0 * i_b * h;
-        if (c->ctl.type == SIM_CTL_STEP) {
-            double r_src = m->steps.r_src[t->ctl.step];
-
-            /* The network's I R: the armature (and field) current through R_m. */
-            s->tot.battery_loss_kwh += i_m * i_m * r_src * h;
-        } else {
-            s->tot.battery_loss_kwh += i_b * i_b * m->chopper_r_ohm * h;
-            /* Eq 44-45: junction drop and resistive loss on the motor current. */
-            s->tot.controller_loss_kwh += (1.5 + 0.03 * mp->v) * i_m * h;
-        }
+        m->stage->losses_w(m, &t->ctl, i_b, &pack_w, &stage_w);
+        s->tot.battery_loss_kwh += pack_w * h;
+        s->tot.controller_loss_kwh += stage_w * h;
     }
     /* Eq 51-53: the discharge with load history, in module terms; where the
      * pack ran out within the increment, exactly empty. */
@@ -699,7 +656,7 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
                                                   ? v1_kmh >= c->hybrid.engage_kmh
                                                   : inc->engaged);
     r->engine_rpm = r->engine_engaged ? hybrid_engine_rpm(t->rpm, c->hybrid.speed_ratio) : 0.0;
-    r->step = t->drawn && c->ctl.type == SIM_CTL_STEP ? t->ctl.step + 1 : 0;
+    r->step = t->drawn ? t->ctl.step + 1 : 0;   /* a stage without states: -1 + 1 */
     r->motor_v = t->drawn ? t->ctl.motor.v : 0.0;
     r->armature_a = t->drawn ? t->ctl.motor.i_a : 0.0;
     r->battery_a = i_b;
@@ -714,8 +671,7 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     s->last = *r;
     /* At full available power: a limit held, or the top step in use. */
     keep_trace(s, r, r->current_limited || r->voltage_limited
-                         || (c->ctl.type == SIM_CTL_STEP && t->drawn
-                             && t->ctl.step == m->steps.steps - 1));
+                         || (t->drawn && m->stage->at_most(m, &t->ctl)));
     return SIM_OK;
 }
 
@@ -917,7 +873,7 @@ double sim_test_mass_kg(const struct sim *s)
 void sim_get_state(const struct sim *s, struct sim_state *out)
 {
     const struct model *m = &s->m;
-    double vb0 = battery_pack_noload_v(s->df, m->cfg.battery.nominal_v);
+    double vb0 = m->battery->open_circuit_v(m, s->df);
 
     memset(out, 0, sizeof *out);
     out->t_s = s->t;
@@ -926,12 +882,9 @@ void sim_get_state(const struct sim *s, struct sim_state *out)
     out->armature_a = s->last.armature_a;
     out->motor_rpm = s->last.motor_rpm;
     out->step = s->last.step;
-    out->gear = m->cfg.trans.type == SIM_TRANS_GEARS ? s->gear + 1 : 0;
+    out->gear = m->trans->gear_shown(s->gear);
     out->pack_v = vb0;
-    /* Eq 47 at rest for a chopper; the top step's no-load voltage. */
-    out->motor_v_max = m->cfg.ctl.type == SIM_CTL_STEP
-                           ? m->steps.fraction[m->steps.steps - 1] * vb0
-                           : (vb0 - CTL_CHOPPER_JUNCTION_V) / (1.0 + CTL_CHOPPER_RESISTIVE);
+    out->motor_v_max = m->stage->max_motor_v(m, vb0);
     out->discharge_pct = 100.0 * s->df;
     out->distance_km = s->tot.distance_km;
     out->limited = s->last.current_limited || s->last.voltage_limited;

@@ -5,6 +5,7 @@
 #include "battery.h"
 #include "mass.h"
 #include "model.h"
+#include "stage.h"
 #include "transmission.h"
 
 /* Eq 54-55, 58: a source resistance given at 25 C and the deck's battery mass,
@@ -14,7 +15,7 @@ static double scaled_resistance(const struct model *m, double r_deck)
 {
     double r = r_deck * (m->nominal_battery_kg / m->battery_mass_kg);
 
-    return m->listing ? r : r * battery_resistance_factor(m->cfg.env.temperature_c);
+    return m->listing ? r : r * m->battery->resistance_factor(m);
 }
 
 static void update_resistances(struct model *m)
@@ -49,14 +50,16 @@ static void update_motor_mass(struct model *m)
 enum sim_status model_build(struct model *m, const struct sim_config *cfg)
 {
     const struct sim_motor *mc = &cfg->motor;
+    enum sim_status st;
 
     memset(m, 0, sizeof *m);
     m->cfg = *cfg;
+    m->battery = cfg->battery.kind->ops;
     m->listing = cfg->program.compat == SIM_COMPAT_1983;
     m->battery_mass_kg = cfg->battery.mass_kg;
     m->nominal_battery_kg = cfg->battery.mass_kg;
 
-    m->motor.type = mc->type;
+    m->motor.dc = mc->kind->ops->dc;
     m->motor.k_star = mc->k_star;
     m->motor.r_a = mc->armature_ohm;
     m->motor.r_f = mc->field_ohm;
@@ -73,24 +76,14 @@ enum sim_status model_build(struct model *m, const struct sim_config *cfg)
         if (m->motor.eff == NULL)
             return SIM_ENUMERIC;
     }
-    if (cfg->trans.type == SIM_TRANS_CVT) {
-        double cols[SIM_CVT_COLS];
-
-        for (int j = 0; j < SIM_CVT_COLS; j++)
-            cols[j] = 5.0 * (j + 1);
-        m->cvt_map = interp_table_new((size_t)cfg->trans.cvt_rows, cfg->trans.cvt_speed_ratios,
-                                      SIM_CVT_COLS, cols, &cfg->trans.cvt_eff_pct[0][0]);
-        if (m->cvt_map == NULL) {
-            model_free(m);
-            return SIM_ENUMERIC;
-        }
-    } else {
-        m->top_gear = cfg->trans.gears - 1;
-        m->hybrid_top_gear = cfg->hybrid.present ? cfg->hybrid.gear - 1 : m->top_gear;
-        for (int i = 0; i < cfg->trans.gears; i++)
-            m->gear_factor[i] = trans_gear_factor(cfg->trans.ratios[i], m->listing);
+    m->trans = cfg->trans.kind->ops;
+    st = m->trans->build(m);
+    if (st != SIM_OK) {
+        model_free(m);
+        return st;
     }
-    m->steps.steps = cfg->ctl.type == SIM_CTL_STEP ? cfg->ctl.steps : 0;
+    m->stage = cfg->ctl.kind->ops;
+    m->steps.steps = m->stage->steps(&cfg->ctl);
     for (int i = 0; i < m->steps.steps; i++)
         m->steps.fraction[i] = cfg->ctl.fractions[i];
     update_resistances(m);

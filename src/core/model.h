@@ -24,12 +24,16 @@ struct model {
     double pmax_w;                   /* maximum motor power, the rated power of Eq 23's PP */
     struct roadload_params road;     /* Eq 1-5 constants (an increment brings its grade and wind) */
     struct motor_model motor;        /* Eq 27-43, rating-scaled */
-    struct step_stage steps;         /* step fractions and resistances at T and BM */
+    const struct sim_stage_ops *stage;   /* the power stage's kind's */
+    struct step_stage steps;         /* step fractions and resistances at T and BM; 0 steps for
+                                        a stage without */
     double chopper_r_ohm;            /* chopper source resistance at T and BM */
+    const struct sim_transmission_ops *trans;   /* the transmission's kind's */
     struct interp_table *cvt_map;    /* CVT efficiency, NULL for a gearbox */
     double gear_factor[SIM_MAX_GEARS];   /* Eq 24-25 per gear */
     int top_gear;                    /* 0-based */
     int hybrid_top_gear;             /* 0-based highest gear with the engine */
+    const struct sim_battery_ops *battery;   /* the battery's kind's */
     double battery_mass_kg;          /* BM now */
     double nominal_battery_kg;       /* BM of the deck, at which resistances are given */
 };

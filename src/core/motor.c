@@ -1,34 +1,13 @@
-/* motor.c - DC series and shunt motor models (report ch. II, Eq 27-43). */
-#include <math.h>
+/* motor.c - what every kind of motor shares: the efficiency map and the rating scale (Eq 38-41). */
 
 #include "motor.h"
 
-/* Eq 27-33 and 34-37.  C = n k* is the back-EMF per ampere of field current. */
-void motor_at_voltage(const struct motor_model *m, double rpm, double v,
-                      struct motor_point *pt)
+void motor_point_begin(struct motor_point *pt, double rpm, double v)
 {
-    double c = rpm * m->k_star;
-
     pt->rpm = rpm;
     pt->v = v;
     pt->eff_pct = 0.0;
     pt->p_out_w = 0.0;
-    if (m->type == SIM_MOTOR_SERIES) {
-        /* Eq 32: I_a = V_M / (R_f + R_a + n k*); Eq 33: E_a I_a = n k* I_a^2. */
-        pt->i_a = v / (m->r_f + m->r_a + c);
-        pt->i_f = pt->i_a;
-        pt->ea_ia_w = c * pt->i_a * pt->i_a;
-        pt->p_in_w = v * pt->i_a;
-        return;
-    }
-    /* Eq 35: I_f = V_f / R_f with V_f = V_a; Eq 36: I_a = (V - n k* V/R_f) / R_a;
-     * Eq 37: E_a I_a = n k* V (V - n k* V/R_f) / (R_a R_f). */
-    pt->i_f = v / m->r_f;
-    pt->i_a = v * (1.0 - c / m->r_f) / m->r_a;
-    if (pt->i_a < 0.0)
-        pt->i_a = 0.0;
-    pt->ea_ia_w = c * pt->i_f * pt->i_a;
-    pt->p_in_w = v * (pt->i_a + pt->i_f);
 }
 
 /* The map's columns are percent of rated power, entered by E_a I_a as the
@@ -57,17 +36,6 @@ void motor_output(const struct motor_model *m, struct motor_point *pt)
     pt->eff_pct = motor_eff_pct(m, pt->rpm, pt->ea_ia_w);
     out = pt->eff_pct / 100.0 * pt->p_in_w;
     pt->p_out_w = out > pt->ea_ia_w ? pt->ea_ia_w : out;
-}
-
-double motor_voltage_for_current(const struct motor_model *m, double rpm, double i_a)
-{
-    double c = rpm * m->k_star;
-
-    if (m->type == SIM_MOTOR_SERIES)
-        return i_a * (m->r_f + m->r_a + c);
-    if (c >= m->r_f)
-        return HUGE_VAL;   /* a double, where INFINITY is a float */
-    return i_a * m->r_a / (1.0 - c / m->r_f);
 }
 
 /* Eq 38-39: the same voltage and speed at another power means proportionally

@@ -1,11 +1,15 @@
 /*
- * motor.h - DC series and shunt motors (report ch. II, Eq 27-43): current and
- * electromagnetic power at a voltage and speed, output through the efficiency
- * map, and the rating scale of the design option.
+ * motor.h - what every kind of motor offers (report ch. II, Eq 27-43): the
+ * operations of a kind (motor_series.c, motor_shunt.c; the table is
+ * motor_kinds.c's), and what all kinds share: output through the efficiency
+ * map and the rating scale of the design option.
  */
 #ifndef EVSIM_MOTOR_H
 #define EVSIM_MOTOR_H
 
+#include <stdbool.h>
+
+#include "deck_keys.h"
 #include "interp.h"
 #include "sim.h"
 
@@ -13,7 +17,7 @@
 #define MOTOR_EFF_FLOOR_PCT 1.0
 
 struct motor_model {
-    enum sim_motor_type type;
+    const struct motor_dc_ops *dc;   /* its kind's, as a DC controller drives it */
     double k_star;           /* k*, ohm/rpm */
     double r_a, r_f;         /* armature and field resistance, ohm */
     double rated_w;          /* P_r, W */
@@ -28,18 +32,77 @@ struct motor_point {
     double v;                /* V_M, motor (armature) voltage */
     double i_a;              /* armature current */
     double i_f;              /* field current; equal to i_a for a series motor */
+    double i_supply;         /* what the supply carries: I_a, and a shunt field's I_f with it */
     double ea_ia_w;          /* electromagnetic power E_a I_a, W */
     double p_in_w;           /* electrical input V_M (I_a + I_f) for shunt, V_M I_a for series, W */
     double eff_pct;          /* eta_M from the map at (n, E_a I_a) */
     double p_out_w;          /* shaft output, W (Eq 40-41) */
 };
 
-/* Eq 32-33 (series) or Eq 36-37 with V_f = V_a (shunt): currents and powers at
- * voltage v and speed rpm, before the efficiency map.  A shunt motor turning
- * above its no-load speed (n k* >= R_f) would drive current back; the
- * controller's contactors and diodes block it, so its armature current is 0. */
-void motor_at_voltage(const struct motor_model *m, double rpm, double v,
-                      struct motor_point *pt);
+/* The 1983 listing's VCHOP (docs/design.md §12.6) has a branch of its own for each
+ * motor; a kind of 1983 fills in these for its branch. */
+struct motor_vchop {
+    double e;                /* E_a I_a, W */
+    double i;                /* armature current, A */
+    double v;                /* the voltage VCHOP compares with the pack's, V */
+    double vmax;             /* that voltage at the maximum armature current */
+    bool voltage_bound;      /* no root: whether the motor's own voltage is what stops it */
+};
+
+/* What the DC controllers (the step switch, the chopper) ask of a motor: a
+ * DC machine's currents and powers at a voltage.  Every operation is set. */
+struct motor_dc_ops {
+    /* Currents and powers at voltage v and speed rpm, before the efficiency
+     * map (eff_pct and p_out_w 0); a motor never drives current back into
+     * its supply. */
+    void (*at_voltage)(const struct motor_model *m, double rpm, double v, struct motor_point *pt);
+    /* The voltage that drives armature current i_a at speed rpm; HUGE_VAL
+     * where no voltage can (past a shunt motor's no-load speed). */
+    double (*voltage_for_current)(const struct motor_model *m, double rpm, double i_a);
+    /* The current the supply carries per volt at speed rpm: the motor seen
+     * from its controller as a conductance, S. */
+    double (*supply_conductance)(const struct motor_model *m, double rpm);
+    /* The listing's VCHOP: the point that delivers p_req_w at the map's
+     * efficiency eta (0-1) through source resistance r_src, into q; false
+     * where its formulas have no root (q->voltage_bound says why). */
+    bool (*vchop_demand)(const struct motor_model *m, double rpm, double r_src, double p_req_w,
+                         double eta, struct motor_vchop *q);
+    /* ... q->i and q->e at the voltage q->v it was held to. */
+    void (*vchop_at)(const struct motor_model *m, double rpm, double r_src, struct motor_vchop *q);
+    /* ... the motor point of q (v, currents, E_a I_a and the input the
+     * listing charges at a limit); the map is left to the caller. */
+    void (*vchop_point)(const struct motor_model *m, double rpm, const struct motor_vchop *q,
+                        struct motor_point *pt);
+    /* The least speed the listing's VSTEP evaluates the motor at, rpm. */
+    double step_min_rpm;
+};
+
+/* What a kind of motor does: its checks, and the machine it is to the
+ * stages that drive it.  A machine another kind of stage drives (an
+ * inverter's synchronous motor) is a group of operations of its own beside
+ * dc, and a kind leaves NULL the groups it is not. */
+struct sim_motor_ops {
+    /* Problems of its keys together (the ranges are the key table's). */
+    void (*check)(const struct sim_motor *mc, deck_report_fn report, void *ctx);
+    const struct motor_dc_ops *dc;
+};
+
+/* The kind's currents and powers at voltage v and speed rpm. */
+static inline void motor_at_voltage(const struct motor_model *m, double rpm, double v,
+                                    struct motor_point *pt)
+{
+    m->dc->at_voltage(m, rpm, v, pt);
+}
+
+/* The kind's voltage for armature current i_a at speed rpm. */
+static inline double motor_voltage_for_current(const struct motor_model *m, double rpm,
+                                               double i_a)
+{
+    return m->dc->voltage_for_current(m, rpm, i_a);
+}
+
+/* A point at speed rpm and voltage v, before its currents: no output yet. */
+void motor_point_begin(struct motor_point *pt, double rpm, double v);
 
 /* eta_M (%) from the map at speed rpm and electromagnetic power ea_ia_w. */
 double motor_eff_pct(const struct motor_model *m, double rpm, double ea_ia_w);
@@ -47,10 +110,6 @@ double motor_eff_pct(const struct motor_model *m, double rpm, double ea_ia_w);
 /* Eq 40-41: P_out = eta_M (E_a I_a + copper losses) = eta_M P_in, capped at
  * E_a I_a; fills pt->eff_pct and pt->p_out_w. */
 void motor_output(const struct motor_model *m, struct motor_point *pt);
-
-/* Voltage that drives armature current i_a at speed rpm (Eq 32 or 36 inverted);
- * infinite for a shunt motor at or above no-load speed. */
-double motor_voltage_for_current(const struct motor_model *m, double rpm, double i_a);
 
 /* Eq 38-39: rescale to rated power new_w at the same voltage and speed:
  * k*, R_a, R_f by P_r/P_r', the maximum current by P_r'/P_r. */

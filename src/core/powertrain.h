@@ -57,10 +57,6 @@ struct pt_trial {
 /* Backward-facing: the power at v1 and what the controller gives for it. */
 void pt_trial_backward(struct pt_increment *inc, double v1_kmh, struct pt_trial *t);
 
-/* The highest step at or below `step` (1-based, 0 off) that a step stage
- * lets the motor take at the increment's starting speed: the current limit. */
-int pt_step_within_current(const struct pt_increment *inc, int step);
-
 /* Forward-facing: the power at v1 and what inc->cmd gives. */
 void pt_trial_forward(struct pt_increment *inc, double v1_kmh, struct pt_trial *t);
 

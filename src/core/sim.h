@@ -30,9 +30,6 @@
  * (docs/compat-1983.md lists every difference). */
 enum sim_compat { SIM_COMPAT_DEFAULT, SIM_COMPAT_1983 };
 
-enum sim_transmission_type { SIM_TRANS_GEARS, SIM_TRANS_CVT };
-enum sim_motor_type { SIM_MOTOR_SERIES, SIM_MOTOR_SHUNT };
-enum sim_controller_type { SIM_CTL_STEP, SIM_CTL_CHOPPER };
 enum sim_program_option { SIM_PROGRAM_EVALUATE, SIM_PROGRAM_DESIGN };
 
 /* Driving schedules the core carries (report ch. III, docs/design.md §9). */
@@ -48,6 +45,111 @@ enum sim_cycle {
 };
 
 enum sim_speed_unit { SIM_UNIT_UNSTATED, SIM_UNIT_KMH, SIM_UNIT_MPH };
+
+/* Component kinds, as the driver classes are kinds of driver: each kind of
+ * motor, power stage, battery and transmission is one file's const row of
+ * a table, and a configuration names its kind by a pointer to that row (so
+ * the kind's operations are one load away in the simulation's inner loop,
+ * and a config that names no row cannot be mistaken for one that does).
+ * The rows carry the words the front ends show; what a kind does is the
+ * core's own, behind ops.  docs/style.md "A new component kind". */
+struct sim_motor_ops;
+
+struct sim_motor_kind {
+    const char *word;                /* the deck's [motor] type = WORD */
+    const char *title;               /* `check`'s name of it; the report's, in capitals */
+    const char *description;         /* one line for evsim-deck(5) */
+    int card_code;                   /* the card deck's MTYP; -1 for a kind it cannot name */
+    const struct sim_motor_ops *ops;
+};
+
+/* The tables, from 0 until NULL; a kind by its deck word (any case) or its
+ * card code, NULL if none. */
+const struct sim_motor_kind *sim_motor_kind_at(size_t i);
+const struct sim_motor_kind *sim_motor_kind_find(const char *word);
+const struct sim_motor_kind *sim_motor_kind_card(int card_code);
+
+struct sim_config;
+struct sim_record;
+struct sim_stage_ops;
+
+/* One line of the dashboard's gauges. */
+struct sim_gauge {
+    const char *label;               /* "step" */
+    double fraction;                 /* of the bar, 0-1 */
+    char value[32];                  /* "3 of 5" */
+};
+
+/* A kind of power stage: the controller hardware between pack and motor. */
+struct sim_stage_kind {
+    const char *word;                /* the deck's [controller] type = WORD */
+    const char *title;               /* a name for sentences: "battery switching" */
+    const char *description;         /* one line for evsim-deck(5) */
+    int card_code;                   /* the card deck's CTYP; -1 for a kind it cannot name */
+    double dwell_s;                  /* how long it holds a state before it switches again
+                                        (a step stage's contactors), s; 0 for none */
+    /* What `check` says of cfg's stage, with the pack at rest at pack_v V. */
+    void (*summary)(const struct sim_config *cfg, double pack_v, char *out, size_t n);
+    /* The report's lines of it (each ending in a newline). */
+    void (*report)(const struct sim_config *cfg, char *out, size_t n);
+    /* Its size in a word or two: "5 steps", "chopper". */
+    void (*brief)(const struct sim_config *cfg, char *out, size_t n);
+    /* The gauges' line for the state in record r (motor_v_max: sim_state's). */
+    void (*gauge)(const struct sim_config *cfg, const struct sim_record *r, double motor_v_max,
+                  struct sim_gauge *out);
+    const struct sim_stage_ops *ops;
+};
+
+const struct sim_stage_kind *sim_stage_kind_at(size_t i);
+const struct sim_stage_kind *sim_stage_kind_find(const char *word);
+const struct sim_stage_kind *sim_stage_kind_card(int card_code);
+
+struct sim_transmission_ops;
+
+/* A kind of transmission between the motor and the rear axle. */
+struct sim_transmission_kind {
+    const char *word;                /* the deck's [transmission] type = WORD */
+    const char *title;               /* a name for sentences: "gearbox" */
+    const char *description;         /* one line for evsim-deck(5) */
+    int card_code;                   /* the card deck's IS: 0 for a CVT, 1 for any count of
+                                        gears; -1 for a kind it cannot name */
+    /* What `check` says of cfg's transmission. */
+    void (*summary)(const struct sim_config *cfg, char *out, size_t n);
+    /* The report's lines of it (each ending in a newline). */
+    void (*report)(const struct sim_config *cfg, char *out, size_t n);
+    /* The gauges' gear and motor speed in record r: "2/4  3000 rpm". */
+    void (*gear_text)(const struct sim_config *cfg, const struct sim_record *r, char *out,
+                      size_t n);
+    const struct sim_transmission_ops *ops;
+};
+
+const struct sim_transmission_kind *sim_transmission_kind_at(size_t i);
+const struct sim_transmission_kind *sim_transmission_kind_find(const char *word);
+const struct sim_transmission_kind *sim_transmission_kind_card(int card_code);
+
+struct sim_battery_ops;
+
+/* A kind of battery: its cells' chemistry and how the pack is built of them. */
+struct sim_battery_kind {
+    const char *word;                /* the deck's [battery] type = WORD */
+    const char *title;               /* a name for sentences: "lead-acid" */
+    const char *description;         /* one line for evsim-deck(5) */
+    int card_code;                   /* the card deck has none: -1 */
+    const struct sim_battery_ops *ops;
+};
+
+const struct sim_battery_kind *sim_battery_kind_at(size_t i);
+const struct sim_battery_kind *sim_battery_kind_find(const char *word);
+const struct sim_battery_kind *sim_battery_kind_card(int card_code);
+
+/* The forward gears of cfg's transmission a driver or the engine's gear
+ * limit can name, or 0 for one without gears (a CVT). */
+int sim_transmission_gears(const struct sim_config *cfg);
+
+/* The states of cfg's power stage that a driver picks by number beyond
+ * off (a step stage's steps), or 0 for a stage whose voltage is continuous
+ * (a chopper: a driver asks it for a voltage). */
+int sim_stage_steps(const struct sim_config *cfg);
 
 /* Table II, vehicle. */
 struct sim_vehicle {
@@ -84,7 +186,7 @@ double sim_headwind_kmh(const struct sim_environment *env, double t_s);
 
 /* Table II, transmission: a multi-ratio gearbox or a CVT. */
 struct sim_transmission {
-    enum sim_transmission_type type;
+    const struct sim_transmission_kind *kind;   /* its row of the transmission kinds */
     int gears;                       /* IS, forward gears */
     double ratios[SIM_MAX_GEARS];    /* GR, first gear first */
     double upshift_rpm;              /* UPSHFT, motor speed above which to shift up */
@@ -97,7 +199,7 @@ struct sim_transmission {
 
 /* Table II, motor: a DC series or shunt motor (Eq 27-43). */
 struct sim_motor {
-    enum sim_motor_type type;
+    const struct sim_motor_kind *kind;   /* its row of the motor kinds (sim_motor_kind_at) */
     double rated_kw;                 /* P_r, rated power, kW */
     double base_rpm;                 /* n_r, rated (base) speed, rpm */
     double k_star;                   /* k*, combined constant, ohm/rpm (Eq 31) */
@@ -112,7 +214,7 @@ struct sim_motor {
 
 /* Table II, controller: step-voltage battery switching or a chopper (Eq 44-47). */
 struct sim_controller {
-    enum sim_controller_type type;
+    const struct sim_stage_kind *kind;      /* its row of the power-stage kinds */
     int steps;                              /* ICSTP */
     double fractions[SIM_MAX_STEPS];        /* CSTP, fraction of pack voltage, ascending */
     double resistances_ohm[SIM_MAX_STEPS];  /* RBAT, source resistance per step at 25 C and the deck's battery mass */
@@ -121,6 +223,7 @@ struct sim_controller {
 
 /* Table II, battery: lead-acid golf-cart modules (Eq 48-58). */
 struct sim_battery {
+    const struct sim_battery_kind *kind;   /* its row of the battery kinds */
     double nominal_v;                /* VNOM, nominal pack voltage, V */
     double mass_kg;                  /* BM, pack mass, kg */
 };

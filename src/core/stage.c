@@ -5,7 +5,12 @@
  */
 #include <math.h>
 
-#include "sim.h"
+#include "stage.h"
+
+int sim_stage_steps(const struct sim_config *cfg)
+{
+    return cfg->ctl.kind->ops->steps(&cfg->ctl);
+}
 
 /* A step's source resistance when the deck gives none for it: the pack in
  * 1/f parallel strings of f of its cells each, R f^2 for pack resistance R
@@ -15,12 +20,12 @@ static double network_ohm(double pack_ohm, double fraction)
     return pack_ohm * fraction * fraction;
 }
 
-/* The deck's step nearest a fraction, or -1. */
+/* The deck's step nearest a fraction, or -1 (a stage without steps). */
 static int nearest_step(const struct sim_controller *c, double fraction)
 {
     int best = -1;
 
-    for (int i = 0; i < c->steps; i++) {
+    for (int i = 0; i < c->kind->ops->steps(c); i++) {
         if (best < 0 || fabs(c->fractions[i] - fraction) < fabs(c->fractions[best] - fraction))
             best = i;
     }
@@ -32,8 +37,7 @@ enum sim_status sim_config_power_stage(const struct sim_config *cfg, int states,
 {
     static const double five[5] = { 1.0 / 6.0, 1.0 / 3.0, 0.5, 2.0 / 3.0, 1.0 };
     const struct sim_controller *c = &cfg->ctl;
-    double pack_ohm = c->type == SIM_CTL_STEP ? c->resistances_ohm[c->steps - 1]
-                                              : c->chopper_resistance_ohm;
+    double pack_ohm = c->kind->ops->pack_ohm(c);
     struct sim_controller *o = &out->ctl;
 
     *out = *cfg;
@@ -41,12 +45,12 @@ enum sim_status sim_config_power_stage(const struct sim_config *cfg, int states,
     case SIM_STAGE_DECK:
         return SIM_OK;
     case 3:
-        o->type = SIM_CTL_STEP;
+        o->kind = &stage_step_kind;
         o->steps = 2;
         o->fractions[0] = 0.5;
         o->fractions[1] = 1.0;
         for (int i = 0; i < 2; i++) {
-            int k = c->type == SIM_CTL_STEP ? nearest_step(c, o->fractions[i]) : -1;
+            int k = nearest_step(c, o->fractions[i]);
 
             o->resistances_ohm[i] = k >= 0 && fabs(c->fractions[k] - o->fractions[i]) < 0.02
                                         ? c->resistances_ohm[k]
@@ -54,9 +58,9 @@ enum sim_status sim_config_power_stage(const struct sim_config *cfg, int states,
         }
         return SIM_OK;
     case 6:
-        if (c->type == SIM_CTL_STEP && c->steps == 5)
+        if (sim_stage_steps(cfg) == 5)
             return SIM_OK;
-        o->type = SIM_CTL_STEP;
+        o->kind = &stage_step_kind;
         o->steps = 5;
         for (int i = 0; i < 5; i++) {
             o->fractions[i] = five[i];
@@ -64,7 +68,7 @@ enum sim_status sim_config_power_stage(const struct sim_config *cfg, int states,
         }
         return SIM_OK;
     case 256:
-        o->type = SIM_CTL_CHOPPER;
+        o->kind = &stage_chopper_kind;
         o->chopper_resistance_ohm = pack_ohm;
         return SIM_OK;
     default:

@@ -3,6 +3,11 @@
 
 #include "transmission.h"
 
+int sim_transmission_gears(const struct sim_config *cfg)
+{
+    return cfg->trans.kind->ops->gears(&cfg->trans);
+}
+
 /* Hold v in [lo, hi]; a NaN passes through so that the caller sees it. */
 static double clamp(double v, double lo, double hi)
 {

@@ -1,6 +1,8 @@
 /*
  * transmission.h - rear axle and transmission efficiency and the gear choice
- * (report ch. II, Eq 22-26; the listing's PTRSPD and TRASEFF).
+ * (report ch. II, Eq 22-26; the listing's PTRSPD and TRASEFF), and what every
+ * kind of transmission does (gearbox.c, cvt.c; the table is
+ * transmission_kinds.c's).
  *
  * The fits are the report's, in percent.  Their 1/PP term runs to minus
  * infinity as the power goes to zero, and Eq 26's numerator turns negative
@@ -11,8 +13,11 @@
 #define EVSIM_TRANSMISSION_H
 
 #include <stdbool.h>
+#include <stddef.h>
 
+#include "deck_keys.h"
 #include "interp.h"
+#include "sim.h"
 
 /* No drivetrain efficiency is taken below this (%).  The fits hold above
  * about 15 % of rated power (Fig 2); at 50 % the fixed seal and bearing drag
@@ -56,5 +61,35 @@ double trans_motor_rpm(double v_ms, double radius_m, double axle_ratio, double g
 int trans_select_gear(const double *ratios, int top, int current, double v_ms,
                       double radius_m, double axle_ratio, double upshift_rpm,
                       double downshift_rpm);
+
+struct model;
+struct pt_increment;
+struct pt_trial;
+
+/* What a kind of transmission does.  Every operation is set. */
+struct sim_transmission_ops {
+    /* Its own deck keys are read when this holds (deck_keys.c). */
+    enum deck_when keys;
+    /* sim_transmission_gears: the forward gears, 0 for none. */
+    int (*gears)(const struct sim_transmission *t);
+    /* Problems of its keys together (the ranges are the key table's). */
+    void (*check)(const struct sim_transmission *t, deck_report_fn report, void *ctx);
+    /* Its part of the model: SIM_OK, SIM_ENOMEM or SIM_ENUMERIC (a map). */
+    enum sim_status (*build)(struct model *m);
+    /* The gear the shift rule takes from gear `from` at speed v_ms, 0-based;
+     * -1 for a kind without gears. */
+    int (*gear_for)(const struct pt_increment *inc, int from, double v_ms);
+    /* The motor's speed at road speed v_ms in gear (0-based), rpm. */
+    double (*motor_rpm)(const struct model *m, double v_ms, int gear);
+    /* A trial's gear, motor speed and Eq 19's rotating-mass factor at its
+     * average speed t->vbar_ms. */
+    void (*shaft)(struct pt_increment *inc, struct pt_trial *t);
+    /* A trial's efficiency (%) at PSPD pspd % of the maximum design speed
+     * and PP pp % of the maximum motor power (Eq 23's), its axle's eta_A set. */
+    double (*eff_pct)(const struct pt_increment *inc, const struct pt_trial *t, double pspd,
+                      double pp);
+    /* The gear a driver sees for the sim's 0-based gear: 1-based, 0 for none. */
+    int (*gear_shown)(int gear);
+};
 
 #endif
