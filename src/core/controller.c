@@ -5,19 +5,36 @@
 
 #define CTL_STEP_MAX_ITER 200   /* the listing's drop iteration contracts by R_m/(R + C) < 1 */
 
+/* The motor as a step stage sees it at a speed: the speed it is evaluated
+ * at (no less than its kind's floor) and, for the physics' closed form, the
+ * conductance it presents there, the same on every step. */
+struct step_motor {
+    double n;                /* rpm */
+    double g;                /* S; unused by the listing's iteration */
+};
+
+static struct step_motor step_motor_at(const struct motor_model *m, double rpm, bool listing)
+{
+    double floor = m->dc->step_min_rpm;
+    struct step_motor sm = { rpm < floor ? floor : rpm, 0.0 };
+
+    if (!listing)
+        sm.g = m->dc->supply_conductance(m, sm.n);
+    return sm;
+}
+
 /* The motor point on step `step` without the efficiency map. */
 static void step_point_raw(const struct step_stage *st, const struct motor_model *m, int step,
-                           double rpm, double vb0, double i_start, bool listing,
+                           const struct step_motor *sm, double vb0, double i_start, bool listing,
                            struct ctl_point *out)
 {
-    double f = st->fraction[step], r = st->r_src[step];
-    double floor = m->dc->step_min_rpm, n = rpm < floor ? floor : rpm;
+    double f = st->fraction[step], r = st->r_src[step], n = sm->n;
     double v;
 
     if (!listing) {
         /* V = f V_B0 - g V R has the closed-form fixed point below; the
          * physics also carries a shunt field's current through the network. */
-        v = f * vb0 / (1.0 + m->dc->supply_conductance(m, n) * r);
+        v = f * vb0 / (1.0 + sm->g * r);
         motor_at_voltage(m, n, v, &out->motor);
     } else {
         /* The listing starts from the previous step's current and stops
@@ -43,16 +60,19 @@ static void step_point_raw(const struct step_stage *st, const struct motor_model
 void ctl_step_point(const struct step_stage *st, const struct motor_model *m, int step,
                     double rpm, double vb0, double i_start, bool exact, struct ctl_point *out)
 {
-    step_point_raw(st, m, step, rpm, vb0, i_start, !exact, out);
+    struct step_motor sm = step_motor_at(m, rpm, !exact);
+
+    step_point_raw(st, m, step, &sm, vb0, i_start, !exact, out);
     motor_output(m, &out->motor);
 }
 
 double ctl_step_bound_w(const struct step_stage *st, const struct motor_model *m, int step,
                         double rpm, double vb0, double *i_a)
 {
+    struct step_motor sm = step_motor_at(m, rpm, false);
     struct ctl_point pt;
 
-    step_point_raw(st, m, step, rpm, vb0, 0.0, false, &pt);
+    step_point_raw(st, m, step, &sm, vb0, 0.0, false, &pt);
     *i_a = pt.motor.i_a;
     return fmin(pt.motor.p_in_w, pt.motor.ea_ia_w);
 }
@@ -66,11 +86,12 @@ void ctl_step_select(const struct step_stage *st, const struct motor_model *m, d
     double want = CTL_STEP_ACCEPT_SHARE * p_req_w;
     double i_prev = 0.0;
     int top = st->steps - 1;
+    struct step_motor sm = step_motor_at(m, rpm, !exact);
 
     for (int s = 0; s <= top; s++) {
         struct ctl_point pt;
 
-        step_point_raw(st, m, s, rpm, vb0, i_prev, !exact, &pt);
+        step_point_raw(st, m, s, &sm, vb0, i_prev, !exact, &pt);
         if (s > 0 && pt.motor.i_a > m->max_current_a) {
             /* Fall back one step, iterating from the current just found. */
             ctl_step_point(st, m, s - 1, rpm, vb0, pt.motor.i_a, exact, out);
@@ -103,11 +124,11 @@ double ctl_chopper_max_v(const struct motor_model *m, double rpm, double vb0, do
     return *current_limit ? v_cur : v_volt;
 }
 
-void ctl_chopper_at_voltage(const struct motor_model *m, double rpm, double vb0, double r_src,
-                            double v, struct ctl_point *out)
+/* The chopper at motor voltage v, its most vmax (which the current limit
+ * sets if current_limit) found once for the speed and pack. */
+static void chopper_point(const struct motor_model *m, double rpm, double vb0, double r_src,
+                          double v, double vmax, bool current_limit, struct ctl_point *out)
 {
-    bool current_limit;
-    double vmax = ctl_chopper_max_v(m, rpm, vb0, r_src, &current_limit);
     double i_m, p_b, disc;
 
     out->current_limited = false;
@@ -132,9 +153,20 @@ void ctl_chopper_at_voltage(const struct motor_model *m, double rpm, double vb0,
     out->battery_w = p_b;
 }
 
+void ctl_chopper_at_voltage(const struct motor_model *m, double rpm, double vb0, double r_src,
+                            double v, struct ctl_point *out)
+{
+    bool current_limit;
+    double vmax = ctl_chopper_max_v(m, rpm, vb0, r_src, &current_limit);
+
+    chopper_point(m, rpm, vb0, r_src, v, vmax, current_limit, out);
+}
+
+/* The solver's view: the chopper's most is the same at every voltage it tries. */
 struct chopper_target {
     const struct motor_model *m;
-    double rpm, vb0, r_src, p_req_w;
+    double rpm, vb0, r_src, p_req_w, vmax;
+    bool current_limit;
 };
 
 static double chopper_shortfall(double v, void *params)
@@ -142,26 +174,26 @@ static double chopper_shortfall(double v, void *params)
     const struct chopper_target *t = params;
     struct ctl_point pt;
 
-    ctl_chopper_at_voltage(t->m, t->rpm, t->vb0, t->r_src, v, &pt);
+    chopper_point(t->m, t->rpm, t->vb0, t->r_src, v, t->vmax, t->current_limit, &pt);
     return pt.motor.p_out_w - t->p_req_w;
 }
 
 int ctl_chopper_for_power(const struct motor_model *m, double rpm,
                           double vb0, double r_src, double p_req_w, struct ctl_point *out)
 {
-    struct chopper_target t = { m, rpm, vb0, r_src, p_req_w };
     bool current_limit;
     double vmax = ctl_chopper_max_v(m, rpm, vb0, r_src, &current_limit);
+    struct chopper_target t = { m, rpm, vb0, r_src, p_req_w, vmax, current_limit };
     double v, lo, hi, flo, fhi;
     /* To a milliwatt of the request, far inside the increment's own balance. */
     struct solve_tol tol = { 0.0, 1e-3, NULL };
     int status;
 
     if (p_req_w <= 0.0) {
-        ctl_chopper_at_voltage(m, rpm, vb0, r_src, 0.0, out);
+        chopper_point(m, rpm, vb0, r_src, 0.0, vmax, current_limit, out);
         return 0;
     }
-    ctl_chopper_at_voltage(m, rpm, vb0, r_src, vmax, out);
+    chopper_point(m, rpm, vb0, r_src, vmax, vmax, current_limit, out);
     if (out->motor.p_out_w <= p_req_w)
         return 0;
     /* The input is V^2 times the motor's conductance, so the output grows
@@ -184,7 +216,7 @@ int ctl_chopper_for_power(const struct motor_model *m, double rpm,
     status = solve_bracketed(chopper_shortfall, &t, lo, flo, hi, fhi, &tol, &v);
     if (status != 0)
         return status;
-    ctl_chopper_at_voltage(m, rpm, vb0, r_src, v, out);
+    chopper_point(m, rpm, vb0, r_src, v, vmax, current_limit, out);
     return 0;
 }
 
