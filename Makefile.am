@@ -27,7 +27,7 @@ src_core_libevsim_a_SOURCES = \
 	src/core/gearbox.c src/core/cvt.c \
 	src/core/motor.c src/core/motor.h src/core/motor_kinds.c src/core/motor_series.c \
 	src/core/motor_shunt.c \
-	src/core/controller.c src/core/controller.h \
+	src/core/controller.c src/core/controller.h src/core/controller_dc.h \
 	src/core/battery.c src/core/battery.h src/core/battery_kinds.c src/core/battery_lead_acid.c \
 	src/core/hybrid.c src/core/hybrid.h \
 	src/core/interp.c src/core/interp.h \

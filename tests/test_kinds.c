@@ -114,6 +114,8 @@ static void motor_table(void **state)
         assert_non_null(o);
         assert_true(o->at_voltage && o->voltage_for_current && o->supply_conductance
                     && o->vchop_demand && o->vchop_at && o->vchop_point);
+        assert_true(o->step_point && o->step_bound_w && o->step_select
+                    && o->chopper_at_voltage && o->chopper_for_power && o->chopper_listing);
         assert_true(o->step_min_rpm >= 0.0);
     }
     /* The card deck's MTYP: 0 shunt, 1 series. */

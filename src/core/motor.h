@@ -13,6 +13,9 @@
 #include "interp.h"
 #include "sim.h"
 
+struct ctl_point;
+struct step_stage;
+
 /* The efficiency map is held in [this, 100] % when a look-up extrapolates. */
 #define MOTOR_EFF_FLOOR_PCT 1.0
 
@@ -75,6 +78,24 @@ struct motor_dc_ops {
                         struct motor_point *pt);
     /* The least speed the listing's VSTEP evaluates the motor at, rpm. */
     double step_min_rpm;
+    /* The step switch's and the chopper's work on this motor, as
+     * controller.h's ctl_step_point, ctl_step_bound_w, ctl_step_select,
+     * ctl_chopper_at_voltage, ctl_chopper_for_power and ctl_chopper_listing
+     * say (which call these): controller_dc.h's loops with the kind's
+     * equations inlined (CTL_DC_STAGES), one call a trial where the loops
+     * would call the equations many times. */
+    void (*step_point)(const struct step_stage *st, const struct motor_model *m, int step,
+                       double rpm, double vb0, double i_start, bool exact, struct ctl_point *out);
+    double (*step_bound_w)(const struct step_stage *st, const struct motor_model *m, int step,
+                           double rpm, double vb0, double *i_a);
+    void (*step_select)(const struct step_stage *st, const struct motor_model *m, double rpm,
+                        double vb0, double p_req_w, bool exact, struct ctl_point *out);
+    void (*chopper_at_voltage)(const struct motor_model *m, double rpm, double vb0,
+                               double r_src, double v, struct ctl_point *out);
+    int (*chopper_for_power)(const struct motor_model *m, double rpm, double vb0, double r_src,
+                             double p_req_w, struct ctl_point *out);
+    void (*chopper_listing)(const struct motor_model *m, double rpm, double vb0, double r_src,
+                            double p_req_w, struct ctl_point *out, bool *exact);
 };
 
 /* What a kind of motor does: its checks, and the machine it is to the

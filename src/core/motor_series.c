@@ -1,7 +1,7 @@
 /* motor_series.c - the DC series motor, field and armature in series (report ch. II, Eq 32-33). */
 #include <math.h>
 
-#include "controller.h"
+#include "controller_dc.h"
 #include "motor.h"
 
 /* Eq 32: I_a = V_M / (R_f + R_a + n k*), where C = n k* is the back-EMF per
@@ -41,9 +41,11 @@ static void series_check(const struct sim_motor *mc, deck_report_fn report, void
 
 /* VCHOP's series branch: E_a I_a from the request and the map's efficiency,
  * then I_a = sqrt(E_a I_a / C) and the pack voltage it needs through the
- * source resistance and the chopper's 3 % and 1.5 V (Eq 44-47). */
-static bool series_vchop_demand(const struct motor_model *m, double rpm, double r_src,
-                                double p_req_w, double eta, struct motor_vchop *q)
+ * source resistance and the chopper's 3 % and 1.5 V (Eq 44-47).
+ * Inline, so that VCHOP's branch (CTL_DC_STAGES) takes it in as it takes in
+ * the other equations: at its size the compiler would call it. */
+static inline bool series_vchop_demand(const struct motor_model *m, double rpm, double r_src,
+                                       double p_req_w, double eta, struct motor_vchop *q)
 {
     double c = rpm * m->k_star, r = m->r_a + m->r_f;
 
@@ -82,6 +84,8 @@ static void series_vchop_point(const struct motor_model *m, double rpm,
     pt->p_in_w = q->e + q->i * q->i * r;
 }
 
+CTL_DC_STAGES(series)
+
 static const struct motor_dc_ops series_dc = {
     .at_voltage = series_at_voltage,
     .voltage_for_current = series_voltage_for_current,
@@ -90,6 +94,12 @@ static const struct motor_dc_ops series_dc = {
     .vchop_at = series_vchop_at,
     .vchop_point = series_vchop_point,
     .step_min_rpm = 0.0,
+    .step_point = series_step_point,
+    .step_bound_w = series_step_bound_w,
+    .step_select = series_step_select,
+    .chopper_at_voltage = series_chopper_at_voltage,
+    .chopper_for_power = series_chopper_for_power,
+    .chopper_listing = series_chopper_listing,
 };
 
 static const struct sim_motor_ops series_ops = {

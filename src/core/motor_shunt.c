@@ -5,7 +5,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "controller.h"
+#include "controller_dc.h"
 #include "motor.h"
 
 /* Eq 35: I_f = V_f / R_f with V_f = V_a; Eq 36: I_a = (V - n k* V/R_f) / R_a;
@@ -60,9 +60,11 @@ static void shunt_check(const struct sim_motor *mc, deck_report_fn report, void 
     report(ctx, "k_star_ohm_per_rpm", why);
 }
 
-/* VCHOP's shunt branch compares the motor voltage itself with the pack's. */
-static bool shunt_vchop_demand(const struct motor_model *m, double rpm, double r_src,
-                               double p_req_w, double eta, struct motor_vchop *q)
+/* VCHOP's shunt branch compares the motor voltage itself with the pack's.
+ * Inline, so that VCHOP's branch (CTL_DC_STAGES) takes it in as it takes in
+ * the other equations: at its size the compiler would call it. */
+static inline bool shunt_vchop_demand(const struct motor_model *m, double rpm, double r_src,
+                                      double p_req_w, double eta, struct motor_vchop *q)
 {
     double c = rpm * m->k_star;
 
@@ -101,6 +103,8 @@ static void shunt_vchop_point(const struct motor_model *m, double rpm,
     pt->p_in_w = q->e + q->i * q->i * m->r_a + q->v * q->v / m->r_f;
 }
 
+CTL_DC_STAGES(shunt)
+
 static const struct motor_dc_ops shunt_dc = {
     .at_voltage = shunt_at_voltage,
     .voltage_for_current = shunt_voltage_for_current,
@@ -109,6 +113,12 @@ static const struct motor_dc_ops shunt_dc = {
     .vchop_at = shunt_vchop_at,
     .vchop_point = shunt_vchop_point,
     .step_min_rpm = CTL_SHUNT_MIN_RPM,
+    .step_point = shunt_step_point,
+    .step_bound_w = shunt_step_bound_w,
+    .step_select = shunt_step_select,
+    .chopper_at_voltage = shunt_chopper_at_voltage,
+    .chopper_for_power = shunt_chopper_for_power,
+    .chopper_listing = shunt_chopper_listing,
 };
 
 static const struct sim_motor_ops shunt_ops = {
