@@ -38,7 +38,7 @@ src_core_libevsim_a_SOURCES = \
 	src/core/fault.c src/core/fault.h \
 	src/core/model.c src/core/model.h \
 	src/core/schedule.c src/core/schedule.h \
-	src/core/powertrain.c src/core/powertrain.h \
+	src/core/powertrain.c src/core/powertrain.h src/core/drivetrain.h \
 	src/core/engine.c \
 	src/core/design.c \
 	src/core/lqr.c src/core/lqr.h \

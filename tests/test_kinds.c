@@ -15,6 +15,7 @@
 #include "deck_keys.h"
 #include "fixtures.h"
 #include "motor.h"
+#include "powertrain.h"
 #include "stage.h"
 #include "transmission.h"
 
@@ -172,8 +173,8 @@ static void transmission_table(void **state)
         if (k->card_code >= 0)
             assert_ptr_equal(sim_transmission_kind_card(k->card_code), k);
         assert_true(k->summary && k->report && k->gear_text);
-        assert_true(o->gears && o->check && o->build && o->gear_for && o->motor_rpm && o->shaft
-                    && o->eff_pct && o->gear_shown);
+        assert_true(o->gears && o->check && o->build && o->gear_for && o->motor_rpm
+                    && o->drivetrain && o->gear_shown);
         for (int j = 0; j < i; j++)
             assert_int_not_equal(sim_transmission_kind_at((size_t)j)->ops->keys, o->keys);
     }
@@ -510,8 +511,25 @@ static void chopper_ops(void **state)
     model_free(&m);
 }
 
+/* A 1 s increment from v0_ms on a level road in still air, from first gear,
+ * nothing held. */
+static struct pt_increment steady_from(struct model *m, double v0_ms)
+{
+    struct pt_increment inc = { 0 };
+
+    inc.m = m;
+    inc.v0_ms = v0_ms;
+    inc.dt_s = 1.0;
+    inc.way = roadload_level;
+    inc.hold_gear = -1;
+    inc.hold_step = -1;
+    return inc;
+}
+
 /* The reference gearbox: 3.80 2.06 1.26 0.88, axle 4.13 (testbed.deck); PTRSPD
- * n = v 9.549 / r AR GR. */
+ * n = v 9.549 / r AR GR, 1149.8 rpm per unit of ratio at 10 m/s on r = 0.343 m:
+ * 4369 and 2369 rpm in first and second are past the 1500 rpm upshift, 1449 in
+ * third is not.  Eq 26 there at PSPD_T = PSPD 1.26 / 0.88 (top gear). */
 static void gearbox_ops(void **state)
 {
     struct model m;
@@ -519,6 +537,9 @@ static void gearbox_ops(void **state)
     const struct sim_vehicle *v;
     struct sim_transmission bad;
     struct told t = { 0 };
+    struct pt_increment inc;
+    struct pt_trial tr = { 0 };
+    double pspd, pp;
 
     (void)state;
     fixture_model("testbed.deck", SIM_COMPAT_DEFAULT, &m);
@@ -538,6 +559,21 @@ static void gearbox_ops(void **state)
     assert_int_equal(t.n, 2);
     assert_string_equal(t.key[0], "gear_ratios");
     assert_string_equal(t.key[1], "upshift_rpm");
+    /* A trial at a steady 10 m/s from first gear, free to shift. */
+    inc = steady_from(&m, 10.0);
+    o->drivetrain(&inc, 36.0, &tr);
+    assert_int_equal(tr.gear, 2);
+    ENSURE_NEAR(tr.vbar_ms, 10.0, 1e-12);
+    ENSURE_NEAR(tr.rpm, 10.0 * 9.549 / 0.343 * 4.13 * 1.26, 1e-9);
+    ENSURE_NEAR(tr.mcf, roadload_mcf(4.13, 1.26, 0.343), 1e-12);
+    pspd = 36.0 / 112.0 * 100.0;
+    pp = tr.demand_w / m.pmax_w * 100.0;
+    assert_true(tr.demand_w > 0.0);
+    ENSURE_NEAR(tr.eta_a, trans_axle_eff_pct(pspd, pp), 1e-9);
+    ENSURE_NEAR(tr.eta_t,
+                trans_gearbox_eff_pct(trans_gear_factor(1.26, false), pspd * 1.26 / 0.88, pp),
+                1e-9);
+    ENSURE_NEAR(tr.p_req_w, tr.demand_w / (tr.eta_a / 100.0) / (tr.eta_t / 100.0), 1e-9);
     model_free(&m);
 }
 
@@ -547,7 +583,7 @@ static void cvt_ops(void **state)
 {
     struct model m;
     const struct sim_transmission_ops *o;
-    struct pt_increment inc = { 0 };
+    struct pt_increment inc;
     struct pt_trial t = { 0 };
     struct sim_transmission bad;
     struct told told = { 0 };
@@ -559,13 +595,24 @@ static void cvt_ops(void **state)
     assert_int_equal(o->gears(&m.cfg.trans), 0);
     assert_int_equal(o->gear_shown(0), 0);
     ENSURE_NEAR(o->motor_rpm(&m, 25.0, 0), 3000.0, 0.0);
-    inc.m = &m;
+    inc = steady_from(&m, 25.0);
     assert_int_equal(o->gear_for(&inc, 0, 25.0), -1);
-    t.vbar_ms = 25.0;
-    o->shaft(&inc, &t);
+    o->drivetrain(&inc, 90.0, &t);
     assert_int_equal(t.gear, -1);
     ENSURE_NEAR(t.mcf, 1.02, 0.0);
     ENSURE_NEAR(t.rpm, 3000.0, 0.0);
+    /* TRASEFF: its map at the drive shaft's share of base speed, entered with
+     * the CVT's output (P / eta_A) as a share of its rating. */
+    assert_true(t.demand_w > 0.0);
+    ENSURE_NEAR(t.eta_t,
+                trans_cvt_eff_pct(m.cvt_map,
+                                  25.0 * 9.549 / m.cfg.vehicle.rolling_radius_m
+                                      * m.cfg.vehicle.axle_ratio / 3000.0,
+                                  t.demand_w / 1000.0 / (t.eta_a / 100.0)
+                                      / m.cfg.trans.cvt_rated_kw * 100.0,
+                                  m.motor.edges),
+                1e-9);
+    ENSURE_NEAR(t.p_req_w, t.demand_w / (t.eta_a / 100.0) / (t.eta_t / 100.0), 1e-9);
     bad = m.cfg.trans;
     bad.cvt_speed_ratios[1] = bad.cvt_speed_ratios[0];
     o->check(&bad, tell, &told);

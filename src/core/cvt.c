@@ -5,8 +5,7 @@
  */
 #include <stdio.h>
 
-#include "model.h"
-#include "powertrain.h"
+#include "drivetrain.h"
 #include "transmission.h"
 
 static int cvt_gears(const struct sim_transmission *t)
@@ -87,6 +86,12 @@ static double cvt_eff_pct(const struct pt_increment *inc, const struct pt_trial 
     return trans_cvt_eff_pct(m->cvt_map, shaft / c->motor.base_rpm, pp_cvt, m->motor.edges);
 }
 
+/* A trial up to the motor, with this kind's shaft and efficiency inlined. */
+static void cvt_drivetrain(struct pt_increment *inc, double v1_kmh, struct pt_trial *t)
+{
+    drivetrain_trial(cvt_shaft, cvt_eff_pct, inc, v1_kmh, t);
+}
+
 static int cvt_gear_shown(int gear)
 {
     (void)gear;
@@ -124,8 +129,7 @@ static const struct sim_transmission_ops cvt_ops = {
     .build = cvt_build,
     .gear_for = cvt_gear_for,
     .motor_rpm = cvt_motor_rpm,
-    .shaft = cvt_shaft,
-    .eff_pct = cvt_eff_pct,
+    .drivetrain = cvt_drivetrain,
     .gear_shown = cvt_gear_shown,
 };
 

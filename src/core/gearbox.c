@@ -4,8 +4,7 @@
  */
 #include <stdio.h>
 
-#include "model.h"
-#include "powertrain.h"
+#include "drivetrain.h"
 #include "roadload.h"
 #include "transmission.h"
 
@@ -92,6 +91,12 @@ static double gearbox_eff_pct(const struct pt_increment *inc, const struct pt_tr
     return trans_gearbox_eff_pct(m->gear_factor[t->gear], pspd_t, pp);
 }
 
+/* A trial up to the motor, with this kind's shaft and efficiency inlined. */
+static void gearbox_drivetrain(struct pt_increment *inc, double v1_kmh, struct pt_trial *t)
+{
+    drivetrain_trial(gearbox_shaft, gearbox_eff_pct, inc, v1_kmh, t);
+}
+
 static int gearbox_gear_shown(int gear)
 {
     return gear + 1;
@@ -139,8 +144,7 @@ static const struct sim_transmission_ops gearbox_ops = {
     .build = gearbox_build,
     .gear_for = gearbox_gear_for,
     .motor_rpm = gearbox_motor_rpm,
-    .shaft = gearbox_shaft,
-    .eff_pct = gearbox_eff_pct,
+    .drivetrain = gearbox_drivetrain,
     .gear_shown = gearbox_gear_shown,
 };
 

@@ -1,7 +1,4 @@
 /* powertrain.c - one increment's power balance at a trial terminal speed (report ch. III, Fig 9). */
-#include <math.h>
-#include <string.h>
-
 #include "hybrid.h"
 #include "powertrain.h"
 #include "stage.h"
@@ -16,44 +13,6 @@ int pt_top_gear(const struct model *m, bool engaged)
     if (m->cfg.hybrid.present && (m->listing || engaged))
         return m->hybrid_top_gear;
     return m->top_gear;
-}
-
-/* Road load and drivetrain efficiency at v1: everything before the motor. */
-static void road_and_drivetrain(struct pt_increment *inc, double v1_kmh, struct pt_trial *t)
-{
-    struct model *m = inc->m;
-    const struct sim_config *c = &m->cfg;
-    double v1 = v1_kmh / 3.6, pspd, pp;
-
-    /* Every field a caller reads is set here or below (no memset: this runs
-     * several times an increment). */
-    t->v1_kmh = v1_kmh;
-    t->eta_a = t->eta_t = 0.0;
-    t->drawn = false;
-    t->p_req_w = t->p_motor_w = t->p_engine_w = t->regen_w = 0.0;
-    t->engine_on = false;
-    t->vbar_ms = 0.5 * (inc->v0_ms + v1);
-    m->trans->shaft(inc, t);   /* the gear, the motor's speed and Eq 19 */
-    /* Eq 1-12 at the average speed. */
-    roadload_increment(&m->road, &inc->way, t->mcf, inc->v0_ms, v1, inc->dt_s, &t->rl);
-    t->demand_w = t->rl.power_w + inc->brake_n * t->vbar_ms;
-    if (t->vbar_ms == 0.0 || t->demand_w == 0.0)
-        return;
-    /* PSPD: the listing takes the trial's terminal speed, the physics the
-     * average speed at which the forces are taken. */
-    pspd = (m->listing ? v1_kmh : t->vbar_ms * 3.6) / c->vehicle.max_speed_kmh * 100.0;
-    pp = t->demand_w / m->pmax_w * 100.0;
-    t->eta_a = trans_axle_eff_pct(pspd, pp);                         /* Eq 23 */
-    t->eta_t = m->trans->eff_pct(inc, t, pspd, pp);
-    if (t->demand_w < 0.0) {
-        /* Decelerating: what would reach the motor is regeneration energy
-         * available; the 1983 car does not regenerate.  As a requirement it
-         * is negative, so any motor output balances it. */
-        t->regen_w = -t->demand_w * t->eta_a * t->eta_t / 1.0e4;
-        t->p_req_w = -t->regen_w;
-        return;
-    }
-    t->p_req_w = t->demand_w / (t->eta_a / 100.0) / (t->eta_t / 100.0);
 }
 
 /* The hybrid engine covers the shortfall up to its maximum (Eq 59); held
@@ -75,7 +34,7 @@ void pt_trial_backward(struct pt_increment *inc, double v1_kmh, struct pt_trial 
     struct model *m = inc->m;
     bool engaged;
 
-    road_and_drivetrain(inc, v1_kmh, t);
+    m->trans->drivetrain(inc, v1_kmh, t);   /* everything before the motor */
     /* Nothing is needed decelerating, unless a held step or saturation keeps
      * the motor on while the terminal speed is sought: then it pushes. */
     if (t->p_req_w <= 0.0 && (t->vbar_ms == 0.0 || (inc->hold_step < 0 && !inc->hold_saturated)))
@@ -94,7 +53,7 @@ void pt_trial_forward(struct pt_increment *inc, double v1_kmh, struct pt_trial *
 {
     struct model *m = inc->m;
 
-    road_and_drivetrain(inc, v1_kmh, t);
+    m->trans->drivetrain(inc, v1_kmh, t);   /* everything before the motor */
     if (!m->stage->forward(inc, t))
         return;
     t->drawn = true;

@@ -81,13 +81,12 @@ struct sim_transmission_ops {
     int (*gear_for)(const struct pt_increment *inc, int from, double v_ms);
     /* The motor's speed at road speed v_ms in gear (0-based), rpm. */
     double (*motor_rpm)(const struct model *m, double v_ms, int gear);
-    /* A trial's gear, motor speed and Eq 19's rotating-mass factor at its
-     * average speed t->vbar_ms. */
-    void (*shaft)(struct pt_increment *inc, struct pt_trial *t);
-    /* A trial's efficiency (%) at PSPD pspd % of the maximum design speed
-     * and PP pp % of the maximum motor power (Eq 23's), its axle's eta_A set. */
-    double (*eff_pct)(const struct pt_increment *inc, const struct pt_trial *t, double pspd,
-                      double pp);
+    /* A trial at terminal speed v1_kmh up to the motor: its gear, the
+     * motor's speed and Eq 19's rotating-mass factor (the kind's), the road
+     * load there, the axle's efficiency and the kind's, and the shaft power
+     * required (drivetrain.h's drivetrain_trial with the kind's shaft and
+     * efficiency). */
+    void (*drivetrain)(struct pt_increment *inc, double v1_kmh, struct pt_trial *t);
     /* The gear a driver sees for the sim's 0-based gear: 1-based, 0 for none. */
     int (*gear_shown)(int gear);
 };
