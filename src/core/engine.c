@@ -473,9 +473,14 @@ static void trace_point(struct sim *s, double t, double driven, double target, b
     s->tr_n++;
 }
 
-static void keep_trace(struct sim *s, const struct sim_record *r, bool full)
+static void keep_trace(struct sim *s, const struct sim_record *r, const struct pt_trial *t)
 {
-    trace_point(s, r->t_s, r->speed_kmh, r->sched_kmh, full);
+    if (!s->tr_keep)
+        return;   /* nothing to ask the stage for */
+    /* At full available power: a limit held, or the stage at its most. */
+    trace_point(s, r->t_s, r->speed_kmh, r->sched_kmh,
+                r->current_limited || r->voltage_limited
+                    || (t->drawn && s->m.stage->at_most(&s->m, &t->ctl)));
 }
 
 enum sim_status sim_create(const struct sim_config *cfg, const struct sim_schedule *schedule,
@@ -669,9 +674,7 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     r->phase = phase;
     r->pass = s->pass;
     s->last = *r;
-    /* At full available power: a limit held, or the top step in use. */
-    keep_trace(s, r, r->current_limited || r->voltage_limited
-                         || (t->drawn && m->stage->at_most(m, &t->ctl)));
+    keep_trace(s, r, t);
     return SIM_OK;
 }
 
