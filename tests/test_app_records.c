@@ -144,7 +144,7 @@ static void nested(struct json *j)
     json_array(j, "rows");
     json_object(j, NULL);
     json_number(j, "x", 0.1);
-    json_number(j, "y", NAN);
+    json_number(j, "y", (double)NAN);
     json_end_object(j);
     json_object(j, NULL);
     json_end_object(j);

@@ -13,6 +13,9 @@ void fail_clear(struct fail *f)
 }
 
 static void add_line(struct fail *f, int status, const char *where, const char *fmt, va_list ap)
+    __attribute__((format(printf, 4, 0)));
+
+static void add_line(struct fail *f, int status, const char *where, const char *fmt, va_list ap)
 {
     if (status != 0)
         f->status = status;
