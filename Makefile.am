@@ -333,7 +333,7 @@ SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/
 	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh \
 	tests/dashboard_signals.sh tests/saved_drives.sh tests/user_controllers.sh \
 	tests/history_faults.sh tests/hostile_inputs.sh tests/readme.sh tests/sweep.sh \
-	tests/standalone.sh
+	tests/standalone.sh tests/layers.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
@@ -354,7 +354,7 @@ AM_TESTS_ENVIRONMENT = \
 EXTRA_DIST = \
 	README.md NEWS.md .ci/run build-aux/tap-driver.sh \
 	tools/embed.sh tools/refmap.py tools/make-bad-decks.py tools/reference-table.sh \
-	tools/dashboard-budget.sh tools/valgrind.sh tools/run-hashes.sh \
+	tools/dashboard-budget.sh tools/valgrind.sh tools/run-hashes.sh tools/layers.py \
 	docs \
 	tests/tap.sh tests/tmux.sh tests/lsan.supp tests/bad-decks tests/lost_terminal.py \
 	tests/fuzz/seeds tests/fuzz/regress \
