@@ -7,6 +7,7 @@
 #include <curses.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "canvas.h"
 #include "dash.h"
@@ -74,6 +75,41 @@ static void lines(void **state)
     canvas_line(&c, -50, -50, 60, 60, LAYER_SCHEDULE);   /* clipped, no crash */
     canvas_free(&c);
     assert_false(canvas_init(&c, CANVAS_ASCII, 0, 5));
+}
+
+/* Every line between two pixels reaches its end, one pixel a step along
+ * its longer axis, 8-connected: a line of 2 across and 1 up once stepped
+ * past its end for ever (the alarm ends a test that hangs so). */
+static void lines_reach_their_ends(void **state)
+{
+    struct canvas c;
+
+    (void)state;
+    assert_true(canvas_init(&c, CANVAS_ASCII, 8, 8));
+    alarm(10);
+    for (int from = 0; from < 64; from++) {
+        for (int to = 0; to < 64; to++) {
+            int x0 = from % 8, y0 = from / 8, x1 = to % 8, y1 = to / 8, set = 0;
+            int dx = abs(x1 - x0), dy = abs(y1 - y0);
+
+            canvas_clear(&c);
+            canvas_line(&c, x0, y0, x1, y1, LAYER_ACTUAL);
+            for (int i = 0; i < 64; i++)
+                set += c.px[i] != LAYER_NONE;
+            assert_int_equal(c.px[y0 * c.width + x0], LAYER_ACTUAL);
+            assert_int_equal(c.px[y1 * c.width + x1], LAYER_ACTUAL);
+            assert_int_equal(set, (dx > dy ? dx : dy) + 1);
+        }
+    }
+    alarm(0);
+    /* The line that hung: (41, 26) to (43, 25). */
+    canvas_free(&c);
+    assert_true(canvas_init(&c, CANVAS_ASCII, 50, 30));
+    alarm(10);
+    canvas_line(&c, 41, 26, 43, 25, LAYER_ACTUAL);
+    alarm(0);
+    assert_int_equal(c.px[25 * c.width + 43], LAYER_ACTUAL);
+    canvas_free(&c);
 }
 
 /* In ASCII a cell is a pixel and each layer has its character. */
@@ -392,6 +428,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(braille_cells),
         cmocka_unit_test(lines),
+        cmocka_unit_test(lines_reach_their_ends),
         cmocka_unit_test(ascii_cells),
         cmocka_unit_test(layouts),
         cmocka_unit_test(keys),

@@ -72,15 +72,19 @@ static void line(struct canvas *c, int x0, int y0, int x1, int y1, int dash, int
     int err = dx + dy;
 
     for (;;) {
+        /* Both steps are judged on the error as it was: judged again after
+         * the first, the line can step past its end and never reach it. */
+        int e2 = 2 * err;
+
         if (dash <= 0 || (*phase)++ % (2 * dash) < dash)
             canvas_set(c, x0, y0, layer);
         if (x0 == x1 && y0 == y1)
             return;
-        if (2 * err >= dy) {
+        if (e2 >= dy) {
             err += dy;
             x0 += sx;
         }
-        if (2 * err <= dx) {
+        if (e2 <= dx) {
             err += dx;
             y0 += sy;
         }
