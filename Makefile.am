@@ -331,7 +331,7 @@ soak: tests/soak$(EXEEXT)
 
 SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh \
 	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh \
-	tests/dashboard_signals.sh tests/saved_drives.sh tests/user_controllers.sh \
+	tests/dashboard_signals.sh tests/dashboard_watch.sh tests/saved_drives.sh tests/user_controllers.sh \
 	tests/history_faults.sh tests/hostile_inputs.sh tests/readme.sh tests/sweep.sh \
 	tests/standalone.sh tests/layers.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)

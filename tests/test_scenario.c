@@ -158,6 +158,73 @@ static void a_recording_plays_the_same_drive(void **state)
     sim_schedule_free(f.sched);
 }
 
+/* Kept whole, a run goes through a session and is still the run,
+ * increment for increment: the schedule followed backward-facing, the
+ * core's controllers on the stage the run asked for (the LQR on six
+ * states, not the 8-bit stage it would take by itself), and a controller
+ * of the user's own; each named as the run names it. */
+static void a_run_kept_whole_is_the_run(void **state)
+{
+    static const char script[] = "function control(s)\n"
+                                 "  local e = s.schedule_at(s.t + 1) - s.speed_kmh\n"
+                                 "  return math.max(0, math.min(1, 0.2 * e)), 0\n"
+                                 "end\n";
+    const struct {
+        const char *cls;
+        int variant, states;
+        double dt;
+        const char *name;
+    } runs[] = {
+        { NULL, 0, SIM_STAGE_DECK, 1.0, "schedule" },
+        { "micro", 2, 6, 1.0 / SIM_SAMPLE_HZ, "micro 2" },
+        { "lqr", 8, 6, 1.0 / SIM_SAMPLE_HZ, "LQR case 8" },
+        { "lua", 0, SIM_STAGE_DECK, 1.0 / SIM_SAMPLE_HZ, "lua t.lua" },
+    };
+    struct fixture f;
+
+    (void)state;
+    open_deck("testbed.deck", &f);
+    for (size_t i = 0; i < sizeof runs / sizeof runs[0]; i++) {
+        struct sim_config staged;
+        struct scenario sc;
+        struct scenario_result alone, kept;
+        struct session_stretch st[4];
+        struct fail why;
+
+        assert_int_equal(sim_config_power_stage(&f.cfg, runs[i].states, &staged), SIM_OK);
+        sc = scenario_of(&f);
+        sc.cfg = &staged;
+        sc.dt = runs[i].dt;
+        sc.states = runs[i].states;
+        sc.hash = true;
+        if (runs[i].cls != NULL)
+            sc.driver = (struct sim_driver_spec){ .cls = sim_driver_class_find(runs[i].cls),
+                                                  .variant = runs[i].variant,
+                                                  .source = "t.lua",
+                                                  .text = script,
+                                                  .len = sizeof script - 1 };
+        fail_clear(&why);
+        assert_int_equal(scenario_run(&sc, &alone, &why), 0);
+        sc.keep_session = true;
+        assert_int_equal(scenario_run(&sc, &kept, &why), 0);
+        assert_non_null(kept.session);
+        assert_int_equal(kept.increments, alone.increments);
+        assert_true(kept.trace_hash == alone.trace_hash);
+        assert_true(kept.tot.distance_km == alone.tot.distance_km);
+        assert_true(kept.tot.battery_kwh == alone.tot.battery_kwh);
+        assert_string_equal(session_driver_name(kept.session), runs[i].name);
+        assert_true(session_controlled(kept.session));
+        assert_int_equal(session_stretches(kept.session, st, 4), 1);
+        assert_string_equal(st[0].who, runs[i].name);
+        assert_string_equal(kept.driver, runs[i].name);
+        if (runs[i].cls != NULL && strcmp(runs[i].cls, "lua") != 0)
+            assert_int_equal(kept.session->states, runs[i].states);
+        scenario_result_free(&alone);
+        scenario_result_free(&kept);
+    }
+    sim_schedule_free(f.sched);
+}
+
 /* A driver that cannot be made: the deck's name, why, and status 1. */
 static void a_failure_says_what(void **state)
 {
@@ -210,6 +277,7 @@ int main(void)
         cmocka_unit_test(the_cores_own_run),
         cmocka_unit_test(the_stage_is_fitted),
         cmocka_unit_test(a_recording_plays_the_same_drive),
+        cmocka_unit_test(a_run_kept_whole_is_the_run),
         cmocka_unit_test(a_failure_says_what),
         cmocka_unit_test(a_driver_fault_sets_the_status),
     };

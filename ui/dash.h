@@ -189,28 +189,22 @@ bool dash_ghost_load(struct dash *d, const char *path);
 void dash_ghost_toggle(struct dash *d);
 void dash_ghost_free(struct dash *d);
 
-/* dash_play.c: a recording played through to its end on the vehicle, the
- * schedule and the increment of its drive (the deck's name for messages),
- * by the app layer's run, the finished drive kept in res (res->session);
- * scenario_run's status, why in *why.  The caller frees res. */
-struct dash_play {
-    const char *name;
-    const struct sim_config *cfg;
-    const struct sim_schedule *schedule;
-    double dt;                       /* s */
-};
-
-int dash_play_recording(const struct dash_play *on, const struct recording *rec,
+/* dash_play.c: a recording played through to its end on its setup
+ * (recorder_setup's) by the app layer's run, the finished drive kept in res
+ * (res->session); scenario_run's status, why in *why.  The caller frees res. */
+int dash_play_recording(const struct run_setup *setup, const struct recording *rec,
                         struct scenario_result *res, struct fail *why);
 
 /* dash_whole.c: a replay's length, s (its result's time, or the
  * schedule's passes); w (the whole drive's picture, or the trace); the
  * whole recording played once the picture needs it (said once if it cannot
- * be); the session the whole drive's picture shows, or NULL while the trace
- * is shown; and that freed. */
+ * be); a replay at its end held against its recording's result (said either
+ * way); the session the whole drive's picture shows, or NULL while the
+ * trace is shown; and that freed. */
 double dash_whole_length(const struct dash *d);
 void dash_whole_toggle(struct dash *d);
 void dash_whole_ready(struct dash *d);
+void dash_whole_verify(struct dash *d);
 const struct session *dash_whole_picture(const struct dash *d);
 void dash_whole_free(struct dash *d);
 

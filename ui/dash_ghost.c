@@ -26,7 +26,8 @@ void dash_ghost_free(struct dash *d)
     d->ghost.n = 0;
 }
 
-/* The recording at path and its setup, if it is a drive this evsim plays. */
+/* The recording at path and its setup, if this evsim plays it: a drive,
+ * or a run by whoever drove it. */
 static bool ghost_read(const char *path, struct recording *rec, struct run_setup *setup)
 {
     struct fail why;
@@ -34,7 +35,7 @@ static bool ghost_read(const char *path, struct recording *rec, struct run_setup
 
     fail_clear(&why);
     rc = recorder_load(path, rec, &why);
-    if (rc == 0 && (rec->kind != RECORDING_DRIVE || recorder_setup(rec, setup, &why) != 0)) {
+    if (rc == 0 && recorder_setup(rec, setup, &why) != 0) {
         recording_free(rec);
         rc = 1;
     }
@@ -47,9 +48,7 @@ static bool ghost_read(const char *path, struct recording *rec, struct run_setup
 static int ghost_run(const struct run_setup *setup, const struct recording *rec,
                      struct scenario_result *res, struct fail *why)
 {
-    struct dash_play on = { setup->deck.name, &setup->deck.cfg, setup->schedule, setup->dt };
-
-    return dash_play_recording(&on, rec, res, why);
+    return dash_play_recording(setup, rec, res, why);
 }
 
 /* The ghost's speeds from the drive played again, and what to say of it:
@@ -82,7 +81,7 @@ static bool ghost_play(struct dash *d, const char *path, const char *name)
     bool ok = false;
 
     if (!ghost_read(path, &rec, &setup)) {
-        dash_say(d, "cannot race %s: not a dashboard drive this evsim can play", path);
+        dash_say(d, "cannot race %s: not a recording this evsim can play", path);
         return false;
     }
     fail_clear(&why);

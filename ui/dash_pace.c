@@ -51,6 +51,7 @@ void dash_pace_notice(struct dash *d)
     if (d->drive.ended && d->overlay == OVERLAY_NONE) {
         d->overlay = OVERLAY_END;
         dash_keep_drive(d, dash_save_current(d) ? d->saved_path : NULL);
+        dash_whole_verify(d);
     }
 }
 

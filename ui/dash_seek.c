@@ -34,7 +34,9 @@ void dash_seek_to(struct dash *d, double t)
         dash_say(d, "at %.1f s, paused: p plays on", sim_time(s->sim));
         return;
     }
-    dash_say(d, "at %.1f s", sim_time(s->sim));
+    /* At the end, what the end says stands. */
+    if (was_over || !s->ended)
+        dash_say(d, "at %.1f s", sim_time(s->sim));
 }
 
 void dash_seek_by(struct dash *d, double seconds)

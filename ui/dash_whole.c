@@ -13,6 +13,7 @@
 #include "scenario.h"
 #include "session.h"
 #include "sim.h"
+#include "status.h"
 
 double dash_whole_length(const struct dash *d)
 {
@@ -36,7 +37,6 @@ void dash_whole_toggle(struct dash *d)
 void dash_whole_ready(struct dash *d)
 {
     struct dash_whole *w = &d->whole;
-    struct dash_play on = { d->deck_name, d->drive.deck, d->drive.schedule, d->drive.dt };
     struct scenario_result res;
     struct fail why;
 
@@ -44,7 +44,7 @@ void dash_whole_ready(struct dash *d)
         || w->recorded != NULL || w->failed)
         return;
     fail_clear(&why);
-    if (dash_play_recording(&on, d->opts->play, &res, &why) != 0) {
+    if (dash_play_recording(d->opts->play_setup, d->opts->play, &res, &why) != 0) {
         char cause[FAIL_TEXT_MAX] = "out of memory";
 
         if (why.n > 0)
@@ -56,6 +56,26 @@ void dash_whole_ready(struct dash *d)
         res.session = NULL;
     }
     scenario_result_free(&res);
+}
+
+void dash_whole_verify(struct dash *d)
+{
+    const struct recording *rec = d->opts->play;
+    const struct session *s = &d->drive;
+    struct recording_result got;
+
+    if (rec == NULL || !s->ended || !rec->has_result)
+        return;
+    recording_result_of(s->k, &s->totals, s->trace_hash, &got);
+    if (recording_same_result(&rec->result, &got)) {
+        dash_say(d, "the replay is its recording's drive, increment for increment");
+        return;
+    }
+    dash_say(d, "this recording no longer reproduces its drive: it recorded %.4f km in %.1f s, "
+                "the replay gives %.4f km in %.1f s (made by evsim %s)",
+             rec->result.distance_km, rec->result.time_s, got.distance_km, got.time_s,
+             rec->version);
+    status_hold(&d->status, d->now, 3.0 * STATUS_SHOW_S);
 }
 
 const struct session *dash_whole_picture(const struct dash *d)

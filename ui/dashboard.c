@@ -202,6 +202,9 @@ static bool begin_drive(struct dash *d, const struct sim_config *deck,
     /* A controller of yours fails into your hands, not out of the drive. */
     d->drive.forgiving = true;
     dash_wheel_begin(d, o);
+    /* A replay: the recording drives, a run's own driver from its start. */
+    if (st == SIM_OK && o->play != NULL)
+        st = recorder_play(&d->drive, o->play, o->play_setup);
     if (st == SIM_OK && o->driver.cls != NULL)
         st = session_set_driver(&d->drive, d->yours.cls != NULL ? &d->yours : &o->driver);
     if (st == SIM_EDRIVER)
@@ -217,8 +220,6 @@ static bool begin_drive(struct dash *d, const struct sim_config *deck,
     d->setup = o->setup;
     d->argc = o->argc;
     d->argv = o->argv;
-    if (o->play != NULL)
-        recorder_play(&d->drive, o->play);
     d->deck_name = deck_name;
     d->schedule_name = sim_schedule_name(schedule);
     d->rate = o->rate;

@@ -23,6 +23,7 @@ struct dash_options {
     int rate;                        /* starting rate index */
     struct sim_driver_spec driver;   /* who starts at the wheel (cls NULL: you) */
     const struct recording *play;    /* a recording to play back, or NULL */
+    const struct run_setup *play_setup;   /* the setup it plays on (recorder_setup's) */
     const char *play_file;
     /* What a save needs: the run's setup and the options it ran with. */
     const struct run_setup *setup;

@@ -12,6 +12,7 @@
 #include "batch.h"
 #include "fail.h"
 #include "history.h"
+#include "recorder.h"
 #include "report.h"
 #include "scenario.h"
 #include "setup.h"
@@ -55,26 +56,16 @@ static void put_record(void *ctx, const struct sim_record *r)
         report_csv_row(out->o->csv, r);
 }
 
-/* The run as setup makes it, played from a recording's commands (or NULL). */
+/* The run as setup makes it, or playing a recording back (or NULL): a
+ * drive, or a run by a controller of the user's own, from its recorded
+ * commands. */
 static void scenario_of(const struct run_setup *setup, const struct recording *play,
                         struct scenario *sc)
 {
-    memset(sc, 0, sizeof *sc);
-    sc->name = setup->deck.name;
-    sc->cfg = &setup->deck.cfg;
-    sc->schedule = setup->schedule;
-    sc->dt = setup->dt;
-    sc->driver = setup->driver;
-    sc->states = setup->states;
-    sc->judge = true;
-    /* A drive, or a run by a controller of the user's own, is played from
-     * its recorded commands. */
-    if (play != NULL && (play->kind == RECORDING_DRIVE || play->n_events > 0)) {
-        sc->replay = true;
-        sc->play = play->events;
-        sc->n_play = play->n_events;
-        sc->play_stop = play->stopped && play->has_result ? play->result.increments : 0;
-    }
+    if (play != NULL)
+        recorder_scenario(play, setup, sc);
+    else
+        setup_scenario(setup, sc);
 }
 
 /* The run as setup makes it (played from play's commands, or NULL), each

@@ -11,6 +11,8 @@
 #include "fail.h"
 #include "recorder.h"
 #include "savefile.h"
+#include "scenario.h"
+#include "setup.h"
 
 #define RECORDING_MAX_BYTES (64u << 20)
 
@@ -117,11 +119,43 @@ int recorder_take_session(struct recording *r, const struct session *s, struct f
     return 0;
 }
 
-void recorder_play(struct session *s, const struct recording *r)
+/* Is r played from its commands (a drive's, or those a controller of the
+ * user's own gave in a run), rather than driven again by its driver? */
+static bool played_from_commands(const struct recording *r)
 {
+    return r->kind == RECORDING_DRIVE || r->n_events > 0;
+}
+
+/* Where a drive saved before its end stops: its increments, or 0. */
+static long stop_of(const struct recording *r)
+{
+    return r->stopped && r->has_result ? r->result.increments : 0;
+}
+
+enum sim_status recorder_play(struct session *s, const struct recording *r,
+                              const struct run_setup *setup)
+{
+    /* A run drives on the stage it asked for, whoever the commands are
+     * from; a drive's drivers fit their own as they take the wheel. */
+    if (r->kind == RECORDING_RUN)
+        s->stage_asked = setup->states;
+    if (!played_from_commands(r))
+        return session_drive_as_run(s, &setup->driver, setup->states);
     session_play(s, r->events, r->n_events);
-    if (r->stopped && r->has_result)
-        s->script_stop = r->result.increments;
+    s->script_stop = stop_of(r);
+    return SIM_OK;
+}
+
+void recorder_scenario(const struct recording *r, const struct run_setup *setup,
+                       struct scenario *sc)
+{
+    setup_scenario(setup, sc);
+    if (played_from_commands(r)) {
+        sc->replay = true;
+        sc->play = r->events;
+        sc->n_play = r->n_events;
+        sc->play_stop = stop_of(r);
+    }
 }
 
 int recorder_save(const struct recording *r, const char *path, const char **why)

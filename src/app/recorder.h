@@ -12,6 +12,7 @@
 #include "setup.h"
 
 struct fail;
+struct scenario;
 
 /* A recording of a run about to be made from setup, with the run options
  * argv[0..argc) as given.  0, or 1 (out of memory) with *why. */
@@ -22,9 +23,17 @@ int recorder_begin(struct recording *r, enum recording_kind kind, const struct r
  * memory) with *why. */
 int recorder_take_session(struct recording *r, const struct session *s, struct fail *why);
 
-/* Play r back in s: its events, and where a drive saved before its end
- * stops. */
-void recorder_play(struct session *s, const struct recording *r);
+/* Play r back in s, a session of setup (recorder_setup's): a drive's
+ * events, and where one saved before its end stops; a run's driver from
+ * its start on the run's stage (the schedule itself if it had none), and a
+ * controller of the user's own's commands.  As session_set_driver returns. */
+enum sim_status recorder_play(struct session *s, const struct recording *r,
+                              const struct run_setup *setup);
+
+/* The one run (scenario.h) that plays r back on setup (recorder_setup's),
+ * as recorder_play does: who drives, on what stage, and the commands. */
+void recorder_scenario(const struct recording *r, const struct run_setup *setup,
+                       struct scenario *sc);
 
 /* A copy of a run's events (a controller of the user's own's commands).
  * 0, or 1 (no memory) with *why. */

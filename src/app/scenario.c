@@ -117,9 +117,10 @@ static int session_failed(const struct scenario *sc, const struct session *s, st
 }
 
 /* A session's run: a recording's commands played back, or a controller of
- * the user's own driving, what it asks kept. */
-static int run_session(const struct scenario *sc, const struct sim_config *cfg, struct session *s,
-                       struct scenario_result *out, struct fail *why)
+ * the user's own driving, what it asks kept (or, to keep the whole drive,
+ * any driver on the stage it asked for, or the schedule itself). */
+static int run_session(const struct scenario *sc, const struct sim_config *cfg, int states,
+                       struct session *s, struct scenario_result *out, struct fail *why)
 {
     enum sim_status st = session_start(s, cfg, sc->schedule, sc->dt);
     char name[300];
@@ -129,7 +130,7 @@ static int run_session(const struct scenario *sc, const struct sim_config *cfg, 
     if (sc->replay) {
         session_play(s, sc->play, sc->n_play);
         s->script_stop = sc->play_stop;
-    } else if ((st = session_set_driver(s, &sc->driver)) != SIM_OK) {
+    } else if ((st = session_drive_as_run(s, &sc->driver, states)) != SIM_OK) {
         if (st == SIM_EDRIVER)
             return scenario_driver_failed("", &s->fault, why);
         return fail_add(why, 1, "", "%s: cannot create the controller (%s)", sc->name,
@@ -152,9 +153,9 @@ static int run_session(const struct scenario *sc, const struct sim_config *cfg, 
     session_owner(s, out->driver, sizeof out->driver);
     out->increments = s->k;
     out->trace_hash = s->trace_hash;
-    if (!sc->replay) {
+    if (!sc->replay && !sc->keep_session) {
         /* The session's events are the recording's: the result keeps them,
-         * and whether they are all there. */
+         * and whether they are all there (a session kept whole keeps its own). */
         out->events = s->events;
         out->n_events = s->n_events;
         out->events_failed = s->events_failed;
@@ -178,12 +179,13 @@ int scenario_run(const struct scenario *sc, struct scenario_result *out, struct 
             return fail_add(why, 1, "", "%s: no power stage of %d states", sc->name, states);
         cfg = &staged;
     }
-    if (!sc->replay && (sc->driver.cls == NULL || sc->driver.cls->arg == NULL))
+    if (!sc->replay && !sc->keep_session
+        && (sc->driver.cls == NULL || sc->driver.cls->arg == NULL))
         return run_sim(sc, cfg, states, out, why);
     out->session = malloc(sizeof *out->session);
     if (out->session == NULL)
         return fail_add(why, 1, "", "%s: out of memory", sc->name);
-    rc = run_session(sc, cfg, out->session, out, why);
+    rc = run_session(sc, cfg, states, out->session, out, why);
     if (rc != 0 || !sc->keep_session) {
         session_stop(out->session);
         free(out->session);

@@ -36,14 +36,16 @@ struct scenario {
     /* A recording played back (a dashboard drive, or a controller of the
      * user's own's run): its commands, each before the increment it came,
      * and the increments of a drive saved before its end (0: to the end).
-     * Played, and whenever a controller of the user's own drives, the run
-     * goes through a session, which keeps every command. */
+     * Played, whenever a controller of the user's own drives, and to keep
+     * the whole drive, the run goes through a session, which keeps every
+     * command. */
     bool replay;
     const struct session_event *play;
     size_t n_play;
     long play_stop;
     bool keep_session;               /* hand the finished session (the whole drive, with its
-                                        speeds and who drove which stretch) to the result */
+                                        speeds, who drove which stretch and its events) to the
+                                        result */
     /* Once the run is made, before its first increment: who drives ("" for
      * the schedule, or a recording that does not say) and whether it is a
      * controller of the user's own or a recording played back (a session);

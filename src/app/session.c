@@ -172,6 +172,7 @@ enum sim_status session_start(struct session *s, const struct sim_config *deck,
     s->deck = deck;
     s->schedule = schedule;
     s->dt = dt;
+    s->stage_asked = SIM_STAGE_DECK;
     return begin(s);
 }
 
@@ -188,6 +189,8 @@ void session_stop(struct session *s)
 
 enum sim_status session_new_drive(struct session *s)
 {
+    s->stage_asked = SIM_STAGE_DECK;
+    s->schedule_drives = false;
     s->script = NULL;
     s->script_n = s->script_next = 0;
     s->script_stop = 0;
@@ -302,6 +305,7 @@ static bool controller_command(struct session *s, struct sim_command *cmd)
 void session_step(struct session *s)
 {
     struct sim_command cmd;
+    bool follow = s->who.cls == NULL && s->schedule_drives;
     enum sim_status st;
 
     if (s->ended || !apply_due(s))
@@ -313,10 +317,14 @@ void session_step(struct session *s)
     if (s->who.cls != NULL) {
         if (s->clutch >= 0)
             cmd.clutch = s->clutch;
+    } else if (follow) {
+        cmd = (struct sim_command){ 0, 0.0, 0.0, -1 };
     } else {
         pedal_command(s, &cmd);
     }
-    st = sim_step(s->sim, s->dt, &cmd, &s->last);
+    /* The schedule followed is the core's backward-facing increment, as
+     * `evsim run` makes it without a controller. */
+    st = sim_step(s->sim, s->dt, follow ? NULL : &cmd, &s->last);
     s->cmd = cmd;
     s->stepped = true;
     s->k++;
@@ -398,7 +406,7 @@ enum sim_status session_set_driver(struct session *s, const struct sim_driver_sp
         log_event(s, EVENT_DRIVER, 0, NULL);
         return st;
     }
-    states = sim_driver_states(who, SIM_STAGE_DECK);
+    states = sim_driver_states(who, s->stage_asked);
     st = sim_set_power_stage(s->sim, states);
     /* A recording plays a controller of the user's own back from what it
      * asked; the built-in ones drive again, as they drove. */
@@ -426,21 +434,37 @@ enum sim_status session_set_driver(struct session *s, const struct sim_driver_sp
     return SIM_OK;
 }
 
+enum sim_status session_drive_as_run(struct session *s, const struct sim_driver_spec *who,
+                                     int states)
+{
+    s->stage_asked = states;
+    if (who->cls != NULL)
+        return session_set_driver(s, who);
+    s->schedule_drives = true;
+    return SIM_OK;
+}
+
+/* Nobody's name: the schedule's, or yours. */
+static const char *nobody(const struct session *s)
+{
+    return s->schedule_drives ? "schedule" : "you";
+}
+
 const char *session_driver_name(const struct session *s)
 {
-    return s->who.cls != NULL ? s->who_name : "you";
+    return s->who.cls != NULL ? s->who_name : nobody(s);
 }
 
 bool session_controlled(const struct session *s)
 {
-    return s->who.cls != NULL;
+    return s->who.cls != NULL || s->schedule_drives;
 }
 
 /* Is the pedal yours to move: you drive, nothing plays back, the drive
  * goes on (a pedal moved after its end would be an event past it)? */
 static bool at_the_pedal(const struct session *s)
 {
-    return s->who.cls == NULL && s->script == NULL && !s->ended;
+    return s->who.cls == NULL && !s->schedule_drives && s->script == NULL && !s->ended;
 }
 
 /* The pedal to a notch, logged if it moved. */
@@ -592,7 +616,7 @@ int session_stretches(const struct session *s, struct session_stretch *out, int 
     if (max < 1)
         return 0;
     out[n].from_s = 0.0;
-    snprintf(out[n++].who, sizeof out[0].who, "you");
+    snprintf(out[n++].who, sizeof out[0].who, "%s", nobody(s));
     for (size_t i = 0; i < s->n_handovers; i++) {
         const struct session_event *e = &s->events[s->handovers[i]];
         struct session_stretch *st;
@@ -606,7 +630,7 @@ int session_stretches(const struct session *s, struct session_stretch *out, int 
             break;
         st->from_s = (double)e->k * s->dt;
         if (who.cls == NULL)
-            snprintf(st->who, sizeof st->who, "you");
+            snprintf(st->who, sizeof st->who, "%s", nobody(s));
         else
             sim_driver_describe(&who, st->who, sizeof st->who);
         if (st > out && strcmp(st[-1].who, st->who) == 0)

@@ -52,6 +52,12 @@ struct session {
                                         dashboard); otherwise the drive ends (s->failed) */
     struct sim_driver_fault fault;   /* the last controller's failure, kind NONE if none */
     int states;                      /* the power stage in use (SIM_STAGE_DECK: the deck's) */
+    int stage_asked;                 /* the stage a driver is asked for as it takes the wheel:
+                                        SIM_STAGE_DECK (each fits its own, Table IV), or the
+                                        --states of a run played back */
+    bool schedule_drives;            /* nobody at the wheel: the schedule itself drives,
+                                        followed backward-facing, as in a run played back that
+                                        had no controller */
     int pedal;                       /* notches: > 0 accelerator, < 0 brake */
     int clutch;                      /* -1 automatic, 0 out, 1 in (by hand) */
     struct sim_command cmd;          /* the command of the last increment */
@@ -110,11 +116,20 @@ void session_step(struct session *s);
  * nearest the controller's command. */
 enum sim_status session_set_driver(struct session *s, const struct sim_driver_spec *who);
 
+/* A run's driver from its start, as `evsim run` had it: one of the
+ * core's controllers or one of the user's own on the stage the run asked
+ * for (its --states, or SIM_STAGE_DECK), or (cls NULL) the schedule itself,
+ * followed backward-facing.  The session must be at its start; a restart
+ * keeps it.  As session_set_driver returns. */
+enum sim_status session_drive_as_run(struct session *s, const struct sim_driver_spec *who,
+                                     int states);
+
 /* The driver's name for showing: "you", "operator", "micro 2", "LQR case 3",
- * "lua pi.lua". */
+ * "lua pi.lua", "schedule". */
 const char *session_driver_name(const struct session *s);
 
-/* Does a controller drive (live, or played back from a recording)? */
+/* Does a controller (or the schedule) drive, live or played back from a
+ * recording? */
 bool session_controlled(const struct session *s);
 
 /* Who drove which stretch of the drive so far: each hand-over's time and

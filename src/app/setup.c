@@ -10,6 +10,7 @@
 #include "deckfile.h"
 #include "fail.h"
 #include "options.h"
+#include "scenario.h"
 #include "setup.h"
 
 #define SCHEDULE_MAX_BYTES (64u << 20)
@@ -646,4 +647,16 @@ void setup_free(struct run_setup *s)
     deckfile_free(&s->deck);
     sim_schedule_free(s->schedule);
     s->schedule = NULL;
+}
+
+void setup_scenario(const struct run_setup *setup, struct scenario *sc)
+{
+    memset(sc, 0, sizeof *sc);
+    sc->name = setup->deck.name;
+    sc->cfg = &setup->deck.cfg;
+    sc->schedule = setup->schedule;
+    sc->dt = setup->dt;
+    sc->driver = setup->driver;
+    sc->states = setup->states;
+    sc->judge = true;
 }

@@ -14,6 +14,7 @@
 #include "program.h"
 
 struct fail;
+struct scenario;
 
 #define SETUP_MAX_ARGS 32
 #define SETUP_MAX_SETS 16
@@ -98,6 +99,10 @@ int setup_take(void *ctx, int id, const char *value, struct fail *why);
  * EXIT_BAD_INPUT or 1 with every problem in *why, and nothing to free. */
 int setup_load(const struct run_options *o, struct run_setup *out, struct fail *why);
 void setup_free(struct run_setup *s);
+
+/* The one run (scenario.h) of a setup: its deck, schedule, increment,
+ * driver and stage, its drive quality judged. */
+void setup_scenario(const struct run_setup *setup, struct scenario *sc);
 
 /* What setup_load does to the deck as read (cfg, setup->read) with the
  * rest of the options: --compat, --repeat and the disturbances, the sizes,

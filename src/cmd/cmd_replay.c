@@ -129,11 +129,9 @@ static int cmd_replay_exec(int argc, char **argv)
             say_error("cannot write the standard output");
             rc = 1;
         }
-    } else if (rec.kind != RECORDING_DRIVE) {
-        say_error("%s: a recording of 'evsim run'; play it with --batch", file);
-        rc = EXIT_BAD_INPUT;
     } else {
         dash.play = &rec;
+        dash.play_setup = &setup;
         dash.play_file = file;
         rc = dashboard_run(&setup.deck.cfg, setup.schedule, setup.dt, setup.deck.name, &dash);
     }

@@ -24,7 +24,7 @@ static void play(const struct recording *r)
     if (recorder_setup(r, &setup, &why) != 0)
         return;
     if (session_start(&s, &setup.deck.cfg, setup.schedule, setup.dt) == SIM_OK) {
-        recorder_play(&s, r);
+        recorder_play(&s, r, &setup);
         for (int i = 0; i < FUZZ_PLAYED && !s.ended; i++)
             session_step(&s);
     }
