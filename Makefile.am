@@ -108,6 +108,7 @@ ui_libevsimui_a_SOURCES = \
 	ui/theme.c ui/theme.h \
 	ui/widgets.c ui/widgets.h \
 	ui/plot.c ui/plot.h \
+	ui/fit.c ui/fit.h \
 	ui/rate.c ui/rate.h \
 	ui/status.c ui/status.h \
 	ui/dashboard.c ui/dashboard.h \
@@ -117,7 +118,8 @@ ui_libevsimui_a_SOURCES = \
 	ui/dash_keep.c ui/dash_history.c ui/dash_play.c ui/dash_ghost.c ui/dash_whole.c \
 	ui/frame.c ui/frame.h \
 	ui/views.c ui/views.h \
-	ui/view_trace.c ui/view_gauges.c ui/view_panels.c ui/view_overview.c ui/view_history.c
+	ui/view_trace.c ui/view_gauges.c ui/view_panels.c ui/view_overview.c ui/view_history.c \
+	ui/view_fault.c
 
 # --- The command line: main and the batch commands. ---
 bin_PROGRAMS = evsim

@@ -238,9 +238,12 @@ wait_for 'u  *your controller drives \(--controller lua:FILE, exec:CMD\)'
 ok $? "the help names the key for your controller" "$(screen)"
 keys x
 i=0
-while [ $i -lt 35 ]; do keys '>'; i=$((i + 1)); done
-wait_for 'you have the wheel: mine.lua:5: attempt to index a nil value' && wait_for 'driver: you'
-ok $? "a script that fails gives the wheel back to you, its FILE:LINE on the status line" "$(screen)"
+while [ $i -lt 31 ]; do keys '>'; i=$((i + 1)); done
+wait_for 'your controller failed' 'mine.lua:5: attempt to index a nil value' 'driver: you'
+ok $? "a script that fails gives the wheel back to you, its FILE:LINE in a box" "$(screen)"
+keys x
+wait_for 'driver: you' 'pedal .* 0 of 5' && ! grep -q 'your controller failed' "$tmp/screen"
+ok $? "any key closes the box: you drive, the accelerator off" "$(screen)"
 keys q y
 
 # A drive your controller made, saved in the dashboard, replays bit for bit

@@ -314,6 +314,47 @@ static void played_commands_kept(void **state)
     close_drive(f);
 }
 
+/* A controller that fails mid-drive in a forgiving session (the
+ * dashboard's) hands the wheel back with the accelerator off, not on the
+ * step it last asked for, and the pedal's move is in the drive's events:
+ * played back, the drive is the same increment for increment. */
+static void a_failing_controller_leaves_the_accelerator_off(void **state)
+{
+    static const char script[] = "function control(s)\n"
+                                 "  if s.t > 20 then error('gone') end\n"
+                                 "  return 1, 0\n"
+                                 "end\n";
+    struct sim_driver_spec lua = { .cls = sim_driver_class_find("lua"), .source = "t.lua",
+                                   .text = script, .len = sizeof script - 1 };
+    struct fixture *f = open_drive("testbed.deck");
+    struct session again;
+
+    (void)state;
+    f->s.forgiving = true;
+    assert_int_equal(session_set_driver(&f->s, &lua), SIM_OK);
+    run_for(&f->s, 20.0);
+    assert_true(session_controlled(&f->s));
+    assert_int_equal(f->s.cmd.step, 5);   /* the controller's full accelerator */
+    run_for(&f->s, 0.5);
+    assert_false(f->s.ended);
+    assert_false(session_controlled(&f->s));
+    assert_int_equal(f->s.fault.kind, SIM_FAULT_CONTROLLER);
+    assert_non_null(strstr(f->s.fault.text, "gone"));
+    assert_int_equal(f->s.pedal, 0);
+    assert_int_equal(f->s.cmd.step, 0);
+    assert_int_equal(f->s.events[f->s.n_events - 1].kind, EVENT_PEDAL);
+    assert_int_equal(f->s.events[f->s.n_events - 1].a, 0);
+    run_for(&f->s, 5.0);
+    assert_int_equal(session_start(&again, &f->cfg, f->sched, f->s.dt), SIM_OK);
+    session_play(&again, f->s.events, f->s.n_events);
+    while (again.k < f->s.k)
+        session_step(&again);
+    assert_true(again.trace_hash == f->s.trace_hash);
+    assert_int_equal(again.pedal, 0);
+    session_stop(&again);
+    close_drive(f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -327,6 +368,7 @@ int main(void)
         cmocka_unit_test(clutch),
         cmocka_unit_test(band),
         cmocka_unit_test(played_commands_kept),
+        cmocka_unit_test(a_failing_controller_leaves_the_accelerator_off),
     };
 
     ensure_main();

@@ -5,12 +5,14 @@
 #include "ensure.h"
 
 #include <curses.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "canvas.h"
 #include "dash.h"
+#include "fit.h"
 #include "fixtures.h"
 #include "frame.h"
 #include "keys.h"
@@ -284,6 +286,71 @@ static void status_words(void **state)
     assert_string_equal(status_end_reason(&s), "Stopped: the simulation failed");
 }
 
+/* A wrapped line as text. */
+static void line_text(const char *text, const struct fit_line *l, char *out, size_t n)
+{
+    snprintf(out, n, "%.*s", l->len, text + l->from);
+}
+
+/* Text made to fit: the first form that fits, a message wrapped at its
+ * spaces (never within a word that fits a line), a long path broken after
+ * a slash; and a driver's name said shorter by rule, never cut. */
+static void fitting_text(void **state)
+{
+    static const char msg[] = "fails.lua:4: the speed estimator lost its lock on the "
+                              "wheel-speed sensor (at t = 100.125 s)";
+    const char *const forms[] = { "r  drive again  q  quit", "r again  q quit", "q" };
+    struct fit_line lines[8];
+    char line[128], name[64];
+    int n;
+
+    (void)state;
+    assert_int_equal(fit_columns("1\u00d7 \u2588\u2591"), 5);
+    assert_string_equal(fit_first(80, forms, 3), forms[0]);
+    assert_string_equal(fit_first(16, forms, 3), forms[1]);
+    assert_string_equal(fit_first(2, forms, 3), "q");
+    n = fit_wrap(msg, 30, lines, 8);
+    assert_int_equal(n, 4);
+    line_text(msg, &lines[0], line, sizeof line);
+    assert_string_equal(line, "fails.lua:4: the speed");
+    line_text(msg, &lines[1], line, sizeof line);
+    assert_string_equal(line, "estimator lost its lock on the");
+    line_text(msg, &lines[2], line, sizeof line);
+    assert_string_equal(line, "wheel-speed sensor (at t =");
+    line_text(msg, &lines[3], line, sizeof line);
+    assert_string_equal(line, "100.125 s)");
+    for (int i = 0; i < n; i++)
+        assert_true(lines[i].len <= 30);
+    /* A newline ends a line; a word longer than a line breaks after a '/'. */
+    n = fit_wrap("a\nb", 10, lines, 8);
+    assert_int_equal(n, 2);
+    n = fit_wrap("/home/someone/controllers/pi.lua: no", 20, lines, 8);
+    line_text("/home/someone/controllers/pi.lua: no", &lines[0], line, sizeof line);
+    assert_string_equal(line, "/home/someone/");
+    assert_int_equal(fit_wrap("", 10, lines, 8), 0);
+    /* Names: whole, then by rule. */
+    fit_name("LQR case 8", 20, name, sizeof name);
+    assert_string_equal(name, "LQR case 8");
+    fit_name("LQR case 8", 6, name, sizeof name);
+    assert_string_equal(name, "LQR 8");
+    fit_name("LQR case 8", 3, name, sizeof name);
+    assert_string_equal(name, "L8");
+    fit_name("micro 1", 4, name, sizeof name);
+    assert_string_equal(name, "m1");
+    fit_name("micro 1", 1, name, sizeof name);
+    assert_string_equal(name, "m");
+    fit_name("lua /home/someone/pi.lua", 12, name, sizeof name);
+    assert_string_equal(name, "lua pi.lua");
+    fit_name("exec python3 decks/pi-speed.py", 20, name, sizeof name);
+    assert_string_equal(name, "exec pi-speed.py");
+    fit_name("you (70 %)", 8, name, sizeof name);
+    assert_string_equal(name, "you");
+    fit_name("operator", 5, name, sizeof name);
+    assert_string_equal(name, "o");
+    fit_name("operator", 0, name, sizeof name);
+    assert_string_equal(name, "");
+}
+
 /* A dashboard's state without a terminal: the reference deck over the
  * FUDS at 1 s increments, you at the pedal, nothing to save it with. */
 struct bench {
@@ -391,6 +458,45 @@ static void input_at_end(void **state)
     bench_close(b);
 }
 
+/* A controller of yours that fails holds the drive where it failed under
+ * a box with its whole message (the frame has it); the key that closes
+ * the box is not taken as a control, and you drive, the accelerator off. */
+static void input_after_a_fault(void **state)
+{
+    static const char script[] = "function control(s)\n"
+                                 "  if s.t > 10 then error('the estimator is gone') end\n"
+                                 "  return 1, 0\n"
+                                 "end\n";
+    struct sim_driver_spec lua = { .cls = sim_driver_class_find("lua"), .source = "t.lua",
+                                   .text = script, .len = sizeof script - 1 };
+    struct bench *b = bench_open();
+    struct dash *d = &b->d;
+    struct dash_frame f;
+    long k;
+
+    (void)state;
+    d->drive.forgiving = true;
+    assert_int_equal(session_set_driver(&d->drive, &lua), SIM_OK);
+    d->paused = true;
+    dash_pace_step(d, 30);
+    assert_int_equal(d->overlay, OVERLAY_FAULT);
+    assert_true(dash_pace_held(d));
+    k = d->drive.k;
+    assert_true(k >= 11 && k <= 12);   /* stopped where it failed, not 30 s on */
+    frame_fill(&f, d);
+    assert_int_equal(f.overlay, OVERLAY_FAULT);
+    assert_non_null(strstr(f.fault_text, "t.lua:2: the estimator is gone"));
+    assert_false(f.fault_taking);
+    assert_false(session_controlled(&d->drive));
+    assert_false(dash_input_key(d, 'k'));   /* closes the box; not a notch */
+    assert_int_equal(d->overlay, OVERLAY_NONE);
+    assert_int_equal(d->drive.pedal, 0);
+    assert_non_null(strstr(status_showing(&d->status, d->now), "the accelerator off"));
+    assert_false(dash_input_key(d, 'k'));
+    assert_int_equal(d->drive.pedal, 1);
+    bench_close(b);
+}
+
 /* The frame says what the state is: the status text while it is up, the
  * rate's label, the trace while the drive runs and its picture at the end. */
 static void frames(void **state)
@@ -434,8 +540,10 @@ int main(void)
         cmocka_unit_test(keys),
         cmocka_unit_test(rates),
         cmocka_unit_test(status_words),
+        cmocka_unit_test(fitting_text),
         cmocka_unit_test(input_keys),
         cmocka_unit_test(input_at_end),
+        cmocka_unit_test(input_after_a_fault),
         cmocka_unit_test(frames),
     };
 

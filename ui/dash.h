@@ -91,6 +91,13 @@ struct dash {
     struct sim_driver_host host;
     struct program_service service;
     int last_variant[DASH_DRIVER_CLASSES];
+    /* A controller of yours that failed, its whole message for the box
+     * that holds the drive (dash_wheel.c); as it took the wheel, or as it
+     * drove. */
+    struct dash_fault {
+        char text[sizeof ((struct sim_driver_fault *)0)->text];
+        bool taking;
+    } fault;
 };
 
 /* Put a message on the status line for a few seconds. */
@@ -133,10 +140,13 @@ void dash_controls_clutch_auto(struct dash *d);
 
 /* dash_wheel.c: the wheel as the options give it (your controller served,
  * each class's key at its first variant or the one asked for); taken back
- * (m); handed to the driver class at index in the core's table (its key). */
+ * (m); handed to the driver class at index in the core's table (its key);
+ * and a controller of yours that failed (as it took the wheel, or as it
+ * drove and handed it back), its message in a box that holds the drive. */
 void dash_wheel_begin(struct dash *d, const struct dash_options *o);
 void dash_wheel_take(struct dash *d);
 void dash_wheel_key(struct dash *d, size_t index);
+void dash_wheel_fault(struct dash *d, bool taking);
 
 /* dash_save.c: the drive saved as a recording (s), true if it was; is it
  * saved as it is now (every event in its recording); would quitting or

@@ -70,6 +70,19 @@ static void key_goto(struct dash *d, int ch)
     }
 }
 
+/* Any key closes the box of a controller of yours that failed: it drove
+ * and you have the wheel now, or it could not take it and you keep it. */
+static void key_fault(struct dash *d)
+{
+    d->overlay = OVERLAY_NONE;
+    if (d->fault.taking)
+        dash_say(d, "you keep the wheel");
+    else
+        dash_say(d, "you have the wheel, the accelerator off: Up/k a notch, ? every key");
+    /* The drive may have ended as it failed: its end comes now. */
+    dash_pace_notice(d);
+}
+
 /* A question, quit or start again: y, or s to save first; any other key
  * goes back.  True to quit. */
 static bool key_confirm(struct dash *d, const struct key_action *a)
@@ -284,6 +297,9 @@ bool dash_input_key(struct dash *d, int ch)
             return false;
         case OVERLAY_GOTO:
             key_goto(d, ch);
+            return false;
+        case OVERLAY_FAULT:
+            key_fault(d);
             return false;
         case OVERLAY_CONFIRM_QUIT:
         case OVERLAY_CONFIRM_RESTART:

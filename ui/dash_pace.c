@@ -32,27 +32,23 @@ bool dash_pace_held(const struct dash *d)
     return d->paused || d->drive.ended || d->overlay != OVERLAY_NONE || d->layout.too_small;
 }
 
-/* A controller of yours failed: the wheel came back to you; say why, for
- * long enough to read. */
-static void say_fault(struct dash *d)
-{
-    struct session *s = &d->drive;
-
-    if (s->fault.kind == SIM_FAULT_NONE)
-        return;
-    dash_say(d, "you have the wheel: %s", s->fault.text);
-    status_hold(&d->status, d->now, 3.0 * STATUS_SHOW_S);
-    s->fault.kind = SIM_FAULT_NONE;
-}
-
 void dash_pace_notice(struct dash *d)
 {
-    say_fault(d);
+    /* A controller of yours failed: the wheel came back to you, the
+     * accelerator off; the drive waits under its message. */
+    dash_wheel_fault(d, false);
     if (d->drive.ended && d->overlay == OVERLAY_NONE) {
         d->overlay = OVERLAY_END;
         dash_keep_drive(d, dash_save_current(d) ? d->saved_path : NULL);
         dash_whole_verify(d);
     }
+}
+
+/* Does the drive go on: not over, and no controller of yours has just
+ * failed (the drive stops where it did, for its message)? */
+static bool goes_on(const struct session *s)
+{
+    return !s->ended && s->fault.kind == SIM_FAULT_NONE;
 }
 
 /* As fast as it goes: increments for the frame's share, but no further
@@ -63,9 +59,9 @@ static void run_flat_out(struct dash *d)
     double until = dash_pace_clock() + FAST_SHARE_S, sim_until = sim_time(s->sim) + FAST_SIM_S;
 
     do {
-        for (int i = 0; i < 16 && !s->ended; i++)
+        for (int i = 0; i < 16 && goes_on(s); i++)
             session_step(s);
-    } while (!s->ended && dash_pace_clock() < until && sim_time(s->sim) < sim_until);
+    } while (goes_on(s) && dash_pace_clock() < until && sim_time(s->sim) < sim_until);
     d->owed = 0.0;
 }
 
@@ -80,7 +76,7 @@ static void run_at_rate(struct dash *d, double wall, double rate)
 
     d->owed += fmin(wall, MAX_CATCHUP_S) * rate;
     d->lagging = false;
-    while (d->owed >= s->dt - 1e-9 && !s->ended) {
+    while (d->owed >= s->dt - 1e-9 && goes_on(s)) {
         session_step(s);
         d->owed -= s->dt;
         if (++n % 16 == 0 && dash_pace_clock() >= until) {
@@ -89,6 +85,8 @@ static void run_at_rate(struct dash *d, double wall, double rate)
             break;
         }
     }
+    if (!goes_on(s))
+        d->owed = 0.0;
 }
 
 void dash_pace_advance(struct dash *d, double wall)
@@ -121,7 +119,7 @@ void dash_pace_step(struct dash *d, int increments)
         dash_say(d, "pause first (p), then . steps an increment and > a second");
         return;
     }
-    for (int i = 0; i < increments && !d->drive.ended; i++)
+    for (int i = 0; i < increments && goes_on(&d->drive); i++)
         session_step(&d->drive);
     session_update_quality(&d->drive);
     dash_pace_notice(d);

@@ -5,6 +5,7 @@
  * puts on the status line.
  */
 #include <stddef.h>
+#include <stdio.h>
 
 #include "dash.h"
 #include "program.h"
@@ -57,9 +58,7 @@ static void hand_over(struct dash *d, const struct sim_driver_spec *who)
     const struct sim_driver_class *c = who->cls;
 
     if (st == SIM_EDRIVER) {
-        dash_say(d, "cannot hand over: %s", s->fault.text);
-        status_hold(&d->status, d->now, 3.0 * STATUS_SHOW_S);
-        s->fault.kind = SIM_FAULT_NONE;
+        dash_wheel_fault(d, true);
         return;
     }
     if (st != SIM_OK) {
@@ -78,6 +77,19 @@ static void hand_over(struct dash *d, const struct sim_driver_spec *who)
                  s->states, c->key, c->variant_word);
     else
         dash_say(d, "%s drives (m takes the wheel back)", c->title);
+}
+
+void dash_wheel_fault(struct dash *d, bool taking)
+{
+    struct session *s = &d->drive;
+
+    if (s->fault.kind == SIM_FAULT_NONE)
+        return;
+    snprintf(d->fault.text, sizeof d->fault.text, "%s", s->fault.text);
+    d->fault.taking = taking;
+    s->fault.kind = SIM_FAULT_NONE;
+    status_clear(&d->status);
+    d->overlay = OVERLAY_FAULT;
 }
 
 void dash_wheel_take(struct dash *d)

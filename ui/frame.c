@@ -53,4 +53,6 @@ void frame_fill(struct dash_frame *f, const struct dash *d)
     f->history = &d->history;
     if (d->overlay == OVERLAY_RECOVER)
         fill_recover(&f->recover, d->opts);
+    f->fault_text = d->fault.text;
+    f->fault_taking = d->fault.taking;
 }

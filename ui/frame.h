@@ -26,7 +26,8 @@ enum overlay {
     OVERLAY_RECOVER,                 /* an interrupted drive's journal: recover it? */
     OVERLAY_HISTORY,                 /* your drives beside the controllers', Table IV's shape */
     OVERLAY_END,                     /* the drive is over: totals, restart or quit */
-    OVERLAY_GOTO                     /* a replay: the time to go to, typed */
+    OVERLAY_GOTO,                    /* a replay: the time to go to, typed */
+    OVERLAY_FAULT                    /* a controller of yours failed: its whole message */
 };
 
 /* The history view's rows: each driver's best over this deck and schedule. */
@@ -93,6 +94,10 @@ struct dash_frame {
     const char *goto_text;           /* the time typed to go to */
     const struct dash_history_table *history;
     struct frame_recover recover;    /* (overlay OVERLAY_RECOVER) */
+    /* (overlay OVERLAY_FAULT) The controller's message; did it fail as it
+     * took the wheel (you keep it), or as it drove (it is yours now)? */
+    const char *fault_text;
+    bool fault_taking;
 };
 
 /* The frame of the dashboard's state as it is now. */

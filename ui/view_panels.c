@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "deckfile.h"
+#include "fit.h"
 #include "frame.h"
 #include "keys.h"
 #include "session.h"
@@ -15,16 +16,6 @@
 #include "theme.h"
 #include "views.h"
 #include "widgets.h"
-
-/* Columns a UTF-8 string takes (every character here is one column wide). */
-static int columns(const char *s)
-{
-    int n = 0;
-
-    for (; *s != '\0'; s++)
-        n += ((unsigned char)*s & 0xc0) != 0x80;
-    return n;
-}
 
 /* The title's left part, said as fully as room columns allow. */
 static const char *title_left(const struct dash_frame *f, int room)
@@ -35,13 +26,13 @@ static const char *title_left(const struct dash_frame *f, int room)
     int bare = (int)deckfile_bare_len(deck);
 
     snprintf(text, sizeof text, "evsim  %s%s  %s", replay, deck, schedule);
-    if (columns(text) <= room)
+    if (fit_columns(text) <= room)
         return text;
     snprintf(text, sizeof text, "evsim  %s%.*s  %s", replay, bare, deck, schedule);
-    if (columns(text) <= room)
+    if (fit_columns(text) <= room)
         return text;
     snprintf(text, sizeof text, "evsim  %.*s  %s", bare, deck, schedule);
-    if (columns(text) <= room)
+    if (fit_columns(text) <= room)
         return text;
     snprintf(text, sizeof text, "evsim  %s", schedule);
     return text;
@@ -57,7 +48,7 @@ void view_title(const struct dash_frame *f)
     snprintf(right, sizeof right, "driver: %s   %s%s%s   t %.1f s ", session_driver_name(s),
              f->rate, f->paused ? " PAUSED" : "", f->lagging && !f->paused ? " LAGGING" : "",
              sim_time(s->sim));
-    rc = columns(right);
+    rc = fit_columns(right);
     attrset(theme_attr(STYLE_TITLE));
     widget_blank(r->y, 0, r->w);
     /* The deck's name gives way to who drives, the rate and the time, and
@@ -93,14 +84,6 @@ static const char *const seek_keys[] = {
     "seek: Left/Right PgUp/PgDn Home/End t",
 };
 
-static const char *fitting(int room, const char *const *say, size_t n)
-{
-    for (size_t i = 0; i + 1 < n; i++)
-        if (strlen(say[i]) <= (size_t)room)
-            return say[i];
-    return say[n - 1];
-}
-
 /* A replay's status line: where it is, as a bar, and its keys. */
 static void replay_status(const struct dash_frame *f, const struct rect *r)
 {
@@ -112,7 +95,7 @@ static void replay_status(const struct dash_frame *f, const struct rect *r)
     snprintf(where, sizeof where, "%.0f/%.0f s", now, len);
     widget_text(r->y, bar + 2, 14, theme_attr(STYLE_VALUE), "%s", where);
     widget_text(r->y, bar + 16, r->w - bar - 17, theme_attr(STYLE_DIM), "%s",
-                fitting(r->w - bar - 17, seek_keys, sizeof seek_keys / sizeof seek_keys[0]));
+                fit_first(r->w - bar - 17, seek_keys, sizeof seek_keys / sizeof seek_keys[0]));
 }
 
 void view_goto(const struct dash_frame *f)
@@ -138,7 +121,7 @@ static void drive_hints(const struct dash_frame *f, const struct rect *r, const 
     snprintf(say[1], sizeof say[1], "%s  %sp pause  s save  ? help  q quit", pedal, keys);
     snprintf(say[2], sizeof say[2], "%s  p pause  s save  ? every key  q quit", pedal);
     snprintf(say[3], sizeof say[3], "? every key  q quit");
-    widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_DIM), "%s", fitting(r->w - 2, forms, 4));
+    widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_DIM), "%s", fit_first(r->w - 2, forms, 4));
 }
 
 /* The keys that work once the drive is over, under its whole picture. */
@@ -244,7 +227,7 @@ void view_recover(const struct dash_frame *f)
 /* text centred on row y of a screen cols wide (cut at its edge). */
 static void centred(int y, const char *text, int cols)
 {
-    int len = columns(text);
+    int len = fit_columns(text);
 
     mvaddnstr(y, len < cols ? (cols - len) / 2 : 0, text, cols);
 }

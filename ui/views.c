@@ -44,6 +44,9 @@ static void draw_overlay(const struct dash_frame *f)
     case OVERLAY_GOTO:
         view_goto(f);
         break;
+    case OVERLAY_FAULT:
+        view_fault(f);
+        break;
     case OVERLAY_END:
     case OVERLAY_NONE:
         break;

@@ -66,6 +66,7 @@ void view_help(const struct dash_frame *f);
 void view_confirm(const struct dash_frame *f, const char *question);
 void view_recover(const struct dash_frame *f);
 void view_goto(const struct dash_frame *f);
+void view_fault(const struct dash_frame *f);
 void view_history(const struct dash_frame *f);
 void view_too_small(const struct dash_frame *f);
 

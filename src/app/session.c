@@ -283,9 +283,19 @@ static void log_command(struct session *s, const struct sim_command *cmd)
     }
 }
 
+/* The pedal to a notch, logged if it moved. */
+static void pedal_to(struct session *s, int notch)
+{
+    if (notch == s->pedal)
+        return;
+    s->pedal = notch;
+    log_event(s, EVENT_PEDAL, notch, NULL);
+}
+
 /* The controller's command into *cmd.  A controller that fails hands the
  * wheel back to you in a forgiving session (the dashboard: you then drive
- * this increment), or ends the drive: false. */
+ * this increment, the accelerator off, so that the car does not run on at
+ * the controller's last step), or ends the drive: false. */
 static bool controller_command(struct session *s, struct sim_command *cmd)
 {
     if (sim_driver_command(s->driver, s->sim, cmd) == SIM_OK) {
@@ -299,7 +309,10 @@ static bool controller_command(struct session *s, struct sim_command *cmd)
         s->ended = true;
         return false;
     }
-    return take_the_wheel(s);
+    if (!take_the_wheel(s))
+        return false;
+    pedal_to(s, 0);
+    return true;
 }
 
 void session_step(struct session *s)
@@ -465,15 +478,6 @@ bool session_controlled(const struct session *s)
 static bool at_the_pedal(const struct session *s)
 {
     return s->who.cls == NULL && !s->schedule_drives && s->script == NULL && !s->ended;
-}
-
-/* The pedal to a notch, logged if it moved. */
-static void pedal_to(struct session *s, int notch)
-{
-    if (notch == s->pedal)
-        return;
-    s->pedal = notch;
-    log_event(s, EVENT_PEDAL, notch, NULL);
 }
 
 bool session_pedal_move(struct session *s, int notches)

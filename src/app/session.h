@@ -48,8 +48,9 @@ struct session {
     struct sim_driver_spec who;      /* who drives: cls NULL while you do */
     char who_name[300];              /* its name for showing */
     struct sim_command played;       /* that controller's command, from the recording */
-    bool forgiving;                  /* a controller that fails hands the wheel back (the
-                                        dashboard); otherwise the drive ends (s->failed) */
+    bool forgiving;                  /* a controller that fails hands the wheel back, the
+                                        accelerator off (the dashboard); otherwise the drive
+                                        ends (s->failed) */
     struct sim_driver_fault fault;   /* the last controller's failure, kind NONE if none */
     int states;                      /* the power stage in use (SIM_STAGE_DECK: the deck's) */
     int stage_asked;                 /* the stage a driver is asked for as it takes the wheel:
