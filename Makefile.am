@@ -107,7 +107,7 @@ ui_libevsimui_a_SOURCES = \
 	ui/terminal.c ui/terminal.h \
 	ui/theme.c ui/theme.h \
 	ui/widgets.c ui/widgets.h \
-	ui/plot.c ui/plot.h \
+	ui/plot.c ui/plot.h ui/plot_draw.c \
 	ui/fit.c ui/fit.h \
 	ui/rate.c ui/rate.h \
 	ui/status.c ui/status.h \

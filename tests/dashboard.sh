@@ -19,7 +19,7 @@ has_blocks() { LC_ALL=C grep -q "$(printf '\342\226')"; }
 lit() {
     tm capture-pane -e -p -t t >"$tmp/attrs"
     grep -o "$(printf '\033')\\[[0-9;]*m[^$(printf '\033')]*$1" "$tmp/attrs" \
-        | grep -Eq '[[;]4[13][;m]'
+        | grep -Eq '[[;](4[13]|48;5;(136|160))[;m]'
 }
 # Out: the label there, not lit.
 unlit() { ! lit "$1" && grep -q -- "$1" "$tmp/attrs"; }
@@ -52,6 +52,11 @@ wait_for 't 0.1 s' 'step .* 1 of 5' 'armature .* [0-9]+/400 A' \
     && [ -n "$a" ] && [ "$a" -le 400 ] && wait_lit 'CURRENT LIMIT'
 ok $? "a full pedal from rest starts on step 1 within the motor's 400 A ($a A), CURRENT LIMIT lit" \
     "$(cat "$tmp/attrs")"
+# Lit is a true black on amber, never bold black (a grey in xterm).
+grep -o "\\($(printf '\033')\\[[0-9;]*m\\)\\+ CURRENT LIMIT" "$tmp/attrs" >"$tmp/lit"
+grep -Eq '38;5;16[;m]' "$tmp/lit" && grep -Eq '48;5;136[;m]' "$tmp/lit" \
+    && ! grep -Eq '\[(1|[0-9;]*;1)[;m]' "$tmp/lit"
+ok $? "a lit annunciator is a true black on its colour, not bold" "$(cat -v "$tmp/lit")"
 keys '>' '>'
 wait_for 't 2.1 s' 'step .* 5 of 5' 'armature .* [0-9]+/400 A' \
     && a=$(sed -n 's/.*armature .* \([0-9][0-9]*\)\/400 A.*/\1/p' "$tmp/screen") \

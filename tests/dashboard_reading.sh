@@ -49,22 +49,30 @@ in_and_out() {
     wait_for 't 13.0 s'
 }
 
-# --- The trace: the band a shaded corridor, the schedule a yellow line in
-# it, your speed a heavy green line on top, red and underlined outside. ---
+# --- The trace: the band a shaded corridor, the schedule an amber line in
+# it, your speed a heavy green line on top, red and underlined outside, each
+# one of xterm's fixed 256 colours (light ones over the shade). ---
 for size in 120x40 80x24; do
     start $size "$E --paused"
     in_and_out
     wait_runs "$(sgr 4)"
     run_has "$(sgr '(4[0-7]|48;5;[0-9]+)')"
     ok $? "$size: the band is a shaded corridor (a background colour)" "$(shown)"
-    run_has "$(sgr 33)"
-    ok $? "$size: the schedule is a yellow line" "$(shown)"
-    run_has "$(sgr 32)" "$(sgr 1)"
+    run_has "$(sgr '38;5;(136|222)')"
+    ok $? "$size: the schedule is an amber line" "$(shown)"
+    run_has "$(sgr '38;5;(28|120)')" "$(sgr 1)"
     ok $? "$size: your speed inside the band is heavy and green" "$(shown)"
-    run_has "$(sgr 31)" "$(sgr 4)"
+    run_has "$(sgr '38;5;(160|217)')" "$(sgr 4)"
     ok $? "$size: outside the band it is red and underlined" "$(shown)"
-    ! run_has "$(sgr 31)" "$(sgr 32)"
+    ! run_has "$(sgr '38;5;(160|217)')" "$(sgr '38;5;(28|120)')"
     ok $? "$size: no cell is both" "$(shown)"
+    # The band's edges to an eighth of a cell: blocks (U+2581-2587) in the
+    # shade's colour, reversed where the band is the cell's upper part.
+    LC_ALL=C grep -o "\\($esc\\[[0-9;]*m\\)\\+$(printf '\342\226')[$(printf '\201-\207')]" \
+        "$tmp/attrs" | LC_ALL=C sed "s/$(printf '\342').*//" | sort -u >"$tmp/blocks"
+    grep -Eq "$(sgr '38;5;25')" "$tmp/blocks" && grep -E "$(sgr '38;5;25')" "$tmp/blocks" \
+        | grep -Eq "$(sgr 7)" && grep -E "$(sgr '38;5;25')" "$tmp/blocks" | grep -Evq "$(sgr 7)"
+    ok $? "$size: the band's edges are drawn to an eighth of a cell" "$(cat -v "$tmp/blocks")"
 done
 
 # With 8 colours there is no shade red reads well on: the band is its
@@ -142,8 +150,8 @@ wait_for 'driver: micro 3' && keys p + + + + + + + + + +
 wait_for 'The schedule is done: the whole drive' 'driven by +micro 3 9[0-9] %, you [0-9] %' \
     '^who  *micro 3' 'r  drive again     s  save the drive' 'J2951 %  +ER [-+][0-9.]+ DR'
 ok $? "at the end the whole drive in one picture: who drove it, and the keys that work" "$(screen)"
-wait_runs "$(sgr 33)"
-run_has "$(sgr 33)" && run_has "$(sgr 32)"
+wait_runs "$(sgr '38;5;(136|222)')"
+run_has "$(sgr '38;5;(136|222)')" && run_has "$(sgr '38;5;(28|120)')"
 ok $? "the whole drive's picture has the schedule and your speed in their colours" "$(shown)"
 keys h
 wait_for 'Any key closes' '│ micro 3  +1 ' 'against the operator' \

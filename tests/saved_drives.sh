@@ -183,7 +183,7 @@ ok $? "--ghost FILE races a recording" "$(screen)"
 keys '>' '>' '>' '>' '>' '>' '>' '>' '>' '>'
 wait_for 't 10\.0 s' '┄┄ ghost'
 tm capture-pane -e -p -t t >"$tmp/attrs"
-LC_ALL=C grep -q "$(printf '\033')\\[35m\($(printf '\033')\\[[0-9;]*m\)*$(printf '\342')[$(printf '\240-\243')]" "$tmp/attrs"
+LC_ALL=C grep -Eq "$(printf '\033')\\[38;5;(133|219)m($(printf '\033')\\[[0-9;]*m)*$(printf '\342')[$(printf '\240-\243')]" "$tmp/attrs"
 ok $? "the ghost is a line of its own: dashed in the legend, magenta on the trace" "$(cat -v "$tmp/attrs" | head -20)"
 keys q
 wait_for 'Quit\?' && keys y

@@ -5,6 +5,7 @@
 #include "ensure.h"
 
 #include <curses.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,10 +18,12 @@
 #include "frame.h"
 #include "keys.h"
 #include "layout.h"
+#include "plot.h"
 #include "rate.h"
 #include "session.h"
 #include "sim.h"
 #include "status.h"
+#include "theme.h"
 
 /* Unicode Braille: dots 1-8 are bits 0-7 of U+2800 + n; dot 1 top left,
  * dot 4 top right, dots 7 and 8 the bottom row. */
@@ -351,6 +354,153 @@ static void fitting_text(void **state)
     assert_string_equal(name, "");
 }
 
+/* xterm's 256-colour palette past its 16 themeable entries: the 6 x 6 x 6
+ * cube, then 24 greys. */
+static void xterm_rgb(int i, double rgb[3])
+{
+    static const int level[6] = { 0, 95, 135, 175, 215, 255 };
+
+    if (i >= 232) {
+        rgb[0] = rgb[1] = rgb[2] = 8 + 10 * (i - 232);
+        return;
+    }
+    i -= 16;
+    rgb[0] = level[i / 36];
+    rgb[1] = level[(i / 6) % 6];
+    rgb[2] = level[i % 6];
+}
+
+/* WCAG 2's relative luminance of an sRGB colour (0-255 a channel). */
+static double luminance(const double rgb[3])
+{
+    static const double weight[3] = { 0.2126, 0.7152, 0.0722 };
+    double y = 0.0;
+
+    for (int k = 0; k < 3; k++) {
+        double c = rgb[k] / 255.0;
+
+        y += weight[k] * (c <= 0.03928 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4));
+    }
+    return y;
+}
+
+static double contrast(double a, double b)
+{
+    return (fmax(a, b) + 0.05) / (fmin(a, b) + 0.05);
+}
+
+static double entry_luminance(int i)
+{
+    double rgb[3];
+
+    xterm_rgb(i, rgb);
+    return luminance(rgb);
+}
+
+/* Every look on 256 colours reads on a white terminal and a black one: a
+ * colour on the terminal's background at least 3:1 against both, a colour
+ * with its own background (the title, a lit annunciator, the band's shade)
+ * that background 3:1 against both and its text 3:1 against it.  All are
+ * entries 16-255, which terminals do not re-theme. */
+static void colours_read_on_any_background(void **state)
+{
+    struct theme_swatch sw[64];
+    int n = theme_swatches(sw, 64);
+    bool shaded = false, lit = false;
+
+    (void)state;
+    ENSURE_NEAR(contrast(entry_luminance(231), entry_luminance(16)), 21.0, 1e-9);
+    ENSURE_NEAR(contrast(entry_luminance(136), 1.0), 3.34, 0.005);   /* the schedule */
+    assert_true(n >= 20);
+    for (int i = 0; i < n; i++) {
+        double fg, bg;
+
+        if (sw[i].fg < 16 || sw[i].fg > 255 || (sw[i].bg != -1 && sw[i].bg < 16))
+            fail_msg("%s: entry %d on %d is not one of the fixed 16-255", sw[i].what, sw[i].fg,
+                     sw[i].bg);
+        fg = entry_luminance(sw[i].fg);
+        if (sw[i].bg == -1) {
+            if (contrast(fg, 1.0) < 3.0 || contrast(fg, 0.0) < 3.0)
+                fail_msg("%s (%d): %.2f:1 on white, %.2f:1 on black", sw[i].what, sw[i].fg,
+                         contrast(fg, 1.0), contrast(fg, 0.0));
+            continue;
+        }
+        bg = entry_luminance(sw[i].bg);
+        if (contrast(bg, 1.0) < 3.0 || contrast(bg, 0.0) < 3.0 || contrast(fg, bg) < 3.0)
+            fail_msg("%s (%d on %d): its background %.2f:1 on white, %.2f:1 on black, "
+                     "itself %.2f:1 on it",
+                     sw[i].what, sw[i].fg, sw[i].bg, contrast(bg, 1.0), contrast(bg, 0.0),
+                     contrast(fg, bg));
+        shaded = shaded || strstr(sw[i].what, "over the shade") != NULL;
+        lit = lit || (strcmp(sw[i].what, "an annunciator, lit") == 0 && sw[i].fg == 16);
+    }
+    assert_true(shaded);
+    assert_true(lit);   /* a true black on its colour */
+}
+
+/* The speed axis's labels, 0 on the bottom row, are the same number of
+ * rows apart (at least two) at every height from 80 x 24 up, each on its
+ * row's bottom pixel, and the axis reaches the schedule's top. */
+static void speed_labels_evenly_spaced(void **state)
+{
+    struct canvas c = { 0 };
+    struct plot p = { 0 };
+
+    (void)state;
+    for (int h = 5; h <= 62; h++) {
+        struct rect r = { 0, 1, 80, h };
+
+        assert_true(plot_begin(&p, &c, &r, true, true, 0.0, 1.0, 100.0, -1));
+        assert_true(p.tick_rows >= 2 || h < 8);
+        assert_true(p.top_kmh >= 100.0);
+        for (int k = 0, row = p.rows - 1; row >= 0; k++, row -= p.tick_rows) {
+            int px = plot_px_of_kmh(&p, k * p.tick_kmh);
+
+            assert_int_equal(px / p.ph, row);
+            assert_int_equal(px % p.ph, p.ph - 1);
+        }
+    }
+    plot_free(&p);
+    canvas_free(&c);
+}
+
+/* Your speed is heavier than the schedule: three pixels deep in Braille
+ * where the schedule's line is one, so that it reads by weight without
+ * colour. */
+static void speed_heavier_than_schedule(void **state)
+{
+    double ts[40], kmh[40];
+    struct canvas c = { 0 };
+    struct plot p = { 0 };
+    struct rect r = { 0, 1, 40, 20 };
+
+    (void)state;
+    for (int i = 0; i < 40; i++) {
+        ts[i] = i * 0.5;
+        kmh[i] = 40.0;
+    }
+    assert_true(plot_begin(&p, &c, &r, true, true, 0.0, 1.0, 100.0, -1));
+    for (int x = 0; x < c.width; x++) {
+        p.band_lo[x] = 36.0;
+        p.band_hi[x] = 44.0;
+    }
+    plot_series(&p, ts, kmh, NULL, 40, LAYER_ACTUAL, PLOT_HEAVY);
+    canvas_line(&c, 0, plot_px_of_kmh(&p, 20.0), c.width - 1, plot_px_of_kmh(&p, 20.0),
+                LAYER_SCHEDULE);
+    for (int x = 2; x < 30; x++) {
+        int speed = 0, sched = 0;
+
+        for (int y = 0; y < c.height; y++) {
+            speed += c.px[y * c.width + x] == LAYER_ACTUAL;
+            sched += c.px[y * c.width + x] == LAYER_SCHEDULE;
+        }
+        assert_int_equal(speed, 3);
+        assert_int_equal(sched, 1);
+    }
+    plot_free(&p);
+    canvas_free(&c);
+}
+
 /* A dashboard's state without a terminal: the reference deck over the
  * FUDS at 1 s increments, you at the pedal, nothing to save it with. */
 struct bench {
@@ -388,6 +538,88 @@ static void bench_close(struct bench *b)
     session_stop(&b->d.drive);
     sim_schedule_free(b->sched);
     free(b);
+}
+
+/* Where a cell's braille has a dot at pixel (x, y) of it. */
+static bool has_dot(wchar_t ch, int x, int y)
+{
+    static const unsigned char bit[4][2] = { { 0x01, 0x08 }, { 0x02, 0x10 }, { 0x04, 0x20 },
+                                             { 0x40, 0x80 } };
+
+    return ch >= 0x2800 && ch <= 0x28ff && ((ch - 0x2800) & bit[y][x]) != 0;
+}
+
+/* Where a cell draws an edge of the band, in rows: its eighths' boundary,
+ * or its top (shaded) or bottom (not) for the upper edge, the other way
+ * for the lower. */
+static double drawn_edge(const struct plot_cell *c, int row, bool upper)
+{
+    switch (c->shade) {
+    case PLOT_SHADE_LOWER:
+        return row + 1.0 - c->eighths / 8.0;
+    case PLOT_SHADE_UPPER:
+        return row + c->eighths / 8.0;
+    case PLOT_SHADE_FULL:
+        return upper ? row : row + 1.0;
+    case PLOT_SHADE_NONE:
+        break;
+    }
+    return upper ? row + 1.0 : row;
+}
+
+/* The band drawn to its true width: at 120 x 40 over the FUDS as micro 3
+ * drives it, each edge of every column is within 1 km/h of the band at the
+ * column's middle: an eighths block where the cell has nothing else, the
+ * edge's own dot in a line's glyph where one crosses it. */
+static void band_edges_true(void **state)
+{
+    struct bench *b = bench_open();
+    struct sim_driver_spec micro = { .cls = sim_driver_class_find("micro"), .variant = 3 };
+    struct canvas c = { 0 };
+    struct plot p = { 0 };
+    struct session *s = &b->d.drive;
+    int checked = 0, in_lines = 0, eighths = 0;
+
+    (void)state;
+    assert_int_equal(session_set_driver(s, &micro), SIM_OK);
+    while (sim_time(s->sim) < 300.0)
+        session_step(s);
+    assert_true(plot_begin(&p, &c, &b->d.layout.trace, true, true, sim_time(s->sim) - 80.0, 1.0,
+                           plot_top_kmh(b->sched), 80));
+    plot_schedule(&p, s, false);
+    plot_series(&p, s->hist_t, s->hist_kmh, NULL, s->hist_n, LAYER_ACTUAL, PLOT_HEAVY);
+    for (int col = 0; col < p.cols; col++) {
+        double lo, hi, t = p.t0 + (col + 0.5) * p.s_per_col;
+
+        session_band(s, t, &lo, &hi);
+        for (int upper = 0; upper <= 1; upper++) {
+            double kmh = upper ? hi : lo, e = plot_row_of_kmh(&p, kmh), off;
+            int row = (int)floor(e), y = plot_px_of_kmh(&p, kmh);
+            struct plot_cell cell;
+
+            if (kmh <= 0.0 || row < 0 || row >= p.rows)
+                continue;
+            plot_cell_at(&p, col, row, &cell);
+            if (cell.layer > LAYER_BAND) {
+                /* A line crosses the edge: the edge's dot is in its glyph. */
+                assert_true(has_dot(cell.ch, 0, y % p.ph) || has_dot(cell.ch, 1, y % p.ph));
+                off = fabs((y + 0.5) / p.ph - e);
+                in_lines++;
+            } else {
+                off = fabs(drawn_edge(&cell, row, upper) - e);
+                eighths += cell.shade == PLOT_SHADE_LOWER || cell.shade == PLOT_SHADE_UPPER;
+            }
+            if (off * p.kmh_per_px * p.ph > 1.0)
+                fail_msg("column %d, %s edge %.1f km/h: drawn %.2f km/h off", col,
+                         upper ? "upper" : "lower", kmh, off * p.kmh_per_px * p.ph);
+            checked++;
+        }
+    }
+    assert_true(checked > 100);
+    assert_true(in_lines > 0 && eighths > 0);
+    plot_free(&p);
+    canvas_free(&c);
+    bench_close(b);
 }
 
 /* Keys as each overlay takes them: the help closes on any key, the pace
@@ -541,6 +773,10 @@ int main(void)
         cmocka_unit_test(rates),
         cmocka_unit_test(status_words),
         cmocka_unit_test(fitting_text),
+        cmocka_unit_test(colours_read_on_any_background),
+        cmocka_unit_test(speed_labels_evenly_spaced),
+        cmocka_unit_test(speed_heavier_than_schedule),
+        cmocka_unit_test(band_edges_true),
         cmocka_unit_test(input_keys),
         cmocka_unit_test(input_at_end),
         cmocka_unit_test(input_after_a_fault),

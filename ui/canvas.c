@@ -102,10 +102,10 @@ void canvas_dashed(struct canvas *c, int x0, int y0, int x1, int y1, int dash, i
     line(c, x0, y0, x1, y1, dash, phase, layer);
 }
 
-/* The cell's glyph from the pixels of layer `only` (or of every layer, for
- * LAYER_NONE), and its highest layer. */
+/* The cell's glyph from the pixels of layer `only` and of `also` (or of
+ * every layer, for only LAYER_NONE), and its highest layer. */
 static wchar_t cell(const struct canvas *c, int col, int row, unsigned char only,
-                    enum canvas_layer *layer)
+                    unsigned char also, enum canvas_layer *layer)
 {
     int pw = canvas_px_per_col(c->mode), ph = canvas_px_per_row(c->mode);
     unsigned bits = 0;
@@ -115,7 +115,7 @@ static wchar_t cell(const struct canvas *c, int col, int row, unsigned char only
         const unsigned char *p = &c->px[(size_t)(row * ph + y) * (size_t)c->width + (size_t)(col * pw)];
 
         for (int x = 0; x < pw; x++) {
-            if (p[x] == LAYER_NONE || (only != LAYER_NONE && p[x] != only))
+            if (p[x] == LAYER_NONE || (only != LAYER_NONE && p[x] != only && p[x] != also))
                 continue;
             if (p[x] > top)
                 top = p[x];
@@ -133,13 +133,22 @@ static wchar_t cell(const struct canvas *c, int col, int row, unsigned char only
 
 wchar_t canvas_cell(const struct canvas *c, int col, int row, enum canvas_layer *layer)
 {
-    return cell(c, col, row, LAYER_NONE, layer);
+    return cell(c, col, row, LAYER_NONE, LAYER_NONE, layer);
 }
 
 wchar_t canvas_cell_top(const struct canvas *c, int col, int row, enum canvas_layer *layer)
 {
     enum canvas_layer top;
 
-    cell(c, col, row, LAYER_NONE, &top);
-    return cell(c, col, row, (unsigned char)top, layer);
+    cell(c, col, row, LAYER_NONE, LAYER_NONE, &top);
+    return cell(c, col, row, (unsigned char)top, LAYER_NONE, layer);
+}
+
+wchar_t canvas_cell_over(const struct canvas *c, int col, int row, enum canvas_layer under,
+                         enum canvas_layer *layer)
+{
+    enum canvas_layer top;
+
+    cell(c, col, row, LAYER_NONE, LAYER_NONE, &top);
+    return cell(c, col, row, (unsigned char)top, (unsigned char)under, layer);
 }

@@ -56,4 +56,9 @@ wchar_t canvas_cell(const struct canvas *c, int col, int row, enum canvas_layer 
  * cross, the one on top is drawn whole and the one beneath gives way. */
 wchar_t canvas_cell_top(const struct canvas *c, int col, int row, enum canvas_layer *layer);
 
+/* The highest layer's pixels and those of `under` with them (the band's
+ * edge seen through the line that crosses it). */
+wchar_t canvas_cell_over(const struct canvas *c, int col, int row, enum canvas_layer under,
+                         enum canvas_layer *layer);
+
 #endif

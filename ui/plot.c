@@ -1,44 +1,35 @@
 /*
- * plot.c - a speed-against-time plot (plot.h).  Cells are drawn with their
- * colour pair given apart from their attributes, as setcchar takes it.
+ * plot.c - a speed-against-time plot laid out and drawn on its canvas
+ * (plot.h): the speed axis's scale, the band and the schedule, the speed
+ * series, and what each cell shows.  No curses: plot_draw.c puts it on the
+ * screen.
  */
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "plot.h"
-#include "theme.h"
-#include "widgets.h"
 
 #define SPEED_TICK_KMH 20.0
 #define GHOST_DASH_PX 2              /* the ghost's dashes and gaps, pixels along it */
 #define SPAN_STEP_S 0.25             /* a compressed column's schedule, sampled this often */
+#define HEAVY_PX 1                   /* your speed: this many pixels either side of its own */
+#define BLOCK_EIGHTHS 0x2580         /* U+2581 is the lower eighth block, U+2587 seven */
 
-static bool band_room(struct plot *p, int w)
+static bool room_for(double **a, double **b, int *cap, int n)
 {
-    double *lo, *hi;
-    int *top, *bottom;
+    double *x, *y;
 
-    if (w <= p->band_cap)
+    if (n <= *cap)
         return true;
-    lo = realloc(p->band_lo, (size_t)w * sizeof *lo);
-    if (lo == NULL)
+    x = realloc(*a, (size_t)n * sizeof *x);
+    if (x == NULL)
         return false;
-    p->band_lo = lo;
-    hi = realloc(p->band_hi, (size_t)w * sizeof *hi);
-    if (hi == NULL)
+    *a = x;
+    y = realloc(*b, (size_t)n * sizeof *y);
+    if (y == NULL)
         return false;
-    p->band_hi = hi;
-    top = realloc(p->band_top, (size_t)w * sizeof *top);
-    if (top == NULL)
-        return false;
-    p->band_top = top;
-    bottom = realloc(p->band_bottom, (size_t)w * sizeof *bottom);
-    if (bottom == NULL)
-        return false;
-    p->band_bottom = bottom;
-    p->band_cap = w;
+    *b = y;
+    *cap = n;
     return true;
 }
 
@@ -46,11 +37,10 @@ void plot_free(struct plot *p)
 {
     free(p->band_lo);
     free(p->band_hi);
-    free(p->band_top);
-    free(p->band_bottom);
-    p->band_lo = p->band_hi = NULL;
-    p->band_top = p->band_bottom = NULL;
-    p->band_cap = 0;
+    free(p->cell_lo);
+    free(p->cell_hi);
+    p->band_lo = p->band_hi = p->cell_lo = p->cell_hi = NULL;
+    p->band_cap = p->cell_cap = 0;
 }
 
 double plot_top_kmh(const struct sim_schedule *s)
@@ -62,8 +52,29 @@ double plot_top_kmh(const struct sim_schedule *s)
     return fmax(2.0, ceil((top + 5.0) / SPEED_TICK_KMH)) * SPEED_TICK_KMH;
 }
 
+/* The speed axis: labels a whole number of rows apart (at least two, so
+ * that they read), every one the same, from 0 on the bottom row to at least
+ * top_kmh; wider apart in speed on a short plot.  A label marks its row's
+ * bottom pixel. */
+static void scale(struct plot *p, double top_kmh)
+{
+    static const double steps[] = { SPEED_TICK_KMH, 40.0, 50.0, 100.0, 200.0 };
+    int n = (int)(sizeof steps / sizeof steps[0]), ticks = 1, per = 1;
+
+    for (int i = 0; i < n; i++) {
+        p->tick_kmh = steps[i];
+        ticks = (int)ceil(top_kmh / steps[i] - 1e-9);
+        per = (p->rows - 1) / (ticks > 0 ? ticks : 1);
+        if (per >= 2)
+            break;
+    }
+    p->tick_rows = per > 0 ? per : 1;
+    p->kmh_per_px = p->tick_kmh / (p->tick_rows * p->ph);
+    p->top_kmh = (p->rows * p->ph - 1) * p->kmh_per_px;
+}
+
 bool plot_begin(struct plot *p, struct canvas *canvas, const struct rect *r, bool unicode,
-                double t0, double s_per_col, double top_kmh, int present)
+                bool shaded, double t0, double s_per_col, double top_kmh, int present)
 {
     enum canvas_mode mode = unicode ? CANVAS_BRAILLE : CANVAS_ASCII;
 
@@ -78,17 +89,19 @@ bool plot_begin(struct plot *p, struct canvas *canvas, const struct rect *r, boo
         if (!canvas_init(canvas, mode, p->cols, p->rows))
             return false;
     }
-    if (!band_room(p, canvas->width))
+    if (!room_for(&p->band_lo, &p->band_hi, &p->band_cap, canvas->width)
+        || !room_for(&p->cell_lo, &p->cell_hi, &p->cell_cap, p->cols))
         return false;
     canvas_clear(canvas);
     p->canvas = canvas;
+    p->unicode = unicode;
+    p->shaded = shaded;
     p->pw = canvas_px_per_col(mode);
     p->ph = canvas_px_per_row(mode);
     p->t0 = t0;
     p->s_per_col = s_per_col;
-    p->top_kmh = top_kmh;
     p->present = present;
-    p->shaded = theme_corridor();
+    scale(p, top_kmh);
     return true;
 }
 
@@ -97,12 +110,18 @@ static int px_of_t(const struct plot *p, double t)
     return (int)floor((t - p->t0) / p->s_per_col * p->pw);
 }
 
-static int px_of_v(const struct plot *p, double v)
+int plot_px_of_kmh(const struct plot *p, double kmh)
 {
     int h = p->rows * p->ph;
-    int y = h - 1 - (int)lround(fmax(v, 0.0) / p->top_kmh * (h - 1));
+    int y = h - 1 - (int)lround(fmax(kmh, 0.0) / p->kmh_per_px);
 
     return y < 0 ? 0 : y;
+}
+
+/* A pixel row's middle is its speed: pixel y spans rows [y, y + 1) / ph. */
+double plot_row_of_kmh(const struct plot *p, double kmh)
+{
+    return ((double)p->rows * p->ph - 0.5 - fmax(kmh, 0.0) / p->kmh_per_px) / p->ph;
 }
 
 /* A pixel column's time span, s. */
@@ -137,6 +156,33 @@ static void span_band(const struct session *s, double from, double to, double *s
     *hi = bmax + SIM_TOLERANCE_KMH;
 }
 
+/* Each cell column's band, for its shade: the widest of its pixel
+ * columns' in a compressed plot, else the band at the cell's middle. */
+static void cell_bands(struct plot *p, const struct session *s, bool span)
+{
+    for (int col = 0; col < p->cols; col++) {
+        double t = p->t0 + (col + 0.5) * p->s_per_col;
+
+        p->cell_lo[col] = HUGE_VAL;
+        p->cell_hi[col] = -HUGE_VAL;
+        if (t < 0.0)
+            continue;
+        if (!span) {
+            session_band(s, t, &p->cell_lo[col], &p->cell_hi[col]);
+            continue;
+        }
+        for (int x = col * p->pw; x < (col + 1) * p->pw; x++) {
+            if (isinf(p->band_lo[x]))
+                continue;
+            p->cell_lo[col] = fmin(p->cell_lo[col], p->band_lo[x]);
+            p->cell_hi[col] = fmax(p->cell_hi[col], p->band_hi[x]);
+        }
+    }
+}
+
+/* The band's edges are drawn as lines of the canvas whatever the look:
+ * without a shade they are the band; with one they show, to the pixel, in
+ * the cells a line crosses them in (plot_cell_at). */
 void plot_schedule(struct plot *p, const struct session *s, bool span)
 {
     struct canvas *c = p->canvas;
@@ -151,7 +197,6 @@ void plot_schedule(struct plot *p, const struct session *s, bool span)
         if (t < 0.0) {
             p->band_lo[x] = -HUGE_VAL;
             p->band_hi[x] = HUGE_VAL;
-            p->band_top[x] = p->band_bottom[x] = -1;
             continue;
         }
         if (span) {
@@ -160,18 +205,12 @@ void plot_schedule(struct plot *p, const struct session *s, bool span)
             session_band(s, t, &p->band_lo[x], &p->band_hi[x]);
             smin = smax = session_schedule_kmh(s, t);
         }
-        ys = px_of_v(p, smin);
-        ys2 = px_of_v(p, smax);
-        ylo = px_of_v(p, p->band_lo[x]);
-        yhi = px_of_v(p, p->band_hi[x]);
-        p->band_top[x] = yhi;
-        p->band_bottom[x] = ylo;
-        if (!p->shaded) {
-            canvas_line(c, prev_lo >= 0 ? x - 1 : x, prev_lo >= 0 ? prev_lo : ylo, x, ylo,
-                        LAYER_BAND);
-            canvas_line(c, prev_hi >= 0 ? x - 1 : x, prev_hi >= 0 ? prev_hi : yhi, x, yhi,
-                        LAYER_BAND);
-        }
+        ys = plot_px_of_kmh(p, smin);
+        ys2 = plot_px_of_kmh(p, smax);
+        ylo = plot_px_of_kmh(p, p->band_lo[x]);
+        yhi = plot_px_of_kmh(p, p->band_hi[x]);
+        canvas_line(c, prev_lo >= 0 ? x - 1 : x, prev_lo >= 0 ? prev_lo : ylo, x, ylo, LAYER_BAND);
+        canvas_line(c, prev_hi >= 0 ? x - 1 : x, prev_hi >= 0 ? prev_hi : yhi, x, yhi, LAYER_BAND);
         canvas_line(c, prev_s >= 0 ? x - 1 : x, prev_s >= 0 ? prev_s : ys, x, ys, LAYER_SCHEDULE);
         if (ys2 != ys)
             canvas_line(c, x, ys, x, ys2, LAYER_SCHEDULE);
@@ -179,6 +218,7 @@ void plot_schedule(struct plot *p, const struct session *s, bool span)
         prev_lo = ylo;
         prev_hi = yhi;
     }
+    cell_bands(p, s, span);
 }
 
 /* The first of n sample times at or after t. */
@@ -197,6 +237,22 @@ static size_t first_at(const double *ts, size_t n, double t)
     return lo;
 }
 
+/* One step of a series from (x0, y0) to (x1, y1): a plain line, a heavy
+ * one (the pixels either side drawn too, so that it is three deep), or a
+ * dash of a dashed one. */
+static void series_step(struct plot *p, int x0, int y0, int x1, int y1, enum canvas_layer l,
+                        enum plot_style style, int *phase)
+{
+    int heavy = style == PLOT_HEAVY && p->ph > 1 ? HEAVY_PX : 0;
+
+    if (style == PLOT_DASHED) {
+        canvas_dashed(p->canvas, x0, y0, x1, y1, GHOST_DASH_PX, phase, l);
+        return;
+    }
+    for (int dy = -heavy; dy <= heavy; dy++)
+        canvas_line(p->canvas, x0, y0 + dy, x1, y1 + dy, l);
+}
+
 /* From the sample before the left edge, so that the line enters the plot,
  * to the first past its right. */
 void plot_series(struct plot *p, const double *ts, const double *kmh, const unsigned char *out,
@@ -206,10 +262,10 @@ void plot_series(struct plot *p, const double *ts, const double *kmh, const unsi
     size_t i = first_at(ts, n, p->t0);
     double t_end = p->t0 + (double)p->cols * p->s_per_col;
     int px = 0, py = 0, phase = 0;
-    bool first = true, heavy = style == PLOT_HEAVY && p->ph > 1;
+    bool first = true;
 
     for (i = i > 0 ? i - 1 : 0; i < n; i++) {
-        int x = px_of_t(p, ts[i]), y = px_of_v(p, kmh[i]);
+        int x = px_of_t(p, ts[i]), y = plot_px_of_kmh(p, kmh[i]);
         int bx = x < 0 ? 0 : x >= c->width ? c->width - 1 : x;
         enum canvas_layer l = layer;
         bool outside = out != NULL ? out[i] != 0
@@ -218,13 +274,7 @@ void plot_series(struct plot *p, const double *ts, const double *kmh, const unsi
 
         if (style == PLOT_HEAVY && outside)
             l = LAYER_ACTUAL_OUT;
-        if (style == PLOT_DASHED) {
-            canvas_dashed(c, first ? x : px, first ? y : py, x, y, GHOST_DASH_PX, &phase, l);
-        } else {
-            canvas_line(c, first ? x : px, first ? y : py, x, y, l);
-            if (heavy)
-                canvas_line(c, first ? x : px, (first ? y : py) - 1, x, y - 1, l);
-        }
+        series_step(p, first ? x : px, first ? y : py, x, y, l, style, &phase);
         first = false;
         px = x;
         py = y;
@@ -233,123 +283,64 @@ void plot_series(struct plot *p, const double *ts, const double *kmh, const unsi
     }
 }
 
-/* Is a cell inside the band's corridor: at least half of its height within
- * the band at its middle pixel column. */
-static bool in_corridor(const struct plot *p, int col, int row)
+/* How much of a cell row the band covers in a cell column, and whether its
+ * upper and lower edges fall inside the row. */
+static double coverage(const struct plot *p, int col, int row, bool *upper_in, bool *lower_in)
 {
-    int x = col * p->pw + p->pw / 2, top = row * p->ph, bottom = top + p->ph - 1;
-    int from, to;
+    double top, bottom;
 
-    if (p->band_top[x] < 0)
-        return false;
-    from = top > p->band_top[x] ? top : p->band_top[x];
-    to = bottom < p->band_bottom[x] ? bottom : p->band_bottom[x];
-    return 2 * (to - from + 1) >= p->ph;
+    *upper_in = *lower_in = false;
+    if (p->cell_lo[col] > p->cell_hi[col])
+        return 0.0;
+    top = plot_row_of_kmh(p, p->cell_hi[col]);
+    bottom = plot_row_of_kmh(p, p->cell_lo[col]);
+    *upper_in = top > row && top < row + 1;
+    *lower_in = bottom > row && bottom < row + 1;
+    return fmax(0.0, fmin(bottom, row + 1.0) - fmax(top, (double)row));
 }
 
-static void put_cell(int y, int x, wchar_t ch, attr_t attr, short pair)
+/* A cell with nothing but the band in it: its shade to the nearest eighth
+ * where one edge crosses it (the band below the upper edge, above the
+ * lower), else whole or none. */
+static void shade_alone(const struct plot *p, int col, int row, struct plot_cell *out)
 {
-    cchar_t cc;
-    wchar_t s[2] = { ch, L'\0' };
+    bool upper_in, lower_in;
+    double cover = coverage(p, col, row, &upper_in, &lower_in);
+    int k = (int)lround(cover * 8.0);
 
-    setcchar(&cc, s, attr, pair, NULL);
-    mvadd_wch(y, x, &cc);
+    out->shade = cover >= 0.5 ? PLOT_SHADE_FULL : PLOT_SHADE_NONE;
+    if (!p->unicode || upper_in == lower_in || k <= 0 || k >= 8) {
+        if (k >= 8)
+            out->shade = PLOT_SHADE_FULL;
+        else if (k <= 0)
+            out->shade = PLOT_SHADE_NONE;
+        return;
+    }
+    out->shade = upper_in ? PLOT_SHADE_LOWER : PLOT_SHADE_UPPER;
+    out->eighths = k;
+    out->ch = (wchar_t)(BLOCK_EIGHTHS + (upper_in ? k : 8 - k));
+    out->layer = LAYER_BAND;
 }
 
-/* Ticks at least 8 columns apart, in round seconds. */
-static double tick_s(const struct plot *p)
+void plot_cell_at(const struct plot *p, int col, int row, struct plot_cell *out)
 {
-    static const double ticks[] = { 10, 20, 30, 60, 120, 300, 600, 1200, 1800, 3600 };
-    double want = (p->cols >= 100 ? 10.0 : 20.0) * fmax(p->s_per_col, 1e-9);
+    enum canvas_layer top;
+    bool upper_in, lower_in;
 
-    if (p->s_per_col <= 1.0 + 1e-9)
-        return p->cols >= 100 ? 10.0 : 20.0;
-    for (size_t i = 0; i < sizeof ticks / sizeof ticks[0]; i++)
-        if (ticks[i] >= want)
-            return ticks[i];
-    return 3600.0 * ceil(want / 3600.0);
-}
-
-static void draw_axes(const struct plot *p, bool unicode)
-{
-    attr_t label = theme_attr(STYLE_LABEL);
-    int base = p->r.y + 1, bottom = p->r.y + 1 + p->rows, x0 = p->r.x;
-    double tick = tick_s(p);
-
-    attrset(label);
-    for (int row = 0; row < p->rows; row++)
-        mvaddstr(base + row, x0 + PLOT_LABEL_COLS - 1, unicode ? "\u2502" : "|");
-    for (double v = 0.0; v <= p->top_kmh + 1e-9; v += SPEED_TICK_KMH) {
-        int row = px_of_v(p, v) / p->ph;
-
-        mvprintw(base + row, x0, "%3.0f", v);
-        mvaddstr(base + row, x0 + PLOT_LABEL_COLS - 1, unicode ? "\u2524" : "+");
+    out->ch = canvas_cell_top(p->canvas, col, row, &top);
+    out->layer = top;
+    out->shade = PLOT_SHADE_NONE;
+    out->eighths = 0;
+    if (!p->shaded)
+        return;
+    if (top > LAYER_BAND) {
+        /* A line: its glyph, and the band's edge dots beneath it. */
+        out->ch = canvas_cell_over(p->canvas, col, row, LAYER_BAND, &top);
+        out->shade = coverage(p, col, row, &upper_in, &lower_in) >= 0.5 ? PLOT_SHADE_FULL
+                                                                          : PLOT_SHADE_NONE;
+        return;
     }
-    /* Seconds along the bottom, and the present moment. */
-    widget_blank(bottom, x0, p->r.w);
-    mvaddstr(bottom, x0 + PLOT_LABEL_COLS - 1, unicode ? "\u2514" : "+");
-    for (double t = ceil(fmax(p->t0, 0.0) / tick) * tick;; t += tick) {
-        int col = (int)floor((t - p->t0) / p->s_per_col);
-        char num[16];
-        int len = snprintf(num, sizeof num, "%.0f", t);
-
-        if (col + len / 2 >= p->cols - 2)
-            break;
-        if (col - len / 2 >= 0 && (p->present < 0 || abs(col - p->present) > len / 2 + 1))
-            mvaddstr(bottom, x0 + PLOT_LABEL_COLS + col - len / 2, num);
-    }
-    mvaddstr(bottom, x0 + PLOT_LABEL_COLS + p->cols - 1, "s");
-    if (p->present >= 0) {
-        attrset(theme_attr(STYLE_VALUE));
-        mvaddstr(bottom, x0 + PLOT_LABEL_COLS + p->present, unicode ? "\u25b2" : "^");
-    }
-    attrset(A_NORMAL);
-}
-
-static void draw_legend(const struct plot *p, bool unicode, bool ghost)
-{
-    static const struct {
-        enum canvas_layer layer;
-        const char *uni, *ascii, *what;
-    } keys[] = {
-        { LAYER_GHOST, "\u2504\u2504", "++", "ghost" },
-        { LAYER_SCHEDULE, "\u2500\u2500", "--", "schedule" },
-        { LAYER_BAND, "\u00b7\u00b7", "..", "band +-3.2 km/h" },
-        { LAYER_ACTUAL, "\u2501\u2501", "##", "speed" },
-        { LAYER_ACTUAL_OUT, "\u2501\u2501", "@@", "outside the band" },
-    };
-    int x = p->r.x + p->r.w, y = p->r.y;
-
-    widget_blank(y, p->r.x, p->r.w);
-    attrset(theme_attr(STYLE_LABEL));
-    mvaddstr(y, p->r.x, "km/h");
-    for (int i = (int)(sizeof keys / sizeof keys[0]) - 1; i >= (ghost ? 0 : 1); i--) {
-        bool band = keys[i].layer == LAYER_BAND;
-
-        x -= 4 + (int)strlen(keys[i].what) + 1;
-        /* The band is its shade where it is shaded, its dots where not. */
-        attrset(theme_layer_attr(band && p->shaded ? LAYER_NONE : keys[i].layer,
-                                 band && p->shaded));
-        mvaddstr(y, x, band && p->shaded ? "  " : unicode ? keys[i].uni : keys[i].ascii);
-        attrset(theme_attr(STYLE_LABEL));
-        mvaddstr(y, x + 3, keys[i].what);
-    }
-    attrset(A_NORMAL);
-}
-
-void plot_draw(const struct plot *p, bool unicode, bool ghost)
-{
-    for (int row = 0; row < p->rows; row++) {
-        for (int col = 0; col < p->cols; col++) {
-            enum canvas_layer layer;
-            wchar_t ch = canvas_cell_top(p->canvas, col, row, &layer);
-            attr_t attr;
-            short pair;
-
-            theme_layer(layer, p->shaded && in_corridor(p, col, row), &attr, &pair);
-            put_cell(p->r.y + 1 + row, p->r.x + PLOT_LABEL_COLS + col, ch, attr, pair);
-        }
-    }
-    draw_legend(p, unicode, ghost);
-    draw_axes(p, unicode);
+    out->ch = L' ';
+    out->layer = LAYER_NONE;
+    shade_alone(p, col, row, out);
 }

@@ -1,7 +1,13 @@
 /*
  * theme.h - how each kind of thing on the dashboard looks: a colour where
  * the terminal has colours and the user has not said NO_COLOR or
- * --no-color, and always an attribute that reads in monochrome too.
+ * --no-color, and always an attribute that reads in monochrome too.  On a
+ * terminal of 256 colours every colour is one of xterm's fixed entries
+ * (16-255, which terminals do not re-theme) that stands at least 3:1
+ * against both a white and a black background (WCAG's contrast of relative
+ * luminance), so it reads on a light terminal as on a dark one; the lines
+ * drawn over the band's shade take lighter colours that stand 3:1 against
+ * the shade.  theme_swatches lists them for the test that holds them to it.
  */
 #ifndef EVSIM_UI_THEME_H
 #define EVSIM_UI_THEME_H
@@ -24,8 +30,15 @@ enum style {
     STYLE_ANN_ON,
     STYLE_ANN_ALARM,
     STYLE_DIM,
+    STYLE_WHO_0,                     /* the whole drive's stretches, a look each driver */
+    STYLE_WHO_1,
+    STYLE_WHO_2,
+    STYLE_WHO_3,
+    STYLE_WHO_4,
     STYLE_COUNT
 };
+
+#define THEME_WHO_LOOKS 5            /* STYLE_WHO_0 .. STYLE_WHO_4 */
 
 /* Set the styles up once curses is started; colour if wanted and possible. */
 void theme_init(bool want_color);
@@ -45,5 +58,16 @@ bool theme_corridor(void);
 
 /* Should colour be used: not if NO_COLOR is set to anything non-empty. */
 bool theme_color_wanted(bool no_color_option);
+
+/* A look on a terminal of 256 colours: what is drawn so, and its colours,
+ * xterm palette entries (-1: the terminal's own default). */
+struct theme_swatch {
+    const char *what;
+    short fg, bg;
+};
+
+/* Every look the theme draws with on 256 colours into out (room for
+ * max), the lines over the band's shade among them; how many. */
+int theme_swatches(struct theme_swatch *out, int max);
 
 #endif

@@ -14,6 +14,7 @@
 #include "widgets.h"
 
 #define LABEL_W 9                    /* "armature " */
+#define BAR_MAX_W 20                 /* a bar no longer: on a wide screen it reads as one */
 #define BATTERY_LOW_PCT 80.0         /* discharge at which the battery is low */
 
 /* A labelled line: the label, then the value text, clipped to the column
@@ -31,6 +32,9 @@ static void bar_line(const struct dash_frame *f, const struct rect *c, int row, 
 {
     int value_w = 10;
     int bar_w = c->w - LABEL_W - value_w - 2;
+
+    if (bar_w > BAR_MAX_W)
+        bar_w = BAR_MAX_W;
 
     widget_text(c->y + row, c->x + 1, LABEL_W, theme_attr(STYLE_LABEL), "%s", label);
     widget_bar(c->y + row, c->x + 1 + LABEL_W, bar_w, fraction, theme_attr(fill), f->unicode);

@@ -187,14 +187,15 @@ void view_overview(const struct dash_frame *f, struct view_overview_state *st, d
     /* The picture is drawn again only when the drive or the screen changed;
      * each frame puts it on the screen, the replay's place moved. */
     if (!picture_current(st, f, s, &r)) {
-        if (!plot_begin(&st->plot, &st->canvas, &r, f->unicode, 0.0, per_col, top_kmh, present))
+        if (!plot_begin(&st->plot, &st->canvas, &r, f->unicode, theme_corridor(), 0.0, per_col,
+                        top_kmh, present))
             return;
         plot_schedule(&st->plot, s, true);
         plot_series(&st->plot, s->hist_t, s->hist_kmh, out, out != NULL ? s->hist_n : 0,
                     LAYER_ACTUAL, PLOT_HEAVY);
     }
     st->plot.present = present;
-    plot_draw(&st->plot, f->unicode, false);
+    plot_draw(&st->plot, false);
     draw_stretches(s, &st->plot, r.y + r.h);
     n = summary_lines(s, lines);
     for (int i = 0; i < n; i++) {

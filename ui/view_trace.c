@@ -9,6 +9,7 @@
 
 #include "frame.h"
 #include "plot.h"
+#include "theme.h"
 #include "views.h"
 
 #define SECONDS_PER_COL 1.0
@@ -24,12 +25,12 @@ void view_trace(const struct dash_frame *f, struct view_trace_state *st, double 
 
     if ((cols - present) * SECONDS_PER_COL < MIN_AHEAD_S)
         present = cols - (int)ceil(MIN_AHEAD_S / SECONDS_PER_COL);
-    if (!plot_begin(&st->plot, &st->canvas, r, f->unicode,
+    if (!plot_begin(&st->plot, &st->canvas, r, f->unicode, theme_corridor(),
                     sim_time(s->sim) - present * SECONDS_PER_COL, SECONDS_PER_COL, top_kmh,
                     present))
         return;
     plot_schedule(&st->plot, s, false);
     plot_series(&st->plot, f->ghost_t, f->ghost_kmh, NULL, f->ghost_n, LAYER_GHOST, PLOT_DASHED);
     plot_series(&st->plot, s->hist_t, s->hist_kmh, NULL, s->hist_n, LAYER_ACTUAL, PLOT_HEAVY);
-    plot_draw(&st->plot, f->unicode, f->ghost_n > 0);
+    plot_draw(&st->plot, f->ghost_n > 0);
 }
