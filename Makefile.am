@@ -116,10 +116,11 @@ ui_libevsimui_a_SOURCES = \
 	ui/dash_pace.c ui/dash_controls.c ui/dash_wheel.c \
 	ui/dash_save.c ui/dash_journal.c ui/dash_restart.c ui/dash_seek.c ui/dash_recover.c \
 	ui/dash_keep.c ui/dash_history.c ui/dash_play.c ui/dash_ghost.c ui/dash_whole.c \
+	ui/dash_zoom.c \
 	ui/frame.c ui/frame.h \
 	ui/views.c ui/views.h \
 	ui/view_trace.c ui/view_gauges.c ui/view_panels.c ui/view_overview.c ui/view_history.c \
-	ui/view_fault.c
+	ui/view_fault.c ui/view_summary.c
 
 # --- The command line: main and the batch commands. ---
 bin_PROGRAMS = evsim
@@ -333,7 +334,7 @@ soak: tests/soak$(EXEEXT)
 
 SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/reference.sh \
 	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh \
-	tests/dashboard_signals.sh tests/dashboard_watch.sh tests/saved_drives.sh tests/user_controllers.sh \
+	tests/dashboard_signals.sh tests/dashboard_watch.sh tests/dashboard_widths.sh tests/saved_drives.sh tests/user_controllers.sh \
 	tests/history_faults.sh tests/hostile_inputs.sh tests/readme.sh tests/sweep.sh \
 	tests/standalone.sh tests/layers.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)

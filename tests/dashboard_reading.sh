@@ -148,7 +148,7 @@ start 80x24 "$E --paused --schedule j227a-b"
 wait_for 't 0.0 s' && keys 9 '>' '>' c c c
 wait_for 'driver: micro 3' && keys p + + + + + + + + + +
 wait_for 'The schedule is done: the whole drive' 'driven by +micro 3 9[0-9] %, you [0-9] %' \
-    '^who  *micro 3' 'r  drive again     s  save the drive' 'J2951 %  +ER [-+][0-9.]+ DR'
+    '^who  +(y )?micro 3' 'r drive again  s save' 'J2951 %  +ER [-+][0-9.]+ DR'
 ok $? "at the end the whole drive in one picture: who drove it, and the keys that work" "$(screen)"
 wait_runs "$(sgr '38;5;(136|222)')"
 run_has "$(sgr '38;5;(136|222)')" && run_has "$(sgr '38;5;(28|120)')"
@@ -206,7 +206,7 @@ start 100x30 "$E replay --paused $saved"
 wait_for 't 0\.0 s' 'driver: micro 2'
 ok $? "a replay names its driver from t = 0" "$(screen)"
 keys End
-wait_for 't 72.0 s' && wait_for 'r  play again'
+wait_for 't 72.0 s' && wait_for 'r play again  \+/- zoom'
 ok $? "End goes to the end, its picture and keys" "$(screen)"
 keys PPage
 wait_for 't 12.0 s'

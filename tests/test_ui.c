@@ -690,6 +690,48 @@ static void input_at_end(void **state)
     bench_close(b);
 }
 
+/* Under the whole drive's picture + and - zoom it, Left and Right pan it
+ * and Home shows it all, where they are the rate and seeking elsewhere;
+ * the frame says what of it is shown. */
+static void zoom_at_end(void **state)
+{
+    struct bench *b = bench_open();
+    struct dash *d = &b->d;
+    struct dash_frame f;
+    double all;
+
+    (void)state;
+    while (!d->drive.ended)
+        session_step(&d->drive);
+    dash_pace_notice(d);
+    frame_fill(&f, d);
+    all = f.picture_all_s;
+    ENSURE_NEAR(all, sim_schedule_duration(b->sched), 1e-9);
+    ENSURE_NEAR(f.picture_from_s, 0.0, 0.0);
+    ENSURE_NEAR(f.picture_span_s, all, 0.0);
+    assert_false(dash_input_key(d, '+'));
+    frame_fill(&f, d);
+    assert_int_equal(d->rate, RATE_ONE);
+    ENSURE_NEAR(f.picture_span_s, all / 2.0, 1e-9);
+    ENSURE_NEAR(f.picture_from_s, all / 4.0, 1e-9);
+    assert_false(dash_input_key(d, KEY_RIGHT));
+    frame_fill(&f, d);
+    ENSURE_NEAR(f.picture_from_s, all / 4.0 + all / 8.0, 1e-9);
+    for (int i = 0; i < 10; i++)
+        assert_false(dash_input_key(d, KEY_RIGHT));   /* no further than the end */
+    frame_fill(&f, d);
+    ENSURE_NEAR(f.picture_from_s + f.picture_span_s, all, 1e-9);
+    assert_false(dash_input_key(d, KEY_HOME));
+    frame_fill(&f, d);
+    ENSURE_NEAR(f.picture_span_s, all, 0.0);
+    assert_false(dash_input_key(d, '+'));
+    assert_false(dash_input_key(d, '-'));
+    frame_fill(&f, d);
+    ENSURE_NEAR(f.picture_span_s, all, 0.0);
+    assert_int_equal(d->overlay, OVERLAY_END);
+    bench_close(b);
+}
+
 /* A controller of yours that fails holds the drive where it failed under
  * a box with its whole message (the frame has it); the key that closes
  * the box is not taken as a control, and you drive, the accelerator off. */
@@ -779,6 +821,7 @@ int main(void)
         cmocka_unit_test(band_edges_true),
         cmocka_unit_test(input_keys),
         cmocka_unit_test(input_at_end),
+        cmocka_unit_test(zoom_at_end),
         cmocka_unit_test(input_after_a_fault),
         cmocka_unit_test(frames),
     };

@@ -58,6 +58,10 @@ struct dash {
         struct session *recorded;    /* the whole recording, once played (NULL until then) */
         bool failed;                 /* it could not be played (said once) */
     } whole;
+    /* What of it the picture shows (dash_zoom.c): span_s 0 the whole drive. */
+    struct dash_zoom {
+        double from_s, span_s;
+    } zoom;
     /* The drive's recording and its journal (dash_save.c, dash_journal.c). */
     long saved_events;               /* events in the drive when it was last saved, or -1 */
     char saved_path[4096];
@@ -206,16 +210,26 @@ int dash_play_recording(const struct run_setup *setup, const struct recording *r
                         struct scenario_result *res, struct fail *why);
 
 /* dash_whole.c: a replay's length, s (its result's time, or the
- * schedule's passes); w (the whole drive's picture, or the trace); the
+ * schedule's passes); the time the whole drive's picture spans (the
+ * cycle's passes, or as far as the drive went if further), s; w (the whole drive's picture, or the trace); the
  * whole recording played once the picture needs it (said once if it cannot
  * be); a replay at its end held against its recording's result (said either
  * way); the session the whole drive's picture shows, or NULL while the
  * trace is shown; and that freed. */
 double dash_whole_length(const struct dash *d);
+double dash_whole_span(const struct dash *d);
 void dash_whole_toggle(struct dash *d);
 void dash_whole_ready(struct dash *d);
 void dash_whole_verify(struct dash *d);
 const struct session *dash_whole_picture(const struct dash *d);
 void dash_whole_free(struct dash *d);
+
+/* dash_zoom.c: the whole drive's picture, up: + (way 1) halves the time
+ * it shows, - (way -1) doubles it; Left and Right (way -1, 1) move it a
+ * quarter of itself; Home shows the whole drive.  The window it shows, s. */
+void dash_zoom_by(struct dash *d, int way);
+void dash_zoom_pan(struct dash *d, int way);
+void dash_zoom_all(struct dash *d);
+void dash_zoom_window(const struct dash *d, double *from_s, double *span_s);
 
 #endif

@@ -170,6 +170,24 @@ static void key_replay(struct dash *d, const struct key_action *a)
         dash_seek_by(d, a->arg);
 }
 
+/* The whole drive's picture up (at the end, or w in a replay): + and -
+ * zoom it, Left and Right pan it, Home shows all of it, where they are
+ * the rate and seeking elsewhere.  True if the key was the picture's. */
+static bool key_picture(struct dash *d, const struct key_action *a)
+{
+    if (dash_whole_picture(d) == NULL)
+        return false;
+    if (a->act == ACT_FASTER || a->act == ACT_SLOWER)
+        dash_zoom_by(d, a->act == ACT_FASTER ? 1 : -1);
+    else if (a->act == ACT_SEEK)
+        dash_zoom_pan(d, a->arg > 0 ? 1 : -1);
+    else if (a->act == ACT_SEEK_START)
+        dash_zoom_all(d);
+    else
+        return false;
+    return true;
+}
+
 /* Quit, or start again, unless that would lose a drive: then ask. */
 static bool key_quit(struct dash *d)
 {
@@ -305,9 +323,9 @@ bool dash_input_key(struct dash *d, int ch)
         case OVERLAY_CONFIRM_RESTART:
             return key_confirm(d, &a);
         case OVERLAY_END:
-            return reach_of(a.act) == REACH_END && key_drive(d, &a);
+            return !key_picture(d, &a) && reach_of(a.act) == REACH_END && key_drive(d, &a);
         case OVERLAY_NONE:
-            return a.act != ACT_NONE && key_drive(d, &a);
+            return a.act != ACT_NONE && !key_picture(d, &a) && key_drive(d, &a);
         }
     }
     return a.act != ACT_NONE && key_small(d, &a);

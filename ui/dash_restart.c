@@ -23,6 +23,7 @@ void dash_restart(struct dash *d)
         return;
     }
     d->drive_no++;
+    d->zoom.from_s = d->zoom.span_s = 0.0;
     dash_journal_restart(d);
     d->owed = 0.0;
     d->overlay = OVERLAY_NONE;

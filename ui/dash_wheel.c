@@ -6,6 +6,7 @@
  */
 #include <stddef.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "dash.h"
 #include "program.h"
@@ -14,12 +15,14 @@
 #include "sim.h"
 #include "status.h"
 
-/* What your controller prints goes to the status line. */
+/* What your controller prints goes to the status line, after its file's
+ * name (not its whole path, which would leave the line no room). */
 static void say_yours(void *ctx, const char *line)
 {
     struct dash *d = ctx;
+    const char *slash = strrchr(d->service.name, '/');
 
-    dash_say(d, "%s: %s", d->service.name, line);
+    dash_say(d, "%s: %s", slash != NULL ? slash + 1 : d->service.name, line);
 }
 
 /* Your controller, served by the dashboard. */

@@ -4,6 +4,7 @@
  * replay's own drive has only got as far as it has played).  At the end of
  * any drive the picture is of the drive itself.
  */
+#include <math.h>
 #include <stdbool.h>
 #include <stdlib.h>
 
@@ -23,6 +24,18 @@ double dash_whole_length(const struct dash *d)
     if (d->opts->play != NULL && d->opts->play->has_result)
         return d->opts->play->result.time_s;
     return sim_schedule_duration(s->schedule) * (passes > 0 ? passes : 1);
+}
+
+double dash_whole_span(const struct dash *d)
+{
+    const struct session *s = dash_whole_picture(d);
+    int passes;
+
+    if (s == NULL)
+        s = &d->drive;
+    passes = s->deck->schedule.repeat;
+    return fmax(sim_schedule_duration(s->schedule) * (passes > 0 ? passes : 1),
+                sim_time(s->sim));
 }
 
 void dash_whole_toggle(struct dash *d)

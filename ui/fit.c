@@ -91,6 +91,25 @@ int fit_wrap(const char *text, int width, struct fit_line *out, int max)
     return n;
 }
 
+void fit_path(const char *path, int width, char *out, size_t n)
+{
+    const char *tail = path;
+
+    if (fit_columns(path) <= width) {
+        snprintf(out, n, "%s", path);
+        return;
+    }
+    /* The parts from the first '/' whose rest fits beside ".../". */
+    for (const char *p = path; *p != '\0'; p++) {
+        if (*p != '/')
+            continue;
+        tail = p + 1;
+        if (fit_columns(tail) + 4 <= width)
+            break;
+    }
+    snprintf(out, n, ".../%s", tail);
+}
+
 #define NAME_WORDS 16
 
 /* The words of a name: its parts between spaces, a part in brackets one

@@ -36,4 +36,8 @@ int fit_wrap(const char *text, int width, struct fit_line *out, int max);
  * brackets ("you (70 %)") is a word of its own. */
 void fit_name(const char *name, int width, char *out, size_t n);
 
+/* A path in at most width columns, into out[0..n): whole, or its last
+ * parts after ".../" as many as fit (the file's name at least). */
+void fit_path(const char *path, int width, char *out, size_t n);
+
 #endif

@@ -37,6 +37,8 @@ void frame_fill(struct dash_frame *f, const struct dash *d)
     f->picture = dash_whole_picture(d);
     f->picture_title = d->drive.ended ? status_end_reason(&d->drive) : "The recording";
     f->picture_marks_now = f->picture != NULL && f->picture != &d->drive;
+    f->picture_all_s = dash_whole_span(d);
+    dash_zoom_window(d, &f->picture_from_s, &f->picture_span_s);
     f->rate = rate_label(d->rate, d->unicode);
     f->paused = d->paused;
     f->lagging = d->lagging;

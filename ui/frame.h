@@ -77,6 +77,8 @@ struct dash_frame {
     const struct session *picture;
     const char *picture_title;
     bool picture_marks_now;
+    /* The time it shows: all of it, or what it is zoomed to, s. */
+    double picture_from_s, picture_span_s, picture_all_s;
     /* Its pace. */
     const char *rate;                /* the rate's label */
     bool paused, lagging;

@@ -15,7 +15,7 @@
 
 /* The status line's message and the wall time it goes at. */
 struct status {
-    char text[160];
+    char text[320];                  /* two status lines of 80 columns, and more */
     double until;                    /* wall clock, s */
 };
 

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "fit.h"
 #include "frame.h"
 #include "theme.h"
 #include "views.h"
@@ -124,7 +125,8 @@ static void driver_column(const struct dash_frame *f, const struct rect *c)
     double now = sim_time(s->sim), sched = session_schedule_kmh(s, now);
     char v[64];
 
-    line(c, 0, "driver", session_driver_name(s));
+    fit_name(session_driver_name(s), c->w - LABEL_W - 1, v, sizeof v);
+    line(c, 0, "driver", v);
     if (session_controlled(s)) {
         snprintf(v, sizeof v, "%s", s->cmd.brake > 0.0 ? "braking" : "the controller's");
         line(c, 1, "pedal", v);

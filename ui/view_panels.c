@@ -38,16 +38,22 @@ static const char *title_left(const struct dash_frame *f, int room)
     return text;
 }
 
+#define TITLE_LEFT_MIN 16            /* "evsim  FUDS" and room */
+
 void view_title(const struct dash_frame *f)
 {
     const struct session *s = f->drive;
     const struct rect *r = &f->layout->title;
-    char right[128];
+    char right[420], rest[96], name[300];
     int rc;
 
-    snprintf(right, sizeof right, "driver: %s   %s%s%s   t %.1f s ", session_driver_name(s),
-             f->rate, f->paused ? " PAUSED" : "", f->lagging && !f->paused ? " LAGGING" : "",
-             sim_time(s->sim));
+    snprintf(rest, sizeof rest, "   %s%s%s   t %.1f s ", f->rate, f->paused ? " PAUSED" : "",
+             f->lagging && !f->paused ? " LAGGING" : "", sim_time(s->sim));
+    /* The driver's name said shorter where it would leave the title no
+     * room for the schedule ("exec python3 pi-speed.py", "exec pi-speed.py"). */
+    fit_name(session_driver_name(s), r->w - TITLE_LEFT_MIN - fit_columns(rest) - 8, name,
+             sizeof name);
+    snprintf(right, sizeof right, "driver: %s%s", name, rest);
     rc = fit_columns(right);
     attrset(theme_attr(STYLE_TITLE));
     widget_blank(r->y, 0, r->w);
@@ -84,18 +90,28 @@ static const char *const seek_keys[] = {
     "seek: Left/Right PgUp/PgDn Home/End t",
 };
 
+/* With the whole drive's picture up, Left/Right and Home are its. */
+static const char *const picture_keys[] = {
+    "+/- zoom  Left/Right pan  Home all  w trace  PgUp/PgDn 1 min  t go to  p pause  q quit",
+    "+/- zoom  Left/Right pan  Home all  w trace  t go to  q quit",
+    "+/- Left/Right Home  w t q",
+};
+
+#define COUNT(a) (sizeof (a) / sizeof (a)[0])
+
 /* A replay's status line: where it is, as a bar, and its keys. */
 static void replay_status(const struct dash_frame *f, const struct rect *r)
 {
     double len = f->replay_s, now = sim_time(f->drive->sim);
-    int bar = r->w >= 140 ? 24 : 12;
+    int bar = r->w >= 140 ? 24 : 12, room = r->w - bar - 17;
     char where[48];
 
     widget_bar(r->y, 1, bar, len > 0.0 ? now / len : 0.0, theme_attr(STYLE_BAR), f->unicode);
     snprintf(where, sizeof where, "%.0f/%.0f s", now, len);
     widget_text(r->y, bar + 2, 14, theme_attr(STYLE_VALUE), "%s", where);
-    widget_text(r->y, bar + 16, r->w - bar - 17, theme_attr(STYLE_DIM), "%s",
-                fit_first(r->w - bar - 17, seek_keys, sizeof seek_keys / sizeof seek_keys[0]));
+    widget_text(r->y, bar + 16, room, theme_attr(STYLE_DIM), "%s",
+                f->picture != NULL ? fit_first(room, picture_keys, COUNT(picture_keys))
+                                   : fit_first(room, seek_keys, COUNT(seek_keys)));
 }
 
 void view_goto(const struct dash_frame *f)
@@ -124,12 +140,47 @@ static void drive_hints(const struct dash_frame *f, const struct rect *r, const 
     widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_DIM), "%s", fit_first(r->w - 2, forms, 4));
 }
 
-/* The keys that work once the drive is over, under its whole picture. */
-static const char *end_keys(const struct dash_frame *f)
+/* The keys that work once the drive is over, under its whole picture,
+ * as fully as the status line has room for. */
+static const char *const end_replay_keys[] = {
+    "r play again  +/- zoom  Left/Right pan  Home all  PgUp, t seek back  h history  ? help  "
+    "q quit",
+    "r play again  +/- zoom  Left/Right pan  Home all  t seek back  ? help  q quit",
+    "r again  +/- zoom  Left/Right pan  Home all  t seek  q quit",
+};
+static const char *const end_drive_keys[] = {
+    "r drive again  s save the drive  +/- zoom  Left/Right pan  Home all  h history  ? help  "
+    "q quit",
+    "r drive again  s save  +/- zoom  Left/Right pan  Home all  h history  q quit",
+    "r again  s save  +/- zoom  Left/Right pan  Home all  q quit",
+};
+
+static const char *end_keys(const struct dash_frame *f, int room)
 {
     if (f->replay)
-        return "r  play again   Left, PgUp, Home, t  seek back   h  history   ? help   q  quit";
-    return "r  drive again     s  save the drive     h  history     ? help     q  quit";
+        return fit_first(room, end_replay_keys, COUNT(end_replay_keys));
+    return fit_first(room, end_drive_keys, COUNT(end_drive_keys));
+}
+
+/* A message too long for the status line takes the row above it too,
+ * wrapped at its spaces; one longer still ends its second line with a
+ * mark that it goes on. */
+static void message(const struct dash_frame *f, const struct rect *r)
+{
+    struct fit_line lines[3];
+    int w = r->w - 2, n;
+
+    if (fit_columns(f->message) <= w) {
+        widget_text(r->y, 1, w, theme_attr(STYLE_VALUE), "%s", f->message);
+        return;
+    }
+    n = fit_wrap(f->message, w - 2, lines, 3);
+    move(r->y - 1, 0);
+    clrtoeol();
+    widget_text(r->y - 1, 1, w, theme_attr(STYLE_VALUE), "%.*s", lines[0].len,
+                f->message + lines[0].from);
+    widget_text(r->y, 1, w, theme_attr(STYLE_VALUE), "%.*s%s", lines[1].len,
+                f->message + lines[1].from, n > 2 ? (f->unicode ? " \u2026" : " ...") : "");
 }
 
 void view_status(const struct dash_frame *f)
@@ -141,9 +192,9 @@ void view_status(const struct dash_frame *f)
     clrtoeol();
     driver_keys(f, keys, sizeof keys);
     if (f->message != NULL)
-        widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_VALUE), "%s", f->message);
+        message(f, r);
     else if (f->drive->ended)
-        widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_LABEL), "%s", end_keys(f));
+        widget_text(r->y, 1, r->w - 2, theme_attr(STYLE_LABEL), "%s", end_keys(f, r->w - 2));
     else if (f->replay)
         replay_status(f, r);
     else
@@ -216,10 +267,12 @@ void view_recover(const struct dash_frame *f)
 {
     const struct frame_recover *o = &f->recover;
     struct rect in = widget_box_centred(8, 72, "a drive was cut short", f->unicode);
+    char path[4096];
 
     widget_text(in.y, in.x, in.w, A_NORMAL, "%s over %s, stopped at %.1f s.", o->deck_name,
                 o->schedule, o->stopped_s);
-    widget_text(in.y + 1, in.x, in.w, theme_attr(STYLE_DIM), "%s", o->path);
+    fit_path(o->path, in.w, path, sizeof path);
+    widget_text(in.y + 1, in.x, in.w, theme_attr(STYLE_DIM), "%s", path);
     widget_text(in.y + 3, in.x, in.w, theme_attr(STYLE_VALUE), "%s",
                 "r  recovers it      d  discards it      any other key: later");
 }

@@ -81,4 +81,5 @@ void views_free(struct views *v)
     canvas_free(&v->overview.canvas);
     plot_free(&v->overview.plot);
     free(v->overview.judged);
+    free(v->overview.off_kmh);
 }

@@ -24,9 +24,10 @@ struct view_trace_state {
     struct plot plot;
 };
 
-/* The whole drive's picture: drawn again only when the drive or the screen
- * changed, so it keeps what it was drawn of; and each sample of the drive,
- * judged once, inside its band or not. */
+/* The whole drive's picture: drawn again only when the drive, the screen
+ * or the time it shows changed, so it keeps what it was drawn of (and each
+ * column's RMS deviation from the schedule, for the strip under it); and
+ * each sample of the drive, judged once, inside its band or not. */
 struct view_overview_state {
     struct canvas canvas;
     struct plot plot;
@@ -36,7 +37,10 @@ struct view_overview_state {
         size_t hist_n;
         struct rect r;
         bool unicode;
+        double from_s, span_s;
     } drawn;
+    double *off_kmh;                 /* each column's, or -1 where it has no samples */
+    int off_cap;
     unsigned long judged_no;         /* the drive the judgements are of */
     unsigned char *judged;           /* each sample outside its band? */
     size_t judged_n, judged_cap;
@@ -62,6 +66,8 @@ void view_gauges(const struct dash_frame *f);
 void view_annunciators(const struct dash_frame *f);
 void view_status(const struct dash_frame *f);
 void view_overview(const struct dash_frame *f, struct view_overview_state *st, double top_kmh);
+void view_summary(const struct dash_frame *f, const struct session *s, int y);
+int view_summary_rows(int cols);
 void view_help(const struct dash_frame *f);
 void view_confirm(const struct dash_frame *f, const char *question);
 void view_recover(const struct dash_frame *f);

@@ -8,6 +8,20 @@
 
 #include "widgets.h"
 
+/* The bytes of the first `width` columns of UTF-8 text (addnstr counts
+ * bytes, and would cut a character of several short). */
+static int bytes_of_columns(const char *s, int width)
+{
+    int i = 0, cols = 0;
+
+    while (s[i] != '\0') {
+        if (((unsigned char)s[i] & 0xc0) != 0x80 && cols++ == width)
+            break;
+        i++;
+    }
+    return i;
+}
+
 void widget_text(int y, int x, int width, attr_t attr, const char *fmt, ...)
 {
     char buf[512];
@@ -19,7 +33,7 @@ void widget_text(int y, int x, int width, attr_t attr, const char *fmt, ...)
     vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
     attrset(attr);
-    mvaddnstr(y, x, buf, width < (int)sizeof buf ? width : (int)sizeof buf - 1);
+    mvaddnstr(y, x, buf, bytes_of_columns(buf, width));
     attrset(A_NORMAL);
 }
 
