@@ -100,10 +100,10 @@ start 80x24 "$E --paused"
 wait_for 't 0.0 s' && keys '?'
 wait_for 'Down for more' '│ Up k / Down j' '└─*┘' && tail -2 "$tmp/screen" | head -1 | grep -q '└─*┘'
 ok $? "80x24: the help fits, its frame whole, and says it scrolls" "$(screen)"
-keys NPage
+keys NPage NPage
 wait_for 'Up scrolls back' 'q               quit' \
     'the brake; PgUp or a digit lifts the foot off it'
-ok $? "PgDn scrolls it to its last line" "$(screen)"
+ok $? "PgDn (twice) scrolls it to its last line" "$(screen)"
 keys x
 wait_for 'armature' && ! grep -q 'keys ─' "$tmp/screen"
 ok $? "any other key closes it" "$(screen)"

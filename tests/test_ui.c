@@ -223,6 +223,11 @@ static void keys(void **state)
         assert_int_equal(a.act, k[i].act);
         assert_int_equal(a.arg, k[i].arg);
     }
+    /* Every line fits the help's box at 80 columns: 16 for the keys, 58
+     * for what they do. */
+    for (int h = 0; h < n; h++)
+        if (fit_columns(help[h].keys) > 15 || fit_columns(help[h].what) > 58)
+            fail_msg("the help's '%s' does not fit: %s", help[h].keys, help[h].what);
     for (size_t i = 0; i < sizeof listed / sizeof listed[0]; i++) {
         bool found = false;
 
