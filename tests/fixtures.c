@@ -3,6 +3,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <gsl/gsl_errno.h>
 
@@ -54,3 +55,16 @@ char *fixture_source_text(const char *path)
     fclose(f);
     return text;
 }
+
+struct sim_driver_spec fixture_lua(const char *script)
+{
+    struct sim_driver_spec spec = { .cls = sim_driver_class_find("lua"), .source = "t.lua",
+                                    .text = script, .len = strlen(script) };
+
+    return spec;
+}
+
+const char fixture_lua_failing[] = "function control(s)\n"
+                                   "  if s.t > 10 then error('the estimator is gone') end\n"
+                                   "  return 1, 0\n"
+                                   "end\n";

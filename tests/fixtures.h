@@ -17,4 +17,12 @@ void fixture_model(const char *name, enum sim_compat compat, struct model *m);
  * cannot be read. */
 char *fixture_source_text(const char *path);
 
+/* A Lua controller of the user's own, "t.lua", running script (the
+ * caller's, kept while the driver lives). */
+struct sim_driver_spec fixture_lua(const char *script);
+
+/* A Lua script that asks for the full accelerator until t = 10 s, then
+ * fails: "the estimator is gone". */
+extern const char fixture_lua_failing[];
+
 #endif

@@ -320,26 +320,21 @@ static void played_commands_kept(void **state)
  * played back, the drive is the same increment for increment. */
 static void a_failing_controller_leaves_the_accelerator_off(void **state)
 {
-    static const char script[] = "function control(s)\n"
-                                 "  if s.t > 20 then error('gone') end\n"
-                                 "  return 1, 0\n"
-                                 "end\n";
-    struct sim_driver_spec lua = { .cls = sim_driver_class_find("lua"), .source = "t.lua",
-                                   .text = script, .len = sizeof script - 1 };
+    struct sim_driver_spec lua = fixture_lua(fixture_lua_failing);
     struct fixture *f = open_drive("testbed.deck");
     struct session again;
 
     (void)state;
     f->s.forgiving = true;
     assert_int_equal(session_set_driver(&f->s, &lua), SIM_OK);
-    run_for(&f->s, 20.0);
+    run_for(&f->s, 10.0);
     assert_true(session_controlled(&f->s));
     assert_int_equal(f->s.cmd.step, 5);   /* the controller's full accelerator */
     run_for(&f->s, 0.5);
     assert_false(f->s.ended);
     assert_false(session_controlled(&f->s));
     assert_int_equal(f->s.fault.kind, SIM_FAULT_CONTROLLER);
-    assert_non_null(strstr(f->s.fault.text, "gone"));
+    assert_non_null(strstr(f->s.fault.text, "the estimator is gone"));
     assert_int_equal(f->s.pedal, 0);
     assert_int_equal(f->s.cmd.step, 0);
     assert_int_equal(f->s.events[f->s.n_events - 1].kind, EVENT_PEDAL);

@@ -308,6 +308,18 @@ static void fitting_text(void **state)
     static const char msg[] = "fails.lua:4: the speed estimator lost its lock on the "
                               "wheel-speed sensor (at t = 100.125 s)";
     const char *const forms[] = { "r  drive again  q  quit", "r again  q quit", "q" };
+    static const struct {
+        const char *name;
+        int width;
+        const char *said;
+    } names[] = {
+        { "LQR case 8", 20, "LQR case 8" }, { "LQR case 8", 6, "LQR 8" },
+        { "LQR case 8", 3, "L8" },          { "micro 1", 4, "m1" },
+        { "micro 1", 1, "m" },              { "lua /home/someone/pi.lua", 12, "lua pi.lua" },
+        { "exec python3 decks/pi-speed.py", 20, "exec pi-speed.py" },
+        { "you (70 %)", 8, "you" },         { "operator", 5, "o" },
+        { "operator", 0, "" },
+    };
     struct fit_line lines[8];
     char line[128], name[64];
     int n;
@@ -337,26 +349,10 @@ static void fitting_text(void **state)
     assert_string_equal(line, "/home/someone/");
     assert_int_equal(fit_wrap("", 10, lines, 8), 0);
     /* Names: whole, then by rule. */
-    fit_name("LQR case 8", 20, name, sizeof name);
-    assert_string_equal(name, "LQR case 8");
-    fit_name("LQR case 8", 6, name, sizeof name);
-    assert_string_equal(name, "LQR 8");
-    fit_name("LQR case 8", 3, name, sizeof name);
-    assert_string_equal(name, "L8");
-    fit_name("micro 1", 4, name, sizeof name);
-    assert_string_equal(name, "m1");
-    fit_name("micro 1", 1, name, sizeof name);
-    assert_string_equal(name, "m");
-    fit_name("lua /home/someone/pi.lua", 12, name, sizeof name);
-    assert_string_equal(name, "lua pi.lua");
-    fit_name("exec python3 decks/pi-speed.py", 20, name, sizeof name);
-    assert_string_equal(name, "exec pi-speed.py");
-    fit_name("you (70 %)", 8, name, sizeof name);
-    assert_string_equal(name, "you");
-    fit_name("operator", 5, name, sizeof name);
-    assert_string_equal(name, "o");
-    fit_name("operator", 0, name, sizeof name);
-    assert_string_equal(name, "");
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+        fit_name(names[i].name, names[i].width, name, sizeof name);
+        assert_string_equal(name, names[i].said);
+    }
 }
 
 /* xterm's 256-colour palette past its 16 themeable entries: the 6 x 6 x 6
@@ -742,12 +738,7 @@ static void zoom_at_end(void **state)
  * the box is not taken as a control, and you drive, the accelerator off. */
 static void input_after_a_fault(void **state)
 {
-    static const char script[] = "function control(s)\n"
-                                 "  if s.t > 10 then error('the estimator is gone') end\n"
-                                 "  return 1, 0\n"
-                                 "end\n";
-    struct sim_driver_spec lua = { .cls = sim_driver_class_find("lua"), .source = "t.lua",
-                                   .text = script, .len = sizeof script - 1 };
+    struct sim_driver_spec lua = fixture_lua(fixture_lua_failing);
     struct bench *b = bench_open();
     struct dash *d = &b->d;
     struct dash_frame f;
