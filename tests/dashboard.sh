@@ -134,8 +134,8 @@ ok $? "and the pedal answers again" "$(screen)"
 
 # --- Help, rate, redraw. ---
 keys '?'
-wait_for 'hand throttle' 'LQR regulator drives' 'Ctrl-L'
-ok $? "? shows the help with every key and the pedal's feel" "$(screen)"
+wait_for 'LQR regulator drives' 'Ctrl-L' && keys NPage && wait_for 'hand throttle'
+ok $? "? shows the help with every key and, scrolled, the pedal's feel" "$(screen)"
 keys x
 wait_for 'Up/Down pedal'
 ok $? "any key closes the help" "$(screen)"
