@@ -24,6 +24,9 @@ done
 "$E" replay --batch r.evrec --json >b.json 2>/dev/null
 cmp -s a.json b.json && grep -q '"distance_km"' b.json
 ok $? "replay --batch --json prints run's JSON" "$(cat b.json)"
+"$E" replay r.evrec </dev/null >/dev/null 2>nt.err
+[ $? -eq 2 ] && grep -q "needs a terminal; for a batch run use 'evsim replay --batch FILE'" nt.err
+ok $? "a run's recording without a terminal points to replay --batch" "$(cat nt.err)"
 head -1 r.evrec | grep -q '^evsim-recording 1$' && grep -q '^version ' r.evrec \
     && grep -q '^deck [0-9]*$' r.evrec && grep -q '^\[vehicle\]' r.evrec && grep -q '^result ' r.evrec \
     && tail -1 r.evrec | grep -q '^end$'

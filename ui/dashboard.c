@@ -171,20 +171,23 @@ static bool locale_is_utf8(void)
     return cs != NULL && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
 }
 
-/* Can the dashboard run here?  If not, says why and what to use instead. */
-static bool can_run_here(void)
+/* Can the dashboard run here?  If not, says why and what to use instead:
+ * a replay's report, or a run's. */
+static bool can_run_here(const struct dash_options *o)
 {
+    const char *instead = o->play != NULL ? "'evsim replay --batch FILE'" : "'evsim run'";
     const char *cannot;
 
     if (!term_is_tty()) {
-        fprintf(stderr, "evsim: the dashboard needs a terminal; for a batch run use 'evsim run' "
-                        "(evsim --help lists the commands)\n");
+        fprintf(stderr, "evsim: the dashboard needs a terminal; for a batch run use %s "
+                        "(evsim --help lists the commands)\n",
+                instead);
         return false;
     }
     if ((cannot = term_cannot_draw()) != NULL) {
         fprintf(stderr, "evsim: the dashboard cannot draw here: %s; run it in a terminal that "
-                        "can (TERM=xterm-256color, say), or use 'evsim run'\n",
-                cannot);
+                        "can (TERM=xterm-256color, say), or use %s\n",
+                cannot, instead);
         return false;
     }
     return true;
@@ -271,7 +274,7 @@ int dashboard_run(const struct sim_config *deck, const struct sim_schedule *sche
     struct journal journal;
     int sig;
 
-    if (!can_run_here())
+    if (!can_run_here(o))
         return 2;
     memset(&d, 0, sizeof d);
     memset(&views, 0, sizeof views);
