@@ -143,14 +143,14 @@ static void drive_hints(const struct dash_frame *f, const struct rect *r, const 
 /* The keys that work once the drive is over, under its whole picture,
  * as fully as the status line has room for. */
 static const char *const end_replay_keys[] = {
-    "r play again  +/- zoom  Left/Right pan  Home all  PgUp, t seek back  h history  ? help  "
-    "q quit",
+    ("r play again  +/- zoom  Left/Right pan  Home all  PgUp, t seek back  h history  ? help  "
+     "q quit"),
     "r play again  +/- zoom  Left/Right pan  Home all  t seek back  ? help  q quit",
     "r again  +/- zoom  Left/Right pan  Home all  t seek  q quit",
 };
 static const char *const end_drive_keys[] = {
-    "r drive again  s save the drive  +/- zoom  Left/Right pan  Home all  h history  ? help  "
-    "q quit",
+    ("r drive again  s save the drive  +/- zoom  Left/Right pan  Home all  h history  ? help  "
+     "q quit"),
     "r drive again  s save  +/- zoom  Left/Right pan  Home all  h history  q quit",
     "r again  s save  +/- zoom  Left/Right pan  Home all  q quit",
 };
