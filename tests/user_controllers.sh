@@ -221,13 +221,39 @@ ok $? "a command is split as a shell splits it, and an open quote is refused" "$
 # --- compare: your rows beside the report's. ---
 "$E" compare --controller lua:p.lua --json >cmp.json 2>cmp.err
 rc=$?
-rows4=$(grep -o '"driver": "lua p.lua", "states": [0-9]*' cmp.json | wc -l)
-rows7=$(grep -o '"driver": "lua p.lua", "segment": "[a-z]*"' cmp.json | wc -l)
+rows4=$(grep -o '"driver": "lua p.lua", "states": [0-9]*, "range_km"' cmp.json | wc -l)
+rows7=$(grep -o '"driver": "lua p.lua", "segment": "[a-z]*", "states": 256' cmp.json | wc -l)
 [ $rc -eq 0 ] && [ "$rows4" -eq 3 ] && [ "$rows7" -eq 2 ] && grep -q '"driver": "micro", "states": 6' cmp.json
 ok $? "compare --controller lua:FILE adds its rows to Table IV (each stage) and Table VII" \
     "rc $rc $rows4 $rows7" "$(cat cmp.err)"
 "$E" compare --controller lua:p.lua >cmp.txt 2>&1
 grep -q '^lua p.lua  ' cmp.txt && grep -c 'lua p.lua' cmp.txt | grep -q '^3$'
 ok $? "compare's tables name your controller" "$(cat cmp.txt)"
+# Every row runs on the stage its heading names: a driver that stands still
+# unless its stage is the 8-bit chopper (no steps) moves in Table VII (256
+# states, as the LQR's rows beside it) and stands in Table IV's 3-state column.
+cat >fine.lua <<'LUA'
+local fine = false
+function init(deck) fine = deck.steps == 0 end
+function control(s)
+  if not fine then return 0, 1 end
+  local e = s.schedule_at(s.t + 1) - s.speed_kmh
+  if e < -2 then return 0, math.min(1, -e / 10) end
+  return math.max(0, math.min(1, 0.15 * e + s.schedule_kmh / 100)), 0
+end
+LUA
+"$E" compare --controller lua:fine.lua --json >fine.json 2>fine.err
+rc=$?
+t7=$(grep -o '"driver": "lua fine.lua", "segment": "[a-z]*", "states": 256, "energy_kwh": [0-9.e-]*' \
+    fine.json | sed 's/.*: //')
+moved=$(echo "$t7" | awk '$1 > 0.05 { k++ } END { print k + 0 }')
+t4_3=$(grep -o '"driver": "lua fine.lua", "states": 3, [^}]*"battery_kwh": [0-9.e-]*' fine.json \
+    | sed 's/.*: //')
+[ $rc -eq 0 ] && [ "$moved" -eq 2 ] && awk -v e="$t4_3" 'BEGIN { exit !(e < 0.01) }'
+ok $? "compare runs your Table VII rows on 256 states, your Table IV rows on each column's" \
+    "rc $rc, Table VII energy $t7, Table IV 3 states $t4_3" "$(cat fine.err)"
+"$E" compare --controller lua:fine.lua >fine.txt 2>&1
+grep -Eq '^lua fine.lua +256 +[0-9.]+ ' fine.txt && grep -Eq '^1 +256 ' fine.txt
+ok $? "compare's Table VII says each row's stage" "$(cat fine.txt)"
 bad "--controller adds a controller of your own" compare --controller micro:2
 done_testing

@@ -147,6 +147,10 @@ static struct sim_schedule *segment(const struct sim_schedule *s, double seconds
 
 static const int states_of[3] = { 3, 6, 256 };
 
+/* Table VII's stage: the regulators' 8-bit one (sim_driver_states), and
+ * every row of the table on it, a controller of the user's own too. */
+#define T7_STATES 256
+
 /* The report's Table VII RMS speed schedule variation, km/h (urban, cruise).
  * Its other column, headed energy, is of a measure the report does not name:
  * it is quoted in the footnote and set beside nothing. */
@@ -376,16 +380,17 @@ static int run_table4(const struct sim_config *deck, const char *name, const str
     return 0;
 }
 
-/* Table VII: each regulator row on the urban segment and the cruise. */
+/* Table VII: each regulator row on the urban segment and the cruise, all on
+ * the stage its heading names: a controller that takes the stage it is
+ * given would otherwise work the deck's own, and be compared unfairly. */
 static int run_table7(const struct sim_config *deck, const char *name, const struct segments *sg,
                       struct tables *t, struct fail *why)
 {
     for (int c = 0; c < t->rows.n7; c++) {
-        int rc = run_one(name, deck, sg->urban, SIM_STAGE_DECK, &t->rows.t7[c], &t->t7[c][0], why);
+        int rc = run_one(name, deck, sg->urban, T7_STATES, &t->rows.t7[c], &t->t7[c][0], why);
 
         if (rc == 0)
-            rc = run_one(name, deck, sg->cruise, SIM_STAGE_DECK, &t->rows.t7[c], &t->t7[c][1],
-                         why);
+            rc = run_one(name, deck, sg->cruise, T7_STATES, &t->rows.t7[c], &t->t7[c][1], why);
         if (rc != 0)
             return rc;
     }
@@ -455,6 +460,7 @@ static void print_json(const struct tables *t)
             if (r7->cls->variant_word != NULL)
                 json_integer(&j, r7->cls->variant_word, r7->variant);
             json_string(&j, "segment", g == 0 ? "urban" : "cruise");
+            json_integer(&j, "states", T7_STATES);
             json_number(&j, "energy_kwh", t->t7[c][g].battery_kwh);
             json_number(&j, "rms_kmh", t->t7[c][g].rms_kmh);
             json_end_object(&j);
@@ -511,10 +517,11 @@ static void print_table4(const struct tables *t, int w)
 /* Table VII's shape in the full vehicle, then on the reduced plant. */
 static void print_table7(const struct tables *t, int w)
 {
-    printf("the LQR cases in the full vehicle, Table VII's shape (256 states)\n\n");
-    printf("%-*s %24s %24s\n", w, "", "urban, first 5 minutes", "cruise at 88 km/h, 5 min");
-    printf("%-*s %12s %11s %12s %11s\n", w, "case", "energy kWh", "rms km/h", "energy kWh",
-           "rms km/h");
+    printf("the LQR cases in the full vehicle, Table VII's shape (%d states)\n\n", T7_STATES);
+    printf("%-*s %6s %24s %24s\n", w, "", "", "urban, first 5 minutes",
+           "cruise at 88 km/h, 5 min");
+    printf("%-*s %6s %12s %11s %12s %11s\n", w, "case", "states", "energy kWh", "rms km/h",
+           "energy kWh", "rms km/h");
     for (int c = 0; c < t->rows.n7; c++) {
         char label[64];
 
@@ -522,8 +529,9 @@ static void print_table7(const struct tables *t, int w)
             snprintf(label, sizeof label, "%d", t->rows.t7[c].variant);
         else
             snprintf(label, sizeof label, "%s", row_name(&t->rows.t7[c]));
-        printf("%-*s %12.4f %11.2f %12.4f %11.2f\n", w, label, t->t7[c][0].battery_kwh,
-               t->t7[c][0].rms_kmh, t->t7[c][1].battery_kwh, t->t7[c][1].rms_kmh);
+        printf("%-*s %6d %12.4f %11.2f %12.4f %11.2f\n", w, label, T7_STATES,
+               t->t7[c][0].battery_kwh, t->t7[c][0].rms_kmh, t->t7[c][1].battery_kwh,
+               t->t7[c][1].rms_kmh);
     }
     print_reduced_text(&t->reduced, w);
 }
