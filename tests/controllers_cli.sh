@@ -102,6 +102,14 @@ done
 grep -q "DRIVEN BY micro 2 ON 6 STATES, SAMPLED AT 8 HZ" "$tmp/rs" && grep -q "TOLERANCE BAND VIOLATIONS" "$tmp/rs" \
     && grep -q "SAE J2951: ER" "$tmp/rs"
 ok $? "the report names the driver and the drive quality" "$(cat "$tmp/rs")"
+# On the deck's own stage the report names it in the stage kind's words.
+"$EVSIM" run --controller operator --summary --no-history >"$tmp/rd" 2>&1
+"$EVSIM" run "$EVSIM_SRCDIR/decks/testbed-chopper.deck" --controller operator --summary \
+    --no-history >"$tmp/rc" 2>&1
+grep -q "^DRIVEN BY operator ON THE DECK'S BATTERY SWITCHING (5 STEPS), SAMPLED AT 8 HZ$" \
+    "$tmp/rd" && grep -q "^DRIVEN BY operator ON THE DECK'S CHOPPER, SAMPLED AT 8 HZ$" "$tmp/rc" \
+    && ! grep -q "ON 0 STATES" "$tmp/rd" "$tmp/rc"
+ok $? "the report names the deck's own stage it drives on" "$(grep DRIVEN "$tmp/rd" "$tmp/rc")"
 
 level=$("$EVSIM" run --json | num battery_kwh)
 hill=$("$EVSIM" run --hill 2:2:4 --json | num battery_kwh)

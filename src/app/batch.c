@@ -4,6 +4,7 @@
  * design option; and keeping a finished run in the history.  The run itself
  * is scenario_run's.
  */
+#include <ctype.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,19 +26,39 @@ struct run_out {
     bool design;                     /* the design option's last run, whoever drives it */
 };
 
+/* The stage a run's driver works, in the report's capitals: one of Table
+ * IV's ("256 STATES"), or the deck's own in its kind's words ("THE DECK'S
+ * BATTERY SWITCHING (5 STEPS)", "THE DECK'S CHOPPER"). */
+static void stage_words(const struct sim_config *cfg, int states, char *out, size_t n)
+{
+    const struct sim_stage_kind *kind = cfg->ctl.kind;
+    char brief[64];
+
+    kind->brief(cfg, brief, sizeof brief);
+    if (states != SIM_STAGE_DECK)
+        snprintf(out, n, "%d STATES", states);
+    else if (strcmp(brief, kind->title) == 0)
+        snprintf(out, n, "THE DECK'S %s", kind->title);
+    else
+        snprintf(out, n, "THE DECK'S %s (%s)", kind->title, brief);
+    for (char *c = out; *c != '\0'; c++)
+        *c = (char)toupper((unsigned char)*c);
+}
+
 /* Who drives, then the headers of the report's table and of the CSV. */
 static void put_header(void *ctx, const char *driver, bool played)
 {
     const struct run_out *out = ctx;
-    int states = out->setup->states == SIM_STAGE_DECK ? 0 : out->setup->states;
+    char stage[160];
 
+    stage_words(&out->setup->deck.cfg, out->setup->states, stage, sizeof stage);
     if (out->o->report != NULL && driver[0] != '\0' && !out->played_drive) {
         if (played && !out->design)
-            fprintf(out->o->report, "DRIVEN BY %s ON %d STATES, A CONTROLLER OF YOUR OWN\n\n",
-                    driver, states);
+            fprintf(out->o->report, "DRIVEN BY %s ON %s, A CONTROLLER OF YOUR OWN\n\n", driver,
+                    stage);
         else
-            fprintf(out->o->report, "DRIVEN BY %s ON %d STATES, SAMPLED AT %.0f HZ\n\n", driver,
-                    states, SIM_SAMPLE_HZ);
+            fprintf(out->o->report, "DRIVEN BY %s ON %s, SAMPLED AT %.0f HZ\n\n", driver, stage,
+                    SIM_SAMPLE_HZ);
     }
     if (out->o->report != NULL && out->o->table)
         report_table_header(out->o->report);
