@@ -212,8 +212,10 @@ ok $? "and q leaves the shell's terminal sane" "$(screen)"
 
 # --- The end of the run. ---
 start 100x30 "$E --schedule j227a-b --rate max"
-wait_for 'The schedule is done' 'J2951 %  +ER [-+][0-9.]+ DR' 'r drive again  s save'
-ok $? "at the fastest rate a schedule runs to its end-of-run panel" "$(screen)"
+wait_for 'The schedule is done' 'J2951 %  +ER [-+][0-9.]+ DR' 'r drive again  s save' \
+    'band +[0-9]+ out, [0-9.]+ s' 'behind +[0-9]+ s at full power, [0-9.]+ km/h'
+ok $? "at the fastest rate a schedule runs to its end-of-run panel, the band and full power's" \
+    "$(screen)"
 keys r
 wait_for 'Start again\?  s saves first, y starts over, any other key goes back' && keys y && wait_for 'a new drive'
 ok $? "r from the end panel drives again, asking first to save the drive" "$(screen)"

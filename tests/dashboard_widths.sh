@@ -22,7 +22,8 @@ whole_summary() {
         'motor +[0-9.]+ kWh(, engine [0-9.]+( kWh)?)?' \
         'cost +\$[0-9.]+/km(, fuel \$[0-9.]+)?' \
         'off by +rms [0-9.]+, max [0-9.]+( km/h)?' \
-        'band +[0-9]+ out, [0-9.]+ s \([0-9]+ (s )?excused\)' \
+        'band +[0-9]+ out, [0-9.]+ s' \
+        'behind +[0-9]+ s( at full power| flat out)?, [0-9.]+ km/h' \
         'J2951 % +ER [-+][0-9.]+ DR [-+][0-9.]+ EER ([-+][0-9.]+|none)' \
         'J2951 +ASCR [-+][0-9.]+ %, IWR [-+][0-9.]+ %' \
         'RMSSE +[0-9.]+ km/h( \(J2951.s\))?'; do
@@ -32,8 +33,9 @@ whole_summary() {
 
 for size in 80x24 120x40 200x60; do
     cols=${size%x*}
-    # A car that cannot keep up (us06 at full pedal): violations, and time
-    # below the band at full power that the band's rule excuses.
+    # A car that cannot keep up (us06 at full pedal): violations, and, on a
+    # line of its own, how long and how far below the band at full power it
+    # was, which the band's rule excuses.
     start $size "$E --schedule us06 --paused"
     wait_for 't 0\.0 s' && keys 9 && wait_for 'pedal .* 5 of 5' && keys p
     keys + + + + + + + + + +

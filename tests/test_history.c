@@ -11,6 +11,7 @@
 #include "sim.h"
 
 #include <dirent.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -138,6 +139,8 @@ static void a_run(struct history_run *r, const char *driver, double km, double p
     t.end = SIM_END_SCHEDULE;
     q.violations = 2;
     q.er = 1.0;
+    q.excused_s = 433.0;
+    q.excused_kmh = 35.25;
     history_fill(r, "run", "t.deck", "[vehicle]\n", 10, "udds", driver, 6, &t, &q);
 }
 
@@ -145,6 +148,7 @@ struct count {
     int n;
     double range_km;
     char driver[64];
+    double excused_s, excused_kmh;
 };
 
 static void counter(void *ctx, const struct history_run *r)
@@ -154,7 +158,16 @@ static void counter(void *ctx, const struct history_run *r)
     if (c->n++ == 0) {
         c->range_km = r->range_km;
         snprintf(c->driver, sizeof c->driver, "%s", r->driver);
+        c->excused_s = r->excused_s;
+        c->excused_kmh = r->excused_kmh;
     }
+}
+
+/* a_run's time behind the band at full power and how far, read back. */
+static void kept_behind(const struct count *c)
+{
+    ENSURE_NEAR(c->excused_s, 433.0, 0.0);
+    ENSURE_NEAR(c->excused_kmh, 35.25, 0.0);
 }
 
 /* First use: the file and the current schema; a run kept reads back. */
@@ -164,7 +177,7 @@ static void created(void **state)
     struct history *h;
     struct history_run r;
     struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
-    struct count c = { 0, 0.0, "" };
+    struct count c = { 0, 0.0, "", 0.0, 0.0 };
     long long id;
 
     (void)state;
@@ -180,6 +193,9 @@ static void created(void **state)
     assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
     assert_int_equal(c.n, 1);
     assert_string_equal(c.driver, "micro 2");
+    /* How long and how far behind the band at full power, kept beside the
+     * violations. */
+    kept_behind(&c);
     f.driver = "micro";
     c.n = 0;
     assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
@@ -199,7 +215,7 @@ static void migrated(void **state)
     sqlite3 *db;
     struct history *h;
     struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
-    struct count c = { 0, 0.0, "" };
+    struct count c = { 0, 0.0, "", 0.0, 0.0 };
 
     (void)state;
     path_of("old.sqlite", path, sizeof path);
@@ -230,6 +246,61 @@ static void migrated(void **state)
     h = open_text(path, HISTORY_WRITE, err, sizeof err);
     assert_non_null(h);
     assert_int_equal(history_schema(h), HISTORY_SCHEMA);
+    history_close(h);
+}
+
+/* A database of schema 4, before the time behind the band at full power was
+ * kept: migrated, its run says it does not know (NaN), a run kept after it
+ * keeps both figures. */
+static void migrated_from_4(void **state)
+{
+    struct history_filter f = { NULL, NULL, NULL, NULL, 1 };
+    struct count c = { 0, 0.0, "", 0.0, 0.0 };
+    char path[128], err[600];
+    struct history_run r;
+    struct history *h;
+    long long id;
+    sqlite3 *db;
+
+    (void)state;
+    path_of("four.sqlite", path, sizeof path);
+    assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
+    assert_int_equal(
+        sqlite3_exec(db,
+                     "CREATE TABLE runs (id INTEGER PRIMARY KEY, at TEXT NOT NULL,"
+                     " deck TEXT NOT NULL, schedule TEXT NOT NULL, driver TEXT NOT NULL,"
+                     " time_s REAL, distance_km REAL, battery_kwh REAL, discharge_pct REAL,"
+                     " rms_kmh REAL, kind TEXT NOT NULL DEFAULT 'run',"
+                     " deck_hash TEXT NOT NULL DEFAULT '', states INTEGER NOT NULL DEFAULT 0,"
+                     " range_km REAL, violations INTEGER, violation_s REAL, er REAL, dr REAL,"
+                     " eer REAL, ascr REAL, iwr REAL, rmsse_kmh REAL,"
+                     " end_reason TEXT NOT NULL DEFAULT '', recording TEXT NOT NULL DEFAULT '',"
+                     " version TEXT NOT NULL DEFAULT '', shares TEXT NOT NULL DEFAULT '',"
+                     " pending TEXT);"
+                     "CREATE INDEX runs_by_deck ON runs (deck_hash, schedule);"
+                     "CREATE UNIQUE INDEX runs_by_pending ON runs (pending);"
+                     "INSERT INTO runs (at, deck, schedule, driver, time_s, distance_km,"
+                     " battery_kwh, discharge_pct, rms_kmh, violations, violation_s) VALUES"
+                     " ('2026-12-01 10:00:00', 'four.deck', 'us06', 'schedule', 600, 12.0,"
+                     " 2.0, 10.0, 18.9, 0, 0);"
+                     "PRAGMA user_version = 4;",
+                     NULL, NULL, NULL),
+        SQLITE_OK);
+    sqlite3_close(db);
+    h = open_text(path, HISTORY_WRITE, err, sizeof err);
+    if (h == NULL)
+        fail_msg("%s", err);
+    assert_int_equal(history_schema(h), 5);
+    assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
+    assert_int_equal(c.n, 1);
+    assert_string_equal(c.driver, "schedule");
+    assert_true(isnan(c.excused_s) && isnan(c.excused_kmh));
+    a_run(&r, "micro 3", 11.6, 12.5);
+    assert_int_equal(add_text(h, &r, &id, err, sizeof err), 0);
+    c.n = 0;
+    assert_int_equal(list_text(h, &f, counter, &c, err, sizeof err), 0);
+    assert_string_equal(c.driver, "micro 3");
+    kept_behind(&c);
     history_close(h);
 }
 
@@ -270,7 +341,7 @@ static void shared(void **state)
     char path[128], err[600];
     struct history *h;
     struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
-    struct count c = { 0, 0.0, "" };
+    struct count c = { 0, 0.0, "", 0.0, 0.0 };
     pid_t kids[6];
     int gate[2];
 
@@ -397,7 +468,7 @@ static void reader_waits_for_no_writer(void **state)
     char path[128], err[600];
     struct history *h;
     struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
-    struct count c = { 0, 0.0, "" };
+    struct count c = { 0, 0.0, "", 0.0, 0.0 };
     int release;
     pid_t pid;
     double t0, took;
@@ -429,7 +500,7 @@ static void reader_writes_nothing(void **state)
     char path[128], err[600];
     struct history *h;
     struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
-    struct count c = { 0, 0.0, "" };
+    struct count c = { 0, 0.0, "", 0.0, 0.0 };
     struct stat before, after;
 
     (void)state;
@@ -498,7 +569,7 @@ static void held_run_pending(void **state)
     struct history *h;
     struct history_run r, got;
     struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
-    struct count c = { 0, 0.0, "" };
+    struct count c = { 0, 0.0, "", 0.0, 0.0 };
     long long id = 7;
     int release, rc;
     pid_t pid;
@@ -600,7 +671,7 @@ static void full(void **state)
     struct history *h;
     struct history_run r;
     struct history_filter f = { NULL, NULL, NULL, NULL, 0 };
-    struct count c = { 0, 0.0, "" };
+    struct count c = { 0, 0.0, "", 0.0, 0.0 };
     long long id = 7;
     int rc;
 
@@ -630,6 +701,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(created),
         cmocka_unit_test(migrated),
+        cmocka_unit_test(migrated_from_4),
         cmocka_unit_test(refused),
         cmocka_unit_test(shared),
         cmocka_unit_test(reader_waits_for_no_writer),

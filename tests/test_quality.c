@@ -147,10 +147,10 @@ static void excursions(void **state)
         full[i] = 0;
     }
     vd[4] = 54.0;
-    sim_tolerance(times, vd, vt, full, N, &n, &sec, NULL);
+    sim_tolerance(times, vd, vt, full, N, &n, &sec, NULL, NULL);
     assert_int_equal(n, 0);
     vd[5] = vd[6] = 54.0;
-    sim_tolerance(times, vd, vt, full, N, &n, &sec, NULL);
+    sim_tolerance(times, vd, vt, full, N, &n, &sec, NULL, NULL);
     assert_int_equal(n, 1);
     ENSURE_NEAR(sec, 3.0, 1e-12);
     for (int i = 4; i < 7; i++)
@@ -159,20 +159,23 @@ static void excursions(void **state)
         vd[i] = 40.0;
         full[i] = 1;
     }
+    vd[14] = 35.0;
     {
-        double excused;
+        double excused, behind;
 
-        sim_tolerance(times, vd, vt, full, N, &n, &sec, &excused);
+        sim_tolerance(times, vd, vt, full, N, &n, &sec, &excused, &behind);
         assert_int_equal(n, 0);
         ENSURE_NEAR(excused, 5.0, 1e-12);   /* five samples slow at full power, excused */
+        ENSURE_NEAR(behind, 46.8 - 35.0, 1e-12);   /* the most below the band then */
     }
+    vd[14] = 40.0;
     memset(full, 0, sizeof full);
-    sim_tolerance(times, vd, vt, full, N, &n, &sec, NULL);
+    sim_tolerance(times, vd, vt, full, N, &n, &sec, NULL, NULL);
     assert_int_equal(n, 1);
     ENSURE_NEAR(sec, 5.0, 1e-12);
     /* An excursion running to the end of the trace counts too. */
     vd[18] = vd[19] = vd[20] = 70.0;
-    sim_tolerance(times, vd, vt, full, N, &n, &sec, NULL);
+    sim_tolerance(times, vd, vt, full, N, &n, &sec, NULL, NULL);
     assert_int_equal(n, 2);
     ENSURE_NEAR(sec, 8.0, 1e-12);
 }
@@ -181,13 +184,14 @@ static void excursions(void **state)
  * trace-wide scan must agree with exactly. */
 static void tolerance_by_hand(const double *t, const double *vd, const double *vt,
                               const unsigned char *full, size_t n, int *count, double *sec,
-                              double *excused)
+                              double *excused, double *behind)
 {
     double run = 0.0;
 
     *count = 0;
     *sec = 0.0;
     *excused = 0.0;
+    *behind = 0.0;
     for (size_t i = 0; i <= n; i++) {
         bool out = false;
 
@@ -200,6 +204,8 @@ static void tolerance_by_hand(const double *t, const double *vd, const double *v
             out = vd[i] > hi || (vd[i] < lo && !slow_full);
             if (slow_full && i > 0)
                 *excused += t[i] - t[i - 1];
+            if (slow_full && lo - vd[i] > *behind)
+                *behind = lo - vd[i];
         }
         if (out) {
             run += i > 0 ? t[i] - t[i - 1] : 0.0;
@@ -229,7 +235,7 @@ static void band_scan_agrees(void **state)
         double step = trial % 3 == 0 ? 0.001 : trial % 3 == 1 ? 0.125 : 2.0;
         size_t n = 50 + (size_t)(rand_r(&seed) % (MAX - 50));
         int c1, c2;
-        double s1, s2, e1, e2;
+        double s1, s2, e1, e2, b1, b2;
 
         for (size_t i = 0; i < n; i++) {
             t[i] = i == 0 ? 0.0 : t[i - 1] + (rand_r(&seed) % 50 == 0 ? 0.0 : step);
@@ -237,11 +243,12 @@ static void band_scan_agrees(void **state)
             vd[i] = vt[i] + (double)(rand_r(&seed) % 90) / 10.0 - 4.5;
             full[i] = rand_r(&seed) % 4 == 0;
         }
-        sim_tolerance(t, vd, vt, full, n, &c1, &s1, &e1);
-        tolerance_by_hand(t, vd, vt, full, n, &c2, &s2, &e2);
+        sim_tolerance(t, vd, vt, full, n, &c1, &s1, &e1, &b1);
+        tolerance_by_hand(t, vd, vt, full, n, &c2, &s2, &e2, &b2);
         assert_int_equal(c1, c2);
         ENSURE_NEAR(s1, s2, 0.0);
         ENSURE_NEAR(e1, e2, 0.0);
+        ENSURE_NEAR(b1, b2, 0.0);
     }
 }
 

@@ -20,7 +20,7 @@
 #define SUMMARY_COL_W 40             /* a column: a label, its value and a gap */
 #define SUMMARY_COLS_MAX 4
 #define SUMMARY_LABEL_W 10           /* "driven by" and a space */
-#define SUMMARY_LINES 10
+#define SUMMARY_LINES 11
 #define SUMMARY_FORMS 4
 
 struct summary_line {
@@ -84,16 +84,17 @@ static int summary_lines(const struct session *s, int width, struct summary_line
     l->label = "off by";
     add_form(l, "rms %.2f, max %.1f km/h", t->rms_deviation_kmh, t->max_deviation_kmh);
     add_form(l++, "rms %.2f, max %.1f", t->rms_deviation_kmh, t->max_deviation_kmh);
-    /* The band as everywhere else: violations, their seconds, and the time
-     * below it at full power that the report's rule excuses. */
+    /* The band as everywhere else: violations, their seconds; and on a line
+     * of its own how long and how far the car was behind it at full power,
+     * which the report's rule excuses, so that no violations cannot read as
+     * a schedule kept. */
     l->label = "band";
-    if (q->excused_s > 0.0) {
-        add_form(l, "%d out, %.1f s (%.0f s excused)", q->violations, q->violation_s,
-                 q->excused_s);
-        add_form(l, "%d out, %.1f s (%.0f excused)", q->violations, q->violation_s, q->excused_s);
-        add_form(l, "%d out, %.0f s (%.0f excused)", q->violations, q->violation_s, q->excused_s);
-    }
-    add_form(l++, "%d out, %.1f s", q->violations, q->violation_s);
+    add_form(l, "%d out, %.1f s", q->violations, q->violation_s);
+    add_form(l++, "%d out, %.0f s", q->violations, q->violation_s);
+    l->label = "behind";
+    add_form(l, "%.0f s at full power, %.1f km/h", q->excused_s, q->excused_kmh);
+    add_form(l, "%.0f s flat out, %.1f km/h", q->excused_s, q->excused_kmh);
+    add_form(l++, "%.0f s, %.1f km/h", q->excused_s, q->excused_kmh);
     l->label = "J2951 %";
     if (isfinite(q->eer))
         add_form(l++, "ER %+.1f DR %+.1f EER %+.1f", q->er, q->dr, q->eer);

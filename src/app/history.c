@@ -5,7 +5,9 @@
  * drove what and how far; version 2 added the deck's hash, the power stage,
  * the range, the drive quality, the recording and the evsim that ran it;
  * version 3 each driver's share of a drive with hand-overs; version 4 the
- * pending file a run waited in (pending.h), so that it is kept once.
+ * pending file a run waited in (pending.h), so that it is kept once;
+ * version 5 how long and how far a run was behind the band at full power
+ * (NULL for the runs kept before, which did not say).
  * Opening a database whose schema is behind migrates it forward in one
  * transaction; a reader of one that is current takes no lock and writes
  * nothing.
@@ -84,6 +86,12 @@ static const char migrate_v3[] = "ALTER TABLE runs ADD COLUMN shares TEXT NOT NU
 static const char migrate_v4[] =
     "ALTER TABLE runs ADD COLUMN pending TEXT;"
     "CREATE UNIQUE INDEX runs_by_pending ON runs (pending);";
+
+/* The time behind the band at full power, which the band's rule excuses,
+ * and the most km/h below it then. */
+static const char migrate_v5[] =
+    "ALTER TABLE runs ADD COLUMN excused_s REAL;"
+    "ALTER TABLE runs ADD COLUMN excused_kmh REAL;";
 
 void history_set_open_hook(void (*hook)(struct sqlite3 *db))
 {
@@ -272,6 +280,8 @@ static int migrate(struct history *h, char *err, size_t errlen)
         goto rollback;
     if (v < 4 && exec(h, migrate_v4, "cannot migrate the history to schema 4", err, errlen) != 0)
         goto rollback;
+    if (v < 5 && exec(h, migrate_v5, "cannot migrate the history to schema 5", err, errlen) != 0)
+        goto rollback;
     snprintf(sql, sizeof sql, "PRAGMA user_version = %d;", HISTORY_SCHEMA);
     if (exec(h, sql, "cannot set the schema's version", err, errlen) != 0)
         goto rollback;
@@ -308,13 +318,14 @@ static int insert_run(struct history *h, const struct history_run *r, const char
     static const char sql[] =
         "INSERT INTO runs (at, kind, deck, deck_hash, schedule, driver, states, time_s,"
         " distance_km, battery_kwh, discharge_pct, range_km, rms_kmh, violations, violation_s,"
-        " er, dr, eer, ascr, iwr, rmsse_kmh, end_reason, recording, version, shares, pending)"
+        " er, dr, eer, ascr, iwr, rmsse_kmh, excused_s, excused_kmh, end_reason, recording,"
+        " version, shares, pending)"
         " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17,"
-        " ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26) ON CONFLICT (pending) DO NOTHING;";
+        " ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28) ON CONFLICT (pending) DO NOTHING;";
     const double nums[] = { r->time_s, r->distance_km, r->battery_kwh, r->discharge_pct,
                             r->range_km, r->rms_kmh };
     const double quality[] = { r->violation_s, r->er, r->dr, r->eer, r->ascr, r->iwr,
-                               r->rmsse_kmh };
+                               r->rmsse_kmh, r->excused_s, r->excused_kmh };
     sqlite3_stmt *st;
     int rc = sqlite3_prepare_v2(h->db, sql, -1, &st, NULL);
 
@@ -330,14 +341,14 @@ static int insert_run(struct history *h, const struct history_run *r, const char
     for (int i = 0; i < 6; i++)
         sqlite3_bind_double(st, 8 + i, nums[i]);
     sqlite3_bind_int(st, 14, r->violations);
-    for (int i = 0; i < 7; i++)
+    for (int i = 0; i < 9; i++)
         sqlite3_bind_double(st, 15 + i, quality[i]);
-    sqlite3_bind_text(st, 22, r->end, -1, SQLITE_STATIC);
-    sqlite3_bind_text(st, 23, r->recording, -1, SQLITE_STATIC);
-    sqlite3_bind_text(st, 24, r->version, -1, SQLITE_STATIC);
-    sqlite3_bind_text(st, 25, r->shares, -1, SQLITE_STATIC);
+    sqlite3_bind_text(st, 24, r->end, -1, SQLITE_STATIC);
+    sqlite3_bind_text(st, 25, r->recording, -1, SQLITE_STATIC);
+    sqlite3_bind_text(st, 26, r->version, -1, SQLITE_STATIC);
+    sqlite3_bind_text(st, 27, r->shares, -1, SQLITE_STATIC);
     if (pending != NULL)
-        sqlite3_bind_text(st, 26, pending, -1, SQLITE_STATIC);
+        sqlite3_bind_text(st, 28, pending, -1, SQLITE_STATIC);
     rc = sqlite3_step(st);
     sqlite3_finalize(st);
     return rc;
@@ -663,6 +674,8 @@ void history_fill(struct history_run *run, const char *kind, const char *deck,
     run->ascr = q->ascr;
     run->iwr = q->iwr;
     run->rmsse_kmh = q->rmsse_kmh;
+    run->excused_s = q->excused_s;
+    run->excused_kmh = q->excused_kmh;
     snprintf(run->end, sizeof run->end, "%s", end_name(t->end));
     snprintf(run->version, sizeof run->version, "%s", PACKAGE_VERSION);
 }
@@ -735,7 +748,8 @@ static int list_runs(struct history *h, const struct history_filter *f, history_
     static const char sql[] =
         "SELECT id, at, kind, deck, deck_hash, schedule, driver, states, time_s, distance_km,"
         " battery_kwh, discharge_pct, range_km, rms_kmh, violations, violation_s, er, dr, eer,"
-        " ascr, iwr, rmsse_kmh, end_reason, recording, version, shares FROM runs"
+        " ascr, iwr, rmsse_kmh, excused_s, excused_kmh, end_reason, recording, version, shares"
+        " FROM runs"
         " WHERE (?1 = '' OR deck_hash = ?1) AND (?2 = '' OR instr(deck, ?2) > 0)"
         " AND (?3 = '' OR schedule = ?3) AND (?4 = '' OR substr(driver, 1, length(?4)) = ?4)"
         " ORDER BY id DESC LIMIT ?5;";
@@ -754,7 +768,7 @@ static int list_runs(struct history *h, const struct history_filter *f, history_
         double *nums[] = { &r.time_s, &r.distance_km, &r.battery_kwh, &r.discharge_pct,
                            &r.range_km, &r.rms_kmh };
         double *quality[] = { &r.violation_s, &r.er, &r.dr, &r.eer, &r.ascr, &r.iwr,
-                              &r.rmsse_kmh };
+                              &r.rmsse_kmh, &r.excused_s, &r.excused_kmh };
 
         memset(&r, 0, sizeof r);
         r.id = sqlite3_column_int64(st, 0);
@@ -769,13 +783,13 @@ static int list_runs(struct history *h, const struct history_filter *f, history_
             *nums[i] = sqlite3_column_double(st, 8 + i);
         r.violations = sqlite3_column_int(st, 14);
         /* A figure that did not exist (no cycle energy, say) was kept as NULL. */
-        for (int i = 0; i < 7; i++)
+        for (int i = 0; i < 9; i++)
             *quality[i] = sqlite3_column_type(st, 15 + i) == SQLITE_NULL
                               ? (double)NAN : sqlite3_column_double(st, 15 + i);
-        column_text(st, 22, r.end, sizeof r.end);
-        column_text(st, 23, r.recording, sizeof r.recording);
-        column_text(st, 24, r.version, sizeof r.version);
-        column_text(st, 25, r.shares, sizeof r.shares);
+        column_text(st, 24, r.end, sizeof r.end);
+        column_text(st, 25, r.recording, sizeof r.recording);
+        column_text(st, 26, r.version, sizeof r.version);
+        column_text(st, 27, r.shares, sizeof r.shares);
         fn(ctx, &r);
     }
     sqlite3_finalize(st);

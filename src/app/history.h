@@ -18,7 +18,7 @@
 
 struct fail;
 
-#define HISTORY_SCHEMA 4
+#define HISTORY_SCHEMA 5
 #define HISTORY_PENDING 1            /* a run waits in pending/ for the history to be free */
 
 struct history;

@@ -26,6 +26,9 @@ struct history_run {
     int violations;
     double violation_s;
     double er, dr, eer, ascr, iwr, rmsse_kmh;
+    double excused_s, excused_kmh;   /* behind the band at full power, allowed: how long (s) and
+                                        the most below it (km/h); NaN for a run kept before the
+                                        history kept them */
     char end[16];                    /* "schedule", "battery", ... */
     char recording[4096];            /* the saved recording, or "" */
     char version[32];

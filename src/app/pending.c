@@ -10,6 +10,7 @@
  */
 #include <dirent.h>
 #include <errno.h>
+#include <math.h>
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -61,6 +62,8 @@ static const struct field fields[] = {
     RUN_FIELD(ascr, FIELD_REAL),
     RUN_FIELD(iwr, FIELD_REAL),
     RUN_FIELD(rmsse_kmh, FIELD_REAL),
+    RUN_FIELD(excused_s, FIELD_REAL),
+    RUN_FIELD(excused_kmh, FIELD_REAL),
     RUN_FIELD(end, FIELD_TEXT),
     RUN_FIELD(recording, FIELD_TEXT),
     RUN_FIELD(version, FIELD_TEXT),
@@ -287,6 +290,8 @@ int pending_read(const char *path, struct history_run *run, char *err, size_t er
     int n = 0;
 
     memset(run, 0, sizeof *run);
+    /* A run written by an evsim that did not keep them: not known. */
+    run->excused_s = run->excused_kmh = (double)NAN;
     if (f == NULL) {
         snprintf(err, errlen, "cannot read %s: %s", path, strerror(errno));
         return -1;

@@ -154,11 +154,14 @@ void report_recap(FILE *f, const struct sim_config *c, const struct sim_totals *
             t->fuel_l);
     fprintf(f, "RMS / MAX SPEED DEVIATION (KM/HR) = %.3f / %.3f\n", t->rms_deviation_kmh,
             t->max_deviation_kmh);
+    fprintf(f, "TOLERANCE BAND VIOLATIONS = %d (%.1f S)\n", q->violations, q->violation_s);
+    /* The band's rule excuses a car too weak for the schedule (§14): how
+     * long and how far it fell behind so is said on a line of its own, so
+     * that no violations cannot read as a schedule kept. */
     if (q->excused_s > 0.0)
-        fprintf(f, "TOLERANCE BAND VIOLATIONS = %d (%.1f S; %.1f S SLOW AT FULL POWER, ALLOWED)\n",
-                q->violations, q->violation_s, q->excused_s);
-    else
-        fprintf(f, "TOLERANCE BAND VIOLATIONS = %d (%.1f S)\n", q->violations, q->violation_s);
+        fprintf(f, "BEHIND THE BAND AT FULL POWER, ALLOWED = %.1f S, AT WORST %.1f KM/HR "
+                   "UNDER IT\n",
+                q->excused_s, q->excused_kmh);
     /* No cycle energy driven (the car stood still): no energy economy rating. */
     if (isfinite(q->eer))
         fprintf(f, "SAE J2951: ER %.2f %%, DR %.2f %%, EER %.2f %%, ASCR %.2f %%, IWR %.2f %%, "
@@ -203,6 +206,7 @@ static int quality_figures(const struct sim_quality *q, struct report_figure *ou
         { "violations", q->violations, NULL },
         { "violation_s", q->violation_s, NULL },
         { "excused_s", q->excused_s, NULL },
+        { "excused_kmh", q->excused_kmh, NULL },
         { "j2951.er", q->er, NULL },
         { "j2951.dr", q->dr, NULL },
         { "j2951.eer", q->eer, NULL },

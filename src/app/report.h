@@ -27,8 +27,8 @@ void report_recap(FILE *f, const struct sim_config *cfg, const struct sim_totals
 void report_csv_header(FILE *f);
 void report_csv_row(FILE *f, const struct sim_record *r);
 
-/* A run's drive quality as "violations", "violation_s", "excused_s" and the
- * "j2951" object, members of the object j is writing. */
+/* A run's drive quality as "violations", "violation_s", "excused_s",
+ * "excused_kmh" and the "j2951" object, members of the object j is writing. */
 void report_json_quality(struct json *j, const struct sim_quality *q);
 
 /* One figure of a run's summary as `run --json` names it ("j2951.er" for

@@ -108,29 +108,50 @@ static const char *short_when(const char *at)
     return out;
 }
 
+/* A figure to `decimals` in a column `width` wide, or "-" for one not kept
+ * (a run kept before the history kept it).  Two to a printf at most. */
+static const char *figure(double v, int width, int decimals)
+{
+    static char buf[2][32];
+    static int next;
+    char *b = buf[next++ % 2];
+
+    if (isfinite(v))
+        snprintf(b, sizeof buf[0], "%*.*f", width, decimals, v);
+    else
+        snprintf(b, sizeof buf[0], "%*s", width, "-");
+    return b;
+}
+
 static void print_run(void *ctx, const struct history_run *r)
 {
     struct printer *p = ctx;
 
+    /* Beside the band's violations, the time behind it at full power the
+     * rule excuses ("slow"), so that no violations cannot read as a kept
+     * schedule. */
     if (!p->json && p->wide) {
         if (p->n == 0)
-            printf("%5s  %-19s  %-5s  %-24s  %-9s  %-16s  %8s  %9s  %6s  %5s  %-24s  %s\n",
+            printf("%5s  %-19s  %-5s  %-24s  %-9s  %-16s  %8s  %9s  %6s  %5s  %6s  %6s  %-24s  "
+                   "%s\n",
                    "id", "when", "kind", "deck", "schedule", "driver", "km", "range km", "rms",
-                   "band", "shares", "recording");
-        printf("%5lld  %-19s  %-5s  %-24s  %-9s  %-16s  %8.3f  %9.1f  %6.2f  %5d  %-24s  %s\n",
+                   "band", "slow s", "behind", "shares", "recording");
+        printf("%5lld  %-19s  %-5s  %-24s  %-9s  %-16s  %8.3f  %9.1f  %6.2f  %5d  %s  %s  %-24s  "
+               "%s\n",
                r->id, r->at, r->kind, r->deck, r->schedule, r->driver, r->distance_km,
-               r->range_km, r->rms_kmh, r->violations, r->shares, r->recording);
+               r->range_km, r->rms_kmh, r->violations, figure(r->excused_s, 6, 1),
+               figure(r->excused_kmh, 6, 1), r->shares, r->recording);
         p->n++;
         return;
     }
     if (!p->json) {
         /* Eighty columns; --wide for the rest. */
         if (p->n == 0)
-            printf("%4s %-11s %-14s %-8s %-12s %7s %6s %5s %4s\n", "id", "when", "deck",
-                   "schedule", "driver", "km", "range", "rms", "band");
-        printf("%4lld %-11s %-14.14s %-8.8s %-12.12s %7.3f %6.1f %5.2f %4d\n", r->id,
-               short_when(r->at), short_deck(r->deck), r->schedule, r->driver, r->distance_km, r->range_km,
-               r->rms_kmh, r->violations);
+            printf("%4s %-11s %-10s %-8s %-12s %7s %6s %5s %4s %4s\n", "id", "when", "deck",
+                   "schedule", "driver", "km", "range", "rms", "band", "slow");
+        printf("%4lld %-11s %-10.10s %-8.8s %-12.12s %7.3f %6.1f %5.2f %4d %s\n", r->id,
+               short_when(r->at), short_deck(r->deck), r->schedule, r->driver, r->distance_km,
+               r->range_km, r->rms_kmh, r->violations, figure(r->excused_s, 4, 0));
         p->n++;
         return;
     }
@@ -138,7 +159,8 @@ static void print_run(void *ctx, const struct history_run *r)
         const struct sim_quality q = { .violations = r->violations,
                                        .violation_s = r->violation_s, .er = r->er, .dr = r->dr,
                                        .eer = r->eer, .ascr = r->ascr, .iwr = r->iwr,
-                                       .rmsse_kmh = r->rmsse_kmh, .excused_s = (double)NAN };
+                                       .rmsse_kmh = r->rmsse_kmh, .excused_s = r->excused_s,
+                                       .excused_kmh = r->excused_kmh };
 
         struct json *j = &p->j;
 

@@ -938,7 +938,7 @@ enum sim_status sim_get_quality(const struct sim *s, struct sim_quality *out)
     if (s->tr_n == 0)
         return SIM_OK;
     sim_tolerance(s->tr_t, s->tr_driven, s->tr_target, s->tr_full, s->tr_n, &out->violations,
-                  &out->violation_s, &out->excused_s);
+                  &out->violation_s, &out->excused_s, &out->excused_kmh);
     {
         struct sim_quality j;
         enum sim_status st = sim_j2951(s->tr_t, s->tr_driven, s->tr_target, s->tr_n,

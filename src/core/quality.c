@@ -122,6 +122,7 @@ struct judge {
     const double *t, *driven;
     const unsigned char *full;
     double run, excused;
+    double excused_kmh;              /* the most below the band while excused */
     int violations;
     double violation_s;
 };
@@ -146,6 +147,8 @@ static void judge_sample(void *ctx, size_t i, double lo, double hi)
 
     if (slow_at_full && i > 0)
         j->excused += t[i] - t[i - 1];
+    if (slow_at_full)
+        j->excused_kmh = fmax(j->excused_kmh, lo - j->driven[i]);
     if (out)
         j->run += i > 0 ? t[i] - t[i - 1] : 0.0;
     else
@@ -166,9 +169,9 @@ static void each_band_slowly(const double *t, const double *target, size_t n, st
 /* docs/design.md §14 (40 CFR 86.115): the whole trace judged. */
 void sim_tolerance(const double *t, const double *driven_kmh, const double *target_kmh,
                    const unsigned char *full, size_t n, int *violations, double *violation_s,
-                   double *excused_s)
+                   double *excused_s, double *excused_kmh)
 {
-    struct judge j = { t, driven_kmh, full, 0.0, 0.0, 0, 0.0 };
+    struct judge j = { t, driven_kmh, full, 0.0, 0.0, 0.0, 0, 0.0 };
 
     if (n > 0 && !each_band(t, target_kmh, n, judge_sample, &j))
         each_band_slowly(t, target_kmh, n, &j);
@@ -177,6 +180,8 @@ void sim_tolerance(const double *t, const double *driven_kmh, const double *targ
     *violation_s = j.violation_s;
     if (excused_s != NULL)
         *excused_s = j.excused;
+    if (excused_kmh != NULL)
+        *excused_kmh = j.excused_kmh;
 }
 
 /* The J2951 speed traces, driven and target, made a sample at a time with

@@ -765,6 +765,9 @@ struct sim_quality {
     double er, dr, eer, ascr, iwr;   /* SAE J2951 ratings, % */
     double rmsse_kmh;                /* SAE J2951 RMS speed error */
     double excused_s;                /* time below the band at full power, which is allowed */
+    double excused_kmh;              /* ... and the most the car was below the band then, km/h:
+                                        how far behind a car too weak for the schedule fell,
+                                        which the violations do not count */
 };
 
 /* Keep the trace that drive quality is judged on, from the start: call it
@@ -787,10 +790,11 @@ enum sim_status sim_j2951(const double *t, const double *driven_kmh, const doubl
  * sample standing for the dt before it): 3.2 km/h above the highest and below
  * the lowest target within 1 s; count and seconds of excursions of 2 s or
  * more, running slow at full power (full[i] nonzero) not counting; the time
- * it excused so to *excused_s (may be NULL). */
+ * it excused so to *excused_s and the most km/h below the band then to
+ * *excused_kmh (either may be NULL). */
 void sim_tolerance(const double *t, const double *driven_kmh, const double *target_kmh,
                    const unsigned char *full, size_t n, int *violations, double *violation_s,
-                   double *excused_s);
+                   double *excused_s, double *excused_kmh);
 
 /* The band at sample i of a trace: the lower and upper limits, km/h. */
 void sim_tolerance_band(const double *t, const double *target_kmh, size_t n, size_t i,
