@@ -32,6 +32,27 @@ done
     && grep -q '^{.*}$' "$tmp/json"
 ok $? "run --json prints one object with every summary key" "missing:$missing" "$(cat "$tmp/json")"
 
+# A car too weak for its schedule: no violations (the band's rule allows
+# running slow at full power), but every summary says how long and how far
+# behind the band it was, beside the violations.
+"$EVSIM" run --schedule us06 --summary --no-history >"$tmp/us06" 2>&1
+"$EVSIM" run --schedule us06 --json --no-history >"$tmp/us06.json" 2>&1
+slow=$(sed -n 's/^BEHIND THE BAND AT FULL POWER, ALLOWED = \([0-9.]*\) S, AT WORST \([0-9.]*\) KM\/HR UNDER IT$/\1 \2/p' "$tmp/us06")
+js=$(sed -n 's/.*"excused_s": \([0-9.e]*\), "excused_kmh": \([0-9.e]*\),.*/\1 \2/p' "$tmp/us06.json")
+grep -q '^TOLERANCE BAND VIOLATIONS = [0-9]* ([0-9.]* S)$' "$tmp/us06" \
+    && echo "$slow" | awk '{ exit !($1 > 100 && $2 > 10) }' \
+    && echo "$js" | awk -v s="$slow" '{ split(s, t, " "); exit !($1 > 100 && $2 > 10 && $1 - t[1] < 0.05 && $1 - t[1] > -0.05 && $2 - t[2] < 0.05 && $2 - t[2] > -0.05) }'
+ok $? "us06 beyond the car: the report and the JSON say how long and how far behind the band at full power" \
+    "report: $slow; json: $js" "$(tail -6 "$tmp/us06")"
+XDG_DATA_HOME="$tmp/us06-data" "$EVSIM" run --schedule us06 --summary >/dev/null 2>&1
+XDG_DATA_HOME="$tmp/us06-data" "$EVSIM" history >"$tmp/h.txt" 2>&1
+XDG_DATA_HOME="$tmp/us06-data" "$EVSIM" history --json >"$tmp/h.json" 2>&1
+hslow=$(awk 'NR == 2 { print $NF }' "$tmp/h.txt")
+head -1 "$tmp/h.txt" | grep -q ' band slow$' && [ "$hslow" = "$(echo "$slow" | awk '{ printf "%.0f", $1 }')" ] \
+    && grep -q "\"excused_s\": [0-9.]*, \"excused_kmh\": $(echo "$js" | cut -d' ' -f2)," "$tmp/h.json"
+ok $? "the history keeps them beside the violations (the table's slow column, the JSON)" \
+    "$(cat "$tmp/h.txt")" "$(cat "$tmp/h.json")"
+
 "$EVSIM" run --csv - >"$tmp/csv" 2>&1
 rc=$?
 head -n 1 "$tmp/csv" | grep -q '^time_s,schedule_kmh,speed_kmh,deviation_kmh,.*discharge_pct,' \
@@ -82,7 +103,7 @@ ok $? "--csv naming the standard output is --csv -, and the link stays" "rc $rc"
 mkfifo "$tmp/nobody"
 "$EVSIM" run --csv "$tmp/nobody" --no-history >/dev/null 2>"$tmp/fifo.err" &
 pid=$!
-( sleep 20; kill "$pid" 2>/dev/null ) &
+( trap - EXIT; sleep 20; kill "$pid" 2>/dev/null ) &
 watchdog=$!
 wait "$pid"
 rc=$?
