@@ -65,6 +65,23 @@ bad=$(awk -F, -v n="$cols" 'NF != n' "$tmp/csv" | wc -l)
 [ "$bad" -eq 0 ]
 ok $? "every CSV row has the header's $cols fields"
 
+# The pedals and the fuel: the accelerator and the brake in % of their
+# travel, the engine's fuel in L/h, which over the run adds up to the
+# summary's litres.  Following the schedule applies no brake; the operator
+# brakes.
+head -n 1 "$tmp/csv" | grep -q ',engine_engaged,accel_pct,brake_pct,fuel_l_h.$' \
+    && awk -F, 'NR > 1 && ($25 < 0 || $25 > 100 || $26 != 0) { bad++ } NR > 1 && $25 > 0 { up++ }
+        END { exit !(bad == 0 && up > 100) }' "$tmp/csv"
+ok $? "the CSV's accelerator and brake: the schedule followed asks the stage, brakes none" \
+    "$(head -n 1 "$tmp/csv")"
+"$EVSIM" run "$decks/testbed-chopper.deck" --controller operator --csv - --no-history >"$tmp/op.csv" 2>&1
+"$EVSIM" run "$decks/testbed-chopper.deck" --controller operator --json --no-history >"$tmp/op.json" 2>&1
+litres=$(sed -n 's/.*"fuel_l": \([0-9.e-]*\).*/\1/p' "$tmp/op.json")
+awk -F, -v want="$litres" 'NR > 1 { f += $27 * ($1 - t) / 3600; t = $1; if ($26 > 0) braked++ }
+    END { d = f - want; exit !(want > 0.01 && d < 1e-4 && d > -1e-4 && braked > 100) }' "$tmp/op.csv"
+ok $? "the operator brakes, and the fuel rate adds up to the summary's $litres L" \
+    "$(sed -n '2,3p' "$tmp/op.csv")"
+
 "$EVSIM" run --json >"$tmp/json2" 2>&1 && "$EVSIM" run --csv - >"$tmp/csv2" 2>&1
 cmp -s "$tmp/json" "$tmp/json2" && cmp -s "$tmp/csv" "$tmp/csv2"
 ok $? "the same deck run twice gives bit-identical output"
@@ -116,6 +133,20 @@ echo "old contents" >"$tmp/keep.csv"
 rc=$?
 [ "$rc" -eq 2 ] && [ "$(cat "$tmp/keep.csv")" = "old contents" ]
 ok $? "a failed run leaves the old --csv file as it was"
+
+# A failed run prints no report: not a half of one before its CSV failed,
+# nor the head of one before its controller did.
+"$EVSIM" run --csv /dev/full --no-history >"$tmp/full.out" 2>"$tmp/full.err"
+rc=$?
+[ "$rc" -eq 1 ] && [ ! -s "$tmp/full.out" ] && grep -q 'cannot write' "$tmp/full.err"
+ok $? "run --csv /dev/full exits 1 and prints no report" "rc $rc" "$(head -c 300 "$tmp/full.out")" \
+    "$(cat "$tmp/full.err")"
+printf 'function control(s)\n  if s.t > 10 then error("gave up") end\n  return 0.3, 0\nend\n' >"$tmp/quits.lua"
+"$EVSIM" run --controller "lua:$tmp/quits.lua" --no-history >"$tmp/quits.out" 2>"$tmp/quits.err"
+rc=$?
+[ "$rc" -eq 2 ] && [ ! -s "$tmp/quits.out" ] && grep -q 'gave up' "$tmp/quits.err"
+ok $? "a controller that fails at 10 s leaves no report behind" "rc $rc" \
+    "$(head -c 300 "$tmp/quits.out")" "$(cat "$tmp/quits.err")"
 
 "$EVSIM" run --schedule cruise:88 --repeat until-empty --json >"$tmp/range" 2>&1
 grep -q '"range_km": [0-9]' "$tmp/range" && grep -q '"end": "battery"' "$tmp/range"

@@ -184,19 +184,19 @@ void report_csv_header(FILE *f)
     fputs("time_s,schedule_kmh,speed_kmh,deviation_kmh,f_roll_n,f_air_n,f_accel_n,wheel_kw,"
           "motor_kw,engine_kw,regen_kw,gear,motor_rpm,engine_rpm,step,motor_v,armature_a,"
           "battery_a,battery_v,battery_kw,discharge_pct,current_limited,voltage_limited,"
-          "engine_engaged\r\n",
+          "engine_engaged,accel_pct,brake_pct,fuel_l_h\r\n",
           f);
 }
 
 void report_csv_row(FILE *f, const struct sim_record *r)
 {
     fprintf(f, "%.4f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%d,%.3f,%.3f,%d,%.4f,%.4f,"
-               "%.4f,%.4f,%.6f,%.6f,%d,%d,%d\r\n",
+               "%.4f,%.4f,%.6f,%.6f,%d,%d,%d,%.3f,%.3f,%.6f\r\n",
             r->t_s, r->sched_kmh, r->speed_kmh, r->deviation_kmh, r->f_roll_n, r->f_air_n,
             r->f_accel_n, r->wheel_kw, r->motor_kw, r->engine_kw, r->regen_kw, r->gear,
             r->motor_rpm, r->engine_rpm, r->step, r->motor_v, r->armature_a, r->battery_a,
             r->battery_v, r->battery_kw, r->discharge_pct, r->current_limited, r->voltage_limited,
-            r->engine_engaged);
+            r->engine_engaged, 100.0 * r->accel, 100.0 * r->brake, r->fuel_l_h);
 }
 
 /* The drive quality's figures (the J2951 ones as "j2951.KEY"). */

@@ -1,9 +1,12 @@
 /* output.c - a batch run's outputs, as the command line asks (output.h). */
+#include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
 #include "output.h"
+#include "say.h"
 
 enum { OUT_JSON, OUT_SUMMARY, OUT_CSV };
 
@@ -46,22 +49,54 @@ static bool csv_file(const struct output *o)
     return o->csv != NULL && strcmp(o->csv, "-") != 0;
 }
 
+/* The report held, printed if the run came to 0; rc, or 1 if it could not
+ * be held whole. */
+static int print_held(struct output *o, int rc)
+{
+    bool whole;
+
+    if (o->held == NULL)
+        return rc;
+    whole = !ferror(o->held);
+    if (fclose(o->held) != 0)
+        whole = false;
+    o->held = NULL;
+    if (rc == 0 && !whole) {
+        say_error("no memory to hold the report");
+        rc = 1;
+    }
+    if (rc == 0)
+        fwrite(o->held_text, 1, o->held_len, stdout);
+    free(o->held_text);
+    o->held_text = NULL;
+    return rc;
+}
+
 int output_open(struct output *o, struct batch_output *b)
 {
     const char *why;
 
     memset(b, 0, sizeof *b);
+    o->held = NULL;
     b->table = o->table;
     b->json = o->json ? stdout : NULL;
-    /* The report goes to the standard output unless something else does. */
-    if (!o->json && (o->csv == NULL || csv_file(o)))
-        b->report = stdout;
+    /* The report goes to the standard output unless something else does:
+     * held until the run is done, so that a run that fails (its CSV file
+     * unwritable halfway, say) leaves no half of a report behind. */
+    if (!o->json && (o->csv == NULL || csv_file(o))) {
+        o->held = open_memstream(&o->held_text, &o->held_len);
+        if (o->held == NULL) {
+            say_error("no memory to hold the report: %s", strerror(errno));
+            return 1;
+        }
+        b->report = o->held;
+    }
     if (o->csv != NULL && !csv_file(o)) {
         b->csv = stdout;
     } else if (csv_file(o)) {
         if (savefile_open(&o->save, o->csv, &why) != 0) {
             fprintf(stderr, "%s: cannot write: %s\n", o->csv, why);
-            return EXIT_BAD_INPUT;
+            return print_held(o, EXIT_BAD_INPUT);
         }
         b->csv = o->save.f;
     }
@@ -72,13 +107,11 @@ int output_close(struct output *o, int rc)
 {
     const char *why;
 
-    if (!csv_file(o))
-        return rc;
-    if (rc != 0) {
+    if (csv_file(o) && rc != 0) {
         savefile_abort(&o->save);
-    } else if (savefile_commit(&o->save, &why) != 0) {
+    } else if (csv_file(o) && savefile_commit(&o->save, &why) != 0) {
         fprintf(stderr, "%s: cannot write: %s\n", o->csv, why);
-        return 1;
+        rc = 1;
     }
-    return rc;
+    return print_held(o, rc);
 }

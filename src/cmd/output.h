@@ -1,7 +1,8 @@
 /*
  * output.h - what a batch run writes, as the command line asks (--json,
  * --summary, --csv FILE|-): the report or the JSON summary on the standard
- * output, the CSV trace there or in a file saved whole or not at all.
+ * output, the CSV trace there or in a file saved whole or not at all.  The
+ * report is held until the run has succeeded: a failed run prints none.
  */
 #ifndef EVSIM_OUTPUT_H
 #define EVSIM_OUTPUT_H
@@ -19,6 +20,9 @@ struct output {
     bool json;                       /* --json */
     bool table;                      /* the table of increments in the report (not --summary) */
     struct savefile save;            /* the CSV file, while it is written */
+    FILE *held;                      /* the report, held in memory until the run succeeds */
+    char *held_text;
+    size_t held_len;
 };
 
 /* The options, and an option_group's function that takes them into an
@@ -33,11 +37,13 @@ int output_take(void *ctx, int id, const char *value, struct fail *why);
 const char *output_stdout_clash(const char **csv, bool json);
 
 /* The streams of a run into *b: 0, or EXIT_BAD_INPUT after saying the CSV
- * file cannot be written. */
+ * file cannot be written, or 1 after saying there is no memory to hold the
+ * report. */
 int output_open(struct output *o, struct batch_output *b);
 
-/* The run came to rc: the CSV file kept whole (or, if the run failed,
- * given up).  rc, or 1 after saying it cannot be written. */
+/* The run came to rc: the CSV file kept whole and then the report printed
+ * (or, if the run or the CSV failed, both given up).  rc, or 1 after saying
+ * what cannot be written. */
 int output_close(struct output *o, int rc);
 
 #endif

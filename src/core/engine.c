@@ -589,6 +589,27 @@ static enum sim_status pack_share(struct sim *s, double i_mod, double dt, double
     return SIM_OK;
 }
 
+/* The accelerator, 0-1: the state asked of the power stage (a driver's
+ * command; following the schedule, the state the stage chose for it) as a
+ * share of its most, as a driver's pedal asks one (driver_ask_pedal): a
+ * numbered state of their count, or a voltage of the most the stage gives. */
+static double accel_share(const struct model *m, const struct pt_increment *inc,
+                          const struct pt_trial *t)
+{
+    int steps = m->stage->steps(&m->cfg.ctl);
+    double most_v = m->stage->max_motor_v(m, inc->vb0);
+
+    if (inc->cmd != NULL && steps > 0)
+        return fmin(fmax((double)inc->cmd->step / steps, 0.0), 1.0);
+    if (inc->cmd != NULL)
+        return most_v > 0.0 ? fmin(fmax(inc->cmd->motor_v / most_v, 0.0), 1.0) : 0.0;
+    if (!t->drawn)
+        return 0.0;
+    if (steps > 0)
+        return fmin((double)(t->ctl.step + 1) / steps, 1.0);
+    return most_v > 0.0 ? fmin(t->ctl.motor.v / most_v, 1.0) : 0.0;
+}
+
 /* Energies, discharge and the record of the accepted trial.  SIM_OK, or
  * SIM_ENUMERIC with nothing counted. */
 static enum sim_status account(struct sim *s, const struct pt_increment *inc,
@@ -671,6 +692,9 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     r->charge_ah = s->ah;
     r->current_limited = t->drawn && t->ctl.current_limited;
     r->voltage_limited = t->drawn && t->ctl.voltage_limited;
+    r->accel = accel_share(m, inc, t);
+    r->brake = inc->brake_n / (SIM_BRAKE_MAX_G * ROADLOAD_G * m->test_mass_kg);
+    r->fuel_l_h = hybrid_fuel_l(r->engine_kw, c->hybrid.fuel_l_per_kwh);   /* a kW for an hour */
     r->phase = phase;
     r->pass = s->pass;
     s->last = *r;

@@ -459,6 +459,12 @@ struct sim_record {
     bool current_limited;            /* the current limit bounded the motor */
     bool voltage_limited;            /* the pack's voltage bounded the motor */
     bool engine_engaged;
+    double accel;                    /* the accelerator, 0-1: the state asked of the power stage
+                                        (a driver's command; following the schedule, the one
+                                        the stage chose) as a share of its most */
+    double brake;                    /* the service brake a driver applied, 0-1 of
+                                        SIM_BRAKE_MAX_G (the schedule followed applies none) */
+    double fuel_l_h;                 /* the hybrid engine's fuel rate, L/h */
     enum sim_phase phase;
     int pass;                        /* 1-based pass of the schedule */
 };
