@@ -27,7 +27,7 @@ for deck in "$dir"/*.deck; do
     check_deck "$deck" "$expect" "$name"
 done
 
-check_deck /nonexistent/evsim.deck "/nonexistent/evsim.deck: cannot read deck: No such file or directory" \
+check_deck /nonexistent/evsim.deck "evsim: /nonexistent/evsim.deck: cannot read deck: No such file or directory" \
     "file that does not exist"
-check_deck "$dir" "$dir: cannot read deck: is a directory" "a directory"
+check_deck "$dir" "evsim: $dir: cannot read deck: is a directory" "a directory"
 done_testing

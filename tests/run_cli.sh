@@ -195,8 +195,17 @@ bad "cannot read schedule: No such file or directory" run --schedule "$tmp/nosuc
 bad "tap.sh:4: expected two numbers, time (s) and speed" run --schedule "$EVSIM_SRCDIR/tests/tap.sh"
 bad "one deck at a time" run a.deck b.deck
 bad "both want the standard output" run --json --csv -
-bad "cannot read deck: No such file or directory" run "$tmp/nosuch.deck"
-bad "unknown command 'fly'" fly
+bad "^evsim: $tmp/nosuch.deck: cannot read deck: No such file or directory$" run "$tmp/nosuch.deck"
+bad "unknown command 'fly'; try 'evsim --help'" fly
+bad "^evsim: unknown command 'histroy'; did you mean 'history'?$" histroy
+bad "^evsim: help: no command 'comapre'; did you mean 'compare'?$" help comapre
+# A file that is there but cannot be written says why, not "No such file".
+bad "^evsim: /proc/version: cannot write: a file is saved by writing a new one beside it, and /proc takes none" \
+    run --csv /proc/version --summary
+bad "^evsim: $tmp/no/such/x.csv: cannot write: no directory $tmp/no/such (" run --csv "$tmp/no/such/x.csv" --summary
+# A deck given to replay: the message names the formats evsim writes.
+bad "testbed.deck:[0-9]*: not an evsim recording: one begins 'evsim-recording N', N from 1 to 3, the formats evsim writes" \
+    replay "$decks/testbed.deck" --batch
 bad "ambiguous option '--s': it could be --schedule, --step, --states, --set, --summary" run --s 1
 bad "run: --csv needs FILE|-" run --csv
 bad "--rate takes 1/4" drive --rate 3

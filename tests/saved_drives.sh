@@ -61,7 +61,7 @@ rc=$?
 ok $? "a corrupt event line: its name, the line, what was expected" "rc $rc" "$(cat bad.err)"
 "$E" replay --batch nothing.evrec >/dev/null 2>no.err
 rc=$?
-[ $rc -eq 2 ] && grep -q '^nothing.evrec: cannot read the recording' no.err
+[ $rc -eq 2 ] && grep -q '^evsim: nothing.evrec: cannot read the recording' no.err
 ok $? "a missing recording" "rc $rc" "$(cat no.err)"
 "$E" replay --batch /bin/sh >/dev/null 2>bin.err
 rc=$?

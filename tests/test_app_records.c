@@ -80,9 +80,19 @@ static void a_decks_problems_at_their_lines(void **state)
     assert_int_equal(fail_diags(&f, &d), EXIT_BAD_INPUT);
     assert_int_equal(f.n, 4);
     assert_string_equal(line_of(&f, 0), "car.deck:7: [motor] type: expected series");
-    assert_string_equal(line_of(&f, 1), "car.deck: [battery]: missing");
+    /* At a line the place leads, as a compiler's; of the whole file, the
+     * program does, the file after it. */
+    assert_string_equal(line_of(&f, 1), "evsim: car.deck: [battery]: missing");
     assert_string_equal(line_of(&f, 2), "car.deck:3: READ 5 (motor) KMOT: too big");
-    assert_string_equal(line_of(&f, 3), "car.deck: and 4 more problems");
+    assert_string_equal(line_of(&f, 3), "evsim: car.deck: and 4 more problems");
+    /* A colon in a file's name is no line. */
+    fail_clear(&f);
+    fail_add(&f, 2, "a:b.deck", "cannot read deck: gone");
+    fail_add(&f, 2, "a:12:b.deck", "gone");
+    fail_add(&f, 2, "a:b.deck:12", "bad");
+    assert_string_equal(line_of(&f, 0), "evsim: a:b.deck: cannot read deck: gone");
+    assert_string_equal(line_of(&f, 1), "evsim: a:12:b.deck: gone");
+    assert_string_equal(line_of(&f, 2), "a:b.deck:12: bad");
     /* The core's one-line form is the same text. */
     {
         char buf[600];

@@ -197,7 +197,7 @@ CASES = [
      "DECK:{END}: [motor] efficiency_pct: row {CUTROW} has {CUTN} values; expected 30 (motor efficiency "
      "map, one row per speed, 10 % to 300 % of rated power)"),
     ("comments-only", "# nothing but a comment\n; and another\n\n",
-     "DECK: empty deck: no sections; a deck starts with [vehicle] (see evsim-deck(5))"),
+     "evsim: DECK: empty deck: no sections; a deck starts with [vehicle] (see evsim-deck(5))"),
 ]
 
 # Decks that are not text: bytes, not str.
@@ -206,7 +206,7 @@ BINARY = [
      "DECK:{LB}: binary data (byte 0x00 at offset 200); a deck is plain text"),
     ("latin-1", REF.encode().replace("§".encode(), b"\xa7", 1),
      "DECK:{LS}: not UTF-8 text (byte 0xa7 at offset {OS}); a deck is plain text"),
-    ("empty", b"", "DECK: empty deck: no sections; a deck starts with [vehicle] (see evsim-deck(5))"),
+    ("empty", b"", "evsim: DECK: empty deck: no sections; a deck starts with [vehicle] (see evsim-deck(5))"),
 ]
 
 

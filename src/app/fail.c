@@ -1,5 +1,7 @@
 /* fail.c - records of what went wrong (fail.h). */
+#include <ctype.h>
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -78,12 +80,32 @@ void fail_preface(struct fail *f, const char *fmt, ...)
     text[nb + keep] = '\0';
 }
 
+/* Is where a place in a file, "FILE:LINE"? */
+static bool at_a_line(const char *where)
+{
+    const char *colon = strrchr(where, ':');
+    const char *d = colon != NULL ? colon + 1 : NULL;
+
+    if (d == NULL || *d == '\0' || colon == where)
+        return false;
+    for (; *d != '\0'; d++) {
+        if (!isdigit((unsigned char)*d))
+            return false;
+    }
+    return true;
+}
+
 void fail_line_text(const struct fail *f, int i, const char *program, char *buf, size_t n)
 {
     const struct fail_line *l = &f->line[i];
 
-    if (l->where[0] != '\0')
+    /* A place in a file leads, as a compiler's messages do (an editor
+     * jumps to it); any other line is the program's, a file it names after
+     * the program. */
+    if (at_a_line(l->where) || (program == NULL && l->where[0] != '\0'))
         snprintf(buf, n, "%s: %s", l->where, l->text);
+    else if (l->where[0] != '\0')
+        snprintf(buf, n, "%s: %s: %s", program, l->where, l->text);
     else if (program != NULL)
         snprintf(buf, n, "%s: %s", program, l->text);
     else

@@ -46,9 +46,11 @@ int fail_diags(struct fail *f, const struct sim_diags *diags);
 /* Put text before the first line's own ("the run is not kept: ..."). */
 void fail_preface(struct fail *f, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
-/* Line i as it is printed: "WHERE: TEXT", or "PROGRAM: TEXT" for a line
- * that is no file's ("evsim: out of memory"); program NULL leaves TEXT
- * alone, as a screen that needs no program's name shows it. */
+/* Line i as it is printed: at a file's line "FILE:LINE: TEXT" (as a
+ * compiler's messages, so an editor jumps to it); any other line the
+ * program's, "PROGRAM: FILE: TEXT" or "PROGRAM: TEXT" ("evsim: x.deck:
+ * cannot read deck: ...", "evsim: out of memory").  Program NULL leaves the
+ * program out, as a screen that needs no program's name shows it. */
 void fail_line_text(const struct fail *f, int i, const char *program, char *buf, size_t n);
 
 #endif

@@ -501,7 +501,9 @@ static int parse_head(struct reader *rd, struct recording *r, const char *magic)
     size_t n;
 
     if (!next_line(rd) || (v = value_of(rd->buf, magic)) == NULL)
-        return fail(rd, "not an %s (it should begin '%s %d')",
+        return fail(rd,
+                    "not an %s: one begins '%s N', N from 1 to %d, the formats evsim writes "
+                    "(evsim-recording(5))",
                     strcmp(magic, "evsim-journal") == 0 ? "evsim journal" : "evsim recording",
                     magic, RECORDING_FORMAT);
     if (sscanf(v, "%d", &r->format) != 1 || r->format < 1)

@@ -169,6 +169,24 @@ static int open_direct(struct savefile *s, const char **why)
     return 0;
 }
 
+/* Why the new file could not be made beside the old one (errno err), in
+ * words that say why the path cannot be written: /proc/version is there,
+ * but its directory takes no new file, which strerror alone ("No such file
+ * or directory") hides.  A thread's own text. */
+static const char *no_new_file(const struct savefile *s, int err)
+{
+    static _Thread_local char text[sizeof s->dir + 200];
+    struct stat st;
+
+    if (stat(s->dir, &st) != 0)
+        snprintf(text, sizeof text, "no directory %s (%s)", s->dir, strerror(errno));
+    else
+        snprintf(text, sizeof text,
+                 "a file is saved by writing a new one beside it, and %s takes none (%s)",
+                 s->dir, strerror(err));
+    return text;
+}
+
 /* A symbolic link to a file is kept: the file it names is the one replaced.
  * The path to save to, into out (path itself if it is no link); -1 with errno
  * for a link that leads nowhere (to a closed descriptor, a missing
@@ -218,7 +236,7 @@ int savefile_open(struct savefile *s, const char *path, const char **why)
         s->unnamed = 1;
     }
     if (fd < 0) {
-        *why = strerror(errno);
+        *why = no_new_file(s, errno);
         s->tmp[0] = '\0';
         return -1;
     }

@@ -51,21 +51,22 @@ static int check_result(const char *file, const struct recording *rec,
                         const struct recording_result *got)
 {
     if (!rec->has_result) {
-        fprintf(stderr, "%s: the drive was not finished when it was saved: played to its end "
-                        "without a recorded result to compare\n", file);
+        say_error("%s: the drive was not finished when it was saved: played to its end "
+                  "without a recorded result to compare",
+                  file);
         return 0;
     }
     if (recording_same_result(&rec->result, got))
         return 0;
-    fprintf(stderr, "%s: this recording no longer reproduces its drive: it recorded %.4f km in "
-                    "%.1f s (%.4f kWh, %.2f %% discharge), the replay gives %.4f km in %.1f s "
-                    "(%.4f kWh, %.2f %%)%s; it was made by evsim %s, this is evsim %s\n",
-            file, rec->result.distance_km, rec->result.time_s, rec->result.battery_kwh,
-            rec->result.discharge_pct, got->distance_km, got->time_s, got->battery_kwh,
-            got->discharge_pct,
-            rec->result.trace_hash != got->trace_hash ? ", increment by increment it differs"
-                                                      : "",
-            rec->version, PACKAGE_VERSION);
+    say_error("%s: this recording no longer reproduces its drive: it recorded %.4f km in "
+              "%.1f s (%.4f kWh, %.2f %% discharge), the replay gives %.4f km in %.1f s "
+              "(%.4f kWh, %.2f %%)%s; it was made by evsim %s, this is evsim %s",
+              file, rec->result.distance_km, rec->result.time_s, rec->result.battery_kwh,
+              rec->result.discharge_pct, got->distance_km, got->time_s, got->battery_kwh,
+              got->discharge_pct,
+              rec->result.trace_hash != got->trace_hash ? ", increment by increment it differs"
+                                                        : "",
+              rec->version, PACKAGE_VERSION);
     return 1;
 }
 

@@ -83,7 +83,7 @@ static int save_run(const struct run_setup *setup, const char *path, int argc,
     rec.has_result = true;
     rec.result = oc->res;
     if (recorder_save(&rec, path, &why) != 0) {
-        fprintf(stderr, "%s: cannot save the recording: %s\n", path, why);
+        say_error("%s: cannot save the recording: %s", path, why);
         recording_free(&rec);
         return 1;
     }
@@ -125,7 +125,7 @@ static int cmd_run_exec(int argc, char **argv)
         const char *path = i == 0 ? out.csv : own.record, *err;
 
         if (path != NULL && strcmp(path, "-") != 0 && savefile_check(path, &err) != 0) {
-            fprintf(stderr, "%s: cannot write: %s\n", path, err);
+            say_error("%s: cannot write: %s", path, err);
             return EXIT_BAD_INPUT;
         }
     }

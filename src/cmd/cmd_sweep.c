@@ -576,7 +576,7 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
         e.out = stdout;
     } else if (own->csv != NULL) {
         if (savefile_open(&save, own->csv, &why) != 0) {
-            fprintf(stderr, "%s: cannot write: %s\n", own->csv, why);
+            say_error("%s: cannot write: %s", own->csv, why);
             free(e.z);
             return EXIT_BAD_INPUT;
         }
@@ -604,7 +604,7 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
         if (rc != 0) {
             savefile_abort(&save);
         } else if (savefile_commit(&save, &why) != 0) {
-            fprintf(stderr, "%s: cannot write: %s\n", own->csv, why);
+            say_error("%s: cannot write: %s", own->csv, why);
             rc = 1;
         }
     }
@@ -660,7 +660,7 @@ static int cmd_sweep_exec(int argc, char **argv)
         const char *why;
 
         if (savefile_check(own.csv, &why) != 0) {
-            fprintf(stderr, "%s: cannot write: %s\n", own.csv, why);
+            say_error("%s: cannot write: %s", own.csv, why);
             return EXIT_BAD_INPUT;
         }
     }

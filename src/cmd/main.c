@@ -58,6 +58,24 @@ static const struct cmd_entry *find_command(const char *name)
     return NULL;
 }
 
+/* The command a mistyped name was meant to be (within a third of its
+ * length, as a deck's keys are), or NULL. */
+static const struct cmd_entry *nearest_command(const char *name)
+{
+    const struct cmd_entry *best = NULL;
+    int best_d = 99;
+
+    for (size_t i = 0; i < N_COMMANDS; i++) {
+        int d = sim_word_distance(name, cmd_table[i]->name);
+
+        if (d < best_d) {
+            best_d = d;
+            best = cmd_table[i];
+        }
+    }
+    return best_d * 3 <= (int)strlen(name) + 2 ? best : NULL;
+}
+
 /* evsim help [COMMAND]: the commands, or one command's options. */
 static int help(int argc, char **argv)
 {
@@ -70,6 +88,11 @@ static int help(int argc, char **argv)
         return 0;
     }
     c = find_command(argv[2]);
+    if (c == NULL && nearest_command(argv[2]) != NULL) {
+        say_error("help: no command '%s'; did you mean '%s'?", argv[2],
+                  nearest_command(argv[2])->name);
+        return EXIT_BAD_INPUT;
+    }
     if (c == NULL) {
         say_error("help: no command '%s'; try 'evsim --help'", argv[2]);
         return EXIT_BAD_INPUT;
@@ -80,6 +103,8 @@ static int help(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    const struct cmd_entry *near;
+
     /* Only the character set follows the user's locale (for the dashboard's
      * box drawing and braille); numbers are read and printed with a '.', and
      * the other categories are left at "C", which also spares a run the
@@ -117,7 +142,11 @@ int main(int argc, char **argv)
         argv[0] = drive_name;
         return cmd_drive_exec(argc, argv);
     }
-    say_error("unknown command '%s'; try 'evsim --help' (a deck to drive: 'evsim drive DECK')",
-              argv[1]);
+    near = nearest_command(argv[1]);
+    if (near != NULL)
+        say_error("unknown command '%s'; did you mean '%s'?", argv[1], near->name);
+    else
+        say_error("unknown command '%s'; try 'evsim --help' (a deck to drive: 'evsim drive DECK')",
+                  argv[1]);
     return EXIT_BAD_INPUT;
 }

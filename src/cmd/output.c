@@ -95,7 +95,7 @@ int output_open(struct output *o, struct batch_output *b)
         b->csv = stdout;
     } else if (csv_file(o)) {
         if (savefile_open(&o->save, o->csv, &why) != 0) {
-            fprintf(stderr, "%s: cannot write: %s\n", o->csv, why);
+            say_error("%s: cannot write: %s", o->csv, why);
             return print_held(o, EXIT_BAD_INPUT);
         }
         b->csv = o->save.f;
@@ -110,7 +110,7 @@ int output_close(struct output *o, int rc)
     if (csv_file(o) && rc != 0) {
         savefile_abort(&o->save);
     } else if (csv_file(o) && savefile_commit(&o->save, &why) != 0) {
-        fprintf(stderr, "%s: cannot write: %s\n", o->csv, why);
+        say_error("%s: cannot write: %s", o->csv, why);
         rc = 1;
     }
     return print_held(o, rc);

@@ -69,8 +69,7 @@ static void strip_comment(char *s)
     trim(s);
 }
 
-/* Edit distance, for "did you mean". */
-static int distance(const char *a, const char *b)
+int sim_word_distance(const char *a, const char *b)
 {
     int prev[48], cur[48];
     int la = (int)strlen(a), lb = (int)strlen(b);
@@ -103,7 +102,7 @@ static const char *nearest_key(const char *section, const char *name)
 
         if (strcmp(deck_keys[i].section, section) != 0)
             continue;
-        d = distance(name, deck_keys[i].name);
+        d = sim_word_distance(name, deck_keys[i].name);
         if (d < best_d) {
             best_d = d;
             best = deck_keys[i].name;
@@ -125,7 +124,7 @@ static const char *nearest_section(const char *name)
     int best_d = 99;
 
     for (size_t i = 0; i < deck_section_count; i++) {
-        int d = distance(name, deck_sections[i].name);
+        int d = sim_word_distance(name, deck_sections[i].name);
 
         if (d < best_d) {
             best_d = d;

@@ -347,6 +347,11 @@ void sim_diag_format(const struct sim_diags *diags, int i, char *buf, size_t siz
 void sim_diag_where(const struct sim_diags *diags, int i, char *buf, size_t size);
 void sim_diag_text(const struct sim_diags *diags, int i, char *buf, size_t size);
 
+/* How far apart two words are, for a "did you mean" (a deck's keys, the
+ * commands): the letters to insert, delete or change (a's case ignored) to
+ * make b of a; 99 for a word of more than 46. */
+int sim_word_distance(const char *a, const char *b);
+
 /* What `evsim check` prints about a vehicle: the derived quantities of Eq 18,
  * 42-43 and 48-57 at the start of a run. */
 struct sim_summary {
