@@ -139,6 +139,11 @@ lua_bad "bad.lua:1: x" 'setmetatable(_G, {__index = function() error("x") end})\
 lua_bad "setmetatable: a controller may not have __gc finalizers" \
     'setmetatable({}, {__gc = function() while true do end end})\ncollectgarbage()\nfunction control(s) return 0, 0 end\n'
 lua_bad "bad.lua:1: control returned string, 0 where it should return accel, brake" 'function control(s) return "0.5", 0 end\n'
+# A bad answer is reported at the return that gave it (a helper's returns
+# are not control's), or at the end it fell off.
+lua_bad "bad.lua:7: control returned string, 0 where it should return accel, brake (numbers from 0 to 1) (at t = 5.125 s)" \
+    'local function h(x)\n  return x\nend\nfunction control(s)\n  local a = h(0.2)\n  if s.t > 5 then\n    return h("x"), 0\n  end\n  return a, 0\nend\n'
+lua_bad "bad.lua:3: control returned nil, nil where" 'function control(s)\n  local a = 1\nend\n'
 "$E" run --controller lua:nosuch.lua --summary >bad.out 2>bad.err
 [ $? -eq 2 ] && grep -q "nosuch.lua: cannot read the controller: No such file or directory" bad.err
 ok $? "a missing script is refused before the run" "$(cat bad.err)"

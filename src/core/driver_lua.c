@@ -34,6 +34,8 @@ struct lua_driver {
     bool refused;                    /* the cap refused memory in the call under way */
     const char *calling;             /* what runs: "control", "init", "the script" */
     const struct sim *sim;           /* the sim, while control runs (schedule_at) */
+    const void *control;             /* the control function, while it runs */
+    int return_line;                 /* the line its last return was at, for a bad answer */
 };
 
 /* Every allocation of the script's state, held to the cap: Lua turns a
@@ -64,6 +66,8 @@ static struct lua_driver *self_of(lua_State *L)
     return *(struct lua_driver **)lua_getextraspace(L);
 }
 
+static void hook(lua_State *L, lua_Debug *ar);
+
 /* Every LUA_HOOK_EVERY instructions: a call that has used its budget stops
  * where it is.  From then on the hook runs at every instruction, so a
  * script that catches the error with pcall meets it again at its next
@@ -75,12 +79,34 @@ static void count_hook(lua_State *L, lua_Debug *ar)
     if (--ld->budget > 0)
         return;
     if (ld->budget == 0)
-        lua_sethook(L, count_hook, LUA_MASKCOUNT, 1);
+        lua_sethook(L, hook, LUA_MASKCOUNT, 1);
     lua_getinfo(L, "Sl", ar);
     lua_pushfstring(L, "%s:%d: %s ran past %d million instructions (a loop that never ends?)",
                     ar->short_src, ar->currentline, ld->calling,
                     (int)(ld->budget_given * LUA_HOOK_EVERY / 1000000));
     lua_error(L);
+}
+
+/* A function returns: if it is control, the line of its return, so that a
+ * bad answer is reported where it was given, not where control begins. */
+static void return_hook(lua_State *L, lua_Debug *ar)
+{
+    struct lua_driver *ld = self_of(L);
+
+    if (ld->control == NULL || !lua_getinfo(L, "fl", ar))
+        return;
+    if (lua_topointer(L, -1) == ld->control && ar->currentline > 0)
+        ld->return_line = ar->currentline;
+    lua_pop(L, 1);
+}
+
+/* The one hook Lua allows: the budget's count, and control's returns. */
+static void hook(lua_State *L, lua_Debug *ar)
+{
+    if (ar->event == LUA_HOOKRET)
+        return_hook(L, ar);
+    else
+        count_hook(L, ar);
 }
 
 /* print: each line to the front end (the status line, or stderr), never to
@@ -272,7 +298,8 @@ static enum sim_status run_protected(struct lua_driver *ld, lua_CFunction fn, st
     ld->budget = ld->budget_given = budget;
     ld->refused = false;
     ld->sim = p->s;
-    lua_sethook(ld->L, count_hook, LUA_MASKCOUNT, LUA_HOOK_EVERY);
+    ld->control = NULL;
+    lua_sethook(ld->L, hook, LUA_MASKCOUNT | LUA_MASKRET, LUA_HOOK_EVERY);
     lua_settop(ld->L, 0);
     lua_pushcfunction(ld->L, fn);
     lua_pushlightuserdata(ld->L, p);
@@ -459,9 +486,12 @@ static int sample(lua_State *L)
     if (lua_getglobal(L, "control") != LUA_TFUNCTION)
         return script_error(L, p->ld, "control(s) is no longer a function");
     lua_pushvalue(L, -1);
-    lua_getinfo(L, ">S", &ar);   /* where control is defined, for a bad answer */
+    lua_getinfo(L, ">S", &ar);   /* where control is defined, if no return is seen */
+    p->ld->control = lua_topointer(L, -1);
+    p->ld->return_line = ar.linedefined;
     push_state(L, p->ld->d, p->s, p->st);
     lua_call(L, 1, 2);
+    p->ld->control = NULL;
     if (answer(L, -2, false, &p->accel) && answer(L, -1, true, &p->brake))
         return 0;
     for (int i = 0; i < 2; i++) {
@@ -472,7 +502,7 @@ static int sample(lua_State *L)
     }
     lua_pushfstring(L, "%s:%d: control returned %s, %s where it should return accel, brake "
                        "(numbers from 0 to 1)",
-                    ar.short_src, ar.linedefined, got[0], got[1]);
+                    ar.short_src, p->ld->return_line, got[0], got[1]);
     return lua_error(L);
 }
 
