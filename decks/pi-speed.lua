@@ -21,7 +21,9 @@ local BRAKE_PER_KMH = 0.08
 local integral = 0
 
 function init(deck)
-  -- The deck's top speed sets the feed-forward: the full pedal holds it.
+  -- The deck's design limit scales the feed-forward.  (The full pedal holds
+  -- deck.top_speed_kmh, less than the limit on most cars; this law was
+  -- tuned with the limit, and keeps it.)
   HOLD = 1 / deck.max_speed_kmh
 end
 

@@ -174,6 +174,8 @@ struct fake {
     const char *const *replies;
     int next, started, stopped;
     char asked[4096];
+    int told;                        /* lines that asked no answer */
+    char first[4096];                /* the first of them */
 };
 
 static int fake_start(void *ctx, const char *command, void **link, char *why, size_t n)
@@ -194,6 +196,11 @@ static int fake_ask(void *ctx, void *link, const char *line, char *reply, size_t
     struct fake *f = ctx;
 
     assert_ptr_equal(link, f);
+    if (reply == NULL) {
+        if (f->told++ == 0)
+            snprintf(f->first, sizeof f->first, "%s", line);
+        return 0;
+    }
     snprintf(f->asked, sizeof f->asked, "%s", line);
     if (f->replies[f->next] == NULL) {
         snprintf(why, why_n, "it exited with status 0");
@@ -246,7 +253,7 @@ static void exec_protocol(void **state)
     (void)state;
     for (int i = 0; good[i] != NULL; i++) {
         const char *const one[] = { good[i], NULL };
-        struct fake f = { one, 0, 0, 0, "" };
+        struct fake f = { one, 0, 0, 0, "", 0, "" };
         struct sim_command cmd;
         struct sim_driver_fault fault;
 
@@ -265,11 +272,19 @@ static void exec_protocol(void **state)
         }
         assert_true(f.asked[0] == '{' && f.asked[strlen(f.asked) - 1] == '}');
         assert_non_null(strstr(f.asked, "\"limited\": false"));
+        /* Before the first sample, once, the vehicle, asking no answer. */
+        assert_int_equal(f.told, 1);
+        assert_true(strncmp(f.first, "{\"type\": \"init\", \"test_mass_kg\": ",
+                            strlen("{\"type\": \"init\", \"test_mass_kg\": "))
+                    == 0);
+        assert_non_null(strstr(f.first, "\"max_speed_kmh\": 112, \"top_speed_kmh\": 88."));
+        assert_non_null(strstr(f.first, "\"steps\": 0, \"step_fractions\": [], "));
+        assert_non_null(strstr(f.first, "\"schedule\": \"udds\", \"schedule_s\": 1369, \"dt\": 0.125}"));
     }
     /* The FUDS at rest for its first 20 s, then rising. */
     {
         const char *const one[] = { good[0], NULL };
-        struct fake f = { one, 0, 0, 0, "" };
+        struct fake f = { one, 0, 0, 0, "", 0, "" };
         struct sim_command cmd;
         struct sim_driver_fault fault;
 
@@ -293,7 +308,7 @@ static void exec_refuses(void **state)
     (void)state;
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         const char *const one[] = { bad[i], NULL };
-        struct fake f = { one, 0, 0, 0, "" };
+        struct fake f = { one, 0, 0, 0, "", 0, "" };
         struct sim_command cmd;
         struct sim_driver_fault fault;
 
@@ -304,7 +319,7 @@ static void exec_refuses(void **state)
     }
     {
         const char *const none[] = { NULL };
-        struct fake f = { none, 0, 0, 0, "" };
+        struct fake f = { none, 0, 0, 0, "", 0, "" };
         struct sim_command cmd;
         struct sim_driver_fault fault;
 

@@ -33,6 +33,8 @@ cat >p.py <<'PY'
 import json, sys
 for line in sys.stdin:
     s = json.loads(line)
+    if s.get("type") == "init":
+        continue
     want = s["ahead_kmh"][0]
     e = want - s["speed_kmh"]
     if e < -2:
@@ -186,7 +188,7 @@ if command -v python3 >/dev/null 2>&1; then
     prog_bad "it answered '{\"accel\": \"full\"}'" 2 'import sys\nsys.stdin.readline()\nprint("{\\"accel\\": \\"full\\"}", flush=True)\n'
     prog_bad "it exited with status 3; its last words: 'giving up'" 1 'import sys\nsys.stdin.readline()\nsys.stderr.write("giving up\\n")\nsys.exit(3)\n'
     prog_bad "at t = 0.000 s: it did not answer within 0.5 s (its first answer waits for its start-up too; --controller-timeout SECONDS allows longer)" 1 'import sys, time\nsys.stdin.readline()\ntime.sleep(60)\n' --controller-timeout 0.5
-    prog_bad "at t = 12.000 s: it exited" 1 'import sys, json\nfor line in sys.stdin:\n    if json.loads(line)["t"] >= 12: sys.exit(0)\n    print("{\\"accel\\": 0.2, \\"brake\\": 0}", flush=True)\n'
+    prog_bad "at t = 12.000 s: it exited" 1 'import sys, json\nfor line in sys.stdin:\n    s = json.loads(line)\n    if s.get("type") == "init": continue\n    if s["t"] >= 12: sys.exit(0)\n    print("{\\"accel\\": 0.2, \\"brake\\": 0}", flush=True)\n'
     prog_bad "it answered '(a line longer than 4095 bytes)'" 2 'import sys\nsys.stdin.readline()\nprint("{\\"accel\\": 0.3}" + " " * 5000 + "x", flush=True)\n'
     prog_bad "it answered '(a line with a NUL byte in it)'" 2 'import sys\nsys.stdin.readline()\nsys.stdout.write("{\\"accel\\": 0.3}\\0junk\\n"); sys.stdout.flush()\nimport time; time.sleep(5)\n'
 fi
@@ -222,6 +224,56 @@ ok $? "a program that is not there is refused at once" "$(cat bad.err)"
 "$E" run --controller "exec:python3 'p.py" --summary >bad.out 2>bad.err
 [ $? -eq 2 ] && grep -q "cannot read the command: a ' is not closed" bad.err
 ok $? "a command is split as a shell splits it, and an open quote is refused" "$(cat bad.err)"
+
+# --- What a controller is told of the vehicle as it starts. ---
+# The deck's design limit and the top speed the car holds on the level are
+# two fields: the test bed's hybrid holds about 90 km/h (the engine helping),
+# its electric twin about 75, both against a limit of 112.
+cat >top.lua <<'LUA'
+function init(deck)
+  error(string.format("top %.1f of %.0f", deck.top_speed_kmh, deck.max_speed_kmh))
+end
+function control(s) return 0, 0 end
+LUA
+"$E" run --controller lua:top.lua --summary >top.out 2>top.err
+"$E" run "$decks/testbed-electric.deck" --controller lua:top.lua --summary >top.out 2>top2.err
+hy=$(sed -n 's/.*top \([0-9.]*\) of 112.*/\1/p' top.err)
+el=$(sed -n 's/.*top \([0-9.]*\) of 112.*/\1/p' top2.err)
+awk -v h="$hy" -v e="$el" 'BEGIN { exit !(h > 85 && h < 95 && e > 70 && e < 80) }'
+ok $? "init(deck): top_speed_kmh (hybrid $hy, electric $el km/h) beside max_speed_kmh, the limit" \
+    "$(cat top.err top2.err)"
+# The full pedal does hold it: driven flat out on a long cruise, the car
+# settles within 1 km/h of it.
+printf 'function control(s) return 1, 0 end\n' >full.lua
+"$E" run --controller lua:full.lua --schedule cruise:120 --csv full.csv --no-history >/dev/null 2>&1
+most=$(awk -F, 'NR > 1 && $3 > m { m = $3 } END { print m }' full.csv)
+awk -v m="$most" -v h="$hy" 'BEGIN { d = m - h; exit !(d < 1 && d > -1) }'
+ok $? "the full pedal holds top_speed_kmh: $most km/h at most against $hy"
+if command -v python3 >/dev/null 2>&1; then
+    # A program's first line is the same vehicle, as JSON with "type": "init",
+    # and asks no answer: this one checks it, then drives.
+    cat >init.py <<'PY'
+import json, sys
+first = json.loads(sys.stdin.readline())
+if first.get("type") != "init" or not 85 < first["top_speed_kmh"] < 95 \
+        or first["max_speed_kmh"] != 112 or first["steps"] != 5 or len(first["step_fractions"]) != 5 \
+        or first["schedule"] != "j227a-b" or first["dt"] != 0.125 or "t" in first:
+    sys.stderr.write("bad first line: " + json.dumps(first) + "\n")
+    sys.exit(5)
+for line in sys.stdin:
+    s = json.loads(line)
+    print(json.dumps({"accel": 0.5 if s["speed_kmh"] < s["ahead_kmh"][0] else 0, "brake": 0}), flush=True)
+PY
+    "$E" run --controller "exec:python3 init.py" $py_start --schedule j227a-b --json --no-history \
+        >init.json 2>init.err
+    rc=$?
+    km=$(num distance_km <init.json)
+    [ $rc -eq 0 ] && less 0.2 "$km"
+    ok $? "exec: the first line is the vehicle with \"type\": \"init\", then the samples" "rc $rc" \
+        "$(cat init.err)"
+else
+    ok 1 "exec: the first line is the vehicle: python3 is needed to test it"
+fi
 
 # --- compare: your rows beside the report's. ---
 "$E" compare --controller lua:p.lua --json >cmp.json 2>cmp.err

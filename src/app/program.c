@@ -424,6 +424,8 @@ static int program_ask(void *ctx, void *link, const char *line, char *reply, siz
 
     drain_err(pr, sv, 0);
     wrote = write_line(pr, line, until);
+    if (reply == NULL && wrote == 0)
+        return 0;   /* a line that asks no answer */
     got = wrote == -1 ? 0 : wrote == -2 ? -1 : read_line(pr, sv, until, reply, n);
     if (got == 1) {
         pr->answered = true;

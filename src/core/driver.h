@@ -78,6 +78,30 @@ extern const struct driver_view_field driver_view_fields[DRIVER_VIEW_FIELDS];
 void driver_view(const struct sim_driver *d, const struct sim *s, const struct sim_state *st,
                  double *values);
 
+/* The vehicle a controller of the user's own is told of as it starts (Lua's
+ * init(deck), a program's first line), the same fields by the same names;
+ * evsim-controller(7) documents them. */
+struct driver_vehicle {
+    double test_mass_kg, rated_kw, max_kw, max_armature_a;
+    double max_speed_kmh;            /* the deck's design limit ([vehicle] max_speed_kmh) */
+    double top_speed_kmh;            /* the most the car holds on the level at full power,
+                                        the hybrid engine engaged as a drive engages it, from
+                                        a full pack, km/h */
+    double nominal_v, motor_v_max;
+    int steps;                       /* the stage's steps (a chopper: 0) */
+    const double *step_fractions;    /* [steps], the sim's own */
+    const char *schedule;
+    double schedule_s;
+};
+
+/* The vehicle of s, its top speed found once (a drive at full power on the
+ * level); SIM_ENOMEM, or SIM_ENUMERIC if the power balance cannot be solved. */
+enum sim_status driver_vehicle_of(struct sim *s, struct driver_vehicle *out);
+
+/* It as one JSON object, {"type": "init", ...} with dt, the time between
+ * samples, s; false if n is too short. */
+bool driver_vehicle_json(const struct driver_vehicle *v, double dt, char *out, size_t n);
+
 /* A power stage's state for an accelerator of 0-1 and a brake of 0-1, as the
  * operator's pedal is met: the motor voltage of that share of the most. */
 void driver_ask_pedal(const struct sim_state *st, double accel, double brake,

@@ -2,7 +2,8 @@
  * driver_exec.c - any program as a controller (evsim-controller(7)): at each
  * sample one JSON object goes to its standard input, the state as a Lua
  * script sees it and ahead_kmh, the schedule for the next 10 s at 1 s; one
- * line comes back, {"accel": A, "brake": B}.  The front end starts the
+ * line comes back, {"accel": A, "brake": B}.  Before the first, one line
+ * tells it the vehicle, {"type": "init", ...}, and asks no answer.  The front end starts the
  * program and moves the lines (sim_driver_host); this file is the protocol.
  */
 #include <math.h>
@@ -276,9 +277,10 @@ static void write_request(const struct sim_driver *d, const struct sim *s,
 static enum sim_status exec_create(struct sim_driver *d, struct sim *s)
 {
     struct exec_driver *x;
-    char why[300];
+    struct driver_vehicle v;
+    char why[300], init[EXEC_LINE_MAX];
+    enum sim_status st;
 
-    (void)s;
     if (d->spec.host == NULL || d->spec.host->start == NULL)
         return driver_fail(d, SIM_FAULT_CONTROLLER, "%s: this front end runs no programs",
                            d->spec.source);
@@ -290,6 +292,16 @@ static enum sim_status exec_create(struct sim_driver *d, struct sim *s)
     if (x->host->start(x->host->ctx, d->spec.source, &x->link, why, sizeof why) != 0)
         return driver_fail(d, SIM_FAULT_CONTROLLER, "%s: %s", d->spec.source, why);
     x->started = true;
+    /* Its first line is the vehicle, as a Lua script's init(deck) has it;
+     * it asks no answer. */
+    st = driver_vehicle_of(s, &v);
+    if (st != SIM_OK)
+        return st;
+    if (!driver_vehicle_json(&v, d->interval_s, init, sizeof init))
+        return driver_fail(d, SIM_FAULT_CONTROLLER, "%s: the vehicle is too long a line to tell",
+                           d->spec.source);
+    if (x->host->ask(x->host->ctx, x->link, init, NULL, 0, why, sizeof why) != 0)
+        return driver_fail(d, SIM_FAULT_SILENT, "%s: as it started: %s", d->spec.source, why);
     return SIM_OK;
 }
 

@@ -34,6 +34,7 @@ struct lua_driver {
     bool refused;                    /* the cap refused memory in the call under way */
     const char *calling;             /* what runs: "control", "init", "the script" */
     const struct sim *sim;           /* the sim, while control runs (schedule_at) */
+    struct driver_vehicle vehicle;   /* for init(deck) */
     const void *control;             /* the control function, while it runs */
     int return_line;                 /* the line its last return was at, for a bad answer */
 };
@@ -318,42 +319,36 @@ static int script_error(lua_State *L, const struct lua_driver *ld, const char *w
     return lua_error(L);
 }
 
-/* The vehicle, for init(deck). */
-static void push_deck(lua_State *L, const struct sim_driver *d, const struct sim *s)
+/* The vehicle, for init(deck): driver_vehicle's fields, and dt. */
+static void push_deck(lua_State *L, const struct lua_driver *ld)
 {
-    const struct sim_config *c = sim_get_config(s);
-    struct sim_state st;
+    const struct driver_vehicle *v = &ld->vehicle;
+    const struct {
+        const char *name;
+        double value;
+    } number[] = {
+        { "test_mass_kg", v->test_mass_kg },   { "rated_kw", v->rated_kw },
+        { "max_kw", v->max_kw },               { "max_armature_a", v->max_armature_a },
+        { "max_speed_kmh", v->max_speed_kmh }, { "top_speed_kmh", v->top_speed_kmh },
+        { "nominal_v", v->nominal_v },         { "motor_v_max", v->motor_v_max },
+        { "schedule_s", v->schedule_s },       { "dt", ld->d->interval_s },
+    };
 
-    sim_get_state(s, &st);
-    lua_createtable(L, 0, 12);
-    lua_pushnumber(L, sim_test_mass_kg(s));
-    lua_setfield(L, -2, "test_mass_kg");
-    lua_pushnumber(L, c->motor.rated_kw);
-    lua_setfield(L, -2, "rated_kw");
-    lua_pushnumber(L, c->motor.rated_kw * c->motor.max_power_ratio);
-    lua_setfield(L, -2, "max_kw");
-    lua_pushnumber(L, c->motor.max_current_a);
-    lua_setfield(L, -2, "max_armature_a");
-    lua_pushnumber(L, c->vehicle.max_speed_kmh);
-    lua_setfield(L, -2, "max_speed_kmh");
-    lua_pushnumber(L, c->battery.nominal_v);
-    lua_setfield(L, -2, "nominal_v");
-    lua_pushnumber(L, st.motor_v_max);
-    lua_setfield(L, -2, "motor_v_max");
-    lua_pushinteger(L, sim_stage_steps(c));
+    lua_createtable(L, 0, 14);
+    for (size_t i = 0; i < sizeof number / sizeof number[0]; i++) {
+        lua_pushnumber(L, number[i].value);
+        lua_setfield(L, -2, number[i].name);
+    }
+    lua_pushinteger(L, v->steps);
     lua_setfield(L, -2, "steps");
-    lua_createtable(L, sim_stage_steps(c), 0);
-    for (int i = 0; i < sim_stage_steps(c); i++) {
-        lua_pushnumber(L, c->ctl.fractions[i]);
+    lua_createtable(L, v->steps, 0);
+    for (int i = 0; i < v->steps; i++) {
+        lua_pushnumber(L, v->step_fractions[i]);
         lua_rawseti(L, -2, i + 1);
     }
     lua_setfield(L, -2, "step_fractions");
-    lua_pushstring(L, sim_schedule_name(sim_get_schedule(s)));
+    lua_pushstring(L, v->schedule);
     lua_setfield(L, -2, "schedule");
-    lua_pushnumber(L, sim_schedule_duration(sim_get_schedule(s)));
-    lua_setfield(L, -2, "schedule_s");
-    lua_pushnumber(L, d->interval_s);
-    lua_setfield(L, -2, "dt");
 }
 
 /* The script starts: the sandbox, its body, its control and sample_hz
@@ -397,7 +392,7 @@ static int start(lua_State *L)
     lua_pop(L, 1);
     if (lua_getglobal(L, "init") == LUA_TFUNCTION) {
         ld->calling = "init";
-        push_deck(L, ld->d, p->s);
+        push_deck(L, ld);
         lua_call(L, 1, 0);
     }
     return 0;
@@ -428,6 +423,7 @@ static enum sim_status lua_create(struct sim_driver *d, struct sim *s)
 {
     struct lua_driver *ld;
     struct step p;
+    enum sim_status st;
 
     if (d->spec.text == NULL)
         return SIM_EDECK;   /* the front end read no script */
@@ -442,6 +438,9 @@ static enum sim_status lua_create(struct sim_driver *d, struct sim *s)
         return SIM_ENOMEM;
     *(struct lua_driver **)lua_getextraspace(ld->L) = ld;
     lua_atpanic(ld->L, panic);
+    st = driver_vehicle_of(s, &ld->vehicle);
+    if (st != SIM_OK)
+        return st;
     p = (struct step){ .ld = ld, .s = s };
     return run_protected(ld, start, &p, "the script", LUA_LOAD_BUDGET);
 }

@@ -1,9 +1,12 @@
 /*
  * driver_view.c - what a controller of the user's own sees (driver.h): the
- * vehicle's state at a sample as named fields, and the pedal its answer
- * works.  Lua scripts and programs share it.
+ * vehicle as it starts, its state at a sample as named fields, and the
+ * pedal its answer works.  Lua scripts and programs share it.
  */
 #include "driver.h"
+
+#include <stdio.h>
+#include <string.h>
 
 const struct driver_view_field driver_view_fields[DRIVER_VIEW_FIELDS] = {
     { "t", VIEW_NUMBER, "the drive's time, s" },
@@ -58,4 +61,116 @@ void driver_ask_pedal(const struct sim_state *st, double accel, double brake,
     ask->state = -1;
     ask->motor_v = driver_clamp(accel, 0.0, 1.0) * st->motor_v_max;
     ask->brake = driver_clamp(brake, 0.0, 1.0);
+}
+
+/* The top speed: full power on a level road in still air, from rest, for
+ * at most TOP_SPEED_DRIVE_S, until the speed gains less than
+ * TOP_SPEED_SETTLED_KMH over TOP_SPEED_WINDOW_S. */
+#define TOP_SPEED_DRIVE_S 600.0
+#define TOP_SPEED_WINDOW_S 20.0
+#define TOP_SPEED_SETTLED_KMH 0.05
+
+/* The most the car of cfg holds on the level: driven as a controller drives
+ * it, at full power with the hybrid engine engaged as the drive engages it
+ * (so a hybrid's top speed has the engine's help, an electric car's has
+ * not), the pack full at the start. */
+static enum sim_status top_speed(const struct sim_config *cfg, double motor_v_max, int steps,
+                                 double *out)
+{
+    const double t[2] = { 0.0, TOP_SPEED_DRIVE_S };
+    const double v[2] = { cfg->vehicle.max_speed_kmh, cfg->vehicle.max_speed_kmh };
+    const struct sim_command full = { .step = steps, .motor_v = motor_v_max, .clutch = -1 };
+    struct sim_config level = *cfg;
+    struct sim_schedule *sched = NULL;
+    struct sim *s = NULL;
+    struct sim_record r;
+    double best = 0.0, mark_t = 0.0, mark_kmh = 0.0;
+    enum sim_status st;
+
+    memset(&level.env, 0, sizeof level.env);
+    level.env.temperature_c = cfg->env.temperature_c;
+    level.schedule.repeat = 1;
+    st = sim_schedule_from_points(t, v, 2, "top speed", &sched);
+    if (st == SIM_OK)
+        st = sim_create(&level, sched, &s);
+    while (st == SIM_OK && !sim_finished(s)) {
+        st = sim_step(s, 1.0 / SIM_SAMPLE_HZ, &full, &r);
+        best = r.speed_kmh > best ? r.speed_kmh : best;
+        if (r.t_s - mark_t < TOP_SPEED_WINDOW_S)
+            continue;
+        if (r.speed_kmh - mark_kmh < TOP_SPEED_SETTLED_KMH)
+            break;
+        mark_t = r.t_s;
+        mark_kmh = r.speed_kmh;
+    }
+    sim_free(s);
+    sim_schedule_free(sched);
+    *out = best;
+    return st;
+}
+
+enum sim_status driver_vehicle_of(struct sim *s, struct driver_vehicle *out)
+{
+    const struct sim_config *c = sim_get_config(s);
+    struct sim_state st;
+
+    sim_get_state(s, &st);
+    *out = (struct driver_vehicle){
+        .test_mass_kg = sim_test_mass_kg(s),
+        .rated_kw = c->motor.rated_kw,
+        .max_kw = c->motor.rated_kw * c->motor.max_power_ratio,
+        .max_armature_a = c->motor.max_current_a,
+        .max_speed_kmh = c->vehicle.max_speed_kmh,
+        .nominal_v = c->battery.nominal_v,
+        .motor_v_max = st.motor_v_max,
+        .steps = sim_stage_steps(c),
+        .step_fractions = c->ctl.fractions,
+        .schedule = sim_schedule_name(sim_get_schedule(s)),
+        .schedule_s = sim_schedule_duration(sim_get_schedule(s)),
+    };
+    return top_speed(c, st.motor_v_max, out->steps, &out->top_speed_kmh);
+}
+
+/* A JSON string's text: its quote and backslash escaped, control
+ * characters as \u. */
+static size_t json_text(const char *s, char *out, size_t n)
+{
+    size_t used = 0;
+
+    for (; *s != '\0' && used + 7 < n; s++) {
+        unsigned char ch = (unsigned char)*s;
+
+        if (ch == '"' || ch == '\\')
+            used += (size_t)snprintf(out + used, n - used, "\\%c", ch);
+        else if (ch < 0x20)
+            used += (size_t)snprintf(out + used, n - used, "\\u%04x", ch);
+        else
+            out[used++] = (char)ch;
+    }
+    out[used] = '\0';
+    return used;
+}
+
+bool driver_vehicle_json(const struct driver_vehicle *v, double dt, char *out, size_t n)
+{
+    char name[256];
+    size_t used;
+
+    json_text(v->schedule, name, sizeof name);
+    used = (size_t)snprintf(out, n,
+                            "{\"type\": \"init\", \"test_mass_kg\": %.17g, \"rated_kw\": %.17g, "
+                            "\"max_kw\": %.17g, \"max_armature_a\": %.17g, \"max_speed_kmh\": "
+                            "%.17g, \"top_speed_kmh\": %.17g, \"nominal_v\": %.17g, "
+                            "\"motor_v_max\": %.17g, \"steps\": %d, \"step_fractions\": [",
+                            v->test_mass_kg, v->rated_kw, v->max_kw, v->max_armature_a,
+                            v->max_speed_kmh, v->top_speed_kmh, v->nominal_v, v->motor_v_max,
+                            v->steps);
+    for (int i = 0; i < v->steps && used < n; i++)
+        used += (size_t)snprintf(out + used, n - used, "%s%.17g", i > 0 ? ", " : "",
+                                 v->step_fractions[i]);
+    if (used < n)
+        used += (size_t)snprintf(out + used, n - used,
+                                 "], \"schedule\": \"%s\", \"schedule_s\": %.17g, \"dt\": %.17g}",
+                                 name, v->schedule_s, dt);
+    return used < n;
 }

@@ -675,8 +675,9 @@ struct sim_driver_host {
     /* exec: start the program `command` (split as a shell would, no shell);
      * 0 with *link its handle, or -1 with why. */
     int (*start)(void *ctx, const char *command, void **link, char *why, size_t n);
-    /* Send it one line and wait for one back (without their newlines): 0;
-     * -1 with why if it exited or did not answer within its time. */
+    /* Send it one line and wait for one back (without their newlines; reply
+     * NULL: send it and wait for none): 0; -1 with why if it exited or did
+     * not answer (or take the line) within its time. */
     int (*ask)(void *ctx, void *link, const char *line, char *reply, size_t n, char *why,
                size_t why_n);
     /* End it (its input closed, then killed if it lingers) and reap it. */
