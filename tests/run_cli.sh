@@ -52,6 +52,23 @@ head -1 "$tmp/h.txt" | grep -q ' band slow$' && [ "$hslow" = "$(echo "$slow" | a
     && grep -q "\"excused_s\": [0-9.]*, \"excused_kmh\": $(echo "$js" | cut -d' ' -f2)," "$tmp/h.json"
 ok $? "the history keeps them beside the violations (the table's slow column, the JSON)" \
     "$(cat "$tmp/h.txt")" "$(cat "$tmp/h.json")"
+# The history's table: the kind of each row, names cut only with a mark
+# ("cruise:1~", never "cruise:1", which reads as a schedule of its own), the
+# driver's paths left out, a sweep's row by its designs and no run's figures.
+mkdir -p "$tmp/some/dir"
+cp "$decks/testbed.deck" "$tmp/a-deck-with-a-long-name.deck"
+printf 'function control(s) return 0.3, 0 end\n' >"$tmp/some/dir/steady.lua"
+H="$tmp/table-data"
+XDG_DATA_HOME=$H "$EVSIM" run "$tmp/a-deck-with-a-long-name.deck" --schedule cruise:100 \
+    --controller "lua:$tmp/some/dir/steady.lua" --summary >/dev/null 2>&1
+XDG_DATA_HOME=$H "$EVSIM" sweep --motor-kw 4:6:2 --battery-kg 300:300:100 >/dev/null 2>&1
+XDG_DATA_HOME=$H "$EVSIM" history >"$tmp/table.txt" 2>&1
+head -1 "$tmp/table.txt" | grep -q '^  id when        kind  deck        schedule  driver ' \
+    && grep -Eq '^ +1 [0-9-]+ [0-9:]+ run   a-deck-wit~ cruise:1~ lua steady.~ ' "$tmp/table.txt" \
+    && grep -Eq '^ +2 [0-9-]+ [0-9:]+ sweep testbed     udds      2 designs +- +- +- +-$' "$tmp/table.txt" \
+    && [ "$(awk 'length($0) > 80' "$tmp/table.txt" | wc -l)" -eq 0 ]
+ok $? "history: the kind of row, names cut with a mark, a sweep by its designs, in 80 columns" \
+    "$(cat "$tmp/table.txt")"
 
 "$EVSIM" run --csv - >"$tmp/csv" 2>&1
 rc=$?

@@ -88,14 +88,66 @@ struct printer {
     struct json j;                   /* the array the runs are written into, with --json */
 };
 
-/* A deck's name without its directories or "(built in)". */
+/* A deck's name without its directories, "(built in)" or the ".deck" every
+ * INI deck's name ends in (a card deck keeps its ".card"). */
 static const char *short_deck(const char *deck)
 {
     static char out[SIM_PATH_MAX];
     const char *slash = strrchr(deck, '/'), *base = slash != NULL ? slash + 1 : deck;
+    size_t len = deckfile_bare_len(base);
 
-    snprintf(out, sizeof out, "%.*s", (int)deckfile_bare_len(base), base);
+    if (len > 5 && strncmp(base + len - 5, ".deck", 5) == 0)
+        len -= 5;
+    snprintf(out, sizeof out, "%.*s", (int)len, base);
     return out;
+}
+
+/* A driver's name with each word's directories left out ("exec python3
+ * /home/me/pi.py" as "exec python3 pi.py"); a sweep's row, which no one
+ * drove, by its designs ("35 designs"). */
+static const char *short_driver(const struct history_run *r)
+{
+    static char out[sizeof r->driver + sizeof r->shares];
+    size_t used = 0;
+
+    if (strcmp(r->kind, "sweep") == 0) {
+        snprintf(out, sizeof out, "%.*s", (int)strcspn(r->shares, ":"), r->shares);
+        return out;
+    }
+    for (const char *w = r->driver; *w != '\0' && used + 1 < sizeof out;) {
+        size_t len = strcspn(w, " ");
+        const char *base = w;
+
+        for (const char *c = w; c < w + len; c++) {
+            if (*c == '/')
+                base = c + 1;
+        }
+        used += (size_t)snprintf(out + used, sizeof out - used, "%s%.*s", used > 0 ? " " : "",
+                                 (int)(w + len - base), base);
+        w += len;
+        w += strspn(w, " ");
+    }
+    out[used < sizeof out ? used : sizeof out - 1] = '\0';
+    return out;
+}
+
+/* text in a column `width` wide: whole and padded if it fits, else cut and
+ * marked with a '~' (ASCII, for a pipe or a file as for a terminal), never
+ * cut without a mark: "cruise:8" would read as 8 km/h. */
+static const char *fit(const char *text, int width)
+{
+    static char out[4][256];
+    static int next;
+    char *b = out[next++ % 4];
+    int len = (int)strlen(text);
+
+    if (width >= (int)sizeof out[0] / 2)
+        width = (int)sizeof out[0] / 2 - 1;
+    if (len <= width)
+        snprintf(b, sizeof out[0], "%-*s", width, text);
+    else
+        snprintf(b, sizeof out[0], "%.*s~", width - 1, text);
+    return b;
 }
 
 /* "2026-12-15 10:34:12" as "12-15 10:34". */
@@ -109,12 +161,12 @@ static const char *short_when(const char *at)
 }
 
 /* A figure to `decimals` in a column `width` wide, or "-" for one not kept
- * (a run kept before the history kept it).  Two to a printf at most. */
+ * (a run kept before the history kept it).  Four to a printf at most. */
 static const char *figure(double v, int width, int decimals)
 {
-    static char buf[2][32];
+    static char buf[4][32];
     static int next;
-    char *b = buf[next++ % 2];
+    char *b = buf[next++ % 4];
 
     if (isfinite(v))
         snprintf(b, sizeof buf[0], "%*.*f", width, decimals, v);
@@ -145,13 +197,20 @@ static void print_run(void *ctx, const struct history_run *r)
         return;
     }
     if (!p->json) {
-        /* Eighty columns; --wide for the rest. */
+        /* Eighty columns, the kind of row first (a sweep's figures are its
+         * designs', in its CSV, not one run's); --wide for the rest, the
+         * range among them. */
+        bool sweep = strcmp(r->kind, "sweep") == 0;
+
         if (p->n == 0)
-            printf("%4s %-11s %-10s %-8s %-12s %7s %6s %5s %4s %4s\n", "id", "when", "deck",
-                   "schedule", "driver", "km", "range", "rms", "band", "slow");
-        printf("%4lld %-11s %-10.10s %-8.8s %-12.12s %7.3f %6.1f %5.2f %4d %s\n", r->id,
-               short_when(r->at), short_deck(r->deck), r->schedule, r->driver, r->distance_km,
-               r->range_km, r->rms_kmh, r->violations, figure(r->excused_s, 4, 0));
+            printf("%4s %-11s %-5s %-11s %-9s %-12s %6s %5s %4s %4s\n", "id", "when", "kind",
+                   "deck", "schedule", "driver", "km", "rms", "band", "slow");
+        printf("%4lld %-11s %s %s %s %s %s %s %s %s\n", r->id, short_when(r->at),
+               fit(r->kind, 5), fit(short_deck(r->deck), 11), fit(r->schedule, 9),
+               fit(short_driver(r), 12), figure(sweep ? (double)NAN : r->distance_km, 6, 2),
+               figure(sweep ? (double)NAN : r->rms_kmh, 5, 2),
+               figure(sweep ? (double)NAN : r->violations, 4, 0),
+               figure(sweep ? (double)NAN : r->excused_s, 4, 0));
         p->n++;
         return;
     }
