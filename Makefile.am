@@ -94,7 +94,9 @@ src_app_libevsimapp_a_SOURCES = \
 	src/app/scenario.c src/app/scenario.h \
 	src/app/batch.c src/app/batch.h \
 	src/app/sweep.c src/app/sweep.h \
-	src/app/heatmap.c src/app/heatmap.h
+	src/app/heatmap.c src/app/heatmap.h \
+	src/app/svg.c src/app/svg.h \
+	src/app/drive_figure.c src/app/drive_figure.h
 APP_LIBS = src/app/libevsimapp.a $(SQLITE3_LIBS) $(CORE_LIBS)
 
 # --- The dashboard: curses lives here and only here; core and app never include ui/. ---
@@ -151,7 +153,7 @@ MODEL_TESTS = \
 	tests/test_lqr tests/test_quality tests/test_driver \
 	tests/test_session tests/test_ui tests/test_savefile tests/test_history \
 	tests/test_user_controller tests/test_property tests/test_fixed tests/test_solve \
-	tests/test_app_records tests/test_scenario \
+	tests/test_app_records tests/test_scenario tests/test_figure \
 	tests/test_kinds
 # tests/lqr_segment_ref: an independent simulation that controllers_cli.sh
 # holds `evsim lqr --segment` against (a helper, not a test of its own).
@@ -217,6 +219,9 @@ tests_test_fixed_LDADD = $(APP_TEST_LIBS)
 tests_test_app_records_SOURCES = tests/test_app_records.c tests/ensure.h
 tests_test_app_records_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_app_records_LDADD = $(APP_TEST_LIBS)
+tests_test_figure_SOURCES = tests/test_figure.c tests/ensure.h
+tests_test_figure_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_figure_LDADD = $(APP_TEST_LIBS)
 tests_test_scenario_SOURCES = tests/test_scenario.c tests/ensure.h tests/fixtures.c tests/fixtures.h
 tests_test_scenario_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_scenario_LDADD = $(APP_TEST_LIBS)
