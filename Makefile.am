@@ -94,6 +94,7 @@ src_app_libevsimapp_a_SOURCES = \
 	src/app/scenario.c src/app/scenario.h \
 	src/app/batch.c src/app/batch.h \
 	src/app/sweep.c src/app/sweep.h \
+	src/app/sweep_join.c src/app/sweep_join.h \
 	src/app/heatmap.c src/app/heatmap.h \
 	src/app/svg.c src/app/svg.h \
 	src/app/drive_figure.c src/app/drive_figure.h
@@ -132,7 +133,7 @@ evsim_SOURCES = \
 	src/cmd/say.c src/cmd/say.h src/cmd/parse.c src/cmd/parse.h \
 	src/cmd/output.c src/cmd/output.h src/cmd/dash_options.c src/cmd/dash_options.h \
 	src/cmd/cmd_check.c src/cmd/cmd_run.c src/cmd/cmd_design.c src/cmd/cmd_lqr.c \
-	src/cmd/cmd_compare.c src/cmd/cmd_history.c src/cmd/cmd_sweep.c \
+	src/cmd/cmd_compare.c src/cmd/cmd_history.c src/cmd/cmd_sweep.c src/cmd/cmd_sweep_join.c \
 	src/cmd/cmd_drive.c src/cmd/cmd_replay.c
 evsim_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_LIBS)
 
@@ -341,7 +342,7 @@ SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/
 	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh \
 	tests/dashboard_signals.sh tests/dashboard_watch.sh tests/dashboard_widths.sh tests/saved_drives.sh tests/user_controllers.sh \
 	tests/history_faults.sh tests/hostile_inputs.sh tests/readme.sh tests/sweep.sh \
-	tests/standalone.sh tests/layers.sh
+	tests/standalone.sh tests/layers.sh tests/sweep_shards.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

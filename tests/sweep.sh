@@ -273,21 +273,4 @@ after=$("$EVSIM" history --json | grep -o '"kind": "sweep"' | wc -l)
 ok $? "sweep's own options keep the sweep in the history, --no-history alone keeps it out" \
     "$before, then $middle, then $after"
 
-# docs/sweep.md's join of shards' files, run as written: with a --vary
-# axis whose values sort otherwise as text (50, 100, 150), the joined file
-# is the whole sweep's, row for row.
-sed -n '/^and, when the array is done/,/^## /p' "$EVSIM_SRCDIR/docs/sweep.md" \
-    | sed -n 's/^    //p' >"$tmp/join.sh"
-mkdir "$tmp/join"
-for k in 1 2 3; do
-    "$EVSIM" sweep --motor-kw 8:10:1 --battery-kg 350 --vary vehicle.payload_kg=50:150:50 \
-        --shard "$k/3" --csv "$tmp/join/sweep-$k.csv" --no-history >/dev/null 2>&1
-done
-"$EVSIM" sweep --motor-kw 8:10:1 --battery-kg 350 --vary vehicle.payload_kg=50:150:50 \
-    --csv "$tmp/join/whole.csv" --no-history >/dev/null 2>&1
-(cd "$tmp/join" && sh "$tmp/join.sh")
-grep -q 'sort' "$tmp/join.sh" && cmp -s "$tmp/join/sweep.csv" "$tmp/join/whole.csv"
-ok $? "docs/sweep.md's join of the shards gives the whole sweep's rows, numeric on each axis" \
-    "$(cat "$tmp/join.sh")" "$(diff "$tmp/join/sweep.csv" "$tmp/join/whole.csv" | cut -c1-40)"
-
 done_testing

@@ -24,6 +24,12 @@ ok() {
     fi
 }
 
+# skip NAME REASON: a test that cannot run here, and why (TAP's SKIP).
+skip() {
+    tap_n=$((tap_n + 1))
+    echo "ok $tap_n - $1 # SKIP $2"
+}
+
 done_testing() {
     echo "1..$tap_n"
     rm -rf "$tap_data"

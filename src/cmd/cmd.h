@@ -25,6 +25,10 @@ extern const struct cmd_entry cmd_replay_entry;
 extern const struct cmd_entry cmd_history_entry;
 extern const struct cmd_entry cmd_sweep_entry;
 
+/* evsim sweep --join FILE...: the shards' CSV files joined (argv as the
+ * sweep command's). */
+int cmd_sweep_join_exec(int argc, char **argv);
+
 /* The dashboard on argv's deck and options (argv[0] is the command name):
  * evsim alone, or with a deck or options and no command. */
 int cmd_drive_exec(int argc, char **argv);

@@ -30,7 +30,7 @@
 #include "sim.h"
 #include "sweep.h"
 
-#define USAGE "[DECK] --motor-kw A:B:STEP --battery-kg A:B:STEP [OPTIONS]"
+#define USAGE "[DECK] --motor-kw A:B:STEP --battery-kg A:B:STEP [OPTIONS] | --join FILE..."
 #define MAX_VARY (SWEEP_MAX_AXES - 2)
 #define MAX_MAPS 16
 #define MAX_JOBS 256
@@ -633,6 +633,11 @@ static int cmd_sweep_exec(int argc, char **argv)
     const char *clash;
     int rc;
 
+    /* The shards' tables joined is the sweep's other form, with options of its own. */
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--join") == 0)
+            return cmd_sweep_join_exec(argc, argv);
+    }
     memset(&opts, 0, sizeof opts);
     memset(&sw, 0, sizeof sw);
     rc = parse_run("sweep", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
