@@ -158,7 +158,7 @@ MODEL_TESTS = \
 	tests/test_kinds
 # tests/lqr_segment_ref: an independent simulation that controllers_cli.sh
 # holds `evsim lqr --segment` against (a helper, not a test of its own).
-check_PROGRAMS = $(MODEL_TESTS) tests/lqr_segment_ref
+check_PROGRAMS = $(MODEL_TESTS) tests/lqr_segment_ref tests/bench
 tests_lqr_segment_ref_SOURCES = tests/lqr_segment_ref.c
 TEST_CPPFLAGS = $(AM_CPPFLAGS) $(APP_INC) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
 TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
@@ -315,12 +315,11 @@ endif
 clean-local:
 	rm -rf tests/fuzz/corpus tests/fuzz/findings tests/fuzz/fuzz-*.log
 
-# The benchmark: `make bench` builds and runs it; its figures are printed, not asserted.
-EXTRA_PROGRAMS = tests/bench
+# The benchmark: `make bench` builds and runs it; its figures are printed, not asserted
+# (tests/bench_json.sh holds its --json output to one JSON object, not its figures).
 tests_bench_SOURCES = tests/bench.c
 tests_bench_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_bench_LDADD = $(CORE_LIBS)
-CLEANFILES += tests/bench
 bench: tests/bench$(EXEEXT) evsim$(EXEEXT)
 	EVSIM=./evsim$(EXEEXT) ./tests/bench$(EXEEXT)
 .PHONY: bench
@@ -329,7 +328,7 @@ bench: tests/bench$(EXEEXT) evsim$(EXEEXT)
 # and prints the resident memory each hour; it fails if the memory grows.
 # tools/valgrind.sh runs batch commands and a scripted dashboard session
 # under valgrind's memcheck.
-EXTRA_PROGRAMS += tests/soak
+EXTRA_PROGRAMS = tests/soak
 tests_soak_SOURCES = tests/soak.c
 tests_soak_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_soak_LDADD = $(APP_LIBS)
@@ -342,7 +341,7 @@ SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/
 	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh \
 	tests/dashboard_signals.sh tests/dashboard_watch.sh tests/dashboard_widths.sh tests/saved_drives.sh tests/user_controllers.sh \
 	tests/history_faults.sh tests/hostile_inputs.sh tests/readme.sh tests/sweep.sh \
-	tests/standalone.sh tests/layers.sh tests/sweep_shards.sh
+	tests/standalone.sh tests/layers.sh tests/sweep_shards.sh tests/bench_json.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

@@ -5,7 +5,8 @@
  * run (88 km/h until empty), a design run, a dashboard-rate drive (1/8 s
  * increments, forward-facing), and the peak resident memory.
  * `tests/bench --json [RUNS]` prints the headline figures as one JSON
- * object (medians, microseconds) after the table.  The sweep's rate is of
+ * object (medians, microseconds) on the standard output, alone, so that a
+ * JSON reader can take it; the table then goes to the standard error.  The sweep's rate is of
  * the whole `evsim sweep` process (./evsim, or $EVSIM), on every core.
  */
 #include <stdbool.h>
@@ -18,6 +19,9 @@
 #include <gsl/gsl_errno.h>
 
 #include "sim.h"
+
+/* Where the table goes: the standard output, or with --json the standard error. */
+static FILE *table;
 
 static double now_s(void)
 {
@@ -80,7 +84,7 @@ static double run_once(const struct sim_config *cfg, const struct sim_schedule *
 static double show(const char *what, double *t, int n)
 {
     qsort(t, (size_t)n, sizeof *t, cmp_double);
-    printf("%-46s median %9.1f us   p10 %9.1f   p90 %9.1f   (%d runs)\n", what, t[n / 2] * 1e6,
+    fprintf(table, "%-46s median %9.1f us   p10 %9.1f   p90 %9.1f   (%d runs)\n", what, t[n / 2] * 1e6,
            t[n / 10] * 1e6, t[n * 9 / 10] * 1e6, n);
     return t[n / 2] * 1e6;
 }
@@ -195,7 +199,7 @@ static double sweep_rate(void)
         t0 = now_s() - t0;
         best = 231.0 / t0 > best ? 231.0 / t0 : best;
     }
-    printf("%-46s best of 3 %8.0f designs/s (231 designs)\n", "evsim sweep, whole process",
+    fprintf(table, "%-46s best of 3 %8.0f designs/s (231 designs)\n", "evsim sweep, whole process",
            best);
     return best;
 }
@@ -223,7 +227,8 @@ int main(int argc, char **argv)
         if (sim_schedule_make(&cruise.schedule, SIM_COMPAT_DEFAULT, &cruise_s, &d) != SIM_OK)
             return 1;
     }
-    printf("evsim benchmark (%s)\n", n == 400 ? "default run counts" : "custom run counts");
+    table = json ? stderr : stdout;
+    fprintf(table, "evsim benchmark (%s)\n", n == 400 ? "default run counts" : "custom run counts");
     if (n < 1) {
         fprintf(stderr, "usage: bench [--json] [RUNS]\n");
         return 2;
@@ -262,13 +267,13 @@ int main(int argc, char **argv)
             if (now_s() - t0 < best)
                 best = now_s() - t0;
         }
-        printf("%-46s best of 5 %8.1f ms   (%.0f kW, %.0f kg)\n",
+        fprintf(table, "%-46s best of 5 %8.1f ms   (%.0f kW, %.0f kg)\n",
                "design, electric testbed to 88 km/h range", best * 1e3, final.motor.rated_kw,
                final.battery.mass_kg);
     }
     sweep = sweep_rate();
     getrusage(RUSAGE_SELF, &ru);
-    printf("%-46s %9ld kB\n", "peak resident memory", ru.ru_maxrss);
+    fprintf(table, "%-46s %9ld kB\n", "peak resident memory", ru.ru_maxrss);
     if (json)
         printf("{\"fuds_backward_us\": %.1f, \"fuds_forward_us\": %.1f, \"quality_us\": %.1f, "
                "\"compat1983_us\": %.1f, \"sweep_designs_per_s\": %.0f, \"peak_rss_kb\": %ld}\n",
