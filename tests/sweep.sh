@@ -92,6 +92,8 @@ bad "a grid of 10000991 designs is more than 10000000 (10^7)" sweep --motor-kw 1
 bad "shard 4 is not one of the 3; expected K from 1 to 3" sweep $grid --shard 4/3
 bad "shard 0 is not one of the 3" sweep $grid --shard 0/3
 bad "expected K/N" sweep $grid --shard 2
+bad "a sweep needs an axis: --motor-kw A:B:STEP, --battery-kg A:B:STEP or --vary" sweep
+bad "a sweep needs an axis" sweep --jobs 2 --no-history
 bad "\[motor\] rated_powr_kw: unknown key; did you mean 'rated_power_kw'?" sweep \
     --vary motor.rated_powr_kw=4:6:1
 bad "\[motor\] rated_power_kw: 0 is out of range: expected 0.1 to 2000 kW" sweep --motor-kw 0:4:1
@@ -102,7 +104,9 @@ message() { sed -n 's/.*\(\[motor\] .*\)/\1/p' "$1"; }
 edit rated_power_kw "rated_power_kw = abc" "$tmp/bad-value.deck"
 "$EVSIM" run "$tmp/bad-value.deck" >"$tmp/deck-says" 2>&1
 for cmd in run sweep; do
-    "$EVSIM" $cmd --set motor.rated_power_kw=abc >"$tmp/set-says" 2>&1
+    axis=""
+    [ "$cmd" = sweep ] && axis="--battery-kg 300:400:100"
+    "$EVSIM" $cmd $axis --set motor.rated_power_kw=abc >"$tmp/set-says" 2>&1
     rc=$?
     [ "$rc" -eq 2 ] && [ -n "$(message "$tmp/deck-says")" ] \
         && [ "$(message "$tmp/set-says")" = "$(message "$tmp/deck-says")" ] \

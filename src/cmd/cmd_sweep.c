@@ -658,6 +658,10 @@ static int cmd_sweep_exec(int argc, char **argv)
         return usage_error("--plot draws the whole grid and --shard runs a part of it: plot "
                            "the joined shards' CSV (decks/sweep-map.gp), or sweep without "
                            "--shard");
+    /* A grid of one design is a run, and a sweep without an axis is a mistake. */
+    if (own.motor == NULL && own.battery == NULL && own.nvary == 0)
+        return usage_error("a sweep needs an axis: --motor-kw A:B:STEP, --battery-kg A:B:STEP "
+                           "or --vary SECTION.KEY=A:B:STEP (one design is 'evsim run')");
     if (opts.driver.cls != NULL && opts.driver.cls->arg != NULL)
         return usage_error("a sweep runs the built-in drivers; a controller of your own drives "
                            "one run at a time (evsim run --controller)");
