@@ -95,6 +95,7 @@ src_app_libevsimapp_a_SOURCES = \
 	src/app/batch.c src/app/batch.h \
 	src/app/sweep.c src/app/sweep.h \
 	src/app/sweep_join.c src/app/sweep_join.h \
+	src/app/colormap.c src/app/colormap.h \
 	src/app/heatmap.c src/app/heatmap.h \
 	src/app/svg.c src/app/svg.h \
 	src/app/drive_figure.c src/app/drive_figure.h

@@ -165,6 +165,44 @@ rc=$?
 ok $? "--plot draws a labelled heat map with its scale, in plain characters off a terminal" \
     "status $rc" "$(cat "$tmp/map")"
 bad "--plot end: expected a figure of the summary" sweep $grid --plot end
+grep '^ *+[-+]*$' "$tmp/map" >"$tmp/x-axis"
+[ "$(wc -l <"$tmp/x-axis")" -eq 1 ] && grep -q '^ *+-' "$tmp/x-axis" && ! grep -q '++' "$tmp/x-axis"
+ok $? "the map's x axis starts at its corner, no '++'" "$(cat "$tmp/x-axis")"
+
+# On a terminal, the map is in viridis: its scale's colours (xterm-256
+# entries, read back from the escapes) rise in lightness step by step, as a
+# rainbow's do not, and the text on each is black or white, whichever reads.
+if command -v script >/dev/null 2>&1; then
+    script -qec "\"$EVSIM\" sweep $grid --plot endurance_min --no-history" "$tmp/colour-map" \
+        >/dev/null 2>&1 </dev/null
+    sed -n '/^scale/,$p' "$tmp/colour-map" | grep -o '\[[0-9]*;48;5;[0-9]*m' >"$tmp/legend"
+    python3 - "$tmp/legend" <<'PY'
+import re, sys
+cube = [0, 95, 135, 175, 215, 255]
+def rgb(n):
+    if n >= 232:
+        v = 8 + 10 * (n - 232)
+        return (v, v, v)
+    n -= 16
+    return (cube[n // 36], cube[n // 6 % 6], cube[n % 6])
+def lum(c):
+    lin = [x / 255 / 12.92 if x / 255 <= 0.03928 else ((x / 255 + 0.055) / 1.055) ** 2.4 for x in c]
+    return 0.2126 * lin[0] + 0.7152 * lin[1] + 0.0722 * lin[2]
+cells = [tuple(map(int, m)) for m in re.findall(r"\[(\d+);48;5;(\d+)m", open(sys.argv[1]).read())]
+assert len(cells) == 10, cells
+ls = [lum(rgb(bg)) for _, bg in cells]
+assert all(a <= b for a, b in zip(ls, ls[1:])) and ls[0] < ls[-1] and len(set(ls)) >= 8, ls
+for fg, bg in cells:
+    l = lum(rgb(bg))
+    text = 1.0 if fg == 97 else 0.0
+    ratio = (max(l, text) + 0.05) / (min(l, text) + 0.05)
+    assert ratio >= 4.5, (fg, bg, ratio)
+PY
+    ok $? "on a terminal the scale is viridis: lighter step by step, its text readable on it" \
+        "$(cat "$tmp/legend" | tr '\n' ' ')"
+else
+    ok 0 "# SKIP no script(1) for a terminal"
+fi
 
 # --json with --csv FILE: the rows cannot go to both, and the file must not
 # be silently left unwritten.

@@ -1,8 +1,11 @@
 /* test_figure.c - the SVG writer and the drive's figure: escaped text,
  * axis ticks worked by hand, a planted excursion from the band found and
  * marked once, who drove in its stretches, and a line that never has
- * more than two points a pixel column however long the drive. */
+ * more than two points a pixel column however long the drive; and the
+ * colour map: viridis' ends, its lightness rising all the way, its
+ * nearest terminal colours and the text that reads on it. */
 #include "ensure.h"
+#include "colormap.h"
 #include "drive_figure.h"
 #include "sim.h"
 #include "svg.h"
@@ -177,6 +180,69 @@ static void an_empty_drive_is_a_figure(void **state)
     drive_figure_free(fig);
 }
 
+static void viridis_rises_in_lightness(void **state)
+{
+    double rgb[3], prev = -1.0;
+    char hex[8];
+
+    (void)state;
+    colormap_viridis(0.0, rgb);
+    colormap_hex(rgb, hex);
+    assert_string_equal(hex, "#440154");
+    colormap_viridis(1.0, rgb);
+    colormap_hex(rgb, hex);
+    assert_string_equal(hex, "#fde725");
+    colormap_viridis(2.0, rgb);          /* clamped */
+    colormap_hex(rgb, hex);
+    assert_string_equal(hex, "#fde725");
+    colormap_viridis(0.5, rgb);
+    colormap_hex(rgb, hex);
+    assert_string_equal(hex, "#21908c");
+    /* Perceptually ordered: each step lighter than the one before, as a
+     * rainbow's are not (its yellow is lighter than its red). */
+    for (int i = 0; i <= 100; i++) {
+        double l;
+
+        colormap_viridis(i / 100.0, rgb);
+        l = colormap_luminance(rgb);
+        assert_true(l > prev);
+        prev = l;
+    }
+}
+
+static void terminal_colours_and_text(void **state)
+{
+    const double black[3] = { 0, 0, 0 }, white[3] = { 1, 1, 1 };
+    const double cube[3] = { 95 / 255.0, 135 / 255.0, 1.0 };   /* 16 + 36*1 + 6*2 + 5 */
+    const double grey[3] = { 0.5, 0.5, 0.5 };                     /* 128: grey 232 + 12 */
+    double rgb[3];
+
+    (void)state;
+    assert_int_equal(colormap_xterm256(black), 16);
+    assert_int_equal(colormap_xterm256(white), 231);
+    assert_int_equal(colormap_xterm256(cube), 16 + 36 + 12 + 5);
+    assert_int_equal(colormap_xterm256(grey), 244);
+    ENSURE_NEAR(colormap_luminance(white), 1.0, 1e-12);
+    ENSURE_NEAR(colormap_luminance(black), 0.0, 1e-12);
+    /* The terminal's ramp keeps the map's order, step by step. */
+    {
+        int entries[10];
+        double prev = -1.0, e[3];
+
+        colormap_xterm256_ramp(10, entries);
+        for (int k = 0; k < 10; k++) {
+            colormap_xterm_rgb(entries[k], e);
+            assert_true(colormap_luminance(e) > prev);
+            prev = colormap_luminance(e);
+        }
+    }
+    /* White on viridis' dark purple, black on its yellow. */
+    colormap_viridis(0.0, rgb);
+    assert_true(colormap_white_text(rgb));
+    colormap_viridis(1.0, rgb);
+    assert_false(colormap_white_text(rgb));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -185,6 +251,8 @@ int main(void)
         cmocka_unit_test(an_excursion_is_marked_once),
         cmocka_unit_test(a_long_drive_stays_small),
         cmocka_unit_test(an_empty_drive_is_a_figure),
+        cmocka_unit_test(viridis_rises_in_lightness),
+        cmocka_unit_test(terminal_colours_and_text),
     };
 
     return RUN_TESTS(tests);

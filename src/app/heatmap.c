@@ -3,15 +3,15 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "colormap.h"
 #include "heatmap.h"
 
 #define LEVELS 10
 #define MAX_CELLS 512
 
-/* From low to high; a blank is a cell with no figure. */
+/* From low to high; a blank is a cell with no figure.  The characters
+ * alone read as a ramp, so that the map reads without colour too. */
 static const char ramp[LEVELS + 1] = ".:-=+*#%@$";
-/* xterm-256 colours from blue through green and yellow to red. */
-static const int colour[LEVELS] = { 21, 33, 45, 49, 46, 118, 190, 220, 208, 196 };
 
 /* The grid index shown in cell i of n over an axis of count values: even
  * steps, the first and last values kept. */
@@ -27,19 +27,29 @@ static int level(double v, double lo, double hi)
     return k < 0 ? 0 : k >= LEVELS ? LEVELS - 1 : k;
 }
 
-static void cell(FILE *f, int k, bool color)
+/* Step k's cell: its character, on a colour terminal on viridis at the
+ * step's middle (xterm's entries, each lighter than the step's before), in
+ * black or white, whichever reads on it. */
+static void cell(FILE *f, int k, const int *entries)
 {
-    if (k < 0)
+    double rgb[3];
+
+    if (k < 0) {
         fputc(' ', f);
-    else if (color)
-        fprintf(f, "\033[30;48;5;%dm%c\033[0m", colour[k], ramp[k]);
-    else
+    } else if (entries != NULL) {
+        colormap_xterm_rgb(entries[k], rgb);
+        fprintf(f, "\033[%d;48;5;%dm%c\033[0m", colormap_white_text(rgb) ? 97 : 30,
+                entries[k], ramp[k]);
+    } else {
         fputc(ramp[k], f);
+    }
 }
 
 void heatmap_print(FILE *f, const struct heatmap *h)
 {
     char label[32], ylab[MAX_CELLS][16];
+    int ramp_colours[LEVELS];
+    const int *colours = h->color ? ramp_colours : NULL;
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     int lw = (int)strlen(h->y_name), cols, rows, cw;
 
@@ -49,6 +59,7 @@ void heatmap_print(FILE *f, const struct heatmap *h)
             hi = fmax(hi, h->z[i]);
         }
     }
+    colormap_xterm256_ramp(LEVELS, ramp_colours);
     fprintf(f, "%s\n", h->title);
     if (!(lo <= hi)) {
         fprintf(f, "(no design has this figure)\n");
@@ -79,7 +90,7 @@ void heatmap_print(FILE *f, const struct heatmap *h)
             double v = h->z[sample(c, cols, h->nx) * h->ny + iy];
 
             for (int k = 0; k < cw; k++)
-                cell(f, isfinite(v) ? level(v, lo, hi) : -1, h->color);
+                cell(f, isfinite(v) ? level(v, lo, hi) : -1, colours);
         }
         fputc('\n', f);
     }
@@ -108,7 +119,9 @@ void heatmap_print(FILE *f, const struct heatmap *h)
             else if (at < used || at + n + 3 > last_at)
                 continue;
             memcpy(line + at, label, (size_t)n);
-            ticks[c * cw] = '+';
+            /* The first column's tick is the axes' corner. */
+            if (c > 0)
+                ticks[c * cw] = '+';
             used = at + n + 3;
         }
         line[used - 3] = '\0';
@@ -121,11 +134,11 @@ void heatmap_print(FILE *f, const struct heatmap *h)
     fprintf(f, "\nscale (%d steps of %.6g):\n", LEVELS, (hi - lo) / LEVELS);
     for (int k = 0; k < LEVELS; k++) {
         fputs("  ", f);
-        cell(f, k, h->color);
+        cell(f, k, colours);
         fprintf(f, " %.6g to %.6g\n", lo + (hi - lo) * k / LEVELS,
                 lo + (hi - lo) * (k + 1) / LEVELS);
     }
     fputs("  ", f);
-    cell(f, -1, false);
+    cell(f, -1, NULL);
     fputs(" no figure\n", f);
 }
