@@ -95,6 +95,7 @@ src_app_libevsimapp_a_SOURCES = \
 	src/app/batch.c src/app/batch.h \
 	src/app/sweep.c src/app/sweep.h \
 	src/app/sweep_join.c src/app/sweep_join.h \
+	src/app/sweep_judge.c src/app/sweep_judge.h \
 	src/app/colormap.c src/app/colormap.h \
 	src/app/heatmap.c src/app/heatmap.h \
 	src/app/svg.c src/app/svg.h \
@@ -342,7 +343,8 @@ SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/
 	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh \
 	tests/dashboard_signals.sh tests/dashboard_watch.sh tests/dashboard_widths.sh tests/saved_drives.sh tests/user_controllers.sh \
 	tests/history_faults.sh tests/hostile_inputs.sh tests/readme.sh tests/sweep.sh \
-	tests/standalone.sh tests/layers.sh tests/sweep_shards.sh tests/bench_json.sh
+	tests/standalone.sh tests/layers.sh tests/sweep_shards.sh tests/bench_json.sh \
+	tests/sweep_judge.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

@@ -30,18 +30,20 @@ static int level(double v, double lo, double hi)
 /* Step k's cell: its character, on a colour terminal on viridis at the
  * step's middle (xterm's entries, each lighter than the step's before), in
  * black or white, whichever reads on it. */
-static void cell(FILE *f, int k, const int *entries)
+static void cell(FILE *f, int k, const int *entries, char mark)
 {
+    char c = mark != 0 ? mark : k >= 0 ? ramp[k] : ' ';
     double rgb[3];
 
-    if (k < 0) {
-        fputc(' ', f);
+    /* A design that fails is hatched, not coloured: it is out of the running. */
+    if (k < 0 || mark == HEATMAP_FAILS) {
+        fputc(k < 0 && mark == 0 ? ' ' : c, f);
     } else if (entries != NULL) {
         colormap_xterm_rgb(entries[k], rgb);
-        fprintf(f, "\033[%d;48;5;%dm%c\033[0m", colormap_white_text(rgb) ? 97 : 30,
-                entries[k], ramp[k]);
+        fprintf(f, "\033[%d%s;48;5;%dm%c\033[0m", colormap_white_text(rgb) ? 97 : 30,
+                mark != 0 ? ";1" : "", entries[k], c);
     } else {
-        fputc(ramp[k], f);
+        fputc(c, f);
     }
 }
 
@@ -87,10 +89,12 @@ void heatmap_print(FILE *f, const struct heatmap *h)
 
         fprintf(f, "%*s |", lw, named ? ylab[r] : "");
         for (int c = 0; c < cols; c++) {
-            double v = h->z[sample(c, cols, h->nx) * h->ny + iy];
+            long at = (long)sample(c, cols, h->nx) * h->ny + iy;
+            double v = h->z[at];
+            char m = h->mark != NULL ? h->mark[at] : 0;
 
             for (int k = 0; k < cw; k++)
-                cell(f, isfinite(v) ? level(v, lo, hi) : -1, colours);
+                cell(f, isfinite(v) ? level(v, lo, hi) : -1, colours, m);
         }
         fputc('\n', f);
     }
@@ -134,11 +138,15 @@ void heatmap_print(FILE *f, const struct heatmap *h)
     fprintf(f, "\nscale (%d steps of %.6g):\n", LEVELS, (hi - lo) / LEVELS);
     for (int k = 0; k < LEVELS; k++) {
         fputs("  ", f);
-        cell(f, k, colours);
+        cell(f, k, colours, 0);
         fprintf(f, " %.6g to %.6g\n", lo + (hi - lo) * k / LEVELS,
                 lo + (hi - lo) * (k + 1) / LEVELS);
     }
     fputs("  ", f);
-    cell(f, -1, NULL);
+    cell(f, -1, NULL, 0);
     fputs(" no figure\n", f);
+    if (h->mark != NULL) {
+        fprintf(f, "  %c fails a requirement\n  %c one of the Pareto set\n  %c the best\n",
+                HEATMAP_FAILS, HEATMAP_PARETO, HEATMAP_BEST);
+    }
 }

@@ -29,6 +29,7 @@
 #include "setup.h"
 #include "sim.h"
 #include "sweep.h"
+#include "sweep_judge.h"
 
 #define USAGE "[DECK] --motor-kw A:B:STEP --battery-kg A:B:STEP [OPTIONS] | --join FILE..."
 #define MAX_VARY (SWEEP_MAX_AXES - 2)
@@ -50,10 +51,13 @@ struct sweep_own {
     int jobs;                            /* 0: every online CPU */
     int shard_k, shard_n;
     const char *plot;
+    const char *require[JUDGE_MAX_REQUIRE];
+    int nreq;
+    const char *pareto;
 };
 
 enum sweep_opt { OPT_MOTOR, OPT_BATTERY, OPT_VARY, OPT_CSV, OPT_JSON, OPT_JOBS, OPT_SHARD,
-                 OPT_PLOT, OPT_NO_HISTORY };
+                 OPT_PLOT, OPT_REQUIRE, OPT_PARETO, OPT_NO_HISTORY };
 
 static const struct option_def sweep_options[] = {
     { "motor-kw", "A:B:STEP", "motor ratings from A to B kW, each rescaled by Eq 38-39",
@@ -71,6 +75,10 @@ static const struct option_def sweep_options[] = {
       NULL },
     { "plot", "KEY", "a heat map of a figure (range_km, endurance_min, ...) over motor x battery",
       OPT_PLOT, NULL },
+    { "require", "EXPR", "a design must meet FIGURE<=V, >=, < or > (repeatable: all of them)",
+      OPT_REQUIRE, NULL },
+    { "pareto", "A,B", "the designs no other beats on two figures ('-B': B made small)",
+      OPT_PARETO, NULL },
     { "no-history", NULL, "do not keep the sweep in the history", OPT_NO_HISTORY, NULL },
     { NULL, NULL, NULL, 0, NULL },
 };
@@ -135,6 +143,16 @@ static int take_own(void *ctx, int id, const char *value, struct fail *why)
     }
     case OPT_PLOT:
         own->plot = value;
+        return 0;
+    case OPT_REQUIRE:
+        if (own->nreq >= JUDGE_MAX_REQUIRE) {
+            return fail_add(why, EXIT_BAD_INPUT, "", "--require %s: at most %d requirements",
+                            value, JUDGE_MAX_REQUIRE);
+        }
+        own->require[own->nreq++] = value;
+        return 0;
+    case OPT_PARETO:
+        own->pareto = value;
         return 0;
     case OPT_NO_HISTORY:
         own->keep = false;
@@ -269,6 +287,9 @@ struct emit {
     int nfig;                            /* the header's figures: a failed row's empty fields */
     int plot;                            /* the figure's index in a row, or -1 */
     double *z;                           /* [map][motor][battery] */
+    char *mark;                          /* as z: what the map marks a design as, or NULL */
+    struct sweep_judge *judge;           /* requirements, the Pareto set, the best */
+    bool judge_failed;                   /* out of memory for the Pareto set */
     long long count;
     struct timespec start, last;
     bool progress, shown;
@@ -297,19 +318,25 @@ static void csv_text(FILE *f, const char *s)
 }
 
 static void put_csv_header(FILE *f, const struct sweep *sw, const struct report_figure *fig,
-                           int nfig)
+                           int nfig, bool judged)
 {
     for (int a = 0; a < sw->naxes; a++)
         fprintf(f, "%s,", sw->axes[a].name);
     fputs("status,why", f);
     for (int i = 0; i < nfig; i++)
         fprintf(f, ",%s", fig[i].key);
+    /* With requirements, whether each design meets them, and which it fails. */
+    if (judged)
+        fputs(",meets,fails", f);
     fputs("\r\n", f);
 }
 
-static void put_row(const struct emit *e, const struct sweep_row *row)
+/* A row, and with requirements whether it meets them and those it fails. */
+static void put_row(const struct emit *e, const struct sweep_row *row, bool meets,
+                    unsigned failed)
 {
-    char v[40];
+    bool judged = e->judge->nreq > 0;
+    char v[40], fails[JUDGE_MAX_REQUIRE * 130];
 
     if (e->json) {
         struct json j;
@@ -325,6 +352,15 @@ static void put_row(const struct emit *e, const struct sweep_row *row)
             report_json_figures(&j, row->fig, row->nfig);
         else
             json_string(&j, "why", row->why);
+        if (judged) {
+            json_string(&j, "meets", meets ? "yes" : "no");
+            json_array(&j, "fails");
+            for (int i = 0; i < e->judge->nreq; i++) {
+                if (failed & (1u << i))
+                    json_string(&j, NULL, e->judge->req[i].text);
+            }
+            json_end_array(&j);
+        }
         json_end_object(&j);
         fputc('\n', e->out);
         return;
@@ -346,26 +382,38 @@ static void put_row(const struct emit *e, const struct sweep_row *row)
         else if (isfinite(row->fig[i].v))
             fprintf(e->out, REPORT_NUMBER_FORMAT, row->fig[i].v);
     }
+    if (judged) {
+        judge_fails_text(e->judge, failed, fails, sizeof fails);
+        fputs(meets ? ",yes," : ",no,", e->out);
+        csv_text(e->out, fails);
+    }
     fputs("\r\n", e->out);
+}
+
+/* Where design `index` is in the maps' arrays: [map][motor][battery]. */
+static long long map_cell(const struct sweep *sw, long long index)
+{
+    long long nm = sw->axes[0].n, nb = sw->axes[1].n, per = sw->total / (nm * nb);
+
+    return (index % per * nm + index / (sw->total / nm)) * nb + index / per % nb;
 }
 
 static void each_row(void *ctx, const struct sweep_row *row)
 {
     struct emit *e = ctx;
+    bool meets;
+    unsigned failed;
 
+    if (judge_row(e->judge, row, &meets, &failed) != 0)
+        e->judge_failed = true;
     if (e->out != NULL)
-        put_row(e, row);
+        put_row(e, row, meets, failed);
     if (row->rc != 0)
         e->failed++;
-    if (e->z != NULL && row->rc == 0) {
-        const struct sweep *sw = e->sw;
-        long long nm = sw->axes[0].n, nb = sw->axes[1].n;
-        long long map = row->index % (sw->total / (nm * nb));
-        long long ib = row->index / (sw->total / (nm * nb)) % nb;
-        long long im = row->index / (sw->total / nm);
-
-        e->z[(map * nm + im) * nb + ib] = row->fig[e->plot].v;
-    }
+    if (e->z != NULL && row->rc == 0)
+        e->z[map_cell(e->sw, row->index)] = row->fig[e->plot].v;
+    if (e->mark != NULL && row->rc == 0 && !meets)
+        e->mark[map_cell(e->sw, row->index)] = HEATMAP_FAILS;
 }
 
 /* How far the sweep has come, from the designs run (the rows come a chunk
@@ -438,6 +486,7 @@ static void print_maps(const struct sweep *sw, const struct emit *e, const char 
         }
         h.title = title;
         h.z = e->z + m * nm * nb;
+        h.mark = e->mark != NULL ? e->mark + m * nm * nb : NULL;
         if (m > 0)
             fputc('\n', stdout);
         heatmap_print(stdout, &h);
@@ -529,17 +578,147 @@ static int make_grid(struct sweep *sw, const struct sweep_own *own, const struct
     return 0;
 }
 
+/* n with a comma between each three digits: 10,605. */
+static void count_text(long long n, char *buf, size_t size)
+{
+    char digits[32];
+    int len = snprintf(digits, sizeof digits, "%lld", n), used = 0;
+
+    for (int i = 0; i < len && used + 2 < (int)size; i++) {
+        if (i > 0 && digits[i - 1] != '-' && (len - i) % 3 == 0)
+            buf[used++] = ',';
+        buf[used++] = digits[i];
+    }
+    buf[used] = '\0';
+}
+
+/* A design by its axes' values: "14 kW, 520 kg, vehicle.payload_kg 100". */
+static void design_text(const struct sweep *sw, const double *values, char *buf, size_t size)
+{
+    size_t used = 0;
+
+    buf[0] = '\0';
+    for (int a = 0; a < sw->naxes && used < size; a++) {
+        char v[40];
+
+        sweep_number_text(values[a], v, sizeof v);
+        used += (size_t)snprintf(buf + used, size - used, "%s%s%s%s", a == 0 ? "" : ", ",
+                                 a == sw->motor_axis || a == sw->battery_axis ? "" : sw->axes[a].name,
+                                 a == sw->motor_axis || a == sw->battery_axis ? "" : " ", v);
+        if (a == sw->motor_axis || a == sw->battery_axis)
+            used += (size_t)snprintf(buf + used, size - used, " %s",
+                                     a == sw->motor_axis ? "kW" : "kg");
+    }
+}
+
+/* A figure's value with the unit its name ends in: "96.2 km", "3.1 km/h". */
+static void figure_text(const char *key, double v, char *buf, size_t size)
+{
+    static const struct {
+        const char *suffix, *unit;
+    } units[] = { { "_per_km", "$/km" }, { "_kmh", "km/h" }, { "_km", "km" }, { "_min", "min" },
+                  { "_kwh", "kWh" },     { "_pct", "%" },    { "_s", "s" },   { "_l", "L" } };
+    size_t klen = strlen(key);
+
+    for (size_t i = 0; i < sizeof units / sizeof units[0]; i++) {
+        size_t n = strlen(units[i].suffix);
+
+        if (klen > n && strcmp(key + klen - n, units[i].suffix) == 0) {
+            snprintf(buf, size, "%.4g %s", v, units[i].unit);
+            return;
+        }
+    }
+    snprintf(buf, size, "%s %.4g", key, v);
+}
+
+/* The Pareto set, a line a design, in order. */
+static void print_pareto(FILE *f, const struct sweep *sw, struct sweep_judge *j)
+{
+    const struct objective *p = j->pareto;
+    char design[400], a[64], b[64];
+
+    judge_front_sorted(j);
+    fprintf(f, "pareto: %zu design%s that no other beats on both %s (%s) and %s (%s)%s:\n",
+            j->nfront, j->nfront == 1 ? "" : "s", p[0].key, p[0].sign > 0 ? "more" : "less",
+            p[1].key, p[1].sign > 0 ? "more" : "less",
+            j->nreq > 0 ? ", of those that meet the requirements" : "");
+    for (size_t i = 0; i < j->nfront; i++) {
+        design_text(sw, j->front[i].values, design, sizeof design);
+        figure_text(p[0].key, j->front[i].a * p[0].sign, a, sizeof a);
+        figure_text(p[1].key, j->front[i].b * p[1].sign, b, sizeof b);
+        fprintf(f, "  %s: %s, %s\n", design, a, b);
+    }
+}
+
+/* The answer in a line: the best design of those that meet the
+ * requirements, how many do; or that none does, and what failed most. */
+static void print_answer(FILE *f, const struct sweep *sw, struct sweep_judge *j, long long count)
+{
+    char design[400], value[64], met[32], all[32], most[32];
+
+    count_text(j->met, met, sizeof met);
+    count_text(count, all, sizeof all);
+    if (j->nreq > 0 && j->met == 0) {
+        int worst = judge_most_failed(j);
+
+        if (worst < 0) {
+            fprintf(f, "best: none: no design of %s ran\n", all);
+            return;
+        }
+        count_text(j->failed_by[worst], most, sizeof most);
+        fprintf(f, "best: none: no design of %s meets the %d requirement%s; %s failed most (%s "
+                   "of %s)\n",
+                all, j->nreq, j->nreq == 1 ? "" : "s", j->req[worst].text, most, all);
+        return;
+    }
+    if (!j->has_best) {
+        if (j->nreq > 0)
+            fprintf(f, "%s of %s designs meet the %d requirement%s\n", met, all, j->nreq,
+                    j->nreq == 1 ? "" : "s");
+        return;
+    }
+    design_text(sw, j->best.values, design, sizeof design);
+    figure_text(j->best_by.key, j->best.a * j->best_by.sign, value, sizeof value);
+    if (j->nreq > 0)
+        fprintf(f, "best: %s: %s, meets %d of %d (%s of %s do)\n", design, value, j->nreq,
+                j->nreq, met, all);
+    else
+        fprintf(f, "best: %s: %s (%s the %s of %s designs)\n", design, value,
+                j->best_by.sign > 0 ? "the most" : "the least", j->best_by.key, all);
+}
+
+/* The map's marks of the Pareto set and the best, once the rows are in. */
+static void mark_front(const struct emit *e)
+{
+    const struct sweep_judge *j = e->judge;
+
+    for (size_t i = 0; i < j->nfront; i++)
+        e->mark[map_cell(e->sw, j->front[i].index)] = HEATMAP_PARETO;
+    if (j->has_best)
+        e->mark[map_cell(e->sw, j->best.index)] = HEATMAP_BEST;
+}
+
 /* Everything checked, the grid made: run it and print. */
-static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run_setup *setup)
+static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run_setup *setup,
+                       struct sweep_judge *judge)
 {
     struct report_figure names[REPORT_MAX_FIGURES];
     int nfig = figure_names(&setup->deck.cfg, names);
     struct emit e = { .sw = sw, .plot = -1, .count = sweep_shard_count(sw),
-                      .json = own->json, .nfig = nfig };
+                      .json = own->json, .nfig = nfig, .judge = judge };
     struct savefile save;
     struct fail fail;
     const char *why;
+    bool answer;
     int rc;
+
+    fail_clear(&fail);
+    for (int i = 0; i < own->nreq; i++) {
+        if (judge_require(judge, own->require[i], names, nfig, &fail) != 0)
+            return say_fail(&fail);
+    }
+    if (own->pareto != NULL && judge_pareto(judge, own->pareto, names, nfig, &fail) != 0)
+        return say_fail(&fail);
 
     if (own->plot != NULL) {
         long long maps = sw->total / (sw->axes[0].n * sw->axes[1].n);
@@ -569,6 +748,19 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
         }
         for (long long i = 0; i < sw->total; i++)
             e.z[i] = (double)NAN;
+        judge_best_by(judge, own->plot, e.plot, judge_better(own->plot));
+    }
+    /* Best on the map's figure if it has a better way, else on the Pareto set's first. */
+    if (!judge->has_best_by && judge->has_pareto)
+        judge_best_by(judge, judge->pareto[0].key, judge->pareto[0].fig, judge->pareto[0].sign);
+    answer = judge->nreq > 0 || judge->has_pareto || judge->has_best_by;
+    if (e.z != NULL && answer) {
+        e.mark = calloc((size_t)sw->total, 1);
+        if (e.mark == NULL) {
+            free(e.z);
+            say_error("out of memory for the heat map");
+            return 1;
+        }
     }
     /* The rows go to the standard output unless a file or the map takes it. */
     if (own->json || (own->csv != NULL && strcmp(own->csv, "-") == 0)
@@ -583,7 +775,7 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
         e.out = save.f;
     }
     if (e.out != NULL && !e.json)
-        put_csv_header(e.out, sw, names, nfig);
+        put_csv_header(e.out, sw, names, nfig, judge->nreq > 0);
     /* Each design's run allocates its traces afresh, blocks above glibc's
      * mmap threshold: mapped, faulted in page by page and unmapped again,
      * design after design, a third of a sweep's time went to the kernel.
@@ -608,12 +800,24 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
             rc = 1;
         }
     }
+    if (rc == 0 && e.judge_failed) {
+        say_error("out of memory for the Pareto set");
+        rc = 1;
+    }
+    if (rc == 0 && e.mark != NULL)
+        mark_front(&e);
     if (rc == 0 && e.z != NULL)
         print_maps(sw, &e, own->plot, setup->deck.name);
     if (rc == 0 && e.failed > 0)
         say_error("sweep: %d of %lld designs did not run; their rows say why", e.failed,
                   e.count);
+    /* The answer goes where the rows do not: after the map, or beside them. */
+    if (rc == 0 && judge->has_pareto)
+        print_pareto(e.out == stdout ? stderr : stdout, sw, judge);
+    if (rc == 0 && answer)
+        print_answer(e.out == stdout ? stderr : stdout, sw, judge, e.count);
     free(e.z);
+    free(e.mark);
     return rc;
 }
 
@@ -693,7 +897,11 @@ static int cmd_sweep_exec(int argc, char **argv)
         sw.jobs = own.jobs > 0 ? own.jobs : online > 0 ? (int)(online < MAX_JOBS ? online
                                                                                  : MAX_JOBS)
                                                        : 1;
-        rc = sweep_print(&sw, &own, &setup);
+        struct sweep_judge judge;
+
+        judge_init(&judge);
+        rc = sweep_print(&sw, &own, &setup, &judge);
+        judge_free(&judge);
     }
     if (rc == 0 && own.keep)
         keep(&setup, &sw, &own);
