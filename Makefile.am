@@ -99,7 +99,8 @@ src_app_libevsimapp_a_SOURCES = \
 	src/app/colormap.c src/app/colormap.h \
 	src/app/heatmap.c src/app/heatmap.h \
 	src/app/svg.c src/app/svg.h \
-	src/app/drive_figure.c src/app/drive_figure.h
+	src/app/drive_figure.c src/app/drive_figure.h \
+	src/app/sweep_figure.c src/app/sweep_figure.h
 APP_LIBS = src/app/libevsimapp.a $(SQLITE3_LIBS) $(CORE_LIBS)
 
 # --- The dashboard: curses lives here and only here; core and app never include ui/. ---

@@ -80,6 +80,42 @@ for line in open(sys.argv[1]):
 PY
 ok $? "JSON rows carry meets and the list of what they fail"
 
+# The carpet as SVG: parsed, its elements counted against the rows.
+"$EVSIM" sweep $grid --require 'rms_deviation_kmh<=3' --pareto range_km,-battery_kwh \
+    --repeat until-empty --plot range_km --csv svg.csv --svg carpet.svg >svg.out 2>&1
+rc=$?
+python3 - carpet.svg svg.csv svg.out <<'PY' >svg.check 2>&1
+import csv, re, sys
+import xml.etree.ElementTree as ET
+ns = "{http://www.w3.org/2000/svg}"
+root = ET.parse(sys.argv[1]).getroot()
+rows = list(csv.DictReader(open(sys.argv[2], newline="")))
+out = open(sys.argv[3]).read()
+def cls(tag, c):
+    return [e for e in root.iter(ns + tag) if c in (e.get("class") or "").split()]
+meets = [r for r in rows if r["meets"] == "yes"]
+fails = [r for r in rows if r["status"] == "ok" and r["meets"] == "no"]
+assert len(cls("rect", "cell")) == len(meets), (len(cls("rect", "cell")), len(meets))
+assert len(cls("rect", "fails")) == len(fails) + 1, len(cls("rect", "fails"))   # and the legend's
+pareto = re.findall(r"^  [\d.]+ kW, [\d.]+ kg:", out, re.M)
+assert len(cls("circle", "pareto")) == len(pareto) + 1, (len(cls("circle", "pareto")), len(pareto))
+assert len(cls("circle", "best")) == 2                                       # and the legend's
+assert len(cls("rect", "bar")) == 64
+texts = [e.text for e in root.iter(ns + "text")]
+assert any(t and t.startswith("range_km over motor rating and battery mass: testbed.deck") for t in texts), texts[:3]
+assert "motor rating, kW" in texts and "battery mass, kg" in texts
+for v in ("4", "12", "250", "550"):
+    assert v in texts, v
+# Every cell coloured from viridis' ends and between.
+fills = [e.get("fill") for e in cls("rect", "cell")]
+assert all(re.fullmatch(r"#[0-9a-f]{6}", f) for f in fills), fills[:3]
+print(len(meets), "cells,", len(fails), "hatched,", len(pareto), "on the Pareto set")
+PY
+[ $? -eq 0 ] && [ $rc -eq 0 ]
+ok $? "--svg: the carpet parses, a cell each that meets, each failure hatched, the Pareto set and the best marked, a colour bar" \
+    "status $rc" "$(cat svg.check)" "$(tail -n 5 svg.out)"
+bad "--svg draws the carpet of a figure: give it with --plot KEY" sweep $grid --svg x.svg
+bad "/proc/version: cannot write" sweep $grid --plot range_km --svg /proc/version
 bad "--require range_kmh>=80: no figure 'range_kmh'; expected one of: time_s, distance_km" \
     sweep $grid --require 'range_kmh>=80'
 bad "--require range_km=80: expected FIGURE<=VALUE" sweep $grid --require 'range_km=80'

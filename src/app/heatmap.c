@@ -30,14 +30,21 @@ static int level(double v, double lo, double hi)
 /* Step k's cell: its character, on a colour terminal on viridis at the
  * step's middle (xterm's entries, each lighter than the step's before), in
  * black or white, whichever reads on it. */
-static void cell(FILE *f, int k, const int *entries, char mark)
+/* The character a mark is drawn as, or 0. */
+static char mark_char(unsigned char mark)
 {
-    char c = mark != 0 ? mark : k >= 0 ? ramp[k] : ' ';
+    return (mark & HEATMAP_BEST) ? 'B' : (mark & HEATMAP_PARETO) ? 'o'
+                                       : (mark & HEATMAP_FAILS) ? '/' : 0;
+}
+
+static void cell(FILE *f, int k, const int *entries, unsigned char mark)
+{
+    char c = mark_char(mark) != 0 ? mark_char(mark) : k >= 0 ? ramp[k] : ' ';
     double rgb[3];
 
     /* A design that fails is hatched, not coloured: it is out of the running. */
-    if (k < 0 || mark == HEATMAP_FAILS) {
-        fputc(k < 0 && mark == 0 ? ' ' : c, f);
+    if (k < 0 || (mark & HEATMAP_FAILS)) {
+        fputc(c, f);
     } else if (entries != NULL) {
         colormap_xterm_rgb(entries[k], rgb);
         fprintf(f, "\033[%d%s;48;5;%dm%c\033[0m", colormap_white_text(rgb) ? 97 : 30,
@@ -91,7 +98,7 @@ void heatmap_print(FILE *f, const struct heatmap *h)
         for (int c = 0; c < cols; c++) {
             long at = (long)sample(c, cols, h->nx) * h->ny + iy;
             double v = h->z[at];
-            char m = h->mark != NULL ? h->mark[at] : 0;
+            unsigned char m = h->mark != NULL ? h->mark[at] : 0;
 
             for (int k = 0; k < cw; k++)
                 cell(f, isfinite(v) ? level(v, lo, hi) : -1, colours, m);
@@ -147,6 +154,6 @@ void heatmap_print(FILE *f, const struct heatmap *h)
     fputs(" no figure\n", f);
     if (h->mark != NULL) {
         fprintf(f, "  %c fails a requirement\n  %c one of the Pareto set\n  %c the best\n",
-                HEATMAP_FAILS, HEATMAP_PARETO, HEATMAP_BEST);
+                mark_char(HEATMAP_FAILS), mark_char(HEATMAP_PARETO), mark_char(HEATMAP_BEST));
     }
 }

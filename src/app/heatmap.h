@@ -16,16 +16,17 @@ struct heatmap {
     const double *x, *y;     /* their values, rising */
     int nx, ny;
     const double *z;         /* z[ix * ny + iy]; NaN: no figure (drawn blank) */
-    const char *mark;        /* as z: 0, or HEATMAP_FAILS, _PARETO or _BEST; NULL: none */
+    const unsigned char *mark;   /* as z: HEATMAP_FAILS, _PARETO, _BEST or'ed; NULL: none */
     bool color;              /* ANSI 256-colour backgrounds as well as the characters */
     int width, height;       /* the most columns and map rows to use */
 };
 
 /* What a cell may be marked as: a design that fails a requirement (drawn
- * hatched, without its colour), one of the Pareto set, the best. */
-#define HEATMAP_FAILS '/'
-#define HEATMAP_PARETO 'o'
-#define HEATMAP_BEST 'B'
+ * hatched, '/', without its colour), one of the Pareto set ('o'), the best
+ * ('B', over 'o'). */
+#define HEATMAP_FAILS 1u
+#define HEATMAP_PARETO 2u
+#define HEATMAP_BEST 4u
 
 /* Draw the map to f: at most width columns and height rows of cells (an
  * axis with more values is sampled evenly, its ends kept). */

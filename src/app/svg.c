@@ -110,6 +110,24 @@ void svg_rect_fill(FILE *f, const char *cls, double x, double y, double w, doubl
     fputs("</title></rect>\n", f);
 }
 
+void svg_circle(FILE *f, const char *cls, double cx, double cy, double r)
+{
+    fputs("<circle", f);
+    put_class(f, cls);
+    fprintf(f, " cx=\"%.1f\" cy=\"%.1f\" r=\"%.1f\"/>\n", cx, cy, r);
+}
+
+void svg_hatch_pattern(FILE *f, const char *id, const char *colour)
+{
+    fputs("<defs><pattern id=\"", f);
+    svg_escaped(f, id);
+    fputs("\" patternUnits=\"userSpaceOnUse\" width=\"6\" height=\"6\">"
+          "<rect width=\"6\" height=\"6\" fill=\"#ffffff\"/>"
+          "<path d=\"M0,6 L6,0 M-1,1 L1,-1 M5,7 L7,5\" stroke=\"", f);
+    svg_escaped(f, colour);
+    fputs("\" stroke-width=\"1\"/></pattern></defs>\n", f);
+}
+
 /* points="x,y x,y ..." */
 static void put_points(FILE *f, const double *x, const double *y, size_t n)
 {

@@ -30,6 +30,13 @@ void svg_rect(FILE *f, const char *cls, double x, double y, double w, double h);
 void svg_rect_fill(FILE *f, const char *cls, double x, double y, double w, double h,
                    const char *fill, const char *title);
 
+/* A circle about (cx, cy). */
+void svg_circle(FILE *f, const char *cls, double cx, double cy, double r);
+
+/* A pattern of diagonal lines `id` (fill="url(#id)"), of the colour given,
+ * for what is hatched out. */
+void svg_hatch_pattern(FILE *f, const char *id, const char *colour);
+
 /* A polyline or a polygon through n points (x[i], y[i]). */
 void svg_polyline(FILE *f, const char *cls, const double *x, const double *y, size_t n);
 void svg_polygon(FILE *f, const char *cls, const double *x, const double *y, size_t n);

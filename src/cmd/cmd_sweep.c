@@ -29,12 +29,14 @@
 #include "setup.h"
 #include "sim.h"
 #include "sweep.h"
+#include "sweep_figure.h"
 #include "sweep_judge.h"
 
 #define USAGE "[DECK] --motor-kw A:B:STEP --battery-kg A:B:STEP [OPTIONS] | --join FILE..."
 #define MAX_VARY (SWEEP_MAX_AXES - 2)
 #define MAX_MAPS 16
 #define MAX_JOBS 256
+#define SWEEP_SVG_MAX 2000                  /* an SVG axis's values: its cells a third of a pixel */
 
 static int usage_error(const char *what)
 {
@@ -54,10 +56,11 @@ struct sweep_own {
     const char *require[JUDGE_MAX_REQUIRE];
     int nreq;
     const char *pareto;
+    const char *svg;
 };
 
 enum sweep_opt { OPT_MOTOR, OPT_BATTERY, OPT_VARY, OPT_CSV, OPT_JSON, OPT_JOBS, OPT_SHARD,
-                 OPT_PLOT, OPT_REQUIRE, OPT_PARETO, OPT_NO_HISTORY };
+                 OPT_PLOT, OPT_REQUIRE, OPT_PARETO, OPT_SVG, OPT_NO_HISTORY };
 
 static const struct option_def sweep_options[] = {
     { "motor-kw", "A:B:STEP", "motor ratings from A to B kW, each rescaled by Eq 38-39",
@@ -79,6 +82,7 @@ static const struct option_def sweep_options[] = {
       OPT_REQUIRE, NULL },
     { "pareto", "A,B", "the designs no other beats on two figures ('-B': B made small)",
       OPT_PARETO, NULL },
+    { "svg", "FILE", "the --plot figure's carpet as an SVG figure, kept whole", OPT_SVG, NULL },
     { "no-history", NULL, "do not keep the sweep in the history", OPT_NO_HISTORY, NULL },
     { NULL, NULL, NULL, 0, NULL },
 };
@@ -153,6 +157,9 @@ static int take_own(void *ctx, int id, const char *value, struct fail *why)
         return 0;
     case OPT_PARETO:
         own->pareto = value;
+        return 0;
+    case OPT_SVG:
+        own->svg = value;
         return 0;
     case OPT_NO_HISTORY:
         own->keep = false;
@@ -287,7 +294,7 @@ struct emit {
     int nfig;                            /* the header's figures: a failed row's empty fields */
     int plot;                            /* the figure's index in a row, or -1 */
     double *z;                           /* [map][motor][battery] */
-    char *mark;                          /* as z: what the map marks a design as, or NULL */
+    unsigned char *mark;                 /* as z: what the map marks a design as, or NULL */
     struct sweep_judge *judge;           /* requirements, the Pareto set, the best */
     bool judge_failed;                   /* out of memory for the Pareto set */
     long long count;
@@ -413,7 +420,7 @@ static void each_row(void *ctx, const struct sweep_row *row)
     if (e->z != NULL && row->rc == 0)
         e->z[map_cell(e->sw, row->index)] = row->fig[e->plot].v;
     if (e->mark != NULL && row->rc == 0 && !meets)
-        e->mark[map_cell(e->sw, row->index)] = HEATMAP_FAILS;
+        e->mark[map_cell(e->sw, row->index)] |= HEATMAP_FAILS;
 }
 
 /* How far the sweep has come, from the designs run (the rows come a chunk
@@ -432,6 +439,21 @@ static void each_done(void *ctx, long long done)
     fprintf(stderr, "\r\033[Kevsim: sweep: %lld of %lld designs, %.0f s, about %.0f s to go",
             done, e->count, since(&e->start, &now),
             since(&e->start, &now) * (double)(e->count - done) / (double)done);
+}
+
+/* Map m's --vary values, ", KEY = V" each, into buf. */
+static void map_values(const struct sweep *sw, long long m, char *buf, size_t n)
+{
+    size_t used = 0;
+
+    buf[0] = '\0';
+    for (int a = sw->naxes - 1; a >= 2 && used < n; a--) {
+        char v[40];
+
+        sweep_number_text(sweep_axis_value(&sw->axes[a], m % sw->axes[a].n), v, sizeof v);
+        used += (size_t)snprintf(buf + used, n - used, ", %s = %s", sw->axes[a].name, v);
+        m /= sw->axes[a].n;
+    }
 }
 
 /* The maps: one for each combination of the --vary keys' values. */
@@ -473,17 +495,8 @@ static void print_maps(const struct sweep *sw, const struct emit *e, const char 
     h.y = y;
     for (long long m = 0; m < maps; m++) {
         int used = snprintf(title, sizeof title, "%s over motor_kw x battery_kg: %s", key, deck);
-        long long rest = m;
 
-        for (int a = sw->naxes - 1; a >= 2 && used < (int)sizeof title; a--) {
-            char v[40];
-
-            sweep_number_text(sweep_axis_value(&sw->axes[a], rest % sw->axes[a].n), v,
-                              sizeof v);
-            used += snprintf(title + used, sizeof title - (size_t)used, ", %s = %s",
-                             sw->axes[a].name, v);
-            rest /= sw->axes[a].n;
-        }
+        map_values(sw, m, title + used, sizeof title - (size_t)used);
         h.title = title;
         h.z = e->z + m * nm * nb;
         h.mark = e->mark != NULL ? e->mark + m * nm * nb : NULL;
@@ -693,9 +706,44 @@ static void mark_front(const struct emit *e)
     const struct sweep_judge *j = e->judge;
 
     for (size_t i = 0; i < j->nfront; i++)
-        e->mark[map_cell(e->sw, j->front[i].index)] = HEATMAP_PARETO;
+        e->mark[map_cell(e->sw, j->front[i].index)] |= HEATMAP_PARETO;
     if (j->has_best)
-        e->mark[map_cell(e->sw, j->best.index)] = HEATMAP_BEST;
+        e->mark[map_cell(e->sw, j->best.index)] |= HEATMAP_BEST;
+}
+
+/* --svg FILE: the carpet of the --plot figure, written whole or not at all. */
+static int write_svg(const struct sweep *sw, const struct emit *e, const char *key,
+                     const char *deck, const char *path)
+{
+    long long nm = sw->axes[0].n, nb = sw->axes[1].n, maps = sw->total / (nm * nb);
+    double x[SWEEP_SVG_MAX], y[SWEEP_SVG_MAX];
+    char titles[MAX_MAPS][400], title[600];
+    const char *panel[MAX_MAPS];
+    struct sweep_carpet c = { title, key, x, y, (int)nm, (int)nb, (int)maps, panel, e->z,
+                              e->mark };
+    struct savefile save;
+    const char *why;
+
+    for (long long i = 0; i < nm; i++)
+        x[i] = sweep_axis_value(&sw->axes[0], i);
+    for (long long i = 0; i < nb; i++)
+        y[i] = sweep_axis_value(&sw->axes[1], i);
+    for (long long m = 0; m < maps; m++) {
+        map_values(sw, m, titles[m], sizeof titles[m]);
+        /* Past its ", ". */
+        panel[m] = titles[m][0] != '\0' ? titles[m] + 2 : NULL;
+    }
+    snprintf(title, sizeof title, "%s over motor rating and battery mass: %s", key, deck);
+    if (savefile_open(&save, path, &why) != 0) {
+        fprintf(stderr, "%s: cannot write: %s\n", path, why);
+        return 1;
+    }
+    sweep_figure_write(&c, save.f, NULL);
+    if (savefile_commit(&save, &why) != 0) {
+        fprintf(stderr, "%s: cannot write: %s\n", path, why);
+        return 1;
+    }
+    return 0;
 }
 
 /* Everything checked, the grid made: run it and print. */
@@ -712,6 +760,12 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
     bool answer;
     int rc;
 
+    if (own->svg != NULL && (sw->axes[0].n > SWEEP_SVG_MAX || sw->axes[1].n > SWEEP_SVG_MAX)) {
+        say_error("--svg %s: an axis of more than %d values is finer than the figure's pixels; "
+                  "take a coarser STEP",
+                  own->svg, SWEEP_SVG_MAX);
+        return EXIT_BAD_INPUT;
+    }
     fail_clear(&fail);
     for (int i = 0; i < own->nreq; i++) {
         if (judge_require(judge, own->require[i], names, nfig, &fail) != 0)
@@ -808,6 +862,8 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
         mark_front(&e);
     if (rc == 0 && e.z != NULL)
         print_maps(sw, &e, own->plot, setup->deck.name);
+    if (rc == 0 && own->svg != NULL)
+        rc = write_svg(sw, &e, own->plot, setup->deck.name, own->svg);
     if (rc == 0 && e.failed > 0)
         say_error("sweep: %d of %lld designs did not run; their rows say why", e.failed,
                   e.count);
@@ -857,6 +913,19 @@ static int cmd_sweep_exec(int argc, char **argv)
                            "standard output or CSV in the file; give one");
     if (own.plot != NULL && (own.json || (own.csv != NULL && strcmp(own.csv, "-") == 0)))
         return usage_error("--plot draws on the standard output: send the rows to --csv FILE");
+    if (own.svg != NULL && own.plot == NULL)
+        return usage_error("--svg draws the carpet of a figure: give it with --plot KEY");
+    if (own.svg != NULL && own.shard_n > 1)
+        return usage_error("--svg draws the whole grid and --shard runs a part of it: join the "
+                           "shards (--join) and sweep whole for the picture");
+    if (own.svg != NULL) {
+        const char *why;
+
+        if (savefile_check(own.svg, &why) != 0) {
+            fprintf(stderr, "%s: cannot write: %s\n", own.svg, why);
+            return EXIT_BAD_INPUT;
+        }
+    }
     /* A shard holds one design in N: its map would be mostly blank cells. */
     if (own.plot != NULL && own.shard_n > 1)
         return usage_error("--plot draws the whole grid and --shard runs a part of it: plot "
