@@ -94,7 +94,13 @@ src_app_libevsimapp_a_SOURCES = \
 	src/app/scenario.c src/app/scenario.h \
 	src/app/batch.c src/app/batch.h \
 	src/app/sweep.c src/app/sweep.h \
-	src/app/heatmap.c src/app/heatmap.h
+	src/app/sweep_join.c src/app/sweep_join.h \
+	src/app/sweep_judge.c src/app/sweep_judge.h \
+	src/app/colormap.c src/app/colormap.h \
+	src/app/heatmap.c src/app/heatmap.h \
+	src/app/svg.c src/app/svg.h \
+	src/app/drive_figure.c src/app/drive_figure.h \
+	src/app/sweep_figure.c src/app/sweep_figure.h
 APP_LIBS = src/app/libevsimapp.a $(SQLITE3_LIBS) $(CORE_LIBS)
 
 # --- The dashboard: curses lives here and only here; core and app never include ui/. ---
@@ -130,7 +136,7 @@ evsim_SOURCES = \
 	src/cmd/say.c src/cmd/say.h src/cmd/parse.c src/cmd/parse.h \
 	src/cmd/output.c src/cmd/output.h src/cmd/dash_options.c src/cmd/dash_options.h \
 	src/cmd/cmd_check.c src/cmd/cmd_run.c src/cmd/cmd_design.c src/cmd/cmd_lqr.c \
-	src/cmd/cmd_compare.c src/cmd/cmd_history.c src/cmd/cmd_sweep.c \
+	src/cmd/cmd_compare.c src/cmd/cmd_history.c src/cmd/cmd_sweep.c src/cmd/cmd_sweep_join.c \
 	src/cmd/cmd_drive.c src/cmd/cmd_replay.c
 evsim_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_LIBS)
 
@@ -151,11 +157,11 @@ MODEL_TESTS = \
 	tests/test_lqr tests/test_quality tests/test_driver \
 	tests/test_session tests/test_ui tests/test_savefile tests/test_history \
 	tests/test_user_controller tests/test_property tests/test_fixed tests/test_solve \
-	tests/test_app_records tests/test_scenario \
+	tests/test_app_records tests/test_scenario tests/test_figure \
 	tests/test_kinds
 # tests/lqr_segment_ref: an independent simulation that controllers_cli.sh
 # holds `evsim lqr --segment` against (a helper, not a test of its own).
-check_PROGRAMS = $(MODEL_TESTS) tests/lqr_segment_ref
+check_PROGRAMS = $(MODEL_TESTS) tests/lqr_segment_ref tests/bench
 tests_lqr_segment_ref_SOURCES = tests/lqr_segment_ref.c
 TEST_CPPFLAGS = $(AM_CPPFLAGS) $(APP_INC) $(CMOCKA_CFLAGS) $(GSL_CFLAGS)
 TEST_LIBS = $(CORE_LIBS) $(CMOCKA_LIBS)
@@ -217,6 +223,9 @@ tests_test_fixed_LDADD = $(APP_TEST_LIBS)
 tests_test_app_records_SOURCES = tests/test_app_records.c tests/ensure.h
 tests_test_app_records_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_app_records_LDADD = $(APP_TEST_LIBS)
+tests_test_figure_SOURCES = tests/test_figure.c tests/ensure.h
+tests_test_figure_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_figure_LDADD = $(APP_TEST_LIBS)
 tests_test_scenario_SOURCES = tests/test_scenario.c tests/ensure.h tests/fixtures.c tests/fixtures.h
 tests_test_scenario_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_scenario_LDADD = $(APP_TEST_LIBS)
@@ -309,12 +318,11 @@ endif
 clean-local:
 	rm -rf tests/fuzz/corpus tests/fuzz/findings tests/fuzz/fuzz-*.log
 
-# The benchmark: `make bench` builds and runs it; its figures are printed, not asserted.
-EXTRA_PROGRAMS = tests/bench
+# The benchmark: `make bench` builds and runs it; its figures are printed, not asserted
+# (tests/bench_json.sh holds its --json output to one JSON object, not its figures).
 tests_bench_SOURCES = tests/bench.c
 tests_bench_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_bench_LDADD = $(CORE_LIBS)
-CLEANFILES += tests/bench
 bench: tests/bench$(EXEEXT) evsim$(EXEEXT)
 	EVSIM=./evsim$(EXEEXT) ./tests/bench$(EXEEXT)
 .PHONY: bench
@@ -323,7 +331,7 @@ bench: tests/bench$(EXEEXT) evsim$(EXEEXT)
 # and prints the resident memory each hour; it fails if the memory grows.
 # tools/valgrind.sh runs batch commands and a scripted dashboard session
 # under valgrind's memcheck.
-EXTRA_PROGRAMS += tests/soak
+EXTRA_PROGRAMS = tests/soak
 tests_soak_SOURCES = tests/soak.c
 tests_soak_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_soak_LDADD = $(APP_LIBS)
@@ -336,7 +344,8 @@ SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/
 	tests/controllers_cli.sh tests/dashboard.sh tests/dashboard_reading.sh \
 	tests/dashboard_signals.sh tests/dashboard_watch.sh tests/dashboard_widths.sh tests/saved_drives.sh tests/user_controllers.sh \
 	tests/history_faults.sh tests/hostile_inputs.sh tests/readme.sh tests/sweep.sh \
-	tests/standalone.sh tests/layers.sh
+	tests/standalone.sh tests/layers.sh tests/sweep_shards.sh tests/bench_json.sh \
+	tests/sweep_judge.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

@@ -92,6 +92,8 @@ bad "a grid of 10000991 designs is more than 10000000 (10^7)" sweep --motor-kw 1
 bad "shard 4 is not one of the 3; expected K from 1 to 3" sweep $grid --shard 4/3
 bad "shard 0 is not one of the 3" sweep $grid --shard 0/3
 bad "expected K/N" sweep $grid --shard 2
+bad "a sweep needs an axis: --motor-kw A:B:STEP, --battery-kg A:B:STEP or --vary" sweep
+bad "a sweep needs an axis" sweep --jobs 2 --no-history
 bad "\[motor\] rated_powr_kw: unknown key; did you mean 'rated_power_kw'?" sweep \
     --vary motor.rated_powr_kw=4:6:1
 bad "\[motor\] rated_power_kw: 0 is out of range: expected 0.1 to 2000 kW" sweep --motor-kw 0:4:1
@@ -102,7 +104,9 @@ message() { sed -n 's/.*\(\[motor\] .*\)/\1/p' "$1"; }
 edit rated_power_kw "rated_power_kw = abc" "$tmp/bad-value.deck"
 "$EVSIM" run "$tmp/bad-value.deck" >"$tmp/deck-says" 2>&1
 for cmd in run sweep; do
-    "$EVSIM" $cmd --set motor.rated_power_kw=abc >"$tmp/set-says" 2>&1
+    axis=""
+    [ "$cmd" = sweep ] && axis="--battery-kg 300:400:100"
+    "$EVSIM" $cmd $axis --set motor.rated_power_kw=abc >"$tmp/set-says" 2>&1
     rc=$?
     [ "$rc" -eq 2 ] && [ -n "$(message "$tmp/deck-says")" ] \
         && [ "$(message "$tmp/set-says")" = "$(message "$tmp/deck-says")" ] \
@@ -161,6 +165,44 @@ rc=$?
 ok $? "--plot draws a labelled heat map with its scale, in plain characters off a terminal" \
     "status $rc" "$(cat "$tmp/map")"
 bad "--plot end: expected a figure of the summary" sweep $grid --plot end
+grep '^ *+[-+]*$' "$tmp/map" >"$tmp/x-axis"
+[ "$(wc -l <"$tmp/x-axis")" -eq 1 ] && grep -q '^ *+-' "$tmp/x-axis" && ! grep -q '++' "$tmp/x-axis"
+ok $? "the map's x axis starts at its corner, no '++'" "$(cat "$tmp/x-axis")"
+
+# On a terminal, the map is in viridis: its scale's colours (xterm-256
+# entries, read back from the escapes) rise in lightness step by step, as a
+# rainbow's do not, and the text on each is black or white, whichever reads.
+if command -v script >/dev/null 2>&1; then
+    script -qec "\"$EVSIM\" sweep $grid --plot endurance_min --no-history" "$tmp/colour-map" \
+        >/dev/null 2>&1 </dev/null
+    sed -n '/^scale/,$p' "$tmp/colour-map" | grep -o '\[[0-9]*;48;5;[0-9]*m' >"$tmp/legend"
+    python3 - "$tmp/legend" <<'PY'
+import re, sys
+cube = [0, 95, 135, 175, 215, 255]
+def rgb(n):
+    if n >= 232:
+        v = 8 + 10 * (n - 232)
+        return (v, v, v)
+    n -= 16
+    return (cube[n // 36], cube[n // 6 % 6], cube[n % 6])
+def lum(c):
+    lin = [x / 255 / 12.92 if x / 255 <= 0.03928 else ((x / 255 + 0.055) / 1.055) ** 2.4 for x in c]
+    return 0.2126 * lin[0] + 0.7152 * lin[1] + 0.0722 * lin[2]
+cells = [tuple(map(int, m)) for m in re.findall(r"\[(\d+);48;5;(\d+)m", open(sys.argv[1]).read())]
+assert len(cells) == 10, cells
+ls = [lum(rgb(bg)) for _, bg in cells]
+assert all(a <= b for a, b in zip(ls, ls[1:])) and ls[0] < ls[-1] and len(set(ls)) >= 8, ls
+for fg, bg in cells:
+    l = lum(rgb(bg))
+    text = 1.0 if fg == 97 else 0.0
+    ratio = (max(l, text) + 0.05) / (min(l, text) + 0.05)
+    assert ratio >= 4.5, (fg, bg, ratio)
+PY
+    ok $? "on a terminal the scale is viridis: lighter step by step, its text readable on it" \
+        "$(cat "$tmp/legend" | tr '\n' ' ')"
+else
+    ok 0 "# SKIP no script(1) for a terminal"
+fi
 
 # --json with --csv FILE: the rows cannot go to both, and the file must not
 # be silently left unwritten.
@@ -272,22 +314,5 @@ after=$("$EVSIM" history --json | grep -o '"kind": "sweep"' | wc -l)
 [ "$middle" -eq $((before + 2)) ] && [ "$after" -eq "$middle" ]
 ok $? "sweep's own options keep the sweep in the history, --no-history alone keeps it out" \
     "$before, then $middle, then $after"
-
-# docs/sweep.md's join of shards' files, run as written: with a --vary
-# axis whose values sort otherwise as text (50, 100, 150), the joined file
-# is the whole sweep's, row for row.
-sed -n '/^and, when the array is done/,/^## /p' "$EVSIM_SRCDIR/docs/sweep.md" \
-    | sed -n 's/^    //p' >"$tmp/join.sh"
-mkdir "$tmp/join"
-for k in 1 2 3; do
-    "$EVSIM" sweep --motor-kw 8:10:1 --battery-kg 350 --vary vehicle.payload_kg=50:150:50 \
-        --shard "$k/3" --csv "$tmp/join/sweep-$k.csv" --no-history >/dev/null 2>&1
-done
-"$EVSIM" sweep --motor-kw 8:10:1 --battery-kg 350 --vary vehicle.payload_kg=50:150:50 \
-    --csv "$tmp/join/whole.csv" --no-history >/dev/null 2>&1
-(cd "$tmp/join" && sh "$tmp/join.sh")
-grep -q 'sort' "$tmp/join.sh" && cmp -s "$tmp/join/sweep.csv" "$tmp/join/whole.csv"
-ok $? "docs/sweep.md's join of the shards gives the whole sweep's rows, numeric on each axis" \
-    "$(cat "$tmp/join.sh")" "$(diff "$tmp/join/sweep.csv" "$tmp/join/whole.csv" | cut -c1-40)"
 
 done_testing

@@ -29,11 +29,14 @@
 #include "setup.h"
 #include "sim.h"
 #include "sweep.h"
+#include "sweep_figure.h"
+#include "sweep_judge.h"
 
-#define USAGE "[DECK] --motor-kw A:B:STEP --battery-kg A:B:STEP [OPTIONS]"
+#define USAGE "[DECK] --motor-kw A:B:STEP --battery-kg A:B:STEP [OPTIONS] | --join FILE..."
 #define MAX_VARY (SWEEP_MAX_AXES - 2)
 #define MAX_MAPS 16
 #define MAX_JOBS 256
+#define SWEEP_SVG_MAX 2000                  /* an SVG axis's values: its cells a third of a pixel */
 
 static int usage_error(const char *what)
 {
@@ -50,10 +53,14 @@ struct sweep_own {
     int jobs;                            /* 0: every online CPU */
     int shard_k, shard_n;
     const char *plot;
+    const char *require[JUDGE_MAX_REQUIRE];
+    int nreq;
+    const char *pareto;
+    const char *svg;
 };
 
 enum sweep_opt { OPT_MOTOR, OPT_BATTERY, OPT_VARY, OPT_CSV, OPT_JSON, OPT_JOBS, OPT_SHARD,
-                 OPT_PLOT, OPT_NO_HISTORY };
+                 OPT_PLOT, OPT_REQUIRE, OPT_PARETO, OPT_SVG, OPT_NO_HISTORY };
 
 static const struct option_def sweep_options[] = {
     { "motor-kw", "A:B:STEP", "motor ratings from A to B kW, each rescaled by Eq 38-39",
@@ -71,6 +78,11 @@ static const struct option_def sweep_options[] = {
       NULL },
     { "plot", "KEY", "a heat map of a figure (range_km, endurance_min, ...) over motor x battery",
       OPT_PLOT, NULL },
+    { "require", "EXPR", "a design must meet FIGURE<=V, >=, < or > (repeatable: all of them)",
+      OPT_REQUIRE, NULL },
+    { "pareto", "A,B", "the designs no other beats on two figures ('-B': B made small)",
+      OPT_PARETO, NULL },
+    { "svg", "FILE", "the --plot figure's carpet as an SVG figure, kept whole", OPT_SVG, NULL },
     { "no-history", NULL, "do not keep the sweep in the history", OPT_NO_HISTORY, NULL },
     { NULL, NULL, NULL, 0, NULL },
 };
@@ -135,6 +147,19 @@ static int take_own(void *ctx, int id, const char *value, struct fail *why)
     }
     case OPT_PLOT:
         own->plot = value;
+        return 0;
+    case OPT_REQUIRE:
+        if (own->nreq >= JUDGE_MAX_REQUIRE) {
+            return fail_add(why, EXIT_BAD_INPUT, "", "--require %s: at most %d requirements",
+                            value, JUDGE_MAX_REQUIRE);
+        }
+        own->require[own->nreq++] = value;
+        return 0;
+    case OPT_PARETO:
+        own->pareto = value;
+        return 0;
+    case OPT_SVG:
+        own->svg = value;
         return 0;
     case OPT_NO_HISTORY:
         own->keep = false;
@@ -269,6 +294,9 @@ struct emit {
     int nfig;                            /* the header's figures: a failed row's empty fields */
     int plot;                            /* the figure's index in a row, or -1 */
     double *z;                           /* [map][motor][battery] */
+    unsigned char *mark;                 /* as z: what the map marks a design as, or NULL */
+    struct sweep_judge *judge;           /* requirements, the Pareto set, the best */
+    bool judge_failed;                   /* out of memory for the Pareto set */
     long long count;
     struct timespec start, last;
     bool progress, shown;
@@ -297,19 +325,25 @@ static void csv_text(FILE *f, const char *s)
 }
 
 static void put_csv_header(FILE *f, const struct sweep *sw, const struct report_figure *fig,
-                           int nfig)
+                           int nfig, bool judged)
 {
     for (int a = 0; a < sw->naxes; a++)
         fprintf(f, "%s,", sw->axes[a].name);
     fputs("status,why", f);
     for (int i = 0; i < nfig; i++)
         fprintf(f, ",%s", fig[i].key);
+    /* With requirements, whether each design meets them, and which it fails. */
+    if (judged)
+        fputs(",meets,fails", f);
     fputs("\r\n", f);
 }
 
-static void put_row(const struct emit *e, const struct sweep_row *row)
+/* A row, and with requirements whether it meets them and those it fails. */
+static void put_row(const struct emit *e, const struct sweep_row *row, bool meets,
+                    unsigned failed)
 {
-    char v[40];
+    bool judged = e->judge->nreq > 0;
+    char v[40], fails[JUDGE_MAX_REQUIRE * 130];
 
     if (e->json) {
         struct json j;
@@ -325,6 +359,15 @@ static void put_row(const struct emit *e, const struct sweep_row *row)
             report_json_figures(&j, row->fig, row->nfig);
         else
             json_string(&j, "why", row->why);
+        if (judged) {
+            json_string(&j, "meets", meets ? "yes" : "no");
+            json_array(&j, "fails");
+            for (int i = 0; i < e->judge->nreq; i++) {
+                if (failed & (1u << i))
+                    json_string(&j, NULL, e->judge->req[i].text);
+            }
+            json_end_array(&j);
+        }
         json_end_object(&j);
         fputc('\n', e->out);
         return;
@@ -346,26 +389,38 @@ static void put_row(const struct emit *e, const struct sweep_row *row)
         else if (isfinite(row->fig[i].v))
             fprintf(e->out, REPORT_NUMBER_FORMAT, row->fig[i].v);
     }
+    if (judged) {
+        judge_fails_text(e->judge, failed, fails, sizeof fails);
+        fputs(meets ? ",yes," : ",no,", e->out);
+        csv_text(e->out, fails);
+    }
     fputs("\r\n", e->out);
+}
+
+/* Where design `index` is in the maps' arrays: [map][motor][battery]. */
+static long long map_cell(const struct sweep *sw, long long index)
+{
+    long long nm = sw->axes[0].n, nb = sw->axes[1].n, per = sw->total / (nm * nb);
+
+    return (index % per * nm + index / (sw->total / nm)) * nb + index / per % nb;
 }
 
 static void each_row(void *ctx, const struct sweep_row *row)
 {
     struct emit *e = ctx;
+    bool meets;
+    unsigned failed;
 
+    if (judge_row(e->judge, row, &meets, &failed) != 0)
+        e->judge_failed = true;
     if (e->out != NULL)
-        put_row(e, row);
+        put_row(e, row, meets, failed);
     if (row->rc != 0)
         e->failed++;
-    if (e->z != NULL && row->rc == 0) {
-        const struct sweep *sw = e->sw;
-        long long nm = sw->axes[0].n, nb = sw->axes[1].n;
-        long long map = row->index % (sw->total / (nm * nb));
-        long long ib = row->index / (sw->total / (nm * nb)) % nb;
-        long long im = row->index / (sw->total / nm);
-
-        e->z[(map * nm + im) * nb + ib] = row->fig[e->plot].v;
-    }
+    if (e->z != NULL && row->rc == 0)
+        e->z[map_cell(e->sw, row->index)] = row->fig[e->plot].v;
+    if (e->mark != NULL && row->rc == 0 && !meets)
+        e->mark[map_cell(e->sw, row->index)] |= HEATMAP_FAILS;
 }
 
 /* How far the sweep has come, from the designs run (the rows come a chunk
@@ -384,6 +439,21 @@ static void each_done(void *ctx, long long done)
     fprintf(stderr, "\r\033[Kevsim: sweep: %lld of %lld designs, %.0f s, about %.0f s to go",
             done, e->count, since(&e->start, &now),
             since(&e->start, &now) * (double)(e->count - done) / (double)done);
+}
+
+/* Map m's --vary values, ", KEY = V" each, into buf. */
+static void map_values(const struct sweep *sw, long long m, char *buf, size_t n)
+{
+    size_t used = 0;
+
+    buf[0] = '\0';
+    for (int a = sw->naxes - 1; a >= 2 && used < n; a--) {
+        char v[40];
+
+        sweep_number_text(sweep_axis_value(&sw->axes[a], m % sw->axes[a].n), v, sizeof v);
+        used += (size_t)snprintf(buf + used, n - used, ", %s = %s", sw->axes[a].name, v);
+        m /= sw->axes[a].n;
+    }
 }
 
 /* The maps: one for each combination of the --vary keys' values. */
@@ -425,19 +495,11 @@ static void print_maps(const struct sweep *sw, const struct emit *e, const char 
     h.y = y;
     for (long long m = 0; m < maps; m++) {
         int used = snprintf(title, sizeof title, "%s over motor_kw x battery_kg: %s", key, deck);
-        long long rest = m;
 
-        for (int a = sw->naxes - 1; a >= 2 && used < (int)sizeof title; a--) {
-            char v[40];
-
-            sweep_number_text(sweep_axis_value(&sw->axes[a], rest % sw->axes[a].n), v,
-                              sizeof v);
-            used += snprintf(title + used, sizeof title - (size_t)used, ", %s = %s",
-                             sw->axes[a].name, v);
-            rest /= sw->axes[a].n;
-        }
+        map_values(sw, m, title + used, sizeof title - (size_t)used);
         h.title = title;
         h.z = e->z + m * nm * nb;
+        h.mark = e->mark != NULL ? e->mark + m * nm * nb : NULL;
         if (m > 0)
             fputc('\n', stdout);
         heatmap_print(stdout, &h);
@@ -529,17 +591,188 @@ static int make_grid(struct sweep *sw, const struct sweep_own *own, const struct
     return 0;
 }
 
+/* n with a comma between each three digits: 10,605. */
+static void count_text(long long n, char *buf, size_t size)
+{
+    char digits[32];
+    int len = snprintf(digits, sizeof digits, "%lld", n), used = 0;
+
+    for (int i = 0; i < len && used + 2 < (int)size; i++) {
+        if (i > 0 && digits[i - 1] != '-' && (len - i) % 3 == 0)
+            buf[used++] = ',';
+        buf[used++] = digits[i];
+    }
+    buf[used] = '\0';
+}
+
+/* A design by its axes' values: "14 kW, 520 kg, vehicle.payload_kg 100". */
+static void design_text(const struct sweep *sw, const double *values, char *buf, size_t size)
+{
+    size_t used = 0;
+
+    buf[0] = '\0';
+    for (int a = 0; a < sw->naxes && used < size; a++) {
+        char v[40];
+
+        sweep_number_text(values[a], v, sizeof v);
+        used += (size_t)snprintf(buf + used, size - used, "%s%s%s%s", a == 0 ? "" : ", ",
+                                 a == sw->motor_axis || a == sw->battery_axis ? "" : sw->axes[a].name,
+                                 a == sw->motor_axis || a == sw->battery_axis ? "" : " ", v);
+        if (a == sw->motor_axis || a == sw->battery_axis)
+            used += (size_t)snprintf(buf + used, size - used, " %s",
+                                     a == sw->motor_axis ? "kW" : "kg");
+    }
+}
+
+/* A figure's value with the unit its name ends in: "96.2 km", "3.1 km/h". */
+static void figure_text(const char *key, double v, char *buf, size_t size)
+{
+    static const struct {
+        const char *suffix, *unit;
+    } units[] = { { "_per_km", "$/km" }, { "_kmh", "km/h" }, { "_km", "km" }, { "_min", "min" },
+                  { "_kwh", "kWh" },     { "_pct", "%" },    { "_s", "s" },   { "_l", "L" } };
+    size_t klen = strlen(key);
+
+    for (size_t i = 0; i < sizeof units / sizeof units[0]; i++) {
+        size_t n = strlen(units[i].suffix);
+
+        if (klen > n && strcmp(key + klen - n, units[i].suffix) == 0) {
+            snprintf(buf, size, "%.4g %s", v, units[i].unit);
+            return;
+        }
+    }
+    snprintf(buf, size, "%s %.4g", key, v);
+}
+
+/* The Pareto set, a line a design, in order. */
+static void print_pareto(FILE *f, const struct sweep *sw, struct sweep_judge *j)
+{
+    const struct objective *p = j->pareto;
+    char design[400], a[64], b[64];
+
+    judge_front_sorted(j);
+    fprintf(f, "pareto: %zu design%s that no other beats on both %s (%s) and %s (%s)%s:\n",
+            j->nfront, j->nfront == 1 ? "" : "s", p[0].key, p[0].sign > 0 ? "more" : "less",
+            p[1].key, p[1].sign > 0 ? "more" : "less",
+            j->nreq > 0 ? ", of those that meet the requirements" : "");
+    for (size_t i = 0; i < j->nfront; i++) {
+        design_text(sw, j->front[i].values, design, sizeof design);
+        figure_text(p[0].key, j->front[i].a * p[0].sign, a, sizeof a);
+        figure_text(p[1].key, j->front[i].b * p[1].sign, b, sizeof b);
+        fprintf(f, "  %s: %s, %s\n", design, a, b);
+    }
+}
+
+/* The answer in a line: the best design of those that meet the
+ * requirements, how many do; or that none does, and what failed most. */
+static void print_answer(FILE *f, const struct sweep *sw, struct sweep_judge *j, long long count)
+{
+    char design[400], value[64], met[32], all[32], most[32];
+
+    count_text(j->met, met, sizeof met);
+    count_text(count, all, sizeof all);
+    if (j->nreq > 0 && j->met == 0) {
+        int worst = judge_most_failed(j);
+
+        if (worst < 0) {
+            fprintf(f, "best: none: no design of %s ran\n", all);
+            return;
+        }
+        count_text(j->failed_by[worst], most, sizeof most);
+        fprintf(f, "best: none: no design of %s meets the %d requirement%s; %s failed most (%s "
+                   "of %s)\n",
+                all, j->nreq, j->nreq == 1 ? "" : "s", j->req[worst].text, most, all);
+        return;
+    }
+    if (!j->has_best) {
+        if (j->nreq > 0)
+            fprintf(f, "%s of %s designs meet the %d requirement%s\n", met, all, j->nreq,
+                    j->nreq == 1 ? "" : "s");
+        return;
+    }
+    design_text(sw, j->best.values, design, sizeof design);
+    figure_text(j->best_by.key, j->best.a * j->best_by.sign, value, sizeof value);
+    if (j->nreq > 0)
+        fprintf(f, "best: %s: %s, meets %d of %d (%s of %s do)\n", design, value, j->nreq,
+                j->nreq, met, all);
+    else
+        fprintf(f, "best: %s: %s (%s the %s of %s designs)\n", design, value,
+                j->best_by.sign > 0 ? "the most" : "the least", j->best_by.key, all);
+}
+
+/* The map's marks of the Pareto set and the best, once the rows are in. */
+static void mark_front(const struct emit *e)
+{
+    const struct sweep_judge *j = e->judge;
+
+    for (size_t i = 0; i < j->nfront; i++)
+        e->mark[map_cell(e->sw, j->front[i].index)] |= HEATMAP_PARETO;
+    if (j->has_best)
+        e->mark[map_cell(e->sw, j->best.index)] |= HEATMAP_BEST;
+}
+
+/* --svg FILE: the carpet of the --plot figure, written whole or not at all. */
+static int write_svg(const struct sweep *sw, const struct emit *e, const char *key,
+                     const char *deck, const char *path)
+{
+    long long nm = sw->axes[0].n, nb = sw->axes[1].n, maps = sw->total / (nm * nb);
+    double x[SWEEP_SVG_MAX], y[SWEEP_SVG_MAX];
+    char titles[MAX_MAPS][400], title[600];
+    const char *panel[MAX_MAPS];
+    struct sweep_carpet c = { title, key, x, y, (int)nm, (int)nb, (int)maps, panel, e->z,
+                              e->mark };
+    struct savefile save;
+    const char *why;
+
+    for (long long i = 0; i < nm; i++)
+        x[i] = sweep_axis_value(&sw->axes[0], i);
+    for (long long i = 0; i < nb; i++)
+        y[i] = sweep_axis_value(&sw->axes[1], i);
+    for (long long m = 0; m < maps; m++) {
+        map_values(sw, m, titles[m], sizeof titles[m]);
+        /* Past its ", ". */
+        panel[m] = titles[m][0] != '\0' ? titles[m] + 2 : NULL;
+    }
+    snprintf(title, sizeof title, "%s over motor rating and battery mass: %s", key, deck);
+    if (savefile_open(&save, path, &why) != 0) {
+        fprintf(stderr, "%s: cannot write: %s\n", path, why);
+        return 1;
+    }
+    sweep_figure_write(&c, save.f, NULL);
+    if (savefile_commit(&save, &why) != 0) {
+        fprintf(stderr, "%s: cannot write: %s\n", path, why);
+        return 1;
+    }
+    return 0;
+}
+
 /* Everything checked, the grid made: run it and print. */
-static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run_setup *setup)
+static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run_setup *setup,
+                       struct sweep_judge *judge)
 {
     struct report_figure names[REPORT_MAX_FIGURES];
     int nfig = figure_names(&setup->deck.cfg, names);
     struct emit e = { .sw = sw, .plot = -1, .count = sweep_shard_count(sw),
-                      .json = own->json, .nfig = nfig };
+                      .json = own->json, .nfig = nfig, .judge = judge };
     struct savefile save;
     struct fail fail;
     const char *why;
+    bool answer;
     int rc;
+
+    if (own->svg != NULL && (sw->axes[0].n > SWEEP_SVG_MAX || sw->axes[1].n > SWEEP_SVG_MAX)) {
+        say_error("--svg %s: an axis of more than %d values is finer than the figure's pixels; "
+                  "take a coarser STEP",
+                  own->svg, SWEEP_SVG_MAX);
+        return EXIT_BAD_INPUT;
+    }
+    fail_clear(&fail);
+    for (int i = 0; i < own->nreq; i++) {
+        if (judge_require(judge, own->require[i], names, nfig, &fail) != 0)
+            return say_fail(&fail);
+    }
+    if (own->pareto != NULL && judge_pareto(judge, own->pareto, names, nfig, &fail) != 0)
+        return say_fail(&fail);
 
     if (own->plot != NULL) {
         long long maps = sw->total / (sw->axes[0].n * sw->axes[1].n);
@@ -569,6 +802,19 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
         }
         for (long long i = 0; i < sw->total; i++)
             e.z[i] = (double)NAN;
+        judge_best_by(judge, own->plot, e.plot, judge_better(own->plot));
+    }
+    /* Best on the map's figure if it has a better way, else on the Pareto set's first. */
+    if (!judge->has_best_by && judge->has_pareto)
+        judge_best_by(judge, judge->pareto[0].key, judge->pareto[0].fig, judge->pareto[0].sign);
+    answer = judge->nreq > 0 || judge->has_pareto || judge->has_best_by;
+    if (e.z != NULL && answer) {
+        e.mark = calloc((size_t)sw->total, 1);
+        if (e.mark == NULL) {
+            free(e.z);
+            say_error("out of memory for the heat map");
+            return 1;
+        }
     }
     /* The rows go to the standard output unless a file or the map takes it. */
     if (own->json || (own->csv != NULL && strcmp(own->csv, "-") == 0)
@@ -583,7 +829,7 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
         e.out = save.f;
     }
     if (e.out != NULL && !e.json)
-        put_csv_header(e.out, sw, names, nfig);
+        put_csv_header(e.out, sw, names, nfig, judge->nreq > 0);
     /* Each design's run allocates its traces afresh, blocks above glibc's
      * mmap threshold: mapped, faulted in page by page and unmapped again,
      * design after design, a third of a sweep's time went to the kernel.
@@ -608,12 +854,26 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
             rc = 1;
         }
     }
+    if (rc == 0 && e.judge_failed) {
+        say_error("out of memory for the Pareto set");
+        rc = 1;
+    }
+    if (rc == 0 && e.mark != NULL)
+        mark_front(&e);
     if (rc == 0 && e.z != NULL)
         print_maps(sw, &e, own->plot, setup->deck.name);
+    if (rc == 0 && own->svg != NULL)
+        rc = write_svg(sw, &e, own->plot, setup->deck.name, own->svg);
     if (rc == 0 && e.failed > 0)
         say_error("sweep: %d of %lld designs did not run; their rows say why", e.failed,
                   e.count);
+    /* The answer goes where the rows do not: after the map, or beside them. */
+    if (rc == 0 && judge->has_pareto)
+        print_pareto(e.out == stdout ? stderr : stdout, sw, judge);
+    if (rc == 0 && answer)
+        print_answer(e.out == stdout ? stderr : stdout, sw, judge, e.count);
     free(e.z);
+    free(e.mark);
     return rc;
 }
 
@@ -633,6 +893,11 @@ static int cmd_sweep_exec(int argc, char **argv)
     const char *clash;
     int rc;
 
+    /* The shards' tables joined is the sweep's other form, with options of its own. */
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--join") == 0)
+            return cmd_sweep_join_exec(argc, argv);
+    }
     memset(&opts, 0, sizeof opts);
     memset(&sw, 0, sizeof sw);
     rc = parse_run("sweep", USAGE, argc, argv, groups, sizeof groups / sizeof groups[0], &opts);
@@ -648,11 +913,28 @@ static int cmd_sweep_exec(int argc, char **argv)
                            "standard output or CSV in the file; give one");
     if (own.plot != NULL && (own.json || (own.csv != NULL && strcmp(own.csv, "-") == 0)))
         return usage_error("--plot draws on the standard output: send the rows to --csv FILE");
+    if (own.svg != NULL && own.plot == NULL)
+        return usage_error("--svg draws the carpet of a figure: give it with --plot KEY");
+    if (own.svg != NULL && own.shard_n > 1)
+        return usage_error("--svg draws the whole grid and --shard runs a part of it: join the "
+                           "shards (--join) and sweep whole for the picture");
+    if (own.svg != NULL) {
+        const char *why;
+
+        if (savefile_check(own.svg, &why) != 0) {
+            fprintf(stderr, "%s: cannot write: %s\n", own.svg, why);
+            return EXIT_BAD_INPUT;
+        }
+    }
     /* A shard holds one design in N: its map would be mostly blank cells. */
     if (own.plot != NULL && own.shard_n > 1)
         return usage_error("--plot draws the whole grid and --shard runs a part of it: plot "
                            "the joined shards' CSV (decks/sweep-map.gp), or sweep without "
                            "--shard");
+    /* A grid of one design is a run, and a sweep without an axis is a mistake. */
+    if (own.motor == NULL && own.battery == NULL && own.nvary == 0)
+        return usage_error("a sweep needs an axis: --motor-kw A:B:STEP, --battery-kg A:B:STEP "
+                           "or --vary SECTION.KEY=A:B:STEP (one design is 'evsim run')");
     if (opts.driver.cls != NULL && opts.driver.cls->arg != NULL)
         return usage_error("a sweep runs the built-in drivers; a controller of your own drives "
                            "one run at a time (evsim run --controller)");
@@ -684,7 +966,11 @@ static int cmd_sweep_exec(int argc, char **argv)
         sw.jobs = own.jobs > 0 ? own.jobs : online > 0 ? (int)(online < MAX_JOBS ? online
                                                                                  : MAX_JOBS)
                                                        : 1;
-        rc = sweep_print(&sw, &own, &setup);
+        struct sweep_judge judge;
+
+        judge_init(&judge);
+        rc = sweep_print(&sw, &own, &setup, &judge);
+        judge_free(&judge);
     }
     if (rc == 0 && own.keep)
         keep(&setup, &sw, &own);
