@@ -345,7 +345,7 @@ SCRIPT_TESTS = tests/bad_decks.sh tests/shipped_decks.sh tests/run_cli.sh tests/
 	tests/dashboard_signals.sh tests/dashboard_watch.sh tests/dashboard_widths.sh tests/saved_drives.sh tests/user_controllers.sh \
 	tests/history_faults.sh tests/hostile_inputs.sh tests/readme.sh tests/sweep.sh \
 	tests/standalone.sh tests/layers.sh tests/sweep_shards.sh tests/bench_json.sh \
-	tests/sweep_judge.sh
+	tests/sweep_judge.sh tests/drive_figure.sh
 TESTS = $(MODEL_TESTS) $(SCRIPT_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

@@ -106,14 +106,15 @@ static void an_excursion_is_marked_once(void **state)
     assert_int_equal(drive_figure_driver(fig, 0.0, "micro 3"), 0);
     assert_int_equal(drive_figure_driver(fig, 0.0, "micro 3"), 0);     /* the same: one stretch */
     assert_int_equal(drive_figure_driver(fig, 200.0, "you"), 0);
-    assert_int_equal(drive_figure_write(fig, f, "deck <a&b>", "FUDS", "micro 3", &c), 0);
+    drive_figure_title(fig, "deck <a&b>", "FUDS");
+    assert_int_equal(drive_figure_write(fig, f, &c), 0);
     text = contents(f);
     assert_int_equal(c.samples, 300);
     assert_int_equal(c.outside, 1);
     assert_int_equal(c.stretches, 2);
     assert_int_equal(count_of(text, "class=\"outside\" points="), 1);
     assert_int_equal(count_of(text, "class=\"who\""), 2);
-    assert_non_null(strstr(text, "deck &lt;a&amp;b&gt; \xe2\x80\x94 FUDS \xe2\x80\x94 micro 3"));
+    assert_non_null(strstr(text, "deck &lt;a&amp;b&gt; \xe2\x80\x94 FUDS \xe2\x80\x94 micro 3, then you"));
     assert_non_null(strstr(text, ">micro 3</text>"));
     assert_non_null(strstr(text, ">speed, km/h</text>"));
     assert_non_null(strstr(text, ">armature, A</text>"));
@@ -150,7 +151,8 @@ static void a_long_drive_stays_small(void **state)
 
     (void)state;
     plant(fig, 100000, 0.125);
-    assert_int_equal(drive_figure_write(fig, f, "d", "s", "", NULL), 0);
+    drive_figure_title(fig, "d", "s");
+    assert_int_equal(drive_figure_write(fig, f, NULL), 0);
     text = contents(f);
     /* 890 columns: at most two points each, and the band's two edges a point a column. */
     assert_true(most_points(text) <= 2 * 890 + 4);
@@ -170,7 +172,7 @@ static void an_empty_drive_is_a_figure(void **state)
     char *text;
 
     (void)state;
-    assert_int_equal(drive_figure_write(fig, f, "d", "s", "x", &c), 0);
+    assert_int_equal(drive_figure_write(fig, f, &c), 0);
     text = contents(f);
     assert_int_equal(c.samples, 0);
     assert_int_equal(c.outside, 0);

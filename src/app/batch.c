@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "batch.h"
+#include "drive_figure.h"
 #include "fail.h"
 #include "history.h"
 #include "recorder.h"
@@ -24,6 +25,7 @@ struct run_out {
     const struct run_setup *setup;
     bool played_drive;               /* a dashboard drive played back: its report names no driver */
     bool design;                     /* the design option's last run, whoever drives it */
+    bool figure_short;               /* memory ran out collecting the figure */
 };
 
 /* The stage a run's driver works, in the report's capitals: one of Table
@@ -48,7 +50,7 @@ static void stage_words(const struct sim_config *cfg, int states, char *out, siz
 /* Who drives, then the headers of the report's table and of the CSV. */
 static void put_header(void *ctx, const char *driver, bool played)
 {
-    const struct run_out *out = ctx;
+    struct run_out *out = ctx;
     char stage[160];
 
     stage_words(&out->setup->deck.cfg, out->setup->states, stage, sizeof stage);
@@ -64,17 +66,25 @@ static void put_header(void *ctx, const char *driver, bool played)
         report_table_header(out->o->report);
     if (out->o->csv != NULL)
         report_csv_header(out->o->csv);
+    if (out->o->figure != NULL) {
+        drive_figure_title(out->o->figure, out->setup->deck.name,
+                           sim_schedule_name(out->setup->schedule));
+        if (drive_figure_driver(out->o->figure, 0.0, driver) != 0)
+            out->figure_short = true;
+    }
 }
 
 /* One increment's record: a row of the report's table and of the CSV. */
 static void put_record(void *ctx, const struct sim_record *r)
 {
-    const struct run_out *out = ctx;
+    struct run_out *out = ctx;
 
     if (out->o->report != NULL && out->o->table)
         report_table_row(out->o->report, r);
     if (out->o->csv != NULL)
         report_csv_row(out->o->csv, r);
+    if (out->o->figure != NULL && drive_figure_add(out->o->figure, r) != 0)
+        out->figure_short = true;
 }
 
 /* The run as setup makes it, or playing a recording back (or NULL): a
@@ -147,7 +157,7 @@ int batch_design(struct run_setup *setup, const struct batch_output *out, struct
 {
     struct sim_config final;
     struct sim_totals tot;
-    struct run_out ro = { out, setup, false, true };
+    struct run_out ro = { out, setup, false, true, false };
     struct scenario_result res;
     enum sim_status st;
     int rc;
@@ -166,6 +176,8 @@ int batch_design(struct run_setup *setup, const struct batch_output *out, struct
     setup->deck.cfg = final;
     rc = run_reported(setup, NULL, &ro, &res, why);
     scenario_result_free(&res);
+    if (rc == 0 && ro.figure_short)
+        rc = fail_add(why, 1, "", "out of memory for the drive's figure");
     if (rc != 0)
         return rc;
     if (out->report != NULL) {
@@ -188,7 +200,7 @@ int batch_design(struct run_setup *setup, const struct batch_output *out, struct
 int batch_run(struct run_setup *setup, const struct batch_output *out,
               const struct recording *play, struct batch_outcome *oc, struct fail *why)
 {
-    struct run_out ro = { out, setup, play != NULL && play->kind == RECORDING_DRIVE, false };
+    struct run_out ro = { out, setup, play != NULL && play->kind == RECORDING_DRIVE, false, false };
     struct scenario_result res;
     int rc;
 
@@ -205,6 +217,8 @@ int batch_run(struct run_setup *setup, const struct batch_output *out,
     oc->events_failed = res.events_failed;
     res.events = NULL;
     scenario_result_free(&res);
+    if (rc == 0 && ro.figure_short)
+        rc = fail_add(why, 1, "", "out of memory for the drive's figure");
     if (rc != 0)
         return rc;
     recording_result_of(res.increments, &oc->tot, res.trace_hash, &oc->res);

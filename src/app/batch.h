@@ -23,6 +23,7 @@ struct batch_output {
     bool table;                      /* the report's table of increments */
     FILE *csv;                       /* the trace of every increment */
     FILE *json;                      /* the summary as one JSON object, a line */
+    struct drive_figure *figure;     /* the drive as a figure (drive_figure.h), collected */
 };
 
 /* What a run came to: the recording's result, its totals and quality; for

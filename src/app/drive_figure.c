@@ -25,6 +25,7 @@ struct stretch {
 };
 
 struct drive_figure {
+    char deck[256], schedule[256];
     struct sample *s;
     size_t n, cap;
     struct stretch *who;
@@ -104,6 +105,23 @@ int drive_figure_add(struct drive_figure *fig, const struct sim_record *r)
     fig->s[fig->n++] = (struct sample){ r->t_s, r->sched_kmh, r->speed_kmh, r->armature_a,
                                         100.0 - r->discharge_pct };
     return 0;
+}
+
+void drive_figure_title(struct drive_figure *fig, const char *deck, const char *schedule)
+{
+    snprintf(fig->deck, sizeof fig->deck, "%s", deck != NULL ? deck : "");
+    snprintf(fig->schedule, sizeof fig->schedule, "%s", schedule != NULL ? schedule : "");
+}
+
+/* Who drove, each stretch's driver in turn: "micro 3", "you, then micro 3". */
+static void drivers_text(const struct drive_figure *fig, char *buf, size_t n)
+{
+    size_t used = 0;
+
+    snprintf(buf, n, "%s", fig->n_who == 0 ? "the schedule" : "");
+    for (size_t i = 0; i < fig->n_who && used < n; i++)
+        used += (size_t)snprintf(buf + used, n - used, "%s%s", i == 0 ? "" : ", then ",
+                                 fig->who[i].who);
 }
 
 int drive_figure_driver(struct drive_figure *fig, double t_s, const char *who)
@@ -187,7 +205,7 @@ static double of_left(const struct sample *s) { return s->left; }
 static void panel(FILE *f, const struct axis *a, const char *unit)
 {
     double ticks[16];
-    size_t n = svg_ticks(a->lo, a->hi, a->h > 200.0 ? 6 : 3, ticks, 16);
+    size_t n = svg_ticks(a->lo, a->hi, a->h > 200.0 ? 6 : a->h > 100.0 ? 3 : 2, ticks, 16);
     char label[32];
 
     for (size_t i = 0; i < n; i++) {
@@ -370,15 +388,13 @@ static void series(FILE *f, const struct drive_figure *fig, const struct time_ax
     svg_polyline(f, cls, buf->x, buf->y, buf->n);
 }
 
-int drive_figure_write(const struct drive_figure *fig, FILE *f, const char *deck,
-                       const char *schedule, const char *driver,
-                       struct drive_figure_counts *counts)
+int drive_figure_write(const struct drive_figure *fig, FILE *f, struct drive_figure_counts *counts)
 {
     struct time_axis ta = { 0.0, fig->n > 0 ? fig->s[fig->n - 1].t : 1.0 };
     struct axis speed, sched, current, battery = { 0.0, 100.0, BATTERY_Y, BATTERY_H };
     double *lower = NULL, *upper = NULL;
     struct line_buf *buf = malloc(sizeof *buf);
-    char title[512];
+    char title[1024], drivers[256];
     struct drive_figure_counts c = { fig->n, 0, 0 };
 
     if (buf == NULL || (fig->n > 0 && band_limits(fig, &lower, &upper) != 0)) {
@@ -393,8 +409,9 @@ int drive_figure_write(const struct drive_figure *fig, FILE *f, const char *deck
     if (speed.hi < sched.hi + SIM_TOLERANCE_KMH)
         speed.hi = sched.hi + SIM_TOLERANCE_KMH;
     current = value_axis(fig, of_current, 0.0, 1.0, CURRENT_Y, CURRENT_H);
-    snprintf(title, sizeof title, "%s \xe2\x80\x94 %s \xe2\x80\x94 %s", deck, schedule,
-             driver != NULL && driver[0] != '\0' ? driver : "the schedule");
+    drivers_text(fig, drivers, sizeof drivers);
+    snprintf(title, sizeof title, "%s \xe2\x80\x94 %s \xe2\x80\x94 %s", fig->deck, fig->schedule,
+             drivers);
 
     svg_begin(f, FIG_W, FIG_H, title, STYLE);
     svg_text(f, "title", PLOT_X, 32.0, SVG_START, 0.0, title);

@@ -24,21 +24,22 @@ void drive_figure_free(struct drive_figure *fig);
  * is short (the figure is then incomplete: write none). */
 int drive_figure_add(struct drive_figure *fig, const struct sim_record *r);
 
+/* The deck's name and the schedule's, for the title (copied). */
+void drive_figure_title(struct drive_figure *fig, const char *deck, const char *schedule);
+
 /* From t_s on, `who` drives ("" or NULL: the schedule itself).  0, or -1
  * when memory is short. */
 int drive_figure_driver(struct drive_figure *fig, double t_s, const char *who);
 
 /* The figure to f, titled with the deck's name, the schedule's and who
- * drove; the numbers of what it drew to *counts (may be NULL), for a
- * caller that checks them.  0, or -1 when memory is short (nothing
- * written). */
+ * drove (each stretch's driver in turn); the numbers of what it drew to
+ * *counts (may be NULL), for a caller that checks them.  0, or -1 when
+ * memory is short (nothing written). */
 struct drive_figure_counts {
     size_t samples;                  /* records drawn from */
     size_t outside;                  /* stretches outside the band, each marked */
     size_t stretches;                /* stretches of who drove */
 };
-int drive_figure_write(const struct drive_figure *fig, FILE *f, const char *deck,
-                       const char *schedule, const char *driver,
-                       struct drive_figure_counts *counts);
+int drive_figure_write(const struct drive_figure *fig, FILE *f, struct drive_figure_counts *counts);
 
 #endif

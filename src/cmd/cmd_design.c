@@ -64,7 +64,7 @@ static int cmd_design_exec(int argc, char **argv)
     struct run_setup setup;
     struct sim_program *p;
     struct design_own own = { 0.0, 0.0, false, true };
-    struct batch_output out = { NULL, true, NULL, NULL };
+    struct batch_output out = { NULL, true, NULL, NULL, NULL };
     struct fail why;
     const struct option_group groups[] = {
         { setup_deck_options, setup_take, &opts },

@@ -23,7 +23,7 @@
 #include "say.h"
 #include "setup.h"
 
-#define USAGE "FILE [--batch [--json] [--csv FILE|-] [--summary]] [OPTIONS]"
+#define USAGE "FILE [--batch [--json] [--csv FILE|-] [--svg FILE] [--summary]] [OPTIONS]"
 
 static int usage_error(const char *what)
 {
@@ -102,11 +102,13 @@ static int cmd_replay_exec(int argc, char **argv)
         file = argv[first];
     if (file == NULL)
         return usage_error("which recording?");
-    if (!batch && (out.json || out.csv != NULL || !out.table))
-        return usage_error("--json, --csv and --summary go with --batch");
+    if (!batch && (out.json || out.csv != NULL || out.svg != NULL || !out.table))
+        return usage_error("--json, --csv, --svg and --summary go with --batch");
     clash = output_stdout_clash(&out.csv, out.json);
     if (clash != NULL)
         return usage_error(clash);
+    if (output_check(&out) != 0)
+        return EXIT_BAD_INPUT;
     if (recorder_load(file, &rec, &why) != 0)
         return say_fail(&why);
     /* Its refusals say what was refused, and where. */

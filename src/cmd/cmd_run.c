@@ -121,11 +121,13 @@ static int cmd_run_exec(int argc, char **argv)
     if (clash != NULL)
         return usage_error(clash);
     /* An output that cannot be written is known before the run, not after. */
-    for (int i = 0; i < 2; i++) {
-        const char *path = i == 0 ? out.csv : own.record, *err;
+    if (output_check(&out) != 0)
+        return EXIT_BAD_INPUT;
+    if (own.record != NULL) {
+        const char *err;
 
-        if (path != NULL && strcmp(path, "-") != 0 && savefile_check(path, &err) != 0) {
-            say_error("%s: cannot write: %s", path, err);
+        if (savefile_check(own.record, &err) != 0) {
+            say_error("%s: cannot write: %s", own.record, err);
             return EXIT_BAD_INPUT;
         }
     }

@@ -5,16 +5,19 @@
 #include <string.h>
 
 #include "cli.h"
+#include "drive_figure.h"
 #include "output.h"
 #include "say.h"
 
-enum { OUT_JSON, OUT_SUMMARY, OUT_CSV };
+enum { OUT_JSON, OUT_SUMMARY, OUT_CSV, OUT_SVG };
 
 const struct option_def output_options[] = {
     { "json", NULL, "the summary as one JSON object, instead of the report", OUT_JSON, NULL },
     { "summary", NULL, "the report without its table of increments", OUT_SUMMARY, NULL },
     { "csv", "FILE|-", "the trace of every increment as CSV, to a file or the standard output",
       OUT_CSV, NULL },
+    { "svg", "FILE", "the drive as an SVG figure: speed and band, who drove, current, battery",
+      OUT_SVG, NULL },
     { NULL, NULL, NULL, 0, NULL },
 };
 
@@ -27,6 +30,8 @@ int output_take(void *ctx, int id, const char *value, struct fail *why)
         out->json = true;
     else if (id == OUT_SUMMARY)
         out->table = false;
+    else if (id == OUT_SVG)
+        out->svg = value;
     else
         out->csv = value;
     return 0;
@@ -72,6 +77,19 @@ static int print_held(struct output *o, int rc)
     return rc;
 }
 
+int output_check(const struct output *o)
+{
+    const char *paths[2] = { csv_file(o) ? o->csv : NULL, o->svg }, *why;
+
+    for (int i = 0; i < 2; i++) {
+        if (paths[i] != NULL && savefile_check(paths[i], &why) != 0) {
+            say_error("%s: cannot write: %s", paths[i], why);
+            return EXIT_BAD_INPUT;
+        }
+    }
+    return 0;
+}
+
 int output_open(struct output *o, struct batch_output *b)
 {
     const char *why;
@@ -91,6 +109,14 @@ int output_open(struct output *o, struct batch_output *b)
         }
         b->report = o->held;
     }
+    if (o->svg != NULL) {
+        o->figure = drive_figure_new();
+        if (o->figure == NULL) {
+            say_error("no memory for the drive's figure");
+            return print_held(o, 1);
+        }
+        b->figure = o->figure;
+    }
     if (o->csv != NULL && !csv_file(o)) {
         b->csv = stdout;
     } else if (csv_file(o)) {
@@ -99,6 +125,30 @@ int output_open(struct output *o, struct batch_output *b)
             return print_held(o, EXIT_BAD_INPUT);
         }
         b->csv = o->save.f;
+    }
+    return 0;
+}
+
+/* The figure to o->svg, whole or not at all; rc, or 1 after saying why. */
+static int save_figure(struct output *o, int rc)
+{
+    struct savefile save;
+    const char *why;
+
+    if (rc != 0 || o->figure == NULL)
+        return rc;
+    if (savefile_open(&save, o->svg, &why) != 0) {
+        say_error("%s: cannot write: %s", o->svg, why);
+        return 1;
+    }
+    if (drive_figure_write(o->figure, save.f, NULL) != 0) {
+        savefile_abort(&save);
+        say_error("%s: no memory to draw the figure", o->svg);
+        return 1;
+    }
+    if (savefile_commit(&save, &why) != 0) {
+        say_error("%s: cannot write: %s", o->svg, why);
+        return 1;
     }
     return 0;
 }
@@ -113,5 +163,8 @@ int output_close(struct output *o, int rc)
         say_error("%s: cannot write: %s", o->csv, why);
         rc = 1;
     }
+    rc = save_figure(o, rc);
+    drive_figure_free(o->figure);
+    o->figure = NULL;
     return print_held(o, rc);
 }
