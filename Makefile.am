@@ -24,11 +24,11 @@ src_core_libevsim_a_SOURCES = \
 	src/core/roadload.c src/core/roadload.h src/core/catmull_rom.h \
 	src/core/mass.c src/core/mass.h \
 	src/core/transmission.c src/core/transmission.h src/core/transmission_kinds.c \
-	src/core/gearbox.c src/core/cvt.c \
+	src/core/gearbox.c src/core/cvt.c src/core/reducer.c \
 	src/core/motor.c src/core/motor.h src/core/motor_kinds.c src/core/motor_series.c \
 	src/core/motor_shunt.c \
 	src/core/controller.c src/core/controller.h src/core/controller_dc.h \
-	src/core/battery.c src/core/battery.h src/core/battery_kinds.c src/core/battery_lead_acid.c \
+	src/core/battery.c src/core/battery.h src/core/battery_kinds.c src/core/battery_lead_acid.c src/core/battery_li_ion.c \
 	src/core/hybrid.c src/core/hybrid.h \
 	src/core/interp.c src/core/interp.h \
 	src/core/solve.c src/core/solve.h \

@@ -1,6 +1,9 @@
 /* test_battery.c - the lead-acid battery (report Eq 48-58). */
 #include "ensure.h"
 
+#include <math.h>
+#include <stdbool.h>
+
 #include "battery.h"
 
 /* Eq 48-50: at rest c = 195 Ah at 25 C (c* = 0.014*25 + 0.65 = 1).  At 80 A:
@@ -113,9 +116,70 @@ static void pack_voltage(void **state)
     ENSURE_NEAR(battery_pack_noload_v(0.5, 72.0), 12.0 * battery_module_v(0.5, 0.0, 25.0), 0.05);
 }
 
+/* docs/design.md §17.3's closed form.  400 V open circuit, 0.1 ohm: 40 kW
+ * is the smaller root of 0.1 I^2 - 400 I + 40000 = 0, (400 - sqrt(144000)) /
+ * 0.2 = 102.634 A, at 389.737 V; charging 20 kW, (400 - sqrt(168000)) / 0.2 =
+ * -49.390 A; past the vertex e^2 / 4 r0 = 400 kW, its 2000 A; no
+ * resistance, P / e; the RC pair's 10 V taken off e first. */
+static void current_from_power(void **state)
+{
+    bool at_most = true;
+    double i;
+
+    (void)state;
+    i = pack_current_for_power(400.0, 0.0, 0.1, 40000.0, &at_most);
+    ENSURE_NEAR(i, 102.6334, 1e-4);
+    assert_false(at_most);
+    ENSURE_NEAR((400.0 - 0.1 * i) * i, 40000.0, 1e-6);
+    ENSURE_NEAR(pack_current_for_power(400.0, 0.0, 0.1, -20000.0, NULL), -49.3901, 1e-4);
+    ENSURE_NEAR(pack_current_for_power(400.0, 0.0, 0.1, 500000.0, &at_most), 2000.0, 1e-9);
+    assert_true(at_most);
+    ENSURE_NEAR(pack_current_for_power(400.0, 0.0, 0.0, 40000.0, NULL), 100.0, 1e-12);
+    ENSURE_NEAR(pack_current_for_power(400.0, 10.0, 0.0, 39000.0, NULL), 100.0, 1e-12);
+    ENSURE_NEAR(pack_current_for_power(400.0, 0.0, 0.1, 0.0, NULL), 0.0, 0.0);
+}
+
+/* The RC pair from rest at 100 A through 0.05 ohm for one time constant:
+ * 5 V (1 - 1/e) = 3.1606 V; then at no current it decays by e^(-dt/tau);
+ * without a pair it holds none. */
+static void rc_pair(void **state)
+{
+    double v;
+
+    (void)state;
+    v = pack_rc_after(0.0, 100.0, 0.05, 30.0, 30.0);
+    ENSURE_NEAR(v, 5.0 * (1.0 - exp(-1.0)), 1e-12);
+    ENSURE_NEAR(pack_rc_after(v, 0.0, 0.05, 30.0, 15.0), v * exp(-0.5), 1e-12);
+    ENSURE_NEAR(pack_rc_after(2.0, 100.0, 0.0, 0.0, 1.0), 0.0, 0.0);
+    /* Two half steps are one whole: the update is exact at constant current. */
+    ENSURE_NEAR(pack_rc_after(pack_rc_after(1.0, 80.0, 0.05, 30.0, 5.0), 80.0, 0.05, 30.0, 5.0),
+                pack_rc_after(1.0, 80.0, 0.05, 30.0, 10.0), 1e-12);
+}
+
+/* The generic NMC curve: its points, linear between, held at its ends; its
+ * mean over 0-100 % is (1.5 + 33.73 + 2.09) / 10 = 3.732 V (trapezia), and
+ * over 5-97 % (360.714 - 15.5625) / 92 = 3.751647 V. */
+static void li_ion_curve(void **state)
+{
+    (void)state;
+    ENSURE_NEAR(li_ion_cell_ocv_v(0.0), 3.00, 1e-12);
+    ENSURE_NEAR(li_ion_cell_ocv_v(50.0), 3.73, 1e-12);
+    ENSURE_NEAR(li_ion_cell_ocv_v(55.0), 3.765, 1e-12);
+    ENSURE_NEAR(li_ion_cell_ocv_v(100.0), 4.18, 1e-12);
+    ENSURE_NEAR(li_ion_cell_ocv_v(-3.0), 3.00, 0.0);
+    ENSURE_NEAR(li_ion_cell_ocv_v(120.0), 4.18, 0.0);
+    for (double soc = 1.0; soc <= 100.0; soc += 1.0)
+        assert_true(li_ion_cell_ocv_v(soc) > li_ion_cell_ocv_v(soc - 1.0));
+    ENSURE_NEAR(li_ion_window_mean_v(0.0, 100.0), 3.732, 1e-12);
+    ENSURE_NEAR(li_ion_window_mean_v(5.0, 97.0), 3.751647, 1e-6);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(current_from_power),
+        cmocka_unit_test(rc_pair),
+        cmocka_unit_test(li_ion_curve),
         cmocka_unit_test(capacity),
         cmocka_unit_test(capacity_clamp),
         cmocka_unit_test(module_current),

@@ -6,6 +6,7 @@
  */
 #include "ensure.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -577,6 +578,62 @@ static void gearbox_ops(void **state)
     model_free(&m);
 }
 
+/* The reference car with a single-speed reducer of 9.0 in place of its
+ * gearbox and axle (axle_ratio 1): n = 10 * 9.549 / 0.343 * 9.0 = 2505.5
+ * rpm at 10 m/s; no axle fit (100 %), the reducer's 97 %, and the
+ * rotating-mass factor 1.02 unless given.  At a steady 10 m/s the shaft
+ * power is the road load's over 0.97, and the torque at the motor is the
+ * wheels' torque F r over the ratio and the efficiency. */
+static void reducer_ops(void **state)
+{
+    struct sim_config c;
+    struct model m;
+    const struct sim_transmission_ops *o;
+    struct pt_increment inc;
+    struct pt_trial tr = { 0 };
+    double wheel_nm, motor_nm;
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    c.hybrid.present = false;
+    c.trans.kind = sim_transmission_kind_find("single");
+    assert_non_null(c.trans.kind);
+    c.trans.single_ratio = 9.0;
+    c.vehicle.axle_ratio = 1.0;
+    assert_int_equal(model_build(&m, &c), SIM_OK);
+    o = m.trans;
+    assert_int_equal(o->gears(&m.cfg.trans), 1);
+    assert_int_equal(sim_transmission_gears(&m.cfg), 1);
+    assert_int_equal(o->gear_shown(0), 1);
+    ENSURE_NEAR(o->motor_rpm(&m, 10.0, 0), 10.0 * 9.549 / 0.343 * 9.0, 1e-9);
+    inc = steady_from(&m, 10.0);
+    assert_int_equal(o->gear_for(&inc, 0, 10.0), 0);
+    o->drivetrain(&inc, 36.0, &tr);
+    assert_int_equal(tr.gear, 0);
+    ENSURE_NEAR(tr.mcf, 1.02, 0.0);
+    ENSURE_NEAR(tr.rpm, 2505.5, 0.1);
+    ENSURE_NEAR(tr.eta_a, 100.0, 0.0);
+    ENSURE_NEAR(tr.eta_t, 97.0, 0.0);
+    assert_true(tr.demand_w > 0.0);
+    ENSURE_NEAR(tr.p_req_w, tr.demand_w / 0.97, 1e-9);
+    /* The reducer's torque: P / omega at the motor is F r / (ratio eta). */
+    wheel_nm = tr.rl.total_n * 0.343;
+    motor_nm = tr.p_req_w / (tr.rpm / 9.549);
+    ENSURE_REL(motor_nm, wheel_nm / 9.0 / 0.97, 1e-9);
+    /* Decelerating, what reaches the motor is the wheels' power through 97 %. */
+    o->drivetrain(&inc, 30.0, &tr);
+    assert_true(tr.demand_w < 0.0);
+    ENSURE_NEAR(tr.regen_w, -tr.demand_w * 0.97, 1e-9);
+    model_free(&m);
+    /* A rotating-mass factor given is the inertia's. */
+    c.trans.single_mass_factor = 1.05;
+    assert_int_equal(model_build(&m, &c), SIM_OK);
+    inc = steady_from(&m, 10.0);
+    m.trans->drivetrain(&inc, 36.0, &tr);
+    ENSURE_NEAR(tr.mcf, 1.05, 0.0);
+    model_free(&m);
+}
+
 /* The CVT of shunt-chopper-cvt.deck holds the motor at its base speed, 3000
  * rpm, and accelerates only the wheels: Eq 19's 1.02. */
 static void cvt_ops(void **state)
@@ -649,6 +706,72 @@ static void lead_acid_ops(void **state)
     model_free(&m);
 }
 
+/* The reference car's 72 V on 15 kWh of lithium-ion cells: 72 / 3.7 = 19.46,
+ * 19 cells; the window 5-97 % at the curve's mean 3.751647 V holds 15000 /
+ * (19 * 3.751647) = 210.434 Ah, a cell's whole 210.434 / 0.92 = 228.733 Ah;
+ * 19 * 4.144 = 78.736 V at the window's top, 19 * 3.225 = 61.275 V at its
+ * bottom; R0 19 * 0.06 / 228.733 = 4.9840 milliohm; 60 kW out, 22.5 kW in,
+ * half that 5 % from the top and none at it; the mass 15000 / 160 kg. */
+static void li_ion_ops(void **state)
+{
+    struct sim_config c;
+    struct model m;
+    const struct sim_battery_ops *o;
+    struct sim_summary s;
+    struct sim_battery bad;
+    struct told t = { 0 };
+    double r0, r1, tau, out_w, in_w;
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    c.battery.kind = sim_battery_kind_find("li-ion");
+    assert_non_null(c.battery.kind);
+    c.battery.energy_kwh = 15.0;
+    c.battery.mass_kg = (double)NAN;
+    assert_int_equal(model_build(&m, &c), SIM_OK);
+    o = m.battery;
+    ENSURE_NEAR(m.pack_cells, 19.0, 0.0);
+    ENSURE_NEAR(m.pack_ah, 210.434, 1e-3);
+    ENSURE_NEAR(m.cell_ah, 228.733, 1e-3);
+    ENSURE_NEAR(m.battery_mass_kg, 93.75, 1e-12);
+    ENSURE_NEAR(o->open_circuit_v(&m, 0.0), 78.736, 1e-9);
+    ENSURE_NEAR(o->open_circuit_v(&m, 1.0), 61.275, 1e-9);
+    ENSURE_NEAR(o->reckoned_a(&m, -42.0), -42.0, 0.0);
+    ENSURE_NEAR(o->discharge(&m, 0.0, 0.0, 10.0), 0.0, 0.0);
+    ENSURE_NEAR(o->discharge(&m, 105.217, 3600.0, 10.0), 0.5, 1e-5);
+    ENSURE_NEAR(o->resistance_factor(&m), 1.0, 0.0);
+    o->resistances(&m, &r0, &r1, &tau);
+    ENSURE_NEAR(r0, 4.9840e-3, 1e-7);
+    ENSURE_NEAR(r1, r0 / 2.0, 1e-12);
+    ENSURE_NEAR(tau, 30.0, 0.0);
+    o->power_limits(&m, 0.5, &out_w, &in_w);
+    ENSURE_NEAR(out_w, 60000.0, 1e-9);
+    ENSURE_NEAR(in_w, 22500.0, 1e-9);
+    o->power_limits(&m, 0.05, &out_w, &in_w);
+    ENSURE_NEAR(in_w, 11250.0, 1e-9);
+    o->power_limits(&m, 0.0, &out_w, &in_w);
+    ENSURE_NEAR(in_w, 0.0, 0.0);
+    o->summary(&m, &s);
+    ENSURE_NEAR(s.pack_energy_kwh, 15.0, 0.0);
+    ENSURE_NEAR(s.modules, 19.0, 0.0);
+    model_free(&m);
+    /* The deck's given voltage and mass stand; an empty window is refused. */
+    c.battery.nominal_v = 355.2;
+    c.battery.mass_kg = 120.0;
+    assert_int_equal(model_build(&m, &c), SIM_OK);
+    ENSURE_NEAR(m.pack_cells, 96.0, 0.0);
+    ENSURE_NEAR(m.battery_mass_kg, 120.0, 0.0);
+    model_free(&m);
+    bad = c.battery;
+    o->check(&bad, tell, &t);
+    assert_int_equal(t.n, 0);
+    bad.soc_min_pct = 60.0;
+    bad.soc_max_pct = 60.0;
+    o->check(&bad, tell, &t);
+    assert_int_equal(t.n, 1);
+    assert_string_equal(t.key[0], "soc_max_pct");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -665,7 +788,9 @@ int main(void)
         cmocka_unit_test(chopper_ops),
         cmocka_unit_test(gearbox_ops),
         cmocka_unit_test(cvt_ops),
+        cmocka_unit_test(reducer_ops),
         cmocka_unit_test(lead_acid_ops),
+        cmocka_unit_test(li_ion_ops),
     };
 
     ensure_main();

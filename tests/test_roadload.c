@@ -199,7 +199,7 @@ static void steady_load_rises_with_speed(void **state)
  * test holds the model to its own equations, not to the estimate. */
 static double sanity_motor_kw(double kmh)
 {
-    struct roadload_params p = { 1200.0, 0.0105, 1.9, 0.42, 25.0 };
+    struct roadload_params p = { 1200.0, 0.0105, 1.9, 0.42, 25.0, SIM_ROAD_REPORT, 0, 0, 0 };
     struct roadload out;
     double v = kmh / 3.6, pspd = kmh / 112.0 * 100.0, pp;
     double eta_a, eta_t;
@@ -209,6 +209,39 @@ static double sanity_motor_kw(double kmh)
     eta_a = trans_axle_eff_pct(pspd, pp);
     eta_t = trans_gearbox_eff_pct(trans_gear_factor(0.88, false), pspd, pp);
     return out.power_w / (eta_a / 100.0) / (eta_t / 100.0) / 1000.0;
+}
+
+/* docs/design.md §17.1: the Model 3 RWD's targets, A 37.17 lbf, B 0.0470
+ * lbf/mph, C 0.01440 lbf/mph^2, at 60 mph: 37.17 + 2.82 + 51.84 = 91.83 lbf,
+ * 91.83 * 4.4482216 = 408.480 N, split as A + B v (39.99 lbf, 177.884 N) and
+ * C v^2 (51.84 lbf, 230.596 N).  A 2 % grade adds VM g sin(atan 0.02) =
+ * 1928 * 9.81 * 0.0199960 N; a 10 mph head wind makes C's speed 70 mph. */
+static void coastdown_by_hand(void **state)
+{
+    struct sim_vehicle v = { .road_load = SIM_ROAD_COASTDOWN,
+                             .target_a_lbf = 37.17,
+                             .target_b_lbf_per_mph = 0.0470,
+                             .target_c_lbf_per_mph2 = 0.01440,
+                             .test_mass_kg = 1928.0 };
+    struct roadload_params p = { .mass_kg = 1928.0, .law = SIM_ROAD_COASTDOWN };
+    struct roadload_way hill = { sin(atan(0.02)), 0.0 }, wind = { 0.0, 10.0 * 0.44704 };
+    struct roadload rl;
+    double v60 = 60.0 * 0.44704;
+
+    (void)state;
+    roadload_coastdown_from(&p, &v);
+    ENSURE_NEAR(p.coast_a_n, 165.3404, 1e-3);
+    ENSURE_NEAR(roadload_rolling_n(&p, LEVEL, v60), 39.99 * 4.4482216152605, 1e-9);
+    ENSURE_NEAR(roadload_drag_n(&p, LEVEL, v60), 51.84 * 4.4482216152605, 1e-9);
+    ENSURE_NEAR(roadload_rolling_n(&p, LEVEL, v60) + roadload_drag_n(&p, LEVEL, v60), 408.480,
+                1e-3);
+    ENSURE_NEAR(roadload_rolling_n(&p, &hill, v60) - roadload_rolling_n(&p, LEVEL, v60),
+                1928.0 * 9.81 * 0.0199960, 1e-2);
+    ENSURE_NEAR(roadload_drag_n(&p, &wind, v60), 0.01440 * 4900.0 * 4.4482216152605, 1e-9);
+    /* The increment at a steady 60 mph: no inertial force, P = F v. */
+    roadload_increment(&p, LEVEL, 1.02, v60, v60, 1.0, &rl);
+    ENSURE_NEAR(rl.accel_n, 0.0, 0.0);
+    ENSURE_NEAR(rl.power_w, 408.480 * v60, 0.05);
 }
 
 static void report_sanity_figures(void **state)
@@ -236,6 +269,7 @@ int main(void)
         cmocka_unit_test(increment_time_step),
         cmocka_unit_test(increment_at_rest),
         cmocka_unit_test(steady_load_rises_with_speed),
+        cmocka_unit_test(coastdown_by_hand),
         cmocka_unit_test(report_sanity_figures),
     };
 

@@ -71,6 +71,31 @@ def drop_section(text, name):
 
 REF = load("testbed.deck")
 CVT = load("shunt-chopper-cvt.deck")
+# The chopper car on a coastdown road load with a single-speed reducer, no engine.
+COAST = drop_section(sub(sub(load("testbed-chopper.deck"),
+    """drag_coefficient = 0.42
+frontal_area_m2 = 1.80
+payload_kg = 270                 ; four passengers; the test mass carries half
+fixed_mass_kg = 325
+rolling_radius_m = 0.343
+rolling_coefficient = 0.0105     ; radial tyres, Fig 1
+""", """road_load = coastdown
+target_a_lbf = 20
+target_b_lbf_per_mph = 0.2
+target_c_lbf_per_mph2 = 0.02
+test_mass_kg = 1300
+rolling_radius_m = 0.343
+"""), """type = gears
+gear_ratios = 3.80 2.06 1.26 0.88
+upshift_rpm = 1500
+downshift_rpm = 500""", "type = single\nratio = 1.26"), "hybrid")
+
+LI = sub(COAST, """[battery]
+nominal_voltage_v = 72
+mass_kg = 350""", """[battery]
+type = li-ion
+energy_kwh = 15
+nominal_voltage_v = 72""")
 
 CASES = [
     ("unknown-key", sub(REF, "rated_power_kw = 6.0", "rated_powr_kw = 6.0"),
@@ -196,6 +221,44 @@ CASES = [
     ("cut-in-map", "\n".join(REF.split("\n")[:motor_row(REF, 4)]) + "\n" + REF.split("\n")[motor_row(REF, 4)][:80],
      "DECK:{END}: [motor] efficiency_pct: row {CUTROW} has {CUTN} values; expected 30 (motor efficiency "
      "map, one row per speed, 10 % to 300 % of rated power)"),
+    ("coastdown-with-drag", after(COAST, "road_load", "drag_coefficient = 0.3"),
+     "DECK:{L:drag_coefficient}: [vehicle] drag_coefficient: only read when [vehicle] road_load = "
+     "report (it is coastdown)"),
+    ("coastdown-without-c", drop_line(COAST, "target_c_lbf_per_mph2"),
+     "DECK:{L:[vehicle]}: [vehicle] target_c_lbf_per_mph2: missing; expected coastdown coefficient C "
+     "(lbf/mph^2)"),
+    ("coastdown-test-mass-range", sub(COAST, "test_mass_kg = 1300", "test_mass_kg = 50"),
+     "DECK:{L:test_mass_kg}: [vehicle] test_mass_kg: 50 is out of range: expected 100 to 50000 kg"),
+    ("road-load-word", sub(COAST, "road_load = coastdown", "road_load = dyno"),
+     "DECK:{L:road_load}: [vehicle] road_load: expected one of: report, coastdown; got 'dyno'"),
+    ("reducer-ratio-range", sub(COAST, "ratio = 1.26", "ratio = 31"),
+     "DECK:{L:ratio}: [transmission] ratio: 31 is out of range: expected 0.2 to 30"),
+    ("reducer-with-gears", after(COAST, "ratio = 1.26", "gear_ratios = 3 2 1"),
+     "DECK:{L:gear_ratios}: [transmission] gear_ratios: only read when [transmission] type = gears "
+     "(it is single)"),
+    ("reducer-efficiency-range", after(COAST, "ratio = 1.26", "reducer_efficiency_pct = 101"),
+     "DECK:{L:reducer_efficiency_pct}: [transmission] reducer_efficiency_pct: 101 is out of range: "
+     "expected 50 to 100 %"),
+    ("reducer-mass-factor-range", after(COAST, "ratio = 1.26", "rotating_mass_factor = 0.9"),
+     "DECK:{L:rotating_mass_factor}: [transmission] rotating_mass_factor: 0.9 is out of range: "
+     "expected 1 to 2"),
+    ("li-ion-without-energy", drop_line(LI, "energy_kwh"),
+     "DECK:{L:[battery]}: [battery] energy_kwh: missing; expected usable energy (kWh)"),
+    ("li-ion-energy-range", sub(LI, "energy_kwh = 15", "energy_kwh = 0"),
+     "DECK:{L:energy_kwh}: [battery] energy_kwh: 0 is out of range: expected 0.1 to 1000 kWh"),
+    ("li-ion-empty-window", after(after(LI, "energy_kwh", "soc_min_pct = 50"), "energy_kwh",
+                                  "soc_max_pct = 50"),
+     "DECK:{L:soc_max_pct}: [battery] soc_max_pct: 50 % is not above soc_min_pct (50 %): no "
+     "usable window"),
+    ("li-ion-resistance-range", after(LI, "energy_kwh", "r0_ohm_ah = 0"),
+     "DECK:{L:r0_ohm_ah}: [battery] r0_ohm_ah: 0 is out of range: expected more than 0 and at "
+     "most 1 ohm Ah"),
+    ("li-ion-key-with-lead-acid", after(COAST, "mass_kg = 350", "energy_kwh = 15"),
+     "DECK:{L:energy_kwh}: [battery] energy_kwh: only read when [battery] type = li-ion (it is "
+     "lead-acid)"),
+    ("lead-acid-without-voltage", drop_line(COAST, "nominal_voltage_v"),
+     "DECK:{L:[battery]}: [battery] nominal_voltage_v: missing; expected nominal pack voltage "
+     "VNOM (V)"),
     ("comments-only", "# nothing but a comment\n; and another\n\n",
      "evsim: DECK: empty deck: no sections; a deck starts with [vehicle] (see evsim-deck(5))"),
 ]

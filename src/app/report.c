@@ -35,6 +35,25 @@ static const char *capitals(const char *title, char *buf, size_t n)
     return buf;
 }
 
+/* The vehicle's constants: the report's build, or a coastdown's coefficients. */
+static void report_vehicle(FILE *f, const struct sim_vehicle *v)
+{
+    switch (v->road_load) {
+    case SIM_ROAD_REPORT:
+        fprintf(f, "    DRAG COEFFICIENT = %.2f\n", v->drag_coefficient);
+        fprintf(f, "    FRONTAL AREA = %.2f SQUARE METERS\n", v->frontal_area_m2);
+        fprintf(f, "    PAYLOAD MASS = %.0f KILOGRAMS\n", v->payload_kg);
+        fprintf(f, "    FIXED MASS = %.0f KILOGRAMS\n", v->fixed_mass_kg);
+        return;
+    case SIM_ROAD_COASTDOWN:
+        fprintf(f, "    COASTDOWN A = %.3f LBF\n", v->target_a_lbf);
+        fprintf(f, "    COASTDOWN B = %.5f LBF/MPH\n", v->target_b_lbf_per_mph);
+        fprintf(f, "    COASTDOWN C = %.6f LBF/MPH**2\n", v->target_c_lbf_per_mph2);
+        fprintf(f, "    EQUIVALENT TEST WEIGHT = %.0f KILOGRAMS\n", v->test_mass_kg);
+        return;
+    }
+}
+
 void report_constants(FILE *f, const struct sim_config *c, const struct sim_schedule *sched,
                       double dt)
 {
@@ -43,17 +62,15 @@ void report_constants(FILE *f, const struct sim_config *c, const struct sim_sche
 
     fprintf(f, "* * * E L E C T R I C   V E H I C L E   S I M U L A T I O N * * *\n\n");
     fprintf(f, "VEHICLE CONSTANTS ARE:\n");
-    fprintf(f, "    DRAG COEFFICIENT = %.2f\n", c->vehicle.drag_coefficient);
-    fprintf(f, "    FRONTAL AREA = %.2f SQUARE METERS\n", c->vehicle.frontal_area_m2);
-    fprintf(f, "    PAYLOAD MASS = %.0f KILOGRAMS\n", c->vehicle.payload_kg);
-    fprintf(f, "    FIXED MASS = %.0f KILOGRAMS\n", c->vehicle.fixed_mass_kg);
+    report_vehicle(f, &c->vehicle);
     fprintf(f, "ENVIRONMENTAL CONSTANTS ARE:\n");
     fprintf(f, "    AMBIENT TEMPERATURE = %.0f CELSIUS\n", c->env.temperature_c);
     fprintf(f, "    ELECTRIC ENERGY COST = $%.3f PER KWHR\n", c->env.electricity_cost_per_kwh);
     fprintf(f, "    PETROLEUM FUEL COST = $%.2f PER LITER\n", c->env.fuel_cost_per_litre);
     fprintf(f, "POWER REDUCTION VARIABLES ARE:\n");
     fprintf(f, "    TIRE ROLLING RADIUS = %.3f METERS\n", c->vehicle.rolling_radius_m);
-    fprintf(f, "    ROLLING COEFFICIENT = %.4f\n", c->vehicle.rolling_coefficient);
+    if (c->vehicle.road_load == SIM_ROAD_REPORT)
+        fprintf(f, "    ROLLING COEFFICIENT = %.4f\n", c->vehicle.rolling_coefficient);
     fprintf(f, "    AXLE RATIO = %.2f\n", c->vehicle.axle_ratio);
     fprintf(f, "    NUMBER FORWARD GEARS = %d\n", sim_transmission_gears(c));
     fprintf(f, "    MAXIMUM VELOCITY = %.0f KM/HR\n", c->vehicle.max_speed_kmh);
@@ -66,9 +83,8 @@ void report_constants(FILE *f, const struct sim_config *c, const struct sim_sche
     fprintf(f, "    MAX ARMATURE CURRENT = %.0f AMPS\n", c->motor.max_current_a);
     c->ctl.kind->report(c, lines, sizeof lines);
     fputs(lines, f);
-    fprintf(f, "BATTERY VARIABLES ARE:\n");
-    fprintf(f, "    NOMINAL VOLTAGE = %.0f\n", c->battery.nominal_v);
-    fprintf(f, "    BATTERY MASS = %.0f\n", c->battery.mass_kg);
+    c->battery.kind->report(c, lines, sizeof lines);
+    fputs(lines, f);
     if (c->hybrid.present) {
         fprintf(f, "7KW SERIES HYBRID VARIABLES ARE:\n");
         fprintf(f, "    HYBRID/MOTOR SPEED RATIO = %.3f\n", c->hybrid.speed_ratio);

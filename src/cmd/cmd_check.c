@@ -12,6 +12,30 @@
 #include "setup.h"
 #include "sim.h"
 
+/* The vehicle's lines: its build (Eq 17-21) or its coastdown. */
+static void print_vehicle(const struct sim_config *c, const struct sim_summary *s)
+{
+    switch (c->vehicle.road_load) {
+    case SIM_ROAD_REPORT:
+        printf("  vehicle       test mass %.1f kg (gross %.1f kg), frontal area %.2f m^2, "
+               "Cd %.2f\n",
+               s->test_mass_kg, s->gross_mass_kg, s->frontal_area_m2,
+               c->vehicle.drag_coefficient);
+        printf("  masses        fixed %.0f kg, battery %.0f kg, motor %.1f kg",
+               c->vehicle.fixed_mass_kg, c->battery.mass_kg, s->motor_mass_kg);
+        if (c->hybrid.present)
+            printf(" (engine %.1f kg)", s->engine_mass_kg);
+        printf(", payload %.0f kg (half carried)\n", c->vehicle.payload_kg);
+        return;
+    case SIM_ROAD_COASTDOWN:
+        printf("  vehicle       test mass %.1f kg (equivalent test weight), coastdown A %.3f lbf, "
+               "B %.5f lbf/mph, C %.6f lbf/mph^2\n",
+               s->test_mass_kg, c->vehicle.target_a_lbf, c->vehicle.target_b_lbf_per_mph,
+               c->vehicle.target_c_lbf_per_mph2);
+        return;
+    }
+}
+
 static void print_summary(const struct run_setup *setup)
 {
     const struct loaded_deck *d = &setup->deck;
@@ -24,23 +48,14 @@ static void print_summary(const struct run_setup *setup)
         return;
     }
     printf("%s: ok\n", d->name);
-    printf("  vehicle       test mass %.1f kg (gross %.1f kg), frontal area %.2f m^2, "
-           "Cd %.2f\n",
-           s.test_mass_kg, s.gross_mass_kg, s.frontal_area_m2, c->vehicle.drag_coefficient);
-    printf("  masses        fixed %.0f kg, battery %.0f kg, motor %.1f kg", c->vehicle.fixed_mass_kg,
-           c->battery.mass_kg, s.motor_mass_kg);
-    if (c->hybrid.present)
-        printf(" (engine %.1f kg)", s.engine_mass_kg);
-    printf(", payload %.0f kg (half carried)\n", c->vehicle.payload_kg);
+    print_vehicle(c, &s);
     printf("  motor         %s, %.1f kW rated at %.0f rpm, %.1f kW maximum, %.0f A\n",
            c->motor.kind->title, c->motor.rated_kw,
            c->motor.base_rpm, s.max_motor_kw, c->motor.max_current_a);
     c->ctl.kind->summary(c, s.pack_voltage_v, line, sizeof line);
     printf("  controller    %s\n", line);
-    printf("  battery       %.0f V nominal, %.0f kg: %.1f V at rest, %.1f Ah at 80 A per "
-           "module (%.0f C), %.1f kWh, %.4f ohm\n",
-           c->battery.nominal_v, c->battery.mass_kg, s.pack_voltage_v, s.pack_capacity_ah,
-           c->env.temperature_c, s.pack_energy_kwh, s.pack_resistance_ohm);
+    c->battery.kind->summary(c, &s, line, sizeof line);
+    printf("  battery       %s\n", line);
     c->trans.kind->summary(c, line, sizeof line);
     printf("  transmission  %s\n", line);
     if (c->hybrid.present) {

@@ -1,5 +1,36 @@
-/* battery.c - lead-acid battery capacity, discharge, resistance and voltage (report ch. II, Eq 48-58). */
+/* battery.c - lead-acid battery capacity, discharge, resistance and voltage (report ch. II,
+ * Eq 48-58), and the equivalent circuit every pack's current comes from (docs/design.md §17.3). */
+#include <math.h>
+
 #include "battery.h"
+
+/* docs/design.md §17.3: V = voc - v1 - r0 I at the terminals, so P = (voc -
+ * v1) I - r0 I^2.  Of its two roots the smaller is the one a pack runs at
+ * (the other is past its maximum power, where more current gives less);
+ * written as 2 p / (e + sqrt(e^2 - 4 r0 p)) it keeps its digits when r0 p
+ * is small beside e^2, and holds at r0 = 0 (I = p / e). */
+double pack_current_for_power(double voc_v, double v1_v, double r0_ohm, double p_w, bool *at_most)
+{
+    double e = voc_v - v1_v, disc = e * e - 4.0 * r0_ohm * p_w;
+
+    if (at_most != NULL)
+        *at_most = disc < 0.0;
+    if (disc < 0.0)
+        return e / (2.0 * r0_ohm);
+    return 2.0 * p_w / (e + sqrt(disc));
+}
+
+/* The pair's dv1/dt = i / C1 - v1 / (r1 C1) with tau = r1 C1, integrated
+ * exactly at constant i; no pair (tau 0) holds none. */
+double pack_rc_after(double v1_v, double i_a, double r1_ohm, double tau_s, double dt_s)
+{
+    double decay;
+
+    if (!(tau_s > 0.0))
+        return 0.0;
+    decay = exp(-dt_s / tau_s);
+    return v1_v * decay + r1_ohm * i_a * (1.0 - decay);
+}
 
 /* Eq 49 */
 double battery_capacity_factor(double temp_c)

@@ -8,6 +8,9 @@
 #ifndef EVSIM_BATTERY_H
 #define EVSIM_BATTERY_H
 
+#include <stdbool.h>
+
+#include "deck_keys.h"
 #include "sim.h"
 
 struct model;
@@ -16,6 +19,13 @@ struct model;
  * current the kind reckons in) and the discharge fraction (0 full, 1
  * empty) that the kind makes of it.  Every operation is set. */
 struct sim_battery_ops {
+    /* Its own deck keys are read when this holds (deck_keys.c). */
+    enum deck_when keys;
+    /* Problems of its keys together (the ranges are the key table's). */
+    void (*check)(const struct sim_battery *b, deck_report_fn report, void *ctx);
+    /* Its part of the model: the pack's derived constants (cells, capacity,
+     * resistances, mass) into m and m->cfg.battery. */
+    void (*build)(struct model *m);
     /* No-load pack voltage at discharge fraction df, V. */
     double (*open_circuit_v)(const struct model *m, double df);
     /* The current the kind reckons its charge in for pack current i_b, A. */
@@ -28,7 +38,41 @@ struct sim_battery_ops {
     double (*resistance_factor)(const struct model *m);
     /* `check`'s figures of the pack (sim_summary's pack_*, modules). */
     void (*summary)(const struct model *m, struct sim_summary *out);
+    /* The pack's own series resistance and its RC pair's (ohm) and time
+     * constant (s) at the run's temperature; 0 for a pair it has not. */
+    void (*resistances)(const struct model *m, double *r0_ohm, double *r1_ohm, double *tau_s);
+    /* The most it gives and takes at discharge fraction df, W (terminal
+     * power); 0 to take for a pack that takes no charge. */
+    void (*power_limits)(const struct model *m, double df, double *discharge_w,
+                         double *charge_w);
 };
+
+/* docs/design.md §17.3: the lithium-ion cell.  Its open-circuit voltage is
+ * given at 0 %, 10 %, ... 100 % charge; 96 cells of 3.7 V make a pack unless
+ * the deck gives another nominal voltage; charging tapers to nothing over
+ * the window's top tenth. */
+#define LI_ION_OCV_POINTS 11
+#define LI_ION_CELL_NOMINAL_V 3.7
+#define LI_ION_DEFAULT_CELLS 96.0
+#define LI_ION_TAPER_DF 0.1
+
+/* The cell's open-circuit voltage at soc_pct % charge (held at the ends), V. */
+double li_ion_cell_ocv_v(double soc_pct);
+
+/* Its mean over the window soc_min_pct to soc_max_pct, V: the voltage the
+ * window's charge gives its energy at. */
+double li_ion_window_mean_v(double soc_min_pct, double soc_max_pct);
+
+/* docs/design.md §17.3: the pack's current for terminal power p_w (W, negative
+ * charging) from open-circuit voltage voc_v less the RC pair's v1_v through
+ * series resistance r0_ohm, the smaller root of (voc - v1) I - r0 I^2 = p in
+ * closed form; the current at the most power the pack can give (the vertex)
+ * when p is past it, with *at_most set (at_most may be NULL). */
+double pack_current_for_power(double voc_v, double v1_v, double r0_ohm, double p_w, bool *at_most);
+
+/* The RC pair's voltage after dt_s at a constant current i_a from v1_v:
+ * exact for the pair's linear equation, v1 e^(-dt/tau) + r1 i (1 - e^(-dt/tau)). */
+double pack_rc_after(double v1_v, double i_a, double r1_ohm, double tau_s, double dt_s);
 
 /* Eq 48's quadratic has its minimum here (0.633 / (2 * 9.13e-4) A); above it
  * the fit would give capacity back, so the current is held at this value. */

@@ -7,12 +7,13 @@
 #include "kind_table.h"
 #include "sim.h"
 
-extern const struct sim_battery_kind battery_lead_acid_kind;
+extern const struct sim_battery_kind battery_lead_acid_kind, battery_li_ion_kind;
 
 /* In the order the deck's messages and evsim-deck(5) list them; the first
  * is a deck's when it names none. */
 static const struct sim_battery_kind *const kinds[] = {
     &battery_lead_acid_kind,
+    &battery_li_ion_kind,
 };
 
 KIND_TABLE_LOOKUPS(sim_battery_kind, kinds)

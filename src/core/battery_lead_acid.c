@@ -3,8 +3,27 @@
  * golf-cart modules, its charge reckoned on the report's 72 V, 350 kg pack
  * (report ch. II, Eq 48-58; battery.c holds the fits).
  */
+#include <math.h>
+#include <stdio.h>
+
 #include "battery.h"
 #include "model.h"
+
+/* Its two keys are the pack's whole description: a deck must give both
+ * (the key table leaves them optional for the kinds that derive them). */
+static void lead_acid_check(const struct sim_battery *b, deck_report_fn report, void *ctx)
+{
+    if (isnan(b->nominal_v))
+        report(ctx, "nominal_voltage_v", "missing; expected nominal pack voltage VNOM (V)");
+    if (isnan(b->mass_kg))
+        report(ctx, "mass_kg", "missing; expected pack mass BM (kg)");
+}
+
+/* Nothing to derive: the fits scale from the deck's voltage and mass. */
+static void lead_acid_build(struct model *m)
+{
+    (void)m;
+}
 
 /* The listing's VBAT: twelve modules of Eq 57 at no load, scaled to VNOM. */
 static double lead_acid_open_circuit_v(const struct model *m, double df)
@@ -45,12 +64,59 @@ static void lead_acid_summary(const struct model *m, struct sim_summary *out)
     out->modules = b->nominal_v / 6.0;
 }
 
+/* Eq 55: twelve 0.003 ohm modules make the 72 V pack; its RC pair is none. */
+static void lead_acid_resistances(const struct model *m, double *r0_ohm, double *r1_ohm,
+                                  double *tau_s)
+{
+    *r0_ohm = battery_module_ohm(m->cfg.env.temperature_c, m->nominal_battery_kg,
+                                 m->battery_mass_kg)
+              * m->cfg.battery.nominal_v / 6.0;
+    *r1_ohm = 0.0;
+    *tau_s = 0.0;
+}
+
+/* The 1983 car's pack takes no charge back (docs/design.md §3); its
+ * discharge is bounded by the stage and the motor, not by the pack. */
+static void lead_acid_power_limits(const struct model *m, double df, double *discharge_w,
+                                   double *charge_w)
+{
+    (void)m;
+    (void)df;
+    *discharge_w = HUGE_VAL;
+    *charge_w = 0.0;
+}
+
+static void lead_acid_text(const struct sim_config *cfg, const struct sim_summary *s, char *out,
+                           size_t n)
+{
+    snprintf(out, n,
+             "%.0f V nominal, %.0f kg: %.1f V at rest, %.1f Ah at 80 A per module (%.0f C), "
+             "%.1f kWh, %.4f ohm",
+             cfg->battery.nominal_v, cfg->battery.mass_kg, s->pack_voltage_v,
+             s->pack_capacity_ah, cfg->env.temperature_c, s->pack_energy_kwh,
+             s->pack_resistance_ohm);
+}
+
+static void lead_acid_report(const struct sim_config *cfg, char *out, size_t n)
+{
+    snprintf(out, n,
+             "BATTERY VARIABLES ARE:\n"
+             "    NOMINAL VOLTAGE = %.0f\n"
+             "    BATTERY MASS = %.0f\n",
+             cfg->battery.nominal_v, cfg->battery.mass_kg);
+}
+
 static const struct sim_battery_ops lead_acid_ops = {
+    .keys = WHEN_ALWAYS,
+    .check = lead_acid_check,
+    .build = lead_acid_build,
     .open_circuit_v = lead_acid_open_circuit_v,
     .reckoned_a = lead_acid_reckoned_a,
     .discharge = lead_acid_discharge,
     .resistance_factor = lead_acid_resistance_factor,
     .summary = lead_acid_summary,
+    .resistances = lead_acid_resistances,
+    .power_limits = lead_acid_power_limits,
 };
 
 const struct sim_battery_kind battery_lead_acid_kind = {
@@ -59,5 +125,7 @@ const struct sim_battery_kind battery_lead_acid_kind = {
     .description = "the report's six-volt, 29 kg lead-acid golf-cart modules, their capacity, "
                    "resistance and voltage scaled with the pack's mass and voltage (Eq 48-58)",
     .card_code = -1,
+    .summary = lead_acid_text,
+    .report = lead_acid_report,
     .ops = &lead_acid_ops,
 };

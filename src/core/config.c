@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "config.h"
+#include "battery.h"
 #include "diag.h"
 #include "motor.h"
 #include "stage.h"
@@ -31,6 +32,18 @@ void sim_config_default(struct sim_config *cfg)
     cfg->ctl.kind = sim_stage_kind_at(0);
     cfg->trans.kind = sim_transmission_kind_at(0);
     cfg->battery.kind = sim_battery_kind_at(0);   /* the report's, unless a deck names another */
+    cfg->vehicle.road_load = SIM_ROAD_REPORT; /* Eq 1-5, unless a deck gives a coastdown */
+    cfg->trans.single_eff_pct = 97.0;         /* a helical reducer's, docs/design.md §17.2 */
+    cfg->trans.single_mass_factor = 1.02;     /* Eq 19's wheels and axles, §17.2 */
+    /* A lithium-ion pack's generic NMC defaults, docs/design.md §17.3. */
+    cfg->battery.soc_min_pct = 5.0;
+    cfg->battery.soc_max_pct = 97.0;
+    cfg->battery.r0_ohm_ah = 0.06;
+    cfg->battery.r1_ohm_ah = 0.03;
+    cfg->battery.rc_tau_s = 30.0;
+    cfg->battery.discharge_c = 4.0;
+    cfg->battery.charge_c = 1.5;
+    cfg->battery.specific_energy_wh_kg = 160.0;
     cfg->schedule.cycle = SIM_CYCLE_UDDS;     /* the report's FUDS */
     cfg->schedule.cruise_s = 3600.0;
     cfg->schedule.cruise_ramp_kmh_s = 3.0;
@@ -71,8 +84,14 @@ const struct deck_key *config_when_key(enum deck_when when)
     switch (when) {
     case WHEN_GEARS:
     case WHEN_CVT:
+    case WHEN_SINGLE:
     case WHEN_HYBRID_GEARS:
         return deck_key_find("transmission", "type");
+    case WHEN_REPORT_ROAD:
+    case WHEN_COASTDOWN:
+        return deck_key_find("vehicle", "road_load");
+    case WHEN_LI_ION:
+        return deck_key_find("battery", "type");
     case WHEN_STEP:
     case WHEN_CHOPPER:
         return deck_key_find("controller", "type");
@@ -95,7 +114,14 @@ bool config_when_holds(const struct sim_config *cfg, enum deck_when when)
         return true;
     case WHEN_GEARS:
     case WHEN_CVT:
+    case WHEN_SINGLE:
         return cfg->trans.kind->ops->keys == when;
+    case WHEN_REPORT_ROAD:
+        return cfg->vehicle.road_load == SIM_ROAD_REPORT;
+    case WHEN_COASTDOWN:
+        return cfg->vehicle.road_load == SIM_ROAD_COASTDOWN;
+    case WHEN_LI_ION:
+        return cfg->battery.kind->ops->keys == when;
     case WHEN_STEP:
     case WHEN_CHOPPER:
         return cfg->ctl.kind->ops->keys == when;
@@ -135,10 +161,12 @@ static const char *wanted_word(enum deck_when when)
 {
     static const char *const choices[] = {
         [WHEN_DESIGN] = "design", [WHEN_CRUISE] = "cruise", [WHEN_FILE] = "file",
+        [WHEN_REPORT_ROAD] = "report", [WHEN_COASTDOWN] = "coastdown",
     };
     enum deck_when own = when == WHEN_HYBRID_GEARS ? WHEN_GEARS : when;
     const struct sim_transmission_kind *t;
     const struct sim_stage_kind *s;
+    const struct sim_battery_kind *b;
 
     for (size_t i = 0; (t = sim_transmission_kind_at(i)) != NULL; i++) {
         if (t->ops->keys == own)
@@ -147,6 +175,10 @@ static const char *wanted_word(enum deck_when when)
     for (size_t i = 0; (s = sim_stage_kind_at(i)) != NULL; i++) {
         if (s->ops->keys == own)
             return s->word;
+    }
+    for (size_t i = 0; (b = sim_battery_kind_at(i)) != NULL; i++) {
+        if (b->ops->keys == own && own != WHEN_ALWAYS)
+            return b->word;
     }
     return (size_t)when < sizeof choices / sizeof choices[0] && choices[when] != NULL
                ? choices[when]
@@ -215,6 +247,7 @@ void config_check(const struct sim_config *cfg, config_report_fn report, void *c
     const struct sim_motor *m = &cfg->motor;
     struct kind_report_ctx kr_trans = { report, ctx, "transmission" };
     struct kind_report_ctx kr_motor = { report, ctx, "motor" };
+    struct kind_report_ctx kr_battery = { report, ctx, "battery" };
     int i, gears = sim_transmission_gears(cfg);
 
     t->kind->ops->check(t, kind_report, &kr_trans);
@@ -248,6 +281,7 @@ void config_check(const struct sim_config *cfg, config_report_fn report, void *c
             break;
         }
     }
+    cfg->battery.kind->ops->check(&cfg->battery, kind_report, &kr_battery);
     if (cfg->hybrid.present && gears > 0 && cfg->hybrid.gear > gears)
         reportf(report, ctx, "hybrid", "gear", "gear %d, but the gearbox has %d gears",
                 cfg->hybrid.gear, gears);
@@ -299,6 +333,11 @@ enum sim_status sim_config_validate(const struct sim_config *cfg, struct sim_dia
             continue;
         switch (k->kind) {
         case DECK_NUMBER:
+            /* An optional number left NaN is one its kind derives (a
+             * lithium-ion pack's voltage and mass); a kind that needs it
+             * says so in its check. */
+            if (!k->required && isnan(*(const double *)f))
+                break;
             check_values(k, (const double *)f, 1, diags);
             break;
         case DECK_INTEGER:

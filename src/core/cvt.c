@@ -89,7 +89,7 @@ static double cvt_eff_pct(const struct pt_increment *inc, const struct pt_trial 
 /* A trial up to the motor, with this kind's shaft and efficiency inlined. */
 static void cvt_drivetrain(struct pt_increment *inc, double v1_kmh, struct pt_trial *t)
 {
-    drivetrain_trial(cvt_shaft, cvt_eff_pct, inc, v1_kmh, t);
+    drivetrain_trial(cvt_shaft, drivetrain_axle_eq23, cvt_eff_pct, inc, v1_kmh, t);
 }
 
 static int cvt_gear_shown(int gear)

@@ -40,6 +40,9 @@ static const struct deck_choice speed_units[] = {
 static const struct deck_choice program_options[] = {
     { "evaluate", SIM_PROGRAM_EVALUATE }, { "design", SIM_PROGRAM_DESIGN }, { NULL, 0 }
 };
+static const struct deck_choice road_loads[] = {
+    { "report", SIM_ROAD_REPORT }, { "coastdown", SIM_ROAD_COASTDOWN }, { NULL, 0 }
+};
 static const struct deck_choice compat_modes[] = {
     { "default", SIM_COMPAT_DEFAULT }, { "1983", SIM_COMPAT_1983 }, { NULL, 0 }
 };
@@ -80,18 +83,28 @@ const size_t deck_section_count = sizeof deck_sections / sizeof deck_sections[0]
 
 const struct deck_key deck_keys[] = {
     /* Table II, vehicle parameters. */
+    CHOICE("vehicle", "road_load", vehicle.road_load, road_loads, WHEN_ALWAYS, false,
+           "road load: report (Eq 1-5) or coastdown (F = A + B v + C v^2)"),
+    NUM("vehicle", "target_a_lbf", vehicle.target_a_lbf, 0, false, 1000, false, "lbf",
+        WHEN_COASTDOWN, true, "coastdown coefficient A"),
+    NUM("vehicle", "target_b_lbf_per_mph", vehicle.target_b_lbf_per_mph, -5, false, 10, false,
+        "lbf/mph", WHEN_COASTDOWN, true, "coastdown coefficient B"),
+    NUM("vehicle", "target_c_lbf_per_mph2", vehicle.target_c_lbf_per_mph2, 0, true, 1, false,
+        "lbf/mph^2", WHEN_COASTDOWN, true, "coastdown coefficient C"),
+    NUM("vehicle", "test_mass_kg", vehicle.test_mass_kg, 100, false, 50000, false, "kg",
+        WHEN_COASTDOWN, true, "equivalent test weight (replaces the built-up test mass)"),
     NUM("vehicle", "drag_coefficient", vehicle.drag_coefficient, 0, true, 2, false, "",
-        WHEN_ALWAYS, true, "aerodynamic drag coefficient C_D"),
+        WHEN_REPORT_ROAD, true, "aerodynamic drag coefficient C_D"),
     NUM("vehicle", "frontal_area_m2", vehicle.frontal_area_m2, 0, true, 20, false, "m^2",
-        WHEN_ALWAYS, true, "frontal area FA"),
+        WHEN_REPORT_ROAD, true, "frontal area FA"),
     NUM("vehicle", "payload_kg", vehicle.payload_kg, 0, false, 50000, false, "kg",
-        WHEN_ALWAYS, true, "full payload PM (the test mass carries half)"),
+        WHEN_REPORT_ROAD, true, "full payload PM (the test mass carries half)"),
     NUM("vehicle", "fixed_mass_kg", vehicle.fixed_mass_kg, 0, true, 100000, false, "kg",
-        WHEN_ALWAYS, true, "fixed mass FM"),
+        WHEN_REPORT_ROAD, true, "fixed mass FM"),
     NUM("vehicle", "rolling_radius_m", vehicle.rolling_radius_m, 0.05, false, 3, false, "m",
         WHEN_ALWAYS, true, "tyre rolling radius r"),
     NUM("vehicle", "rolling_coefficient", vehicle.rolling_coefficient, 0, true, 0.1, false, "",
-        WHEN_ALWAYS, true, "rolling coefficient C_R* at zero speed"),
+        WHEN_REPORT_ROAD, true, "rolling coefficient C_R* at zero speed"),
     NUM("vehicle", "axle_ratio", vehicle.axle_ratio, 0, true, 40, false, "", WHEN_ALWAYS, true,
         "axle ratio AR"),
     NUM("vehicle", "max_design_speed_kmh", vehicle.max_speed_kmh, 0, true, 500, false, "km/h",
@@ -139,6 +152,12 @@ const struct deck_key deck_keys[] = {
     TABLE("transmission", "efficiency_pct", trans.cvt_eff_pct, SIM_CVT_MAX_ROWS, SIM_CVT_COLS, 0,
           true, 100, false, "%", WHEN_CVT, true,
           "CVT efficiency map, one row per speed ratio, 5 % to 100 % of rated power"),
+    NUM("transmission", "ratio", trans.single_ratio, 0.2, false, 30, false, "", WHEN_SINGLE,
+        true, "reducer ratio, motor speed over axle-input speed"),
+    NUM("transmission", "reducer_efficiency_pct", trans.single_eff_pct, 50, false, 100, false,
+        "%", WHEN_SINGLE, false, "reducer efficiency, constant"),
+    NUM("transmission", "rotating_mass_factor", trans.single_mass_factor, 1, false, 2, false,
+        "", WHEN_SINGLE, false, "rotating-mass factor on the test mass"),
 
     /* Table II, motor. */
     KIND("motor", "type", motor.kind, motor_kinds, WHEN_ALWAYS, true, "motor type"),
@@ -175,10 +194,29 @@ const struct deck_key deck_keys[] = {
 
     /* Table II, battery. */
     KIND("battery", "type", battery.kind, battery_kinds, WHEN_ALWAYS, false, "battery type"),
+    /* Lead-acid's check requires these two; a lithium-ion pack derives them. */
     NUM("battery", "nominal_voltage_v", battery.nominal_v, 1, false, 2000, false, "V",
-        WHEN_ALWAYS, true, "nominal pack voltage VNOM"),
-    NUM("battery", "mass_kg", battery.mass_kg, 1, false, 50000, false, "kg", WHEN_ALWAYS, true,
+        WHEN_ALWAYS, false, "nominal pack voltage VNOM"),
+    NUM("battery", "mass_kg", battery.mass_kg, 1, false, 50000, false, "kg", WHEN_ALWAYS, false,
         "pack mass BM"),
+    NUM("battery", "energy_kwh", battery.energy_kwh, 0.1, false, 1000, false, "kWh", WHEN_LI_ION,
+        true, "usable energy"),
+    NUM("battery", "soc_min_pct", battery.soc_min_pct, 0, false, 50, false, "%", WHEN_LI_ION,
+        false, "bottom of the usable window of charge"),
+    NUM("battery", "soc_max_pct", battery.soc_max_pct, 50, false, 100, false, "%", WHEN_LI_ION,
+        false, "top of the usable window of charge"),
+    NUM("battery", "r0_ohm_ah", battery.r0_ohm_ah, 0, true, 1, false, "ohm Ah", WHEN_LI_ION,
+        false, "a cell's series resistance times its capacity"),
+    NUM("battery", "r1_ohm_ah", battery.r1_ohm_ah, 0, false, 1, false, "ohm Ah", WHEN_LI_ION,
+        false, "a cell's RC-pair resistance times its capacity"),
+    NUM("battery", "rc_time_constant_s", battery.rc_tau_s, 0.1, false, 10000, false, "s",
+        WHEN_LI_ION, false, "the RC pair's time constant"),
+    NUM("battery", "discharge_c_rate", battery.discharge_c, 0.1, false, 50, false, "per hour",
+        WHEN_LI_ION, false, "discharge power limit in usable energies an hour"),
+    NUM("battery", "charge_c_rate", battery.charge_c, 0, false, 50, false, "per hour",
+        WHEN_LI_ION, false, "charge power limit in usable energies an hour"),
+    NUM("battery", "specific_energy_wh_per_kg", battery.specific_energy_wh_kg, 10, false, 1000,
+        false, "Wh/kg", WHEN_LI_ION, false, "usable energy per kg of pack, for its mass"),
 
     /* Table II, hybrid. */
     NUM("hybrid", "speed_ratio", hybrid.speed_ratio, 0, true, 20, false, "", WHEN_HYBRID, true,

@@ -31,7 +31,11 @@ enum deck_when {
     WHEN_HYBRID_GEARS, /* a [hybrid] section with a gearbox */
     WHEN_DESIGN,     /* [program] option = design */
     WHEN_CRUISE,     /* [schedule] cycle = cruise */
-    WHEN_FILE        /* [schedule] cycle = file */
+    WHEN_FILE,       /* [schedule] cycle = file */
+    WHEN_SINGLE,     /* [transmission] type = single */
+    WHEN_REPORT_ROAD,    /* [vehicle] road_load = report (the default) */
+    WHEN_COASTDOWN,  /* [vehicle] road_load = coastdown */
+    WHEN_LI_ION      /* [battery] type = li-ion */
 };
 
 struct deck_choice {

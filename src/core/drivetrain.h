@@ -25,9 +25,19 @@ typedef void drivetrain_shaft_fn(struct pt_increment *inc, struct pt_trial *t);
 typedef double drivetrain_eff_fn(const struct pt_increment *inc, const struct pt_trial *t,
                                  double pspd, double pp);
 
-/* The transmission kind's `drivetrain` with its shaft and eff_pct. */
-static inline void drivetrain_trial(drivetrain_shaft_fn *shaft, drivetrain_eff_fn *eff_pct,
-                                    struct pt_increment *inc, double v1_kmh, struct pt_trial *t)
+/* A kind's axle efficiency (%) at the same PSPD and PP, before its own. */
+typedef double drivetrain_axle_fn(double pspd, double pp);
+
+/* Eq 22-23: the report's rear axle, behind a gearbox or a CVT. */
+static inline double drivetrain_axle_eq23(double pspd, double pp)
+{
+    return trans_axle_eff_pct(pspd, pp);
+}
+
+/* The transmission kind's `drivetrain` with its shaft, its axle and eff_pct. */
+static inline void drivetrain_trial(drivetrain_shaft_fn *shaft, drivetrain_axle_fn *axle_pct,
+                                    drivetrain_eff_fn *eff_pct, struct pt_increment *inc,
+                                    double v1_kmh, struct pt_trial *t)
 {
     struct model *m = inc->m;
     const struct sim_config *c = &m->cfg;
@@ -51,7 +61,7 @@ static inline void drivetrain_trial(drivetrain_shaft_fn *shaft, drivetrain_eff_f
      * average speed at which the forces are taken. */
     pspd = (m->listing ? v1_kmh : t->vbar_ms * 3.6) / c->vehicle.max_speed_kmh * 100.0;
     pp = t->demand_w / m->pmax_w * 100.0;
-    t->eta_a = trans_axle_eff_pct(pspd, pp);                         /* Eq 23 */
+    t->eta_a = axle_pct(pspd, pp);                                   /* Eq 23 */
     t->eta_t = eff_pct(inc, t, pspd, pp);
     if (t->demand_w < 0.0) {
         /* Decelerating: what would reach the motor is regeneration energy

@@ -94,7 +94,7 @@ static double gearbox_eff_pct(const struct pt_increment *inc, const struct pt_tr
 /* A trial up to the motor, with this kind's shaft and efficiency inlined. */
 static void gearbox_drivetrain(struct pt_increment *inc, double v1_kmh, struct pt_trial *t)
 {
-    drivetrain_trial(gearbox_shaft, gearbox_eff_pct, inc, v1_kmh, t);
+    drivetrain_trial(gearbox_shaft, drivetrain_axle_eq23, gearbox_eff_pct, inc, v1_kmh, t);
 }
 
 static int gearbox_gear_shown(int gear)

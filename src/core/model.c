@@ -25,12 +25,19 @@ static void update_resistances(struct model *m)
     m->chopper_r_ohm = scaled_resistance(m, m->cfg.ctl.chopper_resistance_ohm);
 }
 
-/* Eq 18 from the current masses; Eq 21 when the mass changes. */
+/* Eq 18 from the current masses; Eq 21 when the mass changes.  A coastdown's
+ * car is tested at its equivalent test weight, which stands for the whole
+ * car as built (docs/design.md §17.1): a design change leaves it. */
 static void update_mass(struct model *m)
 {
     const struct sim_config *c = &m->cfg;
     double old = m->test_mass_kg;
 
+    if (c->vehicle.road_load == SIM_ROAD_COASTDOWN) {
+        m->test_mass_kg = c->vehicle.test_mass_kg;
+        m->road.mass_kg = m->test_mass_kg;
+        return;
+    }
     m->test_mass_kg = mass_test_kg(c->vehicle.fixed_mass_kg, c->vehicle.payload_kg,
                                    m->battery_mass_kg, m->motor_mass_kg);
     if (old > 0.0)
@@ -58,6 +65,7 @@ enum sim_status model_build(struct model *m, const struct sim_config *cfg)
     m->listing = cfg->program.compat == SIM_COMPAT_1983;
     m->battery_mass_kg = cfg->battery.mass_kg;
     m->nominal_battery_kg = cfg->battery.mass_kg;
+    m->battery->build(m);   /* a kind's derived pack: its cells, capacity and mass */
 
     m->motor.dc = mc->kind->ops->dc;
     m->motor.k_star = mc->k_star;
@@ -93,6 +101,9 @@ enum sim_status model_build(struct model *m, const struct sim_config *cfg)
     m->road.area_m2 = cfg->vehicle.frontal_area_m2;
     m->road.drag_coefficient = cfg->vehicle.drag_coefficient;
     m->road.temperature_c = cfg->env.temperature_c;
+    m->road.law = cfg->vehicle.road_load;
+    if (m->road.law == SIM_ROAD_COASTDOWN)
+        roadload_coastdown_from(&m->road, &cfg->vehicle);
     update_motor_mass(m);
     update_mass(m);
     return SIM_OK;

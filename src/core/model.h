@@ -36,6 +36,9 @@ struct model {
     const struct sim_battery_ops *battery;   /* the battery's kind's */
     double battery_mass_kg;          /* BM now */
     double nominal_battery_kg;       /* BM of the deck, at which resistances are given */
+    double pack_cells;               /* a lithium-ion pack's cells in series (0 for lead-acid) */
+    double pack_ah;                  /* ... the charge of its usable window, Ah */
+    double cell_ah;                  /* ... a cell's whole capacity (a parallel group's), Ah */
 };
 
 /* Build the models of a valid configuration.  Returns SIM_OK, SIM_ENOMEM, or

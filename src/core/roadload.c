@@ -46,26 +46,53 @@ double roadload_v_2_8(double v_ms)
     return catmull_rom(p, u);
 }
 
+/* docs/design.md §17.1: the EPA publishes A in lbf, B in lbf/mph, C in
+ * lbf/mph^2; one mph is 0.44704 m/s, so B's newtons per m/s are
+ * 4.448 / 0.44704 and C's 4.448 / 0.44704^2. */
+void roadload_coastdown_from(struct roadload_params *p, const struct sim_vehicle *v)
+{
+    p->coast_a_n = v->target_a_lbf * ROADLOAD_N_PER_LBF;
+    p->coast_b_n_per_ms = v->target_b_lbf_per_mph * ROADLOAD_N_PER_LBF / ROADLOAD_MS_PER_MPH;
+    p->coast_c_n_per_ms2 = v->target_c_lbf_per_mph2 * ROADLOAD_N_PER_LBF
+                           / (ROADLOAD_MS_PER_MPH * ROADLOAD_MS_PER_MPH);
+}
+
 /* Eq 1-3: F_R = (C_R* + 2.09e-7 v^2.8) VM g.  The report adds the sine of the
- * slope to C_R* (ch. II), so a grade acts through the same term. */
+ * slope to C_R* (ch. II), so a grade acts through the same term.  A
+ * coastdown's A + B v is its tyres' and drivetrain's drag at the wheels
+ * (docs/design.md §17.1); a grade adds its VM g sin as in the report. */
 double roadload_rolling_n(const struct roadload_params *p, const struct roadload_way *w,
                           double v_ms)
 {
-    double speed_term = v_ms > 0.0 ? 2.09e-7 * roadload_v_2_8(v_ms) : 0.0;
+    double speed_term;
 
-    return (p->rolling_coefficient + w->sin_slope + speed_term) * p->mass_kg * ROADLOAD_G;
+    switch (p->law) {
+    case SIM_ROAD_REPORT:
+        speed_term = v_ms > 0.0 ? 2.09e-7 * roadload_v_2_8(v_ms) : 0.0;
+        return (p->rolling_coefficient + w->sin_slope + speed_term) * p->mass_kg * ROADLOAD_G;
+    case SIM_ROAD_COASTDOWN:
+        return p->coast_a_n + p->coast_b_n_per_ms * v_ms + w->sin_slope * p->mass_kg * ROADLOAD_G;
+    }
+    return (double)NAN;
 }
 
 /* Eq 4-5: F_D = 176.4/(273 + T) v^2 A C_D, air density at standard pressure.
  * A head wind w makes the air speed v + w; the sign is kept so that a tail
- * wind stronger than the car pushes it. */
+ * wind stronger than the car pushes it.  A coastdown's C v^2 is its air drag
+ * (docs/design.md §17.1), taken at the air speed likewise. */
 double roadload_drag_n(const struct roadload_params *p, const struct roadload_way *w,
                        double v_ms)
 {
     double air = v_ms + w->headwind_ms;
 
-    return 176.4 / (273.0 + p->temperature_c) * air * fabs(air) * p->area_m2
-           * p->drag_coefficient;
+    switch (p->law) {
+    case SIM_ROAD_REPORT:
+        return 176.4 / (273.0 + p->temperature_c) * air * fabs(air) * p->area_m2
+               * p->drag_coefficient;
+    case SIM_ROAD_COASTDOWN:
+        return p->coast_c_n_per_ms2 * air * fabs(air);
+    }
+    return (double)NAN;
 }
 
 /* Eq 19: MCF = 1.02 + 0.000294 (AR GR / r)^2.  The 2 % is the wheels and

@@ -5,7 +5,14 @@
 #ifndef EVSIM_ROADLOAD_H
 #define EVSIM_ROADLOAD_H
 
+#include "sim.h"
+
 #define ROADLOAD_G 9.81   /* m/s^2, as the listing */
+
+/* The coastdown coefficients' units in SI: a pound-force in newtons, a mile
+ * an hour in m/s (exact by definition). */
+#define ROADLOAD_N_PER_LBF 4.4482216152605
+#define ROADLOAD_MS_PER_MPH 0.44704
 
 /* The vehicle's constants the road loads depend on besides speed. */
 struct roadload_params {
@@ -14,7 +21,14 @@ struct roadload_params {
     double area_m2;             /* FA */
     double drag_coefficient;    /* C_D */
     double temperature_c;       /* T, for the air density of Eq 5 */
+    enum sim_road_load law;     /* the report's Eq 1-5, or a coastdown's A + B v + C v^2 */
+    double coast_a_n;           /* coastdown A, N */
+    double coast_b_n_per_ms;    /* coastdown B, N per m/s */
+    double coast_c_n_per_ms2;   /* coastdown C, N per (m/s)^2 */
 };
+
+/* The coastdown coefficients of cfg's vehicle into p, in SI (docs/design.md §17.1). */
+void roadload_coastdown_from(struct roadload_params *p, const struct sim_vehicle *v);
 
 /* The road and the air one increment meets (report ch. V's disturbances). */
 struct roadload_way {
@@ -38,11 +52,13 @@ struct roadload {
  * 5e-6 (m/s)^2.8 below: a table, where pow() would cost a fifth of a trial. */
 double roadload_v_2_8(double v_ms);
 
-/* Eq 1-3: rolling resistance at speed v (m/s). */
+/* Eq 1-3: rolling resistance at speed v (m/s); with a coastdown, its
+ * A + B v and the grade's VM g sin(slope) (docs/design.md §17.1). */
 double roadload_rolling_n(const struct roadload_params *p, const struct roadload_way *w,
                           double v_ms);
 
-/* Eq 4-5: aerodynamic drag at speed v (m/s); a head wind adds to the air speed. */
+/* Eq 4-5: aerodynamic drag at speed v (m/s); a head wind adds to the air
+ * speed.  With a coastdown, its C (v + w)^2. */
 double roadload_drag_n(const struct roadload_params *p, const struct roadload_way *w,
                        double v_ms);
 

@@ -129,12 +129,19 @@ const struct sim_transmission_kind *sim_transmission_kind_card(int card_code);
 
 struct sim_battery_ops;
 
+struct sim_summary;
+
 /* A kind of battery: its cells' chemistry and how the pack is built of them. */
 struct sim_battery_kind {
     const char *word;                /* the deck's [battery] type = WORD */
     const char *title;               /* a name for sentences: "lead-acid" */
     const char *description;         /* one line for evsim-deck(5) */
     int card_code;                   /* the card deck has none: -1 */
+    /* What `check` says of cfg's pack, with its summary s. */
+    void (*summary)(const struct sim_config *cfg, const struct sim_summary *s, char *out,
+                    size_t n);
+    /* The report's lines of it (each ending in a newline). */
+    void (*report)(const struct sim_config *cfg, char *out, size_t n);
     const struct sim_battery_ops *ops;
 };
 
@@ -151,8 +158,18 @@ int sim_transmission_gears(const struct sim_config *cfg);
  * (a chopper: a driver asks it for a voltage). */
 int sim_stage_steps(const struct sim_config *cfg);
 
+/* How the road load is taken (docs/design.md §1): the report's rolling and
+ * air terms (Eq 1-5) from the car's build, or a chassis dynamometer's
+ * coastdown coefficients F = A + B v + C v^2 at an equivalent test weight. */
+enum sim_road_load { SIM_ROAD_REPORT, SIM_ROAD_COASTDOWN };
+
 /* Table II, vehicle. */
 struct sim_vehicle {
+    enum sim_road_load road_load;   /* the report's (default) or a coastdown's */
+    double target_a_lbf;        /* coastdown A, lbf (the EPA's target coefficient) */
+    double target_b_lbf_per_mph;    /* coastdown B, lbf/mph */
+    double target_c_lbf_per_mph2;   /* coastdown C, lbf/mph^2 */
+    double test_mass_kg;        /* coastdown: the equivalent test weight, replacing Eq 18, kg */
     double drag_coefficient;    /* C_D, dimensionless */
     double frontal_area_m2;     /* FA, m^2, before any design rescaling (Eq 21) */
     double payload_kg;          /* PM, full payload; the test mass carries half (Eq 18) */
@@ -195,6 +212,10 @@ struct sim_transmission {
     int cvt_rows;                    /* ITSTP, speed ratios in the map */
     double cvt_speed_ratios[SIM_CVT_MAX_ROWS];          /* TSTP, output/input, ascending */
     double cvt_eff_pct[SIM_CVT_MAX_ROWS][SIM_CVT_COLS]; /* ETAT, % */
+    double single_ratio;             /* a single-speed reducer's ratio, motor / axle input */
+    double single_eff_pct;           /* its efficiency, %, constant */
+    double single_mass_factor;       /* the inertia's rotating-mass factor with it (Eq 19's
+                                        role), dimensionless */
 };
 
 /* Table II, motor: a DC series or shunt motor (Eq 27-43). */
@@ -221,11 +242,22 @@ struct sim_controller {
     double chopper_resistance_ohm;          /* RBAT(1), chopper source resistance, same reference */
 };
 
-/* Table II, battery: lead-acid golf-cart modules (Eq 48-58). */
+/* Table II, battery: lead-acid golf-cart modules (Eq 48-58), or a lithium-ion
+ * pack of today (docs/design.md §17.3). */
 struct sim_battery {
     const struct sim_battery_kind *kind;   /* its row of the battery kinds */
-    double nominal_v;                /* VNOM, nominal pack voltage, V */
-    double mass_kg;                  /* BM, pack mass, kg */
+    double nominal_v;                /* VNOM, nominal pack voltage, V (li-ion: NaN for
+                                        its default) */
+    double mass_kg;                  /* BM, pack mass, kg (li-ion: NaN for its default) */
+    double energy_kwh;               /* li-ion: usable energy, kWh */
+    double soc_min_pct, soc_max_pct; /* li-ion: the usable window of the cells' charge, % */
+    double r0_ohm_ah;                /* li-ion: a cell's series resistance times its capacity,
+                                        ohm Ah */
+    double r1_ohm_ah;                /* li-ion: its RC pair's resistance likewise, ohm Ah */
+    double rc_tau_s;                 /* li-ion: the RC pair's time constant, s */
+    double discharge_c;              /* li-ion: discharge power limit, usable energies an hour */
+    double charge_c;                 /* li-ion: charge power limit likewise */
+    double specific_energy_wh_kg;    /* li-ion: usable energy per kg of pack, for its mass */
 };
 
 /* Table II, hybrid: a parallel engine on the motor shaft (Eq 59). */
@@ -364,7 +396,9 @@ struct sim_summary {
     double pack_voltage_v;           /* no-load pack voltage at full charge */
     double pack_capacity_ah;         /* at a steady 80 A per module-equivalent (Eq 50, 53) */
     double pack_energy_kwh;          /* capacity times nominal voltage */
-    double modules;                  /* six-volt, 29 kg module equivalents */
+    double modules;                  /* six-volt, 29 kg module equivalents; li-ion: cells in
+                                        series */
+    double battery_mass_kg;          /* the pack's mass (li-ion: its default if not given) */
     double pack_resistance_ohm;      /* top step (or chopper) source resistance at T (Eq 54-58) */
 };
 

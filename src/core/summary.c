@@ -19,6 +19,7 @@ enum sim_status sim_config_summary(const struct sim_config *cfg, struct sim_summ
                                        b->mass_kg, m.motor_mass_kg);
     out->frontal_area_m2 = m.road.area_m2;
     out->max_motor_kw = m.pmax_w / 1000.0;
+    out->battery_mass_kg = m.battery_mass_kg;
     m.battery->summary(&m, out);
     out->pack_resistance_ohm = m.stage->pack_ohm_now(&m);
     model_free(&m);

@@ -7,13 +7,15 @@
 #include "kind_table.h"
 #include "sim.h"
 
-extern const struct sim_transmission_kind transmission_gearbox_kind, transmission_cvt_kind;
+extern const struct sim_transmission_kind transmission_gearbox_kind, transmission_cvt_kind,
+    transmission_single_kind;
 
 /* In the order the deck's messages and evsim-deck(5) list them; the first
  * is a new configuration's until a deck names one. */
 static const struct sim_transmission_kind *const kinds[] = {
     &transmission_gearbox_kind,
     &transmission_cvt_kind,
+    &transmission_single_kind,
 };
 
 KIND_TABLE_LOOKUPS(sim_transmission_kind, kinds)
