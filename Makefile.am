@@ -25,7 +25,7 @@ src_core_libevsim_a_SOURCES = \
 	src/core/mass.c src/core/mass.h \
 	src/core/transmission.c src/core/transmission.h src/core/transmission_kinds.c \
 	src/core/gearbox.c src/core/cvt.c src/core/reducer.c \
-	src/core/motor.c src/core/motor.h src/core/motor_kinds.c src/core/motor_series.c \
+	src/core/motor.c src/core/motor.h src/core/motor_kinds.c src/core/motor_series.c src/core/motor_pm.c \
 	src/core/motor_shunt.c \
 	src/core/controller.c src/core/controller.h src/core/controller_dc.h \
 	src/core/battery.c src/core/battery.h src/core/battery_kinds.c src/core/battery_lead_acid.c src/core/battery_li_ion.c \
@@ -44,7 +44,7 @@ src_core_libevsim_a_SOURCES = \
 	src/core/lqr.c src/core/lqr.h \
 	src/core/regulator.c \
 	src/core/stage.c src/core/stage.h src/core/stage_kinds.c src/core/stage_step.c \
-	src/core/stage_chopper.c src/core/kind_table.h \
+	src/core/stage_chopper.c src/core/stage_inverter.c src/core/kind_table.h \
 	src/core/driver.c src/core/driver.h src/core/driver_classes.c src/core/driver_view.c \
 	src/core/driver_operator.c src/core/driver_micro.c src/core/driver_lqr.c src/core/driver_lua.c \
 	src/core/driver_exec.c \
@@ -59,6 +59,7 @@ nodist_src_core_libevsim_a_SOURCES = src/core/builtin_data.c
 EMBEDDED = \
 	decks/testbed.deck decks/testbed-electric.deck decks/testbed-chopper.deck \
 	decks/testbed-design.deck decks/shunt-chopper-cvt.deck decks/testbed.card \
+	decks/tesla-model3-rwd-2022.deck \
 	decks/udds.csv decks/hwfet.csv decks/us06.csv
 BUILT_SOURCES = src/core/builtin_data.c
 CLEANFILES = src/core/builtin_data.c

@@ -106,14 +106,23 @@ static void motor_table(void **state)
     for (int i = 0; i < n; i++) {
         const struct sim_motor_kind *k = sim_motor_kind_at((size_t)i);
         const struct motor_dc_ops *o = k->ops->dc;
+        const struct motor_pm_ops *pm = k->ops->pm;
 
         assert_ptr_equal(sim_motor_kind_find(k->word), k);
         assert_ptr_equal(sim_motor_kind_find(capitals(k->word, up, sizeof up)), k);
         if (k->card_code >= 0)
             assert_ptr_equal(sim_motor_kind_card(k->card_code), k);
-        assert_non_null(k->ops->check);
-        /* Every group of operations a kind has is whole: today's are DC machines. */
-        assert_non_null(o);
+        assert_true(k->ops->check && k->ops->build && k->ops->mass_kg && k->summary && k->report);
+        /* A kind is one machine: a DC one (the step switch and the chopper
+         * drive it) or a synchronous one (an inverter drives it), each
+         * group of its operations whole. */
+        assert_true((o != NULL) != (pm != NULL));
+        if (pm != NULL) {
+            assert_true(pm->torque_max_nm && pm->loss_w);
+            assert_int_equal(k->ops->keys, WHEN_PM);
+            continue;
+        }
+        assert_int_equal(k->ops->keys, WHEN_DC);
         assert_true(o->at_voltage && o->voltage_for_current && o->supply_conductance
                     && o->vchop_demand && o->vchop_at && o->vchop_point);
         assert_true(o->step_point && o->step_bound_w && o->step_select
@@ -219,7 +228,7 @@ static void decks_name_rows(void **state)
     assert_int_equal(sim_deck_set(&c, "motor", "type", "SHUNT", &d), SIM_OK);
     assert_string_equal(c.motor.kind->word, "shunt");
     assert_int_equal(sim_deck_set(&c, "controller", "type", "pm", &d), SIM_EDECK);
-    assert_non_null(strstr(d.d[0].text, "expected one of: step, chopper; got 'pm'"));
+    assert_non_null(strstr(d.d[0].text, "expected one of: step, chopper, inverter; got 'pm'"));
     assert_int_equal(sim_deck_set(&c, "battery", "type", "lead-acid", &d), SIM_OK);
     assert_ptr_equal(c.battery.kind, sim_battery_kind_find("lead-acid"));
 }
@@ -772,6 +781,145 @@ static void li_ion_ops(void **state)
     assert_string_equal(t.key[0], "soc_max_pct");
 }
 
+/* The Model 3 deck's motor: 191.6 kW to 16300 rpm over a ratio of 4, so
+ * base speed 4075 rpm = 426.746 rad/s and peak torque 191600 / 426.746 =
+ * 448.98 N m; half that at twice base speed, none at the most.  Its losses
+ * at base speed and peak torque: 4 % + 0.08 % + 0.04 % of 191.6 kW = 7664 +
+ * 153.28 + 76.64 W; spinning at twice base speed with no torque, 153.28 *
+ * 2^1.5 + 76.64 * 4 = 740.10 W; the same generating as motoring. */
+static void pm_ops(void **state)
+{
+    struct model m;
+    const struct motor_pm_ops *o;
+
+    (void)state;
+    fixture_model("tesla-model3-rwd-2022.deck", SIM_COMPAT_DEFAULT, &m);
+    o = m.motor.pm;
+    assert_non_null(o);
+    assert_null(m.motor.dc);
+    ENSURE_NEAR(m.motor.base_rad_s, 4075.0 / 9.549, 1e-9);
+    ENSURE_NEAR(m.motor.peak_nm, 448.98, 0.01);
+    ENSURE_NEAR(m.pmax_w, 191600.0, 1e-9);
+    ENSURE_NEAR(o->torque_max_nm(&m.motor, 2000.0), m.motor.peak_nm, 1e-9);
+    ENSURE_NEAR(o->torque_max_nm(&m.motor, 8150.0), m.motor.peak_nm / 2.0, 1e-9);
+    ENSURE_NEAR(o->torque_max_nm(&m.motor, 16300.0), 0.0, 0.0);
+    ENSURE_NEAR(o->loss_w(&m.motor, 4075.0, m.motor.peak_nm), 7664.0 + 153.28 + 76.64, 1e-6);
+    ENSURE_NEAR(o->loss_w(&m.motor, 8150.0, 0.0), 153.28 * pow(2.0, 1.5) + 76.64 * 4.0, 1e-6);
+    ENSURE_NEAR(o->loss_w(&m.motor, 3000.0, -200.0), o->loss_w(&m.motor, 3000.0, 200.0), 0.0);
+    /* The efficiency falls at light load: at 7000 rpm (733 rad/s) it is 98.6 %
+     * of 58.6 kW at 80 N m but 86.5 % of 3.7 kW at 5 N m. */
+    assert_true(5.0 * 733.0 / (5.0 * 733.0 + o->loss_w(&m.motor, 7000.0, 5.0)) < 0.87);
+    assert_true(80.0 * 733.0 / (80.0 * 733.0 + o->loss_w(&m.motor, 7000.0, 80.0)) > 0.97);
+    model_free(&m);
+}
+
+/* A steady 100 km/h on the Model 3: its A + B v + C v^2 at 62.137 mph is
+ * 37.17 + 2.920 + 55.600 = 95.690 lbf = 425.65 N, 11.824 kW at the wheels,
+ * 12.190 kW at the motor through the reducer's 97 %; at 7180.9 rpm that is
+ * 16.211 N m, with the map's loss, through the inverter's 97.5 %; the pack's
+ * current by the closed form from its 397.82 V at the top of the window. */
+static void inverter_ops(void **state)
+{
+    struct model m;
+    struct pt_increment inc;
+    struct pt_trial t = { 0 };
+    double v = 100.0 / 3.6, omega, torque, dc, i;
+
+    (void)state;
+    fixture_model("tesla-model3-rwd-2022.deck", SIM_COMPAT_DEFAULT, &m);
+    assert_int_equal(m.stage->steps(&m.cfg.ctl), 0);
+    inc = steady_from(&m, v);
+    inc.vb0 = m.battery->open_circuit_v(&m, 0.0);
+    ENSURE_NEAR(inc.vb0, 96.0 * 4.144, 1e-9);
+    ENSURE_NEAR(m.stage->max_motor_v(&m, inc.vb0), inc.vb0, 0.0);
+    m.trans->drivetrain(&inc, 100.0, &t);
+    ENSURE_NEAR(t.demand_w, 425.65 * v, 1.0);
+    assert_false(m.stage->backward(&inc, &t));
+    omega = t.rpm / 9.549;
+    ENSURE_NEAR(t.rpm, v * 9.549 / 0.334 * 9.04, 1e-6);
+    torque = t.demand_w / 0.97 / omega;
+    ENSURE_NEAR(t.p_motor_w, t.demand_w / 0.97, 1e-6);
+    dc = (torque * omega + m.motor.pm->loss_w(&m.motor, t.rpm, torque)) / 0.975;
+    ENSURE_NEAR(t.ctl.battery_w, dc, 1e-6);
+    i = (inc.vb0 - sqrt(inc.vb0 * inc.vb0 - 4.0 * m.pack_r0_ohm * dc)) / (2.0 * m.pack_r0_ohm);
+    ENSURE_NEAR(t.ctl.battery_a, i, 1e-9);
+    assert_false(t.ctl.current_limited || t.ctl.voltage_limited);
+    /* Forward: half the pack's voltage is half the envelope's torque. */
+    inc.cmd = &(struct sim_command){ .motor_v = inc.vb0 / 2.0 };
+    m.trans->drivetrain(&inc, 100.0, &t);
+    assert_true(m.stage->forward(&inc, &t));
+    ENSURE_NEAR(t.p_motor_w, 0.5 * m.motor.pm->torque_max_nm(&m.motor, t.rpm) * omega, 1e-6);
+    /* Past the envelope, held to it, and short of the request. */
+    inc.cmd = NULL;
+    inc.v0_ms = 0.5;
+    m.trans->drivetrain(&inc, 40.0, &t);
+    assert_true(m.stage->backward(&inc, &t));
+    assert_true(t.ctl.current_limited);
+    ENSURE_NEAR(t.p_motor_w, m.motor.peak_nm * t.rpm / 9.549, 1e-6);
+    model_free(&m);
+}
+
+/* Regeneration from 100 km/h braking at 10 km/h a second: about 144 kW at
+ * the wheels, within the generating envelope (191.6 kW at that speed), so
+ * the pack's charge limit holds, 1.5 * 57.5 = 86.25 kW half way down the
+ * window, a fifth of it 2 % from the top, none at the top or with nothing
+ * drawn; faded to half at 8 km/h, none at 4. */
+static void regeneration_limits(void **state)
+{
+    struct model m;
+    struct pt_increment inc;
+    struct pt_trial t = { 0 };
+    struct sim_config c;
+    struct model lead;
+
+    (void)state;
+    fixture_model("tesla-model3-rwd-2022.deck", SIM_COMPAT_DEFAULT, &m);
+    inc = steady_from(&m, 100.0 / 3.6);
+    inc.vb0 = m.battery->open_circuit_v(&m, 0.5);
+    inc.df = 0.5;
+    inc.ah_drawn = 80.0;
+    m.trans->drivetrain(&inc, 90.0, &t);
+    assert_true(t.demand_w < -100000.0);
+    m.stage->regenerate(&inc, &t, -t.demand_w);
+    ENSURE_NEAR(t.regen_pack_w, -86250.0, 1.0);
+    assert_true(t.regen_a < 0.0);
+    assert_true(t.regen_shaft_w > 86250.0 && t.regen_shaft_w < -t.demand_w);
+    ENSURE_NEAR(t.regen_ac_w, 86250.0 / 0.975, 1.0);
+    inc.df = 0.02;
+    m.trans->drivetrain(&inc, 90.0, &t);
+    m.stage->regenerate(&inc, &t, -t.demand_w);
+    ENSURE_NEAR(t.regen_pack_w, -86250.0 * 0.2, 1.0);
+    inc.df = 0.0;
+    m.trans->drivetrain(&inc, 90.0, &t);
+    m.stage->regenerate(&inc, &t, -t.demand_w);
+    ENSURE_NEAR(t.regen_pack_w, 0.0, 0.0);
+    inc.df = 0.5;
+    inc.ah_drawn = 0.0;
+    m.trans->drivetrain(&inc, 90.0, &t);
+    m.stage->regenerate(&inc, &t, -t.demand_w);
+    ENSURE_NEAR(t.regen_a, 0.0, 0.0);
+    /* Gentle braking at 8 km/h: half the shaft's braking, at 3 km/h none. */
+    inc.ah_drawn = 80.0;
+    inc.v0_ms = 8.0 / 3.6;
+    m.trans->drivetrain(&inc, 8.0, &t);
+    m.stage->regenerate(&inc, &t, 2000.0);
+    ENSURE_NEAR(t.regen_shaft_w, 0.5 * 2000.0 * 0.97, 1e-6);
+    inc.v0_ms = 3.0 / 3.6;
+    m.trans->drivetrain(&inc, 3.0, &t);
+    m.stage->regenerate(&inc, &t, 2000.0);
+    ENSURE_NEAR(t.regen_shaft_w, 0.0, 0.0);
+    model_free(&m);
+    /* A 1983 stage takes nothing back. */
+    fixture_config("testbed.deck", &c);
+    assert_int_equal(model_build(&lead, &c), SIM_OK);
+    inc = steady_from(&lead, 20.0);
+    lead.trans->drivetrain(&inc, 50.0, &t);
+    assert_true(t.demand_w < 0.0);
+    lead.stage->regenerate(&inc, &t, -t.demand_w);
+    ENSURE_NEAR(t.regen_a, 0.0, 0.0);
+    model_free(&lead);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -791,6 +939,9 @@ int main(void)
         cmocka_unit_test(reducer_ops),
         cmocka_unit_test(lead_acid_ops),
         cmocka_unit_test(li_ion_ops),
+        cmocka_unit_test(pm_ops),
+        cmocka_unit_test(inverter_ops),
+        cmocka_unit_test(regeneration_limits),
     };
 
     ensure_main();

@@ -5,7 +5,7 @@
  * the model's invariants: no NaN or infinity in any record, speeds not below
  * zero, the discharge within 0-100 % (but for the 1983 listing's last
  * increment, which runs whole past an empty pack), the charge drawn never
- * falling (the physics), and
+ * falling (the physics) but as regeneration gives it back, and
  * (the physics) the pack's energy balance.  Seeded: a failure names its
  * seed, and EVSIM_PROPERTY_SEED=N repeats it. */
 #include "ensure.h"
@@ -132,7 +132,7 @@ static bool record_holds(struct watch *w, const struct sim_record *r, bool listi
         snprintf(w->why, sizeof w->why, "speed %g km/h at %.3f s", r->speed_kmh, r->t_s);
     else if (r->discharge_pct < 0.0 || (r->discharge_pct > 100.0 + 1e-9 && !past_empty))
         snprintf(w->why, sizeof w->why, "discharge %g %% at %.3f s", r->discharge_pct, r->t_s);
-    else if (!listing && r->charge_ah < w->last_ah - 1e-12)
+    else if (!listing && r->charge_ah < w->last_ah - 1e-12 && !(r->regen_pack_kw > 0.0))
         snprintf(w->why, sizeof w->why, "the charge drawn fell at %.3f s", r->t_s);
     else {
         w->last_ah = r->charge_ah;
@@ -240,7 +240,8 @@ static void drive(const struct sim_config *deck, const struct sim_driver_spec *s
 static void random_decks(void **state)
 {
     static const char *const shipped[] = { "testbed.deck", "testbed-chopper.deck",
-                                           "testbed-electric.deck", "shunt-chopper-cvt.deck" };
+                                           "testbed-electric.deck", "shunt-chopper-cvt.deck",
+                                           "tesla-model3-rwd-2022.deck" };
     const char *given = getenv("EVSIM_PROPERTY_SEED");
     uint64_t first = given != NULL ? strtoull(given, NULL, 10) : 19831215;
     int accepted = 0, refused = 0;
@@ -253,7 +254,7 @@ static void random_decks(void **state)
         struct sim_diags d = { .file = "prop.deck" };
 
         rng = seed * 0x9E3779B97F4A7C15ULL + 1;
-        random_deck(shipped[seed % 4], text, sizeof text);
+        random_deck(shipped[seed % 5], text, sizeof text);
         sim_config_default(&base);
         if (sim_deck_parse(text, strlen(text), &base, &d) != SIM_OK) {
             char msg[600];

@@ -173,7 +173,7 @@ CASES = [
      "DECK:{L:voltage_fractions}: [controller] voltage_fractions: 1.2 is out of range: expected more "
      "than 0 and at most 1"),
     ("bad-choice", sub(REF, "type = series", "type = compound"),
-     "DECK:{L:type = compound}: [motor] type: expected one of: series, shunt; got 'compound'"),
+     "DECK:{L:type = compound}: [motor] type: expected one of: series, shunt, pm; got 'compound'"),
     ("key-for-other-type", after(REF, "type = step", "source_resistance_ohm = 0.036"),
      "DECK:{L:source_resistance_ohm}: [controller] source_resistance_ohm: only read when "
      "[controller] type = chopper (it is step)"),

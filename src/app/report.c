@@ -1,5 +1,4 @@
 /* report.c - the EVSIM report (Fig 12), its CSV trace and JSON summary. */
-#include <ctype.h>
 #include <math.h>
 #include <string.h>
 
@@ -22,17 +21,6 @@ const char *report_end_text(enum sim_end end)
         return "stopped after the most passes";
     }
     return "?";
-}
-
-/* A kind's title as the listing prints its words: in capitals. */
-static const char *capitals(const char *title, char *buf, size_t n)
-{
-    size_t i;
-
-    for (i = 0; title[i] != '\0' && i + 1 < n; i++)
-        buf[i] = (char)toupper((unsigned char)title[i]);
-    buf[i] = '\0';
-    return buf;
 }
 
 /* The vehicle's constants: the report's build, or a coastdown's coefficients. */
@@ -58,7 +46,7 @@ void report_constants(FILE *f, const struct sim_config *c, const struct sim_sche
                       double dt)
 {
     struct sim_summary s;
-    char word[64], lines[1024];
+    char lines[1024];
 
     fprintf(f, "* * * E L E C T R I C   V E H I C L E   S I M U L A T I O N * * *\n\n");
     fprintf(f, "VEHICLE CONSTANTS ARE:\n");
@@ -76,11 +64,8 @@ void report_constants(FILE *f, const struct sim_config *c, const struct sim_sche
     fprintf(f, "    MAXIMUM VELOCITY = %.0f KM/HR\n", c->vehicle.max_speed_kmh);
     c->trans.kind->report(c, lines, sizeof lines);
     fputs(lines, f);
-    fprintf(f, "MOTOR VARIABLES ARE:\n");
-    fprintf(f, "    MOTOR TYPE = %s\n", capitals(c->motor.kind->title, word, sizeof word));
-    fprintf(f, "    RATED POWER = %.1f KW\n", c->motor.rated_kw);
-    fprintf(f, "    BASE SPEED = %.0f RPM\n", c->motor.base_rpm);
-    fprintf(f, "    MAX ARMATURE CURRENT = %.0f AMPS\n", c->motor.max_current_a);
+    c->motor.kind->report(c, lines, sizeof lines);
+    fputs(lines, f);
     c->ctl.kind->report(c, lines, sizeof lines);
     fputs(lines, f);
     c->battery.kind->report(c, lines, sizeof lines);

@@ -49,9 +49,8 @@ static void print_summary(const struct run_setup *setup)
     }
     printf("%s: ok\n", d->name);
     print_vehicle(c, &s);
-    printf("  motor         %s, %.1f kW rated at %.0f rpm, %.1f kW maximum, %.0f A\n",
-           c->motor.kind->title, c->motor.rated_kw,
-           c->motor.base_rpm, s.max_motor_kw, c->motor.max_current_a);
+    c->motor.kind->summary(c, &s, line, sizeof line);
+    printf("  motor         %s\n", line);
     c->ctl.kind->summary(c, s.pack_voltage_v, line, sizeof line);
     printf("  controller    %s\n", line);
     c->battery.kind->summary(c, &s, line, sizeof line);

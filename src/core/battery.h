@@ -26,6 +26,8 @@ struct sim_battery_ops {
     /* Its part of the model: the pack's derived constants (cells, capacity,
      * resistances, mass) into m and m->cfg.battery. */
     void (*build)(struct model *m);
+    /* The charge already drawn when a run starts, reckoned Ah (0: full). */
+    double (*initial_ah)(const struct model *m);
     /* No-load pack voltage at discharge fraction df, V. */
     double (*open_circuit_v)(const struct model *m, double df);
     /* The current the kind reckons its charge in for pack current i_b, A. */

@@ -25,6 +25,13 @@ static void lead_acid_build(struct model *m)
     (void)m;
 }
 
+/* The report's runs start with the pack full. */
+static double lead_acid_initial_ah(const struct model *m)
+{
+    (void)m;
+    return 0.0;
+}
+
 /* The listing's VBAT: twelve modules of Eq 57 at no load, scaled to VNOM. */
 static double lead_acid_open_circuit_v(const struct model *m, double df)
 {
@@ -110,6 +117,7 @@ static const struct sim_battery_ops lead_acid_ops = {
     .keys = WHEN_ALWAYS,
     .check = lead_acid_check,
     .build = lead_acid_build,
+    .initial_ah = lead_acid_initial_ah,
     .open_circuit_v = lead_acid_open_circuit_v,
     .reckoned_a = lead_acid_reckoned_a,
     .discharge = lead_acid_discharge,

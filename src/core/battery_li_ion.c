@@ -89,6 +89,12 @@ static void li_ion_build(struct model *m)
     m->nominal_battery_kg = b->mass_kg;
 }
 
+/* The deck's starting charge, in percent of the usable window. */
+static double li_ion_initial_ah(const struct model *m)
+{
+    return (1.0 - m->cfg.battery.initial_charge_pct / 100.0) * m->pack_ah;
+}
+
 static double li_ion_open_circuit_v(const struct model *m, double df)
 {
     return m->pack_cells * li_ion_cell_ocv_v(cell_soc_pct(&m->cfg.battery, df));
@@ -175,6 +181,7 @@ static const struct sim_battery_ops li_ion_ops = {
     .keys = WHEN_LI_ION,
     .check = li_ion_check,
     .build = li_ion_build,
+    .initial_ah = li_ion_initial_ah,
     .open_circuit_v = li_ion_open_circuit_v,
     .reckoned_a = li_ion_reckoned_a,
     .discharge = li_ion_discharge,

@@ -44,6 +44,14 @@ void sim_config_default(struct sim_config *cfg)
     cfg->battery.discharge_c = 4.0;
     cfg->battery.charge_c = 1.5;
     cfg->battery.specific_energy_wh_kg = 160.0;
+    cfg->battery.initial_charge_pct = 100.0;
+    /* A permanent-magnet motor's and its inverter's, docs/design.md §17.4. */
+    cfg->motor.max_speed_rpm = 16000.0;
+    cfg->motor.constant_power_ratio = 4.0;
+    cfg->motor.copper_loss_pct = 4.0;
+    cfg->motor.iron_loss_pct = 0.08;
+    cfg->motor.windage_loss_pct = 0.04;
+    cfg->ctl.inverter_eff_pct = 97.5;
     cfg->schedule.cycle = SIM_CYCLE_UDDS;     /* the report's FUDS */
     cfg->schedule.cruise_s = 3600.0;
     cfg->schedule.cruise_ramp_kmh_s = 3.0;
@@ -92,6 +100,11 @@ const struct deck_key *config_when_key(enum deck_when when)
         return deck_key_find("vehicle", "road_load");
     case WHEN_LI_ION:
         return deck_key_find("battery", "type");
+    case WHEN_DC:
+    case WHEN_PM:
+        return deck_key_find("motor", "type");
+    case WHEN_INVERTER:
+        return deck_key_find("controller", "type");
     case WHEN_STEP:
     case WHEN_CHOPPER:
         return deck_key_find("controller", "type");
@@ -122,6 +135,11 @@ bool config_when_holds(const struct sim_config *cfg, enum deck_when when)
         return cfg->vehicle.road_load == SIM_ROAD_COASTDOWN;
     case WHEN_LI_ION:
         return cfg->battery.kind->ops->keys == when;
+    case WHEN_DC:
+    case WHEN_PM:
+        return cfg->motor.kind->ops->keys == when;
+    case WHEN_INVERTER:
+        return cfg->ctl.kind->ops->keys == when;
     case WHEN_STEP:
     case WHEN_CHOPPER:
         return cfg->ctl.kind->ops->keys == when;
@@ -162,12 +180,20 @@ static const char *wanted_word(enum deck_when when)
     static const char *const choices[] = {
         [WHEN_DESIGN] = "design", [WHEN_CRUISE] = "cruise", [WHEN_FILE] = "file",
         [WHEN_REPORT_ROAD] = "report", [WHEN_COASTDOWN] = "coastdown",
+        [WHEN_DC] = "series or shunt",
     };
     enum deck_when own = when == WHEN_HYBRID_GEARS ? WHEN_GEARS : when;
     const struct sim_transmission_kind *t;
     const struct sim_stage_kind *s;
     const struct sim_battery_kind *b;
+    const struct sim_motor_kind *mk;
 
+    if (when == WHEN_DC)
+        return choices[when];   /* two kinds read them */
+    for (size_t i = 0; (mk = sim_motor_kind_at(i)) != NULL; i++) {
+        if (mk->ops->keys == own)
+            return mk->word;
+    }
     for (size_t i = 0; (t = sim_transmission_kind_at(i)) != NULL; i++) {
         if (t->ops->keys == own)
             return t->word;
@@ -251,6 +277,11 @@ void config_check(const struct sim_config *cfg, config_report_fn report, void *c
     int i, gears = sim_transmission_gears(cfg);
 
     t->kind->ops->check(t, kind_report, &kr_trans);
+    if ((cfg->motor.kind->ops->pm != NULL) != (cfg->ctl.kind->ops->keys == WHEN_INVERTER))
+        reportf(report, ctx, "controller", "type",
+                "%s cannot drive a %s motor: an inverter drives a permanent-magnet motor, a step "
+                "switch or a chopper a DC one",
+                cfg->ctl.kind->word, cfg->motor.kind->word);
     i = first_out_of_order(m->eff_rpm, m->eff_rows, 1);
     if (i > 0)
         reportf(report, ctx, "motor", "efficiency_speeds_rpm",

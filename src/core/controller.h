@@ -43,6 +43,8 @@ struct ctl_point {
     double battery_w;         /* pack terminal output V_B I_B */
     bool current_limited;     /* the maximum armature current bounded the point */
     bool voltage_limited;     /* the pack voltage bounded the point */
+    double open_circuit_v;    /* an inverter's: the pack's no-load voltage the point was
+                                 solved from, V (docs/design.md §17.4); 0 otherwise */
 };
 
 /* Step m of a step-voltage controller: V_M = f_m V_B0 - I_a R_m.  exact solves

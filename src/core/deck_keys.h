@@ -35,7 +35,10 @@ enum deck_when {
     WHEN_SINGLE,     /* [transmission] type = single */
     WHEN_REPORT_ROAD,    /* [vehicle] road_load = report (the default) */
     WHEN_COASTDOWN,  /* [vehicle] road_load = coastdown */
-    WHEN_LI_ION      /* [battery] type = li-ion */
+    WHEN_LI_ION,     /* [battery] type = li-ion */
+    WHEN_DC,         /* [motor] type = series or shunt */
+    WHEN_PM,         /* [motor] type = pm */
+    WHEN_INVERTER    /* [controller] type = inverter */
 };
 
 struct deck_choice {

@@ -49,6 +49,7 @@ static inline void drivetrain_trial(drivetrain_shaft_fn *shaft, drivetrain_axle_
     t->eta_a = t->eta_t = 0.0;
     t->drawn = false;
     t->p_req_w = t->p_motor_w = t->p_engine_w = t->regen_w = 0.0;
+    t->regen_shaft_w = t->regen_ac_w = t->regen_pack_w = t->regen_a = 0.0;
     t->engine_on = false;
     t->vbar_ms = 0.5 * (inc->v0_ms + v1);
     shaft(inc, t);   /* the gear, the motor's speed and Eq 19 */

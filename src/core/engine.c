@@ -42,6 +42,7 @@ struct sim {
     double accel_kmh_s;          /* over the last increment: where a forward search starts */
     int gear;                    /* 0-based, carried from increment to increment */
     double ah;                   /* module-referred charge drawn (Eq 51-53) */
+    double v1;                   /* the pack's RC-pair voltage (docs/design.md §17.3), V */
     double df;                   /* discharge fraction now */
     double sum_dev2_dt;          /* for the RMS deviation, time-weighted */
     struct sim_totals tot;
@@ -310,6 +311,9 @@ static void increment_begin(struct sim *s, double v0_ms, double dt, int from_gea
     inc->v0_ms = v0_ms;
     inc->dt_s = dt;
     inc->vb0 = m->battery->open_circuit_v(m, s->df);
+    inc->v1_v = s->v1;
+    inc->df = s->df;
+    inc->ah_drawn = s->ah;
     inc->gear = from_gear;
     inc->cmd = cmd;
     if (cmd != NULL)
@@ -507,6 +511,10 @@ enum sim_status sim_create(const struct sim_config *cfg, const struct sim_schedu
     s->pass = 1;
     s->hint = 1;
     s->tot.passes = 1;
+    /* A pack may start below the top of its window (docs/design.md §17.3). */
+    s->ah = s->m.battery->initial_ah(&s->m);
+    s->pass_ah = s->ah;
+    s->df = s->m.battery->discharge(&s->m, s->ah, 1.0, 0.0);
     *out = s;
     return SIM_OK;
 }
@@ -531,9 +539,9 @@ static double battery_current(const struct sim *s, const struct pt_trial *t)
     const struct model *m = &s->m;
 
     if (!t->drawn)
-        return 0.0;
+        return t->regen_a;
     if (!m->listing)
-        return t->ctl.battery_a;
+        return t->ctl.battery_a + t->regen_a;
     return m->stage->listing_pack_a(m, &t->ctl);
 }
 
@@ -632,6 +640,20 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     memset(r, 0, sizeof *r);
     s->tot.distance_km += vbar_ms * dt / 1000.0;
     s->tot.regen_kwh += t->regen_w * h;
+    if (t->regen_a != 0.0) {
+        /* Regeneration (docs/design.md §17.5): what the pack takes at its
+         * terminals, what it stores, and the pack's loss between them. */
+        s->tot.regen_pack_kwh -= t->regen_pack_w * h;
+        s->tot.battery_kwh += t->regen_pack_w * h;
+        s->tot.motor_input_kwh -= t->regen_ac_w * h;
+        s->tot.controller_loss_kwh += (t->regen_ac_w + t->regen_pack_w) * h;
+        if (t->drawn)
+            s->tot.battery_loss_kwh -= t->regen_pack_w * h;   /* the drawn point's is below */
+        else {
+            s->tot.battery_chemical_kwh += inc->vb0 * i_b * h;
+            s->tot.battery_loss_kwh += (inc->vb0 * i_b - t->regen_pack_w) * h;
+        }
+    }
     if (t->drawn) {
         double pack_w, stage_w;
 
@@ -647,6 +669,8 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     /* Eq 51-53: the discharge with load history, in module terms; where the
      * pack ran out within the increment, exactly empty. */
     s->ah += i_mod * dt / 3600.0;
+    if (m->pack_tau_s > 0.0)
+        s->v1 = pack_rc_after(s->v1, i_b, m->pack_r1_ohm, m->pack_tau_s, dt);
     s->t += dt;
     s->df = df;
     s->accel_kmh_s = dt > 0.0 ? (v1_kmh - s->v * 3.6) / dt : 0.0;
@@ -686,8 +710,11 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     r->motor_v = t->drawn ? t->ctl.motor.v : 0.0;
     r->armature_a = t->drawn ? t->ctl.motor.i_a : 0.0;
     r->battery_a = i_b;
-    r->battery_kw = t->drawn ? t->ctl.battery_w / 1000.0 : 0.0;
-    r->battery_v = i_b > 0.0 && t->drawn ? t->ctl.battery_w / i_b : inc->vb0;
+    r->battery_kw = ((t->drawn ? t->ctl.battery_w : 0.0) + t->regen_pack_w) / 1000.0;
+    r->battery_v = i_b != 0.0 && (t->drawn || t->regen_a != 0.0)
+                       ? ((t->drawn ? t->ctl.battery_w : 0.0) + t->regen_pack_w) / i_b
+                       : inc->vb0;
+    r->regen_pack_kw = -t->regen_pack_w / 1000.0;
     r->discharge_pct = 100.0 * s->df;
     r->charge_ah = s->ah;
     r->current_limited = t->drawn && t->ctl.current_limited;

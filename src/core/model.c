@@ -45,12 +45,12 @@ static void update_mass(struct model *m)
     m->road.mass_kg = m->test_mass_kg;
 }
 
-/* Eq 42-43 plus the engine; the listing has no rated-speed factor (docs/design.md §12.7). */
+/* The kind's mass (Eq 42-43 for the report's) plus the engine. */
 static void update_motor_mass(struct model *m)
 {
     const struct sim_config *c = &m->cfg;
 
-    m->motor_mass_kg = mass_motor_kg(m->motor.rated_w / 1000.0, c->motor.base_rpm, !m->listing)
+    m->motor_mass_kg = c->motor.kind->ops->mass_kg(m)
                        + (c->hybrid.present ? c->hybrid.engine_mass_kg : 0.0);
 }
 
@@ -66,23 +66,14 @@ enum sim_status model_build(struct model *m, const struct sim_config *cfg)
     m->battery_mass_kg = cfg->battery.mass_kg;
     m->nominal_battery_kg = cfg->battery.mass_kg;
     m->battery->build(m);   /* a kind's derived pack: its cells, capacity and mass */
+    m->battery->resistances(m, &m->pack_r0_ohm, &m->pack_r1_ohm, &m->pack_tau_s);
 
     m->motor.dc = mc->kind->ops->dc;
-    m->motor.k_star = mc->k_star;
-    m->motor.r_a = mc->armature_ohm;
-    m->motor.r_f = mc->field_ohm;
-    m->motor.rated_w = mc->rated_kw * 1000.0;
-    m->motor.max_current_a = mc->max_current_a;
-    m->motor.edges = m->listing ? INTERP_LISTING : INTERP_CLAMP;
-    {
-        double cols[SIM_MOTOR_COLS];
-
-        for (int j = 0; j < SIM_MOTOR_COLS; j++)
-            cols[j] = 10.0 * (j + 1);
-        m->motor.eff = interp_table_new((size_t)mc->eff_rows, mc->eff_rpm, SIM_MOTOR_COLS, cols,
-                                        &mc->eff_pct[0][0]);
-        if (m->motor.eff == NULL)
-            return SIM_ENUMERIC;
+    m->motor.pm = mc->kind->ops->pm;
+    st = mc->kind->ops->build(m);   /* the machine, its map and PMAX */
+    if (st != SIM_OK) {
+        model_free(m);
+        return st;
     }
     m->trans = cfg->trans.kind->ops;
     st = m->trans->build(m);
@@ -96,7 +87,6 @@ enum sim_status model_build(struct model *m, const struct sim_config *cfg)
         m->steps.fraction[i] = cfg->ctl.fractions[i];
     update_resistances(m);
 
-    m->pmax_w = m->motor.rated_w * mc->max_power_ratio;
     m->road.rolling_coefficient = cfg->vehicle.rolling_coefficient;
     m->road.area_m2 = cfg->vehicle.frontal_area_m2;
     m->road.drag_coefficient = cfg->vehicle.drag_coefficient;

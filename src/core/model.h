@@ -39,6 +39,8 @@ struct model {
     double pack_cells;               /* a lithium-ion pack's cells in series (0 for lead-acid) */
     double pack_ah;                  /* ... the charge of its usable window, Ah */
     double cell_ah;                  /* ... a cell's whole capacity (a parallel group's), Ah */
+    double pack_r0_ohm;              /* the pack's own series resistance (its kind's), ohm */
+    double pack_r1_ohm, pack_tau_s;  /* its RC pair, ohm and s; 0 for none */
 };
 
 /* Build the models of a valid configuration.  Returns SIM_OK, SIM_ENOMEM, or

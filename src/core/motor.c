@@ -2,6 +2,66 @@
 
 #include "motor.h"
 
+#include <ctype.h>
+#include <stdio.h>
+
+#include "mass.h"
+#include "model.h"
+
+/* The map's columns are 10 %, 20 %, ... 300 % of rated power (report App. D). */
+enum sim_status motor_dc_build(struct model *m)
+{
+    const struct sim_motor *mc = &m->cfg.motor;
+    double cols[SIM_MOTOR_COLS];
+
+    m->motor.k_star = mc->k_star;
+    m->motor.r_a = mc->armature_ohm;
+    m->motor.r_f = mc->field_ohm;
+    m->motor.rated_w = mc->rated_kw * 1000.0;
+    m->motor.max_current_a = mc->max_current_a;
+    m->motor.edges = m->listing ? INTERP_LISTING : INTERP_CLAMP;
+    for (int j = 0; j < SIM_MOTOR_COLS; j++)
+        cols[j] = 10.0 * (j + 1);
+    m->motor.eff = interp_table_new((size_t)mc->eff_rows, mc->eff_rpm, SIM_MOTOR_COLS, cols,
+                                    &mc->eff_pct[0][0]);
+    if (m->motor.eff == NULL)
+        return SIM_ENUMERIC;
+    m->pmax_w = m->motor.rated_w * mc->max_power_ratio;
+    return SIM_OK;
+}
+
+/* Eq 42-43; the listing has no rated-speed factor (docs/design.md §12.7). */
+double motor_dc_mass_kg(const struct model *m)
+{
+    return mass_motor_kg(m->motor.rated_w / 1000.0, m->cfg.motor.base_rpm, !m->listing);
+}
+
+void motor_dc_summary(const struct sim_config *cfg, const struct sim_summary *s, char *out,
+                      size_t n)
+{
+    snprintf(out, n, "%s, %.1f kW rated at %.0f rpm, %.1f kW maximum, %.0f A",
+             cfg->motor.kind->title, cfg->motor.rated_kw, cfg->motor.base_rpm, s->max_motor_kw,
+             cfg->motor.max_current_a);
+}
+
+/* The motor's type in capitals, as the listing prints it. */
+void motor_dc_report(const struct sim_config *cfg, char *out, size_t n)
+{
+    char word[64];
+    size_t i;
+
+    for (i = 0; cfg->motor.kind->title[i] != '\0' && i + 1 < sizeof word; i++)
+        word[i] = (char)toupper((unsigned char)cfg->motor.kind->title[i]);
+    word[i] = '\0';
+    snprintf(out, n,
+             "MOTOR VARIABLES ARE:\n"
+             "    MOTOR TYPE = %s\n"
+             "    RATED POWER = %.1f KW\n"
+             "    BASE SPEED = %.0f RPM\n"
+             "    MAX ARMATURE CURRENT = %.0f AMPS\n",
+             word, cfg->motor.rated_kw, cfg->motor.base_rpm, cfg->motor.max_current_a);
+}
+
 void motor_point_begin(struct motor_point *pt, double rpm, double v)
 {
     pt->rpm = rpm;

@@ -8,19 +8,34 @@
 #define EVSIM_MOTOR_H
 
 #include <stdbool.h>
+#include <stddef.h>
 
 #include "deck_keys.h"
 #include "interp.h"
 #include "sim.h"
 
 struct ctl_point;
+struct model;
+struct motor_pm_ops;
 struct step_stage;
+
+/* A permanent-magnet motor with its inverter gives this much peak power a
+ * kilogram (docs/design.md §17.4), for its mass. */
+#define PM_KW_PER_KG 1.4
 
 /* The efficiency map is held in [this, 100] % when a look-up extrapolates. */
 #define MOTOR_EFF_FLOOR_PCT 1.0
 
 struct motor_model {
     const struct motor_dc_ops *dc;   /* its kind's, as a DC controller drives it */
+    const struct motor_pm_ops *pm;   /* its kind's, as an inverter drives it */
+    /* A permanent-magnet motor (docs/design.md §17.4): */
+    double peak_nm;          /* torque below base speed, N m */
+    double base_rad_s;       /* base speed, rad/s */
+    double max_rad_s;        /* most speed, rad/s */
+    double copper_w;         /* copper loss at peak torque, W */
+    double iron_w;           /* iron loss at base speed, W */
+    double windage_w;        /* friction and windage at base speed, W */
     double k_star;           /* k*, ohm/rpm */
     double r_a, r_f;         /* armature and field resistance, ohm */
     double rated_w;          /* P_r, W */
@@ -98,15 +113,47 @@ struct motor_dc_ops {
                             double p_req_w, struct ctl_point *out, bool *exact);
 };
 
+/* What an inverter asks of a synchronous machine (docs/design.md §17.4):
+ * its torque envelope and its loss in either quadrant.  Every operation is set. */
+struct motor_pm_ops {
+    /* The most torque at speed rpm, motoring or generating, N m: the peak
+     * torque to base speed, the peak power above it, none past the most speed. */
+    double (*torque_max_nm)(const struct motor_model *m, double rpm);
+    /* Its loss at speed rpm and shaft torque torque_nm (negative
+     * generating), W: the electrical power is T omega plus this. */
+    double (*loss_w)(const struct motor_model *m, double rpm, double torque_nm);
+};
+
 /* What a kind of motor does: its checks, and the machine it is to the
  * stages that drive it.  A machine another kind of stage drives (an
  * inverter's synchronous motor) is a group of operations of its own beside
  * dc, and a kind leaves NULL the groups it is not. */
 struct sim_motor_ops {
+    /* Its own deck keys are read when this holds (deck_keys.c). */
+    enum deck_when keys;
     /* Problems of its keys together (the ranges are the key table's). */
     void (*check)(const struct sim_motor *mc, deck_report_fn report, void *ctx);
+    /* Its part of the model: the machine's constants into m->motor, the
+     * maximum power m->pmax_w, and m->cfg.motor's derived fields.
+     * SIM_OK, or SIM_ENUMERIC if a map cannot be made into a table. */
+    enum sim_status (*build)(struct model *m);
+    /* Its mass with its controls, kg (Eq 42-43 for the report's). */
+    double (*mass_kg)(const struct model *m);
     const struct motor_dc_ops *dc;
+    const struct motor_pm_ops *pm;
 };
+
+/* The DC kinds' shared part of the model: the efficiency map as a table,
+ * the constants, PMAX = P_r max_power_ratio. */
+enum sim_status motor_dc_build(struct model *m);
+
+/* Eq 42-43 for the DC kinds; the listing has no rated-speed factor. */
+double motor_dc_mass_kg(const struct model *m);
+
+/* `check`'s line and the report's lines of a DC motor. */
+void motor_dc_summary(const struct sim_config *cfg, const struct sim_summary *s, char *out,
+                      size_t n);
+void motor_dc_report(const struct sim_config *cfg, char *out, size_t n);
 
 /* The kind's currents and powers at voltage v and speed rpm. */
 static inline void motor_at_voltage(const struct motor_model *m, double rpm, double v,

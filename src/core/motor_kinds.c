@@ -7,13 +7,14 @@
 #include "kind_table.h"
 #include "sim.h"
 
-extern const struct sim_motor_kind motor_series_kind, motor_shunt_kind;
+extern const struct sim_motor_kind motor_series_kind, motor_shunt_kind, motor_pm_kind;
 
 /* In the order the deck's messages and evsim-deck(5) list them; the first
  * is a new configuration's until a deck names one. */
 static const struct sim_motor_kind *const kinds[] = {
     &motor_series_kind,
     &motor_shunt_kind,
+    &motor_pm_kind,
 };
 
 KIND_TABLE_LOOKUPS(sim_motor_kind, kinds)

@@ -103,7 +103,10 @@ static const struct motor_dc_ops series_dc = {
 };
 
 static const struct sim_motor_ops series_ops = {
+    .keys = WHEN_DC,
     .check = series_check,
+    .build = motor_dc_build,
+    .mass_kg = motor_dc_mass_kg,
     .dc = &series_dc,
 };
 
@@ -112,5 +115,7 @@ const struct sim_motor_kind motor_series_kind = {
     .title = "series",
     .description = "a DC series motor, field and armature in series (Eq 32-33)",
     .card_code = 1,
+    .summary = motor_dc_summary,
+    .report = motor_dc_report,
     .ops = &series_ops,
 };

@@ -122,7 +122,10 @@ static const struct motor_dc_ops shunt_dc = {
 };
 
 static const struct sim_motor_ops shunt_ops = {
+    .keys = WHEN_DC,
     .check = shunt_check,
+    .build = motor_dc_build,
+    .mass_kg = motor_dc_mass_kg,
     .dc = &shunt_dc,
 };
 
@@ -132,5 +135,7 @@ const struct sim_motor_kind motor_shunt_kind = {
     .description = "a DC shunt motor, separately excited with the field on the armature's "
                    "voltage (Eq 36-37)",
     .card_code = 0,
+    .summary = motor_dc_summary,
+    .report = motor_dc_report,
     .ops = &shunt_ops,
 };

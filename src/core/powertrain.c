@@ -37,8 +37,13 @@ void pt_trial_backward(struct pt_increment *inc, double v1_kmh, struct pt_trial 
     m->trans->drivetrain(inc, v1_kmh, t);   /* everything before the motor */
     /* Nothing is needed decelerating, unless a held step or saturation keeps
      * the motor on while the terminal speed is sought: then it pushes. */
-    if (t->p_req_w <= 0.0 && (t->vbar_ms == 0.0 || (inc->hold_step < 0 && !inc->hold_saturated)))
+    if (t->p_req_w <= 0.0 && (t->vbar_ms == 0.0 || (inc->hold_step < 0 && !inc->hold_saturated))) {
+        /* Following the schedule down, the brakes take what the road load
+         * does not: the motor first, as its stage lets it (§17.5). */
+        if (t->demand_w < 0.0)
+            m->stage->regenerate(inc, t, -t->demand_w);
         return;
+    }
     t->drawn = true;
     /* VSTEP and VCHOP test the trial's terminal speed against VH. */
     engaged = m->cfg.hybrid.present && (m->listing ? v1_kmh >= m->cfg.hybrid.engage_kmh
@@ -54,6 +59,10 @@ void pt_trial_forward(struct pt_increment *inc, double v1_kmh, struct pt_trial *
     struct model *m = inc->m;
 
     m->trans->drivetrain(inc, v1_kmh, t);   /* everything before the motor */
+    /* The brake pedal's force goes to the motor first, as its stage lets it
+     * (docs/design.md §17.5); the car slows the same either way. */
+    if (inc->brake_n > 0.0 && t->vbar_ms > 0.0)
+        m->stage->regenerate(inc, t, inc->brake_n * t->vbar_ms);
     if (!m->stage->forward(inc, t))
         return;
     t->drawn = true;

@@ -19,6 +19,10 @@ struct pt_increment {
     double v0_ms;                 /* speed at the start */
     double dt_s;
     double vb0;                   /* no-load pack voltage from the discharge so far */
+    double v1_v;                  /* the pack's RC-pair voltage at the start, V */
+    double df;                    /* the discharge fraction at the start */
+    double ah_drawn;              /* the charge drawn so far (reckoned Ah), the most that
+                                     regeneration can give back */
     struct roadload_way way;      /* the grade where the car is and the wind now */
     int gear;                     /* gear to shift from, 0-based (1983: each trial's) */
     bool engaged;                 /* hybrid engine engaged (default mode: for the increment) */
@@ -50,6 +54,12 @@ struct pt_trial {
     double p_motor_w;             /* motor shaft output */
     double p_engine_w;            /* engine output at the shaft */
     double regen_w;               /* power reaching the motor while decelerating */
+    /* Regeneration (docs/design.md §17.5): what the motor takes of the
+     * braking, as its stage lets it; 0 for a stage that does not. */
+    double regen_shaft_w;         /* shaft power the motor takes, W (>= 0) */
+    double regen_ac_w;            /* the electrical power it gives the inverter, W (>= 0) */
+    double regen_pack_w;          /* power into the pack at its terminals, W (<= 0) */
+    double regen_a;               /* the pack current it makes, A (<= 0) */
     bool engine_on;
     struct ctl_point ctl;         /* valid when drawn */
 };

@@ -55,11 +55,19 @@ enum sim_speed_unit { SIM_UNIT_UNSTATED, SIM_UNIT_KMH, SIM_UNIT_MPH };
  * core's own, behind ops.  docs/style.md "A new component kind". */
 struct sim_motor_ops;
 
+struct sim_config;
+struct sim_summary;
+
 struct sim_motor_kind {
     const char *word;                /* the deck's [motor] type = WORD */
     const char *title;               /* `check`'s name of it; the report's, in capitals */
     const char *description;         /* one line for evsim-deck(5) */
     int card_code;                   /* the card deck's MTYP; -1 for a kind it cannot name */
+    /* What `check` says of cfg's motor, with its summary s. */
+    void (*summary)(const struct sim_config *cfg, const struct sim_summary *s, char *out,
+                    size_t n);
+    /* The report's lines of it (each ending in a newline). */
+    void (*report)(const struct sim_config *cfg, char *out, size_t n);
     const struct sim_motor_ops *ops;
 };
 
@@ -218,7 +226,8 @@ struct sim_transmission {
                                         role), dimensionless */
 };
 
-/* Table II, motor: a DC series or shunt motor (Eq 27-43). */
+/* Table II, motor: a DC series or shunt motor (Eq 27-43), or a permanent-magnet
+ * synchronous motor of today (docs/design.md §17.4). */
 struct sim_motor {
     const struct sim_motor_kind *kind;   /* its row of the motor kinds (sim_motor_kind_at) */
     double rated_kw;                 /* P_r, rated power, kW */
@@ -231,6 +240,12 @@ struct sim_motor {
     int eff_rows;                    /* IMSTP, motor speeds in the map */
     double eff_rpm[SIM_MOTOR_MAX_ROWS];                   /* RMSTP, rpm, ascending */
     double eff_pct[SIM_MOTOR_MAX_ROWS][SIM_MOTOR_COLS];   /* ETAM, % */
+    double peak_power_kw;            /* pm: peak power, kW */
+    double max_speed_rpm;            /* pm: most speed, rpm */
+    double constant_power_ratio;     /* pm: most speed over base speed */
+    double copper_loss_pct;          /* pm: copper loss at peak torque, % of peak power */
+    double iron_loss_pct;            /* pm: iron loss at base speed, % of peak power */
+    double windage_loss_pct;         /* pm: friction and windage at base speed, % */
 };
 
 /* Table II, controller: step-voltage battery switching or a chopper (Eq 44-47). */
@@ -240,6 +255,7 @@ struct sim_controller {
     double fractions[SIM_MAX_STEPS];        /* CSTP, fraction of pack voltage, ascending */
     double resistances_ohm[SIM_MAX_STEPS];  /* RBAT, source resistance per step at 25 C and the deck's battery mass */
     double chopper_resistance_ohm;          /* RBAT(1), chopper source resistance, same reference */
+    double inverter_eff_pct;                /* an inverter's efficiency, % */
 };
 
 /* Table II, battery: lead-acid golf-cart modules (Eq 48-58), or a lithium-ion
@@ -258,6 +274,7 @@ struct sim_battery {
     double discharge_c;              /* li-ion: discharge power limit, usable energies an hour */
     double charge_c;                 /* li-ion: charge power limit likewise */
     double specific_energy_wh_kg;    /* li-ion: usable energy per kg of pack, for its mass */
+    double initial_charge_pct;       /* li-ion: the charge a run starts at, % of the window */
 };
 
 /* Table II, hybrid: a parallel engine on the motor shaft (Eq 59). */
@@ -484,6 +501,8 @@ struct sim_record {
     double motor_kw;                 /* motor shaft output */
     double engine_kw;                /* hybrid engine output at the motor shaft */
     double regen_kw;                 /* power reaching the motor while decelerating */
+    double regen_pack_kw;            /* what regeneration put into the pack, kW (§17.5 of
+                                        docs/design.md) */
     int gear;                        /* 1-based; 0 with a CVT */
     double motor_rpm;
     double engine_rpm;               /* 0 when the engine is not engaged */
@@ -527,6 +546,8 @@ struct sim_totals {
     double motor_input_kwh;          /* motor electrical input */
     double engine_kwh;
     double regen_kwh;                /* regeneration energy available */
+    double regen_pack_kwh;           /* regeneration energy into the pack (§17.5 of
+                                        docs/design.md) */
     double battery_kwh;              /* pack terminal output, integral of V_B I_B */
     double battery_chemical_kwh;     /* no-load voltage times current: what the cells gave */
     double battery_loss_kwh;         /* I^2 R in the pack and its switching network */

@@ -41,6 +41,13 @@ enum sim_status sim_config_power_stage(const struct sim_config *cfg, int states,
     struct sim_controller *o = &out->ctl;
 
     *out = *cfg;
+    /* An inverter's motor has no DC stage to put in its place: every
+     * driver works the inverter itself, its voltage a share of the torque
+     * (docs/design.md §17.5). */
+    if (cfg->motor.kind->ops->pm != NULL)
+        return states == SIM_STAGE_DECK || states == 3 || states == 6 || states == 256
+                   ? SIM_OK
+                   : SIM_EDECK;
     switch (states) {
     case SIM_STAGE_DECK:
         return SIM_OK;

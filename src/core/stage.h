@@ -48,6 +48,10 @@ struct sim_stage_ops {
                         bool came_down);
     /* The pack current the 1983 listing charges for the point, A. */
     double (*listing_pack_a)(const struct model *m, const struct ctl_point *pt);
+    /* Regeneration (docs/design.md §17.5): the share of the trial's braking
+     * the motor takes into t->regen_*; braking_w is the braking power at
+     * the wheels.  A stage that does not regenerate leaves them 0. */
+    void (*regenerate)(struct pt_increment *inc, struct pt_trial *t, double braking_w);
     /* The point's I^2 R in the pack and its network, and the stage's own
      * loss, W, at pack current i_b. */
     void (*losses_w)(const struct model *m, const struct ctl_point *pt, double i_b,

@@ -144,6 +144,14 @@ static void chopper_gauge(const struct sim_config *cfg, const struct sim_record 
     snprintf(out->value, sizeof out->value, "%3.0f/255", out->fraction * 255.0);
 }
 
+/* The 1983 car does not regenerate (docs/design.md §3). */
+static void chopper_regenerate(struct pt_increment *inc, struct pt_trial *t, double braking_w)
+{
+    (void)inc;
+    (void)t;
+    (void)braking_w;
+}
+
 static const struct sim_stage_ops chopper_ops = {
     .keys = WHEN_CHOPPER,
     .steps = chopper_steps,
@@ -156,6 +164,7 @@ static const struct sim_stage_ops chopper_ops = {
     .command_within = chopper_command_within,
     .hold_stands = chopper_hold_stands,
     .listing_pack_a = chopper_listing_pack_a,
+    .regenerate = chopper_regenerate,
     .losses_w = chopper_losses_w,
 };
 

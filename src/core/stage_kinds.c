@@ -7,13 +7,14 @@
 #include "kind_table.h"
 #include "sim.h"
 
-extern const struct sim_stage_kind stage_step_kind, stage_chopper_kind;
+extern const struct sim_stage_kind stage_step_kind, stage_chopper_kind, stage_inverter_kind;
 
 /* In the order the deck's messages and evsim-deck(5) list them; the first
  * is a new configuration's until a deck names one. */
 static const struct sim_stage_kind *const kinds[] = {
     &stage_step_kind,
     &stage_chopper_kind,
+    &stage_inverter_kind,
 };
 
 KIND_TABLE_LOOKUPS(sim_stage_kind, kinds)

@@ -175,6 +175,14 @@ static void step_gauge(const struct sim_config *cfg, const struct sim_record *r,
     snprintf(out->value, sizeof out->value, "%d of %d", r->step, cfg->ctl.steps);
 }
 
+/* The 1983 car does not regenerate (docs/design.md §3). */
+static void step_regenerate(struct pt_increment *inc, struct pt_trial *t, double braking_w)
+{
+    (void)inc;
+    (void)t;
+    (void)braking_w;
+}
+
 static const struct sim_stage_ops step_ops = {
     .keys = WHEN_STEP,
     .steps = step_steps,
@@ -187,6 +195,7 @@ static const struct sim_stage_ops step_ops = {
     .command_within = step_command_within,
     .hold_stands = step_hold_stands,
     .listing_pack_a = step_listing_pack_a,
+    .regenerate = step_regenerate,
     .losses_w = step_losses_w,
 };
 
