@@ -60,7 +60,8 @@ EMBEDDED = \
 	decks/testbed.deck decks/testbed-electric.deck decks/testbed-chopper.deck \
 	decks/testbed-design.deck decks/shunt-chopper-cvt.deck decks/testbed.card \
 	decks/tesla-model3-rwd-2022.deck \
-	decks/udds.csv decks/hwfet.csv decks/us06.csv
+	decks/udds.csv decks/hwfet.csv decks/us06.csv decks/wltc.csv decks/wltc-low.csv \
+	decks/wltc-medium.csv decks/wltc-high.csv decks/wltc-extra-high.csv
 BUILT_SOURCES = src/core/builtin_data.c
 CLEANFILES = src/core/builtin_data.c
 src/core/builtin_data.c: $(EMBEDDED) $(top_srcdir)/tools/embed.sh

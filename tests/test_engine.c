@@ -685,6 +685,58 @@ static void design_converges(void **state)
     sim_schedule_free(s);
 }
 
+/* The energy of a car of today (docs/design.md §17): the Model 3 up to 80
+ * km/h and held there, no braking.  What its cells give is the wheels'
+ * energy (integrated here from the records) and every loss on the way: the
+ * reducer's (3 % of the motor's output), the motor's (its input less its
+ * output), the inverter's, the pack's own and the auxiliaries', within
+ * 0.1 %; the wall gives the cells' energy through the charger. */
+struct wheel_sum {
+    double kwh, last_t;
+};
+
+static void add_wheels(void *ctx, const struct sim_record *r)
+{
+    struct wheel_sum *w = ctx;
+
+    w->kwh += r->wheel_kw * (r->t_s - w->last_t) / 3600.0;
+    w->last_t = r->t_s;
+}
+
+static void modern_energy_conserved(void **state)
+{
+    struct sim_config c;
+    struct sim_schedule *sched;
+    struct sim_diags d = { .file = "t" };
+    struct sim *s;
+    struct sim_totals t;
+    struct wheel_sum w = { 0.0, 0.0 };
+    double out, parts;
+
+    (void)state;
+    fixture_config("tesla-model3-rwd-2022.deck", &c);
+    c.schedule.cycle = SIM_CYCLE_CRUISE;
+    c.schedule.cruise_kmh = 80.0;
+    c.schedule.cruise_s = 600.0;
+    assert_int_equal(sim_schedule_make(&c.schedule, c.program.compat, &sched, &d), SIM_OK);
+    assert_int_equal(sim_create(&c, sched, &s), SIM_OK);
+    assert_int_equal(sim_drive(s, NULL, 1.0, add_wheels, &w), SIM_OK);
+    sim_get_totals(s, &t);
+    assert_true(t.regen_pack_kwh == 0.0 && t.aux_kwh > 0.0);
+    ENSURE_REL(t.aux_kwh, 0.3 * 600.0 / 3600.0, 1e-9);
+    ENSURE_REL(w.kwh, t.motor_kwh * 0.97, 1e-3);
+    out = t.battery_chemical_kwh;
+    parts = w.kwh + 0.03 * t.motor_kwh + (t.motor_input_kwh - t.motor_kwh)
+            + t.controller_loss_kwh + t.battery_loss_kwh + t.aux_kwh;
+    ENSURE_REL(out, parts, 1e-3);
+    assert_true(t.motor_input_kwh > t.motor_kwh && t.controller_loss_kwh > 0.0
+                && t.battery_loss_kwh > 0.0);
+    assert_true(t.reports_wall);
+    ENSURE_REL(t.wall_kwh, out / 0.89, 1e-12);
+    sim_free(s);
+    sim_schedule_free(sched);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -705,6 +757,7 @@ int main(void)
         cmocka_unit_test(probe_accel),
         cmocka_unit_test(j227a_phases),
         cmocka_unit_test(design_converges),
+        cmocka_unit_test(modern_energy_conserved),
     };
 
     return RUN_TESTS(tests);

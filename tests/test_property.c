@@ -216,9 +216,10 @@ static void drive(const struct sim_config *deck, const struct sim_driver_spec *s
     runs++;
     if (ok && cfg.program.compat == SIM_COMPAT_DEFAULT && t.battery_chemical_kwh > 1e-9) {
         /* The physics: the cells' V_B0 I_B is the terminal output plus the
-         * I^2 R inside; the terminal's, the motor's input and the chopper's loss. */
+         * I^2 R inside; the terminal's, the motor's input, the chopper's (or
+         * the inverter's) loss and the auxiliaries'. */
         double chem = t.battery_chemical_kwh, sides = t.battery_kwh + t.battery_loss_kwh;
-        double term = t.motor_input_kwh + t.controller_loss_kwh;
+        double term = t.motor_input_kwh + t.controller_loss_kwh + t.aux_kwh;
 
         if (fabs(chem - sides) > 1e-6 * fmax(chem, 1e-3)
             || fabs(t.battery_kwh - term) > 1e-9 * fmax(t.battery_kwh, 1e-3)) {

@@ -64,6 +64,38 @@ static void hwfet_us06(void **state)
     sim_schedule_free(u);
 }
 
+/* docs/design.md §17.7: WLTC class 3b is 1800 s and 23.27 km with a top speed
+ * of 131.3 km/h; its phases 589, 432, 454 and 322 s, each from its own zero
+ * and named by its word; their distances (3.095, 4.756, 7.162 and 8.254 km)
+ * add up to the whole's within the seconds the joins share. */
+static void wltc(void **state)
+{
+    static const enum sim_cycle phase[] = { SIM_CYCLE_WLTC_LOW, SIM_CYCLE_WLTC_MEDIUM,
+                                            SIM_CYCLE_WLTC_HIGH, SIM_CYCLE_WLTC_EXTRA_HIGH };
+    static const double secs[] = { 589.0, 432.0, 454.0, 322.0 };
+    struct sim_schedule *w = make(SIM_CYCLE_WLTC, SIM_COMPAT_DEFAULT);
+    double top = 0.0, km = 0.0;
+
+    (void)state;
+    ENSURE_NEAR(sim_schedule_duration(w), 1800.0, 0.0);
+    ENSURE_NEAR(sim_schedule_distance_km(w), 23.266, 0.001);
+    for (size_t i = 0; i < sim_schedule_count(w); i++)
+        top = fmax(top, sim_schedule_point_kmh(w, i));
+    ENSURE_NEAR(top, 131.3, 1e-9);
+    assert_string_equal(sim_schedule_name(w), "wltc");
+    for (int k = 0; k < 4; k++) {
+        struct sim_schedule *p = make(phase[k], SIM_COMPAT_DEFAULT);
+
+        ENSURE_NEAR(sim_schedule_duration(p), secs[k], 0.0);
+        ENSURE_NEAR(sim_schedule_speed_kmh(p, 0.0), 0.0, 0.0);
+        assert_string_equal(sim_schedule_name(p), sim_cycle_name(phase[k]));
+        km += sim_schedule_distance_km(p);
+        sim_schedule_free(p);
+    }
+    ENSURE_NEAR(km, sim_schedule_distance_km(w), 0.01);
+    sim_schedule_free(w);
+}
+
 /* SAE J227a: B is 19 s to 32 km/h, 19 s cruise, 4 s coast, 5 s brake, 25 s idle
  * (72 s); C 80 s; D 122 s.  D's acceleration ends at 28 s, its cruise at 78 s;
  * the coast and brake segments are marked. */
@@ -251,6 +283,7 @@ int main(void)
         cmocka_unit_test(udds),
         cmocka_unit_test(udds_1983_mile),
         cmocka_unit_test(hwfet_us06),
+        cmocka_unit_test(wltc),
         cmocka_unit_test(j227a),
         cmocka_unit_test(cruise),
         cmocka_unit_test(repeats),

@@ -148,6 +148,12 @@ void report_recap(FILE *f, const struct sim_config *c, const struct sim_totals *
     fprintf(f, "TOTAL ENGINE OUTPUT ENERGY (KW-HR) = %.4f\n", t->engine_kwh);
     fprintf(f, "TOTAL REGENERATION ENERGY AVAILABLE (KW-HR) = %.4f\n", t->regen_kwh);
     fprintf(f, "BATTERY OUTPUT ENERGY (KW-HR) = %.4f\n", t->battery_kwh);
+    if (t->reports_wall) {
+        fprintf(f, "REGENERATION ENERGY INTO THE PACK (KW-HR) = %.4f\n", t->regen_pack_kwh);
+        fprintf(f, "AUXILIARY ENERGY (KW-HR) = %.4f\n", t->aux_kwh);
+        fprintf(f, "ENERGY FROM THE WALL (KW-HR) = %.4f   (through a %.1f %% charger)\n",
+                t->wall_kwh, c->battery.charger_eff_pct);
+    }
     fprintf(f, "BATTERY DISCHARGE AT END OF CYCLE (%%) = %.4f\n", t->discharge_pct);
     fprintf(f, "AVG CYCLE ELECTRICAL COST ($/KM) = %.4f   (from the %s energy / 0.6)\n",
             t->electric_cost_per_km, t->cost_from_motor ? "motor output" : "battery output");
@@ -296,6 +302,11 @@ int report_summary_figures(const struct sim_config *c, const struct sim_totals *
                                        : t->end == SIM_END_NO_DRAIN ? "no-drain"
                                                                     : "pass-limit" };
     out[n++] = (struct report_figure){ "compat", 0.0, sim_compat_name(c->program.compat) };
+    if (t->reports_wall) {
+        out[n++] = (struct report_figure){ "regen_pack_kwh", t->regen_pack_kwh, NULL };
+        out[n++] = (struct report_figure){ "aux_kwh", t->aux_kwh, NULL };
+        out[n++] = (struct report_figure){ "wall_kwh", t->wall_kwh, NULL };
+    }
     return n;
 }
 

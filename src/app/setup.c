@@ -315,10 +315,13 @@ static const struct {
     { "udds", SIM_CYCLE_UDDS },       { "fuds", SIM_CYCLE_UDDS },
     { "hwfet", SIM_CYCLE_HWFET },     { "us06", SIM_CYCLE_US06 },
     { "j227a-b", SIM_CYCLE_J227A_B }, { "j227a-c", SIM_CYCLE_J227A_C },
-    { "j227a-d", SIM_CYCLE_J227A_D },
+    { "j227a-d", SIM_CYCLE_J227A_D }, { "wltc", SIM_CYCLE_WLTC },
+    { "wltc-low", SIM_CYCLE_WLTC_LOW }, { "wltc-medium", SIM_CYCLE_WLTC_MEDIUM },
+    { "wltc-high", SIM_CYCLE_WLTC_HIGH }, { "wltc-extra-high", SIM_CYCLE_WLTC_EXTRA_HIGH },
 };
 
-#define SCHEDULE_FORMS "udds (or fuds), hwfet, us06, j227a-b, j227a-c, j227a-d, cruise:KMH " \
+#define SCHEDULE_FORMS "udds (or fuds), hwfet, us06, j227a-b, j227a-c, j227a-d, wltc, " \
+                       "wltc-low, wltc-medium, wltc-high, wltc-extra-high, cruise:KMH " \
                        "(above 0, up to 300), or a file of seconds and speeds"
 
 bool setup_schedule_name(const char *arg, struct sim_schedule_ref *ref)

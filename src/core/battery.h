@@ -21,6 +21,9 @@ struct model;
 struct sim_battery_ops {
     /* Its own deck keys are read when this holds (deck_keys.c). */
     enum deck_when keys;
+    /* A run says the energy from the wall (docs/design.md §17.6); the
+     * report's pack keeps its cost basis of §8 alone. */
+    bool reports_wall;
     /* Problems of its keys together (the ranges are the key table's). */
     void (*check)(const struct sim_battery *b, deck_report_fn report, void *ctx);
     /* Its part of the model: the pack's derived constants (cells, capacity,

@@ -115,6 +115,7 @@ static void lead_acid_report(const struct sim_config *cfg, char *out, size_t n)
 
 static const struct sim_battery_ops lead_acid_ops = {
     .keys = WHEN_ALWAYS,
+    .reports_wall = false,
     .check = lead_acid_check,
     .build = lead_acid_build,
     .initial_ah = lead_acid_initial_ah,

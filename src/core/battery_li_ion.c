@@ -179,6 +179,7 @@ static void li_ion_report(const struct sim_config *cfg, char *out, size_t n)
 
 static const struct sim_battery_ops li_ion_ops = {
     .keys = WHEN_LI_ION,
+    .reports_wall = true,
     .check = li_ion_check,
     .build = li_ion_build,
     .initial_ah = li_ion_initial_ah,

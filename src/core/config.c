@@ -45,6 +45,8 @@ void sim_config_default(struct sim_config *cfg)
     cfg->battery.charge_c = 1.5;
     cfg->battery.specific_energy_wh_kg = 160.0;
     cfg->battery.initial_charge_pct = 100.0;
+    cfg->battery.charger_eff_pct = 89.0;      /* a Level 2 charger's, docs/design.md §17.6 */
+    cfg->vehicle.aux_kw = 0.0;                /* the report's car has none */
     /* A permanent-magnet motor's and its inverter's, docs/design.md §17.4. */
     cfg->motor.max_speed_rpm = 16000.0;
     cfg->motor.constant_power_ratio = 4.0;
@@ -425,6 +427,16 @@ const char *sim_cycle_name(enum sim_cycle cycle)
         return "cruise";
     case SIM_CYCLE_FILE:
         return "file";
+    case SIM_CYCLE_WLTC:
+        return "wltc";
+    case SIM_CYCLE_WLTC_LOW:
+        return "wltc-low";
+    case SIM_CYCLE_WLTC_MEDIUM:
+        return "wltc-medium";
+    case SIM_CYCLE_WLTC_HIGH:
+        return "wltc-high";
+    case SIM_CYCLE_WLTC_EXTRA_HIGH:
+        return "wltc-extra-high";
     }
     return "?";
 }

@@ -32,7 +32,10 @@ static const struct deck_choice cycles[] = {
     { "hwfet", SIM_CYCLE_HWFET },     { "us06", SIM_CYCLE_US06 },
     { "j227a-b", SIM_CYCLE_J227A_B }, { "j227a-c", SIM_CYCLE_J227A_C },
     { "j227a-d", SIM_CYCLE_J227A_D }, { "cruise", SIM_CYCLE_CRUISE },
-    { "file", SIM_CYCLE_FILE },       { NULL, 0 }
+    { "file", SIM_CYCLE_FILE },       { "wltc", SIM_CYCLE_WLTC },
+    { "wltc-low", SIM_CYCLE_WLTC_LOW }, { "wltc-medium", SIM_CYCLE_WLTC_MEDIUM },
+    { "wltc-high", SIM_CYCLE_WLTC_HIGH }, { "wltc-extra-high", SIM_CYCLE_WLTC_EXTRA_HIGH },
+    { NULL, 0 }
 };
 static const struct deck_choice speed_units[] = {
     { "kmh", SIM_UNIT_KMH }, { "km/h", SIM_UNIT_KMH }, { "mph", SIM_UNIT_MPH }, { NULL, 0 }
@@ -107,6 +110,8 @@ const struct deck_key deck_keys[] = {
         WHEN_REPORT_ROAD, true, "rolling coefficient C_R* at zero speed"),
     NUM("vehicle", "axle_ratio", vehicle.axle_ratio, 0, true, 40, false, "", WHEN_ALWAYS, true,
         "axle ratio AR"),
+    NUM("vehicle", "aux_kw", vehicle.aux_kw, 0, false, 100, false, "kW", WHEN_ALWAYS, false,
+        "auxiliary load from the pack"),
     NUM("vehicle", "max_design_speed_kmh", vehicle.max_speed_kmh, 0, true, 500, false, "km/h",
         WHEN_ALWAYS, true, "maximum design speed VMAX"),
 
@@ -231,6 +236,8 @@ const struct deck_key deck_keys[] = {
         WHEN_LI_ION, false, "charge power limit in usable energies an hour"),
     NUM("battery", "specific_energy_wh_per_kg", battery.specific_energy_wh_kg, 10, false, 1000,
         false, "Wh/kg", WHEN_LI_ION, false, "usable energy per kg of pack, for its mass"),
+    NUM("battery", "charger_efficiency_pct", battery.charger_eff_pct, 10, false, 100, false, "%",
+        WHEN_ALWAYS, false, "charger efficiency from the wall to the cells"),
     NUM("battery", "initial_charge_pct", battery.initial_charge_pct, 1, false, 100, false, "%",
         WHEN_LI_ION, false, "the charge a run starts at, % of the usable window"),
 

@@ -626,10 +626,21 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
 {
     struct model *m = &s->m;
     const struct sim_config *c = &m->cfg;
-    double i_b = battery_current(s, t), dev, share, df, dt, h, v1_kmh, vbar_ms;
-    double i_mod = m->battery->reckoned_a(m, i_b);
-    enum sim_status st = pack_share(s, i_mod, inc->dt_s, &share, &df);
+    double i_b = battery_current(s, t), dev, share, df, dt, h, v1_kmh, vbar_ms, i_aux = 0.0;
+    double i_mod;
+    enum sim_status st;
 
+    if (m->aux_w > 0.0) {
+        /* docs/design.md §17.6: the auxiliaries draw their power from the
+         * terminals with the drive; the pack's current is the whole load's. */
+        double p_w = (t->drawn ? t->ctl.battery_w : 0.0) + t->regen_pack_w;
+
+        i_aux = pack_current_for_power(inc->vb0, inc->v1_v, m->pack_r0_ohm, p_w + m->aux_w, NULL)
+                - i_b;
+        i_b += i_aux;
+    }
+    i_mod = m->battery->reckoned_a(m, i_b);
+    st = pack_share(s, i_mod, inc->dt_s, &share, &df);
     if (st != SIM_OK)
         return st;
     dt = share * inc->dt_s;
@@ -640,6 +651,12 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     memset(r, 0, sizeof *r);
     s->tot.distance_km += vbar_ms * dt / 1000.0;
     s->tot.regen_kwh += t->regen_w * h;
+    if (i_aux != 0.0) {
+        s->tot.aux_kwh += m->aux_w * h;
+        s->tot.battery_kwh += m->aux_w * h;
+        s->tot.battery_chemical_kwh += inc->vb0 * i_aux * h;
+        s->tot.battery_loss_kwh += (inc->vb0 * i_aux - m->aux_w) * h;
+    }
     if (t->regen_a != 0.0) {
         /* Regeneration (docs/design.md §17.5): what the pack takes at its
          * terminals, what it stores, and the pack's loss between them. */
@@ -710,9 +727,13 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     r->motor_v = t->drawn ? t->ctl.motor.v : 0.0;
     r->armature_a = t->drawn ? t->ctl.motor.i_a : 0.0;
     r->battery_a = i_b;
-    r->battery_kw = ((t->drawn ? t->ctl.battery_w : 0.0) + t->regen_pack_w) / 1000.0;
-    r->battery_v = i_b != 0.0 && (t->drawn || t->regen_a != 0.0)
-                       ? ((t->drawn ? t->ctl.battery_w : 0.0) + t->regen_pack_w) / i_b
+    r->battery_kw = ((t->drawn ? t->ctl.battery_w : 0.0) + t->regen_pack_w
+                     + (i_aux != 0.0 ? m->aux_w : 0.0))
+                    / 1000.0;
+    r->battery_v = i_b != 0.0 && (t->drawn || t->regen_a != 0.0 || i_aux != 0.0)
+                       ? ((t->drawn ? t->ctl.battery_w : 0.0) + t->regen_pack_w
+                          + (i_aux != 0.0 ? m->aux_w : 0.0))
+                             / i_b
                        : inc->vb0;
     r->regen_pack_kw = -t->regen_pack_w / 1000.0;
     r->discharge_pct = 100.0 * s->df;
@@ -887,6 +908,11 @@ void sim_get_totals(const struct sim *s, struct sim_totals *out)
     /* docs/design.md §8: mains energy is battery energy / 0.6 (70 % battery, 85 %
      * charger); the 1983 listing charged the motor's output instead. */
     out->cost_from_motor = s->m.listing;
+    /* docs/design.md §17.6: what the wall gives to put back what the cells
+     * gave, through the charger (its efficiency counts the cells' own
+     * charging loss at a charger's current). */
+    out->wall_kwh = s->tot.battery_chemical_kwh / (c->battery.charger_eff_pct / 100.0);
+    out->reports_wall = s->m.battery->reports_wall;
     kwh = s->m.listing ? s->tot.motor_kwh : s->tot.battery_kwh;
     out->electric_cost = kwh / 0.6 * c->env.electricity_cost_per_kwh;
     out->fuel_cost = out->fuel_l * c->env.fuel_cost_per_litre;

@@ -67,6 +67,7 @@ enum sim_status model_build(struct model *m, const struct sim_config *cfg)
     m->nominal_battery_kg = cfg->battery.mass_kg;
     m->battery->build(m);   /* a kind's derived pack: its cells, capacity and mass */
     m->battery->resistances(m, &m->pack_r0_ohm, &m->pack_r1_ohm, &m->pack_tau_s);
+    m->aux_w = cfg->vehicle.aux_kw * 1000.0;
 
     m->motor.dc = mc->kind->ops->dc;
     m->motor.pm = mc->kind->ops->pm;

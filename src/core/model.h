@@ -41,6 +41,7 @@ struct model {
     double cell_ah;                  /* ... a cell's whole capacity (a parallel group's), Ah */
     double pack_r0_ohm;              /* the pack's own series resistance (its kind's), ohm */
     double pack_r1_ohm, pack_tau_s;  /* its RC pair, ohm and s; 0 for none */
+    double aux_w;                    /* the auxiliaries' load on the pack, W */
 };
 
 /* Build the models of a valid configuration.  Returns SIM_OK, SIM_ENOMEM, or

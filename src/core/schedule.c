@@ -263,6 +263,21 @@ enum sim_status sim_schedule_make(const struct sim_schedule_ref *ref, enum sim_c
     case SIM_CYCLE_US06:
         file = "us06.csv";
         break;
+    case SIM_CYCLE_WLTC:
+        file = "wltc.csv";
+        break;
+    case SIM_CYCLE_WLTC_LOW:
+        file = "wltc-low.csv";
+        break;
+    case SIM_CYCLE_WLTC_MEDIUM:
+        file = "wltc-medium.csv";
+        break;
+    case SIM_CYCLE_WLTC_HIGH:
+        file = "wltc-high.csv";
+        break;
+    case SIM_CYCLE_WLTC_EXTRA_HIGH:
+        file = "wltc-extra-high.csv";
+        break;
     case SIM_CYCLE_J227A_B:
     case SIM_CYCLE_J227A_C:
     case SIM_CYCLE_J227A_D:

@@ -41,7 +41,12 @@ enum sim_cycle {
     SIM_CYCLE_J227A_C,
     SIM_CYCLE_J227A_D,
     SIM_CYCLE_CRUISE,           /* constant speed, the report's range test */
-    SIM_CYCLE_FILE              /* a user's two-column file */
+    SIM_CYCLE_FILE,             /* a user's two-column file */
+    SIM_CYCLE_WLTC,             /* WLTC class 3b, UN GTR No. 15, and its phases */
+    SIM_CYCLE_WLTC_LOW,
+    SIM_CYCLE_WLTC_MEDIUM,
+    SIM_CYCLE_WLTC_HIGH,
+    SIM_CYCLE_WLTC_EXTRA_HIGH
 };
 
 enum sim_speed_unit { SIM_UNIT_UNSTATED, SIM_UNIT_KMH, SIM_UNIT_MPH };
@@ -186,6 +191,7 @@ struct sim_vehicle {
     double rolling_coefficient; /* C_R*, rolling coefficient at zero speed (Eq 2) */
     double axle_ratio;          /* AR, rear-axle reduction */
     double max_speed_kmh;       /* VMAX, maximum design speed: the rated speed of Eq 23, km/h */
+    double aux_kw;              /* auxiliary load from the pack, kW, at every moment */
 };
 
 /* Table II, other parameters: the environment. */
@@ -275,6 +281,7 @@ struct sim_battery {
     double charge_c;                 /* li-ion: charge power limit likewise */
     double specific_energy_wh_kg;    /* li-ion: usable energy per kg of pack, for its mass */
     double initial_charge_pct;       /* li-ion: the charge a run starts at, % of the window */
+    double charger_eff_pct;          /* the charger's efficiency from the wall to the cells, % */
 };
 
 /* Table II, hybrid: a parallel engine on the motor shaft (Eq 59). */
@@ -548,6 +555,11 @@ struct sim_totals {
     double regen_kwh;                /* regeneration energy available */
     double regen_pack_kwh;           /* regeneration energy into the pack (§17.5 of
                                         docs/design.md) */
+    double aux_kwh;                  /* the auxiliaries' energy from the pack (§17.6) */
+    double wall_kwh;                 /* the energy from the wall to put back what the cells
+                                        gave, through the charger (§17.6) */
+    bool reports_wall;               /* the run says it (a pack of today: the report's keeps
+                                        its cost basis of docs/design.md §8 alone) */
     double battery_kwh;              /* pack terminal output, integral of V_B I_B */
     double battery_chemical_kwh;     /* no-load voltage times current: what the cells gave */
     double battery_loss_kwh;         /* I^2 R in the pack and its switching network */
