@@ -50,7 +50,7 @@ src_core_libevsim_a_SOURCES = \
 	src/core/driver_exec.c \
 	src/core/quality.c \
 	src/core/disturb.c \
-	src/core/summary.c \
+	src/core/summary.c src/core/label.c \
 	src/core/card.c \
 	src/core/builtin.c src/core/builtin.h
 nodist_src_core_libevsim_a_SOURCES = src/core/builtin_data.c
@@ -137,8 +137,9 @@ evsim_SOURCES = \
 	src/cmd/cmd.h src/cmd/main.c \
 	src/cmd/say.c src/cmd/say.h src/cmd/parse.c src/cmd/parse.h \
 	src/cmd/output.c src/cmd/output.h src/cmd/dash_options.c src/cmd/dash_options.h \
-	src/cmd/cmd_check.c src/cmd/cmd_run.c src/cmd/cmd_design.c src/cmd/cmd_lqr.c \
-	src/cmd/cmd_compare.c src/cmd/cmd_history.c src/cmd/cmd_sweep.c src/cmd/cmd_sweep_join.c \
+	src/cmd/cmd_check.c src/cmd/cmd_run.c src/cmd/cmd_design.c src/cmd/cmd_label.c \
+	src/cmd/cmd_lqr.c src/cmd/cmd_compare.c src/cmd/cmd_history.c src/cmd/cmd_sweep.c \
+	src/cmd/cmd_sweep_join.c \
 	src/cmd/cmd_drive.c src/cmd/cmd_replay.c
 evsim_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_LIBS)
 

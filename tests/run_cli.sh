@@ -247,4 +247,50 @@ ok $? "options shortened, or with '=', run the same" "$a" "$b"
 printf '0.42 1.80 270 325\n27 0.05 0.35\n0.343 0.0105 4.13 4 112\n3.8 2.06 1.26\n' >"$tmp/short.card"
 bad "short.card:4: READ 4 (GR(1..IS) or PRATT ITSTP): the deck ends after 3 of its 4 values" \
     run --card "$tmp/short.card"
+# The label of a car of today (docs/design.md §17.8): its seven keys, the
+# label's arithmetic between them, --set as run takes it, a bad key refused.
+m3="$decks/tesla-model3-rwd-2022.deck"
+"$EVSIM" label "$m3" --json >"$tmp/label" 2>&1
+rc=$?
+missing=""
+for key in udds_unadjusted_mpge hwfet_unadjusted_mpge city_kwh_per_100mi highway_kwh_per_100mi \
+    combined_mpge range_mi accel_0_60_mph_s; do
+    grep -q "\"$key\": [0-9]" "$tmp/label" || missing="$missing $key"
+done
+[ "$rc" -eq 0 ] && [ -z "$missing" ] && python3 - "$tmp/label" <<'PY'
+import json, sys
+l = json.load(open(sys.argv[1]))
+city = 33.705 * 100 / l["udds_unadjusted_mpge"] / 0.7
+hwy = 33.705 * 100 / l["hwfet_unadjusted_mpge"] / 0.7
+assert abs(city - l["city_kwh_per_100mi"]) < 1e-6 * city, city
+assert abs(hwy - l["highway_kwh_per_100mi"]) < 1e-6 * hwy, hwy
+assert abs(33.705 * 100 / (0.55 * city + 0.45 * hwy) - l["combined_mpge"]) < 1e-6 * l["combined_mpge"]
+assert 100 < l["udds_unadjusted_mpge"] < 300 and 100 < l["range_mi"] < 400
+assert abs(l["accel_0_60_mph_s"] - 5.8) < 0.58, l["accel_0_60_mph_s"]
+PY
+ok $((rc + $?)) "label --json: its seven keys and the label's arithmetic; 0-60 within 10 % of 5.8 s" \
+    "missing:$missing" "$(cat "$tmp/label")"
+
+"$EVSIM" label "$m3" --set motor.peak_power_kw=100 --set vehicle.test_mass_kg=2200 --json \
+    >"$tmp/label2" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] && python3 - "$tmp/label" "$tmp/label2" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert b["accel_0_60_mph_s"] > a["accel_0_60_mph_s"] * 1.3
+assert b["udds_unadjusted_mpge"] < a["udds_unadjusted_mpge"]
+PY
+ok $((rc + $?)) "label takes --set: a heavier, weaker car is slower and uses more" "$(cat "$tmp/label2")"
+
+"$EVSIM" label "$m3" --set motor.peak_power_kw=0 >"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "peak_power_kw" "$tmp/err"
+ok $? "label refuses a bad --set with exit status 2" "$(cat "$tmp/err")"
+
+"$EVSIM" label "$m3" >"$tmp/lines" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] && grep -q "UDDS unadjusted .* MPGe" "$tmp/lines" && grep -q "0-60 mph .* s" "$tmp/lines" \
+    && grep -q "range .* mi" "$tmp/lines"
+ok $((rc + $?)) "label prints one line a figure" "$(cat "$tmp/lines")"
+
 done_testing

@@ -54,7 +54,9 @@ const struct option_def setup_driver_options[] = {
 };
 
 const struct option_def setup_run_options[] = {
-    { "schedule", "NAME|FILE", "udds (fuds), hwfet, us06, j227a-b/c/d, cruise:KMH, or a file",
+    { "schedule", "NAME|FILE",
+      "udds (fuds), hwfet, us06, j227a-b/c/d, wltc[-low|-medium|-high|-extra-high], cruise:KMH, "
+      "or a file",
       OPT_SCHEDULE, NULL },
     { "repeat", "N|until-empty", "passes of the schedule, or until the battery is empty",
       OPT_REPEAT, NULL },

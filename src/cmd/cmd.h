@@ -24,6 +24,7 @@ extern const struct cmd_entry cmd_drive_entry;
 extern const struct cmd_entry cmd_replay_entry;
 extern const struct cmd_entry cmd_history_entry;
 extern const struct cmd_entry cmd_sweep_entry;
+extern const struct cmd_entry cmd_label_entry;
 
 /* evsim sweep --join FILE...: the shards' CSV files joined (argv as the
  * sweep command's). */

@@ -16,6 +16,7 @@ static const struct cmd_entry *const cmd_table[] = {
     &cmd_check_entry,
     &cmd_run_entry,
     &cmd_design_entry,
+    &cmd_label_entry,
     &cmd_sweep_entry,
     &cmd_lqr_entry,
     &cmd_compare_entry,

@@ -620,6 +620,30 @@ double sim_test_mass_kg(const struct sim *s);
  * start's). */
 double sim_schedule_at(const struct sim *s, double t_s);
 
+/* ---- The window sticker (docs/design.md §17.8). ---- */
+
+#define SIM_LABEL_KWH_PER_GALLON 33.705   /* the EPA's gallon of petrol in electricity */
+#define SIM_LABEL_ADJUSTMENT 0.7          /* the label's: the unadjusted figures over 0.7 */
+#define SIM_LABEL_CITY_SHARE 0.55         /* combined: 55 % city, 45 % highway */
+#define SIM_LABEL_START_CHARGE_PCT 50.0   /* the cycles' runs start mid-window */
+#define SIM_LABEL_STEP_S 0.05             /* the 0-60 mph run's increment */
+
+struct sim_label {
+    double udds_unadjusted_mpge;     /* the UDDS from the wall, MPGe */
+    double hwfet_unadjusted_mpge;    /* the HWFET likewise */
+    double city_kwh_per_100mi;       /* the UDDS from the wall over 0.7, kWh/100 mi */
+    double highway_kwh_per_100mi;    /* the HWFET likewise */
+    double combined_mpge;            /* 55 % city, 45 % highway, of the consumption */
+    double range_mi;                 /* the usable energy over the pack's combined use */
+    double accel_0_60_mph_s;         /* from rest at full pedal; NaN if it never gets there */
+};
+
+/* The label of a valid configuration cfg: its UDDS and HWFET run
+ * backward-facing from the middle of a lithium-ion pack's window (a
+ * lead-acid pack's from full), and a full-pedal run from rest.  SIM_OK,
+ * SIM_ENOMEM, or a run's failure (SIM_ENUMERIC). */
+enum sim_status sim_label(const struct sim_config *cfg, struct sim_label *out);
+
 /* ---- The design option (docs/design.md §8). ---- */
 
 /* Why a design iteration stopped. */
