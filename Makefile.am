@@ -59,7 +59,7 @@ nodist_src_core_libevsim_a_SOURCES = src/core/builtin_data.c
 EMBEDDED = \
 	decks/testbed.deck decks/testbed-electric.deck decks/testbed-chopper.deck \
 	decks/testbed-design.deck decks/shunt-chopper-cvt.deck decks/testbed.card \
-	decks/tesla-model3-rwd-2022.deck \
+	decks/tesla-model3-rwd-2022.deck decks/nissan-leaf-40-2022.deck decks/vw-id4-pro-2022.deck \
 	decks/udds.csv decks/hwfet.csv decks/us06.csv decks/wltc.csv decks/wltc-low.csv \
 	decks/wltc-medium.csv decks/wltc-high.csv decks/wltc-extra-high.csv
 BUILT_SOURCES = src/core/builtin_data.c
@@ -370,6 +370,7 @@ EXTRA_DIST = \
 	README.md NEWS.md .ci/run build-aux/tap-driver.sh \
 	tools/embed.sh tools/refmap.py tools/make-bad-decks.py tools/reference-table.sh \
 	tools/dashboard-budget.sh tools/valgrind.sh tools/run-hashes.sh tools/layers.py \
+	tools/epa-check.py tools/epa-2022-ev.csv \
 	docs \
 	tests/tap.sh tests/tmux.sh tests/lsan.supp tests/bad-decks tests/lost_terminal.py \
 	tests/fuzz/seeds tests/fuzz/regress \

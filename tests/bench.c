@@ -3,7 +3,8 @@
  * the median time of one FUDS evaluation of the reference deck (backward-
  * facing, no output) over many runs, the same for the chopper deck, a range
  * run (88 km/h until empty), a design run, a dashboard-rate drive (1/8 s
- * increments, forward-facing), and the peak resident memory.
+ * increments, forward-facing), a car of today's FUDS (the Model 3 deck),
+ * and the peak resident memory.
  * `tests/bench --json [RUNS]` prints the headline figures as one JSON
  * object (medians, microseconds) on the standard output, alone, so that a
  * JSON reader can take it; the table then goes to the standard error.  The sweep's rate is of
@@ -206,17 +207,19 @@ static double sweep_rate(void)
 
 int main(int argc, char **argv)
 {
-    struct sim_config ref, chop, cruise;
-    struct sim_schedule *udds, *udds_c, *cruise_s;
+    struct sim_config ref, chop, cruise, m3;
+    struct sim_schedule *udds, *udds_c, *cruise_s, *udds_m3;
+    struct sim_command pedal_m3 = { 0, 100.0, 0.0, -1 };
     struct sim_command pedal = { 3, 0.0, 0.0, -1 };
     struct rusage ru;
     bool json = argc > 1 && strcmp(argv[1], "--json") == 0;
     int n = argc > 1 + json ? atoi(argv[1 + json]) : 400;
-    double backward, forward, quality, c1983, sweep;
+    double backward, forward, quality, c1983, sweep, modern;
 
     gsl_set_error_handler_off();
     load("testbed.deck", &ref, &udds);
     load("testbed-chopper.deck", &chop, &udds_c);
+    load("tesla-model3-rwd-2022.deck", &m3, &udds_m3);
     cruise = ref;
     cruise.schedule.cycle = SIM_CYCLE_CRUISE;
     cruise.schedule.cruise_kmh = 88.0;
@@ -237,6 +240,11 @@ int main(int argc, char **argv)
     report("FUDS, testbed.deck, judged (backward, 1 s)", &ref, udds, 1.0, NULL, true, n);
     quality = report_each("  drive-quality scoring of it alone", judged_of, &ref, udds, NULL, n);
     report("FUDS, testbed-chopper.deck (backward, 1 s)", &chop, udds_c, 1.0, NULL, false, n);
+    /* A car of today: its FUDS is as many increments as the 1983 car's. */
+    modern = report("FUDS, tesla-model3-rwd-2022.deck (backward, 1 s)", &m3, udds_m3, 1.0, NULL,
+                    false, n);
+    report("FUDS, tesla-model3-rwd-2022.deck (forward, 1/8 s)", &m3, udds_m3, 0.125, &pedal_m3,
+           false, n / 8 + 1);
     {
         struct sim_config c83 = ref;
 
@@ -276,10 +284,12 @@ int main(int argc, char **argv)
     fprintf(table, "%-46s %9ld kB\n", "peak resident memory", ru.ru_maxrss);
     if (json)
         printf("{\"fuds_backward_us\": %.1f, \"fuds_forward_us\": %.1f, \"quality_us\": %.1f, "
-               "\"compat1983_us\": %.1f, \"sweep_designs_per_s\": %.0f, \"peak_rss_kb\": %ld}\n",
-               backward, forward, quality, c1983, sweep, ru.ru_maxrss);
+               "\"compat1983_us\": %.1f, \"model3_fuds_backward_us\": %.1f, "
+               "\"sweep_designs_per_s\": %.0f, \"peak_rss_kb\": %ld}\n",
+               backward, forward, quality, c1983, modern, sweep, ru.ru_maxrss);
     sim_schedule_free(udds);
     sim_schedule_free(udds_c);
+    sim_schedule_free(udds_m3);
     sim_schedule_free(cruise_s);
     return 0;
 }

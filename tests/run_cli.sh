@@ -293,4 +293,19 @@ rc=$?
     && grep -q "range .* mi" "$tmp/lines"
 ok $((rc + $?)) "label prints one line a figure" "$(cat "$tmp/lines")"
 
+# The check against the EPA's list (tools/epa-check.py): every car of its
+# extract labelled, the four figures printed.
+python3 "$EVSIM_SRCDIR/tools/epa-check.py" "$EVSIM" --json >"$tmp/epa" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] && python3 - "$tmp/epa" <<'PY'
+import json, sys
+f = json.load(open(sys.argv[1]))
+assert f["cars"] >= 90, f
+for k in ("udds_median_error_pct", "udds_within_10_pct", "hwfet_median_error_pct",
+          "hwfet_within_10_pct"):
+    assert 0 <= f[k] <= 100, (k, f)
+PY
+ok $((rc + $?)) "tools/epa-check.py labels the EPA's electric cars and gives the four figures" \
+    "$(cat "$tmp/epa")"
+
 done_testing
