@@ -318,4 +318,20 @@ rc=$?
 [ "$rc" -eq 2 ] && grep -q -- "--rate takes" "$tmp/err"
 ok $? "a bad --rate is refused" "rc=$rc" "$(cat "$tmp/err")"
 
+# --- A car of today (docs/design.md §17): its gauges from its kinds, REGEN lit braking. ---
+start 100x30 "$E $EVSIM_SRCDIR/decks/tesla-model3-rwd-2022.deck --paused"
+wait_for 't 0.0 s' 'torque .*Nm' 'inverter' 'regen .* kW in' 'REGEN' && ! lit 'REGEN'
+ok $? "the Model 3 shows its torque against its envelope, the inverter, regen, REGEN out" "$(screen)"
+keys 5
+for i in 1 2 3 4 5 6 7 8; do keys '>'; done
+wait_for 't 8.0 s' 'torque .*[1-9][0-9]*/[0-9]+ Nm'
+v=$(gauge speed)
+awk -v v="$v" 'BEGIN { exit !(v > 40) }'
+ok $? "half the torque takes it past 40 km/h in 8 s ($v km/h)" "$(screen)"
+keys 0 j j
+wait_for 'brake .* 50 %' && keys '>' && wait_for 't 9.0 s' && wait_lit 'REGEN' \
+    && wait_for 'regen +[1-9][0-9.]* kW in' 'pack .* -[0-9.]+ A' 'torque .* -[1-9][0-9]*/[0-9]+ Nm'
+ok $? "Down past off brakes with the motor first: REGEN lit, current into the pack" "$(screen)" \
+    "$(cat "$tmp/attrs")"
+
 done_testing

@@ -48,14 +48,16 @@ static void motor_column(const struct dash_frame *f, const struct rect *c)
     const struct session *s = f->drive;
     const struct sim_record *r = &s->last;
     const struct sim_config *cfg = sim_get_config(s->sim);
-    double limit = cfg->motor.max_current_a, frac = limit > 0.0 ? fabs(r->armature_a) / limit : 0.0;
     struct sim_state st;
-    struct sim_gauge stage;
+    struct sim_gauge load, stage;
     char v[64];
 
-    snprintf(v, sizeof v, "%.0f/%.0f A", fabs(r->armature_a), limit);
-    bar_line(f, c, 0, "armature", frac, r->current_limited ? STYLE_BAR_ALARM
-                                       : frac > 0.8 ? STYLE_BAR_WARN : STYLE_BAR, v);
+    /* The motor's load as its kind gauges it (armature current, torque). */
+    cfg->motor.kind->gauge(cfg, r, &load);
+    bar_line(f, c, 0, load.label, load.fraction, r->current_limited ? STYLE_BAR_ALARM
+                                                 : load.fraction > 0.8 ? STYLE_BAR_WARN
+                                                                       : STYLE_BAR,
+             load.value);
     sim_get_state(s->sim, &st);
     cfg->ctl.kind->gauge(cfg, r, st.motor_v_max, &stage);
     bar_line(f, c, 1, stage.label, stage.fraction, STYLE_BAR, stage.value);
@@ -115,6 +117,9 @@ static void battery_column(const struct dash_frame *f, const struct rect *c)
     if (sim_get_config(s->sim)->hybrid.present) {
         snprintf(v, sizeof v, "%.3f L", t->fuel_l);
         line(c, 6, "fuel", v);
+    } else if (sim_get_config(s->sim)->ctl.kind->regenerates) {
+        snprintf(v, sizeof v, "%.1f kW in", r->regen_pack_kw);
+        line(c, 6, "regen", v);
     }
 }
 
@@ -183,18 +188,21 @@ void view_annunciators(const struct dash_frame *f)
     const struct {
         const char *name;
         bool on, alarm;
-    } ann[6] = {
+    } ann[7] = {
         { "CURRENT LIMIT", r->current_limited, false },
         { "VOLT LIMIT", r->voltage_limited && !r->current_limited, false },
         { "BATTERY LOW", s->totals.discharge_pct >= BATTERY_LOW_PCT, true },
         { "HYBRID", r->engine_engaged, false },
         { "OUT OF BAND", r->speed_kmh > hi || r->speed_kmh < lo, true },
         { "BRAKE", s->cmd.brake > 0.0, false },
+        { "REGEN", r->regen_pack_kw > 0.0, false },
     };
+    /* A stage that brakes with its motor shows when it does. */
+    int shown = sim_get_config(s->sim)->ctl.kind->regenerates ? 7 : 6;
 
     move(y, 0);
     clrtoeol();
-    for (int i = 0; i < 6; i++) {
+    for (int i = 0; i < shown; i++) {
         int w = (int)strlen(ann[i].name) + 2;
 
         if (x + w > f->cols)

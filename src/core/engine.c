@@ -713,7 +713,11 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     r->f_air_n = t->rl.drag_n;
     r->f_accel_n = t->rl.accel_n;
     r->wheel_kw = t->rl.power_w / 1000.0;
-    r->motor_kw = t->drawn ? t->p_motor_w / 1000.0 : 0.0;
+    /* Generating, the motor's shaft power is what it takes from the wheels. */
+    r->motor_kw = t->regen_shaft_w > 0.0 ? (t->drawn ? t->p_motor_w : 0.0) / 1000.0
+                                               - t->regen_shaft_w / 1000.0
+                  : t->drawn                ? t->p_motor_w / 1000.0
+                                            : 0.0;
     r->engine_kw = t->p_engine_w / 1000.0;
     r->regen_kw = t->regen_w / 1000.0;
     r->gear = t->gear + 1;

@@ -3,6 +3,7 @@
 #include "motor.h"
 
 #include <ctype.h>
+#include <math.h>
 #include <stdio.h>
 
 #include "mass.h"
@@ -42,6 +43,16 @@ void motor_dc_summary(const struct sim_config *cfg, const struct sim_summary *s,
     snprintf(out, n, "%s, %.1f kW rated at %.0f rpm, %.1f kW maximum, %.0f A",
              cfg->motor.kind->title, cfg->motor.rated_kw, cfg->motor.base_rpm, s->max_motor_kw,
              cfg->motor.max_current_a);
+}
+
+void motor_dc_gauge(const struct sim_config *cfg, const struct sim_record *r,
+                    struct sim_gauge *out)
+{
+    double limit = cfg->motor.max_current_a;
+
+    out->label = "armature";
+    out->fraction = limit > 0.0 ? fabs(r->armature_a) / limit : 0.0;
+    snprintf(out->value, sizeof out->value, "%.0f/%.0f A", fabs(r->armature_a), limit);
 }
 
 /* The motor's type in capitals, as the listing prints it. */

@@ -155,6 +155,10 @@ void motor_dc_summary(const struct sim_config *cfg, const struct sim_summary *s,
                       size_t n);
 void motor_dc_report(const struct sim_config *cfg, char *out, size_t n);
 
+/* The gauges' line of a DC motor: its armature current against AMAX. */
+void motor_dc_gauge(const struct sim_config *cfg, const struct sim_record *r,
+                    struct sim_gauge *out);
+
 /* The kind's currents and powers at voltage v and speed rpm. */
 static inline void motor_at_voltage(const struct motor_model *m, double rpm, double v,
                                     struct motor_point *pt)

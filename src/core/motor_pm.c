@@ -108,6 +108,24 @@ static void pm_report(const struct sim_config *cfg, char *out, size_t n)
              mc->peak_power_kw, mc->max_speed_rpm / mc->constant_power_ratio, mc->max_speed_rpm);
 }
 
+/* Its torque, the shaft's power over its speed, against the envelope there
+ * (motoring; generating, the torque the motor takes back from the wheels). */
+static void pm_gauge(const struct sim_config *cfg, const struct sim_record *r,
+                     struct sim_gauge *out)
+{
+    const struct sim_motor *mc = &cfg->motor;
+    double omega = r->motor_rpm / TRANS_RPM_PER_RAD_S;
+    double base = mc->max_speed_rpm / mc->constant_power_ratio / TRANS_RPM_PER_RAD_S;
+    double peak_w = mc->peak_power_kw * 1000.0, most = peak_w / base, torque;
+
+    if (omega > base)
+        most = omega * TRANS_RPM_PER_RAD_S >= mc->max_speed_rpm ? 0.0 : peak_w / omega;
+    torque = omega > 0.0 ? r->motor_kw * 1000.0 / omega : 0.0;
+    out->label = "torque";
+    out->fraction = most > 0.0 ? fmin(fabs(torque) / most, 1.0) : 0.0;
+    snprintf(out->value, sizeof out->value, "%.0f/%.0f Nm", torque, most);
+}
+
 static const struct sim_motor_ops pm_ops = {
     .keys = WHEN_PM,
     .check = pm_check,
@@ -125,5 +143,6 @@ const struct sim_motor_kind motor_pm_kind = {
     .card_code = -1,
     .summary = pm_summary,
     .report = pm_report,
+    .gauge = pm_gauge,
     .ops = &pm_ops,
 };

@@ -117,5 +117,6 @@ const struct sim_motor_kind motor_series_kind = {
     .card_code = 1,
     .summary = motor_dc_summary,
     .report = motor_dc_report,
+    .gauge = motor_dc_gauge,
     .ops = &series_ops,
 };

@@ -137,5 +137,6 @@ const struct sim_motor_kind motor_shunt_kind = {
     .card_code = 0,
     .summary = motor_dc_summary,
     .report = motor_dc_report,
+    .gauge = motor_dc_gauge,
     .ops = &shunt_ops,
 };

@@ -61,6 +61,8 @@ enum sim_speed_unit { SIM_UNIT_UNSTATED, SIM_UNIT_KMH, SIM_UNIT_MPH };
 struct sim_motor_ops;
 
 struct sim_config;
+struct sim_gauge;
+struct sim_record;
 struct sim_summary;
 
 struct sim_motor_kind {
@@ -73,6 +75,11 @@ struct sim_motor_kind {
                     size_t n);
     /* The report's lines of it (each ending in a newline). */
     void (*report)(const struct sim_config *cfg, char *out, size_t n);
+    /* The gauges' line for its load in record r: a DC motor's armature
+     * current against its limit, a synchronous motor's torque against its
+     * envelope at its speed. */
+    void (*gauge)(const struct sim_config *cfg, const struct sim_record *r,
+                  struct sim_gauge *out);
     const struct sim_motor_ops *ops;
 };
 
@@ -101,6 +108,7 @@ struct sim_stage_kind {
     int card_code;                   /* the card deck's CTYP; -1 for a kind it cannot name */
     double dwell_s;                  /* how long it holds a state before it switches again
                                         (a step stage's contactors), s; 0 for none */
+    bool regenerates;                /* it brakes with the motor (the dashboard's REGEN) */
     /* What `check` says of cfg's stage, with the pack at rest at pack_v V. */
     void (*summary)(const struct sim_config *cfg, double pack_v, char *out, size_t n);
     /* The report's lines of it (each ending in a newline). */

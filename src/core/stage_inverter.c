@@ -236,16 +236,17 @@ static void inverter_brief(const struct sim_config *cfg, char *out, size_t n)
     snprintf(out, n, "inverter");
 }
 
-/* The motor's power as a share of its peak, in percent. */
+/* The inverter's power from the pack (negative regenerating) against the
+ * motor's peak. */
 static void inverter_gauge(const struct sim_config *cfg, const struct sim_record *r,
                            double motor_v_max, struct sim_gauge *out)
 {
     double peak = cfg->motor.peak_power_kw;
 
     (void)motor_v_max;
-    out->label = "torque";
-    out->fraction = peak > 0.0 ? fmin(fmax(r->motor_kw / peak, 0.0), 1.0) : 0.0;
-    snprintf(out->value, sizeof out->value, "%3.0f %%", out->fraction * 100.0);
+    out->label = "inverter";
+    out->fraction = peak > 0.0 ? fmin(fabs(r->battery_kw) / peak, 1.0) : 0.0;
+    snprintf(out->value, sizeof out->value, "%+.1f kW", r->battery_kw);
 }
 
 static const struct sim_stage_ops inverter_ops = {
@@ -271,6 +272,7 @@ const struct sim_stage_kind stage_inverter_kind = {
                    "regenerating under braking",
     .card_code = -1,
     .dwell_s = 0.0,
+    .regenerates = true,
     .summary = inverter_summary,
     .report = inverter_report,
     .brief = inverter_brief,
