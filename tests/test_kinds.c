@@ -816,8 +816,11 @@ static void pm_ops(void **state)
 /* A steady 100 km/h on the Model 3: its A + B v + C v^2 at 62.137 mph is
  * 37.17 + 2.920 + 55.600 = 95.690 lbf = 425.65 N, 11.824 kW at the wheels,
  * 12.190 kW at the motor through the reducer's 97 %; at 7180.9 rpm that is
- * 16.211 N m, with the map's loss, through the inverter's 97.5 %; the pack's
- * current by the closed form from its 397.82 V at the top of the window. */
+ * 16.211 N m, with the map's loss and the inverter's (2 % of the peak power
+ * at full current, the current at this speed the power's share of the
+ * peak); the pack's current by the closed form from its 397.82 V at the top
+ * of the window.  At low speed the inverter's share of the power is larger:
+ * its current is the torque's share. */
 static void inverter_ops(void **state)
 {
     struct model m;
@@ -839,11 +842,30 @@ static void inverter_ops(void **state)
     ENSURE_NEAR(t.rpm, v * 9.549 / 0.334 * 9.04, 1e-6);
     torque = t.demand_w / 0.97 / omega;
     ENSURE_NEAR(t.p_motor_w, t.demand_w / 0.97, 1e-6);
-    dc = (torque * omega + m.motor.pm->loss_w(&m.motor, t.rpm, torque)) / 0.975;
+    /* The inverter's 2 % of peak power at full current: above base speed
+     * the current is the power's share of the peak. */
+    dc = torque * omega + m.motor.pm->loss_w(&m.motor, t.rpm, torque)
+         + 0.02 * 191600.0 * torque * omega / 191600.0;
     ENSURE_NEAR(t.ctl.battery_w, dc, 1e-6);
     i = (inc.vb0 - sqrt(inc.vb0 * inc.vb0 - 4.0 * m.pack_r0_ohm * dc)) / (2.0 * m.pack_r0_ohm);
     ENSURE_NEAR(t.ctl.battery_a, i, 1e-9);
     assert_false(t.ctl.current_limited || t.ctl.voltage_limited);
+    {
+        struct pt_trial slow = { 0 };
+        struct pt_increment low = steady_from(&m, 10.0 / 3.6);
+        double w, p_mech;
+
+        low.vb0 = inc.vb0;
+        low.v0_ms = 0.0;
+        m.trans->drivetrain(&low, 20.0, &slow);
+        assert_false(m.stage->backward(&low, &slow) && !slow.ctl.current_limited);
+        w = slow.rpm / 9.549;
+        p_mech = slow.p_motor_w;
+        ENSURE_NEAR(slow.ctl.battery_w - slow.ctl.motor.p_in_w,
+                    0.02 * 191600.0 * (p_mech / w) / m.motor.peak_nm, 1e-6);
+        assert_true((slow.ctl.battery_w - slow.ctl.motor.p_in_w) / p_mech
+                    > (t.ctl.battery_w - t.ctl.motor.p_in_w) / t.p_motor_w);
+    }
     /* Forward: half the pack's voltage is half the envelope's torque. */
     inc.cmd = &(struct sim_command){ .motor_v = inc.vb0 / 2.0 };
     m.trans->drivetrain(&inc, 100.0, &t);
@@ -884,7 +906,10 @@ static void regeneration_limits(void **state)
     ENSURE_NEAR(t.regen_pack_w, -86250.0, 1.0);
     assert_true(t.regen_a < 0.0);
     assert_true(t.regen_shaft_w > 86250.0 && t.regen_shaft_w < -t.demand_w);
-    ENSURE_NEAR(t.regen_ac_w, 86250.0 / 0.975, 1.0);
+    ENSURE_NEAR(t.regen_ac_w - 86250.0,
+                0.02 * 191600.0 * fmax(t.rpm / 9.549, m.motor.base_rad_s) / m.motor.base_rad_s
+                    * (t.regen_shaft_w / (t.rpm / 9.549)) / m.motor.peak_nm,
+                1.0);
     inc.df = 0.02;
     m.trans->drivetrain(&inc, 90.0, &t);
     m.stage->regenerate(&inc, &t, -t.demand_w);

@@ -53,7 +53,7 @@ void sim_config_default(struct sim_config *cfg)
     cfg->motor.copper_loss_pct = 4.0;
     cfg->motor.iron_loss_pct = 0.08;
     cfg->motor.windage_loss_pct = 0.04;
-    cfg->ctl.inverter_eff_pct = 97.5;
+    cfg->ctl.inverter_loss_pct = 2.0;
     cfg->schedule.cycle = SIM_CYCLE_UDDS;     /* the report's FUDS */
     cfg->schedule.cruise_s = 3600.0;
     cfg->schedule.cruise_ramp_kmh_s = 3.0;

@@ -208,8 +208,8 @@ const struct deck_key deck_keys[] = {
          "source resistance of each step at 25 deg C"),
     NUM("controller", "source_resistance_ohm", ctl.chopper_resistance_ohm, 0, true, 10, false,
         "ohm", WHEN_CHOPPER, true, "chopper source resistance at 25 deg C"),
-    NUM("controller", "inverter_efficiency_pct", ctl.inverter_eff_pct, 50, false, 100, false, "%",
-        WHEN_INVERTER, false, "inverter efficiency"),
+    NUM("controller", "inverter_loss_pct", ctl.inverter_loss_pct, 0, false, 20, false, "%",
+        WHEN_INVERTER, false, "inverter loss at full current, % of the motor's peak power"),
 
     /* Table II, battery. */
     KIND("battery", "type", battery.kind, battery_kinds, WHEN_ALWAYS, false, "battery type"),

@@ -269,7 +269,8 @@ struct sim_controller {
     double fractions[SIM_MAX_STEPS];        /* CSTP, fraction of pack voltage, ascending */
     double resistances_ohm[SIM_MAX_STEPS];  /* RBAT, source resistance per step at 25 C and the deck's battery mass */
     double chopper_resistance_ohm;          /* RBAT(1), chopper source resistance, same reference */
-    double inverter_eff_pct;                /* an inverter's efficiency, % */
+    double inverter_loss_pct;               /* an inverter's loss at full current, % of the
+                                               motor's peak power */
 };
 
 /* Table II, battery: lead-acid golf-cart modules (Eq 48-58), or a lithium-ion

@@ -47,15 +47,32 @@ static double inverter_max_motor_v(const struct model *m, double vb0)
     return vb0;
 }
 
-/* The pack's terminal power for shaft torque torque_nm at omega (negative
- * generating): the motor's T omega plus its loss, through the inverter's
- * efficiency one way or the other. */
+/* docs/design.md §17.4: the inverter's loss is its switches' and it grows
+ * with the phase current they carry: the current is the torque's share of
+ * the peak torque to base speed, the power's share of the peak power above
+ * it (the voltage at its most), so at low speed and high torque (pulling
+ * away, braking to a stop) the inverter loses a larger share of the power
+ * than at speed. */
+static double inverter_loss_w(const struct model *m, double omega, double torque_nm)
+{
+    double per_unit = fabs(torque_nm) / m->motor.peak_nm * fmax(omega, m->motor.base_rad_s)
+                      / m->motor.base_rad_s;
+
+    return m->cfg.ctl.inverter_loss_pct / 100.0 * m->pmax_w * per_unit;
+}
+
+/* The motor's electrical power at shaft torque torque_nm at omega (negative
+ * generating): its T omega and its own loss. */
+static double ac_power_w(const struct model *m, double rpm, double omega, double torque_nm)
+{
+    return torque_nm * omega + m->motor.pm->loss_w(&m->motor, rpm, torque_nm);
+}
+
+/* The pack's terminal power for it: the motor's and the inverter's losses
+ * taken from it one way, added to it the other. */
 static double dc_power_w(const struct model *m, double rpm, double omega, double torque_nm)
 {
-    double ac = torque_nm * omega + m->motor.pm->loss_w(&m->motor, rpm, torque_nm);
-    double eta = m->cfg.ctl.inverter_eff_pct / 100.0;
-
-    return ac >= 0.0 ? ac / eta : ac * eta;
+    return ac_power_w(m, rpm, omega, torque_nm) + inverter_loss_w(m, omega, torque_nm);
 }
 
 /* The torque between 0 and torque_nm at which the pack's power is limit_w,
@@ -108,7 +125,7 @@ static void drive_at(struct pt_increment *inc, struct pt_trial *t, double torque
     t->ctl.motor.i_f = 0.0;
     t->ctl.motor.i_supply = t->ctl.battery_a;
     t->ctl.motor.ea_ia_w = torque_nm * omega;
-    t->ctl.motor.p_in_w = torque_nm * omega + m->motor.pm->loss_w(&m->motor, t->rpm, torque_nm);
+    t->ctl.motor.p_in_w = ac_power_w(m, t->rpm, omega, torque_nm);
     t->ctl.motor.p_out_w = torque_nm * omega;
     t->ctl.motor.eff_pct = p > 0.0 ? 100.0 * t->ctl.motor.p_out_w / p : 0.0;
     t->p_motor_w = t->ctl.motor.p_out_w;
@@ -201,7 +218,7 @@ static void inverter_regenerate(struct pt_increment *inc, struct pt_trial *t, do
             return;
     }
     t->regen_shaft_w = -torque * omega;
-    t->regen_ac_w = -p / (m->cfg.ctl.inverter_eff_pct / 100.0);
+    t->regen_ac_w = -ac_power_w(m, t->rpm, omega, torque);
     t->regen_pack_w = p;
     t->regen_a = pack_current_for_power(inc->vb0, inc->v1_v, m->pack_r0_ohm, p, NULL);
 }
@@ -219,15 +236,16 @@ static void inverter_losses_w(const struct model *m, const struct ctl_point *pt,
 static void inverter_summary(const struct sim_config *cfg, double pack_v, char *out, size_t n)
 {
     (void)pack_v;
-    snprintf(out, n, "inverter, %.1f %% efficient", cfg->ctl.inverter_eff_pct);
+    snprintf(out, n, "inverter, %.2f %% of peak power lost at full current",
+             cfg->ctl.inverter_loss_pct);
 }
 
 static void inverter_report(const struct sim_config *cfg, char *out, size_t n)
 {
     snprintf(out, n,
              "INVERTER VARIABLES ARE:\n"
-             "    EFFICIENCY = %.1f PERCENT\n",
-             cfg->ctl.inverter_eff_pct);
+             "    LOSS AT FULL CURRENT = %.2f PERCENT OF PEAK POWER\n",
+             cfg->ctl.inverter_loss_pct);
 }
 
 static void inverter_brief(const struct sim_config *cfg, char *out, size_t n)
