@@ -24,11 +24,11 @@ src_core_libevsim_a_SOURCES = \
 	src/core/roadload.c src/core/roadload.h src/core/catmull_rom.h \
 	src/core/mass.c src/core/mass.h \
 	src/core/transmission.c src/core/transmission.h src/core/transmission_kinds.c \
-	src/core/gearbox.c src/core/cvt.c \
-	src/core/motor.c src/core/motor.h src/core/motor_kinds.c src/core/motor_series.c \
+	src/core/gearbox.c src/core/cvt.c src/core/reducer.c \
+	src/core/motor.c src/core/motor.h src/core/motor_kinds.c src/core/motor_series.c src/core/motor_pm.c \
 	src/core/motor_shunt.c \
 	src/core/controller.c src/core/controller.h src/core/controller_dc.h \
-	src/core/battery.c src/core/battery.h src/core/battery_kinds.c src/core/battery_lead_acid.c \
+	src/core/battery.c src/core/battery.h src/core/battery_kinds.c src/core/battery_lead_acid.c src/core/battery_li_ion.c \
 	src/core/hybrid.c src/core/hybrid.h \
 	src/core/interp.c src/core/interp.h \
 	src/core/solve.c src/core/solve.h \
@@ -44,13 +44,13 @@ src_core_libevsim_a_SOURCES = \
 	src/core/lqr.c src/core/lqr.h \
 	src/core/regulator.c \
 	src/core/stage.c src/core/stage.h src/core/stage_kinds.c src/core/stage_step.c \
-	src/core/stage_chopper.c src/core/kind_table.h \
+	src/core/stage_chopper.c src/core/stage_inverter.c src/core/kind_table.h \
 	src/core/driver.c src/core/driver.h src/core/driver_classes.c src/core/driver_view.c \
 	src/core/driver_operator.c src/core/driver_micro.c src/core/driver_lqr.c src/core/driver_lua.c \
 	src/core/driver_exec.c \
 	src/core/quality.c \
 	src/core/disturb.c \
-	src/core/summary.c \
+	src/core/summary.c src/core/label.c \
 	src/core/card.c \
 	src/core/builtin.c src/core/builtin.h
 nodist_src_core_libevsim_a_SOURCES = src/core/builtin_data.c
@@ -59,7 +59,9 @@ nodist_src_core_libevsim_a_SOURCES = src/core/builtin_data.c
 EMBEDDED = \
 	decks/testbed.deck decks/testbed-electric.deck decks/testbed-chopper.deck \
 	decks/testbed-design.deck decks/shunt-chopper-cvt.deck decks/testbed.card \
-	decks/udds.csv decks/hwfet.csv decks/us06.csv
+	decks/tesla-model3-rwd-2022.deck decks/nissan-leaf-40-2022.deck decks/vw-id4-pro-2022.deck \
+	decks/udds.csv decks/hwfet.csv decks/us06.csv decks/wltc.csv decks/wltc-low.csv \
+	decks/wltc-medium.csv decks/wltc-high.csv decks/wltc-extra-high.csv
 BUILT_SOURCES = src/core/builtin_data.c
 CLEANFILES = src/core/builtin_data.c
 src/core/builtin_data.c: $(EMBEDDED) $(top_srcdir)/tools/embed.sh
@@ -135,8 +137,9 @@ evsim_SOURCES = \
 	src/cmd/cmd.h src/cmd/main.c \
 	src/cmd/say.c src/cmd/say.h src/cmd/parse.c src/cmd/parse.h \
 	src/cmd/output.c src/cmd/output.h src/cmd/dash_options.c src/cmd/dash_options.h \
-	src/cmd/cmd_check.c src/cmd/cmd_run.c src/cmd/cmd_design.c src/cmd/cmd_lqr.c \
-	src/cmd/cmd_compare.c src/cmd/cmd_history.c src/cmd/cmd_sweep.c src/cmd/cmd_sweep_join.c \
+	src/cmd/cmd_check.c src/cmd/cmd_run.c src/cmd/cmd_design.c src/cmd/cmd_label.c \
+	src/cmd/cmd_lqr.c src/cmd/cmd_compare.c src/cmd/cmd_history.c src/cmd/cmd_sweep.c \
+	src/cmd/cmd_sweep_join.c \
 	src/cmd/cmd_drive.c src/cmd/cmd_replay.c
 evsim_LDADD = ui/libevsimui.a $(NCURSESW_LIBS) $(APP_LIBS)
 
@@ -367,6 +370,7 @@ EXTRA_DIST = \
 	README.md NEWS.md .ci/run build-aux/tap-driver.sh \
 	tools/embed.sh tools/refmap.py tools/make-bad-decks.py tools/reference-table.sh \
 	tools/dashboard-budget.sh tools/valgrind.sh tools/run-hashes.sh tools/layers.py \
+	tools/epa-check.py tools/epa-2022-ev.csv \
 	docs \
 	tests/tap.sh tests/tmux.sh tests/lsan.supp tests/bad-decks tests/lost_terminal.py \
 	tests/fuzz/seeds tests/fuzz/regress \

@@ -6,6 +6,7 @@
  */
 #include "ensure.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -105,14 +106,23 @@ static void motor_table(void **state)
     for (int i = 0; i < n; i++) {
         const struct sim_motor_kind *k = sim_motor_kind_at((size_t)i);
         const struct motor_dc_ops *o = k->ops->dc;
+        const struct motor_pm_ops *pm = k->ops->pm;
 
         assert_ptr_equal(sim_motor_kind_find(k->word), k);
         assert_ptr_equal(sim_motor_kind_find(capitals(k->word, up, sizeof up)), k);
         if (k->card_code >= 0)
             assert_ptr_equal(sim_motor_kind_card(k->card_code), k);
-        assert_non_null(k->ops->check);
-        /* Every group of operations a kind has is whole: today's are DC machines. */
-        assert_non_null(o);
+        assert_true(k->ops->check && k->ops->build && k->ops->mass_kg && k->summary && k->report);
+        /* A kind is one machine: a DC one (the step switch and the chopper
+         * drive it) or a synchronous one (an inverter drives it), each
+         * group of its operations whole. */
+        assert_true((o != NULL) != (pm != NULL));
+        if (pm != NULL) {
+            assert_true(pm->torque_max_nm && pm->loss_w);
+            assert_int_equal(k->ops->keys, WHEN_PM);
+            continue;
+        }
+        assert_int_equal(k->ops->keys, WHEN_DC);
         assert_true(o->at_voltage && o->voltage_for_current && o->supply_conductance
                     && o->vchop_demand && o->vchop_at && o->vchop_point);
         assert_true(o->step_point && o->step_bound_w && o->step_select
@@ -218,7 +228,7 @@ static void decks_name_rows(void **state)
     assert_int_equal(sim_deck_set(&c, "motor", "type", "SHUNT", &d), SIM_OK);
     assert_string_equal(c.motor.kind->word, "shunt");
     assert_int_equal(sim_deck_set(&c, "controller", "type", "pm", &d), SIM_EDECK);
-    assert_non_null(strstr(d.d[0].text, "expected one of: step, chopper; got 'pm'"));
+    assert_non_null(strstr(d.d[0].text, "expected one of: step, chopper, inverter; got 'pm'"));
     assert_int_equal(sim_deck_set(&c, "battery", "type", "lead-acid", &d), SIM_OK);
     assert_ptr_equal(c.battery.kind, sim_battery_kind_find("lead-acid"));
 }
@@ -577,6 +587,62 @@ static void gearbox_ops(void **state)
     model_free(&m);
 }
 
+/* The reference car with a single-speed reducer of 9.0 in place of its
+ * gearbox and axle (axle_ratio 1): n = 10 * 9.549 / 0.343 * 9.0 = 2505.5
+ * rpm at 10 m/s; no axle fit (100 %), the reducer's 97 %, and the
+ * rotating-mass factor 1.02 unless given.  At a steady 10 m/s the shaft
+ * power is the road load's over 0.97, and the torque at the motor is the
+ * wheels' torque F r over the ratio and the efficiency. */
+static void reducer_ops(void **state)
+{
+    struct sim_config c;
+    struct model m;
+    const struct sim_transmission_ops *o;
+    struct pt_increment inc;
+    struct pt_trial tr = { 0 };
+    double wheel_nm, motor_nm;
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    c.hybrid.present = false;
+    c.trans.kind = sim_transmission_kind_find("single");
+    assert_non_null(c.trans.kind);
+    c.trans.single_ratio = 9.0;
+    c.vehicle.axle_ratio = 1.0;
+    assert_int_equal(model_build(&m, &c), SIM_OK);
+    o = m.trans;
+    assert_int_equal(o->gears(&m.cfg.trans), 1);
+    assert_int_equal(sim_transmission_gears(&m.cfg), 1);
+    assert_int_equal(o->gear_shown(0), 1);
+    ENSURE_NEAR(o->motor_rpm(&m, 10.0, 0), 10.0 * 9.549 / 0.343 * 9.0, 1e-9);
+    inc = steady_from(&m, 10.0);
+    assert_int_equal(o->gear_for(&inc, 0, 10.0), 0);
+    o->drivetrain(&inc, 36.0, &tr);
+    assert_int_equal(tr.gear, 0);
+    ENSURE_NEAR(tr.mcf, 1.02, 0.0);
+    ENSURE_NEAR(tr.rpm, 2505.5, 0.1);
+    ENSURE_NEAR(tr.eta_a, 100.0, 0.0);
+    ENSURE_NEAR(tr.eta_t, 97.0, 0.0);
+    assert_true(tr.demand_w > 0.0);
+    ENSURE_NEAR(tr.p_req_w, tr.demand_w / 0.97, 1e-9);
+    /* The reducer's torque: P / omega at the motor is F r / (ratio eta). */
+    wheel_nm = tr.rl.total_n * 0.343;
+    motor_nm = tr.p_req_w / (tr.rpm / 9.549);
+    ENSURE_REL(motor_nm, wheel_nm / 9.0 / 0.97, 1e-9);
+    /* Decelerating, what reaches the motor is the wheels' power through 97 %. */
+    o->drivetrain(&inc, 30.0, &tr);
+    assert_true(tr.demand_w < 0.0);
+    ENSURE_NEAR(tr.regen_w, -tr.demand_w * 0.97, 1e-9);
+    model_free(&m);
+    /* A rotating-mass factor given is the inertia's. */
+    c.trans.single_mass_factor = 1.05;
+    assert_int_equal(model_build(&m, &c), SIM_OK);
+    inc = steady_from(&m, 10.0);
+    m.trans->drivetrain(&inc, 36.0, &tr);
+    ENSURE_NEAR(tr.mcf, 1.05, 0.0);
+    model_free(&m);
+}
+
 /* The CVT of shunt-chopper-cvt.deck holds the motor at its base speed, 3000
  * rpm, and accelerates only the wheels: Eq 19's 1.02. */
 static void cvt_ops(void **state)
@@ -649,6 +715,236 @@ static void lead_acid_ops(void **state)
     model_free(&m);
 }
 
+/* The reference car's 72 V on 15 kWh of lithium-ion cells: 72 / 3.7 = 19.46,
+ * 19 cells; the window 5-97 % at the curve's mean 3.751647 V holds 15000 /
+ * (19 * 3.751647) = 210.434 Ah, a cell's whole 210.434 / 0.92 = 228.733 Ah;
+ * 19 * 4.144 = 78.736 V at the window's top, 19 * 3.225 = 61.275 V at its
+ * bottom; R0 19 * 0.06 / 228.733 = 4.9840 milliohm; 60 kW out, 22.5 kW in,
+ * half that 5 % from the top and none at it; the mass 15000 / 160 kg. */
+static void li_ion_ops(void **state)
+{
+    struct sim_config c;
+    struct model m;
+    const struct sim_battery_ops *o;
+    struct sim_summary s;
+    struct sim_battery bad;
+    struct told t = { 0 };
+    double r0, r1, tau, out_w, in_w;
+
+    (void)state;
+    fixture_config("testbed.deck", &c);
+    c.battery.kind = sim_battery_kind_find("li-ion");
+    assert_non_null(c.battery.kind);
+    c.battery.energy_kwh = 15.0;
+    c.battery.mass_kg = (double)NAN;
+    assert_int_equal(model_build(&m, &c), SIM_OK);
+    o = m.battery;
+    ENSURE_NEAR(m.pack_cells, 19.0, 0.0);
+    ENSURE_NEAR(m.pack_ah, 210.434, 1e-3);
+    ENSURE_NEAR(m.cell_ah, 228.733, 1e-3);
+    ENSURE_NEAR(m.battery_mass_kg, 93.75, 1e-12);
+    ENSURE_NEAR(o->open_circuit_v(&m, 0.0), 78.736, 1e-9);
+    ENSURE_NEAR(o->open_circuit_v(&m, 1.0), 61.275, 1e-9);
+    ENSURE_NEAR(o->reckoned_a(&m, -42.0), -42.0, 0.0);
+    ENSURE_NEAR(o->discharge(&m, 0.0, 0.0, 10.0), 0.0, 0.0);
+    ENSURE_NEAR(o->discharge(&m, 105.217, 3600.0, 10.0), 0.5, 1e-5);
+    ENSURE_NEAR(o->resistance_factor(&m), 1.0, 0.0);
+    o->resistances(&m, &r0, &r1, &tau);
+    ENSURE_NEAR(r0, 4.9840e-3, 1e-7);
+    ENSURE_NEAR(r1, r0 / 2.0, 1e-12);
+    ENSURE_NEAR(tau, 30.0, 0.0);
+    o->power_limits(&m, 0.5, &out_w, &in_w);
+    ENSURE_NEAR(out_w, 60000.0, 1e-9);
+    ENSURE_NEAR(in_w, 22500.0, 1e-9);
+    o->power_limits(&m, 0.05, &out_w, &in_w);
+    ENSURE_NEAR(in_w, 11250.0, 1e-9);
+    o->power_limits(&m, 0.0, &out_w, &in_w);
+    ENSURE_NEAR(in_w, 0.0, 0.0);
+    o->summary(&m, &s);
+    ENSURE_NEAR(s.pack_energy_kwh, 15.0, 0.0);
+    ENSURE_NEAR(s.modules, 19.0, 0.0);
+    model_free(&m);
+    /* The deck's given voltage and mass stand; an empty window is refused. */
+    c.battery.nominal_v = 355.2;
+    c.battery.mass_kg = 120.0;
+    assert_int_equal(model_build(&m, &c), SIM_OK);
+    ENSURE_NEAR(m.pack_cells, 96.0, 0.0);
+    ENSURE_NEAR(m.battery_mass_kg, 120.0, 0.0);
+    model_free(&m);
+    bad = c.battery;
+    o->check(&bad, tell, &t);
+    assert_int_equal(t.n, 0);
+    bad.soc_min_pct = 60.0;
+    bad.soc_max_pct = 60.0;
+    o->check(&bad, tell, &t);
+    assert_int_equal(t.n, 1);
+    assert_string_equal(t.key[0], "soc_max_pct");
+}
+
+/* The Model 3 deck's motor: 191.6 kW to 16300 rpm over a ratio of 4, so
+ * base speed 4075 rpm = 426.746 rad/s and peak torque 191600 / 426.746 =
+ * 448.98 N m; half that at twice base speed, none at the most.  Its losses
+ * at base speed and peak torque: 4 % + 0.08 % + 0.04 % of 191.6 kW = 7664 +
+ * 153.28 + 76.64 W; spinning at twice base speed with no torque, 153.28 *
+ * 2^1.5 + 76.64 * 4 = 740.10 W; the same generating as motoring. */
+static void pm_ops(void **state)
+{
+    struct model m;
+    const struct motor_pm_ops *o;
+
+    (void)state;
+    fixture_model("tesla-model3-rwd-2022.deck", SIM_COMPAT_DEFAULT, &m);
+    o = m.motor.pm;
+    assert_non_null(o);
+    assert_null(m.motor.dc);
+    ENSURE_NEAR(m.motor.base_rad_s, 4075.0 / 9.549, 1e-9);
+    ENSURE_NEAR(m.motor.peak_nm, 448.98, 0.01);
+    ENSURE_NEAR(m.pmax_w, 191600.0, 1e-9);
+    ENSURE_NEAR(o->torque_max_nm(&m.motor, 2000.0), m.motor.peak_nm, 1e-9);
+    ENSURE_NEAR(o->torque_max_nm(&m.motor, 8150.0), m.motor.peak_nm / 2.0, 1e-9);
+    ENSURE_NEAR(o->torque_max_nm(&m.motor, 16300.0), 0.0, 0.0);
+    ENSURE_NEAR(o->loss_w(&m.motor, 4075.0, m.motor.peak_nm), 7664.0 + 153.28 + 76.64, 1e-6);
+    ENSURE_NEAR(o->loss_w(&m.motor, 8150.0, 0.0), 153.28 * pow(2.0, 1.5) + 76.64 * 4.0, 1e-6);
+    ENSURE_NEAR(o->loss_w(&m.motor, 3000.0, -200.0), o->loss_w(&m.motor, 3000.0, 200.0), 0.0);
+    /* The efficiency falls at light load: at 7000 rpm (733 rad/s) it is 98.6 %
+     * of 58.6 kW at 80 N m but 86.5 % of 3.7 kW at 5 N m. */
+    assert_true(5.0 * 733.0 / (5.0 * 733.0 + o->loss_w(&m.motor, 7000.0, 5.0)) < 0.87);
+    assert_true(80.0 * 733.0 / (80.0 * 733.0 + o->loss_w(&m.motor, 7000.0, 80.0)) > 0.97);
+    model_free(&m);
+}
+
+/* A steady 100 km/h on the Model 3: its A + B v + C v^2 at 62.137 mph is
+ * 37.17 + 2.920 + 55.600 = 95.690 lbf = 425.65 N, 11.824 kW at the wheels,
+ * 12.190 kW at the motor through the reducer's 97 %; at 7180.9 rpm that is
+ * 16.211 N m, with the map's loss and the inverter's (2 % of the peak power
+ * at full current, the current at this speed the power's share of the
+ * peak); the pack's current by the closed form from its 397.82 V at the top
+ * of the window.  At low speed the inverter's share of the power is larger:
+ * its current is the torque's share. */
+static void inverter_ops(void **state)
+{
+    struct model m;
+    struct pt_increment inc;
+    struct pt_trial t = { 0 };
+    double v = 100.0 / 3.6, omega, torque, dc, i;
+
+    (void)state;
+    fixture_model("tesla-model3-rwd-2022.deck", SIM_COMPAT_DEFAULT, &m);
+    assert_int_equal(m.stage->steps(&m.cfg.ctl), 0);
+    inc = steady_from(&m, v);
+    inc.vb0 = m.battery->open_circuit_v(&m, 0.0);
+    ENSURE_NEAR(inc.vb0, 96.0 * 4.144, 1e-9);
+    ENSURE_NEAR(m.stage->max_motor_v(&m, inc.vb0), inc.vb0, 0.0);
+    m.trans->drivetrain(&inc, 100.0, &t);
+    ENSURE_NEAR(t.demand_w, 425.65 * v, 1.0);
+    assert_false(m.stage->backward(&inc, &t));
+    omega = t.rpm / 9.549;
+    ENSURE_NEAR(t.rpm, v * 9.549 / 0.334 * 9.04, 1e-6);
+    torque = t.demand_w / 0.97 / omega;
+    ENSURE_NEAR(t.p_motor_w, t.demand_w / 0.97, 1e-6);
+    /* The inverter's 2 % of peak power at full current: above base speed
+     * the current is the power's share of the peak. */
+    dc = torque * omega + m.motor.pm->loss_w(&m.motor, t.rpm, torque)
+         + 0.02 * 191600.0 * torque * omega / 191600.0;
+    ENSURE_NEAR(t.ctl.battery_w, dc, 1e-6);
+    i = (inc.vb0 - sqrt(inc.vb0 * inc.vb0 - 4.0 * m.pack_r0_ohm * dc)) / (2.0 * m.pack_r0_ohm);
+    ENSURE_NEAR(t.ctl.battery_a, i, 1e-9);
+    assert_false(t.ctl.current_limited || t.ctl.voltage_limited);
+    {
+        struct pt_trial slow = { 0 };
+        struct pt_increment low = steady_from(&m, 10.0 / 3.6);
+        double w, p_mech;
+
+        low.vb0 = inc.vb0;
+        low.v0_ms = 0.0;
+        m.trans->drivetrain(&low, 20.0, &slow);
+        assert_false(m.stage->backward(&low, &slow) && !slow.ctl.current_limited);
+        w = slow.rpm / 9.549;
+        p_mech = slow.p_motor_w;
+        ENSURE_NEAR(slow.ctl.battery_w - slow.ctl.motor.p_in_w,
+                    0.02 * 191600.0 * (p_mech / w) / m.motor.peak_nm, 1e-6);
+        assert_true((slow.ctl.battery_w - slow.ctl.motor.p_in_w) / p_mech
+                    > (t.ctl.battery_w - t.ctl.motor.p_in_w) / t.p_motor_w);
+    }
+    /* Forward: half the pack's voltage is half the envelope's torque. */
+    inc.cmd = &(struct sim_command){ .motor_v = inc.vb0 / 2.0 };
+    m.trans->drivetrain(&inc, 100.0, &t);
+    assert_true(m.stage->forward(&inc, &t));
+    ENSURE_NEAR(t.p_motor_w, 0.5 * m.motor.pm->torque_max_nm(&m.motor, t.rpm) * omega, 1e-6);
+    /* Past the envelope, held to it, and short of the request. */
+    inc.cmd = NULL;
+    inc.v0_ms = 0.5;
+    m.trans->drivetrain(&inc, 40.0, &t);
+    assert_true(m.stage->backward(&inc, &t));
+    assert_true(t.ctl.current_limited);
+    ENSURE_NEAR(t.p_motor_w, m.motor.peak_nm * t.rpm / 9.549, 1e-6);
+    model_free(&m);
+}
+
+/* Regeneration from 100 km/h braking at 10 km/h a second: about 144 kW at
+ * the wheels, within the generating envelope (191.6 kW at that speed), so
+ * the pack's charge limit holds, 1.5 * 57.5 = 86.25 kW half way down the
+ * window, a fifth of it 2 % from the top, none at the top or with nothing
+ * drawn; faded to half at 8 km/h, none at 4. */
+static void regeneration_limits(void **state)
+{
+    struct model m;
+    struct pt_increment inc;
+    struct pt_trial t = { 0 };
+    struct sim_config c;
+    struct model lead;
+
+    (void)state;
+    fixture_model("tesla-model3-rwd-2022.deck", SIM_COMPAT_DEFAULT, &m);
+    inc = steady_from(&m, 100.0 / 3.6);
+    inc.vb0 = m.battery->open_circuit_v(&m, 0.5);
+    inc.df = 0.5;
+    inc.ah_drawn = 80.0;
+    m.trans->drivetrain(&inc, 90.0, &t);
+    assert_true(t.demand_w < -100000.0);
+    m.stage->regenerate(&inc, &t, -t.demand_w);
+    ENSURE_NEAR(t.regen_pack_w, -86250.0, 1.0);
+    assert_true(t.regen_a < 0.0);
+    assert_true(t.regen_shaft_w > 86250.0 && t.regen_shaft_w < -t.demand_w);
+    ENSURE_NEAR(t.regen_ac_w - 86250.0,
+                0.02 * 191600.0 * fmax(t.rpm / 9.549, m.motor.base_rad_s) / m.motor.base_rad_s
+                    * (t.regen_shaft_w / (t.rpm / 9.549)) / m.motor.peak_nm,
+                1.0);
+    inc.df = 0.02;
+    m.trans->drivetrain(&inc, 90.0, &t);
+    m.stage->regenerate(&inc, &t, -t.demand_w);
+    ENSURE_NEAR(t.regen_pack_w, -86250.0 * 0.2, 1.0);
+    inc.df = 0.0;
+    m.trans->drivetrain(&inc, 90.0, &t);
+    m.stage->regenerate(&inc, &t, -t.demand_w);
+    ENSURE_NEAR(t.regen_pack_w, 0.0, 0.0);
+    inc.df = 0.5;
+    inc.ah_drawn = 0.0;
+    m.trans->drivetrain(&inc, 90.0, &t);
+    m.stage->regenerate(&inc, &t, -t.demand_w);
+    ENSURE_NEAR(t.regen_a, 0.0, 0.0);
+    /* Gentle braking at 8 km/h: half the shaft's braking, at 3 km/h none. */
+    inc.ah_drawn = 80.0;
+    inc.v0_ms = 8.0 / 3.6;
+    m.trans->drivetrain(&inc, 8.0, &t);
+    m.stage->regenerate(&inc, &t, 2000.0);
+    ENSURE_NEAR(t.regen_shaft_w, 0.5 * 2000.0 * 0.97, 1e-6);
+    inc.v0_ms = 3.0 / 3.6;
+    m.trans->drivetrain(&inc, 3.0, &t);
+    m.stage->regenerate(&inc, &t, 2000.0);
+    ENSURE_NEAR(t.regen_shaft_w, 0.0, 0.0);
+    model_free(&m);
+    /* A 1983 stage takes nothing back. */
+    fixture_config("testbed.deck", &c);
+    assert_int_equal(model_build(&lead, &c), SIM_OK);
+    inc = steady_from(&lead, 20.0);
+    lead.trans->drivetrain(&inc, 50.0, &t);
+    assert_true(t.demand_w < 0.0);
+    lead.stage->regenerate(&inc, &t, -t.demand_w);
+    ENSURE_NEAR(t.regen_a, 0.0, 0.0);
+    model_free(&lead);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -665,7 +961,12 @@ int main(void)
         cmocka_unit_test(chopper_ops),
         cmocka_unit_test(gearbox_ops),
         cmocka_unit_test(cvt_ops),
+        cmocka_unit_test(reducer_ops),
         cmocka_unit_test(lead_acid_ops),
+        cmocka_unit_test(li_ion_ops),
+        cmocka_unit_test(pm_ops),
+        cmocka_unit_test(inverter_ops),
+        cmocka_unit_test(regeneration_limits),
     };
 
     ensure_main();

@@ -1,5 +1,4 @@
 /* report.c - the EVSIM report (Fig 12), its CSV trace and JSON summary. */
-#include <ctype.h>
 #include <math.h>
 #include <string.h>
 
@@ -24,51 +23,53 @@ const char *report_end_text(enum sim_end end)
     return "?";
 }
 
-/* A kind's title as the listing prints its words: in capitals. */
-static const char *capitals(const char *title, char *buf, size_t n)
+/* The vehicle's constants: the report's build, or a coastdown's coefficients. */
+static void report_vehicle(FILE *f, const struct sim_vehicle *v)
 {
-    size_t i;
-
-    for (i = 0; title[i] != '\0' && i + 1 < n; i++)
-        buf[i] = (char)toupper((unsigned char)title[i]);
-    buf[i] = '\0';
-    return buf;
+    switch (v->road_load) {
+    case SIM_ROAD_REPORT:
+        fprintf(f, "    DRAG COEFFICIENT = %.2f\n", v->drag_coefficient);
+        fprintf(f, "    FRONTAL AREA = %.2f SQUARE METERS\n", v->frontal_area_m2);
+        fprintf(f, "    PAYLOAD MASS = %.0f KILOGRAMS\n", v->payload_kg);
+        fprintf(f, "    FIXED MASS = %.0f KILOGRAMS\n", v->fixed_mass_kg);
+        return;
+    case SIM_ROAD_COASTDOWN:
+        fprintf(f, "    COASTDOWN A = %.3f LBF\n", v->target_a_lbf);
+        fprintf(f, "    COASTDOWN B = %.5f LBF/MPH\n", v->target_b_lbf_per_mph);
+        fprintf(f, "    COASTDOWN C = %.6f LBF/MPH**2\n", v->target_c_lbf_per_mph2);
+        fprintf(f, "    EQUIVALENT TEST WEIGHT = %.0f KILOGRAMS\n", v->test_mass_kg);
+        return;
+    }
 }
 
 void report_constants(FILE *f, const struct sim_config *c, const struct sim_schedule *sched,
                       double dt)
 {
     struct sim_summary s;
-    char word[64], lines[1024];
+    char lines[1024];
 
     fprintf(f, "* * * E L E C T R I C   V E H I C L E   S I M U L A T I O N * * *\n\n");
     fprintf(f, "VEHICLE CONSTANTS ARE:\n");
-    fprintf(f, "    DRAG COEFFICIENT = %.2f\n", c->vehicle.drag_coefficient);
-    fprintf(f, "    FRONTAL AREA = %.2f SQUARE METERS\n", c->vehicle.frontal_area_m2);
-    fprintf(f, "    PAYLOAD MASS = %.0f KILOGRAMS\n", c->vehicle.payload_kg);
-    fprintf(f, "    FIXED MASS = %.0f KILOGRAMS\n", c->vehicle.fixed_mass_kg);
+    report_vehicle(f, &c->vehicle);
     fprintf(f, "ENVIRONMENTAL CONSTANTS ARE:\n");
     fprintf(f, "    AMBIENT TEMPERATURE = %.0f CELSIUS\n", c->env.temperature_c);
     fprintf(f, "    ELECTRIC ENERGY COST = $%.3f PER KWHR\n", c->env.electricity_cost_per_kwh);
     fprintf(f, "    PETROLEUM FUEL COST = $%.2f PER LITER\n", c->env.fuel_cost_per_litre);
     fprintf(f, "POWER REDUCTION VARIABLES ARE:\n");
     fprintf(f, "    TIRE ROLLING RADIUS = %.3f METERS\n", c->vehicle.rolling_radius_m);
-    fprintf(f, "    ROLLING COEFFICIENT = %.4f\n", c->vehicle.rolling_coefficient);
+    if (c->vehicle.road_load == SIM_ROAD_REPORT)
+        fprintf(f, "    ROLLING COEFFICIENT = %.4f\n", c->vehicle.rolling_coefficient);
     fprintf(f, "    AXLE RATIO = %.2f\n", c->vehicle.axle_ratio);
     fprintf(f, "    NUMBER FORWARD GEARS = %d\n", sim_transmission_gears(c));
     fprintf(f, "    MAXIMUM VELOCITY = %.0f KM/HR\n", c->vehicle.max_speed_kmh);
     c->trans.kind->report(c, lines, sizeof lines);
     fputs(lines, f);
-    fprintf(f, "MOTOR VARIABLES ARE:\n");
-    fprintf(f, "    MOTOR TYPE = %s\n", capitals(c->motor.kind->title, word, sizeof word));
-    fprintf(f, "    RATED POWER = %.1f KW\n", c->motor.rated_kw);
-    fprintf(f, "    BASE SPEED = %.0f RPM\n", c->motor.base_rpm);
-    fprintf(f, "    MAX ARMATURE CURRENT = %.0f AMPS\n", c->motor.max_current_a);
+    c->motor.kind->report(c, lines, sizeof lines);
+    fputs(lines, f);
     c->ctl.kind->report(c, lines, sizeof lines);
     fputs(lines, f);
-    fprintf(f, "BATTERY VARIABLES ARE:\n");
-    fprintf(f, "    NOMINAL VOLTAGE = %.0f\n", c->battery.nominal_v);
-    fprintf(f, "    BATTERY MASS = %.0f\n", c->battery.mass_kg);
+    c->battery.kind->report(c, lines, sizeof lines);
+    fputs(lines, f);
     if (c->hybrid.present) {
         fprintf(f, "7KW SERIES HYBRID VARIABLES ARE:\n");
         fprintf(f, "    HYBRID/MOTOR SPEED RATIO = %.3f\n", c->hybrid.speed_ratio);
@@ -147,6 +148,12 @@ void report_recap(FILE *f, const struct sim_config *c, const struct sim_totals *
     fprintf(f, "TOTAL ENGINE OUTPUT ENERGY (KW-HR) = %.4f\n", t->engine_kwh);
     fprintf(f, "TOTAL REGENERATION ENERGY AVAILABLE (KW-HR) = %.4f\n", t->regen_kwh);
     fprintf(f, "BATTERY OUTPUT ENERGY (KW-HR) = %.4f\n", t->battery_kwh);
+    if (t->reports_wall) {
+        fprintf(f, "REGENERATION ENERGY INTO THE PACK (KW-HR) = %.4f\n", t->regen_pack_kwh);
+        fprintf(f, "AUXILIARY ENERGY (KW-HR) = %.4f\n", t->aux_kwh);
+        fprintf(f, "ENERGY FROM THE WALL (KW-HR) = %.4f   (through a %.1f %% charger)\n",
+                t->wall_kwh, c->battery.charger_eff_pct);
+    }
     fprintf(f, "BATTERY DISCHARGE AT END OF CYCLE (%%) = %.4f\n", t->discharge_pct);
     fprintf(f, "AVG CYCLE ELECTRICAL COST ($/KM) = %.4f   (from the %s energy / 0.6)\n",
             t->electric_cost_per_km, t->cost_from_motor ? "motor output" : "battery output");
@@ -295,6 +302,11 @@ int report_summary_figures(const struct sim_config *c, const struct sim_totals *
                                        : t->end == SIM_END_NO_DRAIN ? "no-drain"
                                                                     : "pass-limit" };
     out[n++] = (struct report_figure){ "compat", 0.0, sim_compat_name(c->program.compat) };
+    if (t->reports_wall) {
+        out[n++] = (struct report_figure){ "regen_pack_kwh", t->regen_pack_kwh, NULL };
+        out[n++] = (struct report_figure){ "aux_kwh", t->aux_kwh, NULL };
+        out[n++] = (struct report_figure){ "wall_kwh", t->wall_kwh, NULL };
+    }
     return n;
 }
 

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "config.h"
+#include "battery.h"
 #include "diag.h"
 #include "motor.h"
 #include "stage.h"
@@ -31,6 +32,28 @@ void sim_config_default(struct sim_config *cfg)
     cfg->ctl.kind = sim_stage_kind_at(0);
     cfg->trans.kind = sim_transmission_kind_at(0);
     cfg->battery.kind = sim_battery_kind_at(0);   /* the report's, unless a deck names another */
+    cfg->vehicle.road_load = SIM_ROAD_REPORT; /* Eq 1-5, unless a deck gives a coastdown */
+    cfg->trans.single_eff_pct = 97.0;         /* a helical reducer's, docs/design.md §17.2 */
+    cfg->trans.single_mass_factor = 1.02;     /* Eq 19's wheels and axles, §17.2 */
+    /* A lithium-ion pack's generic NMC defaults, docs/design.md §17.3. */
+    cfg->battery.soc_min_pct = 5.0;
+    cfg->battery.soc_max_pct = 97.0;
+    cfg->battery.r0_ohm_ah = 0.06;
+    cfg->battery.r1_ohm_ah = 0.03;
+    cfg->battery.rc_tau_s = 30.0;
+    cfg->battery.discharge_c = 4.0;
+    cfg->battery.charge_c = 1.5;
+    cfg->battery.specific_energy_wh_kg = 160.0;
+    cfg->battery.initial_charge_pct = 100.0;
+    cfg->battery.charger_eff_pct = 89.0;      /* a Level 2 charger's, docs/design.md §17.6 */
+    cfg->vehicle.aux_kw = 0.0;                /* the report's car has none */
+    /* A permanent-magnet motor's and its inverter's, docs/design.md §17.4. */
+    cfg->motor.max_speed_rpm = 16000.0;
+    cfg->motor.constant_power_ratio = 4.0;
+    cfg->motor.copper_loss_pct = 4.0;
+    cfg->motor.iron_loss_pct = 0.08;
+    cfg->motor.windage_loss_pct = 0.04;
+    cfg->ctl.inverter_loss_pct = 2.0;
     cfg->schedule.cycle = SIM_CYCLE_UDDS;     /* the report's FUDS */
     cfg->schedule.cruise_s = 3600.0;
     cfg->schedule.cruise_ramp_kmh_s = 3.0;
@@ -71,8 +94,19 @@ const struct deck_key *config_when_key(enum deck_when when)
     switch (when) {
     case WHEN_GEARS:
     case WHEN_CVT:
+    case WHEN_SINGLE:
     case WHEN_HYBRID_GEARS:
         return deck_key_find("transmission", "type");
+    case WHEN_REPORT_ROAD:
+    case WHEN_COASTDOWN:
+        return deck_key_find("vehicle", "road_load");
+    case WHEN_LI_ION:
+        return deck_key_find("battery", "type");
+    case WHEN_DC:
+    case WHEN_PM:
+        return deck_key_find("motor", "type");
+    case WHEN_INVERTER:
+        return deck_key_find("controller", "type");
     case WHEN_STEP:
     case WHEN_CHOPPER:
         return deck_key_find("controller", "type");
@@ -95,7 +129,19 @@ bool config_when_holds(const struct sim_config *cfg, enum deck_when when)
         return true;
     case WHEN_GEARS:
     case WHEN_CVT:
+    case WHEN_SINGLE:
         return cfg->trans.kind->ops->keys == when;
+    case WHEN_REPORT_ROAD:
+        return cfg->vehicle.road_load == SIM_ROAD_REPORT;
+    case WHEN_COASTDOWN:
+        return cfg->vehicle.road_load == SIM_ROAD_COASTDOWN;
+    case WHEN_LI_ION:
+        return cfg->battery.kind->ops->keys == when;
+    case WHEN_DC:
+    case WHEN_PM:
+        return cfg->motor.kind->ops->keys == when;
+    case WHEN_INVERTER:
+        return cfg->ctl.kind->ops->keys == when;
     case WHEN_STEP:
     case WHEN_CHOPPER:
         return cfg->ctl.kind->ops->keys == when;
@@ -135,11 +181,21 @@ static const char *wanted_word(enum deck_when when)
 {
     static const char *const choices[] = {
         [WHEN_DESIGN] = "design", [WHEN_CRUISE] = "cruise", [WHEN_FILE] = "file",
+        [WHEN_REPORT_ROAD] = "report", [WHEN_COASTDOWN] = "coastdown",
+        [WHEN_DC] = "series or shunt",
     };
     enum deck_when own = when == WHEN_HYBRID_GEARS ? WHEN_GEARS : when;
     const struct sim_transmission_kind *t;
     const struct sim_stage_kind *s;
+    const struct sim_battery_kind *b;
+    const struct sim_motor_kind *mk;
 
+    if (when == WHEN_DC)
+        return choices[when];   /* two kinds read them */
+    for (size_t i = 0; (mk = sim_motor_kind_at(i)) != NULL; i++) {
+        if (mk->ops->keys == own)
+            return mk->word;
+    }
     for (size_t i = 0; (t = sim_transmission_kind_at(i)) != NULL; i++) {
         if (t->ops->keys == own)
             return t->word;
@@ -147,6 +203,10 @@ static const char *wanted_word(enum deck_when when)
     for (size_t i = 0; (s = sim_stage_kind_at(i)) != NULL; i++) {
         if (s->ops->keys == own)
             return s->word;
+    }
+    for (size_t i = 0; (b = sim_battery_kind_at(i)) != NULL; i++) {
+        if (b->ops->keys == own && own != WHEN_ALWAYS)
+            return b->word;
     }
     return (size_t)when < sizeof choices / sizeof choices[0] && choices[when] != NULL
                ? choices[when]
@@ -215,9 +275,15 @@ void config_check(const struct sim_config *cfg, config_report_fn report, void *c
     const struct sim_motor *m = &cfg->motor;
     struct kind_report_ctx kr_trans = { report, ctx, "transmission" };
     struct kind_report_ctx kr_motor = { report, ctx, "motor" };
+    struct kind_report_ctx kr_battery = { report, ctx, "battery" };
     int i, gears = sim_transmission_gears(cfg);
 
     t->kind->ops->check(t, kind_report, &kr_trans);
+    if ((cfg->motor.kind->ops->pm != NULL) != (cfg->ctl.kind->ops->keys == WHEN_INVERTER))
+        reportf(report, ctx, "controller", "type",
+                "%s cannot drive a %s motor: an inverter drives a permanent-magnet motor, a step "
+                "switch or a chopper a DC one",
+                cfg->ctl.kind->word, cfg->motor.kind->word);
     i = first_out_of_order(m->eff_rpm, m->eff_rows, 1);
     if (i > 0)
         reportf(report, ctx, "motor", "efficiency_speeds_rpm",
@@ -248,6 +314,7 @@ void config_check(const struct sim_config *cfg, config_report_fn report, void *c
             break;
         }
     }
+    cfg->battery.kind->ops->check(&cfg->battery, kind_report, &kr_battery);
     if (cfg->hybrid.present && gears > 0 && cfg->hybrid.gear > gears)
         reportf(report, ctx, "hybrid", "gear", "gear %d, but the gearbox has %d gears",
                 cfg->hybrid.gear, gears);
@@ -299,6 +366,11 @@ enum sim_status sim_config_validate(const struct sim_config *cfg, struct sim_dia
             continue;
         switch (k->kind) {
         case DECK_NUMBER:
+            /* An optional number left NaN is one its kind derives (a
+             * lithium-ion pack's voltage and mass); a kind that needs it
+             * says so in its check. */
+            if (!k->required && isnan(*(const double *)f))
+                break;
             check_values(k, (const double *)f, 1, diags);
             break;
         case DECK_INTEGER:
@@ -355,6 +427,16 @@ const char *sim_cycle_name(enum sim_cycle cycle)
         return "cruise";
     case SIM_CYCLE_FILE:
         return "file";
+    case SIM_CYCLE_WLTC:
+        return "wltc";
+    case SIM_CYCLE_WLTC_LOW:
+        return "wltc-low";
+    case SIM_CYCLE_WLTC_MEDIUM:
+        return "wltc-medium";
+    case SIM_CYCLE_WLTC_HIGH:
+        return "wltc-high";
+    case SIM_CYCLE_WLTC_EXTRA_HIGH:
+        return "wltc-extra-high";
     }
     return "?";
 }

@@ -31,7 +31,14 @@ enum deck_when {
     WHEN_HYBRID_GEARS, /* a [hybrid] section with a gearbox */
     WHEN_DESIGN,     /* [program] option = design */
     WHEN_CRUISE,     /* [schedule] cycle = cruise */
-    WHEN_FILE        /* [schedule] cycle = file */
+    WHEN_FILE,       /* [schedule] cycle = file */
+    WHEN_SINGLE,     /* [transmission] type = single */
+    WHEN_REPORT_ROAD,    /* [vehicle] road_load = report (the default) */
+    WHEN_COASTDOWN,  /* [vehicle] road_load = coastdown */
+    WHEN_LI_ION,     /* [battery] type = li-ion */
+    WHEN_DC,         /* [motor] type = series or shunt */
+    WHEN_PM,         /* [motor] type = pm */
+    WHEN_INVERTER    /* [controller] type = inverter */
 };
 
 struct deck_choice {

@@ -42,6 +42,7 @@ struct sim {
     double accel_kmh_s;          /* over the last increment: where a forward search starts */
     int gear;                    /* 0-based, carried from increment to increment */
     double ah;                   /* module-referred charge drawn (Eq 51-53) */
+    double v1;                   /* the pack's RC-pair voltage (docs/design.md §17.3), V */
     double df;                   /* discharge fraction now */
     double sum_dev2_dt;          /* for the RMS deviation, time-weighted */
     struct sim_totals tot;
@@ -310,6 +311,9 @@ static void increment_begin(struct sim *s, double v0_ms, double dt, int from_gea
     inc->v0_ms = v0_ms;
     inc->dt_s = dt;
     inc->vb0 = m->battery->open_circuit_v(m, s->df);
+    inc->v1_v = s->v1;
+    inc->df = s->df;
+    inc->ah_drawn = s->ah;
     inc->gear = from_gear;
     inc->cmd = cmd;
     if (cmd != NULL)
@@ -507,6 +511,10 @@ enum sim_status sim_create(const struct sim_config *cfg, const struct sim_schedu
     s->pass = 1;
     s->hint = 1;
     s->tot.passes = 1;
+    /* A pack may start below the top of its window (docs/design.md §17.3). */
+    s->ah = s->m.battery->initial_ah(&s->m);
+    s->pass_ah = s->ah;
+    s->df = s->m.battery->discharge(&s->m, s->ah, 1.0, 0.0);
     *out = s;
     return SIM_OK;
 }
@@ -531,9 +539,9 @@ static double battery_current(const struct sim *s, const struct pt_trial *t)
     const struct model *m = &s->m;
 
     if (!t->drawn)
-        return 0.0;
+        return t->regen_a;
     if (!m->listing)
-        return t->ctl.battery_a;
+        return t->ctl.battery_a + t->regen_a;
     return m->stage->listing_pack_a(m, &t->ctl);
 }
 
@@ -618,10 +626,21 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
 {
     struct model *m = &s->m;
     const struct sim_config *c = &m->cfg;
-    double i_b = battery_current(s, t), dev, share, df, dt, h, v1_kmh, vbar_ms;
-    double i_mod = m->battery->reckoned_a(m, i_b);
-    enum sim_status st = pack_share(s, i_mod, inc->dt_s, &share, &df);
+    double i_b = battery_current(s, t), dev, share, df, dt, h, v1_kmh, vbar_ms, i_aux = 0.0;
+    double i_mod;
+    enum sim_status st;
 
+    if (m->aux_w > 0.0) {
+        /* docs/design.md §17.6: the auxiliaries draw their power from the
+         * terminals with the drive; the pack's current is the whole load's. */
+        double p_w = (t->drawn ? t->ctl.battery_w : 0.0) + t->regen_pack_w;
+
+        i_aux = pack_current_for_power(inc->vb0, inc->v1_v, m->pack_r0_ohm, p_w + m->aux_w, NULL)
+                - i_b;
+        i_b += i_aux;
+    }
+    i_mod = m->battery->reckoned_a(m, i_b);
+    st = pack_share(s, i_mod, inc->dt_s, &share, &df);
     if (st != SIM_OK)
         return st;
     dt = share * inc->dt_s;
@@ -632,6 +651,26 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     memset(r, 0, sizeof *r);
     s->tot.distance_km += vbar_ms * dt / 1000.0;
     s->tot.regen_kwh += t->regen_w * h;
+    if (i_aux != 0.0) {
+        s->tot.aux_kwh += m->aux_w * h;
+        s->tot.battery_kwh += m->aux_w * h;
+        s->tot.battery_chemical_kwh += inc->vb0 * i_aux * h;
+        s->tot.battery_loss_kwh += (inc->vb0 * i_aux - m->aux_w) * h;
+    }
+    if (t->regen_a != 0.0) {
+        /* Regeneration (docs/design.md §17.5): what the pack takes at its
+         * terminals, what it stores, and the pack's loss between them. */
+        s->tot.regen_pack_kwh -= t->regen_pack_w * h;
+        s->tot.battery_kwh += t->regen_pack_w * h;
+        s->tot.motor_input_kwh -= t->regen_ac_w * h;
+        s->tot.controller_loss_kwh += (t->regen_ac_w + t->regen_pack_w) * h;
+        if (t->drawn)
+            s->tot.battery_loss_kwh -= t->regen_pack_w * h;   /* the drawn point's is below */
+        else {
+            s->tot.battery_chemical_kwh += inc->vb0 * i_b * h;
+            s->tot.battery_loss_kwh += (inc->vb0 * i_b - t->regen_pack_w) * h;
+        }
+    }
     if (t->drawn) {
         double pack_w, stage_w;
 
@@ -647,6 +686,8 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     /* Eq 51-53: the discharge with load history, in module terms; where the
      * pack ran out within the increment, exactly empty. */
     s->ah += i_mod * dt / 3600.0;
+    if (m->pack_tau_s > 0.0)
+        s->v1 = pack_rc_after(s->v1, i_b, m->pack_r1_ohm, m->pack_tau_s, dt);
     s->t += dt;
     s->df = df;
     s->accel_kmh_s = dt > 0.0 ? (v1_kmh - s->v * 3.6) / dt : 0.0;
@@ -672,7 +713,11 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     r->f_air_n = t->rl.drag_n;
     r->f_accel_n = t->rl.accel_n;
     r->wheel_kw = t->rl.power_w / 1000.0;
-    r->motor_kw = t->drawn ? t->p_motor_w / 1000.0 : 0.0;
+    /* Generating, the motor's shaft power is what it takes from the wheels. */
+    r->motor_kw = t->regen_shaft_w > 0.0 ? (t->drawn ? t->p_motor_w : 0.0) / 1000.0
+                                               - t->regen_shaft_w / 1000.0
+                  : t->drawn                ? t->p_motor_w / 1000.0
+                                            : 0.0;
     r->engine_kw = t->p_engine_w / 1000.0;
     r->regen_kw = t->regen_w / 1000.0;
     r->gear = t->gear + 1;
@@ -686,8 +731,15 @@ static enum sim_status account(struct sim *s, const struct pt_increment *inc,
     r->motor_v = t->drawn ? t->ctl.motor.v : 0.0;
     r->armature_a = t->drawn ? t->ctl.motor.i_a : 0.0;
     r->battery_a = i_b;
-    r->battery_kw = t->drawn ? t->ctl.battery_w / 1000.0 : 0.0;
-    r->battery_v = i_b > 0.0 && t->drawn ? t->ctl.battery_w / i_b : inc->vb0;
+    r->battery_kw = ((t->drawn ? t->ctl.battery_w : 0.0) + t->regen_pack_w
+                     + (i_aux != 0.0 ? m->aux_w : 0.0))
+                    / 1000.0;
+    r->battery_v = i_b != 0.0 && (t->drawn || t->regen_a != 0.0 || i_aux != 0.0)
+                       ? ((t->drawn ? t->ctl.battery_w : 0.0) + t->regen_pack_w
+                          + (i_aux != 0.0 ? m->aux_w : 0.0))
+                             / i_b
+                       : inc->vb0;
+    r->regen_pack_kw = -t->regen_pack_w / 1000.0;
     r->discharge_pct = 100.0 * s->df;
     r->charge_ah = s->ah;
     r->current_limited = t->drawn && t->ctl.current_limited;
@@ -860,6 +912,11 @@ void sim_get_totals(const struct sim *s, struct sim_totals *out)
     /* docs/design.md §8: mains energy is battery energy / 0.6 (70 % battery, 85 %
      * charger); the 1983 listing charged the motor's output instead. */
     out->cost_from_motor = s->m.listing;
+    /* docs/design.md §17.6: what the wall gives to put back what the cells
+     * gave, through the charger (its efficiency counts the cells' own
+     * charging loss at a charger's current). */
+    out->wall_kwh = s->tot.battery_chemical_kwh / (c->battery.charger_eff_pct / 100.0);
+    out->reports_wall = s->m.battery->reports_wall;
     kwh = s->m.listing ? s->tot.motor_kwh : s->tot.battery_kwh;
     out->electric_cost = kwh / 0.6 * c->env.electricity_cost_per_kwh;
     out->fuel_cost = out->fuel_l * c->env.fuel_cost_per_litre;

@@ -41,7 +41,12 @@ enum sim_cycle {
     SIM_CYCLE_J227A_C,
     SIM_CYCLE_J227A_D,
     SIM_CYCLE_CRUISE,           /* constant speed, the report's range test */
-    SIM_CYCLE_FILE              /* a user's two-column file */
+    SIM_CYCLE_FILE,             /* a user's two-column file */
+    SIM_CYCLE_WLTC,             /* WLTC class 3b, UN GTR No. 15, and its phases */
+    SIM_CYCLE_WLTC_LOW,
+    SIM_CYCLE_WLTC_MEDIUM,
+    SIM_CYCLE_WLTC_HIGH,
+    SIM_CYCLE_WLTC_EXTRA_HIGH
 };
 
 enum sim_speed_unit { SIM_UNIT_UNSTATED, SIM_UNIT_KMH, SIM_UNIT_MPH };
@@ -55,11 +60,26 @@ enum sim_speed_unit { SIM_UNIT_UNSTATED, SIM_UNIT_KMH, SIM_UNIT_MPH };
  * core's own, behind ops.  docs/style.md "A new component kind". */
 struct sim_motor_ops;
 
+struct sim_config;
+struct sim_gauge;
+struct sim_record;
+struct sim_summary;
+
 struct sim_motor_kind {
     const char *word;                /* the deck's [motor] type = WORD */
     const char *title;               /* `check`'s name of it; the report's, in capitals */
     const char *description;         /* one line for evsim-deck(5) */
     int card_code;                   /* the card deck's MTYP; -1 for a kind it cannot name */
+    /* What `check` says of cfg's motor, with its summary s. */
+    void (*summary)(const struct sim_config *cfg, const struct sim_summary *s, char *out,
+                    size_t n);
+    /* The report's lines of it (each ending in a newline). */
+    void (*report)(const struct sim_config *cfg, char *out, size_t n);
+    /* The gauges' line for its load in record r: a DC motor's armature
+     * current against its limit, a synchronous motor's torque against its
+     * envelope at its speed. */
+    void (*gauge)(const struct sim_config *cfg, const struct sim_record *r,
+                  struct sim_gauge *out);
     const struct sim_motor_ops *ops;
 };
 
@@ -88,6 +108,7 @@ struct sim_stage_kind {
     int card_code;                   /* the card deck's CTYP; -1 for a kind it cannot name */
     double dwell_s;                  /* how long it holds a state before it switches again
                                         (a step stage's contactors), s; 0 for none */
+    bool regenerates;                /* it brakes with the motor (the dashboard's REGEN) */
     /* What `check` says of cfg's stage, with the pack at rest at pack_v V. */
     void (*summary)(const struct sim_config *cfg, double pack_v, char *out, size_t n);
     /* The report's lines of it (each ending in a newline). */
@@ -129,12 +150,19 @@ const struct sim_transmission_kind *sim_transmission_kind_card(int card_code);
 
 struct sim_battery_ops;
 
+struct sim_summary;
+
 /* A kind of battery: its cells' chemistry and how the pack is built of them. */
 struct sim_battery_kind {
     const char *word;                /* the deck's [battery] type = WORD */
     const char *title;               /* a name for sentences: "lead-acid" */
     const char *description;         /* one line for evsim-deck(5) */
     int card_code;                   /* the card deck has none: -1 */
+    /* What `check` says of cfg's pack, with its summary s. */
+    void (*summary)(const struct sim_config *cfg, const struct sim_summary *s, char *out,
+                    size_t n);
+    /* The report's lines of it (each ending in a newline). */
+    void (*report)(const struct sim_config *cfg, char *out, size_t n);
     const struct sim_battery_ops *ops;
 };
 
@@ -151,8 +179,18 @@ int sim_transmission_gears(const struct sim_config *cfg);
  * (a chopper: a driver asks it for a voltage). */
 int sim_stage_steps(const struct sim_config *cfg);
 
+/* How the road load is taken (docs/design.md §1): the report's rolling and
+ * air terms (Eq 1-5) from the car's build, or a chassis dynamometer's
+ * coastdown coefficients F = A + B v + C v^2 at an equivalent test weight. */
+enum sim_road_load { SIM_ROAD_REPORT, SIM_ROAD_COASTDOWN };
+
 /* Table II, vehicle. */
 struct sim_vehicle {
+    enum sim_road_load road_load;   /* the report's (default) or a coastdown's */
+    double target_a_lbf;        /* coastdown A, lbf (the EPA's target coefficient) */
+    double target_b_lbf_per_mph;    /* coastdown B, lbf/mph */
+    double target_c_lbf_per_mph2;   /* coastdown C, lbf/mph^2 */
+    double test_mass_kg;        /* coastdown: the equivalent test weight, replacing Eq 18, kg */
     double drag_coefficient;    /* C_D, dimensionless */
     double frontal_area_m2;     /* FA, m^2, before any design rescaling (Eq 21) */
     double payload_kg;          /* PM, full payload; the test mass carries half (Eq 18) */
@@ -161,6 +199,7 @@ struct sim_vehicle {
     double rolling_coefficient; /* C_R*, rolling coefficient at zero speed (Eq 2) */
     double axle_ratio;          /* AR, rear-axle reduction */
     double max_speed_kmh;       /* VMAX, maximum design speed: the rated speed of Eq 23, km/h */
+    double aux_kw;              /* auxiliary load from the pack, kW, at every moment */
 };
 
 /* Table II, other parameters: the environment. */
@@ -195,9 +234,14 @@ struct sim_transmission {
     int cvt_rows;                    /* ITSTP, speed ratios in the map */
     double cvt_speed_ratios[SIM_CVT_MAX_ROWS];          /* TSTP, output/input, ascending */
     double cvt_eff_pct[SIM_CVT_MAX_ROWS][SIM_CVT_COLS]; /* ETAT, % */
+    double single_ratio;             /* a single-speed reducer's ratio, motor / axle input */
+    double single_eff_pct;           /* its efficiency, %, constant */
+    double single_mass_factor;       /* the inertia's rotating-mass factor with it (Eq 19's
+                                        role), dimensionless */
 };
 
-/* Table II, motor: a DC series or shunt motor (Eq 27-43). */
+/* Table II, motor: a DC series or shunt motor (Eq 27-43), or a permanent-magnet
+ * synchronous motor of today (docs/design.md §17.4). */
 struct sim_motor {
     const struct sim_motor_kind *kind;   /* its row of the motor kinds (sim_motor_kind_at) */
     double rated_kw;                 /* P_r, rated power, kW */
@@ -210,6 +254,12 @@ struct sim_motor {
     int eff_rows;                    /* IMSTP, motor speeds in the map */
     double eff_rpm[SIM_MOTOR_MAX_ROWS];                   /* RMSTP, rpm, ascending */
     double eff_pct[SIM_MOTOR_MAX_ROWS][SIM_MOTOR_COLS];   /* ETAM, % */
+    double peak_power_kw;            /* pm: peak power, kW */
+    double max_speed_rpm;            /* pm: most speed, rpm */
+    double constant_power_ratio;     /* pm: most speed over base speed */
+    double copper_loss_pct;          /* pm: copper loss at peak torque, % of peak power */
+    double iron_loss_pct;            /* pm: iron loss at base speed, % of peak power */
+    double windage_loss_pct;         /* pm: friction and windage at base speed, % */
 };
 
 /* Table II, controller: step-voltage battery switching or a chopper (Eq 44-47). */
@@ -219,13 +269,28 @@ struct sim_controller {
     double fractions[SIM_MAX_STEPS];        /* CSTP, fraction of pack voltage, ascending */
     double resistances_ohm[SIM_MAX_STEPS];  /* RBAT, source resistance per step at 25 C and the deck's battery mass */
     double chopper_resistance_ohm;          /* RBAT(1), chopper source resistance, same reference */
+    double inverter_loss_pct;               /* an inverter's loss at full current, % of the
+                                               motor's peak power */
 };
 
-/* Table II, battery: lead-acid golf-cart modules (Eq 48-58). */
+/* Table II, battery: lead-acid golf-cart modules (Eq 48-58), or a lithium-ion
+ * pack of today (docs/design.md §17.3). */
 struct sim_battery {
     const struct sim_battery_kind *kind;   /* its row of the battery kinds */
-    double nominal_v;                /* VNOM, nominal pack voltage, V */
-    double mass_kg;                  /* BM, pack mass, kg */
+    double nominal_v;                /* VNOM, nominal pack voltage, V (li-ion: NaN for
+                                        its default) */
+    double mass_kg;                  /* BM, pack mass, kg (li-ion: NaN for its default) */
+    double energy_kwh;               /* li-ion: usable energy, kWh */
+    double soc_min_pct, soc_max_pct; /* li-ion: the usable window of the cells' charge, % */
+    double r0_ohm_ah;                /* li-ion: a cell's series resistance times its capacity,
+                                        ohm Ah */
+    double r1_ohm_ah;                /* li-ion: its RC pair's resistance likewise, ohm Ah */
+    double rc_tau_s;                 /* li-ion: the RC pair's time constant, s */
+    double discharge_c;              /* li-ion: discharge power limit, usable energies an hour */
+    double charge_c;                 /* li-ion: charge power limit likewise */
+    double specific_energy_wh_kg;    /* li-ion: usable energy per kg of pack, for its mass */
+    double initial_charge_pct;       /* li-ion: the charge a run starts at, % of the window */
+    double charger_eff_pct;          /* the charger's efficiency from the wall to the cells, % */
 };
 
 /* Table II, hybrid: a parallel engine on the motor shaft (Eq 59). */
@@ -364,7 +429,9 @@ struct sim_summary {
     double pack_voltage_v;           /* no-load pack voltage at full charge */
     double pack_capacity_ah;         /* at a steady 80 A per module-equivalent (Eq 50, 53) */
     double pack_energy_kwh;          /* capacity times nominal voltage */
-    double modules;                  /* six-volt, 29 kg module equivalents */
+    double modules;                  /* six-volt, 29 kg module equivalents; li-ion: cells in
+                                        series */
+    double battery_mass_kg;          /* the pack's mass (li-ion: its default if not given) */
     double pack_resistance_ohm;      /* top step (or chopper) source resistance at T (Eq 54-58) */
 };
 
@@ -450,6 +517,8 @@ struct sim_record {
     double motor_kw;                 /* motor shaft output */
     double engine_kw;                /* hybrid engine output at the motor shaft */
     double regen_kw;                 /* power reaching the motor while decelerating */
+    double regen_pack_kw;            /* what regeneration put into the pack, kW (§17.5 of
+                                        docs/design.md) */
     int gear;                        /* 1-based; 0 with a CVT */
     double motor_rpm;
     double engine_rpm;               /* 0 when the engine is not engaged */
@@ -493,6 +562,13 @@ struct sim_totals {
     double motor_input_kwh;          /* motor electrical input */
     double engine_kwh;
     double regen_kwh;                /* regeneration energy available */
+    double regen_pack_kwh;           /* regeneration energy into the pack (§17.5 of
+                                        docs/design.md) */
+    double aux_kwh;                  /* the auxiliaries' energy from the pack (§17.6) */
+    double wall_kwh;                 /* the energy from the wall to put back what the cells
+                                        gave, through the charger (§17.6) */
+    bool reports_wall;               /* the run says it (a pack of today: the report's keeps
+                                        its cost basis of docs/design.md §8 alone) */
     double battery_kwh;              /* pack terminal output, integral of V_B I_B */
     double battery_chemical_kwh;     /* no-load voltage times current: what the cells gave */
     double battery_loss_kwh;         /* I^2 R in the pack and its switching network */
@@ -552,6 +628,30 @@ double sim_test_mass_kg(const struct sim *s);
  * run drives them, at rest once its passes are done (before the start, the
  * start's). */
 double sim_schedule_at(const struct sim *s, double t_s);
+
+/* ---- The window sticker (docs/design.md §17.8). ---- */
+
+#define SIM_LABEL_KWH_PER_GALLON 33.705   /* the EPA's gallon of petrol in electricity */
+#define SIM_LABEL_ADJUSTMENT 0.7          /* the label's: the unadjusted figures over 0.7 */
+#define SIM_LABEL_CITY_SHARE 0.55         /* combined: 55 % city, 45 % highway */
+#define SIM_LABEL_START_CHARGE_PCT 50.0   /* the cycles' runs start mid-window */
+#define SIM_LABEL_STEP_S 0.05             /* the 0-60 mph run's increment */
+
+struct sim_label {
+    double udds_unadjusted_mpge;     /* the UDDS from the wall, MPGe */
+    double hwfet_unadjusted_mpge;    /* the HWFET likewise */
+    double city_kwh_per_100mi;       /* the UDDS from the wall over 0.7, kWh/100 mi */
+    double highway_kwh_per_100mi;    /* the HWFET likewise */
+    double combined_mpge;            /* 55 % city, 45 % highway, of the consumption */
+    double range_mi;                 /* the usable energy over the pack's combined use */
+    double accel_0_60_mph_s;         /* from rest at full pedal; NaN if it never gets there */
+};
+
+/* The label of a valid configuration cfg: its UDDS and HWFET run
+ * backward-facing from the middle of a lithium-ion pack's window (a
+ * lead-acid pack's from full), and a full-pedal run from rest.  SIM_OK,
+ * SIM_ENOMEM, or a run's failure (SIM_ENUMERIC). */
+enum sim_status sim_label(const struct sim_config *cfg, struct sim_label *out);
 
 /* ---- The design option (docs/design.md §8). ---- */
 
