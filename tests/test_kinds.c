@@ -153,6 +153,8 @@ static void stage_table(void **state)
         if (k->card_code >= 0)
             assert_ptr_equal(sim_stage_kind_card(k->card_code), k);
         assert_true(k->summary && k->report && k->brief && k->gauge && k->dwell_s >= 0.0);
+        /* A continuous stage's pedal has notches, at most the dashboard's 20. */
+        assert_true(k->pedal_notches >= 0 && k->pedal_notches <= 20);
         assert_true(o->steps && o->pack_ohm && o->pack_ohm_now && o->max_motor_v && o->backward
                     && o->forward && o->at_most && o->command_within && o->hold_stands
                     && o->listing_pack_a && o->losses_w);
@@ -160,6 +162,9 @@ static void stage_table(void **state)
         for (int j = 0; j < i; j++)
             assert_int_not_equal(sim_stage_kind_at((size_t)j)->ops->keys, o->keys);
     }
+    /* The chopper's pedal in 5 % of its voltage, the inverter's in 10 % of the torque. */
+    assert_int_equal(stage_chopper_kind.pedal_notches, 20);
+    assert_int_equal(sim_stage_kind_find("inverter")->pedal_notches, 10);
     /* The card deck's CTYP: 1 step, 2 chopper. */
     assert_ptr_equal(sim_stage_kind_card(1), &stage_step_kind);
     assert_ptr_equal(sim_stage_kind_card(2), &stage_chopper_kind);

@@ -132,11 +132,27 @@ static void chopper_pedal(void **state)
     struct sim_state st;
 
     (void)state;
-    assert_int_equal(session_pedal_notches(&f->s), PEDAL_CHOPPER_NOTCHES);
+    assert_int_equal(session_pedal_notches(&f->s), 20);
+    assert_true(session_pedal_notches(&f->s) <= PEDAL_MOST_NOTCHES);
     session_pedal_move(&f->s, 10);
     sim_get_state(f->s.sim, &st);
     session_step(&f->s);
     ENSURE_NEAR(f->s.cmd.motor_v, 0.5 * st.motor_v_max, 1e-9);
+    close_drive(f);
+}
+
+/* An inverter's accelerator has 10 notches, each 10 % of the motor's torque. */
+static void inverter_pedal(void **state)
+{
+    struct fixture *f = open_drive("tesla-model3-rwd-2022.deck");
+    struct sim_state st;
+
+    (void)state;
+    assert_int_equal(session_pedal_notches(&f->s), 10);
+    session_pedal_move(&f->s, 3);
+    sim_get_state(f->s.sim, &st);
+    session_step(&f->s);
+    ENSURE_NEAR(f->s.cmd.motor_v, 0.3 * st.motor_v_max, 1e-9);
     close_drive(f);
 }
 
@@ -357,6 +373,7 @@ int main(void)
         cmocka_unit_test(pedal_is_the_step),
         cmocka_unit_test(pedal_axis),
         cmocka_unit_test(chopper_pedal),
+        cmocka_unit_test(inverter_pedal),
         cmocka_unit_test(hand_over_and_back),
         cmocka_unit_test(controllers_drive_the_fuds),
         cmocka_unit_test(restart_keeps_driver),

@@ -413,7 +413,7 @@ static int read_event(struct reader *rd, struct recording *r, struct session_eve
         return 0;
     }
     if (strcmp(kind, "pedal") == 0 && sscanf(rd->buf + n, "%d", &a) == 1
-        && a >= -PEDAL_BRAKE_NOTCHES && a <= SIM_MAX_STEPS + PEDAL_CHOPPER_NOTCHES) {
+        && a >= -PEDAL_BRAKE_NOTCHES && a <= SIM_MAX_STEPS + PEDAL_MOST_NOTCHES) {
         e->kind = EVENT_PEDAL;
         e->a = a;
         return 0;

@@ -243,9 +243,7 @@ void session_play(struct session *s, const struct session_event *events, size_t 
 
 int session_pedal_notches(const struct session *s)
 {
-    int steps = sim_stage_steps(sim_get_config(s->sim));
-
-    return steps > 0 ? steps : PEDAL_CHOPPER_NOTCHES;
+    return sim_stage_pedal_notches(sim_get_config(s->sim));
 }
 
 /* Your command: the pedal's notch as the stage in use realises it. */
@@ -260,7 +258,7 @@ static void pedal_command(const struct session *s, struct sim_command *cmd)
         struct sim_state st;
 
         sim_get_state(s->sim, &st);
-        cmd->motor_v = (double)notch / PEDAL_CHOPPER_NOTCHES * st.motor_v_max;
+        cmd->motor_v = (double)notch / session_pedal_notches(s) * st.motor_v_max;
     }
     cmd->brake = s->pedal < 0 ? (double)-s->pedal / PEDAL_BRAKE_NOTCHES : 0.0;
     cmd->clutch = s->clutch;
@@ -381,7 +379,7 @@ static int notch_for(const struct session *s, double fraction)
     int best = 0;
 
     if (sim_stage_steps(c) == 0)
-        return (int)lround(fraction * PEDAL_CHOPPER_NOTCHES);
+        return (int)lround(fraction * session_pedal_notches(s));
     for (int k = 1; k <= sim_stage_steps(c); k++) {
         double fb = best > 0 ? c->ctl.fractions[best - 1] : 0.0;
 

@@ -16,7 +16,8 @@
 /* The pedal is one axis of notches: above zero the accelerator, below it the
  * brake.  It stays where it is left, since a terminal reports no releases. */
 #define PEDAL_BRAKE_NOTCHES 4        /* 25, 50, 75, 100 % brake */
-#define PEDAL_CHOPPER_NOTCHES 20     /* a chopper's accelerator in 5 % notches */
+#define PEDAL_MOST_NOTCHES 20     /* the most notches a continuous stage's accelerator has
+                                        (a chopper's, 5 % each; sim_stage_pedal_notches) */
 
 /* What the driver did, logged at the increment before which it took effect:
  * all a recording needs to play the drive back exactly. */
@@ -172,7 +173,7 @@ bool session_pedal_move(struct session *s, int notches);
 bool session_pedal_set(struct session *s, double fraction);
 bool session_brake(struct session *s, bool full);
 
-/* The accelerator's notches on the stage in use (its steps, or 20). */
+/* The accelerator's notches on the stage in use (its steps, or its kind's). */
 int session_pedal_notches(const struct session *s);
 
 /* A digit key: on a stage of up to nine steps, step `digit` (0 off; past

@@ -109,6 +109,10 @@ struct sim_stage_kind {
     double dwell_s;                  /* how long it holds a state before it switches again
                                         (a step stage's contactors), s; 0 for none */
     bool regenerates;                /* it brakes with the motor (the dashboard's REGEN) */
+    int pedal_notches;               /* a continuous stage's accelerator in the dashboard:
+                                        its notches to the most (a chopper's 20, 5 % of its
+                                        voltage; an inverter's 10, 10 % of the motor's
+                                        torque); 0 for a stage of steps, which are its notches */
     /* What `check` says of cfg's stage, with the pack at rest at pack_v V. */
     void (*summary)(const struct sim_config *cfg, double pack_v, char *out, size_t n);
     /* The report's lines of it (each ending in a newline). */
@@ -178,6 +182,10 @@ int sim_transmission_gears(const struct sim_config *cfg);
  * off (a step stage's steps), or 0 for a stage whose voltage is continuous
  * (a chopper: a driver asks it for a voltage). */
 int sim_stage_steps(const struct sim_config *cfg);
+
+/* The accelerator's notches on cfg's power stage, off not counted: its
+ * steps, or a continuous stage's kind's pedal_notches. */
+int sim_stage_pedal_notches(const struct sim_config *cfg);
 
 /* How the road load is taken (docs/design.md §1): the report's rolling and
  * air terms (Eq 1-5) from the car's build, or a chassis dynamometer's

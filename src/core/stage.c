@@ -12,6 +12,13 @@ int sim_stage_steps(const struct sim_config *cfg)
     return cfg->ctl.kind->ops->steps(&cfg->ctl);
 }
 
+int sim_stage_pedal_notches(const struct sim_config *cfg)
+{
+    int steps = sim_stage_steps(cfg);
+
+    return steps > 0 ? steps : cfg->ctl.kind->pedal_notches;
+}
+
 /* A step's source resistance when the deck gives none for it: the pack in
  * 1/f parallel strings of f of its cells each, R f^2 for pack resistance R
  * (the reference's 0.036, 0.009 and 0.001 ohm at 1, 1/2 and 1/6). */

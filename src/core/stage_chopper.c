@@ -174,6 +174,7 @@ const struct sim_stage_kind stage_chopper_kind = {
     .description = "a chopper, the motor's voltage continuous up to the pack's (Eq 44-47)",
     .card_code = 2,
     .dwell_s = 0.0,
+    .pedal_notches = 20,
     .summary = chopper_summary,
     .report = chopper_report,
     .brief = chopper_brief,

@@ -290,6 +290,7 @@ const struct sim_stage_kind stage_inverter_kind = {
                    "regenerating under braking",
     .card_code = -1,
     .dwell_s = 0.0,
+    .pedal_notches = 10,
     .regenerates = true,
     .summary = inverter_summary,
     .report = inverter_report,

@@ -207,6 +207,7 @@ const struct sim_stage_kind stage_step_kind = {
     .card_code = 1,
     /* Relays are not switched 8 times a second: a state is held this long. */
     .dwell_s = 0.5,
+    .pedal_notches = 0,
     .summary = step_summary,
     .report = step_report,
     .brief = step_brief,
