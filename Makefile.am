@@ -50,7 +50,7 @@ src_core_libevsim_a_SOURCES = \
 	src/core/driver_exec.c \
 	src/core/quality.c \
 	src/core/disturb.c \
-	src/core/summary.c src/core/label.c \
+	src/core/summary.c src/core/label.c src/core/hold.c \
 	src/core/card.c \
 	src/core/builtin.c src/core/builtin.h
 nodist_src_core_libevsim_a_SOURCES = src/core/builtin_data.c

@@ -70,6 +70,27 @@ void driver_ask_pedal(const struct sim_state *st, double accel, double brake,
 #define TOP_SPEED_WINDOW_S 20.0
 #define TOP_SPEED_SETTLED_KMH 0.05
 
+/* The top speed so far, and where it was a window ago. */
+struct top_watch {
+    double best, mark_t, mark_kmh;
+};
+
+/* Enough once the speed has gained less than TOP_SPEED_SETTLED_KMH over a
+ * TOP_SPEED_WINDOW_S. */
+static bool top_settled(void *ctx, const struct sim_record *r)
+{
+    struct top_watch *w = ctx;
+
+    w->best = r->speed_kmh > w->best ? r->speed_kmh : w->best;
+    if (r->t_s - w->mark_t < TOP_SPEED_WINDOW_S)
+        return false;
+    if (r->speed_kmh - w->mark_kmh < TOP_SPEED_SETTLED_KMH)
+        return true;
+    w->mark_t = r->t_s;
+    w->mark_kmh = r->speed_kmh;
+    return false;
+}
+
 /* The most the car of cfg holds on the level: driven as a controller drives
  * it, at full power with the hybrid engine engaged as the drive engages it
  * (so a hybrid's top speed has the engine's help, an electric car's has
@@ -83,8 +104,7 @@ static enum sim_status top_speed(const struct sim_config *cfg, double motor_v_ma
     struct sim_config level = *cfg;
     struct sim_schedule *sched = NULL;
     struct sim *s = NULL;
-    struct sim_record r;
-    double best = 0.0, mark_t = 0.0, mark_kmh = 0.0;
+    struct top_watch w = { 0.0, 0.0, 0.0 };
     enum sim_status st;
 
     memset(&level.env, 0, sizeof level.env);
@@ -93,19 +113,11 @@ static enum sim_status top_speed(const struct sim_config *cfg, double motor_v_ma
     st = sim_schedule_from_points(t, v, 2, "top speed", &sched);
     if (st == SIM_OK)
         st = sim_create(&level, sched, &s);
-    while (st == SIM_OK && !sim_finished(s)) {
-        st = sim_step(s, 1.0 / SIM_SAMPLE_HZ, &full, &r);
-        best = r.speed_kmh > best ? r.speed_kmh : best;
-        if (r.t_s - mark_t < TOP_SPEED_WINDOW_S)
-            continue;
-        if (r.speed_kmh - mark_kmh < TOP_SPEED_SETTLED_KMH)
-            break;
-        mark_t = r.t_s;
-        mark_kmh = r.speed_kmh;
-    }
+    if (st == SIM_OK)
+        st = sim_hold(s, &full, 1.0 / SIM_SAMPLE_HZ, top_settled, &w);
     sim_free(s);
     sim_schedule_free(sched);
-    *out = best;
+    *out = w.best;
     return st;
 }
 

@@ -38,21 +38,37 @@ static enum sim_status cycle_totals(const struct sim_config *cfg, enum sim_cycle
     return st;
 }
 
+/* The time at which a full-pedal run passes 60 mph, between the increments
+ * that straddle it (NaN until it has). */
+struct accel_watch {
+    double t0, v0, seconds;
+};
+
+static bool past_60_mph(void *ctx, const struct sim_record *r)
+{
+    struct accel_watch *w = ctx;
+
+    if (r->speed_kmh >= LABEL_60_MPH_KMH) {
+        w->seconds = w->t0 + (r->t_s - w->t0) * (LABEL_60_MPH_KMH - w->v0) / (r->speed_kmh - w->v0);
+        return true;
+    }
+    w->t0 = r->t_s;
+    w->v0 = r->speed_kmh;
+    return false;
+}
+
 /* From rest at full pedal on the level (a cruise far above 60 mph gives the
- * run its length): the time at which the speed passes 60 mph, between the
- * increments that straddle it. */
+ * run its length): the time at which the speed passes 60 mph. */
 static enum sim_status accel_0_60(const struct sim_config *cfg, double *seconds)
 {
     struct sim_config c = *cfg;
     struct sim_diags d = { .file = "label" };
     struct sim_schedule *sched = NULL;
     struct sim *s = NULL;
-    struct sim_command full = { 0, HUGE_VAL, 0.0, -1 };
-    struct sim_record r;
-    double t0 = 0.0, v0 = 0.0;
+    const struct sim_command full = { 0, HUGE_VAL, 0.0, -1 };
+    struct accel_watch w = { 0.0, 0.0, (double)NAN };
     enum sim_status st;
 
-    *seconds = (double)NAN;
     c.schedule.cycle = SIM_CYCLE_CRUISE;
     c.schedule.cruise_kmh = 2.0 * LABEL_60_MPH_KMH;
     c.schedule.cruise_s = LABEL_ACCEL_MAX_S;
@@ -62,23 +78,14 @@ static enum sim_status accel_0_60(const struct sim_config *cfg, double *seconds)
     st = sim_schedule_make(&c.schedule, c.program.compat, &sched, &d);
     if (st == SIM_OK)
         st = sim_create(&c, sched, &s);
-    while (st == SIM_OK && !sim_finished(s)) {
-        st = sim_step(s, SIM_LABEL_STEP_S, &full, &r);
-        if (st != SIM_OK)
-            break;
-        if (r.speed_kmh >= LABEL_60_MPH_KMH) {
-            *seconds = t0 + (r.t_s - t0) * (LABEL_60_MPH_KMH - v0) / (r.speed_kmh - v0);
-            break;
-        }
-        t0 = r.t_s;
-        v0 = r.speed_kmh;
-    }
+    if (st == SIM_OK)
+        st = sim_hold(s, &full, SIM_LABEL_STEP_S, past_60_mph, &w);
     sim_free(s);
     sim_schedule_free(sched);
+    *seconds = w.seconds;
     return st;
 }
 
-/* kWh per 100 miles of energy kwh over distance km. */
 static double per_100mi(double kwh, double km)
 {
     return kwh / (km * 1000.0 / LABEL_METRES_PER_MILE) * 100.0;

@@ -868,6 +868,14 @@ typedef void (*sim_record_fn)(void *ctx, const struct sim_record *r);
 enum sim_status sim_drive(struct sim *s, struct sim_driver *d, double dt, sim_record_fn each,
                           void *ctx);
 
+/* Hold s at one command cmd, increments of dt, until the run ends or
+ * enough(ctx, record) says it has seen what it wanted (a full-pedal run's
+ * top speed, its 0-60 mph).  SIM_OK, or an increment's failure (sim_cause
+ * says what); enough is never shown a record of a failed increment. */
+typedef bool (*sim_enough_fn)(void *ctx, const struct sim_record *r);
+enum sim_status sim_hold(struct sim *s, const struct sim_command *cmd, double dt,
+                         sim_enough_fn enough, void *ctx);
+
 /* Its name for showing, as sim_driver_describe gives it; why it failed. */
 const char *sim_driver_name(const struct sim_driver *d);
 const struct sim_driver_fault *sim_driver_fault(const struct sim_driver *d);
