@@ -331,3 +331,24 @@ void report_json_summary(FILE *f, const struct sim_config *c, const struct sim_t
     }
     json_end_object(&j);
 }
+
+int report_figure_index(const char *key, const struct report_figure *fig, int n)
+{
+    for (int i = 0; i < n; i++) {
+        if (fig[i].word == NULL && strcmp(fig[i].key, key) == 0)
+            return i;
+    }
+    return -1;
+}
+
+void report_figure_names(const struct report_figure *fig, int n, char *buf, size_t size)
+{
+    size_t used = 0;
+
+    buf[0] = '\0';
+    for (int i = 0; i < n && used < size; i++) {
+        if (fig[i].word == NULL)
+            used += (size_t)snprintf(buf + used, size - used, "%s%s", used == 0 ? "" : ", ",
+                                     fig[i].key);
+    }
+}

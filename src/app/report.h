@@ -50,6 +50,13 @@ int report_summary_figures(const struct sim_config *final_cfg, const struct sim_
  * ("j2951.er") in an object of their own. */
 void report_json_figures(struct json *j, const struct report_figure *fig, int n);
 
+/* The index of the numeric figure (not a word) called key among fig[0..n), or -1. */
+int report_figure_index(const char *key, const struct report_figure *fig, int n);
+
+/* The numeric figures' names, ", " between them, into buf (for a message
+ * that lists what may be asked for). */
+void report_figure_names(const struct report_figure *fig, int n, char *buf, size_t size);
+
 /* How a summary's numbers are printed, in JSON and a sweep's CSV. */
 #define REPORT_NUMBER_FORMAT JSON_NUMBER_FORMAT
 

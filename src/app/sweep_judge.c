@@ -20,36 +20,12 @@ void judge_free(struct sweep_judge *j)
     j->nfront = j->cap = 0;
 }
 
-/* The numeric figures' names, for a message: "a, b, c". */
-static void names_list(const struct report_figure *names, int nfig, char *buf, size_t n)
-{
-    size_t used = 0;
-
-    buf[0] = '\0';
-    for (int i = 0; i < nfig && used < n; i++) {
-        if (names[i].word != NULL)
-            continue;
-        used += (size_t)snprintf(buf + used, n - used, "%s%s", used == 0 ? "" : ", ",
-                                 names[i].key);
-    }
-}
-
-/* The index of the numeric figure called key, or -1. */
-static int figure_of(const char *key, const struct report_figure *names, int nfig)
-{
-    for (int i = 0; i < nfig; i++) {
-        if (names[i].word == NULL && strcmp(names[i].key, key) == 0)
-            return i;
-    }
-    return -1;
-}
-
 static int unknown_figure(const char *opt, const char *text, const char *key,
                           const struct report_figure *names, int nfig, struct fail *why)
 {
     char list[2048];
 
-    names_list(names, nfig, list, sizeof list);
+    report_figure_names(names, nfig, list, sizeof list);
     return fail_add(why, EXIT_BAD_INPUT, "", "--%s %s: no figure '%s'; expected one of: %s", opt,
                     text, key, list);
 }
@@ -90,7 +66,7 @@ int judge_require(struct sweep_judge *j, const char *text, const struct report_f
     if (end == rest || *end != '\0' || !isfinite(r->value))
         return fail_add(why, EXIT_BAD_INPUT, "", "--require %s: expected a number after '%.*s'",
                         text, (int)(rest - text - (long)klen), text + klen);
-    r->fig = figure_of(r->key, names, nfig);
+    r->fig = report_figure_index(r->key, names, nfig);
     if (r->fig < 0)
         return unknown_figure("require", text, r->key, names, nfig, why);
     j->nreq++;
@@ -121,7 +97,7 @@ int judge_pareto(struct sweep_judge *j, const char *text, const struct report_fi
         memcpy(o->key, part[i] + (small ? 1 : 0), n);
         o->key[n] = '\0';
         o->sign = small ? -1 : 1;
-        o->fig = figure_of(o->key, names, nfig);
+        o->fig = report_figure_index(o->key, names, nfig);
         if (o->fig < 0)
             return unknown_figure("pareto", text, o->key, names, nfig, why);
     }

@@ -508,15 +508,6 @@ static void print_maps(const struct sweep *sw, const struct emit *e, const char 
     free(y);
 }
 
-/* A figure --plot can draw: a number of the summary. */
-static int plot_index(const char *key, const struct report_figure *fig, int nfig)
-{
-    for (int i = 0; i < nfig; i++) {
-        if (fig[i].word == NULL && strcmp(fig[i].key, key) == 0)
-            return i;
-    }
-    return -1;
-}
 
 /* The history's one row for the sweep: what it ran over, in its shares. */
 static void keep(const struct run_setup *setup, const struct sweep *sw, const struct sweep_own *own)
@@ -777,15 +768,12 @@ static int sweep_print(struct sweep *sw, const struct sweep_own *own, struct run
     if (own->plot != NULL) {
         long long maps = sw->total / (sw->axes[0].n * sw->axes[1].n);
 
-        e.plot = plot_index(own->plot, names, nfig);
+        /* A figure --plot can draw: a number of the summary. */
+        e.plot = report_figure_index(own->plot, names, nfig);
         if (e.plot < 0) {
-            char keys[1200] = "";
+            char keys[1200];
 
-            for (int i = 0, used = 0; i < nfig; i++) {
-                if (names[i].word == NULL)
-                    used += snprintf(keys + used, sizeof keys - (size_t)used, "%s%s",
-                                     used > 0 ? ", " : "", names[i].key);
-            }
+            report_figure_names(names, nfig, keys, sizeof keys);
             say_error("--plot %s: expected a figure of the summary: %s", own->plot, keys);
             return EXIT_BAD_INPUT;
         }
