@@ -237,28 +237,41 @@ static void time_ticks(FILE *f, const struct time_axis *ta, double bottom)
     svg_text(f, NULL, PLOT_X + PLOT_W / 2.0, bottom + 36.0, SVG_MIDDLE, 0.0, "time, s");
 }
 
-/* The band's limits at each sample: the tolerance band over the schedule. */
+/* Where the band's limits go, sample by sample. */
+struct band_out {
+    double *lower, *upper;
+};
+
+static void take_band(void *ctx, size_t i, double lo, double hi)
+{
+    struct band_out *b = ctx;
+
+    b->lower[i] = lo;
+    b->upper[i] = hi;
+}
+
+/* The band's limits at each sample: the tolerance band over the schedule
+ * (docs/design.md §14), in one pass over the drive. */
 static int band_limits(const struct drive_figure *fig, double **lower, double **upper)
 {
     double *t = malloc(fig->n * sizeof *t), *sched = malloc(fig->n * sizeof *sched);
+    struct band_out b = { malloc(fig->n * sizeof *b.lower), malloc(fig->n * sizeof *b.upper) };
+    bool done = t != NULL && sched != NULL && b.lower != NULL && b.upper != NULL;
 
-    *lower = malloc(fig->n * sizeof **lower);
-    *upper = malloc(fig->n * sizeof **upper);
-    if (t == NULL || sched == NULL || *lower == NULL || *upper == NULL) {
-        free(t);
-        free(sched);
-        free(*lower);
-        free(*upper);
-        return -1;
-    }
-    for (size_t i = 0; i < fig->n; i++) {
+    for (size_t i = 0; done && i < fig->n; i++) {
         t[i] = fig->s[i].t;
         sched[i] = fig->s[i].sched;
     }
-    for (size_t i = 0; i < fig->n; i++)
-        sim_tolerance_band(t, sched, fig->n, i, &(*lower)[i], &(*upper)[i]);
+    done = done && sim_tolerance_bands(t, sched, fig->n, take_band, &b);
     free(t);
     free(sched);
+    if (!done) {
+        free(b.lower);
+        free(b.upper);
+        return -1;
+    }
+    *lower = b.lower;
+    *upper = b.upper;
     return 0;
 }
 

@@ -87,8 +87,8 @@ static void extreme_drop_before(struct extreme *q, const double *t, size_t i)
  * outside the highest and lowest target within 1 s.  The cost grows with
  * the samples, not with the samples times those a window holds (2,000 at a
  * 1 ms step).  False if memory is short. */
-static bool each_band(const double *t, const double *target, size_t n,
-                      void (*each)(void *ctx, size_t i, double lo, double hi), void *ctx)
+bool sim_tolerance_bands(const double *t, const double *target, size_t n,
+                         void (*each)(void *ctx, size_t i, double lo, double hi), void *ctx)
 {
     size_t cap = widest_window(t, n) + 1, ahead = 0;
     struct extreme hi = { malloc(cap * sizeof(size_t)), cap, 0, 0, +1 };
@@ -173,7 +173,7 @@ void sim_tolerance(const double *t, const double *driven_kmh, const double *targ
 {
     struct judge j = { t, driven_kmh, full, 0.0, 0.0, 0.0, 0, 0.0 };
 
-    if (n > 0 && !each_band(t, target_kmh, n, judge_sample, &j))
+    if (n > 0 && !sim_tolerance_bands(t, target_kmh, n, judge_sample, &j))
         each_band_slowly(t, target_kmh, n, &j);
     judge_back_in(&j);
     *violations = j.violations;

@@ -425,6 +425,10 @@ void sim_diag_text(const struct sim_diags *diags, int i, char *buf, size_t size)
  * make b of a; 99 for a word of more than 46. */
 int sim_word_distance(const char *a, const char *b);
 
+/* Is a word `distance` edits from name near enough to suggest ("did you
+ * mean"): within about a third of name's length. */
+bool sim_word_near(const char *name, int distance);
+
 /* What `evsim check` prints about a vehicle: the derived quantities of Eq 18,
  * 42-43 and 48-57 at the start of a run. */
 struct sim_summary {
@@ -923,6 +927,12 @@ enum sim_status sim_j2951(const double *t, const double *driven_kmh, const doubl
 void sim_tolerance(const double *t, const double *driven_kmh, const double *target_kmh,
                    const unsigned char *full, size_t n, int *violations, double *violation_s,
                    double *excused_s, double *excused_kmh);
+
+/* The band at every sample of a trace in turn, its lower and upper limits
+ * (km/h) to each(ctx, i, lo, hi), in time that grows with n alone.  False
+ * if memory is short (then sim_tolerance_band, a sample at a time). */
+bool sim_tolerance_bands(const double *t, const double *target_kmh, size_t n,
+                         void (*each)(void *ctx, size_t i, double lo, double hi), void *ctx);
 
 /* The band at sample i of a trace: the lower and upper limits, km/h. */
 void sim_tolerance_band(const double *t, const double *target_kmh, size_t n, size_t i,
