@@ -74,14 +74,14 @@ static const struct cmd_entry *nearest_command(const char *name)
             best = cmd_table[i];
         }
     }
-    return best_d * 3 <= (int)strlen(name) + 2 ? best : NULL;
+    return sim_word_near(name, best_d) ? best : NULL;
 }
 
 /* evsim help [COMMAND]: the commands, or one command's options. */
 static int help(int argc, char **argv)
 {
     static char flag[] = "--help";
-    const struct cmd_entry *c;
+    const struct cmd_entry *c, *near;
     char *args[] = { NULL, flag, NULL };
 
     if (argc < 3) {
@@ -89,9 +89,9 @@ static int help(int argc, char **argv)
         return 0;
     }
     c = find_command(argv[2]);
-    if (c == NULL && nearest_command(argv[2]) != NULL) {
-        say_error("help: no command '%s'; did you mean '%s'?", argv[2],
-                  nearest_command(argv[2])->name);
+    near = c == NULL ? nearest_command(argv[2]) : NULL;
+    if (near != NULL) {
+        say_error("help: no command '%s'; did you mean '%s'?", argv[2], near->name);
         return EXIT_BAD_INPUT;
     }
     if (c == NULL) {

@@ -69,6 +69,11 @@ static void strip_comment(char *s)
     trim(s);
 }
 
+bool sim_word_near(const char *name, int distance)
+{
+    return distance * 3 <= (int)strlen(name) + 2;
+}
+
 int sim_word_distance(const char *a, const char *b)
 {
     int prev[48], cur[48];
@@ -115,7 +120,7 @@ static const char *nearest_key(const char *section, const char *name)
             best = deck_keys[i].name;
         }
     }
-    return best != NULL && best_d * 3 <= (int)strlen(name) + 2 ? best : NULL;
+    return best != NULL && sim_word_near(name, best_d) ? best : NULL;
 }
 
 static const char *nearest_section(const char *name)
@@ -131,7 +136,7 @@ static const char *nearest_section(const char *name)
             best = deck_sections[i].name;
         }
     }
-    return best_d * 3 <= (int)strlen(name) + 2 ? best : NULL;
+    return sim_word_near(name, best_d) ? best : NULL;
 }
 
 /* A section header seen by the reader. */
