@@ -44,7 +44,7 @@ src_core_libevsim_a_SOURCES = \
 	src/core/lqr.c src/core/lqr.h \
 	src/core/regulator.c \
 	src/core/stage.c src/core/stage.h src/core/stage_kinds.c src/core/stage_step.c \
-	src/core/stage_chopper.c src/core/stage_inverter.c src/core/kind_table.h \
+	src/core/stage_chopper.c src/core/stage_continuous.c src/core/stage_inverter.c src/core/kind_table.h \
 	src/core/driver.c src/core/driver.h src/core/driver_classes.c src/core/driver_view.c \
 	src/core/driver_operator.c src/core/driver_micro.c src/core/driver_lqr.c src/core/driver_lua.c \
 	src/core/driver_exec.c \

@@ -58,6 +58,17 @@ struct sim_stage_ops {
                      double *pack_w, double *stage_w);
 };
 
+/* The operations a continuous stage (a chopper, an inverter: a voltage or a
+ * torque asked, not a state picked) shares: no steps; at its most when a
+ * limit holds; a command taken as asked (the stage holds it to its most);
+ * no state held, so a hold always stands. */
+int stage_continuous_steps(const struct sim_controller *c);
+bool stage_continuous_at_most(const struct model *m, const struct ctl_point *pt);
+bool stage_continuous_command_within(const struct pt_increment *inc,
+                                     const struct sim_command *asked, struct sim_command *out);
+bool stage_continuous_hold_stands(const struct pt_increment *inc, const struct pt_trial *t,
+                                  bool came_down);
+
 /* Table IV's stages are these two kinds. */
 extern const struct sim_stage_kind stage_step_kind, stage_chopper_kind;
 

@@ -8,12 +8,6 @@
 
 #include "stage.h"
 
-static int chopper_steps(const struct sim_controller *c)
-{
-    (void)c;
-    return 0;
-}
-
 static double chopper_pack_ohm(const struct sim_controller *c)
 {
     return c->chopper_resistance_ohm;
@@ -66,32 +60,6 @@ static bool chopper_forward(struct pt_increment *inc, struct pt_trial *t)
         return false;
     ctl_chopper_at_voltage(&m->motor, t->rpm, inc->vb0, m->chopper_r_ohm, inc->cmd->motor_v,
                            &t->ctl);
-    return true;
-}
-
-/* At full conduction one of its limits holds. */
-static bool chopper_at_most(const struct model *m, const struct ctl_point *pt)
-{
-    (void)m;
-    return pt->voltage_limited || pt->current_limited;
-}
-
-/* A voltage past the most is held to it by ctl_chopper_at_voltage. */
-static bool chopper_command_within(const struct pt_increment *inc,
-                                   const struct sim_command *asked, struct sim_command *out)
-{
-    (void)inc;
-    *out = *asked;
-    return false;
-}
-
-/* It has no states to hold: the voltage found is its free choice. */
-static bool chopper_hold_stands(const struct pt_increment *inc, const struct pt_trial *t,
-                                bool came_down)
-{
-    (void)inc;
-    (void)t;
-    (void)came_down;
     return true;
 }
 
@@ -154,15 +122,15 @@ static void chopper_regenerate(struct pt_increment *inc, struct pt_trial *t, dou
 
 static const struct sim_stage_ops chopper_ops = {
     .keys = WHEN_CHOPPER,
-    .steps = chopper_steps,
+    .steps = stage_continuous_steps,
     .pack_ohm = chopper_pack_ohm,
     .pack_ohm_now = chopper_pack_ohm_now,
     .max_motor_v = chopper_max_motor_v,
     .backward = chopper_backward,
     .forward = chopper_forward,
-    .at_most = chopper_at_most,
-    .command_within = chopper_command_within,
-    .hold_stands = chopper_hold_stands,
+    .at_most = stage_continuous_at_most,
+    .command_within = stage_continuous_command_within,
+    .hold_stands = stage_continuous_hold_stands,
     .listing_pack_a = chopper_listing_pack_a,
     .regenerate = chopper_regenerate,
     .losses_w = chopper_losses_w,

@@ -22,12 +22,6 @@
  * the torque asked. */
 #define INVERTER_LIMIT_ROUNDS 40
 
-static int inverter_steps(const struct sim_controller *c)
-{
-    (void)c;
-    return 0;
-}
-
 /* The deck gives no source resistance: the pack's own is its kind's. */
 static double inverter_pack_ohm(const struct sim_controller *c)
 {
@@ -61,15 +55,15 @@ static double inverter_loss_w(const struct model *m, double omega, double torque
     return m->cfg.ctl.inverter_loss_pct / 100.0 * m->pmax_w * per_unit;
 }
 
-/* The motor's electrical power at shaft torque torque_nm at omega (negative
- * generating): its T omega and its own loss. */
+/* docs/design.md §17.4: the motor's electrical power at shaft torque
+ * torque_nm at omega (negative generating): its T omega and its own loss. */
 static double ac_power_w(const struct model *m, double rpm, double omega, double torque_nm)
 {
     return torque_nm * omega + m->motor.pm->loss_w(&m->motor, rpm, torque_nm);
 }
 
-/* The pack's terminal power for it: the motor's and the inverter's losses
- * taken from it one way, added to it the other. */
+/* docs/design.md §17.4: the pack's terminal power for it, the motor's and
+ * the inverter's losses taken from it one way, added to it the other. */
 static double dc_power_w(const struct model *m, double rpm, double omega, double torque_nm)
 {
     return ac_power_w(m, rpm, omega, torque_nm) + inverter_loss_w(m, omega, torque_nm);
@@ -95,12 +89,14 @@ static double torque_for_power(const struct model *m, double rpm, double omega, 
     return lo;
 }
 
-/* The motor point at torque torque_nm (>= 0), held to the envelope and to
- * the pack's discharge limit and the most its circuit can give; into t. */
+/* docs/design.md §17.4: the motor point at torque torque_nm (>= 0), held to
+ * the envelope and to the pack's discharge limit and the most its circuit
+ * can give (§17.3: e^2 / 4 R0, of which 99.9 %, so that the pack's closed
+ * form keeps a root short of its vertex); into t. */
 static void drive_at(struct pt_increment *inc, struct pt_trial *t, double torque_nm, bool held)
 {
     const struct model *m = inc->m;
-    double omega = t->rpm / TRANS_RPM_PER_RAD_S, most_nm, most_w, give_w, p;
+    double omega = t->rpm / TRANS_RPM_PER_RAD_S, most_nm, most_w, give_w, take_w, p;
     double r0 = m->pack_r0_ohm, e = inc->vb0 - inc->v1_v;
     bool vertex;
 
@@ -108,7 +104,8 @@ static void drive_at(struct pt_increment *inc, struct pt_trial *t, double torque
     t->ctl.current_limited = held || torque_nm >= most_nm;
     if (torque_nm > most_nm)
         torque_nm = most_nm;
-    m->battery->power_limits(m, inc->df, &give_w, &most_w);
+    m->battery->power_limits(m, inc->df, &give_w, &take_w);
+    (void)take_w;                    /* the charge limit is regeneration's (inverter_regenerate) */
     most_w = r0 > 0.0 ? fmin(give_w, 0.999 * e * e / (4.0 * r0)) : give_w;
     p = dc_power_w(m, t->rpm, omega, torque_nm);
     t->ctl.voltage_limited = p > most_w;
@@ -151,29 +148,6 @@ static bool inverter_forward(struct pt_increment *inc, struct pt_trial *t)
     if (!(share > 0.0))
         return false;
     drive_at(inc, t, fmin(share, 1.0) * m->motor.pm->torque_max_nm(&m->motor, t->rpm), false);
-    return true;
-}
-
-static bool inverter_at_most(const struct model *m, const struct ctl_point *pt)
-{
-    (void)m;
-    return pt->voltage_limited || pt->current_limited;
-}
-
-static bool inverter_command_within(const struct pt_increment *inc,
-                                    const struct sim_command *asked, struct sim_command *out)
-{
-    (void)inc;
-    *out = *asked;
-    return false;
-}
-
-static bool inverter_hold_stands(const struct pt_increment *inc, const struct pt_trial *t,
-                                 bool came_down)
-{
-    (void)inc;
-    (void)t;
-    (void)came_down;
     return true;
 }
 
@@ -269,15 +243,15 @@ static void inverter_gauge(const struct sim_config *cfg, const struct sim_record
 
 static const struct sim_stage_ops inverter_ops = {
     .keys = WHEN_INVERTER,
-    .steps = inverter_steps,
+    .steps = stage_continuous_steps,
     .pack_ohm = inverter_pack_ohm,
     .pack_ohm_now = inverter_pack_ohm_now,
     .max_motor_v = inverter_max_motor_v,
     .backward = inverter_backward,
     .forward = inverter_forward,
-    .at_most = inverter_at_most,
-    .command_within = inverter_command_within,
-    .hold_stands = inverter_hold_stands,
+    .at_most = stage_continuous_at_most,
+    .command_within = stage_continuous_command_within,
+    .hold_stands = stage_continuous_hold_stands,
     .listing_pack_a = inverter_listing_pack_a,
     .regenerate = inverter_regenerate,
     .losses_w = inverter_losses_w,
