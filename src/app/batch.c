@@ -53,8 +53,8 @@ static void put_header(void *ctx, const char *driver, bool played)
     struct run_out *out = ctx;
     char stage[160];
 
-    stage_words(&out->setup->deck.cfg, out->setup->states, stage, sizeof stage);
     if (out->o->report != NULL && driver[0] != '\0' && !out->played_drive) {
+        stage_words(&out->setup->deck.cfg, out->setup->states, stage, sizeof stage);
         if (played && !out->design)
             fprintf(out->o->report, "DRIVEN BY %s ON %s, A CONTROLLER OF YOUR OWN\n\n", driver,
                     stage);
@@ -106,12 +106,17 @@ static int run_reported(struct run_setup *setup, const struct recording *play,
 {
     struct scenario sc;
 
+    int rc;
+
     scenario_of(setup, play, &sc);
     sc.hash = true;
     sc.started = put_header;
     sc.each = put_record;
     sc.ctx = ro;
-    return scenario_run(&sc, res, why);
+    rc = scenario_run(&sc, res, why);
+    if (rc == 0 && ro->figure_short)
+        rc = fail_add(why, 1, "", "out of memory for the drive's figure");
+    return rc;
 }
 
 int batch_evaluate(struct run_setup *setup, struct sim_totals *tot, struct sim_quality *q,
@@ -176,8 +181,6 @@ int batch_design(struct run_setup *setup, const struct batch_output *out, struct
     setup->deck.cfg = final;
     rc = run_reported(setup, NULL, &ro, &res, why);
     scenario_result_free(&res);
-    if (rc == 0 && ro.figure_short)
-        rc = fail_add(why, 1, "", "out of memory for the drive's figure");
     if (rc != 0)
         return rc;
     if (out->report != NULL) {
@@ -217,8 +220,6 @@ int batch_run(struct run_setup *setup, const struct batch_output *out,
     oc->events_failed = res.events_failed;
     res.events = NULL;
     scenario_result_free(&res);
-    if (rc == 0 && ro.figure_short)
-        rc = fail_add(why, 1, "", "out of memory for the drive's figure");
     if (rc != 0)
         return rc;
     recording_result_of(res.increments, &oc->tot, res.trace_hash, &oc->res);

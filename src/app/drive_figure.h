@@ -31,15 +31,16 @@ void drive_figure_title(struct drive_figure *fig, const char *deck, const char *
  * when memory is short. */
 int drive_figure_driver(struct drive_figure *fig, double t_s, const char *who);
 
-/* The figure to f, titled with the deck's name, the schedule's and who
- * drove (each stretch's driver in turn); the numbers of what it drew to
- * *counts (may be NULL), for a caller that checks them.  0, or -1 when
- * memory is short (nothing written). */
+/* What a figure drew, for a caller that checks it. */
 struct drive_figure_counts {
     size_t samples;                  /* records drawn from */
     size_t outside;                  /* stretches outside the band, each marked */
     size_t stretches;                /* stretches of who drove */
 };
+
+/* The figure to f, titled with the deck's name, the schedule's and who
+ * drove (each stretch's driver in turn); the numbers of what it drew to
+ * *counts (may be NULL).  0, or -1 when memory is short (nothing written). */
 int drive_figure_write(const struct drive_figure *fig, FILE *f, struct drive_figure_counts *counts);
 
 #endif

@@ -27,9 +27,6 @@ static int level(double v, double lo, double hi)
     return k < 0 ? 0 : k >= LEVELS ? LEVELS - 1 : k;
 }
 
-/* Step k's cell: its character, on a colour terminal on viridis at the
- * step's middle (xterm's entries, each lighter than the step's before), in
- * black or white, whichever reads on it. */
 /* The character a mark is drawn as, or 0. */
 static char mark_char(unsigned char mark)
 {
@@ -37,28 +34,44 @@ static char mark_char(unsigned char mark)
                                        : (mark & HEATMAP_FAILS) ? '/' : 0;
 }
 
-static void cell(FILE *f, int k, const int *entries, unsigned char mark)
+/* The ten steps' colours on a colour terminal: viridis at each step's
+ * middle (xterm's entries, each lighter than the step's before) and the
+ * text that reads on each, black (30) or white (97); worked out once a map. */
+struct step_colours {
+    int entry[LEVELS];
+    int text[LEVELS];
+};
+
+static void step_colours_make(struct step_colours *c)
 {
-    char c = mark_char(mark) != 0 ? mark_char(mark) : k >= 0 ? ramp[k] : ' ';
     double rgb[3];
 
-    /* A design that fails is hatched, not coloured: it is out of the running. */
-    if (k < 0 || (mark & HEATMAP_FAILS)) {
-        fputc(c, f);
-    } else if (entries != NULL) {
-        colormap_xterm_rgb(entries[k], rgb);
-        fprintf(f, "\033[%d%s;48;5;%dm%c\033[0m", colormap_white_text(rgb) ? 97 : 30,
-                mark != 0 ? ";1" : "", entries[k], c);
-    } else {
-        fputc(c, f);
+    colormap_xterm256_ramp(LEVELS, c->entry);
+    for (int k = 0; k < LEVELS; k++) {
+        colormap_xterm_rgb(c->entry[k], rgb);
+        c->text[k] = colormap_white_text(rgb) ? 97 : 30;
     }
+}
+
+/* Step k's cell (k < 0: no figure), or its mark, in colour when colours is
+ * not NULL. */
+static void cell(FILE *f, int k, const struct step_colours *colours, unsigned char mark)
+{
+    char m = mark_char(mark), c = m != 0 ? m : k >= 0 ? ramp[k] : ' ';
+
+    /* A design that fails is hatched, not coloured: it is out of the running. */
+    if (k < 0 || (mark & HEATMAP_FAILS) || colours == NULL)
+        fputc(c, f);
+    else
+        fprintf(f, "\033[%d%s;48;5;%dm%c\033[0m", colours->text[k], mark != 0 ? ";1" : "",
+                colours->entry[k], c);
 }
 
 void heatmap_print(FILE *f, const struct heatmap *h)
 {
     char label[32], ylab[MAX_CELLS][16];
-    int ramp_colours[LEVELS];
-    const int *colours = h->color ? ramp_colours : NULL;
+    struct step_colours ramp_colours;
+    const struct step_colours *colours = h->color ? &ramp_colours : NULL;
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     int lw = (int)strlen(h->y_name), cols, rows, cw;
 
@@ -68,7 +81,8 @@ void heatmap_print(FILE *f, const struct heatmap *h)
             hi = fmax(hi, h->z[i]);
         }
     }
-    colormap_xterm256_ramp(LEVELS, ramp_colours);
+    if (h->color)
+        step_colours_make(&ramp_colours);
     fprintf(f, "%s\n", h->title);
     if (!(lo <= hi)) {
         fprintf(f, "(no design has this figure)\n");

@@ -23,6 +23,8 @@ void svg_end(FILE *f);
 void svg_group(FILE *f, const char *id, const char *cls);
 void svg_group_end(FILE *f);
 
+/* A line from (x1, y1) to (x2, y2), and a rectangle at (x, y) of w by h,
+ * each of class cls (NULL for none). */
 void svg_line(FILE *f, const char *cls, double x1, double y1, double x2, double y2);
 void svg_rect(FILE *f, const char *cls, double x, double y, double w, double h);
 /* A rectangle filled with a colour of its own ("#rrggbb"), and a title a

@@ -83,12 +83,12 @@ static void panel_cells(FILE *f, const struct sweep_carpet *c, int p, double top
             unsigned char mark = c->mark != NULL ? c->mark[at] : 0;
             char fill[8], what[96];
 
-            snprintf(what, sizeof what, "%.6g kW, %.6g kg: %.6g%s", c->x[ix], c->y[iy], v,
-                     (mark & HEATMAP_FAILS) ? ", fails a requirement" : "");
             if (!isfinite(v)) {
                 svg_rect(f, "nofigure", x, y, cw, ch);
                 continue;
             }
+            snprintf(what, sizeof what, "%.6g kW, %.6g kg: %.6g%s", c->x[ix], c->y[iy], v,
+                     (mark & HEATMAP_FAILS) ? ", fails a requirement" : "");
             if (mark & HEATMAP_FAILS) {
                 svg_rect_fill(f, "fails", x, y, cw, ch, "url(#hatch)", what);
                 n->hatched++;

@@ -175,6 +175,15 @@ static int read_headers(struct shard *sh, int n, int *naxes, struct fail *why)
     return 0;
 }
 
+/* Shard k has a row past the interleave's turn: past where shard `ended` ended. */
+static int extra_row(const struct shard *sh, int k, int ended, int n, struct fail *why)
+{
+    return fail_add(why, EXIT_BAD_INPUT, "",
+                    "%s:%ld: a row more than %s has: the shards are not given in their order, 1 "
+                    "to %d, or are not of one sweep",
+                    sh[k].path, sh[k].line_no, sh[ended].path, n);
+}
+
 /* The rows in turn, shard 1 to N, until each is at its end: every shard
  * then at its end within the same round, none before a shard it follows. */
 static int interleave(struct shard *sh, int n, int naxes, struct value_set *seen, FILE *out,
@@ -196,10 +205,7 @@ static int interleave(struct shard *sh, int n, int naxes, struct value_set *seen
                 continue;
             }
             if (ended >= 0)
-                return fail_add(why, EXIT_BAD_INPUT, "",
-                                "%s:%ld: a row more than %s has: the shards are not given in "
-                                "their order, 1 to %d, or are not of one sweep",
-                                sh[k].path, sh[k].line_no, sh[ended].path, n);
+                return extra_row(sh, k, ended, n, why);
             if (!values_of(sh[k].line, naxes, cur))
                 return fail_add(why, EXIT_BAD_INPUT, "",
                                 "%s:%ld: expected the row's %d axis values, numbers, first",
@@ -227,10 +233,7 @@ static int interleave(struct shard *sh, int n, int naxes, struct value_set *seen
         if (len < 0)
             return EXIT_BAD_INPUT;
         if (len > 0)
-            return fail_add(why, EXIT_BAD_INPUT, "",
-                            "%s:%ld: a row more than %s has: the shards are not given in their "
-                            "order, 1 to %d, or are not of one sweep",
-                            sh[k].path, sh[k].line_no, sh[ended].path, n);
+            return extra_row(sh, k, ended, n, why);
     }
     return 0;
 }

@@ -508,7 +508,6 @@ static void print_maps(const struct sweep *sw, const struct emit *e, const char 
     free(y);
 }
 
-
 /* The history's one row for the sweep: what it ran over, in its shares. */
 static void keep(const struct run_setup *setup, const struct sweep *sw, const struct sweep_own *own)
 {
