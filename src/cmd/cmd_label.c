@@ -111,6 +111,10 @@ static int cmd_label_exec(int argc, char **argv)
     else
         print_lines(setup.deck.name, &label);
     setup_free(&setup);
+    if (fflush(stdout) != 0) {
+        say_error("cannot write the standard output");
+        return 1;
+    }
     return 0;
 }
 

@@ -70,8 +70,11 @@ static int print_held(struct output *o, int rc)
         say_error("no memory to hold the report");
         rc = 1;
     }
-    if (rc == 0)
-        fwrite(o->held_text, 1, o->held_len, stdout);
+    if (rc == 0 && (fwrite(o->held_text, 1, o->held_len, stdout) != o->held_len
+                    || fflush(stdout) != 0)) {
+        say_error("cannot write the standard output");
+        rc = 1;
+    }
     free(o->held_text);
     o->held_text = NULL;
     return rc;
